@@ -1,0 +1,88 @@
+/* Demo application: spin propagation at 10 Hz, a 2 Hz counter, a 1 Hz summary packet, and a
+ * time-tagged mode change; telemetry is drained and checksummed every frame. */
+#include <string.h>
+#include "topspin/app_demo.h"
+#include "topspin/crc.h"
+#include "topspin/math.h"
+
+enum { DEMO_MODE_SAFE, DEMO_MODE_NOMINAL, DEMO_MODE_COUNT };
+
+static ts_status_t spin_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    ts_demo_state_t *s = (ts_demo_state_t *)ctx;
+    (void)t_us;
+    double dt = (double)ex->frame_us * 1e-6;
+    ts_quat_propagate(s->q_body_eci, s->q_body_eci, s->w_body_radps, dt);
+    s->phase_rad = ts_wrap_two_pi(s->phase_rad + s->w_body_radps[2] * dt);
+    s->spin_steps++;
+    return TS_OK;
+}
+
+static ts_status_t slow_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    ts_demo_state_t *s = (ts_demo_state_t *)ctx;
+    (void)ex;
+    (void)t_us;
+    s->slow_steps++;
+    return TS_OK;
+}
+
+static ts_status_t summary_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    const ts_demo_state_t *s = (const ts_demo_state_t *)ctx;
+    uint8_t p[4 * 8 + 8 + 8 + 1];
+    size_t n = 0;
+    for (int i = 0; i < 4; i++)
+        n += ts_put_f64(&p[n], s->q_body_eci[i]);
+    n += ts_put_f64(&p[n], s->phase_rad);
+    n += ts_put_u32(&p[n], s->spin_steps);
+    n += ts_put_u32(&p[n], s->slow_steps);
+    p[n++] = ex->mode;
+    return ts_tm_push(&ex->tm, TS_TM_APP, 1, t_us, p, n);
+}
+
+ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
+{
+    if (!app)
+        return TS_ERR_ARG;
+    memset(app, 0, sizeof *app);
+    ts_status_t st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, DEMO_MODE_COUNT,
+                                  DEMO_MODE_SAFE);
+    if (st != TS_OK)
+        return st;
+    ts_quat_identity(app->demo.q_body_eci);
+    /* 0.5 rpm spin about z with 0.2 deg/s transverse rate: a slow coning motion */
+    ts_v3_set(app->demo.w_body_radps, 0.2 * TS_DEG2RAD, 0.0, TS_TWO_PI / 120.0);
+    const ts_task_t tasks[] = {
+        {"spin", 1, 0, spin_task, &app->demo},
+        {"slow", 5, 2, slow_task, &app->demo},
+        {"summary", 10, 9, summary_task, &app->demo},
+    };
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+            return st;
+    ts_tc_t tc = {t0_us + 3 * TS_US_PER_S, TS_TC_EXEC_SET_MODE, 1, {DEMO_MODE_NOMINAL}};
+    app->exec.t_us = t0_us;
+    return ts_exec_tc_timetag(&app->exec, &tc);
+}
+
+static void drain(ts_demo_app_t *app)
+{
+    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
+    size_t len;
+    while (ts_tm_pop(&app->exec.tm, pkt, sizeof pkt, &len) == TS_OK) {
+        if (ts_tm_check(pkt, len) != TS_OK)
+            app->tm_bad++;
+        app->tm_crc32 = ts_crc32(app->tm_crc32, pkt, len);
+        app->tm_packets++;
+    }
+}
+
+ts_status_t ts_demo_app_step(ts_demo_app_t *app, ts_time_us_t t_us)
+{
+    if (!app)
+        return TS_ERR_ARG;
+    ts_status_t st = ts_exec_step(&app->exec, t_us);
+    drain(app);
+    return st;
+}

@@ -1,0 +1,69 @@
+/* Time-tagged command queue: fixed capacity, chronological, stable (rules in exec.h). */
+#include <string.h>
+#include "topspin/exec.h"
+
+void ts_ttq_init(ts_ttq_t *q)
+{
+    memset(q, 0, sizeof *q);
+}
+
+static bool tc_equal(const ts_tc_t *a, const ts_tc_t *b)
+{
+    return a->t_us == b->t_us && a->opcode == b->opcode && a->len == b->len &&
+           memcmp(a->data, b->data, a->len) == 0;
+}
+
+ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
+{
+    if (!q || !tc || tc->len > TS_TC_MAX_DATA)
+        return TS_ERR_ARG;
+    if (tc->t_us < now_us) {
+        q->rejected_past++;
+        return TS_ERR_TIME;
+    }
+    for (uint16_t i = 0; i < q->count; i++) {
+        if (tc_equal(&q->items[i], tc)) {
+            q->rejected_duplicate++;
+            return TS_ERR_DUPLICATE;
+        }
+    }
+    if (q->count >= TS_TTQ_CAPACITY) {
+        q->rejected_full++;
+        return TS_ERR_FULL;
+    }
+    /* insert after every item with t <= tc->t (stable for equal tags) */
+    uint16_t pos = q->count;
+    while (pos > 0 && q->items[pos - 1].t_us > tc->t_us) {
+        q->items[pos] = q->items[pos - 1];
+        pos--;
+    }
+    q->items[pos] = *tc;
+    q->count++;
+    q->accepted++;
+    return TS_OK;
+}
+
+ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
+{
+    if (!q || !out)
+        return TS_ERR_ARG;
+    if (q->count == 0 || q->items[0].t_us > now_us)
+        return TS_ERR_EMPTY;
+    *out = q->items[0];
+    memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
+    q->count--;
+    return TS_OK;
+}
+
+uint16_t ts_ttq_remove_opcodes(ts_ttq_t *q, uint16_t first, uint16_t last)
+{
+    uint16_t kept = 0, removed = 0;
+    for (uint16_t i = 0; i < q->count; i++) {
+        if (q->items[i].opcode >= first && q->items[i].opcode <= last)
+            removed++;
+        else
+            q->items[kept++] = q->items[i];
+    }
+    q->count = kept;
+    return removed;
+}
