@@ -5,6 +5,7 @@
 #define TOPSPIN_APP_DEMO_H
 
 #include <stdint.h>
+#include "topspin/app.h"
 #include "topspin/exec.h"
 
 typedef struct {
@@ -16,6 +17,8 @@ typedef struct {
 
 typedef struct {
     ts_exec_t exec;
+    ts_sensors_t sensors;
+    ts_actuators_t actuators;
     ts_demo_state_t demo;
     uint32_t tm_crc32; /* running CRC-32 over all telemetry packets drained */
     uint32_t tm_packets, tm_bad;

@@ -86,3 +86,58 @@ ts_status_t ts_demo_app_step(ts_demo_app_t *app, ts_time_us_t t_us)
     drain(app);
     return st;
 }
+
+/* ---- ts_app_ops_t adapter ---- */
+static ts_status_t demo_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t *params,
+                             size_t n_params)
+{
+    (void)params;
+    if (n_params != 0)
+        return TS_ERR_ARG; /* the demo takes no parameters */
+    return ts_demo_app_init((ts_demo_app_t *)mem, t0_us);
+}
+
+static ts_status_t demo_step(void *mem, ts_time_us_t t_us)
+{
+    return ts_demo_app_step((ts_demo_app_t *)mem, t_us);
+}
+
+static ts_sensors_t *demo_sensors(void *mem)
+{
+    return &((ts_demo_app_t *)mem)->sensors;
+}
+
+static const ts_actuators_t *demo_actuators(const void *mem)
+{
+    return &((const ts_demo_app_t *)mem)->actuators;
+}
+
+static ts_exec_t *demo_exec(void *mem)
+{
+    return &((ts_demo_app_t *)mem)->exec;
+}
+
+static size_t demo_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
+{
+    const ts_demo_app_t *app = (const ts_demo_app_t *)mem;
+    const ts_tm_field_t all[] = {
+        {"exec.mode", (double)app->exec.mode},
+        {"demo.q0", app->demo.q_body_eci[0]},
+        {"demo.q1", app->demo.q_body_eci[1]},
+        {"demo.q2", app->demo.q_body_eci[2]},
+        {"demo.q3", app->demo.q_body_eci[3]},
+        {"demo.phase_rad", app->demo.phase_rad},
+        {"demo.tm_packets", (double)app->tm_packets},
+    };
+    size_t n = sizeof all / sizeof all[0];
+    if (n > max)
+        n = max;
+    for (size_t i = 0; i < n; i++)
+        f[i] = all[i];
+    return n;
+}
+
+const ts_app_ops_t ts_app_demo_ops = {
+    "demo",         sizeof(ts_demo_app_t), demo_init,      demo_step,
+    demo_sensors,   demo_actuators,        demo_exec,      demo_tm_fields,
+};

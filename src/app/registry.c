@@ -1,0 +1,20 @@
+/* The flight applications built into every image (one line per application). */
+#include <string.h>
+#include "topspin/app.h"
+
+extern const ts_app_ops_t ts_app_demo_ops;
+
+const ts_app_ops_t *const ts_app_registry[] = {
+    &ts_app_demo_ops,
+    NULL,
+};
+
+const ts_app_ops_t *ts_app_find(const char *name)
+{
+    if (!name)
+        return NULL;
+    for (size_t i = 0; ts_app_registry[i]; i++)
+        if (strcmp(ts_app_registry[i]->name, name) == 0)
+            return ts_app_registry[i];
+    return NULL;
+}
