@@ -9,6 +9,7 @@ ASAN := $(BUILD)/host-asan
 VENV := $(BUILD)/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+export TOPSPIN_BUILD := $(abspath $(BUILD))
 
 CC ?= cc
 CXX ?= g++
