@@ -25,7 +25,7 @@ def main(cmds):
         m = CUNIT_TESTS.search(out)
         pl = PLAIN.findall(out)
         if m:
-            p_, f_ = int(m.group(4)), int(m.group(5))
+            p_, f_ = int(m.group(3)), int(m.group(4))
         elif "pytest" in cmd and PYTEST.search(out.splitlines()[-1] if out.strip() else ""):
             last = out.strip().splitlines()[-1]
             counts = {k: int(n) for n, k in PYTEST.findall(last)}

@@ -29,17 +29,17 @@ typedef struct {
     struct {
         bool valid;
         ts_time_us_t t_us;
-        uint16_t k1, k2;      /* raw codes, 0.5 arcmin LSB (simulator issue) */
-        double alpha_rad;     /* INTERBALL alpha, beta (digest s1) */
+        uint16_t k1, k2;  /* raw codes, 0.5 arcmin LSB (simulator issue) */
+        double alpha_rad; /* INTERBALL alpha, beta (digest s1) */
         double beta_rad;
-        double s_body[3];     /* unit sun vector in body axes */
+        double s_body[3]; /* unit sun vector in body axes */
     } sun2;
     /* one-axis digital sun sensor (SCD): a meridian crossing in this frame, with its aspect */
     struct {
-        bool crossing;             /* a crossing happened since the previous frame */
-        ts_time_us_t t_crossing_us;/* its time */
-        uint16_t aspect_code;      /* sun aspect angle code, 1 deg LSB */
-        uint8_t toggle_bit;        /* toggles every 16th crossing (SCD1) */
+        bool crossing;              /* a crossing happened since the previous frame */
+        ts_time_us_t t_crossing_us; /* its time */
+        uint16_t aspect_code;       /* sun aspect angle code, 1 deg LSB */
+        uint8_t toggle_bit;         /* toggles every 16th crossing (SCD1) */
         bool valid;
     } dss;
     /* three-axis magnetometer */
@@ -72,7 +72,7 @@ typedef struct {
      * replace the onboard models (issue 6 replay) */
     struct {
         bool sun_valid, field_valid, pos_valid;
-        double sun_eci[3];     /* unit */
+        double sun_eci[3]; /* unit */
         double b_eci_nT[3];
         double r_eci_km[3];
     } ref;
@@ -107,8 +107,8 @@ typedef struct {
 } ts_app_param_t;
 
 typedef struct {
-    const char *name;  /* e.g. "interball" */
-    size_t mem_bytes;  /* size of the application's state block */
+    const char *name; /* e.g. "interball" */
+    size_t mem_bytes; /* size of the application's state block */
     /* Initialise at onboard time t0; params may be NULL/0. Unknown keys: TS_ERR_ARG. */
     ts_status_t (*init)(void *mem, ts_time_us_t t0_us, const ts_app_param_t *params,
                         size_t n_params);

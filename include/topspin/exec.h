@@ -123,8 +123,8 @@ typedef struct {
 
 struct ts_exec {
     ts_time_us_t frame_us;
-    ts_time_us_t t_us;  /* time of the current / last frame */
-    uint64_t frame;     /* frames run so far */
+    ts_time_us_t t_us; /* time of the current / last frame */
+    uint64_t frame;    /* frames run so far */
     bool started;
     uint8_t mode;
     uint8_t mode_count; /* modes allowed: 0 .. mode_count-1 */

@@ -51,8 +51,8 @@ double ts_v3_angle(const double a[3], const double b[3]);
 /* ---- 3x3 matrices ---- */
 void ts_m3_identity(ts_m3_t *m);
 void ts_m3_copy(ts_m3_t *out, const ts_m3_t *a);
-void ts_m3_transpose(ts_m3_t *out, const ts_m3_t *a); /* out may alias */
-void ts_m3_mul(ts_m3_t *out, const ts_m3_t *a, const ts_m3_t *b); /* out may alias */
+void ts_m3_transpose(ts_m3_t *out, const ts_m3_t *a);                /* out may alias */
+void ts_m3_mul(ts_m3_t *out, const ts_m3_t *a, const ts_m3_t *b);    /* out may alias */
 void ts_m3_mul_bt(ts_m3_t *out, const ts_m3_t *a, const ts_m3_t *b); /* a b^T */
 void ts_m3_mul_v3(double out[3], const ts_m3_t *m, const double v[3]);
 void ts_m3_tmul_v3(double out[3], const ts_m3_t *m, const double v[3]); /* m^T v */
@@ -80,7 +80,8 @@ double ts_quat_angle(const double q[4]);
 /* Angle between two attitudes, [0, pi]. */
 double ts_quat_angle_between(const double q1[4], const double q2[4]);
 /* Exact propagation over dt for a constant body rate w_b (rad/s): q(t+dt) = q (x) exp(w dt / 2). */
-void ts_quat_propagate(double out[4], const double q_b_a[4], const double w_b_radps[3], double dt_s);
+void ts_quat_propagate(double out[4], const double q_b_a[4], const double w_b_radps[3],
+                       double dt_s);
 /* Vector transform v_b = A(q_b_a) v_a without forming the matrix. */
 void ts_quat_rotate_frame(double v_b[3], const double q_b_a[4], const double v_a[3]);
 

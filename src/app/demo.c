@@ -46,8 +46,8 @@ ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
     if (!app)
         return TS_ERR_ARG;
     memset(app, 0, sizeof *app);
-    ts_status_t st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, DEMO_MODE_COUNT,
-                                  DEMO_MODE_SAFE);
+    ts_status_t st =
+        ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, DEMO_MODE_COUNT, DEMO_MODE_SAFE);
     if (st != TS_OK)
         return st;
     ts_quat_identity(app->demo.q_body_eci);
@@ -121,12 +121,9 @@ static size_t demo_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
     const ts_demo_app_t *app = (const ts_demo_app_t *)mem;
     const ts_tm_field_t all[] = {
-        {"exec.mode", (double)app->exec.mode},
-        {"demo.q0", app->demo.q_body_eci[0]},
-        {"demo.q1", app->demo.q_body_eci[1]},
-        {"demo.q2", app->demo.q_body_eci[2]},
-        {"demo.q3", app->demo.q_body_eci[3]},
-        {"demo.phase_rad", app->demo.phase_rad},
+        {"exec.mode", (double)app->exec.mode},        {"demo.q0", app->demo.q_body_eci[0]},
+        {"demo.q1", app->demo.q_body_eci[1]},         {"demo.q2", app->demo.q_body_eci[2]},
+        {"demo.q3", app->demo.q_body_eci[3]},         {"demo.phase_rad", app->demo.phase_rad},
         {"demo.tm_packets", (double)app->tm_packets},
     };
     size_t n = sizeof all / sizeof all[0];
@@ -138,6 +135,6 @@ static size_t demo_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 }
 
 const ts_app_ops_t ts_app_demo_ops = {
-    "demo",         sizeof(ts_demo_app_t), demo_init,      demo_step,
-    demo_sensors,   demo_actuators,        demo_exec,      demo_tm_fields,
+    "demo",       sizeof(ts_demo_app_t), demo_init, demo_step,
+    demo_sensors, demo_actuators,        demo_exec, demo_tm_fields,
 };

@@ -3,9 +3,8 @@
 
 uint16_t ts_crc16_ccitt(uint16_t crc, const void *data, size_t len)
 {
-    static const uint16_t t[16] = {0x0000, 0x1021, 0x2042, 0x3063, 0x4084, 0x50a5,
-                                   0x60c6, 0x70e7, 0x8108, 0x9129, 0xa14a, 0xb16b,
-                                   0xc18c, 0xd1ad, 0xe1ce, 0xf1ef};
+    static const uint16_t t[16] = {0x0000, 0x1021, 0x2042, 0x3063, 0x4084, 0x50a5, 0x60c6, 0x70e7,
+                                   0x8108, 0x9129, 0xa14a, 0xb16b, 0xc18c, 0xd1ad, 0xe1ce, 0xf1ef};
     const uint8_t *p = (const uint8_t *)data;
     for (size_t i = 0; i < len; i++) {
         crc = (uint16_t)((crc << 4) ^ t[((crc >> 12) ^ (p[i] >> 4)) & 0xFu]);

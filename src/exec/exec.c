@@ -83,8 +83,7 @@ ts_status_t ts_exec_mode_log_get(const ts_exec_t *ex, uint32_t i, ts_mode_transi
 {
     if (!ex || !out)
         return TS_ERR_ARG;
-    uint32_t held = ex->mode_transitions < TS_MODE_LOG_LEN ? ex->mode_transitions : TS_MODE_LOG_LEN;
-    if (i >= held)
+    if (i >= ex->mode_transitions || i >= TS_MODE_LOG_LEN)
         return TS_ERR_EMPTY;
     *out = ex->mode_log[(ex->mode_transitions - 1 - i) % TS_MODE_LOG_LEN];
     return TS_OK;
@@ -144,8 +143,8 @@ static void housekeeping(ts_exec_t *ex)
     n += ts_put_u32(&p[n], ex->tc_accepted);
     n += ts_put_u32(&p[n], ex->tc_rejected);
     n += ts_put_u32(&p[n], ex->ttq.executed);
-    n += ts_put_u32(&p[n], ex->ttq.rejected_full + ex->ttq.rejected_past +
-                               ex->ttq.rejected_duplicate);
+    n += ts_put_u32(&p[n],
+                    ex->ttq.rejected_full + ex->ttq.rejected_past + ex->ttq.rejected_duplicate);
     n += ts_put_u32(&p[n], task_errors);
     n += ts_put_u32(&p[n], ex->tm.dropped);
     n += ts_put_u32(&p[n], ex->time_errors);

@@ -31,7 +31,7 @@ static void civil_from_days(int64_t z, int *y, int *m, int *d)
 /* Leap-second table: from this UTC day (days since 1970) on, TAI-UTC = value. */
 static const struct {
     int32_t day;
-    int8_t tai_utc;
+    uint8_t tai_utc;
 } k_leap[] = {
     {730, 10},   {912, 11},   {1096, 12},  {1461, 13},  {1826, 14},  {2191, 15},  {2557, 16},
     {2922, 17},  {3287, 18},  {3652, 19},  {4199, 20},  {4564, 21},  {4929, 22},  {5660, 23},
@@ -62,11 +62,12 @@ ts_status_t ts_time_from_utc(const ts_utc_t *u, ts_time_us_t *t_us)
     if (!u || !t_us)
         return TS_ERR_ARG;
     if (u->year < 1972 || u->year > 9999 || u->month < 1 || u->month > 12 || u->day < 1 ||
-        u->day > days_in_month(u->year, u->month) || u->hour < 0 || u->hour > 23 ||
-        u->minute < 0 || u->minute > 59 || !(u->second >= 0.0) || !(u->second < 61.0))
+        u->day > days_in_month(u->year, u->month) || u->hour < 0 || u->hour > 23 || u->minute < 0 ||
+        u->minute > 59 || !(u->second >= 0.0) || !(u->second < 61.0))
         return TS_ERR_RANGE;
     int64_t day = days_from_civil(u->year, u->month, u->day);
-    int64_t naive_s = day * 86400 + u->hour * 3600 + u->minute * 60 - J2000_UNIX_S;
+    int64_t naive_s =
+        day * 86400 + (int64_t)u->hour * 3600 + (int64_t)u->minute * 60 - J2000_UNIX_S;
     int64_t sec_us = (int64_t)llround(u->second * 1e6);
     int dat = tai_utc_for_utc_day(day);
     *t_us = (naive_s + dat) * TS_US_PER_S + sec_us + INT64_C(32184000);
@@ -159,8 +160,8 @@ ts_status_t ts_time_parse_iso8601(const char *s, ts_time_us_t *t_us)
     ts_utc_t u = {0, 0, 0, 0, 0, 0.0};
     int sec = 0;
     const char *p = s;
-    if (!parse_uint(&p, 4, &u.year) || *p++ != '-' || !parse_uint(&p, 2, &u.month) ||
-        *p++ != '-' || !parse_uint(&p, 2, &u.day))
+    if (!parse_uint(&p, 4, &u.year) || *p++ != '-' || !parse_uint(&p, 2, &u.month) || *p++ != '-' ||
+        !parse_uint(&p, 2, &u.day))
         return TS_ERR_ARG;
     if (*p == 'T' || *p == ' ') {
         p++;

@@ -40,7 +40,7 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
             L[i][j] = s / L[j][j];
         }
     }
-    double z[TS_LSQ_MAX_N];
+    double z[TS_LSQ_MAX_N] = {0};
     for (size_t i = 0; i < n; i++) { /* L z = b */
         double s = b[i];
         for (size_t k = 0; k < i; k++)
@@ -57,9 +57,9 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
     return cond_status(r * r, cond_limit, cond_est);
 }
 
-/* Apply the Householder reflection stored in column j (rows j..m-1) of R, with beta, to vector v. */
-static void householder_apply(size_t m, size_t n, const double *R, size_t j, double beta,
-                              double *v)
+/* Apply the Householder reflection stored in column j (rows j..m-1) of R, with beta, to vector v.
+ */
+static void householder_apply(size_t m, size_t n, const double *R, size_t j, double beta, double *v)
 {
     double s = 0.0;
     for (size_t i = j; i < m; i++)
@@ -74,7 +74,7 @@ ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, do
 {
     if (!A || !y || !x || !work || n == 0 || n > TS_LSQ_MAX_N || m < n)
         return TS_ERR_ARG;
-    double *R = work;     /* m x n, overwritten by reflectors below the diagonal */
+    double *R = work;          /* m x n, overwritten by reflectors below the diagonal */
     double *qy = work + m * n; /* m */
     memcpy(R, A, m * n * sizeof(double));
     memcpy(qy, y, m * sizeof(double));

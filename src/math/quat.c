@@ -48,18 +48,12 @@ ts_status_t ts_quat_normalize(double out[4], const double q[4])
 
 void ts_quat_to_dcm(ts_m3_t *dcm, const double q[4])
 {
-    double(*A)[3] = dcm->m;
     /* Passive DCM = transpose of the Hamilton active rotation matrix R(q). */
     double w = q[0], x = q[1], y = q[2], z = q[3];
-    A[0][0] = w * w + x * x - y * y - z * z;
-    A[0][1] = 2.0 * (x * y + w * z);
-    A[0][2] = 2.0 * (x * z - w * y);
-    A[1][0] = 2.0 * (x * y - w * z);
-    A[1][1] = w * w - x * x + y * y - z * z;
-    A[1][2] = 2.0 * (y * z + w * x);
-    A[2][0] = 2.0 * (x * z + w * y);
-    A[2][1] = 2.0 * (y * z - w * x);
-    A[2][2] = w * w - x * x - y * y + z * z;
+    ts_m3_t A = {{{w * w + x * x - y * y - z * z, 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)},
+                  {2.0 * (x * y - w * z), w * w - x * x + y * y - z * z, 2.0 * (y * z + w * x)},
+                  {2.0 * (x * z + w * y), 2.0 * (y * z - w * x), w * w - x * x - y * y + z * z}}};
+    *dcm = A;
 }
 
 void ts_dcm_to_quat(double q[4], const ts_m3_t *dcm)
@@ -67,7 +61,7 @@ void ts_dcm_to_quat(double q[4], const ts_m3_t *dcm)
     const double(*A)[3] = dcm->m;
     /* Shepperd (1978): pick the largest of 4 q_i^2 to avoid cancellation. */
     double tr = A[0][0] + A[1][1] + A[2][2];
-    double d[4] = {tr, A[0][0], A[1][1], A[2][2]};
+    const double d[4] = {tr, A[0][0], A[1][1], A[2][2]};
     int k = 0;
     for (int i = 1; i < 4; i++)
         if (d[i] > d[k])

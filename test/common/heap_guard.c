@@ -1,6 +1,7 @@
-/* Linked into every flight unit test with -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free:
- * any heap call from the statically linked flight code lands here and aborts the suite.
- * (Shared libraries such as CUnit and libc keep their own, unwrapped, allocator.) */
+/* Linked into every flight unit test with
+ * -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free: any heap call from the statically
+ * linked flight code lands here and aborts the suite. (Shared libraries such as CUnit and libc keep
+ * their own, unwrapped, allocator.) */
 #include <stdio.h>
 #include <stdlib.h>
 

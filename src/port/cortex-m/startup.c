@@ -4,8 +4,9 @@
 #include <stdint.h>
 #include "topspin/port.h"
 
-extern uint32_t __stack_top, __stack_limit, __data_load, __data_start, __data_end, __bss_start__,
-    __bss_end__;
+/* linker-script symbols: only their addresses are meaningful */
+extern uint32_t __stack_top[], __stack_limit[], __data_load[], __data_start[], __data_end[],
+    __bss_start__[], __bss_end__[];
 int main(void);
 void Reset_Handler(void);
 void Fault_Handler(void);
@@ -23,16 +24,18 @@ static void paint_stack(void)
     /* paint from the stack limit up to 64 bytes below the current stack pointer */
     uint32_t sp;
     __asm volatile("mov %0, sp" : "=r"(sp));
-    for (uint32_t *p = &__stack_limit; (uint32_t)p < sp - 64u; p++)
-        *p = STACK_PAINT;
+    uint32_t *p = __stack_limit;
+    for (uint32_t n = (sp - 64u - (uint32_t)(uintptr_t)p) / 4u; n > 0u; n--)
+        *p++ = STACK_PAINT;
 }
 
 uint32_t tsp_stack_used_bytes(void)
 {
-    const uint32_t *p = &__stack_limit;
-    while (p < &__stack_top && *p == STACK_PAINT)
-        p++;
-    return (uint32_t)((uintptr_t)&__stack_top - (uintptr_t)p);
+    const uint32_t words = (uint32_t)((uintptr_t)__stack_top - (uintptr_t)__stack_limit) / 4u;
+    uint32_t i = 0;
+    while (i < words && __stack_limit[i] == STACK_PAINT)
+        i++;
+    return (words - i) * 4u;
 }
 
 void Reset_Handler(void)
@@ -41,16 +44,18 @@ void Reset_Handler(void)
     *(volatile uint32_t *)0xE000ED88u |= 0xFu << 20; /* CPACR: CP10+CP11 full access */
     __asm volatile("dsb\n isb");
 #endif
-    for (uint32_t *s = &__data_load, *d = &__data_start; d < &__data_end;)
-        *d++ = *s++;
-    for (uint32_t *d = &__bss_start__; d < &__bss_end__;)
-        *d++ = 0u;
+    uint32_t n_data = (uint32_t)((uintptr_t)__data_end - (uintptr_t)__data_start) / 4u;
+    for (uint32_t i = 0; i < n_data; i++)
+        __data_start[i] = __data_load[i];
+    uint32_t n_bss = (uint32_t)((uintptr_t)__bss_end__ - (uintptr_t)__bss_start__) / 4u;
+    for (uint32_t i = 0; i < n_bss; i++)
+        __bss_start__[i] = 0u;
     paint_stack();
     tsp_exit(main());
 }
 
 __attribute__((section(".vectors"), used)) void (*const ts_vector_table[16])(void) = {
-    (void (*)(void))(uintptr_t)&__stack_top,
+    (void (*)(void))(uintptr_t)__stack_top,
     Reset_Handler,
     Fault_Handler, /* NMI */
     Fault_Handler, /* HardFault */

@@ -25,9 +25,7 @@ void tsp_exit(int status)
     exit(status);
 }
 
-void tsp_icount_start(void)
-{
-}
+void tsp_icount_start(void) {}
 
 uint32_t tsp_icount_read(void)
 {
