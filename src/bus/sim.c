@@ -1,0 +1,178 @@
+/* Simulator / ground side of the bus link: one lockstep exchange per flight minor frame
+ * (TIME, sensors, STEP out; actuators, telemetry, fields, DONE in) and telecommand uplink. */
+#include <string.h>
+#include "topspin/bus.h"
+#include "topspin/crc.h"
+
+static const ts_seg_rx_config_t SIM_RX = {0}; /* lockstep: a message is complete within a frame */
+
+void ts_bus_sim_init(ts_bus_sim_t *s)
+{
+    if (!s)
+        return;
+    memset(s, 0, sizeof *s);
+    ts_seg_rx_init(&s->rx);
+}
+
+static ts_status_t send_raw(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint32_t id,
+                            const int64_t *raw)
+{
+    ts_can_frame_t f;
+    ts_status_t st = ts_can_pack_raw(ts_can_msg_find(id), raw, &f);
+    if (st == TS_OK)
+        st = c->tp.send(c->tp.ctx, &f);
+    s->frames_sent += st == TS_OK;
+    return st;
+}
+
+static ts_status_t send_inputs(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
+                               const ts_sensors_t *sens)
+{
+    const int64_t t[] = {t_us};
+    ts_status_t st = send_raw(s, c, TS_CAN_ID_TIME, t);
+    ts_can_frame_t f[TS_BUS_MAX_SENSOR_FRAMES];
+    uint32_t bad = 0;
+    size_t n = sens ? ts_bus_encode_sensors(sens, t_us, f, TS_BUS_MAX_SENSOR_FRAMES, &bad) : 0u;
+    s->decode_errors += bad;
+    for (size_t i = 0; i < n && st == TS_OK; i++) {
+        st = c->tp.send(c->tp.ctx, &f[i]);
+        s->frames_sent += st == TS_OK;
+    }
+    const int64_t step[] = {s->frame, (int64_t)n};
+    return st == TS_OK ? send_raw(s, c, TS_CAN_ID_STEP, step) : st;
+}
+
+static void on_fields(ts_bus_sim_t *s, const uint8_t *msg, size_t len)
+{
+    size_t n = msg[0];
+    if (n > TS_BUS_MAX_FIELDS || len != 1u + 8u * n) {
+        s->decode_errors++;
+        return;
+    }
+    for (size_t i = 0; i < n; i++)
+        s->fields[i] = ts_get_f64(&msg[1 + 8 * i]);
+    s->n_fields = n;
+}
+
+static void on_message(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint32_t id,
+                       const uint8_t *msg, size_t len)
+{
+    if (id == TS_CAN_ID_SEG_TM) {
+        s->tm_packets++;
+        if (ts_tm_check(msg, len) != TS_OK)
+            s->tm_bad++;
+        s->tm_crc32 = ts_crc32(s->tm_crc32, msg, len);
+        if (c->on_tm)
+            c->on_tm(c->tm_ctx, msg, len);
+    } else if (id == TS_CAN_ID_SEG_FIELDS) {
+        on_fields(s, msg, len);
+    } else if (id == TS_CAN_ID_SEG_NAMES) {
+        memcpy(s->names, msg, len);
+        s->names_len = len;
+    }
+}
+
+static void on_segment(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
+                       const ts_can_frame_t *f)
+{
+    uint8_t msg[TS_SEG_MAX_BYTES];
+    size_t len;
+    ts_status_t st = ts_seg_rx_feed(&s->rx, &SIM_RX, t_us, f, msg, sizeof msg, &len);
+    if (st != TS_OK)
+        s->decode_errors++;
+    else if (len > 0u)
+        on_message(s, c, f->id, msg, len);
+}
+
+/* Handle one frame from the flight side; true when it was this frame's DONE. */
+static bool on_frame(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
+                     const ts_can_frame_t *f)
+{
+    if (f->id == TS_CAN_ID_DONE) {
+        int64_t raw[TS_CAN_MAX_SIGNALS];
+        if (ts_can_unpack_raw(ts_can_msg_find(TS_CAN_ID_DONE), f, raw) != TS_OK) {
+            s->decode_errors++;
+            return false;
+        }
+        s->done_frame = (uint32_t)raw[0];
+        s->done_status = (ts_status_t)raw[1];
+        s->done_instr = (uint32_t)raw[2];
+        return s->done_frame == s->frame;
+    }
+    if (f->id >= TS_CAN_ID_SEG_TM && f->id <= TS_CAN_ID_SEG_NAMES)
+        on_segment(s, c, t_us, f);
+    else if (ts_bus_decode_actuator(f, t_us, &s->act) == TS_ERR_UNKNOWN_OPCODE)
+        s->unknown_ids++;
+    return false;
+}
+
+ts_status_t ts_bus_sim_exchange(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
+                                const ts_sensors_t *sens)
+{
+    if (!s || !c || !c->tp.send || !c->tp.recv)
+        return TS_ERR_ARG;
+    ts_status_t st = send_inputs(s, c, t_us, sens);
+    if (st != TS_OK)
+        return st;
+    for (;;) {
+        ts_can_frame_t f;
+        if (c->tp.recv(c->tp.ctx, &f, c->timeout_us) != TS_OK) {
+            s->timeouts++;
+            return TS_ERR_TIME;
+        }
+        if (on_frame(s, c, t_us, &f))
+            break;
+    }
+    s->frame++;
+    return TS_OK;
+}
+
+ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, const ts_tc_t *tc,
+                               bool timetag)
+{
+    if (!s || !c || !tc || tc->len > TS_TC_MAX_DATA)
+        return TS_ERR_ARG;
+    if (!timetag && tc->len <= 5u) {
+        int64_t raw[TS_CAN_MAX_SIGNALS] = {tc->opcode, tc->len};
+        for (unsigned i = 0; i < tc->len; i++)
+            raw[2 + i] = tc->data[i];
+        return send_raw(s, c, TS_CAN_ID_TC, raw);
+    }
+    uint8_t msg[12 + TS_TC_MAX_DATA];
+    size_t k = ts_put_i64(msg, tc->t_us);
+    k += ts_put_u16(&msg[k], tc->opcode);
+    msg[k++] = timetag ? 1u : 0u;
+    msg[k++] = tc->len;
+    memcpy(&msg[k], tc->data, tc->len);
+    k += tc->len;
+    size_t n = ts_seg_send(&c->tp, TS_CAN_ID_SEG_TC, s->tc_seq++, msg, k);
+    return n == ts_seg_count(k) ? TS_OK : TS_ERR_FULL;
+}
+
+ts_status_t ts_bus_sim_send_end(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint8_t code)
+{
+    if (!s || !c)
+        return TS_ERR_ARG;
+    const int64_t raw[] = {code};
+    return send_raw(s, c, TS_CAN_ID_END, raw);
+}
+
+ts_status_t ts_bus_sim_field_name(const ts_bus_sim_t *s, size_t i, char *out, size_t cap)
+{
+    if (!s || !out || cap == 0u)
+        return TS_ERR_ARG;
+    size_t k = 0, idx = 0, start = 0;
+    for (; k < s->names_len; k++) {
+        if (s->names[k] != '\n')
+            continue;
+        if (idx == i) {
+            size_t n = k - start < cap - 1u ? k - start : cap - 1u;
+            memcpy(out, &s->names[start], n);
+            out[n] = '\0';
+            return TS_OK;
+        }
+        idx++;
+        start = k + 1u;
+    }
+    return TS_ERR_EMPTY;
+}
