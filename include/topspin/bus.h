@@ -8,9 +8,10 @@
  * Every time-critical message fits in one frame (time, sensors, actuators, lockstep handshake,
  * short telecommand). Longer telemetry and telecommands are segmented (ts_seg_*): 6 payload
  * bytes per frame after a (message sequence, segment index) pair, the first segment carrying the
- * total length and a CRC-16/CCITT-FALSE of the whole message. Segments may arrive in any order;
- * a message is delivered only when complete with a good CRC, incomplete ones are dropped and
- * counted after a timeout or when their slot is needed (never half-applied).
+ * total length and a CRC-16/CCITT-FALSE of the whole message; every segment is a full 8-byte frame.
+ * Segments may arrive in any order; a message is delivered only when complete with a good CRC,
+ * incomplete ones are dropped and counted after a timeout or when their slot is needed (never
+ * half-applied).
  *
  * One lockstep minor frame (sim -> fsw, then fsw -> sim):
  *   TIME (t_us)  -> sensor frames -> STEP (frame number, sensor frame count)

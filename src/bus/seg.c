@@ -3,7 +3,7 @@
  * Frame layout (all segments): byte 0 message sequence number, byte 1 segment index, bytes 2..7
  * payload. Segment 0 carries u16 total length, u16 CRC-16/CCITT-FALSE of the message (both
  * little-endian) and the first 2 message bytes; segment i > 0 carries bytes 2 + 6 (i - 1) ...
- * The last segment is shortened (dlc = 2 + remaining bytes). A message is identified by
+ * Every segment is a full 8-byte frame, the last one zero padded. A message is identified by
  * (frame id, sequence number): reordering and duplicates are tolerated, a message is handed out
  * only complete and with a good CRC, and an incomplete one is dropped and counted when its slot is
  * reused or after the timeout. */
@@ -37,13 +37,12 @@ static void seg_make(uint32_t id, uint8_t seq, const uint8_t *msg, size_t len, u
         f->data[4] = (uint8_t)(crc & 0xFFu);
         f->data[5] = (uint8_t)(crc >> 8);
         memcpy(&f->data[6], msg, n);
-        f->dlc = (uint8_t)(6u + n);
     } else {
         size_t off = TS_SEG_FIRST_BYTES + (i - 1u) * TS_SEG_NEXT_BYTES;
         size_t n = len - off < TS_SEG_NEXT_BYTES ? len - off : TS_SEG_NEXT_BYTES;
         memcpy(&f->data[2], &msg[off], n);
-        f->dlc = (uint8_t)(2u + n);
     }
+    f->dlc = 8u; /* always full frames (zero padded): one fixed layout, as in topspin.dbc */
 }
 
 size_t ts_seg_split(uint32_t id, uint8_t seq, const uint8_t *msg, size_t len, ts_can_frame_t *out,
@@ -98,18 +97,10 @@ static void bit_set(uint32_t *b, unsigned i)
     b[i / 32u] |= UINT32_C(1) << (i % 32u);
 }
 
-/* Check a segment against what the slot knows (its expected size once segment 0 is in). */
+/* Check a segment against what the slot knows (its expected count once segment 0 is in). */
 static bool seg_fits(const ts_seg_slot_t *sl, unsigned idx, uint8_t dlc)
 {
-    if (!sl->have_first)
-        return idx < SEG_MAX_COUNT && dlc > 2u;
-    if (idx >= sl->n_segs)
-        return false;
-    if (idx == 0u)
-        return true;
-    size_t off = TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES;
-    size_t want = sl->len - off < TS_SEG_NEXT_BYTES ? sl->len - off : TS_SEG_NEXT_BYTES;
-    return dlc == 2u + want;
+    return dlc == 8u && idx < SEG_MAX_COUNT && (!sl->have_first || idx < sl->n_segs);
 }
 
 static ts_status_t take_first(ts_seg_slot_t *sl, const ts_can_frame_t *f)
@@ -117,7 +108,7 @@ static ts_status_t take_first(ts_seg_slot_t *sl, const ts_can_frame_t *f)
     size_t len = (size_t)f->data[2] | ((size_t)f->data[3] << 8);
     size_t n = ts_seg_count(len);
     size_t n0 = len < TS_SEG_FIRST_BYTES ? len : TS_SEG_FIRST_BYTES;
-    if (n == 0u || f->dlc != 6u + n0)
+    if (n == 0u)
         return TS_ERR_RANGE;
     sl->len = (uint16_t)len;
     sl->crc = (uint16_t)(f->data[4] | (f->data[5] << 8));
@@ -129,6 +120,17 @@ static ts_status_t take_first(ts_seg_slot_t *sl, const ts_can_frame_t *f)
         if (bit_get(sl->got, i) && i >= n)
             return TS_ERR_RANGE;
     return TS_OK;
+}
+
+/* Bytes of the message carried by segment idx > 0 (the slot's buffer is the full size, so a
+ * segment that arrives before segment 0 is copied in full; the padding is never read). */
+static size_t seg_bytes(const ts_seg_slot_t *sl, unsigned idx)
+{
+    size_t off = TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES;
+    if (!sl->have_first)
+        return off + TS_SEG_NEXT_BYTES <= TS_SEG_MAX_BYTES ? TS_SEG_NEXT_BYTES
+                                                           : TS_SEG_MAX_BYTES - off;
+    return sl->len - off < TS_SEG_NEXT_BYTES ? sl->len - off : TS_SEG_NEXT_BYTES;
 }
 
 static void slot_free(ts_seg_slot_t *sl)
@@ -161,7 +163,7 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
     }
     if (idx > 0u)
         memcpy(&sl->buf[TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES], &f->data[2],
-               f->dlc - 2u);
+               seg_bytes(sl, idx));
     bit_set(sl->got, idx);
     sl->n_got++;
     if (!sl->have_first || sl->n_got < sl->n_segs)
