@@ -91,11 +91,11 @@ typedef struct {
 } ts_can_signal_t;
 
 typedef struct {
-    uint32_t id;
     const char *name;
+    ts_can_signal_t signals[TS_CAN_MAX_SIGNALS];
+    uint32_t id;
     uint8_t dlc;
     uint8_t n_signals;
-    ts_can_signal_t signals[TS_CAN_MAX_SIGNALS];
 } ts_can_msg_t;
 
 /* The frame set (same order as topspin.dbc), and lookup by identifier (NULL if unknown). */

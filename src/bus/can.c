@@ -13,64 +13,64 @@
 
 /* clang-format off */
 const ts_can_msg_t ts_can_msgs[] = {
-    {TS_CAN_ID_TIME, "TIME", 8, 1, {S("TimeUs", 0, 64, true, 1.0)}},
-    {TS_CAN_ID_STEP, "STEP", 6, 2, {S("Frame", 0, 32, false, 1.0), S("SensorFrames", 32, 16, false, 1.0)}},
-    {TS_CAN_ID_DONE, "DONE", 8, 3,
+    {.id = TS_CAN_ID_TIME, .name = "TIME", .dlc = 8, .n_signals = 1, .signals = {S("TimeUs", 0, 64, true, 1.0)}},
+    {.id = TS_CAN_ID_STEP, .name = "STEP", .dlc = 6, .n_signals = 2, .signals = {S("Frame", 0, 32, false, 1.0), S("SensorFrames", 32, 16, false, 1.0)}},
+    {.id = TS_CAN_ID_DONE, .name = "DONE", .dlc = 8, .n_signals = 3, .signals =
      {S("Frame", 0, 32, false, 1.0), S("Status", 32, 8, false, 1.0), S("Instr", 40, 24, false, 1.0)}},
-    {TS_CAN_ID_END, "END", 1, 1, {S("Code", 0, 8, false, 1.0)}},
-    {TS_CAN_ID_TC, "TC", 8, 7,
+    {.id = TS_CAN_ID_END, .name = "END", .dlc = 1, .n_signals = 1, .signals = {S("Code", 0, 8, false, 1.0)}},
+    {.id = TS_CAN_ID_TC, .name = "TC", .dlc = 8, .n_signals = 7, .signals =
      {S("Opcode", 0, 16, false, 1.0), S("Len", 16, 8, false, 1.0), S("D0", 24, 8, false, 1.0),
       S("D1", 32, 8, false, 1.0), S("D2", 40, 8, false, 1.0), S("D3", 48, 8, false, 1.0),
       S("D4", 56, 8, false, 1.0)}},
-    {TS_CAN_ID_SUN2_RAW, "SUN2_RAW", 8, 4,
+    {.id = TS_CAN_ID_SUN2_RAW, .name = "SUN2_RAW", .dlc = 8, .n_signals = 4, .signals =
      {S("K1", 0, 16, false, 1.0), S("K2", 16, 16, false, 1.0), U1("Valid", 32),
       S("DtUs", 33, 31, true, 1.0)}},
-    {TS_CAN_ID_SUN2_ANG, "SUN2_ANG", 8, 2,
+    {.id = TS_CAN_ID_SUN2_ANG, .name = "SUN2_ANG", .dlc = 8, .n_signals = 2, .signals =
      {S("AlphaRad", 0, 32, true, 1e-9), S("BetaRad", 32, 32, true, 1e-9)}},
-    {TS_CAN_ID_SUN2_VEC, "SUN2_VEC", 8, 3,
+    {.id = TS_CAN_ID_SUN2_VEC, .name = "SUN2_VEC", .dlc = 8, .n_signals = 3, .signals =
      {S("Sx", 0, 21, true, 1e-6), S("Sy", 21, 21, true, 1e-6), S("Sz", 42, 21, true, 1e-6)}},
-    {TS_CAN_ID_DSS, "DSS", 8, 5,
+    {.id = TS_CAN_ID_DSS, .name = "DSS", .dlc = 8, .n_signals = 5, .signals =
      {U1("Crossing", 0), U1("Valid", 1), U1("Toggle", 2), S("Aspect", 8, 16, false, 1.0),
       S("DtUs", 24, 32, true, 1.0)}},
-    {TS_CAN_ID_MAG, "MAG", 8, 4,
+    {.id = TS_CAN_ID_MAG, .name = "MAG", .dlc = 8, .n_signals = 4, .signals =
      {U1("Valid", 0), S("BxNT", 1, 21, true, 0.1), S("ByNT", 22, 21, true, 0.1),
       S("BzNT", 43, 21, true, 0.1)}},
-#define GYRO(i, nm) {TS_CAN_ID_GYRO0 + (i), nm, 8, 4, \
+#define GYRO(i, nm) {.id = TS_CAN_ID_GYRO0 + (i), .name = (nm), .dlc = 8, .n_signals = 4, .signals = \
      {U1("Valid", 0), S("N", 1, 3, false, 1.0), S("RateRadps", 4, 40, true, 1e-10), \
       S("DtUs", 44, 20, true, 1.0)}}
     GYRO(0, "GYRO0"), GYRO(1, "GYRO1"), GYRO(2, "GYRO2"), GYRO(3, "GYRO3"),
-#define AXIS(i, nm) {TS_CAN_ID_GYRO_AXIS0 + (i), nm, 8, 3, \
+#define AXIS(i, nm) {.id = TS_CAN_ID_GYRO_AXIS0 + (i), .name = (nm), .dlc = 8, .n_signals = 3, .signals = \
      {S("Ax", 0, 21, true, 1e-6), S("Ay", 21, 21, true, 1e-6), S("Az", 42, 21, true, 1e-6)}}
     AXIS(0, "GYRO_AXIS0"), AXIS(1, "GYRO_AXIS1"), AXIS(2, "GYRO_AXIS2"), AXIS(3, "GYRO_AXIS3"),
-    {TS_CAN_ID_STAR, "STAR", 8, 4,
+    {.id = TS_CAN_ID_STAR, .name = "STAR", .dlc = 8, .n_signals = 4, .signals =
      {U1("Valid", 0), S("Q1", 1, 21, true, 1e-6), S("Q2", 22, 21, true, 1e-6),
       S("Q3", 43, 21, true, 1e-6)}},
-#define WHEEL(i, nm) {TS_CAN_ID_WHEEL0 + (i), nm, 8, 3, \
+#define WHEEL(i, nm) {.id = TS_CAN_ID_WHEEL0 + (i), .name = (nm), .dlc = 8, .n_signals = 3, .signals = \
      {U1("Valid", 0), S("N", 1, 3, false, 1.0), S("SpeedRadps", 8, 40, true, 1e-7)}}
     WHEEL(0, "WHEEL0"), WHEEL(1, "WHEEL1"), WHEEL(2, "WHEEL2"), WHEEL(3, "WHEEL3"),
-    {TS_CAN_ID_REF_SUN, "REF_SUN", 8, 4,
+    {.id = TS_CAN_ID_REF_SUN, .name = "REF_SUN", .dlc = 8, .n_signals = 4, .signals =
      {U1("Valid", 0), S("Sx", 1, 21, true, 1e-6), S("Sy", 22, 21, true, 1e-6),
       S("Sz", 43, 21, true, 1e-6)}},
-    {TS_CAN_ID_REF_B, "REF_B", 8, 4,
+    {.id = TS_CAN_ID_REF_B, .name = "REF_B", .dlc = 8, .n_signals = 4, .signals =
      {U1("Valid", 0), S("BxNT", 1, 21, true, 0.1), S("ByNT", 22, 21, true, 0.1),
       S("BzNT", 43, 21, true, 0.1)}},
-    {TS_CAN_ID_REF_R_XY, "REF_R_XY", 8, 2,
+    {.id = TS_CAN_ID_REF_R_XY, .name = "REF_R_XY", .dlc = 8, .n_signals = 2, .signals =
      {S("RxKm", 0, 32, true, 1e-3), S("RyKm", 32, 32, true, 1e-3)}},
-    {TS_CAN_ID_REF_R_Z, "REF_R_Z", 5, 2, {U1("Valid", 0), S("RzKm", 8, 32, true, 1e-3)}},
-    {TS_CAN_ID_COIL01, "COIL01", 8, 4,
+    {.id = TS_CAN_ID_REF_R_Z, .name = "REF_R_Z", .dlc = 5, .n_signals = 2, .signals = {U1("Valid", 0), S("RzKm", 8, 32, true, 1e-3)}},
+    {.id = TS_CAN_ID_COIL01, .name = "COIL01", .dlc = 8, .n_signals = 4, .signals =
      {S("Dipole0Am2", 0, 31, true, 1e-6), U1("On0", 31), S("Dipole1Am2", 32, 31, true, 1e-6),
       U1("On1", 63)}},
-    {TS_CAN_ID_COIL23, "COIL23", 8, 4,
+    {.id = TS_CAN_ID_COIL23, .name = "COIL23", .dlc = 8, .n_signals = 4, .signals =
      {S("Dipole2Am2", 0, 31, true, 1e-6), U1("On2", 31), S("Dipole3Am2", 32, 31, true, 1e-6),
       U1("On3", 63)}},
-    {TS_CAN_ID_WHEEL_TQ01, "WHEEL_TQ01", 8, 2,
+    {.id = TS_CAN_ID_WHEEL_TQ01, .name = "WHEEL_TQ01", .dlc = 8, .n_signals = 2, .signals =
      {S("Torque0Nm", 0, 32, true, 1e-9), S("Torque1Nm", 32, 32, true, 1e-9)}},
-    {TS_CAN_ID_WHEEL_TQ23, "WHEEL_TQ23", 8, 2,
+    {.id = TS_CAN_ID_WHEEL_TQ23, .name = "WHEEL_TQ23", .dlc = 8, .n_signals = 2, .signals =
      {S("Torque2Nm", 0, 32, true, 1e-9), S("Torque3Nm", 32, 32, true, 1e-9)}},
-    {TS_CAN_ID_ACT_FLAGS, "ACT_FLAGS", 8, 6,
+    {.id = TS_CAN_ID_ACT_FLAGS, .name = "ACT_FLAGS", .dlc = 8, .n_signals = 6, .signals =
      {U1("PulseArmed", 0), U1("PulseExtrap", 1), U1("FloatCaged", 2), U1("SpringOn", 3),
       U1("BoomDeploy", 4), S("PulseDtUs", 8, 48, true, 1.0)}},
-#define SEG(id, nm) {id, nm, 8, 3, \
+#define SEG(seg_id, nm) {.id = (seg_id), .name = (nm), .dlc = 8, .n_signals = 3, .signals = \
      {S("Seq", 0, 8, false, 1.0), S("Index", 8, 8, false, 1.0), S("Payload", 16, 48, false, 1.0)}}
     SEG(TS_CAN_ID_SEG_TM, "SEG_TM"), SEG(TS_CAN_ID_SEG_TC, "SEG_TC"),
     SEG(TS_CAN_ID_SEG_FIELDS, "SEG_FIELDS"), SEG(TS_CAN_ID_SEG_NAMES, "SEG_NAMES"),
@@ -194,7 +194,7 @@ ts_status_t ts_can_unpack_raw(const ts_can_msg_t *m, const ts_can_frame_t *f, in
     for (unsigned i = 0; i < m->n_signals; i++) {
         const ts_can_signal_t *sig = &m->signals[i];
         uint64_t u = ts_can_get_bits(f->data, sig->start, sig->len);
-        if (sig->is_signed && sig->len < 64u && (u >> (sig->len - 1u)) & 1u)
+        if (sig->is_signed && sig->len >= 1u && sig->len < 64u && (u >> (sig->len - 1u)) & 1u)
             u |= ~field_mask(sig->len); /* sign extension */
         raw[i] = (int64_t)u;
     }

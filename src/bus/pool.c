@@ -53,7 +53,7 @@ static void enc_sun2(enc_t *e, const ts_sensors_t *s, ts_time_us_t t0)
 
 static void enc_gyros(enc_t *e, const ts_sensors_t *s, ts_time_us_t t0)
 {
-    unsigned n = s->gyro.n > TS_MAX_GYROS ? TS_MAX_GYROS : s->gyro.n;
+    unsigned n = s->gyro.n < TS_MAX_GYROS ? (unsigned)s->gyro.n : TS_MAX_GYROS;
     for (unsigned i = 0; i < n; i++) {
         const double *ax = s->gyro.axis_body[i];
         const double axis[] = {ax[0], ax[1], ax[2]};
@@ -110,7 +110,7 @@ size_t ts_bus_encode_sensors(const ts_sensors_t *s, ts_time_us_t t_frame_us, ts_
     enc_vec_msg(&e, TS_CAN_ID_MAG, s->mag.valid, s->mag.b_body_nT);
     enc_gyros(&e, s, t_frame_us);
     enc_star(&e, s);
-    unsigned nw = s->wheels.n > TS_MAX_WHEELS ? TS_MAX_WHEELS : s->wheels.n;
+    unsigned nw = s->wheels.n < TS_MAX_WHEELS ? (unsigned)s->wheels.n : TS_MAX_WHEELS;
     for (unsigned i = 0; i < nw; i++) {
         const double w[] = {b(s->wheels.valid), (double)nw,
                             s->wheels.valid ? s->wheels.speed_radps[i] : 0.0};

@@ -34,7 +34,8 @@ size_t ts_slcan_encode(const ts_can_frame_t *f, char *out, size_t cap)
     size_t n = 1u + id_digits + 1u + (rtr ? 0u : 2u * f->dlc) + 1u;
     if (cap < n + 1u)
         return 0;
-    out[0] = rtr ? (eff ? 'R' : 'r') : (eff ? 'T' : 't');
+    static const char KIND[2][2] = {{'t', 'T'}, {'r', 'R'}}; /* [rtr][eff] */
+    out[0] = KIND[rtr][eff];
     put_hex(&out[1], f->id, id_digits);
     out[1 + id_digits] = HEX[f->dlc];
     size_t k = 2u + id_digits;

@@ -70,6 +70,21 @@ static int wait_readable(int fd, int64_t deadline_us, int64_t timeout_us)
     }
 }
 
+/* Acceptance filters (29-bit data and remote frames with the given id/mask); none = accept all. */
+static int set_filters(int fd, const ts_can_filter_t *filt, size_t n_filt)
+{
+    struct can_filter cf[16];
+    if (!filt || n_filt == 0u)
+        return 0;
+    if (n_filt > 16u)
+        return -1;
+    for (size_t i = 0; i < n_filt; i++) {
+        cf[i].can_id = filt[i].id | CAN_EFF_FLAG;
+        cf[i].can_mask = (filt[i].mask & CAN_EFF_MASK) | CAN_EFF_FLAG;
+    }
+    return setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, cf, (socklen_t)(n_filt * sizeof cf[0]));
+}
+
 ts_status_t ts_socketcan_open(ts_host_can_t *h, const char *iface, const ts_can_filter_t *filt,
                               size_t n_filt)
 {
@@ -81,21 +96,13 @@ ts_status_t ts_socketcan_open(ts_host_can_t *h, const char *iface, const ts_can_
     if (h->fd < 0)
         return TS_ERR_STATE;
     h->kind = KIND_SOCKETCAN;
-    struct can_filter cf[16];
-    size_t n = n_filt > 16u ? 16u : n_filt;
-    for (size_t i = 0; i < n; i++) {
-        cf[i].can_id = filt[i].id | CAN_EFF_FLAG;
-        cf[i].can_mask = (filt[i].mask & CAN_EFF_MASK) | CAN_EFF_FLAG | CAN_RTR_FLAG;
-    }
     can_err_mask_t em = CAN_ERR_MASK; /* all error classes: counted, never delivered */
     unsigned idx = if_nametoindex(iface);
     struct sockaddr_can a;
     memset(&a, 0, sizeof a);
     a.can_family = AF_CAN;
     a.can_ifindex = (int)idx;
-    if (!idx ||
-        (n &&
-         setsockopt(h->fd, SOL_CAN_RAW, CAN_RAW_FILTER, cf, (socklen_t)(n * sizeof cf[0])) < 0) ||
+    if (!idx || set_filters(h->fd, filt, n_filt) < 0 ||
         setsockopt(h->fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &em, sizeof em) < 0 ||
         bind(h->fd, (struct sockaddr *)&a, sizeof a) < 0) {
         int e = errno;
