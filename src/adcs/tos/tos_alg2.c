@@ -1,0 +1,194 @@
+/* INTERBALL TS estimator, Algorithm II: sun-sensor angles alpha, beta fitted by eqs (1)-(2) with
+ * omega2 = c omega1 (eq 3), the 5x5 normal equations (14)-(15) accumulated online for three trial
+ * values of omega1 with the recursive sin/cos of eq (16), the parabolic minimisation of
+ * E(omega1) (eq 13), and the angular-momentum direction L_m in body axes. */
+#include <math.h>
+#include <string.h>
+#include "topspin/tos.h"
+
+#define NP 5 /* (1, sin w1 t, cos w1 t, sin w2 t, cos w2 t) */
+
+void tos_alg2_open(tos_alg2_acc_t *a, int64_t t0_us, double dt_s, double omega_seed,
+                   double trial_step, double c_ratio)
+{
+    memset(a, 0, sizeof *a);
+    a->open = true;
+    a->t0_us = t0_us;
+    a->dt_s = dt_s;
+    a->t_att_next_us = t0_us;
+    /* trials w11 < w12 = seed < w13: the paper leaves the placement open (digest s1(d)) */
+    for (size_t k = 0; k < TOS_ALG2_NTRIAL; k++) {
+        a->omega_trial[k] = omega_seed + ((double)k - 1.0) * trial_step;
+        ts_sincos_gen_init(&a->g1[k], 0.0, a->omega_trial[k] * dt_s);
+        ts_sincos_gen_init(&a->g2[k], 0.0, c_ratio * a->omega_trial[k] * dt_s);
+    }
+}
+
+static void accumulate(double Nm[25], double ba[5], double bb[5], const double f[5], double al,
+                       double be)
+{
+    for (size_t i = 0; i < NP; i++) {
+        for (size_t j = 0; j <= i; j++)
+            Nm[i * NP + j] += f[i] * f[j];
+        ba[i] += al * f[i];
+        bb[i] += be * f[i];
+    }
+}
+
+ts_status_t tos_alg2_add(tos_alg2_acc_t *a, int64_t t_us, double alpha, double beta, double c_ratio)
+{
+    (void)c_ratio;
+    if (!a->open)
+        return TS_ERR_STATE;
+    if (!isfinite(alpha) || !isfinite(beta) || fabs(alpha) > 1.2 || fabs(beta) > 1.2)
+        return TS_ERR_INVALID_INPUT;
+    double k_real = (double)(t_us - a->t0_us) * 1e-6 / a->dt_s;
+    if (k_real < -0.25)
+        return TS_ERR_TIME;
+    long k = lround(k_real);
+    if (fabs(k_real - (double)k) > 0.25)
+        return TS_ERR_TIME; /* off the constant-step grid that eq (16) needs */
+    if (k >= TOS_ALG2_MAX_SAMPLES)
+        return TS_ERR_FULL;
+    uint16_t idx = (uint16_t)k;
+    if (idx < a->n_grid)
+        return TS_ERR_DUPLICATE; /* doubled or out-of-order sample */
+    while (a->gen_index < idx) { /* eq (16): one rotation per grid step, also over gaps */
+        for (size_t j = 0; j < TOS_ALG2_NTRIAL; j++) {
+            ts_sincos_gen_next(&a->g1[j]);
+            ts_sincos_gen_next(&a->g2[j]);
+        }
+        a->gen_index++;
+    }
+    for (size_t j = 0; j < TOS_ALG2_NTRIAL; j++) {
+        const double f[NP] = {1.0, a->g1[j].s, a->g1[j].c, a->g2[j].s, a->g2[j].c};
+        accumulate(a->Nm[j], a->ba[j], a->bb[j], f, alpha, beta);
+    }
+    a->aa += alpha * alpha;
+    a->bbsum += beta * beta;
+    a->alpha[idx] = (float)alpha;
+    a->beta[idx] = (float)beta;
+    a->valid[idx / 8u] = (uint8_t)(a->valid[idx / 8u] | (1u << (idx % 8u)));
+    a->n_grid = (uint16_t)(idx + 1u);
+    a->n++;
+    return TS_OK;
+}
+
+/* Solve (14) and (15) with one normal matrix; returns J of eq (12) at this omega. */
+static ts_status_t solve_pair(const double Nm[25], const double ba[5], const double bb[5],
+                              double aa, double bbs, double cond_limit, double A[5], double B[5],
+                              double *J, double *cond)
+{
+    ts_status_t st = ts_cholesky_solve(NP, Nm, ba, A, cond_limit, cond);
+    if (st != TS_OK && st != TS_ERR_ILLCOND)
+        return st;
+    ts_status_t st2 = ts_cholesky_solve(NP, Nm, bb, B, cond_limit, cond);
+    if (st2 != TS_OK && st2 != TS_ERR_ILLCOND)
+        return st2;
+    double j = aa + bbs;
+    for (size_t i = 0; i < NP; i++)
+        j -= A[i] * ba[i] + B[i] * bb[i];
+    *J = fmax(j, 0.0);
+    return st;
+}
+
+/* Normal equations at an arbitrary omega1 from the stored grid samples (recursion again). */
+static void normal_at(const tos_alg2_acc_t *a, double w1, double c_ratio, double Nm[25],
+                      double ba[5], double bb[5])
+{
+    ts_sincos_gen_t g1, g2;
+    ts_sincos_gen_init(&g1, 0.0, w1 * a->dt_s);
+    ts_sincos_gen_init(&g2, 0.0, c_ratio * w1 * a->dt_s);
+    memset(Nm, 0, 25 * sizeof(double));
+    memset(ba, 0, 5 * sizeof(double));
+    memset(bb, 0, 5 * sizeof(double));
+    for (uint16_t i = 0; i < a->n_grid; i++) {
+        if (a->valid[i / 8u] & (1u << (i % 8u))) {
+            const double f[NP] = {1.0, g1.s, g1.c, g2.s, g2.c};
+            accumulate(Nm, ba, bb, f, (double)a->alpha[i], (double)a->beta[i]);
+        }
+        ts_sincos_gen_next(&g1);
+        ts_sincos_gen_next(&g2);
+    }
+}
+
+/* Three-point parabola of E(omega1) (eq 13); the best trial when the vertex is unusable. */
+static double search_omega(const tos_alg2_fit_t *fit, bool *clamped)
+{
+    const double *w = fit->omega_trial, *J = fit->J_trial;
+    double wv, jv, curv;
+    double h = w[2] - w[0];
+    *clamped = false;
+    if (ts_parabola_vertex(w[0], J[0], w[1], J[1], w[2], J[2], &wv, &jv, &curv) == TS_OK &&
+        curv > 0.0 && wv >= w[0] - h && wv <= w[2] + h)
+        return wv;
+    *clamped = true;
+    size_t best = 0;
+    for (size_t k = 1; k < TOS_ALG2_NTRIAL; k++)
+        if (J[k] < J[best])
+            best = k;
+    return w[best];
+}
+
+ts_status_t tos_alg2_solve(const tos_alg2_acc_t *a, double c_ratio, bool search, double cond_limit,
+                           tos_alg2_fit_t *fit)
+{
+    double A[5], B[5], cond = 0.0, J = 0.0;
+    memset(fit, 0, sizeof *fit);
+    if (a->n < 2 * NP)
+        return TS_ERR_RANK;
+    for (size_t k = 0; k < TOS_ALG2_NTRIAL; k++) {
+        fit->omega_trial[k] = a->omega_trial[k];
+        ts_status_t st = solve_pair(a->Nm[k], a->ba[k], a->bb[k], a->aa, a->bbsum, cond_limit, A, B,
+                                    &fit->J_trial[k], &cond);
+        if (st != TS_OK && st != TS_ERR_ILLCOND)
+            return st;
+    }
+    double w1 = a->omega_trial[1];
+    if (search)
+        w1 = search_omega(fit, &fit->clamped);
+    double Nm[25], ba[5], bb[5];
+    normal_at(a, w1, c_ratio, Nm, ba, bb);
+    ts_status_t st = solve_pair(Nm, ba, bb, a->aa, a->bbsum, cond_limit, A, B, &J, &cond);
+    if (st != TS_OK && st != TS_ERR_ILLCOND)
+        return st;
+    fit->valid = true;
+    fit->t0_us = a->t0_us;
+    memcpy(fit->A, A, sizeof A);
+    memcpy(fit->B, B, sizeof B);
+    fit->omega1 = w1;
+    fit->omega2 = c_ratio * w1;
+    fit->J = J;
+    fit->cond = cond;
+    fit->n = a->n;
+    return st;
+}
+
+static void unit_from_tangents(double v[3], double tan_a, double tan_b)
+{
+    double u[3] = {1.0, tan_a, tan_b};
+    (void)ts_v3_unit(v, u); /* |u| >= 1: never singular */
+}
+
+void tos_alg2_l_body(const tos_alg2_fit_t *fit, int64_t t_us, double l_body[3])
+{
+    double tau = (double)(t_us - fit->t0_us) * 1e-6;
+    double s2 = sin(fit->omega2 * tau), c2 = cos(fit->omega2 * tau);
+    double al = fit->A[0] + fit->A[3] * s2 + fit->A[4] * c2;
+    double bl = fit->B[0] + fit->B[3] * s2 + fit->B[4] * c2;
+    unit_from_tangents(l_body, tan(al), tan(bl));
+}
+
+void tos_alg2_s_body(const tos_alg2_fit_t *fit, int64_t t_us, double s_body[3])
+{
+    double tau = (double)(t_us - fit->t0_us) * 1e-6;
+    double s1 = sin(fit->omega1 * tau), c1 = cos(fit->omega1 * tau);
+    double s2 = sin(fit->omega2 * tau), c2 = cos(fit->omega2 * tau);
+    const double f[NP] = {1.0, s1, c1, s2, c2};
+    double al = 0.0, be = 0.0;
+    for (size_t i = 0; i < NP; i++) {
+        al += fit->A[i] * f[i];
+        be += fit->B[i] * f[i];
+    }
+    unit_from_tangents(s_body, tan(al), tan(be));
+}

@@ -1,0 +1,181 @@
+/* INTERBALL TS estimator: the gamma sample (eqs 6-9), unwrapping (s1(c) step 4), the weighted
+ * least-squares window fit of eq (10) with optional harmonics, and the TS instants of eq (11).
+ * Equation numbers: Eismont, Klas & Shimonek 1994 (seeds/002 L1155), corrected per
+ * research/seed002-digest.md s1(i). */
+#include <math.h>
+#include <string.h>
+#include "topspin/tos.h"
+
+/* Time unit of the regression: kiloseconds (as the PROGNOZ ground program counted), so that the
+ * constant and the slope columns have similar norms over a 10-20 min window. */
+#define TOS_TAU_SCALE_S 1000.0
+
+ts_status_t tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                      const double v2_r[3], const double n_r[3], double *gamma_rad, double *sin_out,
+                      ts_m3_t *A_b_r)
+{
+    double cr[3], n_b[3];
+    ts_m3_t M;
+    /* eq (8) corrected: M = W_m W_0^T maps absolute -> body (digest s1(i) 2) */
+    ts_status_t st = ts_triad(&M, v1_b, v2_b, v1_r, v2_r);
+    if (st != TS_OK)
+        return st;
+    ts_m3_mul_v3(n_b, &M, n_r);
+    /* the pole's YZ projection must exist: |N_yz| >= 1e-6 */
+    if (n_b[1] * n_b[1] + n_b[2] * n_b[2] < 1e-12)
+        return TS_ERR_SINGULAR;
+    ts_v3_cross(cr, v1_b, v2_b);
+    *sin_out = ts_v3_norm(cr) / (ts_v3_norm(v1_b) * ts_v3_norm(v2_b));
+    *gamma_rad = atan2(n_b[2], n_b[1]); /* eq (9) corrected: atan2(N_cz, N_cy) */
+    if (A_b_r)
+        *A_b_r = M;
+    return TS_OK;
+}
+
+double tos_unwrap_eps(double gamma_prev, double gamma_new, double eps)
+{
+    /* the paper: while (g_i - g_{i+1} - eps) < 0: g_{i+1} -= 2 pi, i.e. the decrement is moved
+     * into [eps, eps + 2 pi) (digest s1(c) [reading]) */
+    double d = eps + ts_wrap_two_pi(gamma_prev - gamma_new - eps);
+    return gamma_prev - d;
+}
+
+static uint8_t npar_of(unsigned harm)
+{
+    return (uint8_t)(2u + ((harm & TOS_HARM_SPIN) ? 2u : 0u) + ((harm & TOS_HARM_NUT) ? 4u : 0u));
+}
+
+/* Regressors f(tau) of the gamma model and, when df != NULL, their derivatives d/dtau (1/s). */
+static void regressors(unsigned harm, double w, double c_ratio, double tau_s, double f[],
+                       double df[])
+{
+    size_t k = 0;
+    f[k] = 1.0;
+    if (df)
+        df[k] = 0.0;
+    k++;
+    f[k] = tau_s / TOS_TAU_SCALE_S;
+    if (df)
+        df[k] = 1.0 / TOS_TAU_SCALE_S;
+    k++;
+    double freqs[3];
+    size_t nf = 0;
+    if (harm & TOS_HARM_SPIN)
+        freqs[nf++] = w;
+    if (harm & TOS_HARM_NUT) {
+        freqs[nf++] = w * (1.0 + c_ratio);
+        freqs[nf++] = w * (1.0 - c_ratio);
+    }
+    for (size_t i = 0; i < nf; i++) {
+        double s = sin(freqs[i] * tau_s), co = cos(freqs[i] * tau_s);
+        f[k] = s;
+        f[k + 1] = co;
+        if (df) {
+            df[k] = freqs[i] * co;
+            df[k + 1] = -freqs[i] * s;
+        }
+        k += 2;
+    }
+}
+
+void tos_accum_open(tos_accum_t *a, int64_t t0_us, unsigned harm, double w_harm, double c_ratio)
+{
+    (void)c_ratio;
+    bool locked = a->rate_locked;
+    double prior = a->omega_prior;
+    memset(a, 0, sizeof *a);
+    a->open = true;
+    a->t0_us = t0_us;
+    a->harm = (w_harm > 0.0) ? harm : 0u; /* harmonics need a known omega1 */
+    a->w_harm = w_harm;
+    a->npar = npar_of(a->harm);
+    a->rate_locked = locked;
+    a->omega_prior = prior;
+}
+
+void tos_accum_add(tos_accum_t *a, int64_t t_us, double gamma_unwrapped, double w, double c_ratio)
+{
+    double f[TOS_NPAR_MAX] = {0};
+    double tau = (double)(t_us - a->t0_us) * 1e-6;
+    regressors(a->harm, a->w_harm, c_ratio, tau, f, NULL);
+    for (size_t i = 0; i < a->npar; i++) {
+        for (size_t j = 0; j <= i; j++)
+            a->N[i * a->npar + j] += w * f[i] * f[j];
+        a->b[i] += w * f[i] * gamma_unwrapped;
+    }
+    a->yy += w * gamma_unwrapped * gamma_unwrapped;
+    a->wsum += w;
+    a->n++;
+    a->have_prev = true;
+    a->t_prev_us = t_us;
+    a->gamma_prev = gamma_unwrapped;
+}
+
+ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t t_end_us,
+                            tos_solution_t *sol)
+{
+    double x[TOS_NPAR_MAX] = {0}, cond = 0.0;
+    if (a->n < a->npar + 1u || a->wsum <= 0.0)
+        return TS_ERR_RANK;
+    ts_status_t st = ts_cholesky_solve(a->npar, a->N, a->b, x, c->cond_limit, &cond);
+    if (st != TS_OK && st != TS_ERR_ILLCOND)
+        return st;
+    double r2 = (a->yy - (x[0] * a->b[0] + x[1] * a->b[1])) / a->wsum;
+    for (size_t i = 2; i < a->npar; i++)
+        r2 -= x[i] * a->b[i] / a->wsum;
+    memset(sol, 0, sizeof *sol);
+    sol->valid = true;
+    sol->t_ref_us = a->t0_us;
+    sol->t_end_us = t_end_us;
+    sol->npar = a->npar;
+    sol->harm = a->harm;
+    sol->w_harm = a->w_harm;
+    sol->c_ratio = c->c_ratio;
+    for (size_t i = 0; i < a->npar; i++)
+        sol->x[i] = x[i];
+    sol->x[1] = x[1] / TOS_TAU_SCALE_S; /* c2 in rad/s */
+    sol->resid_rms_rad = sqrt(fmax(r2, 0.0));
+    sol->cond = cond;
+    sol->n = a->n;
+    return st;
+}
+
+double tos_model_gamma(const tos_solution_t *sol, int64_t t_us, double *rate_out)
+{
+    double f[TOS_NPAR_MAX] = {0}, df[TOS_NPAR_MAX] = {0};
+    double tau = (double)(t_us - sol->t_ref_us) * 1e-6;
+    regressors(sol->harm, sol->w_harm, sol->c_ratio, tau, f, df);
+    double g = sol->x[0] + sol->x[1] * tau, r = sol->x[1];
+    for (size_t i = 2; i < sol->npar; i++) {
+        g += sol->x[i] * f[i];
+        r += sol->x[i] * df[i];
+    }
+    if (rate_out)
+        *rate_out = r;
+    return g;
+}
+
+ts_status_t tos_next_ts(const tos_solution_t *sol, int64_t t_after_us, int64_t *t_ts_us)
+{
+    double rate;
+    if (!sol->valid || !(sol->x[1] < 0.0))
+        return TS_ERR_STATE;
+    double g = tos_model_gamma(sol, t_after_us, &rate);
+    double target = TS_TWO_PI * floor(g / TS_TWO_PI);
+    if (g - target < 1e-12)
+        target -= TS_TWO_PI;
+    /* eq (11) for the linear part, then Newton on the harmonics (small: a few iterations) */
+    double tau = (double)(t_after_us - sol->t_ref_us) * 1e-6 + (g - target) / (-sol->x[1]);
+    for (int it = 0; it < 4; it++) {
+        int64_t t = sol->t_ref_us + (int64_t)llround(tau * 1e6);
+        double gi = tos_model_gamma(sol, t, &rate);
+        if (!(rate < 0.0))
+            return TS_ERR_NOT_CONVERGED;
+        tau -= (gi - target) / rate;
+    }
+    int64_t t = sol->t_ref_us + (int64_t)llround(tau * 1e6);
+    if (t <= t_after_us)
+        t = t_after_us + 1;
+    *t_ts_us = t;
+    return TS_OK;
+}

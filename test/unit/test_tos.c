@@ -1,0 +1,579 @@
+/* Unit tests of the INTERBALL TS estimator (issue 6): the digest's worked vector (seed002-digest
+ * s1(h)), hand-derived unwrapping cases, closed runs of Algorithm I on a rigid spin whose TS
+ * instants are known in closed form, Algorithm II on a numerically integrated Euler-Poinsot motion
+ * (eqs 3-5 checked against the inertia), telecommands and bad input. */
+#include <math.h>
+#include <string.h>
+#include "topspin/exec.h"
+#include "topspin/tos.h"
+#include "ts_test.h"
+
+#define DEG (TS_PI / 180.0)
+
+/* Rx(a) of the digest (passive): [[1,0,0],[0,c,s],[0,-s,c]]. */
+static void rot_x(ts_m3_t *R, double a)
+{
+    ts_m3_t m = {{{1, 0, 0}, {0, cos(a), sin(a)}, {0, -sin(a), cos(a)}}};
+    *R = m;
+}
+
+static void unit3(double out[3], double x, double y, double z)
+{
+    double v[3] = {x, y, z};
+    CU_ASSERT_EQUAL_FATAL(ts_v3_unit(out, v), TS_OK);
+}
+
+/* Body frame of the digest: X = x_r, Y = unit(N x X), Z = X x Y, rows of A0 (A_body_abs). */
+static void digest_frame(ts_m3_t *A0, const double x_r[3], const double n_r[3])
+{
+    double y[3], z[3];
+    ts_v3_cross(y, n_r, x_r);
+    CU_ASSERT_EQUAL_FATAL(ts_v3_unit(y, y), TS_OK);
+    ts_v3_cross(z, x_r, y);
+    for (int k = 0; k < 3; k++) {
+        A0->m[0][k] = x_r[k];
+        A0->m[1][k] = y[k];
+        A0->m[2][k] = z[k];
+    }
+}
+
+static void test_digest_vector(void)
+{
+    const double w1 = TS_TWO_PI / 120.0;
+    double n[3] = {0, -sin(23.44 * DEG), cos(23.44 * DEG)}, s0[3], h0[3];
+    unit3(s0, 0.3, 0.9, 0.39);
+    unit3(h0, -0.2, 0.5, -0.84);
+    ts_m3_t A0, R, A;
+    digest_frame(&A0, s0, n);
+    tos_config_t c;
+    tos_config_default(&c);
+    tos_accum_t acc;
+    memset(&acc, 0, sizeof acc);
+    tos_accum_open(&acc, 0, 0u, 0.0, c.c_ratio);
+    for (int i = 0; i <= 20; i++) { /* every 30 s over 0..600 s */
+        double t = 30.0 * i, sm[3], hm[3], g, sn;
+        rot_x(&R, w1 * t);
+        ts_m3_mul(&A, &R, &A0);
+        ts_m3_mul_v3(sm, &A, s0);
+        ts_m3_mul_v3(hm, &A, h0);
+        CU_ASSERT_EQUAL(tos_gamma(sm, hm, s0, h0, n, &g, &sn, NULL), TS_OK);
+        if (i == 0)
+            TS_ASSERT_NEAR(g, TS_PI / 2, 1e-12); /* N along +Z at t = 0 by construction */
+        if (acc.have_prev)
+            g = tos_unwrap_eps(acc.gamma_prev, g, TS_PI / 4); /* the paper's epsilon rule */
+        tos_accum_add(&acc, (int64_t)(t * 1e6), g, 1.0, c.c_ratio);
+    }
+    tos_solution_t sol;
+    CU_ASSERT_EQUAL_FATAL(tos_accum_solve(&acc, &c, 600000000, &sol), TS_OK);
+    TS_ASSERT_NEAR(sol.x[1], -0.0523599, 1e-7); /* digest: c2 = -w1 */
+    TS_ASSERT_NEAR(sol.x[0], TS_PI / 2, 1e-10); /* digest: c1 = pi/2 */
+    TS_ASSERT_NEAR(sol.resid_rms_rad, 0.0, 1e-9);
+    int64_t t1, t2, t3;
+    CU_ASSERT_EQUAL(tos_next_ts(&sol, 0, &t1), TS_OK);
+    CU_ASSERT_EQUAL(tos_next_ts(&sol, t1, &t2), TS_OK);
+    CU_ASSERT_EQUAL(tos_next_ts(&sol, t2, &t3), TS_OK);
+    TS_ASSERT_NEAR((double)t1 * 1e-6, 30.0, 1e-6); /* digest: TS at 30, 150, 270 s */
+    TS_ASSERT_NEAR((double)t2 * 1e-6, 150.0, 1e-6);
+    TS_ASSERT_NEAR((double)t3 * 1e-6, 270.0, 1e-6);
+    /* at t1 the pole in body is (~0, 1, 0) */
+    double nb[3];
+    rot_x(&R, w1 * 30.0);
+    ts_m3_mul(&A, &R, &A0);
+    ts_m3_mul_v3(nb, &A, n);
+    TS_ASSERT_NEAR(atan2(nb[2], nb[1]), 0.0, 1e-12);
+    TS_ASSERT_NEAR(nb[1], sqrt(1 - nb[0] * nb[0]), 1e-12);
+}
+
+static void test_literal_eq8_fails(void)
+{
+    /* the digest: using M = W0 Wm^T (eq 8 as printed) on N gives the wrong slope */
+    const double w1 = TS_TWO_PI / 120.0;
+    double n[3] = {0, -sin(23.44 * DEG), cos(23.44 * DEG)}, s0[3], h0[3];
+    unit3(s0, 0.3, 0.9, 0.39);
+    unit3(h0, -0.2, 0.5, -0.84);
+    ts_m3_t A0, R, A, M;
+    digest_frame(&A0, s0, n);
+    double gprev = 0, sum_t = 0, sum_g = 0, sum_tt = 0, sum_tg = 0;
+    for (int i = 0; i <= 20; i++) {
+        double t = 30.0 * i, sm[3], hm[3], g, sn, nb[3];
+        rot_x(&R, w1 * t);
+        ts_m3_mul(&A, &R, &A0);
+        ts_m3_mul_v3(sm, &A, s0);
+        ts_m3_mul_v3(hm, &A, h0);
+        CU_ASSERT_EQUAL(tos_gamma(sm, hm, s0, h0, n, &g, &sn, &M), TS_OK);
+        ts_m3_tmul_v3(nb, &M, n); /* M^T = W0 Wm^T: the printed eq (8) */
+        g = atan2(nb[2], nb[1]);
+        if (i > 0)
+            g = tos_unwrap_eps(gprev, g, TS_PI / 4);
+        gprev = g;
+        sum_t += t;
+        sum_g += g;
+        sum_tt += t * t;
+        sum_tg += t * g;
+    }
+    double slope = (21 * sum_tg - sum_t * sum_g) / (21 * sum_tt - sum_t * sum_t);
+    CU_ASSERT(fabs(slope + w1) > 0.05); /* digest: -0.157, not -0.0524 */
+}
+
+static void test_unwrap_eps_hand(void)
+{
+    /* decrement moved into [eps, eps + 2 pi): hand cases with eps = pi/4 */
+    TS_ASSERT_NEAR(tos_unwrap_eps(0.0, -1.0, TS_PI / 4), -1.0, 1e-15);
+    TS_ASSERT_NEAR(tos_unwrap_eps(0.0, -0.5, TS_PI / 4), -0.5 - TS_TWO_PI, 1e-15);
+    TS_ASSERT_NEAR(tos_unwrap_eps(0.0, 3.0, TS_PI / 4), 3.0 - TS_TWO_PI, 1e-15);
+    /* -10 -> 2: decrement -12 + 2 pi m in [pi/4, pi/4 + 2 pi) for m = 3 (6.85 rad) */
+    TS_ASSERT_NEAR(tos_unwrap_eps(-10.0, 2.0, TS_PI / 4), 2.0 - 6 * TS_PI, 1e-12);
+}
+
+/* ---------------------------------------------------------------- closed Algorithm I ---- */
+typedef struct {
+    double w1, x_r[3], n_r[3], s_r[3], h_r[3];
+    ts_m3_t A0;
+} rig_t;
+
+static void rig_init(rig_t *r, double period_s, double sun_h_angle_deg)
+{
+    r->w1 = TS_TWO_PI / period_s;
+    ts_v3_set(r->n_r, 0, -sin(23.44 * DEG), cos(23.44 * DEG));
+    unit3(r->x_r, 1.0, 0.2, 0.1);
+    digest_frame(&r->A0, r->x_r, r->n_r);
+    /* Sun 5 deg off the spin axis, field sun_h_angle_deg from the Sun, both built in body(0) */
+    double sb[3] = {cos(5 * DEG), sin(5 * DEG), 0}, a = sun_h_angle_deg * DEG;
+    double hb[3] = {cos(5 * DEG + a), sin(5 * DEG + a) * 0.6, sin(5 * DEG + a) * 0.8};
+    ts_m3_tmul_v3(r->s_r, &r->A0, sb);
+    ts_m3_tmul_v3(r->h_r, &r->A0, hb);
+}
+
+static void rig_input(const rig_t *r, double t_s, tos_input_t *in)
+{
+    ts_m3_t R, A;
+    memset(in, 0, sizeof *in);
+    rot_x(&R, r->w1 * t_s);
+    ts_m3_mul(&A, &R, &r->A0);
+    in->sun_valid = in->mag_valid = in->ref_valid = in->field_ok = true;
+    ts_m3_mul_v3(in->s_body, &A, r->s_r);
+    ts_m3_mul_v3(in->b_body_nT, &A, r->h_r);
+    ts_v3_scale(in->b_body_nT, 2000.0, in->b_body_nT);
+    ts_v3_copy(in->s_ref, r->s_r);
+    ts_v3_scale(in->b_ref_nT, 2000.0, r->h_r);
+    ts_v3_copy(in->n_ref, r->n_r);
+    in->alt_km = 3000.0;
+}
+
+/* TS truth of the rig: gamma = pi/2 - w1 t = 0 (mod 2 pi). */
+static double rig_phase_err(const rig_t *r, int64_t t_us)
+{
+    return ts_wrap_pi(TS_PI / 2 - r->w1 * (double)t_us * 1e-6);
+}
+
+typedef struct {
+    unsigned pulses, doubles;
+    double max_err, first_lock_s;
+    uint32_t flags_or;
+} run_stats_t;
+
+static void run_rig(const rig_t *r, tos_config_t *c, tos_state_t *s, double t0_s, double t1_s,
+                    run_stats_t *st, void (*perturb)(double, tos_input_t *))
+{
+    tos_input_t in;
+    tos_output_t out;
+    int64_t last_pulse = -1, armed_t = 0;
+    bool armed = false;
+    for (int64_t t = (int64_t)(t0_s * 1e6); t < (int64_t)(t1_s * 1e6); t += 100000) {
+        if (armed && t >= armed_t) { /* the platform timer fired in the last frame */
+            st->pulses++;
+            if (last_pulse >= 0 && (double)(armed_t - last_pulse) < 0.6e6 * TS_TWO_PI / r->w1)
+                st->doubles++;
+            st->max_err = fmax(st->max_err, fabs(rig_phase_err(r, armed_t)));
+            last_pulse = armed_t;
+        }
+        rig_input(r, (double)t * 1e-6, &in);
+        if (perturb)
+            perturb((double)t * 1e-6, &in);
+        CU_ASSERT_EQUAL(tos_step(s, c, t, &in, &out), TS_OK);
+        st->flags_or |= out.flags;
+        if ((out.flags & TOS_F_LOCKED) && st->first_lock_s < 0)
+            st->first_lock_s = (double)t * 1e-6;
+        armed = out.pulse_armed;
+        armed_t = out.pulse_t_us;
+        CU_ASSERT(isfinite(out.gamma_rad) && isfinite(out.omega1_radps));
+    }
+}
+
+static void test_alg1_rigid_spin(void)
+{
+    rig_t r;
+    rig_init(&r, 120.0, 60.0);
+    tos_config_t c;
+    tos_config_default(&c);
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 3600.0, &st, NULL);
+    TS_ASSERT_NEAR(st.first_lock_s, 600.0, 0.2); /* the first window closes at 600 s */
+    /* pulses from 600 s to 3600 s: one per 120 s spin, none doubled, phase exact */
+    CU_ASSERT(st.pulses >= 24 && st.pulses <= 26);
+    CU_ASSERT_EQUAL(st.doubles, 0);
+    CU_ASSERT(st.max_err < 1e-4);
+    TS_ASSERT_NEAR(-s.sol.x[1], r.w1, 1e-9);
+    CU_ASSERT_EQUAL(st.flags_or & (TOS_F_AMBIGUOUS | TOS_F_POOR_GEOM | TOS_F_REACQ), 0u);
+}
+
+static void test_alg1_paper_30s_and_periods(void)
+{
+    /* the paper's 30 s step with eps = pi/4 works for periods 30..200 s of the issue, and the
+     * ambiguity guard refuses a 60 s step while the rate is only bounded a priori */
+    const double periods[] = {30.0, 75.0, 200.0};
+    for (size_t k = 0; k < 3; k++) {
+        rig_t r;
+        rig_init(&r, periods[k], 70.0);
+        tos_config_t c;
+        tos_config_default(&c);
+        c.sample_step_s = 30.0;
+        c.eps_rad = TS_PI / 4;
+        c.min_samples = 15;
+        c.harmonics = 0;
+        /* a priori bounds that the 30 s step can resolve: [eps, eps + 2 pi) / 30 s */
+        c.omega_min_radps = TS_PI / 4 / 30.0 + 1e-4;
+        c.omega_max_radps = (TS_PI / 4 + TS_TWO_PI) / 30.0 - 1e-4;
+        static tos_state_t s;
+        CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+        run_stats_t st = {0, 0, 0.0, -1.0, 0};
+        run_rig(&r, &c, &s, 0.0, 1800.0, &st, NULL);
+        CU_ASSERT(s.ever_locked);
+        TS_ASSERT_NEAR(-s.sol.x[1], r.w1, 1e-9 * r.w1 + 1e-12);
+        CU_ASSERT(st.max_err < 1e-4);
+        CU_ASSERT_EQUAL(st.doubles, 0);
+    }
+    rig_t r;
+    rig_init(&r, 120.0, 70.0);
+    tos_config_t c;
+    tos_config_default(&c);
+    c.sample_step_s = 60.0;
+    c.min_samples = 10;
+    c.window_s = 1200.0;
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 2400.0, &st, NULL);
+    CU_ASSERT(st.flags_or & TOS_F_AMBIGUOUS);
+    CU_ASSERT(!s.ever_locked); /* never a mis-unwrapped (aliased) rate */
+    CU_ASSERT_EQUAL(st.pulses, 0);
+}
+
+static void dropouts(double t, tos_input_t *in)
+{
+    long k = lround(t * 10.0);
+    if (t > 1500.0 && t < 1500.0 + 3600.0) /* 1 h shadow: no sun */
+        in->sun_valid = false;
+    if (k % 37 == 0) /* random-ish single invalid samples */
+        in->mag_valid = false;
+}
+
+static void spikes(double t, tos_input_t *in)
+{
+    long k = lround(t * 10.0);
+    if (k % 53 == 0) { /* a wrong sun vector flagged valid, in 19% of the 1 s samples */
+        double bad[3] = {0.6, 0.8, 0.0};
+        ts_v3_copy(in->s_body, bad);
+    }
+}
+
+static void test_alg1_shadow_and_bad_samples(void)
+{
+    rig_t r;
+    rig_init(&r, 100.0, 50.0);
+    tos_config_t c;
+    tos_config_default(&c);
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 1500.0 + 3600.0 + 1200.0, &st, dropouts);
+    CU_ASSERT_EQUAL(st.doubles, 0);
+    CU_ASSERT(st.max_err < 1e-4); /* the 1 h shadow bridged by the long-baseline rate */
+    CU_ASSERT(st.flags_or & TOS_F_EXTRAP);
+    /* 0..1500 s: lock at 600; pulses on from 600 to the end (shadow < shadow_extrap_s) */
+    CU_ASSERT(st.pulses >= 56 && st.pulses <= 58);
+    /* spikes: a wrong sun vector (1 frame in 53) that lands in a 1 s sample. Spikes whose gamma
+     * falls inside the 10 deg outlier gate are accepted and bias the fit: measured 2.6e-3 rad
+     * (0.15 deg) worst pulse; the bound below is the measured value rounded up, not derived */
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 3000.0, &st2, spikes);
+    CU_ASSERT(st2.max_err < 5e-3);
+    CU_ASSERT_EQUAL(st2.doubles, 0);
+}
+
+static void test_alg1_poor_geometry(void)
+{
+    rig_t r;
+    rig_init(&r, 120.0, 3.0); /* Sun and field 3 deg apart: below the 10 deg gate */
+    tos_config_t c;
+    tos_config_default(&c);
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 1300.0, &st, NULL);
+    CU_ASSERT(!s.ever_locked);
+    CU_ASSERT(s.acc.n_geom_skipped > 500);
+    /* with the gate at 2 deg the samples pass, but the window mean weight sin^2(3 deg) fails */
+    c.min_sin_sv = sin(2 * DEG);
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_rig(&r, &c, &s, 0.0, 1300.0, &st, NULL);
+    CU_ASSERT(!s.ever_locked);
+    CU_ASSERT(st.flags_or & TOS_F_POOR_GEOM);
+}
+
+static void test_alg1_retarget_reacquires(void)
+{
+    rig_t r;
+    rig_init(&r, 120.0, 60.0);
+    tos_config_t c;
+    tos_config_default(&c);
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 1300.0, &st, NULL);
+    CU_ASSERT(s.ever_locked);
+    /* the spin axis is re-pointed by 10 deg about inertial Y without stopping the spin: the
+     * phase of the pole jumps; the module must re-acquire, and its pulses must follow the new
+     * motion (no pulse from the stale model after re-lock) */
+    rig_t r2 = r;
+    double ax[3] = {0, 1, 0}, q[4];
+    ts_m3_t Rq, A1;
+    ts_quat_from_axis_angle(q, ax, 10 * DEG);
+    ts_quat_to_dcm(&Rq, q);
+    ts_m3_mul(&A1, &r.A0, &Rq); /* body(0) rotated: new attitude law A(t) = Rx A0 Rq */
+    r2.A0 = A1;
+    tos_input_t in;
+    tos_output_t out;
+    in.manoeuvre = true;
+    rig_input(&r2, 1300.0, &in);
+    in.manoeuvre = true;
+    CU_ASSERT_EQUAL(tos_step(&s, &c, 1300000000, &in, &out), TS_OK);
+    CU_ASSERT(out.flags & TOS_F_REACQ);
+    run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r2, &c, &s, 1300.1, 1300.0 + 600.0 + 0.2, &st2, NULL); /* re-lock window */
+    run_stats_t st3 = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r2, &c, &s, 1900.3, 3000.0, &st3, NULL);
+    /* truth for r2: gamma(t) = atan2 of the pole in the new body frame */
+    ts_m3_t R, A;
+    double nb[3], tp = (double)s.pulse.last_us * 1e-6;
+    rot_x(&R, r2.w1 * tp);
+    ts_m3_mul(&A, &R, &r2.A0);
+    ts_m3_mul_v3(nb, &A, r2.n_r);
+    TS_ASSERT_NEAR(atan2(nb[2], nb[1]), 0.0, 1e-3);
+    CU_ASSERT_EQUAL(st3.doubles, 0);
+}
+
+/* ---------------------------------------------------------------- Euler-Poinsot ---- */
+typedef struct {
+    double J[3], w[3], q[4];
+} rb_t;
+
+static void rb_deriv(const rb_t *b, const double w[3], const double q[4], double dw[3],
+                     double dq[4])
+{
+    /* Euler's equations, torque free: J dw = (J w) x w */
+    dw[0] = (b->J[1] - b->J[2]) * w[1] * w[2] / b->J[0];
+    dw[1] = (b->J[2] - b->J[0]) * w[2] * w[0] / b->J[1];
+    dw[2] = (b->J[0] - b->J[1]) * w[0] * w[1] / b->J[2];
+    double wq[4] = {0, w[0], w[1], w[2]};
+    ts_quat_mul_hamilton(dq, q, wq);
+    for (int i = 0; i < 4; i++)
+        dq[i] *= 0.5;
+}
+
+static void rb_rk4(rb_t *b, double h)
+{
+    double k1w[3], k2w[3], k3w[3], k4w[3], k1q[4], k2q[4], k3q[4], k4q[4], w[3], q[4];
+    rb_deriv(b, b->w, b->q, k1w, k1q);
+    for (int i = 0; i < 4; i++) {
+        if (i < 3)
+            w[i] = b->w[i] + 0.5 * h * k1w[i];
+        q[i] = b->q[i] + 0.5 * h * k1q[i];
+    }
+    rb_deriv(b, w, q, k2w, k2q);
+    for (int i = 0; i < 4; i++) {
+        if (i < 3)
+            w[i] = b->w[i] + 0.5 * h * k2w[i];
+        q[i] = b->q[i] + 0.5 * h * k2q[i];
+    }
+    rb_deriv(b, w, q, k3w, k3q);
+    for (int i = 0; i < 4; i++) {
+        if (i < 3)
+            w[i] = b->w[i] + h * k3w[i];
+        q[i] = b->q[i] + h * k3q[i];
+    }
+    rb_deriv(b, w, q, k4w, k4q);
+    for (int i = 0; i < 4; i++) {
+        if (i < 3)
+            b->w[i] += h / 6 * (k1w[i] + 2 * k2w[i] + 2 * k3w[i] + k4w[i]);
+        b->q[i] += h / 6 * (k1q[i] + 2 * k2q[i] + 2 * k3q[i] + k4q[i]);
+    }
+}
+
+static void test_alg2_euler_poinsot(void)
+{
+    rb_t b = {{100.0, 80.0, 70.0}, {TS_TWO_PI / 120.0, 0, 0}, {1, 0, 0, 0}};
+    /* 1 deg nutation: L tilted from X by J_y w_y / (J_x w_x) */
+    b.w[1] = tan(1.0 * DEG) * b.J[0] * b.w[0] / b.J[1];
+    const double c = sqrt((b.J[0] - b.J[1]) * (b.J[0] - b.J[2]) / (b.J[1] * b.J[2])); /* eq 3 */
+    const double d = sqrt(b.J[2] * (b.J[0] - b.J[1]) / (b.J[1] * (b.J[0] - b.J[2]))); /* eq 5 */
+    double l_r[3], s_r[3], ax[3];
+    double lb[3] = {b.J[0] * b.w[0], b.J[1] * b.w[1], b.J[2] * b.w[2]};
+    CU_ASSERT_EQUAL_FATAL(ts_v3_unit(l_r, lb), TS_OK); /* q = identity: inertial = body(0) */
+    /* the Sun 5 deg from L, about an axis orthogonal to L */
+    double tmp[3] = {0, 0.6, 0.8}, q5[4];
+    ts_v3_cross(ax, l_r, tmp);
+    CU_ASSERT_EQUAL_FATAL(ts_v3_unit(ax, ax), TS_OK);
+    ts_quat_from_axis_angle(q5, ax, 5.0 * DEG);
+    ts_quat_rotate_frame(s_r, q5, l_r);
+    TS_ASSERT_NEAR(ts_v3_angle(s_r, l_r), 5.0 * DEG, 1e-12);
+    tos_alg2_acc_t a;
+    const double w1_mean = b.w[0]; /* w_x varies at second order only */
+    tos_alg2_open(&a, 0, 5.0, w1_mean * 1.01, 0.1 * TS_TWO_PI / 600.0, c);
+    double h = 0.01, wx_sum = 0;
+    long nwx = 0;
+    for (long k = 0; k <= 60000; k++) { /* 600 s at 0.01 s */
+        double t = k * h;
+        if (k % 500 == 0) {
+            double sb[3];
+            ts_quat_rotate_frame(sb, b.q, s_r);
+            CU_ASSERT_EQUAL(tos_alg2_add(&a, (int64_t)llround(t * 1e6), atan2(sb[1], sb[0]),
+                                         atan2(sb[2], sb[0]), c),
+                            TS_OK);
+        }
+        wx_sum += b.w[0];
+        nwx++;
+        if (k < 60000)
+            rb_rk4(&b, h);
+    }
+    /* a doubled sample is refused */
+    CU_ASSERT_EQUAL(tos_alg2_add(&a, 600000000, 0.01, 0.01, c), TS_ERR_DUPLICATE);
+    tos_alg2_fit_t fit;
+    CU_ASSERT_EQUAL_FATAL(tos_alg2_solve(&a, c, true, 1e12, &fit), TS_OK);
+    double wx = wx_sum / (double)nwx;
+    TS_ASSERT_NEAR(fit.omega1 / wx, 1.0, 2e-4); /* the parabola finds w1 from a 1% seed */
+    TS_ASSERT_NEAR(fit.omega2, c * fit.omega1, 1e-15);
+    /* the model (1)-(2) holds to first order in the 5 deg and 1 deg amplitudes: rms < 1e-4 rad */
+    TS_ASSERT_NEAR(sqrt(fit.J / (2.0 * fit.n)), 0.0, 1e-4);
+    double a23 = hypot(fit.A[1], fit.A[2]), b23 = hypot(fit.B[1], fit.B[2]);
+    double a45 = hypot(fit.A[3], fit.A[4]), b45 = hypot(fit.B[3], fit.B[4]);
+    TS_ASSERT_NEAR(a23, 5.0 * DEG, 0.03 * 5.0 * DEG); /* = angle(Sun, L) */
+    TS_ASSERT_NEAR(b23, a23, 0.01 * a23);
+    TS_ASSERT_NEAR(b45 / a45, d, 0.03 * d); /* eq (4)-(5) */
+    /* 90 deg lag of beta behind alpha for a +X spin: B2 = -A3, B3 = A2 (digest s1(i) 9) */
+    TS_ASSERT_NEAR(fit.B[1], -fit.A[2], 0.02 * a23);
+    TS_ASSERT_NEAR(fit.B[2], fit.A[1], 0.02 * a23);
+    /* L_m against the truth L in body at the end */
+    double l_fit[3], l_true[3];
+    tos_alg2_l_body(&fit, 600000000, l_fit);
+    ts_quat_rotate_frame(l_true, b.q, l_r);
+    CU_ASSERT(ts_v3_angle(l_fit, l_true) < 0.01 * DEG);
+    /* without the search the seed (1% off) is kept and the fit is visibly worse */
+    tos_alg2_fit_t fit0;
+    CU_ASSERT_EQUAL(tos_alg2_solve(&a, c, false, 1e12, &fit0), TS_OK);
+    CU_ASSERT(fit0.J > 100.0 * fit.J);
+}
+
+/* ---------------------------------------------------------------- commands, bad input ---- */
+static size_t put_f64s(uint8_t *p, const double *v, size_t n)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++)
+        k += ts_put_f64(&p[k], v[i]);
+    return k;
+}
+
+static void test_telecommands(void)
+{
+    tos_config_t c;
+    tos_config_default(&c);
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    uint8_t d[32];
+    double bad_l[3] = {1.0, 0.1, 0.0}, good_l[3] = {0.0, 0.6, 0.8};
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_L0, d, put_f64s(d, bad_l, 3)), TS_ERR_RANGE);
+    CU_ASSERT(!s.l0_known);
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_L0, d, put_f64s(d, good_l, 3)), TS_OK);
+    CU_ASSERT(s.l0_known);
+    TS_ASSERT_NEAR(s.l0_ref[2], 0.8, 1e-15);
+    double cval = 2.5;
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_ERR_RANGE);
+    cval = NAN;
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_ERR_RANGE);
+    cval = 0.33;
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_OK);
+    TS_ASSERT_NEAR(c.c_ratio, 0.33, 0);
+    uint8_t m = TOS_MODE_COUNT;
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_MODE, &m, 1), TS_ERR_RANGE);
+    m = TOS_MODE_SUN_L;
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_MODE, &m, 1), TS_OK);
+    CU_ASSERT_EQUAL(s.mode, TOS_MODE_SUN_L);
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, 0x03ff, d, 0), TS_ERR_UNKNOWN_OPCODE);
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_TS, d, 3), TS_ERR_ARG);
+    /* period 10 s is outside 30..200 s: refused */
+    size_t n = ts_put_i64(d, 5000000);
+    double per = 10.0;
+    n += put_f64s(&d[n], &per, 1);
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_TS, d, n), TS_ERR_RANGE);
+    CU_ASSERT(!s.sol.valid);
+    /* TS at 5 s, period 90 s: the pulse train is 5 + 90 k s */
+    n = ts_put_i64(d, 5000000);
+    per = 90.0;
+    n += put_f64s(&d[n], &per, 1);
+    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_TS, d, n), TS_OK);
+    int64_t t;
+    CU_ASSERT_EQUAL(tos_next_ts(&s.sol, 6000000, &t), TS_OK);
+    TS_ASSERT_NEAR((double)t, 95e6, 1.0);
+    /* the telemetry set has its documented size */
+    uint8_t tm[TOS_TM_PAYLOAD_BYTES];
+    CU_ASSERT_EQUAL(tos_tm_payload(&s, tm, sizeof tm), TOS_TM_PAYLOAD_BYTES);
+    CU_ASSERT_EQUAL(tos_tm_payload(&s, tm, sizeof tm - 1), 0);
+    TS_ASSERT_NEAR(ts_get_f64(&tm[8 + 80]), TS_TWO_PI / 90.0, 1e-15); /* omega1 */
+}
+
+static void test_bad_input_keeps_state(void)
+{
+    rig_t r;
+    rig_init(&r, 120.0, 60.0);
+    tos_config_t c;
+    tos_config_default(&c);
+    static tos_state_t s, copy;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 700.0, &st, NULL);
+    copy = s;
+    tos_input_t in;
+    tos_output_t out;
+    rig_input(&r, 700.0, &in);
+    in.b_body_nT[1] = NAN;
+    CU_ASSERT_EQUAL(tos_step(&s, &c, 700000000, &in, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT(isfinite(out.gamma_rad) && isfinite(out.omega1_radps));
+    CU_ASSERT(memcmp(&s.acc, &copy.acc, sizeof s.acc) == 0);
+    CU_ASSERT(memcmp(&s.sol, &copy.sol, sizeof s.sol) == 0);
+    CU_ASSERT(out.pulse_armed);
+    tos_config_t bad = c;
+    bad.window_s = 5000.0;
+    CU_ASSERT_EQUAL(tos_init(&s, &bad), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(tos_step(NULL, &c, 0, &in, &out), TS_ERR_ARG);
+}
+
+int main(void)
+{
+    static const ts_test_case_t cases[] = {
+        {"digest worked vector (c1, c2, TS at 30/150/270 s)", test_digest_vector},
+        {"printed eq (8) gives the wrong slope", test_literal_eq8_fails},
+        {"epsilon unwrapping, hand cases", test_unwrap_eps_hand},
+        {"Algorithm I, rigid spin: lock, pulses", test_alg1_rigid_spin},
+        {"Algorithm I, paper 30 s step; ambiguity guard", test_alg1_paper_30s_and_periods},
+        {"Algorithm I, shadow 1 h, invalid and spiked samples", test_alg1_shadow_and_bad_samples},
+        {"Algorithm I, poor Sun-field geometry flagged", test_alg1_poor_geometry},
+        {"Algorithm I, re-targeting re-acquires", test_alg1_retarget_reacquires},
+        {"Algorithm II on Euler-Poinsot motion (eqs 3-5)", test_alg2_euler_poinsot},
+        {"telecommands validated", test_telecommands},
+        {"bad input keeps the state", test_bad_input_keeps_state},
+    };
+    return TS_RUN_SUITE("tos", cases);
+}
