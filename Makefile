@@ -90,10 +90,12 @@ deps:
 $(HOST)/obj/test/% $(ASAN)/obj/test/% $(HOST)/obj/tools/%: EXTRA_CFLAGS := -Itest/common -Wno-conversion
 $(HOST)/obj/%.o: %.c | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
+	@echo "CC $<"
+	@$(CC) $(HOST_CFLAGS) $(EXTRA_CFLAGS) -MMD -MP -c $< -o $@
 $(ASAN)/obj/%.o: %.c | $(DEPS_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) $(EXTRA_CFLAGS) $(SAN_FLAGS) -MMD -MP -c $< -o $@
+	@echo "CC-ASAN $<"
+	@$(CC) $(HOST_CFLAGS) $(EXTRA_CFLAGS) $(SAN_FLAGS) -MMD -MP -c $< -o $@
 $(LIB): $(FLIGHT_OBJ)
 	@mkdir -p $(@D)
 	rm -f $@ && $(AR) rcs $@ $^
@@ -121,7 +123,8 @@ $(HOST)/bin/%: $(HOST)/obj/tools/cli/%.o $(LIB_PORT) $(LIB)
 define CORE_RULES
 $(BUILD)/$(1)/obj/%.o: %.c | $(DEPS_STAMP)
 	@mkdir -p $$(@D)
-	$(CROSS)gcc $$(call TGT_CFLAGS,$(1)) $$(EXTRA_CFLAGS) -MMD -MP -c $$< -o $$@
+	@echo "CC-$(1) $$<"
+	@$(CROSS)gcc $$(call TGT_CFLAGS,$(1)) $$(EXTRA_CFLAGS) -MMD -MP -c $$< -o $$@
 $(BUILD)/$(1)/libtopspin.a: $(call obj,$(BUILD)/$(1),$(FLIGHT_SRC))
 	rm -f $$@ && $(CROSS)ar rcs $$@ $$^
 $(BUILD)/$(1)/%.elf: $(BUILD)/$(1)/obj/test/target/%.o $(call obj,$(BUILD)/$(1),$(PORT_CM_SRC)) $(BUILD)/$(1)/libtopspin.a src/port/cortex-m/mps2.ld
