@@ -9,7 +9,7 @@ import time
 
 CUNIT_TESTS = re.compile(r"^\s*tests\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)", re.M)
 PYTEST = re.compile(r"(\d+) (passed|failed|error|errors)\b")
-PLAIN = re.compile(r"^(?:\w+: )?(\d+) passed, (\d+) failed", re.M)
+PLAIN = re.compile(r"^(?:[\w-]+: )?(\d+) passed, (\d+) failed", re.M)
 
 
 def main(cmds):
