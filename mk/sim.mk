@@ -1,0 +1,39 @@
+# Simulator and harness (issue 3): C++17 + Eigen, links the flight library with extern "C".
+SIM_CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -Iinclude \
+	-I$(BUILD)/gen -Isim -isystem /usr/include/eigen3 -MMD -MP
+SIM_LIBS := -linih -lccd -lm
+# core + built-in models + everyone's sim/models/*.cpp (registered by static constructors,
+# so they are linked as objects, not from an archive)
+SIM_SRC := $(sort $(wildcard sim/*.cpp sim/builtin/*.cpp sim/models/*.cpp))
+SIM_OBJ := $(patsubst %.cpp,$(HOST)/obj/%.o,$(SIM_SRC))
+SIM_BINS := $(HOST)/bin/topspin-sim $(HOST)/bin/topspin-replay
+SIM_TEST := $(HOST)/test/sim_tests
+SIM_TEST_OBJ := $(patsubst %.cpp,$(HOST)/obj/%.o,$(sort $(wildcard test/sim/*.cpp)))
+
+$(HOST)/obj/sim/%.o: sim/%.cpp | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CXX) $(SIM_CXXFLAGS) -c $< -o $@
+$(HOST)/obj/test/sim/%.o: test/sim/%.cpp | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CXX) $(SIM_CXXFLAGS) -c $< -o $@
+$(HOST)/bin/topspin-sim: $(HOST)/obj/sim/tools/topspin-sim.o $(SIM_OBJ) $(LIB)
+	@mkdir -p $(@D)
+	$(CXX) $^ $(SIM_LIBS) -o $@
+$(HOST)/bin/topspin-replay: $(HOST)/obj/sim/tools/topspin-replay.o $(SIM_OBJ) $(LIB)
+	@mkdir -p $(@D)
+	$(CXX) $^ $(SIM_LIBS) -o $@
+$(SIM_TEST): $(SIM_TEST_OBJ) $(SIM_OBJ) $(LIB)
+	@mkdir -p $(@D)
+	$(CXX) $^ $(SIM_LIBS) -o $@
+
+.PHONY: sim-tests sim-bench
+ALL_EXTRA += $(SIM_BINS) $(SIM_TEST)
+TEST_EXTRA += sim-tests
+sim-tests: $(SIM_TEST) $(SIM_BINS)
+	@$(SIM_TEST)
+
+# BENCH_EXTRA += sim-bench (added with tools/sim_bench.py)
+sim-bench: $(SIM_BINS)
+	@$(PY) tools/sim_bench.py $(BUILD)
+
+RUN_CMD = $(HOST)/bin/topspin-sim sim/scenarios/torque_free.ini --out $(BUILD)/run

@@ -1,0 +1,353 @@
+// The closed loop and its outputs (truth.csv, sensors.csv, fsw.csv, summary.json).
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <sys/stat.h>
+
+#include "sensors_csv.hpp"
+#include "simulation.hpp"
+
+namespace tsim {
+
+namespace {
+const char *const kAxisNames[3] = {"x", "y", "z"};
+
+int axis_index(const std::string &s)
+{
+    for (int i = 0; i < 3; i++)
+        if (s == kAxisNames[i])
+            return i;
+    return -1;
+}
+
+double wall_s()
+{
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+FILE *open_out(const std::string &dir, const char *name)
+{
+    std::string p = dir + "/" + name;
+    FILE *f = std::fopen(p.c_str(), "w");
+    if (!f)
+        throw ConfigError(p + ": cannot write: " + std::strerror(errno));
+    return f;
+}
+} // namespace
+
+Simulation::Simulation()
+{
+    declare_core_keys();
+    all_models_ = make_models();
+    for (auto &m : all_models_)
+        m->declare(sc_);
+}
+
+void Simulation::declare_core_keys()
+{
+    auto N = KeyType::Num;
+    sc_.declare("orbit.perigee_alt_km", N, "500", "perigee altitude above 6378.137 km");
+    sc_.declare("orbit.apogee_alt_km", N, "500", "apogee altitude above 6378.137 km");
+    sc_.declare("orbit.inc_deg", N, "51.6", "inclination to the J2000 equator");
+    sc_.declare("orbit.raan_deg", N, "0", "right ascension of the ascending node (J2000)");
+    sc_.declare("orbit.argp_deg", N, "0", "argument of perigee");
+    sc_.declare("orbit.ma_deg", N, "0", "mean anomaly at the epoch");
+    sc_.declare("orbit.epoch", KeyType::Time, "2026-03-20T12:00:00Z",
+                "UTC epoch of the elements and of the run start");
+    sc_.declare("orbit.zonal_degree", KeyType::Int, "4", "0 (two-body), 2, 3 or 4 (J2..J4)");
+    sc_.declare("orbit.third_body", KeyType::Bool, "1", "Sun and Moon point-mass gravity");
+    sc_.declare("orbit.drag", KeyType::Bool, "0", "exponential-atmosphere drag");
+    sc_.declare("orbit.node_s", N, "30", "truth integrator node spacing (Hermite in between)");
+    sc_.declare("orbit.tol", N, "1e-13", "truth integrator relative tolerance");
+    sc_.declare("spacecraft.inertia_kgm2", KeyType::Vec, "100 90 80",
+                "principal moments along body x y z before misalignment", 3);
+    sc_.declare("spacecraft.products_kgm2", KeyType::Vec, "0 0 0",
+                "extra products of inertia Ixy Ixz Iyz added in body axes", 3);
+    sc_.declare("spacecraft.axis_misalignment_deg", N, "0",
+                "rotation of the principal axes from the body axes");
+    sc_.declare("spacecraft.misalignment_axis", KeyType::Vec, "0 1 1",
+                "body axis of that rotation (normalised)", 3);
+    sc_.declare("spacecraft.spin_rate_rpm", N, "5", "initial spin rate about the spin axis");
+    sc_.declare("spacecraft.spin_axis", KeyType::Str, "z",
+                "body axis (x, y or z) whose principal axis is the spin axis");
+    sc_.declare("spacecraft.mass_kg", N, "100", "mass");
+    sc_.declare("spacecraft.cd", N, "2.2", "drag coefficient");
+    sc_.declare("spacecraft.area_m2", N, "1", "drag reference area");
+    sc_.declare("attitude.h_ra_deg", N, "0", "right ascension of the angular momentum (J2000)");
+    sc_.declare("attitude.h_dec_deg", N, "90", "declination of the angular momentum");
+    sc_.declare("attitude.nutation_deg", N, "0",
+                "initial angle between the spin principal axis and the angular momentum");
+    sc_.declare("attitude.phase_deg", N, "0", "initial rotation about the angular momentum");
+    sc_.declare("attitude.rtol", N, "1e-12", "attitude integrator tolerance");
+    sc_.declare("sim.duration_s", N, "600", "run length");
+    sc_.declare("sim.seed", KeyType::Int, "1", "random seed (each model has its own stream)");
+    sc_.declare("sim.output_interval_s", N, "1", "row spacing of truth/sensors/fsw.csv (0: off)");
+    sc_.declare("sim.sensors_every_frame", KeyType::Bool, "0",
+                "write sensors.csv every frame (needed for an exact replay)");
+    sc_.declare("env.field_degree", KeyType::Int, "13", "truth IGRF degree (1 = dipole)");
+    sc_.declare("fsw.app", KeyType::Str, "demo", "flight application (ts_app_registry name)");
+    sc_.declare_free_section("fsw", "numeric parameters passed to the flight application");
+}
+
+void Simulation::configure()
+{
+    // Orbit
+    const double rp = kReEarth + sc_.num("orbit.perigee_alt_km");
+    const double ra = kReEarth + sc_.num("orbit.apogee_alt_km");
+    if (sc_.num("orbit.perigee_alt_km") < 100.0 || ra < rp)
+        throw ConfigError("orbit: need 100 km <= orbit.perigee_alt_km <= orbit.apogee_alt_km");
+    Kepler k{0.5 * (rp + ra), (ra - rp) / (ra + rp), sc_.num("orbit.inc_deg") * kDeg,
+             sc_.num("orbit.raan_deg") * kDeg, sc_.num("orbit.argp_deg") * kDeg,
+             sc_.num("orbit.ma_deg") * kDeg};
+    t0_us_ = sc_.time_us("orbit.epoch");
+    fm_ = ForceModel{};
+    fm_.t0_us = t0_us_;
+    fm_.zonal_degree = static_cast<int>(sc_.integer("orbit.zonal_degree"));
+    if (fm_.zonal_degree < 0 || fm_.zonal_degree > 4 || fm_.zonal_degree == 1)
+        throw ConfigError("orbit.zonal_degree: must be 0, 2, 3 or 4");
+    fm_.sun = fm_.moon = sc_.flag("orbit.third_body");
+    fm_.drag = sc_.flag("orbit.drag");
+    craft_.mass_kg = sc_.num("spacecraft.mass_kg");
+    if (craft_.mass_kg <= 0)
+        throw ConfigError("spacecraft.mass_kg: must be > 0");
+    fm_.cd_area_over_mass_m2kg =
+        sc_.num("spacecraft.cd") * sc_.num("spacecraft.area_m2") / craft_.mass_kg;
+    Vec3 r0, v0;
+    kepler_to_rv(k, kMuEarth, r0, v0);
+    if (sc_.num("orbit.node_s") <= 0 || sc_.num("orbit.tol") <= 0)
+        throw ConfigError("orbit.node_s and orbit.tol must be > 0");
+    orbit_.init(fm_, r0, v0, sc_.num("orbit.node_s"), sc_.num("orbit.tol"));
+
+    // Mass properties: I_body = R I_p R^T + products
+    auto I = sc_.vec3("spacecraft.inertia_kgm2");
+    if (I.minCoeff() <= 0 || I.sum() - 2 * I.maxCoeff() < -1e-12 * I.sum())
+        throw ConfigError("spacecraft.inertia_kgm2: moments must be > 0 and satisfy the "
+                          "triangle inequality");
+    principal_moments_ = I;
+    R_body_principal_ = misalignment_rotation(sc_.num("spacecraft.axis_misalignment_deg") * kDeg,
+                                              sc_.vec3("spacecraft.misalignment_axis"));
+    Mat3 J = R_body_principal_ * I.asDiagonal() * R_body_principal_.transpose();
+    Vec3 p = sc_.vec3("spacecraft.products_kgm2");
+    J(0, 1) = J(1, 0) = J(0, 1) + p[0];
+    J(0, 2) = J(2, 0) = J(0, 2) + p[1];
+    J(1, 2) = J(2, 1) = J(1, 2) + p[2];
+    craft_.set_inertia(J);
+    spin_axis_ = axis_index(sc_.str("spacecraft.spin_axis"));
+    if (spin_axis_ < 0)
+        throw ConfigError("spacecraft.spin_axis: must be x, y or z");
+
+    field_degree_ = static_cast<int>(sc_.integer("env.field_degree"));
+    if (field_degree_ < 1 || field_degree_ > 13)
+        throw ConfigError("env.field_degree: must be 1..13");
+    if (sc_.num("sim.duration_s") <= 0)
+        throw ConfigError("sim.duration_s: must be > 0");
+
+    // Models
+    active_.clear();
+    rngs_.clear();
+    const auto seed = static_cast<uint64_t>(sc_.integer("sim.seed"));
+    for (auto &m : all_models_)
+        if (m->configure(sc_, craft_)) {
+            active_.push_back(m.get());
+            std::seed_seq ss{seed, static_cast<uint64_t>(std::hash<std::string>{}(m->name()))};
+            rngs_.emplace_back(ss);
+        }
+
+    InitialAttitude ia;
+    const double hra = sc_.num("attitude.h_ra_deg") * kDeg,
+                 hdec = sc_.num("attitude.h_dec_deg") * kDeg;
+    ia.h_dir_eci = Vec3(std::cos(hdec) * std::cos(hra), std::cos(hdec) * std::sin(hra),
+                        std::sin(hdec));
+    ia.nutation_rad = sc_.num("attitude.nutation_deg") * kDeg;
+    ia.phase_rad = sc_.num("attitude.phase_deg") * kDeg;
+    ia.spin_radps = sc_.num("spacecraft.spin_rate_rpm") * 2.0 * kPi / 60.0;
+    ia.spin_axis = spin_axis_;
+    Attitude a0 = initial_attitude(craft_, R_body_principal_, principal_moments_, ia);
+    att_.init(craft_, a0, active_, sc_.num("attitude.rtol"));
+
+    // Flight application
+    app_ = ts_app_find(sc_.str("fsw.app").c_str());
+    if (!app_) {
+        std::string names;
+        for (size_t i = 0; ts_app_registry[i]; i++)
+            names += std::string(i ? ", " : "") + ts_app_registry[i]->name;
+        throw ConfigError("fsw.app: unknown application '" + sc_.str("fsw.app") +
+                          "' (built in: " + names + ")");
+    }
+    app_mem_.assign(app_->mem_bytes / sizeof(double) + 1, 0.0);
+}
+
+void Simulation::make_env(double t_s, Env &e)
+{
+    e.t_s = t_s;
+    e.t_us = t0_us_ + static_cast<ts_time_us_t>(std::llround(t_s * 1e6));
+    orbit_.state(t_s, e.r_eci_km, e.v_eci_kmps);
+    e.A_ecef_eci = eci_to_ecef(e.t_us);
+    e.sun_eci_km = sun_eci_km(e.t_us);
+    e.moon_eci_km = moon_eci_km(e.t_us);
+    e.sun_eci_unit = (e.sun_eci_km - e.r_eci_km).normalized();
+    e.illumination = illumination(e.r_eci_km, e.sun_eci_km);
+    e.alt_km = e.r_eci_km.norm() - kReEarth;
+    e.density_kgm3 = density_kgm3(e.alt_km);
+    e.b_eci_nT = field_eci_nT(e.t_us, e.r_eci_km, field_degree_, e.A_ecef_eci);
+}
+
+void Simulation::write_truth_header(FILE *f)
+{
+    std::fprintf(f, "t_s,t_us,r_eci_x_km,r_eci_y_km,r_eci_z_km,v_eci_x_kmps,v_eci_y_kmps,"
+                    "v_eci_z_kmps,q0,q1,q2,q3,w_x_radps,w_y_radps,w_z_radps,sun_eci_x,sun_eci_y,"
+                    "sun_eci_z,illumination,b_eci_x_nT,b_eci_y_nT,b_eci_z_nT,b_body_x_nT,"
+                    "b_body_y_nT,b_body_z_nT,alt_km,h_eci_x_Nms,h_eci_y_Nms,h_eci_z_Nms,"
+                    "energy_J,spin_rate_rpm,nutation_deg,sun_aspect_deg");
+    for (auto *m : active_)
+        for (const auto &c : m->truth_columns())
+            std::fprintf(f, ",%s", c.c_str());
+    std::fprintf(f, "\n");
+}
+
+void Simulation::write_truth_row(FILE *f, const Env &e)
+{
+    const Attitude a = att_.att();
+    const Mat3 A = a.A_body_eci();
+    const Vec3 bb = A * e.b_eci_nT;
+    const Vec3 h = att_.momentum_eci(craft_);
+    // spin principal axis in inertial axes: nutation = its angle to H; sun aspect = to the Sun
+    const Vec3 p_eci = A.transpose() * R_body_principal_.col(spin_axis_);
+    const double nut = std::acos(std::min(1.0, std::fabs(p_eci.dot(h.normalized())))) / kDeg;
+    const double saa = std::acos(std::clamp(p_eci.dot(e.sun_eci_unit), -1.0, 1.0)) / kDeg;
+    const double spin = a.w_body_radps.dot(R_body_principal_.col(spin_axis_)) * 60.0 / (2 * kPi);
+    std::fprintf(f,
+                 "%.6f,%lld,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.15f,%.15f,%.15f,%.15f,%.12g,%.12g,"
+                 "%.12g,%.9f,%.9f,%.9f,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.12g,%.12g,%.12g,"
+                 "%.12g,%.9f,%.9f,%.6f",
+                 e.t_s, static_cast<long long>(e.t_us), e.r_eci_km.x(), e.r_eci_km.y(),
+                 e.r_eci_km.z(), e.v_eci_kmps.x(), e.v_eci_kmps.y(), e.v_eci_kmps.z(),
+                 a.q_body_eci[0], a.q_body_eci[1], a.q_body_eci[2], a.q_body_eci[3],
+                 a.w_body_radps.x(), a.w_body_radps.y(), a.w_body_radps.z(), e.sun_eci_unit.x(),
+                 e.sun_eci_unit.y(), e.sun_eci_unit.z(), e.illumination, e.b_eci_nT.x(),
+                 e.b_eci_nT.y(), e.b_eci_nT.z(), bb.x(), bb.y(), bb.z(), e.alt_km, h.x(), h.y(),
+                 h.z(), att_.kinetic_energy(craft_), spin, nut, saa);
+    std::vector<double> vals;
+    for (size_t i = 0; i < active_.size(); i++) {
+        vals.clear();
+        active_[i]->truth_values(att_.x().data() + att_.offsets()[i], vals);
+        for (double v : vals)
+            std::fprintf(f, ",%.12g", v);
+    }
+    std::fprintf(f, "\n");
+}
+
+void Simulation::run(const std::string &out_dir, bool progress)
+{
+    ::mkdir(out_dir.c_str(), 0777);
+    void *mem = app_mem_.data();
+    std::vector<ts_app_param_t> params;
+    auto free = sc_.free_entries("fsw");
+    for (const auto &p : free)
+        params.push_back({p.first.c_str(), p.second});
+    ts_status_t st = app_->init(mem, t0_us_, params.empty() ? nullptr : params.data(), params.size());
+    if (st != TS_OK)
+        throw ConfigError(std::string("fsw: application '") + app_->name +
+                          "' refused its parameters: " + ts_status_name(st));
+    ts_exec_t *ex = app_->exec(mem);
+    const ts_time_us_t frame_us = ex->frame_us;
+    const double dt = static_cast<double>(frame_us) * 1e-6;
+    const double duration = sc_.num("sim.duration_s");
+    const auto n_frames = static_cast<long long>(std::llround(duration / dt));
+    const double out_iv = sc_.num("sim.output_interval_s");
+    const long long out_every =
+        out_iv > 0 ? std::max(1LL, static_cast<long long>(std::llround(out_iv / dt))) : 0;
+    const bool sens_all = sc_.flag("sim.sensors_every_frame");
+
+    FILE *ft = open_out(out_dir, "truth.csv"), *fs = open_out(out_dir, "sensors.csv"),
+         *ff = open_out(out_dir, "fsw.csv");
+    write_truth_header(ft);
+    std::fprintf(fs, "%s\n", sensors_csv_header().c_str());
+
+    std::vector<ts_tm_field_t> fields(256);
+    ts_actuators_t act{};
+    Env env;
+    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
+    long long tm_packets = 0, step_errors = 0;
+    const double w0 = wall_s();
+    double w_last = w0;
+    bool fsw_header = false;
+    for (long long k = 0; k <= n_frames; k++) {
+        const double t = static_cast<double>(k) * dt;
+        make_env(t, env);
+        const Attitude a = att_.att();
+        ts_sensors_t *s = app_->sensors(mem);
+        std::memset(s, 0, sizeof *s);
+        for (size_t i = 0; i < active_.size(); i++) {
+            SenseCtx c{env, a, craft_, act, rngs_[i]};
+            active_[i]->sense(c, *s);
+        }
+        const bool out_row = out_every && (k % out_every == 0);
+        if (out_row || sens_all)
+            std::fprintf(fs, "%s\n", sensors_csv_row(env.t_us, *s).c_str());
+        if (app_->step(mem, env.t_us) != TS_OK)
+            step_errors++;
+        size_t len;
+        while (ts_tm_pop(&ex->tm, pkt, sizeof pkt, &len) == TS_OK)
+            tm_packets++;
+        act = *app_->actuators(mem);
+        fields.resize(256);
+        fields.resize(app_->tm_fields(mem, fields.data(), fields.size()));
+        ObserveCtx oc{env, a, *s, act, fields};
+        for (auto *m : active_)
+            m->observe(oc);
+        if (out_row) {
+            write_truth_row(ft, env);
+            if (!fsw_header)
+                fsw_csv_header(ff, fields);
+            fsw_header = true;
+            fsw_csv_row(ff, env.t_us, fields, act);
+        }
+        if (k == n_frames)
+            break;
+        att_.step(env, craft_, act, t, dt);
+        double *x = att_.x().data();
+        Attitude a1 = att_.att();
+        for (size_t i = 0; i < active_.size(); i++)
+            active_[i]->post_step(env, a1, craft_, x + att_.offsets()[i]);
+        if (progress) {
+            double w = wall_s();
+            if (w - w_last > 2.0) {
+                std::fprintf(stderr, "\rtopspin-sim: %5.1f%%  t = %.0f / %.0f s  (%.0fx real time)",
+                             100.0 * t / duration, t, duration, t / (w - w0));
+                w_last = w;
+            }
+        }
+    }
+    const double wall = wall_s() - w0;
+    if (progress && wall > 2.0)
+        std::fprintf(stderr, "\n");
+    std::fclose(ft);
+    std::fclose(fs);
+    std::fclose(ff);
+
+    sum_.str("scenario", scenario_name);
+    sum_.num("seed", static_cast<double>(sc_.integer("sim.seed")));
+    sum_.str("fsw.app", app_->name);
+    sum_.num("duration_s", duration);
+    sum_.num("frames", static_cast<double>(n_frames));
+    sum_.num("run_time_s", wall);
+    sum_.num("sim.speed_x_realtime", wall > 0 ? duration / wall : 0.0);
+    sum_.num("sim.attitude_steps", att_.steps());
+    sum_.num("sim.orbit_steps", orbit_.steps());
+    sum_.num("fsw.step_errors", static_cast<double>(step_errors));
+    sum_.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets));
+    std::string models;
+    for (auto *m : active_)
+        models += std::string(models.empty() ? "" : " ") + m->name();
+    sum_.str("sim.models", models);
+    for (auto *m : active_)
+        m->summary(sum_);
+    FILE *fj = open_out(out_dir, "summary.json");
+    std::fputs(sum_.json().c_str(), fj);
+    std::fclose(fj);
+}
+
+} // namespace tsim
