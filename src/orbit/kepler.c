@@ -1,0 +1,73 @@
+/* Hermite interpolation between integration nodes, and the two-body helpers used to size the
+ * Sundman clock (docs/orbit.md s4, s5). */
+#include <math.h>
+#include "topspin/math.h"
+#include "topspin/orbit.h"
+
+ts_status_t ts_orbit_hermite(const ts_orbit_node_t *n0, const ts_orbit_node_t *n1, double t_s,
+                             double r_km[3], double v_kmps[3])
+{
+    const double h = n1->t_s - n0->t_s;
+    if (!(fabs(h) > 0.0) || !isfinite(h))
+        return TS_ERR_ARG;
+    const double u = (t_s - n0->t_s) / h, u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
+    /* quintic Hermite basis on [0, 1]: values, first and second derivatives at both ends */
+    const double p0 = 1.0 - 10.0 * u3 + 15.0 * u4 - 6.0 * u5;
+    const double d0 = u - 6.0 * u3 + 8.0 * u4 - 3.0 * u5;
+    const double a0 = 0.5 * (u2 - 3.0 * u3 + 3.0 * u4 - u5);
+    const double a1 = 0.5 * (u3 - 2.0 * u4 + u5);
+    const double d1 = -4.0 * u3 + 7.0 * u4 - 3.0 * u5;
+    const double p1 = 1.0 - p0;
+    /* their derivatives with respect to u */
+    const double p0u = -30.0 * u2 + 60.0 * u3 - 30.0 * u4;
+    const double d0u = 1.0 - 18.0 * u2 + 32.0 * u3 - 15.0 * u4;
+    const double a0u = 0.5 * (2.0 * u - 9.0 * u2 + 12.0 * u3 - 5.0 * u4);
+    const double a1u = 0.5 * (3.0 * u2 - 8.0 * u3 + 5.0 * u4);
+    const double d1u = -12.0 * u2 + 28.0 * u3 - 15.0 * u4;
+    const double h2 = h * h;
+    for (int i = 0; i < 3; i++) {
+        const double P0 = n0->r_km[i], P1 = n1->r_km[i];
+        const double V0 = n0->v_kmps[i] * h, V1 = n1->v_kmps[i] * h;
+        const double A0 = n0->a_kms2[i] * h2, A1 = n1->a_kms2[i] * h2;
+        r_km[i] = p0 * P0 + p1 * P1 + d0 * V0 + d1 * V1 + a0 * A0 + a1 * A1;
+        v_kmps[i] = (p0u * (P0 - P1) + d0u * V0 + d1u * V1 + a0u * A0 + a1u * A1) / h;
+    }
+    return TS_OK;
+}
+
+double ts_orbit_sma_km(double mu_km3s2, const double r_km[3], const double v_kmps[3])
+{
+    const double rn = ts_v3_norm(r_km), v2 = ts_v3_dot(v_kmps, v_kmps);
+    return 1.0 / (2.0 / rn - v2 / mu_km3s2);
+}
+
+/* Eccentric anomaly of mean anomaly m (any real value, several revolutions allowed). */
+static double kepler_e(double m, double e)
+{
+    const double m0 = m - TS_TWO_PI * floor(m / TS_TWO_PI); /* [0, 2 pi) */
+    double E = (e > 0.8) ? TS_PI : m0;
+    for (int it = 0; it < 50; it++) {
+        const double dE = (E - e * sin(E) - m0) / (1.0 - e * cos(E));
+        E -= dE;
+        if (fabs(dE) < 1e-15)
+            break;
+    }
+    return E + (m - m0);
+}
+
+ts_status_t ts_orbit_sundman_span(double mu_km3s2, const double r_km[3], const double v_kmps[3],
+                                  double dt_s, double *ds_s)
+{
+    const double a = ts_orbit_sma_km(mu_km3s2, r_km, v_kmps);
+    if (!(a > 0.0) || !isfinite(a) || !isfinite(dt_s))
+        return TS_ERR_RANGE;
+    const double rn = ts_v3_norm(r_km), n = sqrt(mu_km3s2 / (a * a * a));
+    const double ecosE = 1.0 - rn / a, esinE = ts_v3_dot(r_km, v_kmps) / sqrt(mu_km3s2 * a);
+    const double e = hypot(ecosE, esinE);
+    if (!(e < 1.0))
+        return TS_ERR_RANGE;
+    const double E0 = atan2(esinE, ecosE);
+    const double m1 = E0 - esinE + n * dt_s;
+    *ds_s = (kepler_e(m1, e) - E0) / n;
+    return TS_OK;
+}

@@ -1,0 +1,447 @@
+/* Orbit propagation unit tests (issue 5). Expected values come from Basilisk's published RK4
+ * regression vector, closed-form Kepler motion, hand-derived field values, or exact polynomial
+ * identities; none is copied from the code under test. */
+#include <math.h>
+#include <string.h>
+#include "topspin/exec.h"
+#include "topspin/math.h"
+#include "topspin/orbit.h"
+#include "ts_test.h"
+
+static ts_orbit_state_t g_s;
+
+/* Classical elements -> r, v (perifocal frame rotated by R3(RAAN) R1(i) R3(argp)). */
+static void coe_to_rv(double mu, double a, double e, double i, double raan, double argp, double f,
+                      double r[3], double v[3])
+{
+    const double p = a * (1 - e * e), rn = p / (1 + e * cos(f)), k = sqrt(mu / p);
+    const double rp[2] = {rn * cos(f), rn * sin(f)}, vp[2] = {-k * sin(f), k * (e + cos(f))};
+    const double cO = cos(raan), sO = sin(raan), ci = cos(i), si = sin(i), cw = cos(argp),
+                 sw = sin(argp);
+    const double P[3] = {cO * cw - sO * sw * ci, sO * cw + cO * sw * ci, sw * si};
+    const double Q[3] = {-cO * sw - sO * cw * ci, -sO * sw + cO * cw * ci, cw * si};
+    for (int j = 0; j < 3; j++) {
+        r[j] = rp[0] * P[j] + rp[1] * Q[j];
+        v[j] = vp[0] * P[j] + vp[1] * Q[j];
+    }
+}
+
+static double dist3(const double a[3], const double b[3])
+{
+    return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+static void cfg_twobody(ts_orbit_config_t *c, ts_orbit_method_t m)
+{
+    ts_orbit_config_default(c);
+    c->forces.flags = 0;
+    c->method = m;
+    c->err_limit_km = 1e9;
+}
+
+/* Basilisk scenarioBasicOrbit / test_orbitalMotion RK4 vector: mu = 3.986004415e14 m^3/s^2,
+ * a = 7000 km, e = 1e-4, i = 33.3, RAAN = 48.2, argp = 347.8, f0 = 85.3 deg, 36 RK4 steps of
+ * 120 s: r = (5879095.186201691, 3561495.655367985, -1319582.1703218794) m. */
+static void test_basilisk_rk4_vector(void)
+{
+    ts_orbit_config_t c;
+    cfg_twobody(&c, TS_ORBIT_RK4);
+    c.forces.mu_km3s2 = 3.986004415e5;
+    ts_orbit_uplink_t u = {0};
+    coe_to_rv(c.forces.mu_km3s2, 7000.0, 1e-4, 33.3 * TS_DEG2RAD, 48.2 * TS_DEG2RAD,
+              347.8 * TS_DEG2RAD, 85.3 * TS_DEG2RAD, u.r_eci_km, u.v_eci_kmps);
+    double r[3], v[3];
+    uint32_t steps = 0;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, 36 * 120.0, 36, r, v, &steps, NULL), TS_OK);
+    CU_ASSERT_EQUAL(steps, 36);
+    const double ref_m[3] = {5879095.186201691, 3561495.655367985, -1319582.1703218794};
+    for (int i = 0; i < 3; i++)
+        TS_ASSERT_NEAR(r[i] * 1e3, ref_m[i], 1e-3);
+}
+
+/* Hand values from U = mu/r (1 - J2 (Re/r)^2 P2(z/r)): equator |a| = mu/r^2 (1 + 3/2 J2 q^2),
+ * pole |a| = mu/r^2 (1 - 3 J2 q^2). */
+static void test_j2_hand_values(void)
+{
+    ts_orbit_forces_t f;
+    ts_orbit_forces_default(&f, TS_ORBIT_F_J2);
+    const double rn = 7000.0, q = f.re_km / rn, g0 = f.mu_km3s2 / (rn * rn);
+    const double req[3] = {rn, 0, 0}, rpole[3] = {0, 0, rn}, v[3] = {0};
+    double a[3];
+    ts_orbit_accel(&f, NULL, 0.0, req, v, a);
+    TS_ASSERT_NEAR(a[0], -g0 * (1 + 1.5 * f.j2 * q * q), 1e-16);
+    TS_ASSERT_NEAR(a[1], 0.0, 1e-20);
+    TS_ASSERT_NEAR(a[2], 0.0, 1e-20);
+    ts_orbit_accel(&f, NULL, 0.0, rpole, v, a);
+    TS_ASSERT_NEAR(a[2], -g0 * (1 - 3 * f.j2 * q * q), 1e-16);
+}
+
+/* Every zonal acceleration equals the numerical gradient of the Legendre-series potential. */
+static void test_zonal_gradient(void)
+{
+    const uint32_t sets[] = {TS_ORBIT_F_J2, TS_ORBIT_F_J3, TS_ORBIT_F_J4,
+                             TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4};
+    const double pts[3][3] = {
+        {6800.0, 1200.0, 2500.0}, {-3000.0, 4000.0, -5500.0}, {100.0, -200.0, 7100.0}};
+    const double v[3] = {0};
+    for (size_t k = 0; k < 4; k++) {
+        ts_orbit_forces_t f, f0;
+        ts_orbit_forces_default(&f, sets[k]);
+        ts_orbit_forces_default(&f0, 0);
+        for (int p = 0; p < 3; p++) {
+            double a[3], a0[3];
+            ts_orbit_accel(&f, NULL, 0.0, pts[p], v, a);
+            ts_orbit_accel(&f0, NULL, 0.0, pts[p], v, a0);
+            for (int i = 0; i < 3; i++) {
+                double rp[3], rm[3];
+                memcpy(rp, pts[p], sizeof rp);
+                memcpy(rm, pts[p], sizeof rm);
+                const double dx = 1e-2;
+                rp[i] += dx;
+                rm[i] -= dx;
+                /* perturbation only (the central term dominates the FD rounding) */
+                const double g = (ts_orbit_potential(&f, rp) - ts_orbit_potential(&f0, rp) -
+                                  ts_orbit_potential(&f, rm) + ts_orbit_potential(&f0, rm)) /
+                                 (2 * dx);
+                TS_ASSERT_NEAR(a[i] - a0[i], g, 1e-11 + 1e-6 * fabs(g));
+            }
+        }
+    }
+}
+
+static ts_status_t fixed_bodies(void *ctx, ts_time_us_t t_us, double rs[3], double rm[3])
+{
+    (void)ctx;
+    (void)t_us;
+    const double s[3] = {1.496e8, 0.0, 0.0}, m[3] = {0.0, 384400.0, 0.0};
+    memcpy(rs, s, sizeof s);
+    memcpy(rm, m, sizeof m);
+    return TS_OK;
+}
+
+/* Third body: zero at the geocentre; on the Sun line the tide is 2 mu r / d^3 (1 + O(r/d)). */
+static void test_third_body_tide(void)
+{
+    ts_orbit_forces_t f;
+    ts_orbit_forces_default(&f, TS_ORBIT_F_SUN);
+    ts_orbit_bodies_t b;
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
+    const double r[3] = {7000.0, 0, 0}, v[3] = {0};
+    double a[3], a0[3];
+    ts_orbit_accel(&f, &b, 100.0, r, v, a);
+    f.flags = 0;
+    ts_orbit_accel(&f, &b, 100.0, r, v, a0);
+    const double d = 1.496e8, tide = 2 * f.mu_sun_km3s2 * 7000.0 / (d * d * d);
+    TS_ASSERT_NEAR(a[0] - a0[0], tide, tide * 1e-4);
+    TS_ASSERT_NEAR(a[1] - a0[1], 0.0, 1e-20);
+    /* Moon across (perpendicular): the tide compresses, -mu r / d^3 */
+    f.flags = TS_ORBIT_F_MOON;
+    ts_orbit_accel(&f, &b, 100.0, r, v, a);
+    const double dm = 384400.0, tm = f.mu_moon_km3s2 * 7000.0 / (dm * dm * dm);
+    TS_ASSERT_NEAR(a[0] - a0[0], -tm, tm * 2e-2);
+}
+
+/* Drag: opposite the air-relative velocity, |a| = 1/2 CdA/m rho v^2 (hand value). */
+static void test_drag(void)
+{
+    ts_orbit_forces_t f;
+    ts_orbit_forces_default(&f, TS_ORBIT_F_DRAG);
+    const double rn = f.re_km + f.drag_h0_km, r[3] = {rn, 0, 0}, v[3] = {0, 7.6, 0};
+    double a[3], a0[3];
+    ts_orbit_accel(&f, NULL, 0.0, r, v, a);
+    f.flags = 0;
+    ts_orbit_accel(&f, NULL, 0.0, r, v, a0);
+    const double vrel = 7.6 - f.w_earth_radps * rn;
+    const double expect = -0.5 * f.drag_cda_m_m2kg * f.drag_rho0_kgm3 * vrel * vrel * 1e3;
+    TS_ASSERT_NEAR(a[1] - a0[1], expect, fabs(expect) * 1e-12);
+    TS_ASSERT_NEAR(a[0] - a0[0], 0.0, 1e-25);
+}
+
+/* Circular two-body orbit in the xy plane: the exact solution is a uniform rotation. */
+static double circular_error(ts_orbit_method_t m, uint32_t n_per_rev, bool reg)
+{
+    ts_orbit_config_t c;
+    cfg_twobody(&c, m);
+    c.regularized = reg;
+    const double rn = 7000.0, vn = sqrt(c.forces.mu_km3s2 / rn);
+    const double period = TS_TWO_PI * rn / vn, dur = 0.3 * period;
+    ts_orbit_uplink_t u = {0, {rn, 0, 0}, {0, vn, 0}};
+    double r[3], v[3];
+    (void)ts_orbit_propagate(&g_s, &c, &u, dur, (uint32_t)(0.3 * n_per_rev), r, v, NULL, NULL);
+    const double th = TS_TWO_PI * 0.3, ref[3] = {rn * cos(th), rn * sin(th), 0};
+    return dist3(r, ref);
+}
+
+static double observed_order(ts_orbit_method_t m, bool reg)
+{
+    return log2(circular_error(m, 100, reg) / circular_error(m, 200, reg));
+}
+
+/* Halving the step divides the error by 2^p: p = 4 for RK4 (also with the Sundman clock, whose
+ * equations differ from the physical-time ones even on a circle), p = 5 for DP5(4). */
+static void test_convergence_order(void)
+{
+    const double p_rk4 = observed_order(TS_ORBIT_RK4, false);
+    const double p_dp5 = observed_order(TS_ORBIT_DP54, false);
+    const double p_reg = observed_order(TS_ORBIT_RK4, true);
+    CU_ASSERT(p_rk4 > 3.8 && p_rk4 < 4.2);
+    CU_ASSERT(p_dp5 > 4.7 && p_dp5 < 5.5);
+    CU_ASSERT(p_reg > 3.8 && p_reg < 4.2);
+    CU_ASSERT(circular_error(TS_ORBIT_DP54, 100, false) <
+              circular_error(TS_ORBIT_RK4, 100, false) / 10.0);
+}
+
+/* DP5(4) monitor: the embedded estimate tracks the true one-step error of the 4th-order
+ * solution; a limit below it raises TS_ERR_LIMIT with the result still produced. */
+static void test_dp54_monitor(void)
+{
+    ts_orbit_config_t c;
+    cfg_twobody(&c, TS_ORBIT_DP54);
+    const double rn = 7000.0, vn = sqrt(c.forces.mu_km3s2 / rn), w = vn / rn;
+    ts_orbit_uplink_t u = {0, {rn, 0, 0}, {0, vn, 0}};
+    double r[3], v[3], err_max = 0.0;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, 120.0, 1, r, v, NULL, &err_max), TS_OK);
+    const double ref[3] = {rn * cos(w * 120), rn * sin(w * 120), 0};
+    const double e5 = dist3(r, ref);
+    /* the 5th-order error is much smaller than the estimate, which is the 4th-order error */
+    CU_ASSERT(err_max > 3.0 * e5);
+    CU_ASSERT(err_max > 1e-7 && err_max < 1e-3);
+    c.err_limit_km = err_max / 2;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, 120.0, 1, r, v, NULL, NULL), TS_ERR_LIMIT);
+    TS_ASSERT_NEAR(dist3(r, ref), e5, 1e-12);
+    CU_ASSERT_EQUAL(g_s.monitor_trips, 1);
+}
+
+/* Hermite quintic: exact on a quintic trajectory. */
+static void test_hermite_exact_quintic(void)
+{
+    const double c5[6] = {1.0, -2.0, 0.5, 0.25, -0.125, 0.0625}; /* x(t) = sum c_k t^k */
+    ts_orbit_node_t n[2];
+    const double ts[2] = {1.0, 3.0};
+    for (int k = 0; k < 2; k++) {
+        const double t = ts[k];
+        double x = 0, dx = 0, ddx = 0;
+        for (int j = 0; j < 6; j++) {
+            x += c5[j] * pow(t, j);
+            dx += j ? j * c5[j] * pow(t, j - 1) : 0;
+            ddx += j > 1 ? j * (j - 1) * c5[j] * pow(t, j - 2) : 0;
+        }
+        n[k].t_s = t;
+        for (int i = 0; i < 3; i++) {
+            n[k].r_km[i] = x * (i + 1);
+            n[k].v_kmps[i] = dx * (i + 1);
+            n[k].a_kms2[i] = ddx * (i + 1);
+        }
+    }
+    const double t = 2.3;
+    double x = 0, dx = 0, r[3], v[3];
+    for (int j = 0; j < 6; j++) {
+        x += c5[j] * pow(t, j);
+        dx += j ? j * c5[j] * pow(t, j - 1) : 0;
+    }
+    CU_ASSERT_EQUAL(ts_orbit_hermite(&n[0], &n[1], t, r, v), TS_OK);
+    for (int i = 0; i < 3; i++) {
+        TS_ASSERT_NEAR(r[i], x * (i + 1), 1e-12);
+        TS_ASSERT_NEAR(v[i], dx * (i + 1), 1e-12);
+    }
+    CU_ASSERT_EQUAL(ts_orbit_hermite(&n[0], &n[0], t, r, v), TS_ERR_ARG);
+}
+
+/* Uplink validation and telecommand decoding. */
+static void put_uplink(uint8_t *d, ts_time_us_t t, const double r[3], const double v[3])
+{
+    size_t o = ts_put_i64(d, t);
+    for (int i = 0; i < 3; i++)
+        o += ts_put_f64(d + o, r[i]);
+    for (int i = 0; i < 3; i++)
+        o += ts_put_f64(d + o, v[i]);
+    CU_ASSERT_EQUAL(o, TS_ORBIT_UPLINK_LEN);
+}
+
+static void test_uplink_validation(void)
+{
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    const double r[3] = {7000, 0, 0}, v[3] = {0, 7.5, 0};
+    const double r_low[3] = {6300, 0, 0}, v_hyp[3] = {0, 10.8, 0}; /* v_esc(7000) = 10.67 */
+    const double r_nan[3] = {7000, NAN, 0};
+    uint8_t d[TS_ORBIT_UPLINK_LEN];
+    ts_orbit_uplink_t u;
+    put_uplink(d, 123456789, r, v);
+    CU_ASSERT_EQUAL(ts_orbit_tc_decode(&c, d, sizeof d, &u), TS_OK);
+    CU_ASSERT_EQUAL(u.t_us, 123456789);
+    TS_ASSERT_NEAR(u.v_eci_kmps[1], 7.5, 0);
+    CU_ASSERT_EQUAL(ts_orbit_tc_decode(&c, d, sizeof d - 1, &u), TS_ERR_ARG);
+    put_uplink(d, 5, r_low, v);
+    CU_ASSERT_EQUAL(ts_orbit_tc_decode(&c, d, sizeof d, &u), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(u.t_us, 123456789); /* untouched */
+    put_uplink(d, 5, r, v_hyp);
+    CU_ASSERT_EQUAL(ts_orbit_tc_decode(&c, d, sizeof d, &u), TS_ERR_RANGE);
+    put_uplink(d, 5, r_nan, v);
+    CU_ASSERT_EQUAL(ts_orbit_tc_decode(&c, d, sizeof d, &u), TS_ERR_INVALID_INPUT);
+
+    /* a refused uplink through the step keeps the previous state and reports the refusal */
+    ts_orbit_input_t in = {true, {0, {7000, 0, 0}, {0, 7.5, 0}}};
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    CU_ASSERT(out.valid);
+    in.uplink.r_eci_km[0] = 6000.0;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 20000000, &in, &out), TS_ERR_RANGE);
+    CU_ASSERT(out.valid);
+    CU_ASSERT(out.r_eci_km[0] > 6990.0 && out.r_eci_km[1] > 140.0); /* propagated old state */
+    CU_ASSERT_EQUAL(g_s.uplinks, 1);
+    CU_ASSERT_EQUAL(g_s.uplinks_refused, 1);
+    for (int i = 0; i < 3; i++)
+        CU_ASSERT(isfinite(out.r_eci_km[i]) && isfinite(out.v_eci_kmps[i]));
+}
+
+static void test_step_time_rules(void)
+{
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, NULL, &out), TS_ERR_STATE);
+    CU_ASSERT(!out.valid);
+    ts_orbit_input_t in = {true, {1000000, {7000, 0, 0}, {0, 7.5, 0}}};
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 1000000, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 999999, NULL, &out), TS_ERR_TIME);
+    CU_ASSERT(!out.valid);
+    ts_orbit_config_t bad = c;
+    bad.step_s = 0.0;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &bad), TS_ERR_RANGE);
+    bad = c;
+    bad.ephem = NULL;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &bad), TS_ERR_ARG);
+    bad = c;
+    bad.forces.mu_km3s2 = NAN;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &bad), TS_ERR_RANGE);
+}
+
+/* Frame spreading: 8 steps per call at most; the frame-by-frame run ends where a one-shot run
+ * over the same nodes does, and outputs between nodes follow the Kepler circle closely. */
+static void test_frame_spread(void)
+{
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    c.forces.flags = TS_ORBIT_F_J2;
+    c.max_steps_per_call = 3;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    ts_orbit_input_t in = {true, {0, {7000, 0, 0}, {0, 0, 0}}};
+    in.uplink.v_eci_kmps[1] = sqrt(c.forces.mu_km3s2 / 7000.0);
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    int calls = 0;
+    do {
+        CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 100 * TS_US_PER_S, NULL, &out), TS_OK);
+        CU_ASSERT(out.steps_this_call <= 3);
+        calls++;
+    } while (out.catching_up && calls < 10);
+    CU_ASSERT_EQUAL(calls, 4); /* 10 steps: 3 + 3 + 3 + 1 */
+    CU_ASSERT(out.valid);
+    double r[3], v[3];
+    static ts_orbit_state_t s2;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&s2, &c, &in.uplink, 100.0, 10, r, v, NULL, NULL), TS_OK);
+    TS_ASSERT_NEAR(dist3(r, out.r_eci_km), 0.0, 1e-9);
+    TS_ASSERT_NEAR(dist3(v, out.v_eci_kmps), 0.0, 1e-12);
+    /* 1 Hz outputs between 10 s nodes: < 1 mm and < 3 um/s from a 1 s-step reference */
+    ts_orbit_config_t cf = c;
+    cf.step_s = 1.0;
+    cf.max_steps_per_call = 200;
+    static ts_orbit_state_t s3;
+    CU_ASSERT_EQUAL(ts_orbit_init(&s3, &cf), TS_OK);
+    ts_orbit_output_t o3;
+    CU_ASSERT_EQUAL(ts_orbit_step(&s3, &cf, 0, &in, &o3), TS_OK);
+    for (int k = 101; k <= 137; k++) {
+        CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, k * TS_US_PER_S, NULL, &out), TS_OK);
+        CU_ASSERT_EQUAL(ts_orbit_step(&s3, &cf, k * TS_US_PER_S, NULL, &o3), TS_OK);
+        TS_ASSERT_NEAR(dist3(out.r_eci_km, o3.r_eci_km), 0.0, 1e-6);
+        TS_ASSERT_NEAR(dist3(out.v_eci_kmps, o3.v_eci_kmps), 0.0, 3e-9); /* O(h^5) */
+    }
+}
+
+/* J2-only invariants over 10 LEO revolutions at 10 s RK4: energy with the J2 potential and the
+ * z angular momentum, relative 1e-9. */
+static void test_j2_invariants(void)
+{
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    c.forces.flags = TS_ORBIT_F_J2;
+    ts_orbit_uplink_t u = {0};
+    coe_to_rv(c.forces.mu_km3s2, 7128.137, 0.001, 25 * TS_DEG2RAD, 0.3, 0.5, 0.0, u.r_eci_km,
+              u.v_eci_kmps);
+    const double period = TS_TWO_PI * sqrt(pow(7128.137, 3) / c.forces.mu_km3s2);
+    const uint32_t n = (uint32_t)(10 * period / 10.0);
+    double r[3], v[3];
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, n * 10.0, n, r, v, NULL, NULL), TS_OK);
+    const double e0 = ts_orbit_energy(&c.forces, u.r_eci_km, u.v_eci_kmps);
+    const double e1 = ts_orbit_energy(&c.forces, r, v);
+    const double hz0 = u.r_eci_km[0] * u.v_eci_kmps[1] - u.r_eci_km[1] * u.v_eci_kmps[0];
+    const double hz1 = r[0] * v[1] - r[1] * v[0];
+    TS_ASSERT_NEAR((e1 - e0) / e0, 0.0, 1e-9);
+    TS_ASSERT_NEAR((hz1 - hz0) / hz0, 0.0, 1e-9);
+}
+
+/* Sundman: a full period spans exactly one period of fictitious time, and 2000 DP5(4) steps
+ * close a 500 x 200,000 km Kepler orbit (e = 0.935) on itself to < 100 m. */
+static void test_regularized_tail(void)
+{
+    ts_orbit_config_t c;
+    cfg_twobody(&c, TS_ORBIT_DP54);
+    c.regularized = true;
+    const double rp = TS_ORBIT_RE_KM + 500, ra = TS_ORBIT_RE_KM + 200000, a = (rp + ra) / 2;
+    const double period = TS_TWO_PI * sqrt(a * a * a / c.forces.mu_km3s2);
+    ts_orbit_uplink_t u = {0, {rp, 0, 0}, {0, sqrt(c.forces.mu_km3s2 * (2 / rp - 1 / a)), 0}};
+    double ds = 0;
+    CU_ASSERT_EQUAL(ts_orbit_sundman_span(c.forces.mu_km3s2, u.r_eci_km, u.v_eci_kmps, period, &ds),
+                    TS_OK);
+    TS_ASSERT_NEAR(ds, period, 1e-6 * period);
+    double r[3], v[3];
+    uint32_t steps = 0;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, &steps, NULL), TS_OK);
+    CU_ASSERT(steps <= 2000);
+    CU_ASSERT(dist3(r, u.r_eci_km) < 0.1);
+    CU_ASSERT(dist3(v, u.v_eci_kmps) < 1e-4);
+    /* the same step count in physical time fails by kilometres: the mode matters */
+    c.regularized = false;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, NULL, NULL), TS_OK);
+    CU_ASSERT(dist3(r, u.r_eci_km) > 1.0);
+}
+
+/* The mean provider: Sun at ~1 AU in the ecliptic (declination within +/- 23.44 deg), Moon at
+ * 384,400 km; AA value at J2000.0: apparent longitude 280.46 + 1.915 sin(357.528) ... */
+static void test_mean_bodies(void)
+{
+    double rs[3], rm[3];
+    CU_ASSERT_EQUAL(ts_orbit_bodies_mean(NULL, 0, rs, rm), TS_OK);
+    const double lam =
+        (280.460 + 1.915 * sin(357.528 * TS_DEG2RAD) + 0.020 * sin(2 * 357.528 * TS_DEG2RAD)) *
+        TS_DEG2RAD;
+    const double ra = atan2(rs[1], rs[0]);
+    TS_ASSERT_NEAR(ra, atan2(cos(23.4392911 * TS_DEG2RAD) * sin(lam), cos(lam)), 1e-12);
+    TS_ASSERT_NEAR(ts_v3_norm(rm), 384400.0, 1e-6);
+    TS_ASSERT_NEAR(ts_v3_norm(rs) / 149597870.7, 0.9833, 2e-4); /* early January: perihelion */
+}
+
+int main(void)
+{
+    static const ts_test_case_t cases[] = {
+        {"basilisk_rk4_vector", test_basilisk_rk4_vector},
+        {"j2_hand_values", test_j2_hand_values},
+        {"zonal_gradient", test_zonal_gradient},
+        {"third_body_tide", test_third_body_tide},
+        {"drag", test_drag},
+        {"convergence_order", test_convergence_order},
+        {"dp54_monitor", test_dp54_monitor},
+        {"hermite_exact_quintic", test_hermite_exact_quintic},
+        {"uplink_validation", test_uplink_validation},
+        {"step_time_rules", test_step_time_rules},
+        {"frame_spread", test_frame_spread},
+        {"j2_invariants", test_j2_invariants},
+        {"regularized_tail", test_regularized_tail},
+        {"mean_bodies", test_mean_bodies},
+    };
+    return TS_RUN_SUITE("orbit", cases);
+}
