@@ -1,0 +1,88 @@
+/* ROSAT strapdown attitude with gyro drift estimation and sun/magnetometer attitude updates
+ * (Bollner et al. 1994, seed 002 L3198; digest s2(d)). The paper prints no equations; the ones
+ * below are derived in docs/rosat.md s4.
+ *
+ * Strapdown: q_body_eci(t+dt) = q (x) exp(w dt / 2) with the composed body rate (math.h).
+ *
+ * Attitude error: the true attitude is A_true = (I - [d x]) A_est for a small rotation vector d
+ * (body axes). A direction with reference v_r, predicted p = A_est v_r and measured m obeys
+ *     m - p = p x d                                                                   (A1)
+ * Least squares over the sun (weight 1/ss^2) and the field direction (1/sb^2) plus a small
+ * regulariser e I (directions no sensor observes get d = 0):
+ *     [sum_k (|p_k|^2 I - p_k p_k^T) / s_k^2 + e I] d = sum_k (m_k x p_k) / s_k^2     (A2)
+ * With the two-axis sun sensor on -x the sun fixes the two axes perpendicular to the sun line
+ * (y, z) and the field the third (x) -- the ROSAT split. The correction q <- dq(d) (x) q is applied
+ * (times gain) when the predicted attitude deviates beyond update_limit_rad ("when deviations ...
+ * exceed certain limits").
+ *
+ * Drift: a rate error e over the interval dt since the previous applied correction produces
+ * d = -e dt (propagate (I - [(w+e) dt x]) against (I - [w dt x])). Gyro i (axis g_i, reading
+ * m_i = g_i.w + b_i) gets  b_i <- b_i - k_drift (g_i . d) / dt  for the gyros in use over the
+ * interval; |b_i| is clamped to drift_max_radps.
+ */
+#ifndef TOPSPIN_ROSAT_ATT_H
+#define TOPSPIN_ROSAT_ATT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include "topspin/app.h"
+#include "topspin/status.h"
+#include "topspin/time.h"
+
+typedef struct {
+    double update_limit_rad;             /* apply a correction only when |d| exceeds this */
+    double gain;                         /* fraction of d applied, (0, 1] */
+    double drift_gain;                   /* k_drift, [0, 1] */
+    double drift_max_radps;              /* clamp of every drift estimate */
+    ts_time_us_t drift_min_interval_us;  /* shorter intervals do not update the drift */
+    double sigma_sun_rad, sigma_mag_rad; /* direction accuracies (sun ~0.5 deg, model ~1 deg) */
+} ts_rosat_att_config_t;
+
+typedef struct {
+    double q_body_eci[4];
+    double drift_radps[TS_MAX_GYROS]; /* estimated gyro drift, subtract from readings */
+    ts_time_us_t t_us;
+    ts_time_us_t t_last_update_us;
+    bool started;
+    uint8_t gyros_used_mask; /* gyros in use throughout the interval since the last update */
+    uint32_t updates, rejected;
+    double last_residual_rad; /* |d| of the last evaluation */
+} ts_rosat_att_state_t;
+
+typedef struct {
+    double w_body_radps[3]; /* composed rate over the step */
+    uint8_t gyros_used_mask;
+    uint8_t n_gyro;
+    double gyro_axis_body[TS_MAX_GYROS][3];
+    bool sun_valid;
+    double sun_body[3], sun_eci[3]; /* measured and reference sun direction (any length) */
+    bool mag_valid;
+    double b_body_nT[3], b_eci_nT[3];
+} ts_rosat_att_input_t;
+
+typedef struct {
+    double q_body_eci[4];
+    double d_body_rad[3]; /* estimated attitude error of this step (0 when no measurement) */
+    bool measured;        /* at least one direction measurement was evaluated */
+    bool applied;         /* a correction was applied */
+    bool sun_used, mag_used;
+} ts_rosat_att_output_t;
+
+ts_status_t ts_rosat_att_init(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c,
+                              ts_time_us_t t0_us, const double q0_body_eci[4]);
+void ts_rosat_att_reset(ts_rosat_att_state_t *s);
+/* Propagate from the previous step to t_us with in->w_body_radps, then evaluate the updates.
+ * TS_ERR_TIME when t_us does not advance, TS_ERR_INVALID_INPUT for a non-finite rate (state
+ * kept); invalid or non-finite directions are ignored. */
+ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c,
+                              ts_time_us_t t_us, const ts_rosat_att_input_t *in,
+                              ts_rosat_att_output_t *out);
+/* Eq (A2) alone: small-angle error d from n direction pairs (p predicted, m measured, both
+ * unit, body axes, packed 3 per pair) with weights wt. TS_ERR_SINGULAR when n == 0. */
+ts_status_t ts_rosat_att_error(double d_body[3], const double *p, const double *m, const double *wt,
+                               size_t n);
+/* Overwrite the attitude (ground quaternion update, telecommand). */
+ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const double q[4]);
+
+#endif
