@@ -102,7 +102,7 @@ static void update_drift(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c
         return;
     double dt_s = (double)dt_us * 1e-6;
     for (uint8_t i = 0; i < in->n_gyro && i < TS_MAX_GYROS; i++) {
-        if (!((s->gyros_used_mask >> i) & 1u))
+        if (((unsigned)s->gyros_used_mask & (1u << i)) == 0u)
             continue;
         double b = s->drift_radps[i] - c->drift_gain * ts_v3_dot(in->gyro_axis_body[i], d) / dt_s;
         s->drift_radps[i] = fmax(-c->drift_max_radps, fmin(c->drift_max_radps, b));

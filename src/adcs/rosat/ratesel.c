@@ -73,7 +73,7 @@ static uint8_t usable_gyros(const ts_rosat_ratesel_config_t *c, const ts_rosat_r
 {
     uint8_t n = 0;
     for (uint8_t i = 0; i < in->n_gyro; i++) {
-        use[i] = in->gyro_valid[i] && ((c->gyro_enable_mask >> i) & 1u) &&
+        use[i] = in->gyro_valid[i] && ((unsigned)c->gyro_enable_mask & (1u << i)) != 0u &&
                  isfinite(in->gyro_rate_radps[i]) && ts_v3_is_finite(in->gyro_axis_body[i]);
         n = (uint8_t)(n + (use[i] ? 1u : 0u));
     }
