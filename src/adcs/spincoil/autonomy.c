@@ -1,0 +1,70 @@
+/* SCD2 spin-rate autonomy: electronics enabled below 28 rpm, disabled at 32 rpm, from the
+ * sun-sensor rate (Carrara & Guedes, "Spin Plane Maneuvers"); inhibited while the rate is invalid. */
+#include <math.h>
+#include <string.h>
+#include "topspin/spincoil.h"
+
+ts_status_t sc_auto_config_check(const sc_auto_config_t *c)
+{
+    const double max_radps = 600.0 * 6.28318530717958647692 / 60.0;
+    if (!c)
+        return TS_ERR_ARG;
+    if (!(c->on_below_radps > 0.0) || !(c->off_above_radps > c->on_below_radps) ||
+        !(c->off_above_radps <= max_radps))
+        return TS_ERR_RANGE;
+    return TS_OK;
+}
+
+void sc_auto_reset(sc_auto_state_t *s)
+{
+    memset(s, 0, sizeof *s);
+    s->mode = SC_AUTO_AUTO;
+}
+
+ts_status_t sc_auto_init(sc_auto_state_t *s, const sc_auto_config_t *c)
+{
+    if (!s || sc_auto_config_check(c) != TS_OK)
+        return TS_ERR_ARG;
+    sc_auto_reset(s);
+    return TS_OK;
+}
+
+static void auto_hysteresis(sc_auto_state_t *s, const sc_auto_config_t *c, double w)
+{
+    if (!s->active && w < c->on_below_radps) {
+        s->active = true;
+        s->enables++;
+    } else if (s->active && w >= c->off_above_radps) {
+        s->active = false;
+        s->disables++;
+    }
+}
+
+ts_status_t sc_auto_step(sc_auto_state_t *s, const sc_auto_config_t *c, const sc_auto_input_t *in,
+                         sc_auto_output_t *out)
+{
+    if (!s || !c || !in || !out)
+        return TS_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    out->direction = 1;
+    bool rate_ok = in->rate_valid && isfinite(in->rate_radps) && in->rate_radps >= 0.0;
+    ts_status_t st = (in->rate_valid && !rate_ok) ? TS_ERR_INVALID_INPUT : TS_OK;
+    switch (s->mode) {
+    case SC_AUTO_AUTO:
+        if (rate_ok)
+            auto_hysteresis(s, c, in->rate_radps);
+        out->enable = s->active && rate_ok;
+        out->inhibited = s->active && !rate_ok;
+        break;
+    case SC_AUTO_UP:
+        out->enable = true;
+        break;
+    case SC_AUTO_DOWN:
+        out->enable = true;
+        out->direction = -1;
+        break;
+    default:
+        break; /* SC_AUTO_OFF */
+    }
+    return st;
+}

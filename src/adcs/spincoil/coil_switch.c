@@ -1,0 +1,98 @@
+/* SCD2 spin-plane coil switching electronics in software (Carrara & Guedes eqs 8-12, Table 1;
+ * Table 1 reduced to nu = direction * sign(b) inside the 120/60 mG hysteresis gate, seed002
+ * digest s3(d)). */
+#include <math.h>
+#include <string.h>
+#include "topspin/math.h"
+#include "topspin/spincoil.h"
+
+static bool unit_ok(const double v[3])
+{
+    return ts_v3_is_finite(v) && fabs(ts_v3_norm(v) - 1.0) < 1e-6;
+}
+
+static bool config_ok(const sc_switch_config_t *c)
+{
+    if (!c || !unit_ok(c->spin_axis_body) || !(c->m_s_Am2 > 0.0) || !(c->b_off_nT > 0.0) ||
+        !(c->b_on_nT > c->b_off_nT) || !isfinite(c->b_on_nT))
+        return false;
+    for (int i = 0; i < SC_N_PLANE_COILS; i++) {
+        /* a coil must lie in the spin plane, or it cannot produce spin torque */
+        if (!unit_ok(c->coil_axis_body[i]) ||
+            fabs(ts_v3_dot(c->coil_axis_body[i], c->spin_axis_body)) > 1e-3)
+            return false;
+    }
+    return true;
+}
+
+void sc_switch_reset(sc_switch_state_t *s)
+{
+    uint8_t coil = s->coil;
+    uint32_t n = s->activations;
+    memset(s, 0, sizeof *s);
+    s->coil = coil;
+    s->activations = n;
+}
+
+ts_status_t sc_switch_init(sc_switch_state_t *s, const sc_switch_config_t *c)
+{
+    if (!s || !config_ok(c))
+        return TS_ERR_ARG;
+    memset(s, 0, sizeof *s);
+    s->coil = SC_COIL_MAIN;
+    return TS_OK;
+}
+
+ts_status_t sc_switch_select(sc_switch_state_t *s, uint8_t coil)
+{
+    if (!s)
+        return TS_ERR_ARG;
+    if (coil >= SC_N_PLANE_COILS)
+        return TS_ERR_RANGE;
+    s->coil = coil;
+    sc_switch_reset(s);
+    return TS_OK;
+}
+
+/* Hysteresis gate on the (lead-compensated) control-axis field. */
+static void gate(sc_switch_state_t *s, const sc_switch_config_t *c, double b, int8_t dir)
+{
+    int8_t want = (int8_t)(b >= 0.0 ? dir : -dir); /* Table 1: nu = dir * sign(b) */
+    if (s->on && (fabs(b) < c->b_off_nT || want != s->polarity)) {
+        s->on = false; /* below B_off, or b went through zero between two samples */
+        s->polarity = 0;
+    }
+    if (!s->on && fabs(b) >= c->b_on_nT) {
+        s->on = true;
+        s->polarity = want;
+        s->activations++;
+    }
+}
+
+ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
+                           const sc_switch_input_t *in, sc_switch_output_t *out)
+{
+    if (!s || !config_ok(c) || !in || !out)
+        return TS_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    bool good = in->valid && ts_v3_is_finite(in->b_body_nT);
+    bool dir_ok = in->direction == 1 || in->direction == -1;
+    if (!good || !in->enable || !dir_ok) {
+        sc_switch_reset(s); /* released: the coil must not stay on blind */
+        bool bad = (in->valid && !good) || (in->enable && !dir_ok);
+        out->status = bad ? TS_ERR_INVALID_INPUT : TS_OK;
+        return out->status;
+    }
+    double a[3]; /* control axis s x c: orthogonal to the coil and to the spin axis */
+    ts_v3_cross(a, c->spin_axis_body, c->coil_axis_body[s->coil]);
+    double b = ts_v3_dot(a, in->b_body_nT);
+    double b_eff = (c->lead && s->have_prev) ? b + 0.5 * (b - s->prev_b_nT) : b;
+    s->prev_b_nT = b;
+    s->have_prev = true;
+    gate(s, c, b_eff, in->direction);
+    out->polarity = s->polarity;
+    out->dipole_Am2[s->coil] = (double)s->polarity * c->m_s_Am2;
+    out->b_ctrl_nT = b;
+    out->status = TS_OK;
+    return TS_OK;
+}
