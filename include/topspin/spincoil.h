@@ -6,10 +6,10 @@
  *    in the spin plane is driven by the magnetometer component b = B . (s x c) along the axis
  *    orthogonal to the coil axis and to the spin axis s (the direction of the spin angular
  *    velocity). With m = nu m_s c the spin torque is T . s = nu m_s (c x B) . s =
- *    nu m_s B . (s x c) = nu m_s b, so Table 1 of the paper reduces to nu = +sign(b) (spin up) / -sign(b) (spin down)
- *    while the hysteresis gate is open: on when |b| >= B_on (120 mG), off when |b| < B_off
- *    (60 mG). The gate gives theta_on = asin(B_on/B_x), theta_off = asin(B_off/B_x) of eqs 9a-b.
- *    Sampled at period dt, a decision holds for the whole sample; with lead = true the decision
+ *    nu m_s B . (s x c) = nu m_s b, so Table 1 of the paper reduces to nu = +sign(b) (spin up) /
+ * -sign(b) (spin down) while the hysteresis gate is open: on when |b| >= B_on (120 mG), off when
+ * |b| < B_off (60 mG). The gate gives theta_on = asin(B_on/B_x), theta_off = asin(B_off/B_x) of eqs
+ * 9a-b. Sampled at period dt, a decision holds for the whole sample; with lead = true the decision
  *    uses b extrapolated half a sample ahead, which centres the switching delay on zero (torque
  *    loss second order in w dt instead of first order; docs/spincoil.md s3). A sign flip of b
  *    while on (possible when w dt is large) is treated as the passage through zero that the
@@ -38,12 +38,12 @@
 enum { SC_COIL_MAIN = 0, SC_COIL_BACKUP = 1, SC_N_PLANE_COILS = 2 };
 
 typedef struct {
-    double spin_axis_body[3];                 /* unit direction of the spin angular velocity */
+    double spin_axis_body[3];                   /* unit direction of the spin angular velocity */
     double coil_axis_body[SC_N_PLANE_COILS][3]; /* unit coil axes, in the spin plane */
-    double m_s_Am2;                           /* coil moment (SCD2: 4 A m^2), > 0 */
-    double b_on_nT;                           /* activation threshold (120 mG = 12000 nT) */
-    double b_off_nT;                          /* release threshold (60 mG = 6000 nT), < b_on */
-    bool lead;                                /* half-sample lead compensation */
+    double m_s_Am2;                             /* coil moment (SCD2: 4 A m^2), > 0 */
+    double b_on_nT;                             /* activation threshold (120 mG = 12000 nT) */
+    double b_off_nT;                            /* release threshold (60 mG = 6000 nT), < b_on */
+    bool lead;                                  /* half-sample lead compensation */
 } sc_switch_config_t;
 
 typedef struct {
@@ -79,10 +79,10 @@ ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
 
 /* ---- spin-rate autonomy ---- */
 typedef enum {
-    SC_AUTO_OFF = 0,    /* electronics disabled */
-    SC_AUTO_AUTO = 1,   /* 28/32 rpm autonomy */
-    SC_AUTO_UP = 2,     /* spin up by telecommand (no rate condition) */
-    SC_AUTO_DOWN = 3,   /* spin down by telecommand (no rate condition) */
+    SC_AUTO_OFF = 0,  /* electronics disabled */
+    SC_AUTO_AUTO = 1, /* 28/32 rpm autonomy */
+    SC_AUTO_UP = 2,   /* spin up by telecommand (no rate condition) */
+    SC_AUTO_DOWN = 3, /* spin down by telecommand (no rate condition) */
     SC_AUTO_MODE_COUNT
 } sc_auto_mode_t;
 
@@ -92,8 +92,8 @@ typedef struct {
 } sc_auto_config_t;
 
 typedef struct {
-    uint8_t mode;   /* sc_auto_mode_t */
-    bool active;    /* hysteresis memory of the AUTO mode */
+    uint8_t mode; /* sc_auto_mode_t */
+    bool active;  /* hysteresis memory of the AUTO mode */
     uint32_t enables, disables;
 } sc_auto_state_t;
 
@@ -122,15 +122,15 @@ typedef struct {
 } sc_mnv_config_t;
 
 typedef struct {
-    bool active;       /* a segment is driving the coil */
-    uint16_t id;       /* manoeuvre id of the last segment */
-    int8_t polarity;   /* u of the active segment */
+    bool active;     /* a segment is driving the coil */
+    uint16_t id;     /* manoeuvre id of the last segment */
+    int8_t polarity; /* u of the active segment */
     ts_time_us_t t_end_us;
     uint32_t segments_done, segments_started, aborts;
 } sc_mnv_state_t;
 
 typedef struct {
-    double dipole_Am2;  /* signed moment along the spin axis */
+    double dipole_Am2; /* signed moment along the spin axis */
     int8_t polarity;
     bool active;
 } sc_mnv_output_t;
@@ -148,12 +148,12 @@ ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_
 
 /* ---- telecommands (0x04xx) ---- */
 enum {
-    SC_TC_SET_MODE = 0x0401,       /* u8 sc_auto_mode_t */
-    SC_TC_SELECT_COIL = 0x0402,    /* u8 0 main, 1 backup */
+    SC_TC_SET_MODE = 0x0401,        /* u8 sc_auto_mode_t */
+    SC_TC_SELECT_COIL = 0x0402,     /* u8 0 main, 1 backup */
     SC_TC_SET_RATE_LIMITS = 0x0403, /* f32 on_below_rpm, f32 off_above_rpm */
-    SC_TC_SET_GATE = 0x0404,       /* f32 b_on_mG, f32 b_off_mG */
-    SC_TC_MNV_SEGMENT = 0x0410,    /* u16 id, i8 polarity, u32 duration_s  (time-tagged) */
-    SC_TC_MNV_ABORT = 0x0411       /* no data: remove queued segments, release the coil */
+    SC_TC_SET_GATE = 0x0404,        /* f32 b_on_mG, f32 b_off_mG */
+    SC_TC_MNV_SEGMENT = 0x0410,     /* u16 id, i8 polarity, u32 duration_s  (time-tagged) */
+    SC_TC_MNV_ABORT = 0x0411        /* no data: remove queued segments, release the coil */
 };
 #define SC_TC_MNV_SEGMENT_LEN 7
 

@@ -49,10 +49,10 @@ typedef struct {
 typedef struct {
     ts_time_us_t intervals_us[SC_PULSE_WINDOW]; /* ring of accepted intervals */
     uint8_t head, n;
-    int64_t sum_us;       /* sum of the n intervals held */
-    ts_time_us_t ref_us;  /* last accepted event (segment reference) */
-    bool have_ref;        /* a reference exists */
-    bool ever_accepted;   /* at least one interval since the last (re-)initialisation */
+    int64_t sum_us;      /* sum of the n intervals held */
+    ts_time_us_t ref_us; /* last accepted event (segment reference) */
+    bool have_ref;       /* a reference exists */
+    bool ever_accepted;  /* at least one interval since the last (re-)initialisation */
     ts_time_us_t last_accept_us;
     double rate_radps; /* last reported rate (held while not valid) */
     uint8_t consecutive_rejects;
@@ -60,23 +60,23 @@ typedef struct {
 } sc_pulse_state_t;
 
 typedef struct {
-    bool event;            /* an event happened */
+    bool event;              /* an event happened */
     ts_time_us_t t_event_us; /* its time */
 } sc_pulse_input_t;
 
 typedef enum {
     SC_EVENT_NONE = 0,
-    SC_EVENT_FIRST,     /* first event: segment reference only */
-    SC_EVENT_ACCEPTED,  /* inside the gate: interval added */
-    SC_EVENT_EARLY,     /* before dt_min: rejected as spurious */
-    SC_EVENT_LATE,      /* after dt_max: new segment */
-    SC_EVENT_REINIT     /* too many rejects: window cleared, this event is the new reference */
+    SC_EVENT_FIRST,    /* first event: segment reference only */
+    SC_EVENT_ACCEPTED, /* inside the gate: interval added */
+    SC_EVENT_EARLY,    /* before dt_min: rejected as spurious */
+    SC_EVENT_LATE,     /* after dt_max: new segment */
+    SC_EVENT_REINIT    /* too many rejects: window cleared, this event is the new reference */
 } sc_event_class_t;
 
 typedef struct {
-    bool valid;           /* a rate is reported */
-    double rate_radps;    /* K * 2 pi * n / sum (held at the last value when not valid) */
-    uint8_t n_intervals;  /* intervals in the window */
+    bool valid;          /* a rate is reported */
+    double rate_radps;   /* K * 2 pi * n / sum (held at the last value when not valid) */
+    uint8_t n_intervals; /* intervals in the window */
     sc_event_class_t last_event;
     ts_status_t status;
 } sc_pulse_output_t;
@@ -99,9 +99,9 @@ typedef struct {
 } sc_toggle_state_t;
 
 typedef struct {
-    bool valid;         /* a DSS sample with a bit reading exists */
-    uint8_t bit;        /* the extra bit (0/1) */
-    ts_time_us_t t_us;  /* time of the sample (or of the crossing that carried it) */
+    bool valid;        /* a DSS sample with a bit reading exists */
+    uint8_t bit;       /* the extra bit (0/1) */
+    ts_time_us_t t_us; /* time of the sample (or of the crossing that carried it) */
 } sc_toggle_input_t;
 
 ts_status_t sc_toggle_init(sc_toggle_state_t *s, const sc_pulse_config_t *c);
@@ -111,16 +111,16 @@ ts_status_t sc_toggle_step(sc_toggle_state_t *s, const sc_pulse_config_t *c, ts_
 
 /* ---- magnetometer gyro with aliasing detection ---- */
 typedef struct {
-    sc_pulse_config_t pulse;     /* gates on APPARENT intervals; revs_per_event = 1 */
-    ts_time_us_t sample_us;      /* nominal magnetometer sample period (> 0) */
-    ts_time_us_t max_gap_us;     /* two samples further apart are not interpolated (> 0) */
-    double b_min_nT;             /* smallest spin-plane field for a usable crossing (>= 0) */
-    double alias_margin_rad;     /* refuse when the spin phase per sample is within this of
-                                    0 or pi (mod 2 pi), (0, pi/2) */
-    double ref_tol;              /* unfolded rate must be within this fraction of the reference */
-    bool require_ref;            /* true: no rate without a reference; false: assume the spin is
-                                    below the Nyquist rate pi / sample when no reference */
-    uint8_t axis_x, axis_y;      /* the two spin-plane magnetometer axes (0..2, distinct) */
+    sc_pulse_config_t pulse; /* gates on APPARENT intervals; revs_per_event = 1 */
+    ts_time_us_t sample_us;  /* nominal magnetometer sample period (> 0) */
+    ts_time_us_t max_gap_us; /* two samples further apart are not interpolated (> 0) */
+    double b_min_nT;         /* smallest spin-plane field for a usable crossing (>= 0) */
+    double alias_margin_rad; /* refuse when the spin phase per sample is within this of
+                                0 or pi (mod 2 pi), (0, pi/2) */
+    double ref_tol;          /* unfolded rate must be within this fraction of the reference */
+    bool require_ref;        /* true: no rate without a reference; false: assume the spin is
+                                below the Nyquist rate pi / sample when no reference */
+    uint8_t axis_x, axis_y;  /* the two spin-plane magnetometer axes (0..2, distinct) */
 } sc_maggyro_config_t;
 
 typedef struct {
@@ -135,24 +135,23 @@ typedef struct {
     bool valid;
     ts_time_us_t t_us;
     double b_body_nT[3];
-    bool ref_valid;       /* a coarse reference rate (DSS) is available */
+    bool ref_valid; /* a coarse reference rate (DSS) is available */
     double ref_rate_radps;
 } sc_maggyro_input_t;
 
 typedef struct {
-    bool valid;              /* a rate is reported */
-    bool aliasing;           /* spin near a multiple of half the sampling rate: no rate reported */
-    bool apparent_valid;     /* apparent (folded) rate available */
-    double apparent_radps;   /* folded rate seen through the sampling, [0, pi/sample] */
-    double rate_radps;       /* unfolded spin rate (held when not valid) */
+    bool valid;            /* a rate is reported */
+    bool aliasing;         /* spin near a multiple of half the sampling rate: no rate reported */
+    bool apparent_valid;   /* apparent (folded) rate available */
+    double apparent_radps; /* folded rate seen through the sampling, [0, pi/sample] */
+    double rate_radps;     /* unfolded spin rate (held when not valid) */
     ts_status_t status;
 } sc_maggyro_output_t;
 
 ts_status_t sc_maggyro_init(sc_maggyro_state_t *s, const sc_maggyro_config_t *c);
 void sc_maggyro_reset(sc_maggyro_state_t *s);
-ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
-                            ts_time_us_t t_us, const sc_maggyro_input_t *in,
-                            sc_maggyro_output_t *out);
+ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
+                            const sc_maggyro_input_t *in, sc_maggyro_output_t *out);
 /* Aliasing test used by the gyro: spin phase per sample, wrapped to [0, pi], within margin of 0
  * or pi. Exposed for tests and the ground tools. */
 bool sc_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad);

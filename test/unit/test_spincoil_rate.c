@@ -6,7 +6,7 @@
 #include "ts_test.h"
 
 static const double RPM = TS_TWO_PI / 60.0;
-#define S(x) ((ts_time_us_t)((x) * 1e6))
+#define S(x) ((ts_time_us_t)((x)*1e6))
 
 static sc_pulse_config_t meridian_cfg(void)
 {
@@ -109,8 +109,7 @@ static void test_reinit_after_rate_step(void)
 }
 
 /* The SCD1 extra bit at 2 Hz telemetry sampling: bit level = floor(revolutions / 16) mod 2. */
-static double run_toggle(double rpm, double pass_s, double glitch_every_s, bool gated,
-                         int *n_valid)
+static double run_toggle(double rpm, double pass_s, double glitch_every_s, bool gated, int *n_valid)
 {
     /* gated: the paper's robust version (eq 2); ungated: gates wide open (plain eq 1) */
     sc_pulse_config_t c = {16.0, S(5.0), S(200.0), gated ? 0.15 : 0.0, 16, 2, 4, S(400)};
@@ -175,8 +174,7 @@ static sc_maggyro_config_t gyro_cfg(double rate_hz)
     ts_time_us_t dt = (ts_time_us_t)llround(1e6 / rate_hz);
     /* apparent rates above 1 rpm: intervals up to 60 s */
     sc_maggyro_config_t c = {
-        {1.0, S(0.05), S(60.0), 0.25, 32, 8, 3, S(120)}, dt, 3 * dt, 3000.0, 0.35, 0.05, true,
-        0, 1,
+        {1.0, S(0.05), S(60.0), 0.25, 32, 8, 3, S(120)}, dt, 3 * dt, 3000.0, 0.35, 0.05, true, 0, 1,
     };
     return c;
 }

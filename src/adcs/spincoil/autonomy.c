@@ -1,5 +1,6 @@
 /* SCD2 spin-rate autonomy: electronics enabled below 28 rpm, disabled at 32 rpm, from the
- * sun-sensor rate (Carrara & Guedes, "Spin Plane Maneuvers"); inhibited while the rate is invalid. */
+ * sun-sensor rate (Carrara & Guedes, "Spin Plane Maneuvers"); inhibited while the rate is invalid.
+ */
 #include <math.h>
 #include <string.h>
 #include "topspin/spincoil.h"

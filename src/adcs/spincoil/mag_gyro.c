@@ -98,15 +98,16 @@ static void feed(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us
     const double *b0 = s->prev_b_nT, *b1 = in->b_body_nT;
     double amp0 = hypot(b0[c->axis_x], b0[c->axis_y]);
     double amp1 = hypot(b1[c->axis_x], b1[c->axis_y]);
-    bool usable = s->have_prev && in->t_us - s->prev_us <= c->max_gap_us &&
-                  amp0 >= c->b_min_nT && amp1 >= c->b_min_nT;
+    bool usable = s->have_prev && in->t_us - s->prev_us <= c->max_gap_us && amp0 >= c->b_min_nT &&
+                  amp1 >= c->b_min_nT;
     if (usable) {
         double x0 = b0[c->axis_x], y0 = b0[c->axis_y], x1 = b1[c->axis_x], y1 = b1[c->axis_y];
         double phi0 = atan2(y0, x0), dphi = ts_wrap_pi(atan2(y1, x1) - phi0);
         double fx = -1.0, fy = -1.0;
         if (fabs(dphi) < TS_PI - c->alias_margin_rad) {
             /* x = 0 at angle +/- pi/2, y = 0 at 0 or pi: the one passed in this interval */
-            fx = fmax(angle_fraction(phi0, dphi, TS_PI / 2), angle_fraction(phi0, dphi, -TS_PI / 2));
+            fx =
+                fmax(angle_fraction(phi0, dphi, TS_PI / 2), angle_fraction(phi0, dphi, -TS_PI / 2));
             fy = fmax(angle_fraction(phi0, dphi, 0.0), angle_fraction(phi0, dphi, TS_PI));
         }
         ex = rising(s->prev_us, x0, in->t_us, x1, fx);
@@ -152,16 +153,15 @@ static void unfold(const sc_maggyro_config_t *c, const sc_maggyro_input_t *in,
         out->rate_radps = w_app;
 }
 
-ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
-                            ts_time_us_t t_us, const sc_maggyro_input_t *in,
-                            sc_maggyro_output_t *out)
+ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
+                            const sc_maggyro_input_t *in, sc_maggyro_output_t *out)
 {
     if (!s || !config_ok(c) || !in || !out)
         return TS_ERR_ARG;
     ts_status_t st = TS_OK;
     sc_pulse_output_t ox, oy;
-    bool good = in->valid && ts_v3_is_finite(in->b_body_nT) &&
-                (!s->have_prev || in->t_us > s->prev_us);
+    bool good =
+        in->valid && ts_v3_is_finite(in->b_body_nT) && (!s->have_prev || in->t_us > s->prev_us);
     if (good) {
         feed(s, c, t_us, in, &ox, &oy);
         memcpy(s->prev_b_nT, in->b_body_nT, sizeof s->prev_b_nT);

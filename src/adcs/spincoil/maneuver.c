@@ -53,7 +53,9 @@ ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_
         s->segments_done++;
     }
     out->active = s->active;
-    out->polarity = s->active ? s->polarity : 0;
+    out->polarity = 0;
+    if (s->active)
+        out->polarity = s->polarity;
     out->dipole_Am2 = (double)out->polarity * c->m_c_Am2;
     return TS_OK;
 }

@@ -7,8 +7,8 @@ static bool config_ok(const sc_pulse_config_t *c)
 {
     return c && c->revs_per_event > 0.0 && c->dt_min_us > 0 && c->dt_max_us > c->dt_min_us &&
            c->adapt_tol >= 0.0 && c->adapt_tol <= 0.5 && c->window >= 1 &&
-           c->window <= SC_PULSE_WINDOW && c->min_intervals >= 1 &&
-           c->min_intervals <= c->window && c->max_rejects >= 1 && c->timeout_us > 0;
+           c->window <= SC_PULSE_WINDOW && c->min_intervals >= 1 && c->min_intervals <= c->window &&
+           c->max_rejects >= 1 && c->timeout_us > 0;
 }
 
 void sc_pulse_reset(sc_pulse_state_t *s)
@@ -82,8 +82,7 @@ static sc_event_class_t reject(sc_pulse_state_t *s, const sc_pulse_config_t *c,
     return cls;
 }
 
-static sc_event_class_t classify(sc_pulse_state_t *s, const sc_pulse_config_t *c,
-                                 ts_time_us_t t_ev)
+static sc_event_class_t classify(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_ev)
 {
     if (!s->have_ref) {
         s->have_ref = true;
@@ -122,8 +121,8 @@ ts_status_t sc_pulse_step(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_ti
     out->n_intervals = s->n;
     out->valid = fresh && s->n >= c->min_intervals && s->sum_us > 0;
     if (out->valid)
-        s->rate_radps = 6.28318530717958647692 * c->revs_per_event * (double)s->n /
-                        ((double)s->sum_us * 1e-6);
+        s->rate_radps =
+            6.28318530717958647692 * c->revs_per_event * (double)s->n / ((double)s->sum_us * 1e-6);
     out->rate_radps = s->rate_radps;
     out->status = st;
     return st;

@@ -1,0 +1,57 @@
+/* SCD mission application (SCD1/SCD2, Carrara & Guedes; Lopes et al.): spin rate from the
+ * digital sun sensor (meridian crossings and the 16-crossing toggle bit) and from the
+ * magnetometer, the SCD2 spin-plane coil electronics with the 28/32 rpm autonomy, and the
+ * time-tagged spin-axis coil manoeuvre executor.
+ *
+ * Actuator mapping (ts_actuators_t): coil 0 = axial coil (dipole along +z, the spin axis),
+ * coil 1 = spin-plane main coil (body +x), coil 2 = spin-plane backup coil (body +y).
+ * Telemetry: packet TS_TM_SPINCOIL subtype 1 every second (layout in docs/spincoil.md).
+ * Parameters ([fsw] section, all optional):
+ *   spincoil.on_rpm (28), spincoil.off_rpm (32), spincoil.mode (1 = auto; 0 off, 2 up, 3 down),
+ *   spincoil.coil (0 main, 1 backup), spincoil.lead (1), spincoil.m_s_Am2 (4),
+ *   spincoil.b_on_mG (120), spincoil.b_off_mG (60), spincoil.m_c_Am2 (12),
+ *   spincoil.mag_rate_hz (10: magnetometer sample rate, 1..10), spincoil.spin_sign (+1: spin
+ *   about +z, -1: about -z). */
+#ifndef TOPSPIN_APP_SCD_H
+#define TOPSPIN_APP_SCD_H
+
+#include "topspin/app.h"
+#include "topspin/exec.h"
+#include "topspin/spincoil.h"
+#include "topspin/spinrate.h"
+
+enum { SCD_COIL_AXIAL = 0, SCD_COIL_PLANE_MAIN = 1, SCD_COIL_PLANE_BACKUP = 2 };
+
+typedef struct {
+    ts_exec_t exec;
+    ts_sensors_t sensors;
+    ts_actuators_t actuators;
+    sc_pulse_config_t dss_cfg, toggle_cfg;
+    sc_maggyro_config_t gyro_cfg;
+    sc_switch_config_t sw_cfg;
+    sc_auto_config_t auto_cfg;
+    sc_mnv_config_t mnv_cfg;
+    sc_pulse_state_t dss;
+    sc_toggle_state_t toggle;
+    sc_maggyro_state_t gyro;
+    sc_switch_state_t sw;
+    sc_auto_state_t autonomy;
+    sc_mnv_state_t mnv;
+    sc_pulse_output_t dss_out, toggle_out;
+    sc_maggyro_output_t gyro_out;
+    sc_switch_output_t sw_out;
+    sc_auto_output_t auto_out;
+    sc_mnv_output_t mnv_out;
+    uint16_t mag_divisor; /* frames per magnetometer sample */
+    double sun_aspect_rad;
+    bool sun_aspect_valid;
+    uint32_t tm_packets, tm_bad;
+} ts_scd_app_t;
+
+ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
+                            size_t n_params);
+ts_status_t ts_scd_app_step(ts_scd_app_t *app, ts_time_us_t t_us);
+/* The rate the autonomy uses: DSS meridian crossings, else the toggle bit. */
+bool ts_scd_sun_rate(const ts_scd_app_t *app, double *rate_radps);
+
+#endif

@@ -1,0 +1,362 @@
+/* SCD mission application: rate estimators, SCD2 spin-plane coil electronics with autonomy, and
+ * the spin-axis manoeuvre executor, run by the executive at 10 Hz (docs/spincoil.md). */
+#include <math.h>
+#include <string.h>
+#include "topspin/app_scd.h"
+#include "topspin/math.h"
+
+enum { SCD_MODE_SAFE, SCD_MODE_NOMINAL, SCD_MODE_COUNT };
+
+static const double RPM = TS_TWO_PI / 60.0;
+#define SCD_S(x) ((ts_time_us_t)((x)*1e6))
+
+/* ---- default configuration ---- */
+static void defaults(ts_scd_app_t *a)
+{
+    /* meridian crossings: 5..200 rpm, adaptive +/- 20 %, 16 revolutions averaged */
+    const sc_pulse_config_t dss = {1.0, SCD_S(0.3), SCD_S(12.0), 0.2, 16, 4, 3, SCD_S(30)};
+    /* toggle bit: 16 revolutions per toggle, 5..200 rpm */
+    const sc_pulse_config_t tog = {16.0, SCD_S(4.8), SCD_S(192.0), 0.15, 16, 2, 4, SCD_S(400)};
+    a->dss_cfg = dss;
+    a->toggle_cfg = tog;
+    sc_maggyro_config_t g = {
+        {1.0, SCD_S(0.05), SCD_S(60.0), 0.25, 32, 8, 3, SCD_S(120)},
+        SCD_S(0.1),
+        SCD_S(0.35),
+        3000.0,
+        0.35,
+        0.05,
+        true,
+        0,
+        1,
+    };
+    a->gyro_cfg = g;
+    const sc_switch_config_t sw = {
+        {0, 0, 1},
+        {{1, 0, 0}, {0, 1, 0}},
+        4.0,
+        120 * SC_NANOTESLA_PER_MILLIGAUSS,
+        60 * SC_NANOTESLA_PER_MILLIGAUSS,
+        true,
+    };
+    a->sw_cfg = sw;
+    a->auto_cfg.on_below_radps = 28 * RPM;
+    a->auto_cfg.off_above_radps = 32 * RPM;
+    a->mnv_cfg.m_c_Am2 = 12.0;
+    a->mnv_cfg.max_segment_us = INT64_C(86400) * TS_US_PER_S;
+    a->mag_divisor = 1;
+}
+
+/* Apply one [fsw] parameter; TS_ERR_ARG for an unknown key or a bad value. */
+static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t *mode,
+                               uint8_t *coil)
+{
+    double v = p->value;
+    if (!p->key || !isfinite(v))
+        return TS_ERR_ARG;
+    const char *k = p->key;
+    if (strcmp(k, "spincoil.on_rpm") == 0)
+        a->auto_cfg.on_below_radps = v * RPM;
+    else if (strcmp(k, "spincoil.off_rpm") == 0)
+        a->auto_cfg.off_above_radps = v * RPM;
+    else if (strcmp(k, "spincoil.mode") == 0 && v >= 0 && v < SC_AUTO_MODE_COUNT)
+        *mode = (uint8_t)v;
+    else if (strcmp(k, "spincoil.coil") == 0 && (v == 0 || v == 1))
+        *coil = (uint8_t)v;
+    else if (strcmp(k, "spincoil.lead") == 0)
+        a->sw_cfg.lead = v != 0;
+    else if (strcmp(k, "spincoil.m_s_Am2") == 0)
+        a->sw_cfg.m_s_Am2 = v;
+    else if (strcmp(k, "spincoil.b_on_mG") == 0)
+        a->sw_cfg.b_on_nT = v * SC_NANOTESLA_PER_MILLIGAUSS;
+    else if (strcmp(k, "spincoil.b_off_mG") == 0)
+        a->sw_cfg.b_off_nT = v * SC_NANOTESLA_PER_MILLIGAUSS;
+    else if (strcmp(k, "spincoil.m_c_Am2") == 0)
+        a->mnv_cfg.m_c_Am2 = v;
+    else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 && fmod(10.0, v) == 0.0) {
+        a->mag_divisor = (uint16_t)(10.0 / v);
+        a->gyro_cfg.sample_us = (ts_time_us_t)(1e6 / v);
+        a->gyro_cfg.max_gap_us = 3 * a->gyro_cfg.sample_us + SCD_S(0.05);
+    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1))
+        a->sw_cfg.spin_axis_body[2] = v;
+    else
+        return TS_ERR_ARG;
+    return TS_OK;
+}
+
+/* ---- tasks ---- */
+static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
+    const ts_sensors_t *sn = &a->sensors;
+    sc_pulse_input_t cross = {sn->dss.valid && sn->dss.crossing, sn->dss.t_crossing_us};
+    ts_status_t st = sc_pulse_step(&a->dss, &a->dss_cfg, t_us, &cross, &a->dss_out);
+    sc_toggle_input_t tog = {sn->dss.valid && sn->dss.crossing, sn->dss.toggle_bit,
+                             sn->dss.t_crossing_us};
+    ts_status_t st2 = sc_toggle_step(&a->toggle, &a->toggle_cfg, t_us, &tog, &a->toggle_out);
+    if (sn->dss.valid && sn->dss.crossing) {
+        a->sun_aspect_rad = (double)sn->dss.aspect_code * TS_DEG2RAD;
+        a->sun_aspect_valid = true;
+    }
+    if (ex->frame % a->mag_divisor == 0) {
+        double ref = 0.0;
+        bool ref_ok = ts_scd_sun_rate(a, &ref);
+        sc_maggyro_input_t m = {sn->mag.valid, sn->mag.t_us, {0}, ref_ok, ref};
+        memcpy(m.b_body_nT, sn->mag.b_body_nT, sizeof m.b_body_nT);
+        (void)sc_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
+    }
+    return st != TS_OK ? st : st2;
+}
+
+static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
+    (void)ex;
+    sc_auto_input_t ai = {false, 0.0};
+    ai.rate_valid = ts_scd_sun_rate(a, &ai.rate_radps);
+    ts_status_t st = sc_auto_step(&a->autonomy, &a->auto_cfg, &ai, &a->auto_out);
+    sc_switch_input_t si = {a->sensors.mag.valid, {0}, a->auto_out.enable, a->auto_out.direction};
+    memcpy(si.b_body_nT, a->sensors.mag.b_body_nT, sizeof si.b_body_nT);
+    ts_status_t st2 = sc_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
+    (void)sc_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
+    ts_actuators_t *act = &a->actuators;
+    act->coil_dipole_Am2[SCD_COIL_AXIAL] = a->mnv_out.dipole_Am2 * a->sw_cfg.spin_axis_body[2];
+    act->coil_on[SCD_COIL_AXIAL] = a->mnv_out.polarity != 0;
+    for (int i = 0; i < SC_N_PLANE_COILS; i++) {
+        act->coil_dipole_Am2[SCD_COIL_PLANE_MAIN + i] = a->sw_out.dipole_Am2[i];
+        act->coil_on[SCD_COIL_PLANE_MAIN + i] = a->sw_out.dipole_Am2[i] != 0.0;
+    }
+    return st != TS_OK ? st : st2;
+}
+
+static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    const ts_scd_app_t *a = (const ts_scd_app_t *)ctx;
+    uint8_t p[48];
+    size_t n = 0;
+    n += ts_put_f32(&p[n], (float)(a->dss_out.rate_radps / RPM));
+    n += ts_put_f32(&p[n], (float)(a->toggle_out.rate_radps / RPM));
+    n += ts_put_f32(&p[n], (float)(a->gyro_out.rate_radps / RPM));
+    n += ts_put_f32(&p[n], (float)(a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS));
+    n += ts_put_f32(&p[n], (float)(a->sun_aspect_rad * TS_RAD2DEG));
+    p[n++] = (uint8_t)((a->dss_out.valid ? 1u : 0u) | (a->toggle_out.valid ? 2u : 0u) |
+                       (a->gyro_out.valid ? 4u : 0u) | (a->gyro_out.aliasing ? 8u : 0u) |
+                       (a->auto_out.enable ? 16u : 0u) | (a->auto_out.inhibited ? 32u : 0u) |
+                       (a->mnv_out.active ? 64u : 0u));
+    p[n++] = a->autonomy.mode;
+    p[n++] = a->sw.coil;
+    p[n++] = (uint8_t)a->sw_out.polarity;
+    p[n++] = (uint8_t)a->mnv_out.polarity;
+    n += ts_put_u16(&p[n], a->mnv.id);
+    p[n++] = (uint8_t)sc_mnv_pending(&ex->ttq);
+    n += ts_put_u32(&p[n], a->mnv.segments_done);
+    n += ts_put_u32(&p[n], a->sw.activations);
+    return ts_tm_push(&ex->tm, TS_TM_SPINCOIL, 1, t_us, p, n);
+}
+
+/* ---- telecommands 0x04xx ---- */
+static ts_status_t tc_limits(ts_scd_app_t *a, const uint8_t *d, size_t len, bool gate)
+{
+    if (len != 8)
+        return TS_ERR_ARG;
+    double x = (double)ts_get_f32(d), y = (double)ts_get_f32(&d[4]);
+    if (gate) {
+        sc_switch_config_t c = a->sw_cfg;
+        c.b_on_nT = x * SC_NANOTESLA_PER_MILLIGAUSS;
+        c.b_off_nT = y * SC_NANOTESLA_PER_MILLIGAUSS;
+        sc_switch_state_t probe;
+        if (!(x <= 1000.0) || sc_switch_init(&probe, &c) != TS_OK)
+            return TS_ERR_RANGE;
+        a->sw_cfg = c;
+        return TS_OK;
+    }
+    sc_auto_config_t c = {x * RPM, y * RPM};
+    if (sc_auto_config_check(&c) != TS_OK)
+        return TS_ERR_RANGE;
+    a->auto_cfg = c;
+    return TS_OK;
+}
+
+static ts_status_t tc_segment(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t *d, size_t len)
+{
+    uint16_t id;
+    int8_t u;
+    uint32_t dur_s;
+    ts_status_t st = sc_tc_mnv_segment_decode(d, len, &id, &u, &dur_s);
+    if (st != TS_OK)
+        return st;
+    return sc_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, (ts_time_us_t)dur_s * TS_US_PER_S);
+}
+
+static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                          const uint8_t *d, size_t len)
+{
+    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
+    switch (opcode) {
+    case SC_TC_SET_MODE:
+        if (len != 1 || d[0] >= SC_AUTO_MODE_COUNT)
+            return len != 1 ? TS_ERR_ARG : TS_ERR_RANGE;
+        a->autonomy.mode = d[0];
+        a->autonomy.active = false;
+        return TS_OK;
+    case SC_TC_SELECT_COIL:
+        return len == 1 ? sc_switch_select(&a->sw, d[0]) : TS_ERR_ARG;
+    case SC_TC_SET_RATE_LIMITS:
+        return tc_limits(a, d, len, false);
+    case SC_TC_SET_GATE:
+        return tc_limits(a, d, len, true);
+    case SC_TC_MNV_SEGMENT:
+        return tc_segment(a, t_us, d, len);
+    case SC_TC_MNV_ABORT:
+        if (len != 0)
+            return TS_ERR_ARG;
+        (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_SEGMENT, SC_TC_MNV_SEGMENT);
+        sc_mnv_abort(&a->mnv);
+        a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
+        a->actuators.coil_on[SCD_COIL_AXIAL] = false;
+        return TS_OK;
+    default:
+        return TS_ERR_UNKNOWN_OPCODE;
+    }
+}
+
+/* ---- application ---- */
+bool ts_scd_sun_rate(const ts_scd_app_t *app, double *rate_radps)
+{
+    if (app->dss_out.valid) {
+        *rate_radps = app->dss_out.rate_radps;
+        return true;
+    }
+    if (app->toggle_out.valid) {
+        *rate_radps = app->toggle_out.rate_radps;
+        return true;
+    }
+    return false;
+}
+
+static ts_status_t init_modules(ts_scd_app_t *a, uint8_t mode, uint8_t coil)
+{
+    bool ok = sc_pulse_init(&a->dss, &a->dss_cfg) == TS_OK &&
+              sc_toggle_init(&a->toggle, &a->toggle_cfg) == TS_OK &&
+              sc_maggyro_init(&a->gyro, &a->gyro_cfg) == TS_OK &&
+              sc_switch_init(&a->sw, &a->sw_cfg) == TS_OK &&
+              sc_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
+              sc_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
+    if (!ok)
+        return TS_ERR_ARG;
+    a->autonomy.mode = mode;
+    return sc_switch_select(&a->sw, coil);
+}
+
+ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
+                            size_t n_params)
+{
+    if (!app || (n_params > 0 && !params))
+        return TS_ERR_ARG;
+    memset(app, 0, sizeof *app);
+    defaults(app);
+    uint8_t mode = SC_AUTO_AUTO, coil = SC_COIL_MAIN;
+    for (size_t i = 0; i < n_params; i++)
+        if (apply_param(app, &params[i], &mode, &coil) != TS_OK)
+            return TS_ERR_ARG;
+    ts_status_t st = init_modules(app, mode, coil);
+    if (st != TS_OK)
+        return st;
+    st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, SCD_MODE_COUNT, SCD_MODE_NOMINAL);
+    if (st != TS_OK)
+        return st;
+    const ts_task_t tasks[] = {
+        {"scd.rate", 1, 0, rate_task, app},
+        {"scd.control", 1, 0, control_task, app},
+        {"scd.tm", 10, 9, tm_task, app},
+    };
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+            return st;
+    const ts_tc_handler_t h = {0x0400, 0x04FF, scd_tc, app};
+    app->exec.t_us = t0_us;
+    return ts_exec_add_tc_handler(&app->exec, &h);
+}
+
+static void drain(ts_scd_app_t *app)
+{
+    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
+    size_t len;
+    while (ts_tm_pop(&app->exec.tm, pkt, sizeof pkt, &len) == TS_OK) {
+        if (ts_tm_check(pkt, len) != TS_OK)
+            app->tm_bad++;
+        app->tm_packets++;
+    }
+}
+
+ts_status_t ts_scd_app_step(ts_scd_app_t *app, ts_time_us_t t_us)
+{
+    if (!app)
+        return TS_ERR_ARG;
+    ts_status_t st = ts_exec_step(&app->exec, t_us);
+    drain(app);
+    return st;
+}
+
+/* ---- ts_app_ops_t adapter ---- */
+static ts_status_t scd_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t *params,
+                            size_t n_params)
+{
+    return ts_scd_app_init((ts_scd_app_t *)mem, t0_us, params, n_params);
+}
+
+static ts_status_t scd_step(void *mem, ts_time_us_t t_us)
+{
+    return ts_scd_app_step((ts_scd_app_t *)mem, t_us);
+}
+
+static ts_sensors_t *scd_sensors(void *mem)
+{
+    return &((ts_scd_app_t *)mem)->sensors;
+}
+
+static const ts_actuators_t *scd_actuators(const void *mem)
+{
+    return &((const ts_scd_app_t *)mem)->actuators;
+}
+
+static ts_exec_t *scd_exec(void *mem)
+{
+    return &((ts_scd_app_t *)mem)->exec;
+}
+
+static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
+{
+    const ts_scd_app_t *a = (const ts_scd_app_t *)mem;
+    const ts_tm_field_t all[] = {
+        {"scd.rate_dss_rpm", a->dss_out.rate_radps / RPM},
+        {"scd.rate_dss_valid", a->dss_out.valid ? 1.0 : 0.0},
+        {"scd.rate_toggle_rpm", a->toggle_out.rate_radps / RPM},
+        {"scd.rate_toggle_valid", a->toggle_out.valid ? 1.0 : 0.0},
+        {"scd.rate_mag_rpm", a->gyro_out.rate_radps / RPM},
+        {"scd.rate_mag_valid", a->gyro_out.valid ? 1.0 : 0.0},
+        {"scd.aliasing", a->gyro_out.aliasing ? 1.0 : 0.0},
+        {"scd.sun_aspect_deg", a->sun_aspect_rad * TS_RAD2DEG},
+        {"scd.auto_mode", (double)a->autonomy.mode},
+        {"scd.coil_enabled", a->auto_out.enable ? 1.0 : 0.0},
+        {"scd.coil_inhibited", a->auto_out.inhibited ? 1.0 : 0.0},
+        {"scd.coil_select", (double)a->sw.coil},
+        {"scd.plane_polarity", (double)a->sw_out.polarity},
+        {"scd.b_ctrl_mG", a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.axial_polarity", (double)a->mnv_out.polarity},
+        {"scd.mnv_active", a->mnv_out.active ? 1.0 : 0.0},
+        {"scd.mnv_pending", (double)sc_mnv_pending(&a->exec.ttq)},
+        {"scd.mnv_id", (double)a->mnv.id},
+    };
+    size_t n = sizeof all / sizeof all[0];
+    if (n > max)
+        n = max;
+    for (size_t i = 0; i < n; i++)
+        f[i] = all[i];
+    return n;
+}
+
+const ts_app_ops_t ts_app_scd_ops = {
+    "scd",       sizeof(ts_scd_app_t), scd_init, scd_step,
+    scd_sensors, scd_actuators,        scd_exec, scd_tm_fields,
+};
