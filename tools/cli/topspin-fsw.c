@@ -158,6 +158,8 @@ int main(int argc, char **argv)
     ts_host_link_t link;
     if (ts_host_link_open(&link, &a.link, true, "topspin-fsw") != TS_OK)
         return 1;
+    fprintf(stderr, "topspin-fsw: %s ready on %s\n", app->name,
+            a.link.can_iface ? a.link.can_iface : a.link.slcan_path);
     ts_bus_fsw_config_t c = {app,  g_mem,    link.tp,   (uint16_t)a.fields_divisor,
                              NULL, a.params, a.n_params};
     if (ts_bus_fsw_init(&g_fsw, &c) != TS_OK)
