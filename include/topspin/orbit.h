@@ -54,10 +54,15 @@ typedef struct {
     double drag_rho0_kgm3, drag_h0_km, drag_scale_km, drag_cda_m_m2kg, w_earth_radps;
 } ts_orbit_forces_t;
 
-/* Third-body table: positions at t0 and t1 (seconds since the propagator epoch), linear between. */
+/* Third-body table over [t0, t1] (seconds since the propagator epoch): Sun and Moon positions at
+ * t0 and the chord slopes to t1 (linear in between), and the indirect (frame) acceleration
+ * -sum mu_b r_b / |r_b|^3 of the bodies that are on, also linear, so that a force evaluation
+ * costs one square root and one division per body. */
 typedef struct {
     double t0_s, t1_s;
-    double r_sun_km[2][3], r_moon_km[2][3];
+    double r_sun_km[3], dr_sun_kmps[3];
+    double r_moon_km[3], dr_moon_kmps[3];
+    double a_ind_kms2[3], da_ind_kms3[3];
     bool valid;
 } ts_orbit_bodies_t;
 
@@ -77,10 +82,11 @@ double ts_orbit_potential(const ts_orbit_forces_t *f, const double r_eci_km[3]);
 double ts_orbit_energy(const ts_orbit_forces_t *f, const double r_eci_km[3],
                        const double v_eci_kmps[3]);
 
-/* Sun and Moon at the ends of [t0_s, t1_s] from the provider (epoch_us + t seconds).
- * On a provider error the table is left unchanged. */
-ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, void *ctx,
-                                 ts_time_us_t epoch_us, double t0_s, double t1_s);
+/* Fill the table for [t0_s, t1_s] from the provider (at epoch_us + t seconds) with the bodies
+ * that f has on. On a provider error (or non-finite output) the table is left unchanged. */
+ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, const ts_orbit_forces_t *f,
+                                 ts_orbit_ephem_fn fn, void *ctx, ts_time_us_t epoch_us,
+                                 double t0_s, double t1_s);
 /* Interpolated positions at t_s (linear; extrapolates outside [t0, t1]). */
 void ts_orbit_bodies_at(const ts_orbit_bodies_t *b, double t_s, double r_sun_km[3],
                         double r_moon_km[3]);

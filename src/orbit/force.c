@@ -56,18 +56,40 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], double ir
     a[2] += kz * z + cz;
 }
 
-/* Point-mass third body at rb: mu_b ((rb - r)/|rb - r|^3 - rb/|rb|^3) (the indirect term keeps
- * the frame geocentric). Cancellation costs < 1e4 in relative precision for the Sun: harmless. */
-static void accel_third_body(double mu_b, const double rb[3], const double r[3], double a[3])
+/* Third bodies: the direct terms mu_b (rb - r)/|rb - r|^3 at the table's interpolated rb, plus
+ * the indirect (frame) term -sum mu_b rb/|rb|^3 interpolated from the table. The difference
+ * loses < 1e4 in relative precision for the Sun: harmless. Written component by component: this
+ * is the hot path of every step (docs/orbit.md s7, instruction counts). */
+static void accel_bodies(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, double t_s,
+                         const double r[3], double a[3])
 {
-    double d[3];
-    for (int i = 0; i < 3; i++)
-        d[i] = rb[i] - r[i];
-    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const double b2 = rb[0] * rb[0] + rb[1] * rb[1] + rb[2] * rb[2];
-    const double kd = mu_b / (d2 * sqrt(d2)), kb = mu_b / (b2 * sqrt(b2));
-    for (int i = 0; i < 3; i++)
-        a[i] += kd * d[i] - kb * rb[i];
+    const double dt = t_s - b->t0_s;
+    double ax = b->a_ind_kms2[0] + dt * b->da_ind_kms3[0];
+    double ay = b->a_ind_kms2[1] + dt * b->da_ind_kms3[1];
+    double az = b->a_ind_kms2[2] + dt * b->da_ind_kms3[2];
+    if (f->flags & TS_ORBIT_F_SUN) {
+        const double dx = b->r_sun_km[0] + dt * b->dr_sun_kmps[0] - r[0];
+        const double dy = b->r_sun_km[1] + dt * b->dr_sun_kmps[1] - r[1];
+        const double dz = b->r_sun_km[2] + dt * b->dr_sun_kmps[2] - r[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        const double k = f->mu_sun_km3s2 / (d2 * sqrt(d2));
+        ax += k * dx;
+        ay += k * dy;
+        az += k * dz;
+    }
+    if (f->flags & TS_ORBIT_F_MOON) {
+        const double dx = b->r_moon_km[0] + dt * b->dr_moon_kmps[0] - r[0];
+        const double dy = b->r_moon_km[1] + dt * b->dr_moon_kmps[1] - r[1];
+        const double dz = b->r_moon_km[2] + dt * b->dr_moon_kmps[2] - r[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        const double k = f->mu_moon_km3s2 / (d2 * sqrt(d2));
+        ax += k * dx;
+        ay += k * dy;
+        az += k * dz;
+    }
+    a[0] += ax;
+    a[1] += ay;
+    a[2] += az;
 }
 
 /* Exponential atmosphere co-rotating with the Earth; rho*B in 1/m, so x1e3 for km. */
@@ -92,18 +114,13 @@ void ts_orbit_accel(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, doub
     const double rn = sqrt(r2);
     const double ir2 = 1.0 / r2, ir3 = ir2 / rn;
     const double k0 = -f->mu_km3s2 * ir3;
-    for (int i = 0; i < 3; i++)
-        a_eci_kms2[i] = k0 * r[i];
+    a_eci_kms2[0] = k0 * r[0];
+    a_eci_kms2[1] = k0 * r[1];
+    a_eci_kms2[2] = k0 * r[2];
     if (f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4))
         accel_zonal(f, r, ir2, ir3, a_eci_kms2);
-    if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON))) {
-        double rs[3], rm[3];
-        ts_orbit_bodies_at(b, t_s, rs, rm);
-        if (f->flags & TS_ORBIT_F_SUN)
-            accel_third_body(f->mu_sun_km3s2, rs, r, a_eci_kms2);
-        if (f->flags & TS_ORBIT_F_MOON)
-            accel_third_body(f->mu_moon_km3s2, rm, r, a_eci_kms2);
-    }
+    if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON)))
+        accel_bodies(f, b, t_s, r, a_eci_kms2);
     if (f->flags & TS_ORBIT_F_DRAG)
         accel_drag(f, r, rn, v_eci_kmps, a_eci_kms2);
 }

@@ -40,13 +40,32 @@ void ts_orbit_rhs(const ts_orbit_rhs_t *rhs, const double y[TS_ORBIT_NY], double
 {
     ts_orbit_accel(rhs->forces, rhs->bodies, y[6], &y[0], &y[3], &dy[3]);
     double g = 1.0; /* dt/ds */
-    if (rhs->regularized)
+    if (rhs->regularized) {
         g = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) / rhs->sundman_len_km;
-    for (int i = 0; i < 3; i++) {
-        dy[i] = g * y[3 + i];
-        dy[3 + i] *= g;
+        dy[3] *= g;
+        dy[4] *= g;
+        dy[5] *= g;
     }
+    dy[0] = g * y[3];
+    dy[1] = g * y[4];
+    dy[2] = g * y[5];
     dy[6] = g;
+}
+
+/* out = y + sum_j (h c_j) k_j over the non-zero c_j (j outer: a zero costs one test). */
+static void combine(double out[TS_ORBIT_NY], const double y[TS_ORBIT_NY], const double *c, int n_c,
+                    double h, const ts_orbit_work_t *w)
+{
+    for (int n = 0; n < TS_ORBIT_NY; n++)
+        out[n] = y[n];
+    for (int j = 0; j < n_c; j++) {
+        if (c[j] == 0.0)
+            continue;
+        const double hc = h * c[j];
+#pragma GCC unroll 7
+        for (int n = 0; n < TS_ORBIT_NY; n++)
+            out[n] += hc * w->k[j][n];
+    }
 }
 
 /* k[i] = f(y + h sum_j a[i][j] k[j]) for the stages, then y += h sum b k, f0 = f(y). */
@@ -58,20 +77,10 @@ static double rk_step(const rk_tableau_t *tb, const ts_orbit_rhs_t *rhs, double 
     for (int n = 0; n < TS_ORBIT_NY; n++)
         w->k[0][n] = w->f0[n];
     for (int i = 1; i < tb->stages; i++) {
-        for (int n = 0; n < TS_ORBIT_NY; n++) {
-            double acc = 0.0;
-            for (int j = 0; j < i; j++)
-                acc += tb->a[i][j] * w->k[j][n];
-            w->ytmp[n] = y[n] + h * acc;
-        }
+        combine(w->ytmp, y, tb->a[i], i, h, w);
         ts_orbit_rhs(rhs, w->ytmp, w->k[i]);
     }
-    for (int n = 0; n < TS_ORBIT_NY; n++) {
-        double acc = 0.0;
-        for (int j = 0; j < tb->stages; j++)
-            acc += tb->b[j] * w->k[j][n];
-        y[n] += h * acc;
-    }
+    combine(y, y, tb->b, tb->stages, h, w);
     ts_orbit_rhs(rhs, y, w->f0);
     w->f0_valid = true;
     if (!tb->has_error)

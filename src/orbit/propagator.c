@@ -133,8 +133,8 @@ static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c
     if (b->valid && t >= b->t0_s && t + dt_est <= b->t1_s)
         return TS_OK;
     const double span = fmax(c->body_update_s, 1.5 * dt_est);
-    const ts_status_t st =
-        ts_orbit_bodies_fill(&s->bodies, c->ephem, c->ephem_ctx, s->epoch_us, t, t + span);
+    const ts_status_t st = ts_orbit_bodies_fill(&s->bodies, &c->forces, c->ephem, c->ephem_ctx,
+                                                s->epoch_us, t, t + span);
     if (st == TS_OK)
         s->work.f0_valid = false;
     return st;

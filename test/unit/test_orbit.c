@@ -126,7 +126,7 @@ static void test_third_body_tide(void)
     ts_orbit_forces_t f;
     ts_orbit_forces_default(&f, TS_ORBIT_F_SUN);
     ts_orbit_bodies_t b;
-    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, &f, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
     const double r[3] = {7000.0, 0, 0}, v[3] = {0};
     double a[3], a0[3];
     ts_orbit_accel(&f, &b, 100.0, r, v, a);
@@ -137,6 +137,7 @@ static void test_third_body_tide(void)
     TS_ASSERT_NEAR(a[1] - a0[1], 0.0, 1e-20);
     /* Moon across (perpendicular): the tide compresses, -mu r / d^3 */
     f.flags = TS_ORBIT_F_MOON;
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, &f, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
     ts_orbit_accel(&f, &b, 100.0, r, v, a);
     const double dm = 384400.0, tm = f.mu_moon_km3s2 * 7000.0 / (dm * dm * dm);
     TS_ASSERT_NEAR(a[0] - a0[0], -tm, tm * 2e-2);
