@@ -54,15 +54,14 @@ typedef struct {
     double drag_rho0_kgm3, drag_h0_km, drag_scale_km, drag_cda_m_m2kg, w_earth_radps;
 } ts_orbit_forces_t;
 
-/* Third-body table over [t0, t1] (seconds since the propagator epoch): Sun and Moon positions at
- * t0 and the chord slopes to t1 (linear in between), and the indirect (frame) acceleration
- * -sum mu_b r_b / |r_b|^3 of the bodies that are on, also linear, so that a force evaluation
- * costs one square root and one division per body. */
+/* Third-body table over [t0, t1] (seconds since the propagator epoch), exact at both ends:
+ * Sun r0 + dt dr (the chord; its 0.27 km sag over 600 s is 2e-9 of the Sun distance), Moon
+ * r0 + dt (dr + dt c) with c = half its geocentric Kepler acceleration at t0 (the chord alone
+ * sags 0.12 km over 600 s, which cost metres over an INTERBALL Tail revolution). */
 typedef struct {
     double t0_s, t1_s;
     double r_sun_km[3], dr_sun_kmps[3];
-    double r_moon_km[3], dr_moon_kmps[3];
-    double a_ind_kms2[3], da_ind_kms3[3];
+    double r_moon_km[3], dr_moon_kmps[3], c_moon_kms2[3];
     bool valid;
 } ts_orbit_bodies_t;
 
@@ -82,11 +81,10 @@ double ts_orbit_potential(const ts_orbit_forces_t *f, const double r_eci_km[3]);
 double ts_orbit_energy(const ts_orbit_forces_t *f, const double r_eci_km[3],
                        const double v_eci_kmps[3]);
 
-/* Fill the table for [t0_s, t1_s] from the provider (at epoch_us + t seconds) with the bodies
- * that f has on. On a provider error (or non-finite output) the table is left unchanged. */
-ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, const ts_orbit_forces_t *f,
-                                 ts_orbit_ephem_fn fn, void *ctx, ts_time_us_t epoch_us,
-                                 double t0_s, double t1_s);
+/* Fill the table for [t0_s, t1_s] from the provider (at epoch_us + t seconds). On a provider
+ * error (or non-finite output) the table is left unchanged. */
+ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, void *ctx,
+                                 ts_time_us_t epoch_us, double t0_s, double t1_s);
 /* Interpolated positions at t_s (linear; extrapolates outside [t0, t1]). */
 void ts_orbit_bodies_at(const ts_orbit_bodies_t *b, double t_s, double r_sun_km[3],
                         double r_moon_km[3]);
@@ -226,10 +224,12 @@ ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_ti
                           const ts_orbit_input_t *in, ts_orbit_output_t *out);
 
 /* Ground/test driver: propagate (r, v) over duration_s with n_steps fixed steps (regularised:
- * n_steps steps in fictitious time, mean time step duration_s / n_steps, landing on the end time
- * by Hermite interpolation with at most one extra step). Uses c->forces, method, regularized,
- * err_limit_km, body_update_s, ephem; step_s and max_steps_per_call are ignored.
- * *steps_out (may be NULL) = steps taken; *err_max_km (may be NULL) = largest DP5(4) monitor. */
+ * n_steps steps in fictitious time sized by the Kepler clock, mean time step duration_s / n_steps;
+ * perturbations change the clock, so steps are added until the end time is passed (at most
+ * n_steps/4 + 8, else TS_ERR_NOT_CONVERGED) and the end state is Hermite-interpolated). Uses
+ * c->forces, method, regularized, err_limit_km, body_update_s, ephem; step_s and max_steps_per_call
+ * are ignored. *steps_out (may be NULL) = steps taken; *err_max_km (may be NULL) = largest DP5(4)
+ * monitor. */
 ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
                                const ts_orbit_uplink_t *u0, double duration_s, uint32_t n_steps,
                                double r_km[3], double v_kmps[3], uint32_t *steps_out,

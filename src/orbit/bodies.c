@@ -14,19 +14,10 @@ static ts_time_us_t to_us(ts_time_us_t epoch_us, double t_s)
     return epoch_us + (ts_time_us_t)llround(t_s * 1e6);
 }
 
-/* mu r / |r|^3 */
-static void add_indirect(double mu, const double r[3], double out[3])
+ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, void *ctx,
+                                 ts_time_us_t epoch_us, double t0_s, double t1_s)
 {
-    const double r2 = ts_v3_dot(r, r), k = mu / (r2 * sqrt(r2));
-    for (int i = 0; i < 3; i++)
-        out[i] -= k * r[i];
-}
-
-ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, const ts_orbit_forces_t *f,
-                                 ts_orbit_ephem_fn fn, void *ctx, ts_time_us_t epoch_us,
-                                 double t0_s, double t1_s)
-{
-    if (b == NULL || f == NULL || fn == NULL || !(t1_s > t0_s))
+    if (b == NULL || fn == NULL || !(t1_s > t0_s))
         return TS_ERR_ARG;
     double rs[2][3], rm[2][3];
     ts_status_t st = fn(ctx, to_us(epoch_us, t0_s), rs[0], rm[0]);
@@ -39,21 +30,16 @@ ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, const ts_orbit_forces_t *
             !(ts_v3_norm(rm[k]) > 0.0))
             return TS_ERR_INVALID_INPUT;
     }
-    const double inv_dt = 1.0 / (t1_s - t0_s);
-    double ind[2][3] = {{0.0}};
-    for (int k = 0; k < 2; k++) {
-        if (f->flags & TS_ORBIT_F_SUN)
-            add_indirect(f->mu_sun_km3s2, rs[k], ind[k]);
-        if (f->flags & TS_ORBIT_F_MOON)
-            add_indirect(f->mu_moon_km3s2, rm[k], ind[k]);
-    }
+    const double span = t1_s - t0_s, inv_dt = 1.0 / span;
+    /* half the Moon's geocentric two-body acceleration -(GM_E + GM_M) r / |r|^3 at t0 */
+    const double m2 = ts_v3_dot(rm[0], rm[0]);
+    const double kc = -0.5 * (TS_ORBIT_MU_EARTH_KM3S2 + TS_ORBIT_MU_MOON_KM3S2) / (m2 * sqrt(m2));
     for (int i = 0; i < 3; i++) {
         b->r_sun_km[i] = rs[0][i];
         b->dr_sun_kmps[i] = (rs[1][i] - rs[0][i]) * inv_dt;
         b->r_moon_km[i] = rm[0][i];
-        b->dr_moon_kmps[i] = (rm[1][i] - rm[0][i]) * inv_dt;
-        b->a_ind_kms2[i] = ind[0][i];
-        b->da_ind_kms3[i] = (ind[1][i] - ind[0][i]) * inv_dt;
+        b->c_moon_kms2[i] = kc * rm[0][i];
+        b->dr_moon_kmps[i] = (rm[1][i] - rm[0][i]) * inv_dt - b->c_moon_kms2[i] * span;
     }
     b->t0_s = t0_s;
     b->t1_s = t1_s;
@@ -67,7 +53,7 @@ void ts_orbit_bodies_at(const ts_orbit_bodies_t *b, double t_s, double r_sun_km[
     const double dt = t_s - b->t0_s;
     for (int i = 0; i < 3; i++) {
         r_sun_km[i] = b->r_sun_km[i] + dt * b->dr_sun_kmps[i];
-        r_moon_km[i] = b->r_moon_km[i] + dt * b->dr_moon_kmps[i];
+        r_moon_km[i] = b->r_moon_km[i] + dt * (b->dr_moon_kmps[i] + dt * b->c_moon_kms2[i]);
     }
 }
 

@@ -56,40 +56,37 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], double ir
     a[2] += kz * z + cz;
 }
 
-/* Third bodies: the direct terms mu_b (rb - r)/|rb - r|^3 at the table's interpolated rb, plus
- * the indirect (frame) term -sum mu_b rb/|rb|^3 interpolated from the table. The difference
- * loses < 1e4 in relative precision for the Sun: harmless. Written component by component: this
- * is the hot path of every step (docs/orbit.md s7, instruction counts). */
+/* Point mass mu_b at rb: direct term mu_b (rb - r)/|rb - r|^3 and indirect (frame) term
+ * -mu_b rb/|rb|^3. Both must come from the same rb: they cancel to 0.3 % at 200,000 km for the
+ * Sun, so interpolating them separately (tried: it saves ~100 instructions per step) gave a 10 m
+ * error over an INTERBALL Tail revolution. The difference loses < 1e4 in relative precision for
+ * the Sun: harmless. Written component by component: this is the hot path of every step. */
+static void accel_point_mass(double mu_b, double bx, double by, double bz, const double r[3],
+                             double a[3])
+{
+    const double dx = bx - r[0], dy = by - r[1], dz = bz - r[2];
+    const double d2 = dx * dx + dy * dy + dz * dz, b2 = bx * bx + by * by + bz * bz;
+    const double kd = mu_b / (d2 * sqrt(d2)), kb = mu_b / (b2 * sqrt(b2));
+    a[0] += kd * dx - kb * bx;
+    a[1] += kd * dy - kb * by;
+    a[2] += kd * dz - kb * bz;
+}
+
+/* Sun and Moon from the table (ts_orbit_bodies_at, inlined here). */
 static void accel_bodies(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, double t_s,
                          const double r[3], double a[3])
 {
     const double dt = t_s - b->t0_s;
-    double ax = b->a_ind_kms2[0] + dt * b->da_ind_kms3[0];
-    double ay = b->a_ind_kms2[1] + dt * b->da_ind_kms3[1];
-    double az = b->a_ind_kms2[2] + dt * b->da_ind_kms3[2];
     if (f->flags & TS_ORBIT_F_SUN) {
-        const double dx = b->r_sun_km[0] + dt * b->dr_sun_kmps[0] - r[0];
-        const double dy = b->r_sun_km[1] + dt * b->dr_sun_kmps[1] - r[1];
-        const double dz = b->r_sun_km[2] + dt * b->dr_sun_kmps[2] - r[2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        const double k = f->mu_sun_km3s2 / (d2 * sqrt(d2));
-        ax += k * dx;
-        ay += k * dy;
-        az += k * dz;
+        const double *p = b->r_sun_km, *d = b->dr_sun_kmps;
+        accel_point_mass(f->mu_sun_km3s2, p[0] + dt * d[0], p[1] + dt * d[1], p[2] + dt * d[2], r,
+                         a);
     }
     if (f->flags & TS_ORBIT_F_MOON) {
-        const double dx = b->r_moon_km[0] + dt * b->dr_moon_kmps[0] - r[0];
-        const double dy = b->r_moon_km[1] + dt * b->dr_moon_kmps[1] - r[1];
-        const double dz = b->r_moon_km[2] + dt * b->dr_moon_kmps[2] - r[2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        const double k = f->mu_moon_km3s2 / (d2 * sqrt(d2));
-        ax += k * dx;
-        ay += k * dy;
-        az += k * dz;
+        const double *p = b->r_moon_km, *d = b->dr_moon_kmps, *c = b->c_moon_kms2;
+        accel_point_mass(f->mu_moon_km3s2, p[0] + dt * (d[0] + dt * c[0]),
+                         p[1] + dt * (d[1] + dt * c[1]), p[2] + dt * (d[2] + dt * c[2]), r, a);
     }
-    a[0] += ax;
-    a[1] += ay;
-    a[2] += az;
 }
 
 /* Exponential atmosphere co-rotating with the Earth; rho*B in 1/m, so x1e3 for km. */

@@ -52,19 +52,21 @@ void ts_orbit_rhs(const ts_orbit_rhs_t *rhs, const double y[TS_ORBIT_NY], double
     dy[6] = g;
 }
 
-/* out = y + sum_j (h c_j) k_j over the non-zero c_j (j outer: a zero costs one test). */
+/* out = y + sum_j (h c_j) k_j over the non-zero c_j (j outer: a zero costs one test; the first
+ * term is fused with the copy of y). out may alias y. Every tableau row has a non-zero entry. */
 static void combine(double out[TS_ORBIT_NY], const double y[TS_ORBIT_NY], const double *c, int n_c,
                     double h, const ts_orbit_work_t *w)
 {
-    for (int n = 0; n < TS_ORBIT_NY; n++)
-        out[n] = y[n];
+    bool first = true;
     for (int j = 0; j < n_c; j++) {
         if (c[j] == 0.0)
             continue;
         const double hc = h * c[j];
+        const double *src = first ? y : out;
+        first = false;
 #pragma GCC unroll 7
         for (int n = 0; n < TS_ORBIT_NY; n++)
-            out[n] += hc * w->k[j][n];
+            out[n] = src[n] + hc * w->k[j][n];
     }
 }
 

@@ -133,8 +133,8 @@ static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c
     if (b->valid && t >= b->t0_s && t + dt_est <= b->t1_s)
         return TS_OK;
     const double span = fmax(c->body_update_s, 1.5 * dt_est);
-    const ts_status_t st = ts_orbit_bodies_fill(&s->bodies, &c->forces, c->ephem, c->ephem_ctx,
-                                                s->epoch_us, t, t + span);
+    const ts_status_t st =
+        ts_orbit_bodies_fill(&s->bodies, c->ephem, c->ephem_ctx, s->epoch_us, t, t + span);
     if (st == TS_OK)
         s->work.f0_valid = false;
     return st;
@@ -280,13 +280,18 @@ ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
         h /= (double)n_steps;
     ts_status_t result = TS_OK;
     const uint32_t steps0 = s->steps;
-    /* n steps; regularised: more (at most 4) while the end time is not yet reached, except for
-     * a shortfall below 1e-3 of the last step, which the Hermite polynomial bridges */
-    for (uint32_t k = 0; k < n_steps + 4u; k++) {
+    /* n steps; regularised: more while the end time is not reached (perturbations change the
+     * clock rate that the Kepler span assumed), except for a shortfall below 1e-3 of the last
+     * step, which the Hermite polynomial bridges; an overshoot is interpolated back */
+    const uint32_t n_max = n_steps + n_steps / 4u + 8u;
+    for (uint32_t k = 0;; k++) {
         const double short_s = duration_s - s->node.t_s;
         const double last_s = s->has_prev ? s->node.t_s - s->prev.t_s : 0.0;
-        if (k >= n_steps && (!c->regularized || short_s <= 1e-3 * last_s))
+        if (c->regularized ? (short_s <= 1e-3 * last_s && (k >= n_steps || short_s <= 0.0))
+                           : k >= n_steps)
             break;
+        if (k >= n_max)
+            return TS_ERR_NOT_CONVERGED;
         st = advance(s, c, h);
         if (st == TS_ERR_LIMIT)
             result = TS_ERR_LIMIT;

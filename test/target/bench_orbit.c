@@ -54,7 +54,7 @@ int main(void)
     tsp_icount_start();
     uint32_t i0 = tsp_icount_read();
     ts_orbit_bodies_t b;
-    if (ts_orbit_bodies_fill(&b, &c.forces, c.ephem, NULL, EPOCH_US, 0.0, 1200.0) != TS_OK)
+    if (ts_orbit_bodies_fill(&b, c.ephem, NULL, EPOCH_US, 0.0, 1200.0) != TS_OK)
         return 2;
     tsp_put_kv_u32("bodies_refresh_instr", tsp_icount_read() - i0);
 

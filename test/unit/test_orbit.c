@@ -126,7 +126,7 @@ static void test_third_body_tide(void)
     ts_orbit_forces_t f;
     ts_orbit_forces_default(&f, TS_ORBIT_F_SUN);
     ts_orbit_bodies_t b;
-    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, &f, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
     const double r[3] = {7000.0, 0, 0}, v[3] = {0};
     double a[3], a0[3];
     ts_orbit_accel(&f, &b, 100.0, r, v, a);
@@ -137,7 +137,7 @@ static void test_third_body_tide(void)
     TS_ASSERT_NEAR(a[1] - a0[1], 0.0, 1e-20);
     /* Moon across (perpendicular): the tide compresses, -mu r / d^3 */
     f.flags = TS_ORBIT_F_MOON;
-    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, &f, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, fixed_bodies, NULL, 0, 0.0, 600.0), TS_OK);
     ts_orbit_accel(&f, &b, 100.0, r, v, a);
     const double dm = 384400.0, tm = f.mu_moon_km3s2 * 7000.0 / (dm * dm * dm);
     TS_ASSERT_NEAR(a[0] - a0[0], -tm, tm * 2e-2);
@@ -405,8 +405,18 @@ static void test_regularized_tail(void)
     CU_ASSERT(steps <= 2000);
     CU_ASSERT(dist3(r, u.r_eci_km) < 0.1);
     CU_ASSERT(dist3(v, u.v_eci_kmps) < 1e-4);
-    /* the same step count in physical time fails by kilometres: the mode matters */
+    /* with J2 the clock runs faster than Kepler's (fewer steps reach the end time): the end
+     * state must still be the one at the requested time (40,000 physical-time steps) */
+    c.forces.flags = TS_ORBIT_F_J2;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, &steps, NULL), TS_OK);
+    CU_ASSERT(steps < 1900);
+    double r_ref[3], v_ref[3];
     c.regularized = false;
+    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 40000, r_ref, v_ref, NULL, NULL),
+                    TS_OK);
+    CU_ASSERT(dist3(r, r_ref) < 0.01);
+    c.forces.flags = 0;
+    /* the same step count in physical time fails by kilometres: the mode matters */
     CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, NULL, NULL), TS_OK);
     CU_ASSERT(dist3(r, u.r_eci_km) > 1.0);
 }
@@ -426,6 +436,35 @@ static void test_mean_bodies(void)
     TS_ASSERT_NEAR(ts_v3_norm(rs) / 149597870.7, 0.9833, 2e-4); /* early January: perihelion */
 }
 
+/* Third-body table against its provider inside a 600 s interval: exact at the ends; the Sun's
+ * chord sags < 0.3 km (a^2 T^2/8 with a = 5.9e-6 km/s^2), the Moon with its Kepler curvature
+ * term stays < 5 m (the plain chord would sag 0.12 km). */
+static void test_bodies_table(void)
+{
+    ts_orbit_bodies_t b;
+    const ts_time_us_t ep = INT64_C(820497600000000);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, ts_orbit_bodies_mean, NULL, ep, 100.0, 700.0), TS_OK);
+    double es_max = 0, em_max = 0, es_end = 0, em_end = 0;
+    for (int k = 0; k <= 12; k++) {
+        const double t = 100.0 + 50.0 * k;
+        double rs[3], rm[3], ts_[3], tm[3];
+        ts_orbit_bodies_at(&b, t, rs, rm);
+        (void)ts_orbit_bodies_mean(NULL, ep + (ts_time_us_t)(t * 1e6), ts_, tm);
+        es_max = fmax(es_max, dist3(rs, ts_));
+        em_max = fmax(em_max, dist3(rm, tm));
+        if (k == 0 || k == 12) {
+            es_end = fmax(es_end, dist3(rs, ts_));
+            em_end = fmax(em_end, dist3(rm, tm));
+        }
+    }
+    CU_ASSERT(es_end < 1e-6 && em_end < 1e-6);
+    CU_ASSERT(es_max < 0.3 && es_max > 0.1);
+    CU_ASSERT(em_max < 5e-3);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, NULL, NULL, ep, 0.0, 600.0), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_fill(&b, ts_orbit_bodies_mean, NULL, ep, 10.0, 10.0),
+                    TS_ERR_ARG);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -443,6 +482,7 @@ int main(void)
         {"j2_invariants", test_j2_invariants},
         {"regularized_tail", test_regularized_tail},
         {"mean_bodies", test_mean_bodies},
+        {"bodies_table", test_bodies_table},
     };
     return TS_RUN_SUITE("orbit", cases);
 }
