@@ -160,3 +160,30 @@ def interball_orbit(apogee_alt_km, inc_deg=62.8):
     a, e = (rp + ra) / 2, (ra - rp) / (ra + rp)
     r, v = elements_to_rv(a, e, inc_deg, 40.0, 290.0, 0.0)
     return r, v, 2 * math.pi * math.sqrt(a**3 / MU)
+
+
+# ---- target image (test/target/bench_orbit.c) ----
+BENCH_EPOCH_UTC = "2026-01-01T11:58:50.816"  # = 2026-01-01T12:00:00 TT, the image's epoch
+BENCH_R0 = (7128.137, 0.0, 0.0)
+BENCH_V0 = (0.0, 6.777297971613233, 3.160305945761589)
+
+
+def run_target(core, timeout_s=120):
+    """Run build/CORE/bench_orbit.elf; return its key=value dict and the final position (km)."""
+    import sys
+    import struct
+    sys.path.insert(0, str(ROOT / "tools"))
+    from qemu import parse_kv, run_image
+    rc, out = run_image(core, str(BUILD / core / "bench_orbit.elf"), timeout_s=timeout_s)
+    if rc != 0:
+        raise RuntimeError(f"bench_orbit on {core}: exit {rc}\n{out}")
+    kv = parse_kv(out)
+    pos = [struct.unpack(">d", bytes.fromhex(kv[f"{c}_hi"] + kv[f"{c}_lo"]))[0] for c in "xyz"]
+    return kv, np.array(pos)
+
+
+def target_host_diff_m(pos_km):
+    """Distance (m) between a target's 1-hour cross-check position and the host CLI's."""
+    x, _ = run_cli(BENCH_R0, BENCH_V0, 3600.0, 10.0, "rk4", ("twobody", "j2", "sun", "moon"),
+                   epoch=BENCH_EPOCH_UTC)
+    return float(np.linalg.norm(x[:3] - pos_km) * 1e3)

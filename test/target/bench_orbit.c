@@ -11,10 +11,10 @@
 static ts_orbit_state_t g_s;
 static ts_orbit_work_t g_w;
 
-/* SCD-like 750 km, 25 deg orbit at 2026-01-01T12:00 TT */
-static const ts_time_us_t EPOCH_US = INT64_C(820497600000000);
+/* SCD-like 750 km, 25 deg orbit at 2026-01-01T12:00:00 TT (9497 days after J2000.0) */
+static const ts_time_us_t EPOCH_US = INT64_C(820540800000000);
 static const ts_orbit_uplink_t U0 = {
-    INT64_C(820497600000000), {7128.137, 0.0, 0.0}, {0.0, 6.777297971613233, 3.160305945761589}};
+    INT64_C(820540800000000), {7128.137, 0.0, 0.0}, {0.0, 6.777297971613233, 3.160305945761589}};
 
 static void put_double(const char *key_hi, const char *key_lo, double x)
 {

@@ -405,16 +405,22 @@ static void test_regularized_tail(void)
     CU_ASSERT(steps <= 2000);
     CU_ASSERT(dist3(r, u.r_eci_km) < 0.1);
     CU_ASSERT(dist3(v, u.v_eci_kmps) < 1e-4);
-    /* with J2 the clock runs faster than Kepler's (fewer steps reach the end time): the end
-     * state must still be the one at the requested time (40,000 physical-time steps) */
+    /* with J2 the clock runs slower (equatorial perigee) or faster (polar orbit, perigee at
+     * 60 deg latitude) than Kepler's, so more or fewer steps reach the end time: the end state
+     * must still be the one at the requested time (40,000 physical-time steps) */
     c.forces.flags = TS_ORBIT_F_J2;
-    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, &steps, NULL), TS_OK);
-    CU_ASSERT(steps < 1900);
-    double r_ref[3], v_ref[3];
-    c.regularized = false;
-    CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 40000, r_ref, v_ref, NULL, NULL),
-                    TS_OK);
-    CU_ASSERT(dist3(r, r_ref) < 0.01);
+    for (int k = 0; k < 2; k++) {
+        const double lat = k ? 60.0 * TS_DEG2RAD : 0.0, vp = u.v_eci_kmps[1];
+        ts_orbit_uplink_t ui = {0, {rp * cos(lat), 0, rp * sin(lat)}, {0, vp, 0}};
+        c.regularized = true;
+        CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &ui, period, 2000, r, v, &steps, NULL), TS_OK);
+        CU_ASSERT(k ? steps < 1900 : steps > 2100);
+        double r_ref[3], v_ref[3];
+        c.regularized = false;
+        CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &ui, period, 40000, r_ref, v_ref, NULL, NULL),
+                        TS_OK);
+        CU_ASSERT(dist3(r, r_ref) < 0.01);
+    }
     c.forces.flags = 0;
     /* the same step count in physical time fails by kilometres: the mode matters */
     CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, NULL, NULL), TS_OK);
