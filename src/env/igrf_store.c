@@ -62,7 +62,7 @@ static ts_status_t on_segment(ts_igrf_store_t *s, const uint8_t *d, size_t len)
     if (first != s->words_received || first + n > TS_IGRF_TC_WORDS)
         return TS_ERR_STATE;
     for (unsigned k = 0; k < n; k++) {
-        const int32_t v = (int32_t)ts_get_u32(d + 2 + 4 * k);
+        const int32_t v = (int32_t)ts_get_u32(d + 2 + (size_t)4 * k);
         *word_slot(&s->staged, first + k) = (double)v / SCALE;
     }
     s->crc_running = ts_crc32(s->crc_running, d + 2, len - 2U);
@@ -119,7 +119,7 @@ ts_status_t ts_igrf_tc_encode(const ts_igrf_model_t *m, uint8_t image[4 * TS_IGR
         const double v = *word_slot(&tmp, w) * SCALE;
         if (!(fabs(v) < 2.0e9))
             return TS_ERR_RANGE;
-        (void)ts_put_u32(image + 4 * w, (uint32_t)(int32_t)lround(v));
+        (void)ts_put_u32(image + (size_t)4 * w, (uint32_t)(int32_t)lround(v));
     }
     return TS_OK;
 }
