@@ -79,7 +79,7 @@ typedef struct {
     double extrap_s;        /* nominal extrapolation after the window end */
     double shadow_extrap_s; /* longest extrapolation without new data (paper: 1 h) */
     double eps_rad;         /* paper's epsilon rule while acquiring (pi/4); 0 = centred */
-    double omega_min_radps; /* a-priori spin-rate bounds (periods 200 .. 30 s) */
+    double omega_min_radps; /* a-priori spin-rate bounds (periods 250 .. 25 s) */
     double omega_max_radps;
     double lock_rate_tol;     /* relative rate uncertainty once locked */
     double c_ratio;           /* eq (3) */
@@ -245,6 +245,11 @@ size_t tos_tm_payload(const tos_state_t *s, uint8_t *buf, size_t cap);
 #define TOS_TM_PAYLOAD_BYTES 208
 
 /* ---- pieces (public for tests, tools and benchmarks) ---- */
+/* Sun-sensor input (paper, "Input of measured parameters"): raw codes K1, K2 to the unit vector
+ * S_m, delta1 = lsb (K1 + K2/2) + theta, delta2 = lsb K2 + psi (arcmin; paper: lsb = 0.5),
+ * S = (cos d1 cos d2, (-sin d2 + sin d1 cos d2)/sqrt2, (-sin d2 - sin d1 cos d2)/sqrt2). */
+void tos_sun_decode(uint16_t k1, uint16_t k2, double lsb_arcmin, double theta_arcmin,
+                    double psi_arcmin, double s_body[3]);
 /* Eqs (6)-(9): gamma of the pole from a vector pair measured in body (v1 exact, v2 second) and
  * known in the inertial frame. *sin_out = |v1_b x v2_b|. TS_ERR_SINGULAR for parallel pairs or a
  * pole along X. A_b_r (may be NULL) receives M. */

@@ -4,10 +4,12 @@
 
 extern const ts_app_ops_t ts_app_demo_ops;
 extern const ts_app_ops_t ts_app_scd_ops;
+extern const ts_app_ops_t ts_app_interball_ops;
 
 const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_demo_ops,
     &ts_app_scd_ops,
+    &ts_app_interball_ops,
     NULL,
 };
 

@@ -23,11 +23,11 @@ void tos_config_default(tos_config_t *c)
     c->extrap_s = 600.0;
     c->shadow_extrap_s = 3600.0;
     c->eps_rad = 0.0;
-    c->omega_min_radps = TS_TWO_PI / 200.0;
-    c->omega_max_radps = TS_TWO_PI / 30.0;
+    c->omega_min_radps = TS_TWO_PI / 250.0; /* periods 30..200 s with margin */
+    c->omega_max_radps = TS_TWO_PI / 25.0;
     c->lock_rate_tol = 0.02;
     c->c_ratio = 0.2;
-    c->harmonics = TOS_HARM_SPIN | TOS_HARM_NUT;
+    c->harmonics = 0u; /* measured: harmonics do not pay on the simulated Auroral run (docs) */
     c->min_sin_sv = sin(10.0 * TS_DEG2RAD);
     c->min_mean_weight = 0.1;
     c->min_samples = 20;

@@ -1,0 +1,7 @@
+# INTERBALL TS estimator (issue 6). Unit tests (test/unit/test_tos.c), the closed-loop checks
+# (test/py/test_tos_sim.py) and the target image (test/target/bench_tos.c) are picked up by the
+# top-level wildcards; here: the benchmark (24 h scenarios + instruction counts).
+.PHONY: tos-bench
+BENCH_EXTRA += tos-bench
+tos-bench: $(HOST)/bin/topspin-sim $(foreach c,$(CORES),$(BUILD)/$(c)/bench_tos.elf)
+	@$(PY) tools/tos_bench.py $(BUILD)
