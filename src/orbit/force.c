@@ -56,18 +56,37 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], double ir
     a[2] += kz * z + cz;
 }
 
-/* Point-mass third body at rb: mu_b ((rb - r)/|rb - r|^3 - rb/|rb|^3) (the indirect term keeps
- * the frame geocentric). Cancellation costs < 1e4 in relative precision for the Sun: harmless. */
-static void accel_third_body(double mu_b, const double rb[3], const double r[3], double a[3])
+/* Point mass mu_b at rb: direct term mu_b (rb - r)/|rb - r|^3 and indirect (frame) term
+ * -mu_b rb/|rb|^3. Both must come from the same rb: they cancel to 0.3 % at 200,000 km for the
+ * Sun, so interpolating them separately (tried: it saves ~100 instructions per step) gave a 10 m
+ * error over an INTERBALL Tail revolution. The difference loses < 1e4 in relative precision for
+ * the Sun: harmless. Written component by component: this is the hot path of every step. */
+static void accel_point_mass(double mu_b, double bx, double by, double bz, const double r[3],
+                             double a[3])
 {
-    double d[3];
-    for (int i = 0; i < 3; i++)
-        d[i] = rb[i] - r[i];
-    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const double b2 = rb[0] * rb[0] + rb[1] * rb[1] + rb[2] * rb[2];
+    const double dx = bx - r[0], dy = by - r[1], dz = bz - r[2];
+    const double d2 = dx * dx + dy * dy + dz * dz, b2 = bx * bx + by * by + bz * bz;
     const double kd = mu_b / (d2 * sqrt(d2)), kb = mu_b / (b2 * sqrt(b2));
-    for (int i = 0; i < 3; i++)
-        a[i] += kd * d[i] - kb * rb[i];
+    a[0] += kd * dx - kb * bx;
+    a[1] += kd * dy - kb * by;
+    a[2] += kd * dz - kb * bz;
+}
+
+/* Sun and Moon from the table (ts_orbit_bodies_at, inlined here). */
+static void accel_bodies(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, double t_s,
+                         const double r[3], double a[3])
+{
+    const double dt = t_s - b->t0_s;
+    if (f->flags & TS_ORBIT_F_SUN) {
+        const double *p = b->r_sun_km, *d = b->dr_sun_kmps;
+        accel_point_mass(f->mu_sun_km3s2, p[0] + dt * d[0], p[1] + dt * d[1], p[2] + dt * d[2], r,
+                         a);
+    }
+    if (f->flags & TS_ORBIT_F_MOON) {
+        const double *p = b->r_moon_km, *d = b->dr_moon_kmps, *c = b->c_moon_kms2;
+        accel_point_mass(f->mu_moon_km3s2, p[0] + dt * (d[0] + dt * c[0]),
+                         p[1] + dt * (d[1] + dt * c[1]), p[2] + dt * (d[2] + dt * c[2]), r, a);
+    }
 }
 
 /* Exponential atmosphere co-rotating with the Earth; rho*B in 1/m, so x1e3 for km. */
@@ -92,18 +111,13 @@ void ts_orbit_accel(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, doub
     const double rn = sqrt(r2);
     const double ir2 = 1.0 / r2, ir3 = ir2 / rn;
     const double k0 = -f->mu_km3s2 * ir3;
-    for (int i = 0; i < 3; i++)
-        a_eci_kms2[i] = k0 * r[i];
+    a_eci_kms2[0] = k0 * r[0];
+    a_eci_kms2[1] = k0 * r[1];
+    a_eci_kms2[2] = k0 * r[2];
     if (f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4))
         accel_zonal(f, r, ir2, ir3, a_eci_kms2);
-    if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON))) {
-        double rs[3], rm[3];
-        ts_orbit_bodies_at(b, t_s, rs, rm);
-        if (f->flags & TS_ORBIT_F_SUN)
-            accel_third_body(f->mu_sun_km3s2, rs, r, a_eci_kms2);
-        if (f->flags & TS_ORBIT_F_MOON)
-            accel_third_body(f->mu_moon_km3s2, rm, r, a_eci_kms2);
-    }
+    if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON)))
+        accel_bodies(f, b, t_s, r, a_eci_kms2);
     if (f->flags & TS_ORBIT_F_DRAG)
         accel_drag(f, r, rn, v_eci_kmps, a_eci_kms2);
 }
