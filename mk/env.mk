@@ -12,3 +12,9 @@ $(HOST)/obj/src/env/igrf_data.o $(ASAN)/obj/src/env/igrf_data.o \
 $(foreach c,$(CORES),$(BUILD)/$(c)/obj/src/env/igrf_data.o): $(IGRF_GEN)
 
 lint: $(IGRF_GEN)
+
+# instruction-count benchmark on both QEMU cores (make bench)
+.PHONY: env-bench
+BENCH_EXTRA += env-bench
+env-bench: $(foreach c,$(CORES),$(BUILD)/$(c)/bench_env.elf)
+	@$(PY) tools/bench_env.py $(BUILD)

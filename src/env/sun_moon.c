@@ -24,20 +24,31 @@ static void mod_to_eci(ts_time_us_t t_us, const double v_mod[3], double v_eci[3]
 
 void ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
 {
-    /* Astronomical Almanac low-precision formulae (p. C5), n = days from J2000.0:
-     * L = 280.460 + 0.9856474 n, g = 357.528 + 0.9856003 n (deg),
-     * lambda = L + 1.915 sin g + 0.020 sin 2g, beta = 0, eps = 23.439 - 0.0000004 n,
-     * R = 1.00014 - 0.01671 cos g - 0.00014 cos 2g (au); mean equinox of date. */
-    const double n = ts_time_jd_tt(t_us) - TS_JD_J2000;
-    const double L = fmod(280.460 + 0.9856474 * n, 360.0);
-    const double g = fmod(357.528 + 0.9856003 * n, 360.0) * TS_DEG2RAD;
-    const double lam = (L + 1.915 * sin(g) + 0.020 * sin(2.0 * g)) * TS_DEG2RAD;
-    const double eps = (23.439 - 0.0000004 * n) * TS_DEG2RAD;
+    /* Low-precision solar coordinates: the Astronomical Almanac series (AA p. C5) in the form
+     * of Meeus (1998) ch. 25 that keeps its secular terms, T = centuries TT from J2000:
+     *   L0 = 280.46646 + 36000.76983 T + 0.0003032 T^2     mean longitude (deg)
+     *   M  = 357.52911 + 35999.05029 T - 0.0001537 T^2     mean anomaly
+     *   e  = 0.016708634 - 0.000042037 T - 0.0000001267 T^2
+     *   C  = (1.914602 - 0.004817 T - 0.000014 T^2) sin M + (0.019993 - 0.000101 T) sin 2M
+     *        + 0.000289 sin 3M                              equation of the centre
+     *   lambda = L0 + C - 0.00569 (annual aberration), beta = 0, mean equinox of date,
+     *   R = 1.000001018 (1 - e^2) / (1 + e cos(M + C)) au.
+     * Plus the largest term the series leaves out: the Earth's monthly motion about the
+     * Earth-Moon barycentre, +6.44" sin D (D = mean elongation of the Moon; Montenbruck &
+     * Pfleger, Astronomy on the Personal Computer, SUN200). */
+    const double t = ts_time_centuries_tt(t_us);
+    const double L0 = fmod(280.46646 + t * (36000.76983 + t * 0.0003032), 360.0);
+    const double M = fmod(357.52911 + t * (35999.05029 - t * 0.0001537), 360.0) * TS_DEG2RAD;
+    const double e = 0.016708634 - t * (0.000042037 + t * 0.0000001267);
+    const double C = (1.914602 - t * (0.004817 + t * 0.000014)) * sin(M) +
+                     (0.019993 - t * 0.000101) * sin(2.0 * M) + 0.000289 * sin(3.0 * M);
+    const double D = fmod(297.85036 + 445267.111480 * t, 360.0) * TS_DEG2RAD;
+    const double lam = (L0 + C - 0.00569 + 6.44 / 3600.0 * sin(D)) * TS_DEG2RAD;
     double s_mod[3];
-    ecl_to_equ(lam, 0.0, eps, s_mod);
+    ecl_to_equ(lam, 0.0, ts_obliquity_mean_rad(t_us), s_mod);
     mod_to_eci(t_us, s_mod, sun_eci);
     if (dist_km)
-        *dist_km = (1.00014 - 0.01671 * cos(g) - 0.00014 * cos(2.0 * g)) * TS_AU_KM;
+        *dist_km = 1.000001018 * (1.0 - e * e) / (1.0 + e * cos(M + C * TS_DEG2RAD)) * TS_AU_KM;
 }
 
 void ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3])
