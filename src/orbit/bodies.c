@@ -26,12 +26,20 @@ ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, voi
     if (st != TS_OK)
         return st;
     for (int k = 0; k < 2; k++) {
-        if (!ts_v3_is_finite(rs[k]) || !ts_v3_is_finite(rm[k]))
+        if (!ts_v3_is_finite(rs[k]) || !ts_v3_is_finite(rm[k]) || !(ts_v3_norm(rs[k]) > 0.0) ||
+            !(ts_v3_norm(rm[k]) > 0.0))
             return TS_ERR_INVALID_INPUT;
     }
-    for (int k = 0; k < 2; k++) {
-        ts_v3_copy(b->r_sun_km[k], rs[k]);
-        ts_v3_copy(b->r_moon_km[k], rm[k]);
+    const double span = t1_s - t0_s, inv_dt = 1.0 / span;
+    /* half the Moon's geocentric two-body acceleration -(GM_E + GM_M) r / |r|^3 at t0 */
+    const double m2 = ts_v3_dot(rm[0], rm[0]);
+    const double kc = -0.5 * (TS_ORBIT_MU_EARTH_KM3S2 + TS_ORBIT_MU_MOON_KM3S2) / (m2 * sqrt(m2));
+    for (int i = 0; i < 3; i++) {
+        b->r_sun_km[i] = rs[0][i];
+        b->dr_sun_kmps[i] = (rs[1][i] - rs[0][i]) * inv_dt;
+        b->r_moon_km[i] = rm[0][i];
+        b->c_moon_kms2[i] = kc * rm[0][i];
+        b->dr_moon_kmps[i] = (rm[1][i] - rm[0][i]) * inv_dt - b->c_moon_kms2[i] * span;
     }
     b->t0_s = t0_s;
     b->t1_s = t1_s;
@@ -42,10 +50,10 @@ ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, voi
 void ts_orbit_bodies_at(const ts_orbit_bodies_t *b, double t_s, double r_sun_km[3],
                         double r_moon_km[3])
 {
-    const double w = (t_s - b->t0_s) / (b->t1_s - b->t0_s);
+    const double dt = t_s - b->t0_s;
     for (int i = 0; i < 3; i++) {
-        r_sun_km[i] = b->r_sun_km[0][i] + w * (b->r_sun_km[1][i] - b->r_sun_km[0][i]);
-        r_moon_km[i] = b->r_moon_km[0][i] + w * (b->r_moon_km[1][i] - b->r_moon_km[0][i]);
+        r_sun_km[i] = b->r_sun_km[i] + dt * b->dr_sun_kmps[i];
+        r_moon_km[i] = b->r_moon_km[i] + dt * (b->dr_moon_kmps[i] + dt * b->c_moon_kms2[i]);
     }
 }
 
