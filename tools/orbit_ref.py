@@ -115,12 +115,14 @@ def reference(r0, v0, duration_s, forces=("twobody",), epoch="2026-01-01T12:00:0
 
 
 def run_cli(r0, v0, duration_s, step_s, method="rk4", forces=("twobody",), regularized=False,
-            epoch="2026-01-01T12:00:00", extra=()):
-    """Final state (6,) from topspin-orbit, and its stderr (--stats line)."""
+            epoch="2026-01-01T12:00:00", extra=(), ephem="mean"):
+    """Final state (6,) from topspin-orbit, and its stderr (--stats line). ephem="mean" is the
+    model re-implemented here; "onboard" is ephem.h (for the target cross-check)."""
     cmd = [str(BUILD / "host" / "bin" / "topspin-orbit"), "--epoch", epoch,
            "--r0", *map(repr, map(float, r0)), "--v0", *map(repr, map(float, v0)),
            "--duration", repr(float(duration_s)), "--step", repr(float(step_s)),
            "--method", method, "--force", ",".join(forces), "--err-limit", "1e9", "--stats",
+           "--ephem", ephem,
            *extra]
     if regularized:
         cmd.append("--regularized")
@@ -185,5 +187,5 @@ def run_target(core, timeout_s=120):
 def target_host_diff_m(pos_km):
     """Distance (m) between a target's 1-hour cross-check position and the host CLI's."""
     x, _ = run_cli(BENCH_R0, BENCH_V0, 3600.0, 10.0, "rk4", ("twobody", "j2", "sun", "moon"),
-                   epoch=BENCH_EPOCH_UTC)
+                   epoch=BENCH_EPOCH_UTC, ephem="onboard")
     return float(np.linalg.norm(x[:3] - pos_km) * 1e3)

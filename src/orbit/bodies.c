@@ -1,6 +1,7 @@
 /* Third-body position table (linear interpolation between two provider samples) and the simple
  * analytic test/fallback provider (docs/orbit.md s2). */
 #include <math.h>
+#include "topspin/ephem.h"
 #include "topspin/math.h"
 #include "topspin/orbit.h"
 
@@ -87,5 +88,14 @@ ts_status_t ts_orbit_bodies_mean(void *ctx, ts_time_us_t t_us, double r_sun_eci_
                           MOON_RADIUS_KM * (sin(Om) * cos(F) + cos(Om) * sin(F) * ci),
                           MOON_RADIUS_KM * sin(F) * si};
     ecl_to_eq(me, r_moon_eci_km);
+    return TS_OK;
+}
+
+ts_status_t ts_orbit_bodies_onboard(void *ctx, ts_time_us_t t_us, double r_sun_eci_km[3],
+                                    double r_moon_eci_km[3])
+{
+    (void)ctx;
+    ts_sun_pos_eci(t_us, r_sun_eci_km);
+    ts_moon_pos_eci(t_us, r_moon_eci_km);
     return TS_OK;
 }

@@ -19,7 +19,7 @@ void ts_orbit_config_default(ts_orbit_config_t *c)
     c->body_update_s = 600.0;
     c->max_steps_per_call = 8;
     c->min_radius_km = TS_ORBIT_RE_KM;
-    c->ephem = ts_orbit_bodies_mean;
+    c->ephem = ts_orbit_bodies_onboard;
     c->ephem_ctx = NULL;
 }
 
@@ -142,10 +142,15 @@ static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c
 
 /* One integration step of size h (time or fictitious time). A non-finite or sub-surface result
  * is undone (TS_ERR_INVALID_INPUT). */
+/* dt/ds at the current node (1 in physical time). */
+static double step_clock(const ts_orbit_state_t *s, const ts_orbit_config_t *c)
+{
+    return c->regularized ? ts_v3_norm(s->y) / s->sundman_len_km : 1.0;
+}
+
 static ts_status_t advance(ts_orbit_state_t *s, const ts_orbit_config_t *c, double h)
 {
-    const double g = c->regularized ? ts_v3_norm(s->y) / s->sundman_len_km : 1.0;
-    ts_status_t st = ensure_bodies(s, c, h * g);
+    ts_status_t st = ensure_bodies(s, c, h * step_clock(s, c));
     if (st != TS_OK)
         return st;
     if (!s->work.f0_valid) {
@@ -252,6 +257,11 @@ ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_ti
         out->catching_up = true;
         return out->status = result;
     }
+    /* idle call (no step needed): refresh the third-body table for the next step now, so that
+     * no call pays for a step and an ephemeris refresh together (a failure is retried when the
+     * step needs the table) */
+    if (out->steps_this_call == 0)
+        (void)ensure_bodies(s, c, c->step_s * step_clock(s, c));
     const ts_status_t st = output_at(s, t_s, out);
     out->valid = (st == TS_OK);
     if (result == TS_OK)

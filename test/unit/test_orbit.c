@@ -471,6 +471,24 @@ static void test_bodies_table(void)
                     TS_ERR_ARG);
 }
 
+/* The flight provider is ephem.h: Sun within 1 deg and Moon within 10 deg of the mean model
+ * (which ignores precession since J2000, the Moon's eccentricity and its perturbations), at
+ * the right distances. */
+static void test_onboard_provider(void)
+{
+    const ts_time_us_t t = INT64_C(820540800000000);
+    double rs[3], rm[3], ms[3], mm[3];
+    CU_ASSERT_EQUAL(ts_orbit_bodies_onboard(NULL, t, rs, rm), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_mean(NULL, t, ms, mm), TS_OK);
+    CU_ASSERT(ts_v3_angle(rs, ms) < 1.0 * TS_DEG2RAD);
+    CU_ASSERT(ts_v3_angle(rm, mm) < 10.0 * TS_DEG2RAD);
+    TS_ASSERT_NEAR(ts_v3_norm(rs) / ts_v3_norm(ms), 1.0, 1e-3);
+    CU_ASSERT(ts_v3_norm(rm) > 356000.0 && ts_v3_norm(rm) < 407000.0);
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    CU_ASSERT(c.ephem == ts_orbit_bodies_onboard);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -489,6 +507,7 @@ int main(void)
         {"regularized_tail", test_regularized_tail},
         {"mean_bodies", test_mean_bodies},
         {"bodies_table", test_bodies_table},
+        {"onboard_provider", test_onboard_provider},
     };
     return TS_RUN_SUITE("orbit", cases);
 }

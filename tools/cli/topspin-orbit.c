@@ -3,13 +3,14 @@
  * topspin-orbit --epoch ISO8601 --r0 X Y Z --v0 VX VY VZ --duration S --step S
  *               --method rk4|dp54 [--regularized] [--force twobody,j2,j3,j4,sun,moon,drag]
  *               [--mu KM3S2] [--re KM] [--j2 VALUE] [--err-limit KM] [--body-update S]
- *               [--stats] [--print-constants]
+ *               [--ephem onboard|mean] [--stats] [--print-constants]
  * prints "x y z vx vy vz" (km, km/s, GCRF/J2000) on one line. The step count is
  * round(duration/step) (the step is then duration/count); with --regularized it is the number
  * of fictitious-time steps (the step is the mean step in time). Default forces: twobody.
- * Sun and Moon come from ts_orbit_bodies_mean (docs/orbit.md s2). --stats adds a second line on
- * stderr: steps and the largest DP5(4) monitor value. Exit 0; 2 usage; 1 refused state; 3 the
- * DP5(4) monitor exceeded --err-limit (the state is still printed). */
+ * Sun and Moon come from the onboard ephemeris (ephem.h), or with --ephem mean from the simple
+ * model ts_orbit_bodies_mean that the Python reference re-implements (docs/orbit.md s2). --stats
+ * adds a second line on stderr: steps and the largest DP5(4) monitor value. Exit 0; 2 usage; 1
+ * refused state; 3 the DP5(4) monitor exceeded --err-limit (the state is still printed). */
 #include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
@@ -25,7 +26,8 @@ static int usage(const char *msg)
     fprintf(stderr, "usage: topspin-orbit --epoch ISO8601 --r0 X Y Z --v0 VX VY VZ --duration S "
                     "--step S --method rk4|dp54 [--regularized] "
                     "[--force twobody,j2,j3,j4,sun,moon,drag] [--mu KM3S2] [--re KM] "
-                    "[--j2 VALUE] [--err-limit KM] [--body-update S] [--stats] "
+                    "[--j2 VALUE] [--err-limit KM] [--body-update S] [--ephem onboard|mean] "
+                    "[--stats] "
                     "[--print-constants]\n");
     return 2;
 }
@@ -105,6 +107,9 @@ static const char *parse_opt(cli_args_t *a, int argc, char **argv, int *i)
     } else if (!strcmp(o, "--method")) {
         bad = strcmp(v, "rk4") && strcmp(v, "dp54");
         a->cfg.method = strcmp(v, "dp54") ? TS_ORBIT_RK4 : TS_ORBIT_DP54;
+    } else if (!strcmp(o, "--ephem")) {
+        bad = strcmp(v, "onboard") && strcmp(v, "mean");
+        a->cfg.ephem = strcmp(v, "mean") ? ts_orbit_bodies_onboard : ts_orbit_bodies_mean;
     } else if (!strcmp(o, "--force")) {
         bad = parse_forces(v, &a->cfg.forces.flags);
     } else if (!strcmp(o, "--regularized")) {
