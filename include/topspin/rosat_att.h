@@ -15,10 +15,15 @@
  * (times gain) when the predicted attitude deviates beyond update_limit_rad ("when deviations ...
  * exceed certain limits").
  *
- * Drift: a rate error e over the interval dt since the previous applied correction produces
- * d = -e dt (propagate (I - [(w+e) dt x]) against (I - [w dt x])). Gyro i (axis g_i, reading
- * m_i = g_i.w + b_i) gets  b_i <- b_i - k_drift (g_i . d) / dt  for the gyros in use over the
- * interval; |b_i| is clamped to drift_max_radps.
+ * A prior term I / sigma_prior^2 (the current estimate) keeps poorly observed directions (B close
+ * to the sun line) from amplifying the ~1 deg field-model error.
+ *
+ * Drift: a rate error e over an interval T produces the correction d = -e T (propagate
+ * (I - [(w+e) dt x]) against (I - [w dt x])). The applied corrections are summed over a window
+ * of at least drift_window_us; gyro i (axis g_i, reading m_i = g_i.w + b_i) then gets
+ *     b_i <- b_i - k_drift (g_i . sum d) / T
+ * for the gyros in use throughout the window; |b_i| is clamped to drift_max_radps. The long
+ * window is needed because a single magnetometer correction carries the field-model error.
  */
 #ifndef TOPSPIN_ROSAT_ATT_H
 #define TOPSPIN_ROSAT_ATT_H
@@ -31,12 +36,13 @@
 #include "topspin/time.h"
 
 typedef struct {
-    double update_limit_rad;             /* apply a correction only when |d| exceeds this */
-    double gain;                         /* fraction of d applied, (0, 1] */
-    double drift_gain;                   /* k_drift, [0, 1] */
-    double drift_max_radps;              /* clamp of every drift estimate */
-    ts_time_us_t drift_min_interval_us;  /* shorter intervals do not update the drift */
+    double update_limit_rad;      /* apply a correction only when |d| exceeds this */
+    double gain;                  /* fraction of d applied, (0, 1] */
+    double drift_gain;            /* k_drift, [0, 1] */
+    double drift_max_radps;       /* clamp of every drift estimate */
+    ts_time_us_t drift_window_us; /* corrections are summed this long before a drift update */
     double sigma_sun_rad, sigma_mag_rad; /* direction accuracies (sun ~0.5 deg, model ~1 deg) */
+    double sigma_prior_rad; /* accuracy of the propagated estimate in (A2); 0: no prior */
 } ts_rosat_att_config_t;
 
 typedef struct {
@@ -44,6 +50,8 @@ typedef struct {
     double drift_radps[TS_MAX_GYROS]; /* estimated gyro drift, subtract from readings */
     ts_time_us_t t_us;
     ts_time_us_t t_last_update_us;
+    ts_time_us_t t_window_us; /* start of the drift window */
+    double drift_sum_rad[3];  /* corrections applied in the window */
     bool started;
     uint8_t gyros_used_mask; /* gyros in use throughout the interval since the last update */
     uint32_t updates, rejected;
@@ -79,9 +87,10 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
                               ts_time_us_t t_us, const ts_rosat_att_input_t *in,
                               ts_rosat_att_output_t *out);
 /* Eq (A2) alone: small-angle error d from n direction pairs (p predicted, m measured, both
- * unit, body axes, packed 3 per pair) with weights wt. TS_ERR_SINGULAR when n == 0. */
+ * unit, body axes, packed 3 per pair) with weights wt and prior weight wt_prior (>= 0).
+ * TS_ERR_SINGULAR when n == 0. */
 ts_status_t ts_rosat_att_error(double d_body[3], const double *p, const double *m, const double *wt,
-                               size_t n);
+                               size_t n, double wt_prior);
 /* Overwrite the attitude (ground quaternion update, telecommand). */
 ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const double q[4]);
 

@@ -18,9 +18,10 @@
  *       + P_c w_c / sc^2 + w_prior / sp^2,
  * g_i usable gyro axes with bias-corrected readings m_i, P_c the projector of the complementary
  * measurement (I for STAR, I - v v^T for SUN and MAG whose rate is perpendicular to v), w_prior
- * the Euler-propagated previous rate:  dw/dt = J^-1 (T_known - w x (J w + h_wheels)).
- * A complementary measurement is used in the step it arrives; between samples its axes follow
- * the Euler prior.
+ * the Euler-propagated previous rate:  dw/dt = J^-1 (T_known - w x (J w + h_wheels)), with
+ * sp = prior_scale sigma_prior sqrt(n), n the steps since the last complementary measurement
+ * (random walk of the unknown torques; a scalar stand-in for a Kalman covariance). A complementary
+ * measurement is used in the step it arrives; between samples its axes follow the Euler prior.
  */
 #ifndef TOPSPIN_ROSAT_RATESEL_H
 #define TOPSPIN_ROSAT_RATESEL_H
@@ -57,7 +58,7 @@ typedef struct {
     uint16_t n_lose;          /* steps the current source may be bad before it is dropped (>= 1) */
     uint8_t gyro_enable_mask; /* telecommand: which gyros may be used (bit i = gyro i) */
     double sigma_gyro_radps, sigma_star_radps, sigma_sun_radps, sigma_mag_radps;
-    double sigma_prior_radps; /* per step: how far the Euler prior may be trusted */
+    double sigma_prior_radps; /* per sqrt(step): random walk of the Euler prior */
     ts_m3_t inertia_kgm2;     /* spacecraft inertia, body axes */
 } ts_rosat_ratesel_config_t;
 
@@ -76,6 +77,7 @@ typedef struct {
     uint32_t n_switches;    /* total; log holds the newest TS_ROSAT_RATESEL_LOG */
     double w_body_radps[3]; /* last composed rate */
     bool have_rate;
+    uint32_t steps_since_fresh; /* steps since the last complementary measurement */
     ts_time_us_t t_us;
 } ts_rosat_ratesel_state_t;
 
@@ -95,6 +97,7 @@ typedef struct {
     double gyro_rate_radps[TS_MAX_GYROS];          /* bias-corrected */
     ts_rosat_rate_meas_t src[TS_ROSAT_RATE_COUNT]; /* STAR, SUN, MAG used; GYRO/EULER ignored */
     double torque_body_Nm[3]; /* known torque on the body over the last step (wheel reaction) */
+    double prior_scale;       /* >= 1: sigma_prior multiplier (unmodelled torques active) */
     double h_wheels_body_Nms[3];
 } ts_rosat_ratesel_input_t;
 

@@ -10,7 +10,7 @@ static const double D2R = 3.14159265358979323846 / 180.0;
 
 static ts_rosat_att_config_t cfg(void)
 {
-    ts_rosat_att_config_t c = {0.0, 1.0, 0.5, 1e-3, 10 * TS_US_PER_S, 0.5 * D2R, 1.0 * D2R};
+    ts_rosat_att_config_t c = {0.0, 1.0, 0.5, 1e-3, 10 * TS_US_PER_S, 0.5 * D2R, 1.0 * D2R, 0.0};
     return c;
 }
 
@@ -42,7 +42,7 @@ static void test_error_hand(void)
         ts_v3_add(m[k], p[k], pxd);
     }
     double wt[2] = {1.0, 1.0}, d[3];
-    CU_ASSERT_EQUAL(ts_rosat_att_error(d, &p[0][0], &m[0][0], wt, 1), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_att_error(d, &p[0][0], &m[0][0], wt, 1, 0.0), TS_OK);
     /* sun along x alone: sees y and z, not x */
     TS_ASSERT_NEAR(d[0], 0.0, 1e-9);
     TS_ASSERT_NEAR(d[1], 0.004, 1e-9);
@@ -53,10 +53,10 @@ static void test_error_hand(void)
         ts_v3_cross(pxd, p[k], d2);
         ts_v3_add(m[k], p[k], pxd);
     }
-    CU_ASSERT_EQUAL(ts_rosat_att_error(d, &p[0][0], &m[0][0], wt, 2), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_att_error(d, &p[0][0], &m[0][0], wt, 2, 0.0), TS_OK);
     for (int i = 0; i < 3; i++)
         TS_ASSERT_NEAR(d[i], d2[i], 1e-8);
-    CU_ASSERT_EQUAL(ts_rosat_att_error(d, &p[0][0], &m[0][0], wt, 0), TS_ERR_SINGULAR);
+    CU_ASSERT_EQUAL(ts_rosat_att_error(d, &p[0][0], &m[0][0], wt, 0, 0.0), TS_ERR_SINGULAR);
 }
 
 /* Truth attitude q_true; estimate offset by angle about axis; measure sun/field from truth. */

@@ -12,7 +12,8 @@ ts_status_t ts_rosat_att_init(ts_rosat_att_state_t *s, const ts_rosat_att_config
         return TS_ERR_ARG;
     if (!(c->update_limit_rad >= 0.0) || !(c->gain > 0.0) || !(c->gain <= 1.0) ||
         !(c->drift_gain >= 0.0) || !(c->drift_gain <= 1.0) || !(c->drift_max_radps >= 0.0) ||
-        c->drift_min_interval_us <= 0 || !(c->sigma_sun_rad > 0.0) || !(c->sigma_mag_rad > 0.0))
+        c->drift_window_us <= 0 || !(c->sigma_sun_rad > 0.0) || !(c->sigma_mag_rad > 0.0) ||
+        !(c->sigma_prior_rad >= 0.0))
         return TS_ERR_RANGE;
     ts_rosat_att_reset(s);
     return ts_rosat_att_set(s, t0_us, q0_body_eci);
@@ -36,13 +37,15 @@ ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const d
     memcpy(s->q_body_eci, qn, sizeof qn);
     s->t_us = t_us;
     s->t_last_update_us = t_us;
+    s->t_window_us = t_us;
+    ts_v3_set(s->drift_sum_rad, 0, 0, 0);
     s->started = true;
     s->gyros_used_mask = 0xFFu;
     return TS_OK;
 }
 
 ts_status_t ts_rosat_att_error(double d_body[3], const double *p, const double *m, const double *wt,
-                               size_t n)
+                               size_t n, double wt_prior)
 {
     if (n == 0)
         return TS_ERR_SINGULAR;
@@ -58,12 +61,13 @@ ts_status_t ts_rosat_att_error(double d_body[3], const double *p, const double *
             b[i] += wt[k] * mxp[i];
         }
     }
-    /* regulariser: 1e-9 of the largest weight, so unobserved directions get d ~ 0 */
+    /* prior (the current estimate, weight wt_prior), at least 1e-9 of the largest weight so that
+     * unobserved directions get d ~ 0 */
     double wmax = 0.0;
     for (size_t k = 0; k < n; k++)
         wmax = fmax(wmax, wt[k]);
     for (int i = 0; i < 3; i++)
-        N[i * 3 + i] += 1e-9 * wmax;
+        N[i * 3 + i] += fmax(wt_prior, 1e-9 * wmax);
     return ts_cholesky_solve(3, N, b, d_body, 1e30, NULL);
 }
 
@@ -94,19 +98,25 @@ static size_t collect(const ts_rosat_att_state_t *s, const ts_rosat_att_config_t
     return n;
 }
 
+/* Drift from the corrections summed over a window (a long baseline: the ~1 deg field-model error
+ * of a single magnetometer correction divided by a short interval would swamp the drift). */
 static void update_drift(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c,
-                         const ts_rosat_att_input_t *in, const double d[3], ts_time_us_t t_us)
+                         const ts_rosat_att_input_t *in, ts_time_us_t t_us)
 {
-    ts_time_us_t dt_us = t_us - s->t_last_update_us;
-    if (dt_us < c->drift_min_interval_us)
+    ts_time_us_t dt_us = t_us - s->t_window_us;
+    if (dt_us < c->drift_window_us)
         return;
     double dt_s = (double)dt_us * 1e-6;
     for (uint8_t i = 0; i < in->n_gyro && i < TS_MAX_GYROS; i++) {
         if (((unsigned)s->gyros_used_mask & (1u << i)) == 0u)
             continue;
-        double b = s->drift_radps[i] - c->drift_gain * ts_v3_dot(in->gyro_axis_body[i], d) / dt_s;
+        double b = s->drift_radps[i] -
+                   c->drift_gain * ts_v3_dot(in->gyro_axis_body[i], s->drift_sum_rad) / dt_s;
         s->drift_radps[i] = fmax(-c->drift_max_radps, fmin(c->drift_max_radps, b));
     }
+    ts_v3_set(s->drift_sum_rad, 0, 0, 0);
+    s->t_window_us = t_us;
+    s->gyros_used_mask = in->gyros_used_mask;
 }
 
 static void apply(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c,
@@ -120,9 +130,9 @@ static void apply(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c,
         ts_quat_from_axis_angle(dq, axis, ts_v3_norm(dk));
         ts_quat_compose(s->q_body_eci, dq, s->q_body_eci);
     }
-    update_drift(s, c, in, dk, t_us);
+    ts_v3_add(s->drift_sum_rad, s->drift_sum_rad, dk);
+    update_drift(s, c, in, t_us);
     s->t_last_update_us = t_us;
-    s->gyros_used_mask = in->gyros_used_mask;
     s->updates++;
 }
 
@@ -144,7 +154,11 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
     s->gyros_used_mask &= in->gyros_used_mask;
     double p[2][3], m[2][3], wt[2];
     size_t n = collect(s, c, in, p, m, wt, out);
-    if (n > 0 && ts_rosat_att_error(out->d_body_rad, &p[0][0], &m[0][0], wt, n) == TS_OK &&
+    if (n > 0 &&
+        ts_rosat_att_error(out->d_body_rad, &p[0][0], &m[0][0], wt, n,
+                           c->sigma_prior_rad > 0.0
+                               ? 1.0 / (c->sigma_prior_rad * c->sigma_prior_rad)
+                               : 0.0) == TS_OK &&
         ts_v3_is_finite(out->d_body_rad)) {
         out->measured = true;
         s->last_residual_rad = ts_v3_norm(out->d_body_rad);

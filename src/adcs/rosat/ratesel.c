@@ -174,7 +174,12 @@ static ts_status_t compose(const ts_rosat_ratesel_state_t *s, const ts_rosat_rat
 {
     double N[9] = {0}, b[3] = {0};
     ts_m3_t P;
-    const double sp = s->have_rate ? c->sigma_prior_radps : 1e3 * c->sigma_prior_radps;
+    /* random walk: the prior uncertainty grows with the steps since the last complementary
+     * measurement (sigma_prior per sqrt(step)) */
+    const double n = s->steps_since_fresh > 1u ? (double)s->steps_since_fresh : 1.0;
+    const double k = in->prior_scale > 1.0 && isfinite(in->prior_scale) ? in->prior_scale : 1.0;
+    const double sp =
+        s->have_rate ? k * c->sigma_prior_radps * sqrt(n) : 1e3 * c->sigma_prior_radps;
     ts_m3_identity(&P);
     add_info(N, b, &P, w_prior, 1.0 / (sp * sp));
     for (uint8_t i = 0; i < in->n_gyro; i++) {
@@ -189,14 +194,14 @@ static ts_status_t compose(const ts_rosat_ratesel_state_t *s, const ts_rosat_rat
         ts_v3_scale(gw, in->gyro_rate_radps[i] / ts_v3_dot(g, g), g);
         add_info(N, b, &P, gw, 1.0 / (c->sigma_gyro_radps * c->sigma_gyro_radps));
     }
-    int k = (int)s->src;
-    if (k != TS_ROSAT_RATE_GYRO && k != TS_ROSAT_RATE_EULER && in->src[k].fresh) {
-        const ts_rosat_rate_meas_t *m = &in->src[k];
-        double sig = src_sigma(c, k);
+    int src = (int)s->src;
+    if (src != TS_ROSAT_RATE_GYRO && src != TS_ROSAT_RATE_EULER && in->src[src].fresh) {
+        const ts_rosat_rate_meas_t *m = &in->src[src];
+        double sig = src_sigma(c, src);
         for (int r = 0; r < 3; r++)
             for (int q = 0; q < 3; q++)
                 P.m[r][q] = (r == q ? 1.0 : 0.0) -
-                            (k == TS_ROSAT_RATE_STAR ? 0.0 : m->dir_b[r] * m->dir_b[q]);
+                            (src == TS_ROSAT_RATE_STAR ? 0.0 : m->dir_b[r] * m->dir_b[q]);
         add_info(N, b, &P, m->w_body_radps, 1.0 / (sig * sig));
     }
     return ts_cholesky_solve(3, N, b, w_out, 1e30, cond);
@@ -231,6 +236,11 @@ ts_status_t ts_rosat_ratesel_step(ts_rosat_ratesel_state_t *s, const ts_rosat_ra
     if (st != TS_OK || !ts_v3_is_finite(w))
         return TS_ERR_SINGULAR; /* cannot happen with the prior term; state kept */
     ts_v3_copy(s->w_body_radps, w);
+    int k = (int)s->src;
+    bool fresh = k == TS_ROSAT_RATE_GYRO || (k != TS_ROSAT_RATE_EULER && in->src[k].fresh);
+    s->steps_since_fresh = fresh                            ? 0u
+                           : s->steps_since_fresh < 100000u ? s->steps_since_fresh + 1u
+                                                            : s->steps_since_fresh;
     s->have_rate = true;
     s->t_us = t_us;
     ts_v3_copy(out->w_body_radps, w);
