@@ -397,16 +397,22 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
         app->t_combined_us = t_us;
 }
 
-static void fdir_and_gate(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us)
+/* Solar-array constraint (15 deg): the sun sensor disagreeing with the estimate by more means the
+ * inertial reference is lost -> SURVIVAL. */
+static void fdir_sun(const ts_rosat_app_t *app, ts_exec_t *ex)
 {
     const ts_sensors_t *se = &app->sensors;
-    uint8_t mode = ex->mode;
-    if (mode != TS_ROSAT_MODE_SURVIVAL && se->sun2.valid && se->ref.sun_valid) {
-        double s_pred[3];
-        ts_quat_rotate_frame(s_pred, app->att.q_body_eci, se->ref.sun_eci);
-        if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad)
-            (void)ts_exec_set_mode(ex, TS_ROSAT_MODE_SURVIVAL, 0x0550);
-    }
+    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !se->ref.sun_valid)
+        return;
+    double s_pred[3];
+    ts_quat_rotate_frame(s_pred, app->att.q_body_eci, se->ref.sun_eci);
+    if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad)
+        (void)ts_exec_set_mode(ex, TS_ROSAT_MODE_SURVIVAL, 0x0550);
+}
+
+/* Star-acquisition support: a recent combined sun + magnetometer update within the gate. */
+static void star_gate(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
+{
     app->star_gate_ok = ex->mode == TS_ROSAT_MODE_STAR_ACQ && app->t_combined_us > 0 &&
                         t_us - app->t_combined_us <= app->cfg.star_gate_age_us &&
                         app->att.last_residual_rad <= app->cfg.star_gate_rad;
@@ -471,8 +477,9 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     sun_rate(app, t_us);
     star_rate(app, t_us);
     select_rate(app, t_us, &ri);
+    fdir_sun(app, ex); /* on the innovation, before the update absorbs it */
     attitude(app, t_us, gmask, &ri);
-    fdir_and_gate(app, ex, t_us);
+    star_gate(app, ex, t_us);
     control(app, ex, t_us);
     send_switches(app, ex);
     return TS_OK;
