@@ -488,7 +488,8 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 static ts_status_t hk_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     const ts_rosat_app_t *app = (const ts_rosat_app_t *)ctx;
-    uint8_t p[7 * 8 + 4 * 2 + 4];
+    uint8_t
+        p[7 * 8 + 2 * 4 + 4 + 4]; /* q, w (f64); drift (f32); switches; src, flags, mode, errors */
     size_t n = 0;
     for (int i = 0; i < 4; i++)
         n += ts_put_f64(&p[n], app->att.q_body_eci[i]);
