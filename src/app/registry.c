@@ -7,6 +7,8 @@ extern const ts_app_ops_t ts_app_rosat_ops;
 extern const ts_app_ops_t ts_app_scd_ops;
 extern const ts_app_ops_t ts_app_interball_ops;
 
+/* One line per application, so that parallel additions merge cleanly. */
+/* clang-format off */
 const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_demo_ops,
     &ts_app_rosat_ops,
@@ -14,6 +16,7 @@ const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_interball_ops,
     NULL,
 };
+/* clang-format on */
 
 const ts_app_ops_t *ts_app_find(const char *name)
 {
