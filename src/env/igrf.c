@@ -7,7 +7,8 @@
 
 #define IGRF_REAL double
 #define IGRF_MODEL ts_igrf_model_t
-#define IGRF_SYNTH igrf_synth
+#define IGRF_SUFFIX _d
+#define IGRF_SQRT sqrt
 #define IGRF_REC_A ts_igrf_rec_a
 #define IGRF_REC_B ts_igrf_rec_b
 #define IGRF_REC_C ts_igrf_rec_c
@@ -86,48 +87,23 @@ void ts_igrf_model_to_float(const ts_igrf_model_t *m, ts_igrf_model_f_t *out)
     }
 }
 
-/* Common argument checks; TS_OK, or the status to return with the output untouched. */
-static ts_status_t check_args(const ts_igrf_model_t *m, double year, unsigned degree)
-{
-    if (!m)
-        return TS_ERR_ARG;
-    if (degree < 1U || degree > m->nmax || !isfinite(year))
-        return TS_ERR_RANGE;
-    return TS_OK;
-}
-
-static ts_status_t validity(const ts_igrf_model_t *m, double year)
-{
-    return (year < m->valid_from_yr || year > m->valid_to_yr) ? TS_ERR_LIMIT : TS_OK;
-}
-
-/* Spherical (r, theta, phi) components to ECEF at colatitude/longitude cosines and sines. */
-static void sph_to_ecef(const double b_sph[3], double ct, double st, double cl, double sl,
-                        double b_ecef[3])
-{
-    const double b_rho = b_sph[0] * st + b_sph[1] * ct; /* horizontal-plane radial */
-    b_ecef[0] = b_rho * cl - b_sph[2] * sl;
-    b_ecef[1] = b_rho * sl + b_sph[2] * cl;
-    b_ecef[2] = b_sph[0] * ct - b_sph[1] * st;
-}
-
 /* Geocentric synthesis from the cos/sin of colatitude and longitude; fills both outputs. */
 static ts_status_t geocentric_cs(const ts_igrf_model_t *m, double year, unsigned degree, double ct,
                                  double st, double cl, double sl, double r_km, ts_igrf_field_t *out)
 {
     double b_sph[3];
-    igrf_synth(m, year - m->epoch_yr, degree, ct, st, cl, sl, r_km, b_sph);
+    igrf_synth_d(m, year - m->epoch_yr, degree, ct, st, cl, sl, r_km, b_sph);
     out->b_ned_nT[0] = -b_sph[1];
     out->b_ned_nT[1] = b_sph[2];
     out->b_ned_nT[2] = -b_sph[0];
-    sph_to_ecef(b_sph, ct, st, cl, sl, out->b_ecef_nT);
-    return validity(m, year);
+    sph_to_ecef_d(b_sph, ct, st, cl, sl, out->b_ecef_nT);
+    return validity_d(m, year);
 }
 
 ts_status_t ts_igrf_geocentric(const ts_igrf_model_t *m, double year, unsigned degree,
                                double lat_gc_rad, double lon_rad, double r_km, ts_igrf_field_t *out)
 {
-    ts_status_t st = check_args(m, year, degree);
+    ts_status_t st = check_args_d(m, year, degree);
     if (st != TS_OK)
         return st;
     if (!out || !isfinite(lon_rad) || !(fabs(lat_gc_rad) <= 0.5 * TS_PI) || !(r_km >= 1000.0) ||
@@ -141,7 +117,7 @@ ts_status_t ts_igrf_geocentric(const ts_igrf_model_t *m, double year, unsigned d
 ts_status_t ts_igrf_geodetic(const ts_igrf_model_t *m, double year, unsigned degree,
                              double lat_gd_rad, double lon_rad, double h_km, ts_igrf_field_t *out)
 {
-    ts_status_t st = check_args(m, year, degree);
+    ts_status_t st = check_args_d(m, year, degree);
     if (st != TS_OK)
         return st;
     if (!out || !isfinite(lon_rad) || !(fabs(lat_gd_rad) <= 0.5 * TS_PI) || !(h_km >= -100.0) ||
@@ -167,28 +143,7 @@ ts_status_t ts_igrf_geodetic(const ts_igrf_model_t *m, double year, unsigned deg
 ts_status_t ts_igrf_ecef(const ts_igrf_model_t *m, double year, unsigned degree,
                          const double r_ecef_km[3], double b_ecef_nT[3])
 {
-    ts_status_t st = check_args(m, year, degree);
-    if (st != TS_OK)
-        return st;
-    if (!r_ecef_km || !b_ecef_nT)
-        return TS_ERR_ARG;
-    if (!ts_v3_is_finite(r_ecef_km))
-        return TS_ERR_RANGE;
-    const double rho2 = r_ecef_km[0] * r_ecef_km[0] + r_ecef_km[1] * r_ecef_km[1];
-    const double r_km = sqrt(rho2 + r_ecef_km[2] * r_ecef_km[2]);
-    if (!(r_km >= 1000.0) || !(r_km <= 1.0e6))
-        return TS_ERR_RANGE;
-    const double rho = sqrt(rho2);
-    double cl = 1.0, sl = 0.0; /* on the polar axis: longitude 0 */
-    if (rho > 1e-9 * r_km) {
-        cl = r_ecef_km[0] / rho;
-        sl = r_ecef_km[1] / rho;
-    }
-    const double ct = r_ecef_km[2] / r_km, stt = rho / r_km;
-    double b_sph[3];
-    igrf_synth(m, year - m->epoch_yr, degree, ct, stt, cl, sl, r_km, b_sph);
-    sph_to_ecef(b_sph, ct, stt, cl, sl, b_ecef_nT);
-    return validity(m, year);
+    return igrf_ecef_d(m, year, degree, r_ecef_km, b_ecef_nT);
 }
 
 ts_status_t ts_igrf_eci(const ts_igrf_model_t *m, ts_time_us_t t_us, unsigned degree,

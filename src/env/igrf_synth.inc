@@ -1,8 +1,9 @@
 /* IGRF synthesis kernel, instantiated once in double (igrf.c) and once in float (igrf_float.c).
  * The includer defines:
- *   IGRF_REAL   the floating type
- *   IGRF_MODEL  the model struct type (ts_igrf_model_t or ts_igrf_model_f_t)
- *   IGRF_SYNTH  the name of the generated static function
+ *   IGRF_REAL    the floating type
+ *   IGRF_MODEL   the model struct type (ts_igrf_model_t or ts_igrf_model_f_t)
+ *   IGRF_SUFFIX  appended to the names of the generated static functions (_d, _f)
+ *   IGRF_SQRT    sqrt or sqrtf
  *   IGRF_REC_A, IGRF_REC_B, IGRF_REC_C, IGRF_REC_D  the recursion factor tables
  *
  * Spherical components of B at colatitude theta (ct = cos, st = sin), longitude lambda
@@ -15,9 +16,13 @@
  * with P = st Q and dP/dtheta = n ct Q_n^m - sqrt(n^2-m^2) Q_(n-1)^m (eq. 5).
  * cos/sin(m lambda) come from the angle-addition recursion: no trigonometric call in the loops.
  */
-static void IGRF_SYNTH(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned nmax, IGRF_REAL ct,
-                       IGRF_REAL st, IGRF_REAL cl, IGRF_REAL sl, IGRF_REAL r_km,
-                       IGRF_REAL b_sph[3])
+#define IGRF_CAT_(a, b) a##b
+#define IGRF_CAT(a, b) IGRF_CAT_(a, b)
+#define IGRF_FN(name) IGRF_CAT(name, IGRF_SUFFIX)
+
+static void IGRF_FN(igrf_synth)(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned nmax, IGRF_REAL ct,
+                                IGRF_REAL st, IGRF_REAL cl, IGRF_REAL sl, IGRF_REAL r_km,
+                                IGRF_REAL b_sph[3])
 {
     IGRF_REAL ar[TS_IGRF_NMAX + 1]; /* (a/r)^(n+2) */
     const IGRF_REAL ratio = (IGRF_REAL)TS_IGRF_A_KM / r_km;
@@ -55,8 +60,7 @@ static void IGRF_SYNTH(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned nmax, IG
         IGRF_REAL sr = 0, st_sum = 0, sp = 0;
         k = kmm;
         for (unsigned n = m; n <= nmax; n++) {
-            const IGRF_REAL q =
-                (n == m) ? qmm : IGRF_REC_A[k] * ct * q1 - IGRF_REC_B[k] * q2;
+            const IGRF_REAL q = (n == m) ? qmm : IGRF_REC_A[k] * ct * q1 - IGRF_REC_B[k] * q2;
             const IGRF_REAL dp = (IGRF_REAL)n * ct * q - IGRF_REC_C[k] * q1;
             const IGRF_REAL g = mdl->g_nT[k] + mdl->gdot_nTpyr[k] * dt_yr;
             const IGRF_REAL h = mdl->h_nT[k] + mdl->hdot_nTpyr[k] * dt_yr;
@@ -76,4 +80,57 @@ static void IGRF_SYNTH(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned nmax, IG
     b_sph[0] = br;
     b_sph[1] = bt;
     b_sph[2] = bp;
+}
+
+/* Common argument checks; TS_OK, or the status to return with the output untouched. */
+static ts_status_t IGRF_FN(check_args)(const IGRF_MODEL *m, IGRF_REAL year, unsigned degree)
+{
+    if (!m)
+        return TS_ERR_ARG;
+    if (degree < 1U || degree > m->nmax || !isfinite(year))
+        return TS_ERR_RANGE;
+    return TS_OK;
+}
+
+/* TS_ERR_LIMIT outside the model's validity interval (the field is still produced). */
+static ts_status_t IGRF_FN(validity)(const IGRF_MODEL *m, IGRF_REAL year)
+{
+    return (year < m->valid_from_yr || year > m->valid_to_yr) ? TS_ERR_LIMIT : TS_OK;
+}
+
+/* Spherical (r, theta, phi) components to ECEF at colatitude/longitude cosines and sines. */
+static void IGRF_FN(sph_to_ecef)(const IGRF_REAL b_sph[3], IGRF_REAL ct, IGRF_REAL st, IGRF_REAL cl,
+                                 IGRF_REAL sl, IGRF_REAL b_ecef[3])
+{
+    const IGRF_REAL b_rho = b_sph[0] * st + b_sph[1] * ct; /* horizontal-plane radial */
+    b_ecef[0] = b_rho * cl - b_sph[2] * sl;
+    b_ecef[1] = b_rho * sl + b_sph[2] * cl;
+    b_ecef[2] = b_sph[0] * ct - b_sph[1] * st;
+}
+
+/* ECEF entry: cos/sin of colatitude and longitude straight from the position (no trigonometric
+ * call). Non-finite positions fail the radius range check (NaN compares false). */
+static ts_status_t IGRF_FN(igrf_ecef)(const IGRF_MODEL *m, IGRF_REAL year, unsigned degree,
+                                      const IGRF_REAL r_ecef_km[3], IGRF_REAL b_ecef_nT[3])
+{
+    ts_status_t st = IGRF_FN(check_args)(m, year, degree);
+    if (st != TS_OK)
+        return st;
+    if (!r_ecef_km || !b_ecef_nT)
+        return TS_ERR_ARG;
+    const IGRF_REAL rho2 = r_ecef_km[0] * r_ecef_km[0] + r_ecef_km[1] * r_ecef_km[1];
+    const IGRF_REAL r_km = IGRF_SQRT(rho2 + r_ecef_km[2] * r_ecef_km[2]);
+    if (!(r_km >= (IGRF_REAL)1000) || !(r_km <= (IGRF_REAL)1.0e6))
+        return TS_ERR_RANGE;
+    const IGRF_REAL rho = IGRF_SQRT(rho2);
+    IGRF_REAL cl = 1, sl = 0; /* within r*1e-6 of the polar axis (< 7 mm in LEO): longitude 0 */
+    if (rho > (IGRF_REAL)1e-6 * r_km) {
+        cl = r_ecef_km[0] / rho;
+        sl = r_ecef_km[1] / rho;
+    }
+    const IGRF_REAL ct = r_ecef_km[2] / r_km, stt = rho / r_km;
+    IGRF_REAL b_sph[3];
+    IGRF_FN(igrf_synth)(m, year - m->epoch_yr, degree, ct, stt, cl, sl, r_km, b_sph);
+    IGRF_FN(sph_to_ecef)(b_sph, ct, stt, cl, sl, b_ecef_nT);
+    return IGRF_FN(validity)(m, year);
 }

@@ -84,6 +84,24 @@ static uint32_t bench_ephem(int which)
     return (tsp_icount_read() - i0) / N_EVAL;
 }
 
+/* Field at one fixed point, milli-nT as two's complement, for the host/target comparison of
+ * test/py/test_env_target.py. */
+static void print_field(void)
+{
+    const double r[3] = {4000.0, 3000.0, 4500.0};
+    const float rf[3] = {4000.0f, 3000.0f, 4500.0f};
+    double b[3];
+    float bf[3];
+    (void)ts_igrf_ecef(&ts_igrf14_model, 2026.5, 13, r, b);
+    (void)ts_igrf_ecef_f(&g_model_f, 2026.5f, 13, rf, bf);
+    static const char *const kd[3] = {"bx_mnT", "by_mnT", "bz_mnT"};
+    static const char *const kf[3] = {"bx_f_mnT", "by_f_mnT", "bz_f_mnT"};
+    for (int i = 0; i < 3; i++) {
+        tsp_put_kv_u32(kd[i], (uint32_t)(int32_t)lround(b[i] * 1000.0));
+        tsp_put_kv_u32(kf[i], (uint32_t)(int32_t)lroundf(bf[i] * 1000.0f));
+    }
+}
+
 int main(void)
 {
     int bad = 0;
@@ -96,6 +114,7 @@ int main(void)
     tsp_put_kv_u32("sun", bench_ephem(0));
     tsp_put_kv_u32("moon", bench_ephem(1));
     tsp_put_kv_u32("ecef_from_eci", bench_ephem(2));
+    print_field();
     tsp_put_kv_u32("stack_bytes", tsp_stack_used_bytes());
     tsp_put_kv_u32("bad", (uint32_t)bad);
     return bad ? 3 : 0;
