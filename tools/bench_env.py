@@ -6,6 +6,8 @@ test/target/bench_env.c. Writes BUILD/bench/parts/env.json:
   igrf.instr.m4f.deg13                        float synthesis on the Cortex-M4F (SP FPU)
   igrf.instr.m7.deg13_float, igrf.instr.m4f.deg8, igrf.instr.m4f.deg13_double (soft double)
   env.instr.<core>.sun / moon / ecef_from_eci, env.stack.<core>_bytes
+and the accuracy figures that the oracle tests of `make test` measured (BUILD/env/accuracy.json:
+igrf.err_vs_ppigrf.*, ephem.*_err_max_*), when that file exists.
 Usage: bench_env.py BUILD"""
 import json
 import sys
@@ -44,6 +46,9 @@ def results(build):
 
 def main(build):
     res = results(build)
+    acc = Path(build) / "env" / "accuracy.json"
+    if acc.exists():
+        res.update(json.loads(acc.read_text()))
     out = Path(build) / "bench" / "parts"
     out.mkdir(parents=True, exist_ok=True)
     (out / "env.json").write_text(json.dumps(res, indent=1, sort_keys=True))

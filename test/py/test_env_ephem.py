@@ -3,7 +3,7 @@ no download: IERS tables from the astropy-iers-data package).
 Bars (issue 4): Sun direction <= 0.01 deg and Moon <= 0.3 deg over 1990-2050; the
 J2000-consistent ECEF<->ECI rotation <= 0.01 deg; eclipse entry/exit times within 1 s of an
 independent conical-shadow reference (ray sampling of the solar disc, astropy Sun).
-Measured worst values go to build/bench/parts/env_accuracy.json."""
+Measured worst values go to build/env/accuracy.json."""
 import json
 import os
 import subprocess
@@ -23,7 +23,7 @@ iers.conf.iers_degraded_accuracy = "warn"
 ROOT = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("TOPSPIN_BUILD", ROOT / "build"))
 CLI = BUILD / "host" / "bin" / "topspin-ephem"
-ACC = BUILD / "bench" / "parts" / "env_accuracy.json"
+ACC = BUILD / "env" / "accuracy.json"  # merged into the bench results by tools/bench_env.py
 US_PER_DAY = 86400e6
 R_EARTH, R_SUN = 6378.137, 696000.0
 

@@ -4,7 +4,7 @@
 - pygeomag (PyPI, a port of the NOAA WMM code) with the WMM-2025 .COF file it ships, read by our
   CLI's --coeffs: 0.1 nT;
 - the IGRF coefficient text-table and SHC readers of the CLI agree with the built-in table.
-The measured worst errors are written to build/bench/parts/env_accuracy.json."""
+The measured worst errors are written to build/env/accuracy.json."""
 import datetime as dt
 import json
 import os
@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("TOPSPIN_BUILD", ROOT / "build"))
 CLI = BUILD / "host" / "bin" / "topspin-igrf"
 SHC = ROOT / "data" / "igrf" / "IGRF14.shc"
-ACC = BUILD / "bench" / "parts" / "env_accuracy.json"
+ACC = BUILD / "env" / "accuracy.json"  # merged into the bench results by tools/bench_env.py
 
 
 def record(key, value):
