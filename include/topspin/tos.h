@@ -97,6 +97,7 @@ typedef struct {
     double alg2_step_s;       /* Algorithm II sun-sample step (paper: 5 s) */
     double alg2_trial_rel;    /* trial spacing as a fraction of 2 pi / window */
     double pulse_jump_rad;    /* pulse correction above this flags a re-acquisition */
+    double max_phase_unc_rad; /* lock dropped when the predicted 3-sigma phase exceeds this */
 } tos_config_t;
 
 typedef struct {
@@ -126,6 +127,9 @@ typedef struct {
     double c_ratio;
     double resid_rms_rad;
     double cond;
+    int64_t t_mid_us;        /* centre of the data: phase uncertainty grows from here */
+    double sigma_phase_rad;  /* 1-sigma phase at t_mid */
+    double sigma_rate_radps; /* 1-sigma rate (one window, or the long-baseline line) */
     uint16_t n;
 } tos_solution_t;
 
@@ -216,6 +220,7 @@ typedef struct {
     uint8_t active_alg; /* 1 or 2 for the accumulating window, 0 none */
     uint8_t n_hist;
     bool l0_known, window_done, have_t_first, ever_locked, in_manoeuvre;
+    bool fit2_fresh; /* an Algorithm II fit (L_m) was made at this step */
 } tos_state_t;
 
 typedef struct {

@@ -245,7 +245,7 @@ private:
             omega_.add((*w - omega_true_) / omega_true_);
             t_omega_ = t;
         }
-        const double *done = c.fsw_value("tos.window_done"), *fit = c.fsw_value("tos.l_fit_valid");
+        const double *done = c.fsw_value("tos.l_fresh"), *fit = c.fsw_value("tos.l_fit_valid");
         const double *lx = c.fsw_value("tos.l_body_x"), *ly = c.fsw_value("tos.l_body_y"),
                      *lz = c.fsw_value("tos.l_body_z");
         if (done && *done > 0.5 && fit && *fit > 0.5 && lx && ly && lz && c.env.alt_km >= l_alt_) {

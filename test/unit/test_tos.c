@@ -471,6 +471,15 @@ static void test_alg2_euler_poinsot(void)
     tos_alg2_l_body(&fit, 600000000, l_fit);
     ts_quat_rotate_frame(l_true, b.q, l_r);
     CU_ASSERT(ts_v3_angle(l_fit, l_true) < 0.01 * DEG);
+    /* Algorithm II TS: gamma from TRIAD(fitted S_m, fitted L_m; S0, L0) matches the truth pole
+     * phase at the window end (both at 5 deg Sun-L separation) */
+    {
+        double n_r[3] = {0, -sin(23.44 * DEG), cos(23.44 * DEG)}, sm[3], nb[3], g, sn;
+        tos_alg2_s_body(&fit, 600000000, sm);
+        CU_ASSERT_EQUAL(tos_gamma(sm, l_fit, s_r, l_r, n_r, &g, &sn, NULL), TS_OK);
+        ts_quat_rotate_frame(nb, b.q, n_r);
+        TS_ASSERT_NEAR(ts_wrap_pi(g - atan2(nb[2], nb[1])), 0.0, 0.05 * DEG);
+    }
     /* without the search the seed (1% off) is kept and the fit is visibly worse */
     tos_alg2_fit_t fit0;
     CU_ASSERT_EQUAL(tos_alg2_solve(&a, c, false, 1e12, &fit0), TS_OK);

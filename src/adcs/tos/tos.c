@@ -41,6 +41,7 @@ void tos_config_default(tos_config_t *c)
     c->alg2_step_s = 5.0;
     c->alg2_trial_rel = 0.1;
     c->pulse_jump_rad = 5.0 * TS_DEG2RAD;
+    c->max_phase_unc_rad = 0.25 * TS_DEG2RAD;
 }
 
 static bool in_range(double v, double lo, double hi)
@@ -64,7 +65,8 @@ ts_status_t tos_config_check(const tos_config_t *c)
               in_range(c->alg1_alt_max_km, 0.0, 1e7) && in_range(c->l0_alt_min_km, 0.0, 1e7) &&
               in_range(c->search_alt_min_km, 0.0, 1e7) && in_range(c->alg2_step_s, 0.2, 60.0) &&
               c->window_s / c->alg2_step_s < (double)(TOS_ALG2_MAX_SAMPLES - 1) &&
-              in_range(c->alg2_trial_rel, 1e-3, 1.0) && in_range(c->pulse_jump_rad, 0.0, TS_PI);
+              in_range(c->alg2_trial_rel, 1e-3, 1.0) && in_range(c->pulse_jump_rad, 0.0, TS_PI) &&
+              in_range(c->max_phase_unc_rad, 1e-6, TS_PI);
     return ok ? TS_OK : TS_ERR_RANGE;
 }
 
@@ -156,6 +158,12 @@ static void connect_phase(tos_state_t *s, const tos_config_t *c, tos_solution_t 
 {
     int64_t t_mid = sol->t_ref_us + (sol->t_end_us - sol->t_ref_us) / 2;
     double g_mid = tos_model_gamma(sol, t_mid, NULL);
+    /* formal uncertainties of an evenly sampled line: phase r/sqrt(n), slope r sqrt(12/n)/span */
+    double n_s = (double)(sol->n ? sol->n : 1u);
+    double span_s = fmin(n_s * c->sample_step_s, (double)(sol->t_end_us - sol->t_ref_us) * 1e-6);
+    sol->t_mid_us = t_mid;
+    sol->sigma_phase_rad = sol->resid_rms_rad / sqrt(n_s);
+    sol->sigma_rate_radps = sol->resid_rms_rad * sqrt(12.0 / n_s) / fmax(span_s, 1.0);
     if (s->n_hist > 0) {
         size_t last = s->n_hist - 1u;
         double dt = (double)(t_mid - s->hist_t_us[last]) * 1e-6;
@@ -190,6 +198,10 @@ static void connect_phase(tos_state_t *s, const tos_config_t *c, tos_solution_t 
     if (!(-slope >= c->omega_min_radps && -slope <= c->omega_max_radps))
         return;
     s->omega_long = -slope;
+    /* line through n equally spaced phases (spacing ~ window): sigma sqrt(12 / (n (n^2 - 1))) */
+    sol->sigma_rate_radps =
+        fmin(sol->sigma_rate_radps,
+             sol->sigma_phase_rad * sqrt(12.0 / (n * (n * n - 1.0))) / c->window_s);
     /* keep the newest window's phase at its centre, take the long-baseline slope */
     double tau_mid = (double)(t_mid - sol->t_ref_us) * 1e-6;
     sol->x[0] += (sol->x[1] - slope) * tau_mid;
@@ -321,6 +333,7 @@ static void close_alg2_window(tos_state_t *s, const tos_config_t *c, int64_t t_u
     if (fit.clamped)
         s->flags |= TOS_F_OMEGA_CLAMPED;
     s->fit2 = fit;
+    s->fit2_fresh = true;
     tos_alg2_l_body(&fit, t_us, s->l_body);
     if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km)
         update_l0(s, &fit);
@@ -492,12 +505,14 @@ static void sun_sample(tos_state_t *s, const tos_config_t *c, int64_t t_us, cons
 {
     if (!s->a2.open || !in->sun_valid || !(in->s_body[0] > 0.0))
         return;
-    double k = (double)(t_us - s->a2.t0_us) * 1e-6 / c->alg2_step_s;
-    if (fabs(k - round(k)) > 0.25)
-        return; /* between grid points */
-    if (s->a2.n == 0 && in->ref_valid) {
-        ts_v3_copy(s->a2.s_ref, in->s_ref);
-        ts_v3_copy(s->a2.n_ref, in->n_ref);
+    if (s->a2.n == 0) {
+        /* the grid starts at the first sun sample, so that the sensor's own sampling (0.2 s
+         * multiples) hits every grid point exactly: eq (16) needs t_i = t_0 + i dt */
+        s->a2.t0_us = t_us;
+        if (in->ref_valid) {
+            ts_v3_copy(s->a2.s_ref, in->s_ref);
+            ts_v3_copy(s->a2.n_ref, in->n_ref);
+        }
     }
     (void)tos_alg2_add(&s->a2, t_us, atan2(in->s_body[1], in->s_body[0]),
                        atan2(in->s_body[2], in->s_body[0]), c->c_ratio);
@@ -558,6 +573,15 @@ static void fill_output(const tos_state_t *s, const tos_config_t *c, int64_t t_u
     out->active_alg = s->active_alg;
 }
 
+/* Predicted 3-sigma phase of the extrapolated solution within the limit. */
+static bool phase_unc_ok(const tos_solution_t *sol, const tos_config_t *c, int64_t t_us)
+{
+    double dt = (double)(t_us - sol->t_mid_us) * 1e-6;
+    double sr = sol->sigma_rate_radps * dt;
+    return 3.0 * sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + sr * sr) <=
+           c->max_phase_unc_rad;
+}
+
 ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const tos_input_t *in,
                      tos_output_t *out)
 {
@@ -565,6 +589,7 @@ ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const 
         return TS_ERR_ARG;
     ts_status_t st = TS_OK;
     s->window_done = false;
+    s->fit2_fresh = false;
     if (!s->have_t_first) {
         s->have_t_first = true;
         s->t_first_us = t_us;
@@ -579,7 +604,8 @@ ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const 
         s->in_manoeuvre = false;
         run_estimation(s, c, t_us, in);
     }
-    bool usable = s->sol.valid && (double)(t_us - s->sol.t_end_us) <= c->shadow_extrap_s * 1e6;
+    bool usable = s->sol.valid && (double)(t_us - s->sol.t_end_us) <= c->shadow_extrap_s * 1e6 &&
+                  phase_unc_ok(&s->sol, c, t_us);
     bool jumped;
     tos_pulse_update(&s->pulse, &s->sol, t_us, usable, c->pulse_jump_rad, &jumped);
     if (jumped) {

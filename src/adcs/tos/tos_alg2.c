@@ -46,8 +46,8 @@ ts_status_t tos_alg2_add(tos_alg2_acc_t *a, int64_t t_us, double alpha, double b
     if (k_real < -0.25)
         return TS_ERR_TIME;
     long k = lround(k_real);
-    if (fabs(k_real - (double)k) > 0.25)
-        return TS_ERR_TIME; /* off the constant-step grid that eq (16) needs */
+    if (fabs(k_real - (double)k) * a->dt_s > 1e-3)
+        return TS_ERR_TIME; /* more than 1 ms off the constant-step grid that eq (16) needs */
     if (k >= TOS_ALG2_MAX_SAMPLES)
         return TS_ERR_FULL;
     uint16_t idx = (uint16_t)k;

@@ -13,6 +13,7 @@ static void seed_solution(tos_state_t *s, int64_t t_us, double gamma_rad, double
     s->sol.valid = true;
     s->sol.t_ref_us = t_us;
     s->sol.t_end_us = t_us;
+    s->sol.t_mid_us = t_us;
     s->sol.npar = 2;
     s->sol.x[0] = gamma_rad;
     s->sol.x[1] = -omega;
