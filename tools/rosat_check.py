@@ -68,7 +68,9 @@ def qemu_counts(build):
     sys.path.insert(0, str(ROOT / "tools"))
     import qemu  # noqa: E402
     out = {}
-    for core, tag in (("cortex-m7", "m7"), ("cortex-m4f", "m4f")):
+    # Cortex-M7 only (issue keys). On the M4F (single-precision FPU) every double operation is
+    # emulated and some frames exceed the counter's wrap interval: no reliable figure.
+    for core, tag in (("cortex-m7", "m7"),):
         elf = Path(build) / core / "bench_rosat.elf"
         if not elf.exists():
             continue
