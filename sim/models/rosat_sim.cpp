@@ -8,8 +8,8 @@
 // [--set sec.key=value ...]). Truth models (docs/rosat.md s6):
 //  - circular Keplerian orbit (attitude needs no better), low-precision solar ephemeris
 //    (Astronomical Almanac), cylindrical Earth shadow;
-//  - geomagnetic field: tilted dipole rotating with the Earth (truth); the onboard model is that
-//    field turned by a slowly varying rotation of model_err_deg (ROSAT's 8th-order model: ~1 deg);
+//  - geomagnetic field: IGRF-14 degree 13 (flight synthesis, include/topspin/igrf.h) as truth; the
+//    onboard model is a frozen IGRF epoch at degree 8 turned by model_err_deg (paper: ~1 deg);
 //  - rigid body J w' = T - w x (J w + h) - h', wheels h_j' = tau_j, coil torque m x B, gravity
 //    gradient; fixed-step RK4 at the 10 Hz minor frame with actuator commands held.
 // Compiled only by mk/rosat.mk (-DTOPSPIN_ROSAT_STANDALONE): the project simulator links every
@@ -33,6 +33,7 @@
 #include <vector>
 
 extern "C" {
+#include "topspin/igrf.h"
 #include "topspin/math.h"
 #include "topspin/rosat_app.h"
 #include "topspin/time.h"
@@ -139,28 +140,38 @@ bool in_shadow(const Vector3d &r, const Vector3d &s)
     return a < 0 && (r - a * s).norm() < kRe;
 }
 
+// Truth: IGRF-14 at degree 13 for the current date. Onboard model (ROSAT: "8th order, based on
+// recent IGRF updates, accuracy ca. 1 deg"): the IGRF of model_epoch_yr, frozen (stale
+// coefficients, no secular variation), truncated at model_degree, optionally turned by
+// model_err_deg about a slowly wandering axis. Both use the same ECI -> ECEF rotation (ERA).
 struct Field {
-    double b0_nT = 29400.0;
-    double tilt = 9.7 * kD2R, lon = -72.7 * kD2R;  // dipole north pole (geomagnetic)
-    double model_err = 1.0 * kD2R;
+    ts_igrf_model_t model{};
+    double year_now = 2026.0, model_year = 2026.0;
+    unsigned model_degree = 8;
+    double model_err = 0.0;
     double gmst0 = 0.0;
 
+    Matrix3d ecef_eci(double t_s) const
+    {
+        return Eigen::AngleAxisd(-(gmst0 + kOmegaE * t_s), Vector3d::UnitZ()).toRotationMatrix();
+    }
+    Vector3d eval(const ts_igrf_model_t &m, double year, unsigned deg, const Vector3d &r_km,
+                  double t_s) const
+    {
+        Matrix3d R = ecef_eci(t_s);
+        Vector3d re = R * r_km, be;
+        (void)ts_igrf_ecef(&m, year, deg, re.data(), be.data());
+        return R.transpose() * be;
+    }
     Vector3d truth(const Vector3d &r_km, double t_s) const
     {
-        double th = gmst0 + kOmegaE * t_s + lon;
-        // dipole moment points to the geomagnetic SOUTH pole (field lines enter in the north)
-        Vector3d m(-std::sin(tilt) * std::cos(th), -std::sin(tilt) * std::sin(th),
-                   -std::cos(tilt));
-        double rn = r_km.norm();
-        Vector3d u = r_km / rn;
-        double k = b0_nT * std::pow(kRe / rn, 3);
-        return k * (3.0 * m.dot(u) * u - m);
+        return eval(ts_igrf14_model, year_now + t_s / (365.25 * 86400.0), 13, r_km, t_s);
     }
-    // Onboard model: truth turned by model_err about a slowly wandering axis.
-    Vector3d model(const Vector3d &r_km, double t_s) const
+    Vector3d model_field(const Vector3d &r_km, double t_s) const
     {
+        Vector3d b = eval(model, model_year, model_degree, r_km, t_s);
         Vector3d ax(std::cos(t_s / 1500.0), std::sin(t_s / 2300.0), 0.4);
-        return Eigen::AngleAxisd(model_err, ax.normalized()) * truth(r_km, t_s);
+        return Eigen::AngleAxisd(model_err, ax.normalized()) * b;
     }
 };
 
@@ -289,6 +300,8 @@ struct Metrics {
     int eclipses = 0;
     double max_eclipse_s = 0;
     double unobs_truth_time = 0;
+    double model_err_sum = 0, model_err_max = 0;
+    long model_n = 0;
 };
 
 void mkdir_p(const std::string &d)
@@ -383,6 +396,15 @@ int main(int argc, char **argv)
     S.orb.ma0 = sc.num("orbit.ma_deg") * kD2R;
     S.orb.n = std::sqrt(kMu / std::pow(S.orb.a, 3));
     S.field.model_err = sc.num("rosat.model_err_deg") * kD2R;
+    S.field.year_now = ts_time_decimal_year(t0_us);
+    S.field.model_year = sc.num("rosat.model_epoch_yr");
+    S.field.model_degree = (unsigned)sc.num("rosat.model_degree");
+    if (ts_igrf_model_from_table(&ts_igrf14_table, S.field.model_year, &S.field.model) != TS_OK ||
+        S.field.model_degree < 1 || S.field.model_degree > 13) {
+        std::cerr << "rosat-sim: " << sc.where.at("rosat.model_epoch_yr")
+                  << ": no IGRF model for rosat.model_epoch_yr / rosat.model_degree\n";
+        return 2;
+    }
     S.field.gmst0 = std::fmod(4.894961212823756 + 6.30038809898489 * ts_time_days_ut1(t0_us),
                               2 * kPi);  // ERA (IERS 2010), radians
 
@@ -564,7 +586,11 @@ int main(int argc, char **argv)
         se->wheels.n = 4;
         for (int j = 0; j < 4; j++)
             se->wheels.speed_radps[j] = x.h[j] / S.wheel_J;
-        Vector3d bm = S.field.model(r, t);
+        Vector3d bm = S.field.model_field(r, t);
+        double merr = std::acos(std::max(-1.0, std::min(1.0, bm.normalized().dot(B.normalized())))) / kD2R;
+        M.model_err_sum += merr;
+        M.model_err_max = std::max(M.model_err_max, merr);
+        M.model_n++;
         se->ref.sun_valid = se->ref.field_valid = se->ref.pos_valid = true;
         for (int c = 0; c < 3; c++) {
             se->ref.sun_eci[c] = s[c];
@@ -675,12 +701,14 @@ int main(int argc, char **argv)
                   "    \"eclipses\": %d,\n    \"eclipse_max_s\": %.1f,\n"
                   "    \"rate_switches\": %u,\n    \"att_updates\": %u,\n"
                   "    \"drift_est_x_arcsec_s\": %.4f,\n    \"drift_est_s_arcsec_s\": %.4f,\n"
-                  "    \"final_mode\": %d,\n    \"status_errors\": %u\n  }\n}\n",
+                  "    \"final_mode\": %d,\n    \"status_errors\": %u,\n"
+                  "    \"field_model_err_mean_deg\": %.4f,\n    \"field_model_err_max_deg\": %.4f\n  }\n}\n",
                   scen.c_str(), seed, duration, wall, M.sun_max, M.ecl_end_max,
                   M.mag_n ? std::sqrt(M.mag_sq / (double)M.mag_n) : 0.0, M.mag_n, M.excursion_max,
                   M.unobs_time, M.unobs_truth_time, w_err_u_max, M.eclipses, M.max_eclipse_s,
                   app->rs.n_switches, app->att.updates, app->att.drift_radps[0] / as2r,
-                  app->att.drift_radps[1] / as2r, (int)app->exec.mode, app->status_errors);
+                  app->att.drift_radps[1] / as2r, (int)app->exec.mode, app->status_errors,
+                  M.model_n ? M.model_err_sum / (double)M.model_n : 0.0, M.model_err_max);
     js << buf;
     std::cout << buf;
     return 0;
