@@ -29,7 +29,7 @@ def image_report(build, core):
     syms = subprocess.run(["arm-none-eabi-nm", str(elf)], capture_output=True, text=True,
                           check=True).stdout.split()
     bad = sorted(FORBIDDEN & set(syms))
-    stack, cycles = worst_stack(Path(build) / core / "obj")
+    stack, cycles = worst_stack(Path(build) / core / "obj", roots=("Reset_Handler",), linked=set(syms))
     return {"text_bytes": text, "data_bytes": sec.get(".data", 0), "bss_bytes": sec.get(".bss", 0),
             "stack_bytes": stack}, bad, cycles
 

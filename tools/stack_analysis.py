@@ -11,13 +11,15 @@ EDGE = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
 EXTERNAL_ALLOWANCE = 128
 
 
-def load(obj_dir):
+def load(obj_dir, linked=None):
+    """linked: names of the functions in the image (nm); others are left out (--gc-sections)."""
     frames, edges = {}, {}
     for ci in Path(obj_dir).rglob("*.ci"):
         text = ci.read_text()
         for title, label in NODE.findall(text):
             m = re.search(r"(\d+) bytes", label)
-            if m:
+            name = title.split(":")[-1].split(".")[0]
+            if m and (linked is None or name in linked):
                 frames[title] = int(m.group(1))
         for src, dst in EDGE.findall(text):
             edges.setdefault(src, set()).add(dst)
@@ -25,8 +27,8 @@ def load(obj_dir):
     return frames, edges
 
 
-def worst_stack(obj_dir, roots=("main",)):
-    frames, edges = load(obj_dir)
+def worst_stack(obj_dir, roots=("main",), linked=None):
+    frames, edges = load(obj_dir, linked)
     memo, onpath = {}, set()
     cycles = []
 

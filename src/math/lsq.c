@@ -3,6 +3,8 @@
 #include <string.h>
 #include "topspin/math.h"
 
+#define TRI(i, j) ((i) * ((i) + 1) / 2 + (j))
+
 static ts_status_t cond_status(double cond, double cond_limit, double *cond_est)
 {
     if (cond_est)
@@ -15,7 +17,8 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
 {
     if (!N || !b || !x || n == 0 || n > TS_LSQ_MAX_N)
         return TS_ERR_ARG;
-    double L[TS_LSQ_MAX_N][TS_LSQ_MAX_N] = {{0}};
+    /* packed lower triangle: L(i,j) = L[i(i+1)/2 + j], 36 doubles for n = 8 */
+    double L[TS_LSQ_MAX_N * (TS_LSQ_MAX_N + 1) / 2] = {0};
     double dmax = 0.0;
     for (size_t i = 0; i < n; i++)
         dmax = fmax(dmax, fabs(N[i * n + i]));
@@ -27,31 +30,31 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
     for (size_t j = 0; j < n; j++) {
         double d = N[j * n + j];
         for (size_t k = 0; k < j; k++)
-            d -= L[j][k] * L[j][k];
+            d -= L[TRI(j, k)] * L[TRI(j, k)];
         if (!(d > 1e-13 * dmax)) /* also catches NaN */
             return TS_ERR_RANK;
-        L[j][j] = sqrt(d);
-        lmin = fmin(lmin, L[j][j]);
-        lmax = fmax(lmax, L[j][j]);
+        L[TRI(j, j)] = sqrt(d);
+        lmin = fmin(lmin, L[TRI(j, j)]);
+        lmax = fmax(lmax, L[TRI(j, j)]);
         for (size_t i = j + 1; i < n; i++) {
             double s = N[i * n + j];
             for (size_t k = 0; k < j; k++)
-                s -= L[i][k] * L[j][k];
-            L[i][j] = s / L[j][j];
+                s -= L[TRI(i, k)] * L[TRI(j, k)];
+            L[TRI(i, j)] = s / L[TRI(j, j)];
         }
     }
     double z[TS_LSQ_MAX_N] = {0};
     for (size_t i = 0; i < n; i++) { /* L z = b */
         double s = b[i];
         for (size_t k = 0; k < i; k++)
-            s -= L[i][k] * z[k];
-        z[i] = s / L[i][i];
+            s -= L[TRI(i, k)] * z[k];
+        z[i] = s / L[TRI(i, i)];
     }
     for (size_t ii = n; ii-- > 0;) { /* L^T x = z */
         double s = z[ii];
         for (size_t k = ii + 1; k < n; k++)
-            s -= L[k][ii] * x[k];
-        x[ii] = s / L[ii][ii];
+            s -= L[TRI(k, ii)] * x[k];
+        x[ii] = s / L[TRI(ii, ii)];
     }
     double r = lmax / lmin;
     return cond_status(r * r, cond_limit, cond_est);
