@@ -5,3 +5,8 @@
 BENCH_EXTRA += tos-bench
 tos-bench: $(HOST)/bin/topspin-sim $(foreach c,$(CORES),$(BUILD)/$(c)/bench_tos.elf)
 	@$(PY) tools/tos_bench.py $(BUILD)
+
+# `make run`: the INTERBALL Auroral scenario (24 h) and its plots (issue 6: the default once the
+# TS estimator lands; overrides the simulator's torque-free default).
+RUN_CMD = $(HOST)/bin/topspin-sim sim/scenarios/interball-auroral.ini --out $(BUILD)/run && \
+	$(PY) tools/plot_tos.py $(BUILD)/run

@@ -34,7 +34,9 @@ def scenario(build, name, tag, res, extra=()):
     out = Path(build) / "bench" / f"tos-{tag}"
     cmd = [f"{build}/host/bin/topspin-sim", str(ROOT / "sim/scenarios" / f"{name}.ini"),
            "--out", str(out), *extra]
-    subprocess.run(cmd, check=True, timeout=900, stdout=subprocess.DEVNULL)
+    p = subprocess.run(cmd, timeout=900, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"tos_bench: {' '.join(cmd)} failed:\n{p.stderr}")
     summ = json.loads((out / "summary.json").read_text())
     for k, v in summ.items():
         if k.startswith("tos.") and isinstance(v, (int, float)):

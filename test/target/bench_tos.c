@@ -43,6 +43,8 @@ int main(void)
     c.sample_step_s = 30.0;
     c.eps_rad = TS_PI / 4;
     c.min_samples = 15;
+    c.omega_min_radps = TS_TWO_PI / 200.0; /* periods 30..200 s: decidable at 30 s, eps pi/4 */
+    c.omega_max_radps = TS_TWO_PI / 30.0;
     if (tos_init(&g_tos, &c) != TS_OK)
         return 2;
     tsp_icount_start();
