@@ -22,7 +22,8 @@ int main(void)
     const ts_app_ops_t *app = ts_app_find("demo");
     if (!app)
         return 2;
-    const ts_time_us_t t0 = INT64_C(820497600000000); /* 2026-01-01T00:00:00 TT (9496.5 days after J2000.0) */
+    /* 2026-01-01T00:00:00 TT = 9496.5 days after J2000.0 */
+    const ts_time_us_t t0 = INT64_C(820497600000000);
     if (app->init(g_mem, t0, NULL, 0) != TS_OK)
         return 2;
     const ts_exec_t *ex = app->exec(g_mem);

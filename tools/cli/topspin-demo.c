@@ -24,7 +24,8 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    const ts_time_us_t t0 = INT64_C(820497600000000); /* 2026-01-01T00:00:00 TT (9496.5 days after J2000.0) */
+    /* 2026-01-01T00:00:00 TT = 9496.5 days after J2000.0 */
+    const ts_time_us_t t0 = INT64_C(820497600000000);
     if (ts_demo_app_init(&g_app, t0) != TS_OK)
         return 1;
     for (unsigned long k = 0; k < frames; k++)
