@@ -1,0 +1,181 @@
+// Orbit truth: integrator order, two-body against Kepler, zonal accelerations against the
+// potential gradient, J2 secular node and perigee rates against the closed-form rates.
+#include <cmath>
+
+#include "check.hpp"
+#include "physics.hpp"
+
+using namespace tsim;
+
+TEST(rkf78_tableau_consistent)
+{
+    // row sums equal the nodes; 8th-order weights sum to 1 (consistency conditions)
+    const auto &T = rkf78_tableau();
+    double bsum = 0;
+    for (int i = 0; i < 13; i++) {
+        double s = 0;
+        for (int j = 0; j < 12; j++)
+            s += T.a[i][j];
+        CHECK_NEAR(s, T.c[i], 1e-14); // rounding of up to 12 terms
+        bsum += T.b8[i];
+    }
+    CHECK_NEAR(bsum, 1.0, 1e-15);
+}
+
+TEST(rkf78_is_eighth_order)
+{
+    // x' = [x2, -x1] (harmonic oscillator), exact x = (sin t, cos t); fixed steps h and h/2:
+    // global error ratio ~ 2^8 = 256 for an 8th-order method.
+    auto f = [](double, const Eigen::Vector2d &x, Eigen::Vector2d &dx) { dx << x[1], -x[0]; };
+    double err[2];
+    for (int k = 0; k < 2; k++) {
+        const int n = 20 << k;
+        const double h = 10.0 / n;
+        Eigen::Vector2d x(0.0, 1.0);
+        for (int i = 0; i < n; i++)
+            rkf78_fixed_step(f, i * h, x, h);
+        err[k] = std::hypot(x[0] - std::sin(10.0), x[1] - std::cos(10.0));
+    }
+    const double order = std::log2(err[0] / err[1]);
+    CHECK_NEAR(order, 8.0, 0.5);
+}
+
+TEST(two_body_one_day_leo_below_1mm)
+{
+    Kepler k{6378.137 + 550.0, 0.001, 51.6 * kDeg, 30 * kDeg, 40 * kDeg, 10 * kDeg};
+    Vec3 r0, v0;
+    kepler_to_rv(k, kMuEarth, r0, v0);
+    ForceModel fm;
+    fm.zonal_degree = 0;
+    fm.sun = fm.moon = false;
+    OrbitTruth o;
+    o.init(fm, r0, v0);
+    const double t = 86400.0;
+    Vec3 r, v;
+    o.state(t, r, v);
+    // analytic two-body: same elements, mean anomaly advanced by n t
+    Kepler k1 = k;
+    k1.ma_rad = std::fmod(k.ma_rad + std::sqrt(kMuEarth / std::pow(k.a_km, 3)) * t, 2 * kPi);
+    Vec3 re, ve;
+    kepler_to_rv(k1, kMuEarth, re, ve);
+    std::printf("    two-body 1 day: |dr| = %.3g mm, orbit steps %d\n", (r - re).norm() * 1e6,
+                o.steps());
+    CHECK_LT((r - re).norm(), 1e-6); // 1 mm
+    // interpolated state between nodes also matches Kepler
+    Kepler k2 = k;
+    const double t2 = 86400.0 + 13.7;
+    k2.ma_rad = std::fmod(k.ma_rad + std::sqrt(kMuEarth / std::pow(k.a_km, 3)) * t2, 2 * kPi);
+    kepler_to_rv(k2, kMuEarth, re, ve);
+    o.state(t2, r, v);
+    CHECK_LT((r - re).norm(), 1e-6);
+    CHECK_LT((v - ve).norm(), 1e-9);
+}
+
+TEST(kepler_roundtrip)
+{
+    Kepler k{7000.0, 0.1, 63.4 * kDeg, 200 * kDeg, 270 * kDeg, 123 * kDeg};
+    Vec3 r, v;
+    kepler_to_rv(k, kMuEarth, r, v);
+    // energy fixes a: v^2/2 - mu/r = -mu/(2a)
+    CHECK_NEAR(0.5 * v.squaredNorm() - kMuEarth / r.norm(), -kMuEarth / (2 * k.a_km), 1e-12);
+    Kepler b = rv_to_kepler(r, v, kMuEarth);
+    CHECK_NEAR(b.a_km, k.a_km, 1e-8);
+    CHECK_NEAR(b.e, k.e, 1e-12);
+    CHECK_NEAR(b.i_rad, k.i_rad, 1e-12);
+    CHECK_NEAR(std::remainder(b.raan_rad - k.raan_rad, 2 * kPi), 0, 1e-12);
+    CHECK_NEAR(std::remainder(b.argp_rad - k.argp_rad, 2 * kPi), 0, 1e-10);
+    CHECK_NEAR(std::remainder(b.ma_rad - k.ma_rad, 2 * kPi), 0, 1e-10);
+}
+
+namespace {
+// Zonal potential (without the central term): U = -mu/r sum_n Jn (Re/r)^n Pn(z/r)
+double zonal_potential(const Vec3 &r, int deg)
+{
+    const double rn = r.norm(), s = r.z() / rn;
+    const double P2 = 0.5 * (3 * s * s - 1), P3 = 0.5 * (5 * s * s * s - 3 * s),
+                 P4 = (35 * s * s * s * s - 30 * s * s + 3) / 8.0;
+    const double q = kReEarth / rn;
+    double u = 0;
+    if (deg >= 2)
+        u += kJ2 * q * q * P2;
+    if (deg >= 3)
+        u += kJ3 * q * q * q * P3;
+    if (deg >= 4)
+        u += kJ4 * q * q * q * q * P4;
+    return -kMuEarth / rn * u;
+}
+} // namespace
+
+TEST(zonal_acceleration_is_potential_gradient)
+{
+    const Vec3 r(4100.0, -3300.0, 4800.0);
+    for (int deg = 2; deg <= 4; deg++) {
+        Vec3 g;
+        const double h = 1e-3;
+        for (int i = 0; i < 3; i++) {
+            Vec3 d = Vec3::Zero();
+            d[i] = h;
+            g[i] = (zonal_potential(r + d, deg) - zonal_potential(r - d, deg)) / (2 * h);
+        }
+        const Vec3 a = zonal_accel(r, deg);
+        CHECK_LT((a - g).norm(), 1e-8 * a.norm());
+    }
+}
+
+namespace {
+struct Mean {
+    double raan = 0, argp = 0, a = 0, e = 0, i = 0;
+};
+// average of osculating elements over one orbit starting at t (unwrapped angles)
+Mean orbit_average(OrbitTruth &o, double t, double period, double ref_raan, double ref_argp)
+{
+    Mean m;
+    const int n = 360;
+    for (int k = 0; k < n; k++) {
+        Vec3 r, v;
+        o.state(t + period * k / n, r, v);
+        Kepler el = rv_to_kepler(r, v, kMuEarth);
+        m.raan += ref_raan + std::remainder(el.raan_rad - ref_raan, 2 * kPi);
+        m.argp += ref_argp + std::remainder(el.argp_rad - ref_argp, 2 * kPi);
+        m.a += el.a_km;
+        m.e += el.e;
+        m.i += el.i_rad;
+    }
+    m.raan /= n, m.argp /= n, m.a /= n, m.e /= n, m.i /= n;
+    return m;
+}
+} // namespace
+
+TEST(j2_secular_node_and_perigee_rates)
+{
+    // Closed-form first-order secular rates (e.g. Vallado 2013 eq 9-41, 9-39):
+    //   dRAAN/dt = -3/2 n J2 (Re/p)^2 cos i,  dargp/dt = 3/4 n J2 (Re/p)^2 (5 cos^2 i - 1)
+    const double rp = kReEarth + 500.0, ra = kReEarth + 2500.0;
+    Kepler k{0.5 * (rp + ra), (ra - rp) / (ra + rp), 40 * kDeg, 20 * kDeg, 60 * kDeg, 0.0};
+    Vec3 r0, v0;
+    kepler_to_rv(k, kMuEarth, r0, v0);
+    ForceModel fm;
+    fm.zonal_degree = 2;
+    fm.sun = fm.moon = false;
+    fm.t0_us = 0; // J2000: precession of the pole is zero
+    OrbitTruth o;
+    o.init(fm, r0, v0, 30.0, 1e-12);
+    const double P = 2 * kPi * std::sqrt(std::pow(k.a_km, 3) / kMuEarth);
+    const int orbits = 30;
+    Mean m0 = orbit_average(o, 0.0, P, k.raan_rad, k.argp_rad);
+    Mean m1 = orbit_average(o, orbits * P, P, m0.raan, m0.argp);
+    const double dt = orbits * P;
+    const double raan_rate = (m1.raan - m0.raan) / dt, argp_rate = (m1.argp - m0.argp) / dt;
+    const double a = 0.5 * (m0.a + m1.a), e = 0.5 * (m0.e + m1.e), inc = 0.5 * (m0.i + m1.i);
+    const double n = std::sqrt(kMuEarth / (a * a * a)), p = a * (1 - e * e);
+    const double f = n * kJ2 * (kReEarth / p) * (kReEarth / p);
+    const double raan_th = -1.5 * f * std::cos(inc);
+    const double argp_th = 0.75 * f * (5 * std::cos(inc) * std::cos(inc) - 1);
+    std::printf("    node rate %.6f deg/day (theory %.6f), perigee %.6f deg/day (theory %.6f)\n",
+                raan_rate * 86400 / kDeg, raan_th * 86400 / kDeg, argp_rate * 86400 / kDeg,
+                argp_th * 86400 / kDeg);
+    // first-order theory: residual terms are O(J2) ~ 1e-3 relative (orbit-averaged osculating
+    // a, e, i differ from Brouwer mean elements by O(J2))
+    CHECK_NEAR(raan_rate / raan_th, 1.0, 3e-3);
+    CHECK_NEAR(argp_rate / argp_th, 1.0, 3e-3);
+}
