@@ -52,7 +52,7 @@ void AttitudeTruth::init(const Spacecraft &sc, const Attitude &a0, std::vector<S
     x_.head<4>() = a0.q_body_eci;
     x_.segment<3>(4) = a0.w_body_radps;
     for (size_t i = 0; i < models_.size(); i++)
-        models_[i]->init_states(x_.data() + offs_[i]);
+        models_[i]->init_states_at(a0, x_.data() + offs_[i]);
     opt_.rtol = rtol;
     opt_.atol = rtol;
     opt_.h_min = 1e-6;

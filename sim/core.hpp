@@ -213,6 +213,8 @@ public:
     // Internal states integrated together with the attitude (e.g. damper rate).
     virtual int n_states() const { return 0; }
     virtual void init_states(double *) const {}
+    // Same, knowing the initial attitude (default: init_states(x)).
+    virtual void init_states_at(const Attitude &, double *x) const { init_states(x); }
     // Add torque on the rigid body (external or internal reaction, N m, body axes) and the
     // derivatives of the model's internal states. Called at every integrator stage.
     virtual void dynamics(const DynCtx &, const double *, double *, Vec3 &) const {}

@@ -1,0 +1,253 @@
+// Magnetometer, gyros, star tracker: error sources as named in issue 3.
+#include <algorithm>
+#include <cmath>
+
+#include "builtin/coils.hpp"
+#include "builtin/sampler.hpp"
+#include "physics.hpp"
+
+namespace tsim {
+namespace {
+
+Mat3 small_rotation(const Vec3 &angles_rad)
+{
+    // passive small-angle misalignment: v_sensor = (I - [a x]) v_body, orthonormalised
+    if (angles_rad.norm() == 0)
+        return Mat3::Identity();
+    return Eigen::AngleAxisd(angles_rad.norm(), angles_rad.normalized()).toRotationMatrix().transpose();
+}
+
+// Three-axis fluxgate: b = Q(sat(S M b_true + bias + C m_coils + noise))
+class Magnetometer : public SimModel {
+public:
+    const char *name() const override { return "mag"; }
+    int order() const override { return 100; }
+    void declare(Scenario &sc) override
+    {
+        sc.declare("mag.enabled", KeyType::Bool, "0", "three-axis fluxgate magnetometer");
+        sc.declare("mag.rate_hz", KeyType::Num, "2", "sample rate (SCD: 2 Hz)");
+        sc.declare("mag.bias_nT", KeyType::Vec, "0 0 0", "constant bias per axis", 3);
+        sc.declare("mag.noise_nT", KeyType::Num, "5", "1-sigma white noise per axis");
+        sc.declare("mag.lsb_nT", KeyType::Num, "4", "quantisation step (0: none)");
+        sc.declare("mag.range_nT", KeyType::Num, "65000", "saturation per axis");
+        sc.declare("mag.scale", KeyType::Vec, "1 1 1", "scale factor per axis", 3);
+        sc.declare("mag.misalignment_deg", KeyType::Vec, "0 0 0",
+                   "small rotation of the sensor axes from body axes (rotation vector)", 3);
+        sc.declare("mag.coil_coupling_nT_per_Am2", KeyType::Vec, "0 0 0 0 0 0 0 0 0 0 0 0",
+                   "field at the sensor per A m^2 of each coil: 3 numbers (sensor axes) per coil", 12);
+    }
+    bool configure(const Scenario &sc, Spacecraft &) override
+    {
+        clk_.interval_s = 1.0 / sc.num("mag.rate_hz");
+        bias_ = sc.vec3("mag.bias_nT");
+        noise_ = sc.num("mag.noise_nT");
+        lsb_ = sc.num("mag.lsb_nT");
+        range_ = sc.num("mag.range_nT");
+        scale_ = sc.vec3("mag.scale");
+        M_ = small_rotation(sc.vec3("mag.misalignment_deg") * kDeg);
+        auto cc = sc.vec("mag.coil_coupling_nT_per_Am2");
+        for (int i = 0; i < TS_MAX_COILS; i++)
+            coupling_.col(i) = Vec3(cc[3 * i], cc[3 * i + 1], cc[3 * i + 2]);
+        coils_.configure(sc);
+        if (sc.num("mag.rate_hz") <= 0 || lsb_ < 0 || range_ <= 0)
+            throw ConfigError("mag: need mag.rate_hz > 0, mag.lsb_nT >= 0, mag.range_nT > 0");
+        return sc.flag("mag.enabled");
+    }
+    void sense(const SenseCtx &c, ts_sensors_t &s) override
+    {
+        if (!clk_.due(c.env.t_s))
+            return;
+        const Vec3 b_true = c.att.A_body_eci() * c.env.b_eci_nT;
+        Vec3 b = scale_.asDiagonal() * (M_ * b_true) + bias_;
+        for (int i = 0; i < coils_.n; i++)
+            b += coupling_.col(i) * coils_.applied(c.act, i);
+        for (int i = 0; i < 3; i++) {
+            b[i] += gauss(c.rng, noise_);
+            b[i] = std::clamp(b[i], -range_, range_);
+            if (lsb_ > 0)
+                b[i] = lsb_ * std::round(b[i] / lsb_);
+        }
+        s.mag.valid = true;
+        s.mag.t_us = c.env.t_us;
+        for (int i = 0; i < 3; i++)
+            s.mag.b_body_nT[i] = b[i];
+        err2_ += (b - b_true).squaredNorm();
+        n_++;
+    }
+    void summary(Summary &o) const override
+    {
+        o.num("mag.samples", static_cast<double>(n_));
+        o.num("mag.err_rms_nT", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) : 0.0);
+    }
+
+private:
+    Sampler clk_;
+    Vec3 bias_ = Vec3::Zero(), scale_ = Vec3::Ones();
+    Mat3 M_ = Mat3::Identity();
+    Eigen::Matrix<double, 3, TS_MAX_COILS> coupling_ = Eigen::Matrix<double, 3, TS_MAX_COILS>::Zero();
+    CoilSet coils_;
+    double noise_ = 0, lsb_ = 0, range_ = 1e9, err2_ = 0;
+    long long n_ = 0;
+};
+
+// Single-axis rate gyros: rate = (1 + scale) a.w + bias(t) + white noise; the bias random-walks;
+// one gyro can fail at a given time (stuck at its last output, zero, or flagged invalid).
+class Gyros : public SimModel {
+public:
+    const char *name() const override { return "gyro"; }
+    int order() const override { return 100; }
+    void declare(Scenario &sc) override
+    {
+        sc.declare("gyro.n", KeyType::Int, "0", "number of single-axis gyros (0..4)");
+        sc.declare("gyro.axes", KeyType::Vec, "1 0 0 0 1 0 0 0 1 0.57735 0.57735 0.57735",
+                   "sensitive axis of each gyro, body, 3 numbers per gyro");
+        sc.declare("gyro.rate_hz", KeyType::Num, "10", "sample rate");
+        sc.declare("gyro.bias_radps", KeyType::Vec, "0 0 0 0", "initial bias per gyro", 4);
+        sc.declare("gyro.arw_rad_per_sqrts", KeyType::Num, "1e-5", "angle random walk");
+        sc.declare("gyro.rrw_radps_per_sqrts", KeyType::Num, "1e-8", "bias random walk");
+        sc.declare("gyro.scale_ppm", KeyType::Vec, "0 0 0 0", "scale-factor error per gyro", 4);
+        sc.declare("gyro.fail_index", KeyType::Int, "-1", "gyro that fails (-1: none)");
+        sc.declare("gyro.fail_time_s", KeyType::Num, "0", "failure time");
+        sc.declare("gyro.fail_mode", KeyType::Str, "stuck", "stuck, zero or invalid");
+    }
+    bool configure(const Scenario &sc, Spacecraft &) override
+    {
+        n_ = static_cast<int>(sc.integer("gyro.n"));
+        if (n_ < 0 || n_ > TS_MAX_GYROS)
+            throw ConfigError("gyro.n: must be 0..4");
+        auto ax = sc.vec("gyro.axes");
+        if (static_cast<int>(ax.size()) < 3 * n_)
+            throw ConfigError("gyro.axes: need 3 numbers per gyro");
+        auto b = sc.vec("gyro.bias_radps"), sf = sc.vec("gyro.scale_ppm");
+        for (int i = 0; i < n_; i++) {
+            axis_[i] = Vec3(ax[3 * i], ax[3 * i + 1], ax[3 * i + 2]).normalized();
+            bias_[i] = b[i];
+            scale_[i] = sf[i] * 1e-6;
+        }
+        clk_.interval_s = 1.0 / sc.num("gyro.rate_hz");
+        arw_ = sc.num("gyro.arw_rad_per_sqrts");
+        rrw_ = sc.num("gyro.rrw_radps_per_sqrts");
+        fail_ = static_cast<int>(sc.integer("gyro.fail_index"));
+        fail_t_ = sc.num("gyro.fail_time_s");
+        mode_ = sc.str("gyro.fail_mode");
+        if (mode_ != "stuck" && mode_ != "zero" && mode_ != "invalid")
+            throw ConfigError("gyro.fail_mode: must be stuck, zero or invalid");
+        return n_ > 0;
+    }
+    void sense(const SenseCtx &c, ts_sensors_t &s) override
+    {
+        if (!clk_.due(c.env.t_s))
+            return;
+        const double dt = clk_.interval_s;
+        s.gyro.n = static_cast<uint8_t>(n_);
+        s.gyro.t_us = c.env.t_us;
+        for (int i = 0; i < n_; i++) {
+            bias_[i] += gauss(c.rng, rrw_ * std::sqrt(dt));
+            double r = (1.0 + scale_[i]) * axis_[i].dot(c.att.w_body_radps) + bias_[i] +
+                       gauss(c.rng, arw_ / std::sqrt(dt));
+            bool valid = true;
+            if (i == fail_ && c.env.t_s >= fail_t_) {
+                if (mode_ == "stuck")
+                    r = last_[i];
+                else if (mode_ == "zero")
+                    r = 0.0;
+                else
+                    valid = false;
+            }
+            last_[i] = r;
+            s.gyro.valid[i] = valid;
+            s.gyro.rate_radps[i] = r;
+            for (int j = 0; j < 3; j++)
+                s.gyro.axis_body[i][j] = axis_[i][j];
+        }
+    }
+
+private:
+    Sampler clk_;
+    int n_ = 0, fail_ = -1;
+    Vec3 axis_[TS_MAX_GYROS];
+    double bias_[TS_MAX_GYROS] = {}, scale_[TS_MAX_GYROS] = {}, last_[TS_MAX_GYROS] = {};
+    double arw_ = 0, rrw_ = 0, fail_t_ = 0;
+    std::string mode_ = "stuck";
+};
+
+// Star tracker: q_meas = q_true (x) dq(noise), blocked when the boresight is within the Earth
+// exclusion angle of the Earth limb or within the Sun exclusion angle of the Sun.
+class StarTracker : public SimModel {
+public:
+    const char *name() const override { return "star"; }
+    int order() const override { return 100; }
+    void declare(Scenario &sc) override
+    {
+        sc.declare("star.enabled", KeyType::Bool, "0", "star tracker");
+        sc.declare("star.rate_hz", KeyType::Num, "1", "output rate");
+        sc.declare("star.boresight", KeyType::Vec, "0 0 -1", "boresight, body axes", 3);
+        sc.declare("star.noise_arcsec", KeyType::Num, "10", "1-sigma cross-boresight noise");
+        sc.declare("star.roll_noise_arcsec", KeyType::Num, "60", "1-sigma noise about boresight");
+        sc.declare("star.earth_exclusion_deg", KeyType::Num, "20", "min angle boresight to limb");
+        sc.declare("star.sun_exclusion_deg", KeyType::Num, "30", "min angle boresight to Sun");
+        sc.declare("star.max_rate_degps", KeyType::Num, "2", "no solution above this body rate");
+    }
+    bool configure(const Scenario &sc, Spacecraft &) override
+    {
+        clk_.interval_s = 1.0 / sc.num("star.rate_hz");
+        bore_ = sc.vec3("star.boresight").normalized();
+        noise_ = sc.num("star.noise_arcsec") * kDeg / 3600;
+        roll_ = sc.num("star.roll_noise_arcsec") * kDeg / 3600;
+        earth_ = sc.num("star.earth_exclusion_deg") * kDeg;
+        sun_ = sc.num("star.sun_exclusion_deg") * kDeg;
+        max_rate_ = sc.num("star.max_rate_degps") * kDeg;
+        return sc.flag("star.enabled");
+    }
+    void sense(const SenseCtx &c, ts_sensors_t &s) override
+    {
+        if (!clk_.due(c.env.t_s))
+            return;
+        const Mat3 A = c.att.A_body_eci();
+        const Vec3 b_eci = A.transpose() * bore_;
+        const Vec3 nadir = -c.env.r_eci_km.normalized();
+        const double limb = std::asin(std::min(1.0, kReEarth / c.env.r_eci_km.norm()));
+        const double to_earth = std::acos(std::clamp(b_eci.dot(nadir), -1.0, 1.0)) - limb;
+        const double to_sun = std::acos(std::clamp(b_eci.dot(c.env.sun_eci_unit), -1.0, 1.0));
+        if (to_earth < earth_ || (to_sun < sun_ && c.env.illumination > 0) ||
+            c.att.w_body_radps.norm() > max_rate_) {
+            blocked_++;
+            return;
+        }
+        // noise rotation in body axes: cross-boresight noise_, about the boresight roll_
+        Vec3 u = bore_.unitOrthogonal(), v = bore_.cross(u);
+        Vec3 rv = gauss(c.rng, noise_) * u + gauss(c.rng, noise_) * v + gauss(c.rng, roll_) * bore_;
+        const double ang = rv.norm();
+        Vec4 dq(1, 0, 0, 0);
+        if (ang > 0) {
+            dq[0] = std::cos(0.5 * ang);
+            dq.tail<3>() = std::sin(0.5 * ang) * rv / ang;
+        }
+        Vec4 q = quat_mul(c.att.q_body_eci, dq);
+        q.normalize();
+        s.star.valid = true;
+        s.star.t_us = c.env.t_us;
+        for (int i = 0; i < 4; i++)
+            s.star.q_body_eci[i] = q[i];
+        n_++;
+    }
+    void summary(Summary &o) const override
+    {
+        o.num("star.samples", static_cast<double>(n_));
+        o.num("star.blocked", static_cast<double>(blocked_));
+    }
+
+private:
+    Sampler clk_;
+    Vec3 bore_ = -Vec3::UnitZ();
+    double noise_ = 0, roll_ = 0, earth_ = 0, sun_ = 0, max_rate_ = 1;
+    long long n_ = 0, blocked_ = 0;
+};
+
+} // namespace
+
+TSIM_REGISTER_MODEL(Magnetometer);
+TSIM_REGISTER_MODEL(Gyros);
+TSIM_REGISTER_MODEL(StarTracker);
+
+} // namespace tsim

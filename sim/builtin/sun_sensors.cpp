@@ -1,0 +1,161 @@
+// Sun sensors.
+// sun2: INTERBALL two-axis sun sensor. The raw codes K1, K2 (0.5 arcmin LSB) give
+//   S_x = cos d1 cos d2, S_y = (sqrt2/2)(-sin d2 + sin d1 cos d2), S_z = (sqrt2/2)(-sin d2 - sin d1 cos d2)
+//   d1 = 0.5 (K1 + 0.5 K2) + theta, d2 = 0.5 K2 + psi   (arcmin; seed002 digest s1(f))
+// and alpha = atan2(S_y, S_x), beta = atan2(S_z, S_x). The model inverts these for the true
+// Sun direction (plus noise), rounds the codes, and reports the quantised alpha, beta, S.
+// dss: SCD one-axis digital sun sensor: a meridian (slit) plane containing the spin axis; at each
+// crossing of the Sun through it, the crossing time and the Sun aspect angle (angle from the spin
+// axis, 1 deg LSB); an extra bit toggles every 16th crossing (Lopes; seed002 digest s6).
+#include <algorithm>
+#include <cmath>
+
+#include "builtin/sampler.hpp"
+#include "physics.hpp"
+
+namespace tsim {
+namespace {
+
+constexpr double kArcmin = kPi / (180.0 * 60.0);
+
+class Sun2 : public SimModel {
+public:
+    const char *name() const override { return "sun2"; }
+    int order() const override { return 100; }
+    void declare(Scenario &sc) override
+    {
+        sc.declare("sun2.enabled", KeyType::Bool, "0", "INTERBALL two-axis sun sensor");
+        sc.declare("sun2.interval_s", KeyType::Num, "0.2", "sample interval (>= 0.2 s)");
+        sc.declare("sun2.fov_deg", KeyType::Num, "60", "half-cone field of view about body +X");
+        sc.declare("sun2.theta_arcmin", KeyType::Num, "-16384", "constant theta of d1");
+        sc.declare("sun2.psi_arcmin", KeyType::Num, "-16384", "constant psi of d2");
+        sc.declare("sun2.noise_arcmin", KeyType::Num, "0.3", "1-sigma noise on d1 and d2");
+        sc.declare("sun2.min_illumination", KeyType::Num, "0.5",
+                   "visible solar-disc fraction below which there is no output");
+    }
+    bool configure(const Scenario &sc, Spacecraft &) override
+    {
+        clk_.interval_s = sc.num("sun2.interval_s");
+        if (clk_.interval_s < 0.2)
+            throw ConfigError("sun2.interval_s: must be >= 0.2 s (INTERBALL sensor)");
+        cos_fov_ = std::cos(sc.num("sun2.fov_deg") * kDeg);
+        theta_ = sc.num("sun2.theta_arcmin");
+        psi_ = sc.num("sun2.psi_arcmin");
+        noise_ = sc.num("sun2.noise_arcmin");
+        min_illum_ = sc.num("sun2.min_illumination");
+        return sc.flag("sun2.enabled");
+    }
+    void sense(const SenseCtx &c, ts_sensors_t &s) override
+    {
+        if (!clk_.due(c.env.t_s))
+            return;
+        const Vec3 sb = c.att.A_body_eci() * c.env.sun_eci_unit;
+        if (sb.x() < cos_fov_ || c.env.illumination < min_illum_) {
+            n_dark_++;
+            return;
+        }
+        // invert the sensor equations: S_y + S_z = -sqrt2 sin d2, S_y - S_z = sqrt2 sin d1 cos d2
+        const double d2 = std::asin(-(sb.y() + sb.z()) / std::sqrt(2.0)) / kArcmin +
+                          gauss(c.rng, noise_);
+        const double d1 = std::atan2((sb.y() - sb.z()) / std::sqrt(2.0), sb.x()) / kArcmin +
+                          gauss(c.rng, noise_);
+        const double k2 = std::round((d2 - psi_) / 0.5);
+        const double k1 = std::round((d1 - theta_) / 0.5 - 0.5 * k2);
+        if (k1 < 0 || k1 > 65535 || k2 < 0 || k2 > 65535) {
+            n_dark_++;
+            return;
+        }
+        s.sun2.valid = true;
+        s.sun2.t_us = c.env.t_us;
+        s.sun2.k1 = static_cast<uint16_t>(k1);
+        s.sun2.k2 = static_cast<uint16_t>(k2);
+        const double e1 = (0.5 * (k1 + 0.5 * k2) + theta_) * kArcmin, e2 = (0.5 * k2 + psi_) * kArcmin;
+        const double Sx = std::cos(e1) * std::cos(e2),
+                     Sy = std::sqrt(0.5) * (-std::sin(e2) + std::sin(e1) * std::cos(e2)),
+                     Sz = std::sqrt(0.5) * (-std::sin(e2) - std::sin(e1) * std::cos(e2));
+        s.sun2.s_body[0] = Sx, s.sun2.s_body[1] = Sy, s.sun2.s_body[2] = Sz;
+        s.sun2.alpha_rad = std::atan2(Sy, Sx);
+        s.sun2.beta_rad = std::atan2(Sz, Sx);
+        const double err = std::acos(std::clamp(sb.dot(Vec3(Sx, Sy, Sz)), -1.0, 1.0));
+        err2_ += err * err;
+        n_++;
+    }
+    void summary(Summary &o) const override
+    {
+        o.num("sun2.samples", static_cast<double>(n_));
+        o.num("sun2.samples_dark_or_out_of_fov", static_cast<double>(n_dark_));
+        o.num("sun2.err_rms_arcmin", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) / kArcmin : 0.0);
+    }
+
+private:
+    Sampler clk_;
+    double cos_fov_ = 0.5, theta_ = 0, psi_ = 0, noise_ = 0, min_illum_ = 0.5, err2_ = 0;
+    long long n_ = 0, n_dark_ = 0;
+};
+
+class DigitalSunSensor : public SimModel {
+public:
+    const char *name() const override { return "dss"; }
+    int order() const override { return 100; }
+    void declare(Scenario &sc) override
+    {
+        sc.declare("dss.enabled", KeyType::Bool, "0", "SCD one-axis digital sun sensor");
+        sc.declare("dss.slit_azimuth_deg", KeyType::Num, "0",
+                   "azimuth of the slit plane about the spin axis, from the next body axis");
+        sc.declare("dss.aspect_noise_deg", KeyType::Num, "0.1", "1-sigma aspect noise");
+        sc.declare("dss.timing_noise_s", KeyType::Num, "0.001", "1-sigma crossing-time noise");
+        sc.declare("dss.min_illumination", KeyType::Num, "0.5", "no crossing detected below");
+    }
+    bool configure(const Scenario &sc, Spacecraft &) override
+    {
+        const std::string ax = sc.str("spacecraft.spin_axis");
+        spin_ = ax == "x" ? 0 : ax == "y" ? 1 : 2;
+        slit_ = sc.num("dss.slit_azimuth_deg") * kDeg;
+        aspect_noise_ = sc.num("dss.aspect_noise_deg");
+        timing_noise_ = sc.num("dss.timing_noise_s");
+        min_illum_ = sc.num("dss.min_illumination");
+        return sc.flag("dss.enabled");
+    }
+    void sense(const SenseCtx &c, ts_sensors_t &s) override
+    {
+        const Vec3 sb = c.att.A_body_eci() * c.env.sun_eci_unit;
+        const int u = (spin_ + 1) % 3, v = (spin_ + 2) % 3;
+        // Sun azimuth about the spin axis, relative to the slit plane
+        const double az = std::atan2(sb[v], sb[u]) - slit_;
+        const double t = c.env.t_s;
+        s.dss.toggle_bit = static_cast<uint8_t>((count_ / 16) % 2);
+        if (have_prev_ && c.env.illumination >= min_illum_) {
+            // the body turns with positive spin: the Sun azimuth decreases; a crossing is a
+            // change of sign of the azimuth from + to - (unwrapped through the short way)
+            const double a0 = std::remainder(prev_az_, 2 * kPi), a1 = std::remainder(az, 2 * kPi);
+            if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi) {
+                const double tc = prev_t_ + (t - prev_t_) * a0 / (a0 - a1) + gauss(c.rng, timing_noise_);
+                count_++;
+                const double aspect = std::acos(std::clamp(sb[spin_], -1.0, 1.0)) / kDeg +
+                                      gauss(c.rng, aspect_noise_);
+                s.dss.crossing = true;
+                s.dss.valid = true;
+                s.dss.t_crossing_us = c.env.t_us - static_cast<ts_time_us_t>(std::llround((t - tc) * 1e6));
+                s.dss.aspect_code = static_cast<uint16_t>(std::clamp(std::floor(aspect), 0.0, 180.0));
+                s.dss.toggle_bit = static_cast<uint8_t>((count_ / 16) % 2);
+            }
+        }
+        prev_az_ = az;
+        prev_t_ = t;
+        have_prev_ = true;
+    }
+    void summary(Summary &o) const override { o.num("dss.crossings", static_cast<double>(count_)); }
+
+private:
+    int spin_ = 2;
+    double slit_ = 0, aspect_noise_ = 0, timing_noise_ = 0, min_illum_ = 0.5, prev_az_ = 0, prev_t_ = 0;
+    bool have_prev_ = false;
+    long long count_ = 0;
+};
+
+} // namespace
+
+TSIM_REGISTER_MODEL(Sun2);
+TSIM_REGISTER_MODEL(DigitalSunSensor);
+
+} // namespace tsim
