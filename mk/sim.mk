@@ -32,8 +32,8 @@ TEST_EXTRA += sim-tests
 sim-tests: $(SIM_TEST) $(SIM_BINS)
 	@$(SIM_TEST)
 
-# BENCH_EXTRA += sim-bench (added with tools/sim_bench.py)
+BENCH_EXTRA += sim-bench
 sim-bench: $(SIM_BINS)
 	@$(PY) tools/sim_bench.py $(BUILD)
 
-RUN_CMD = $(HOST)/bin/topspin-sim sim/scenarios/torque_free.ini --out $(BUILD)/run
+RUN_CMD = $(HOST)/bin/topspin-sim sim/scenarios/leo_spinner.ini --out $(BUILD)/run && $(PY) tools/plot.py $(BUILD)/run

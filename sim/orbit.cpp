@@ -90,9 +90,9 @@ Vec3 orbit_accel(const ForceModel &fm, double t_s, const Vec3 &r, const Vec3 &v)
         a += P.transpose() * zonal_accel(P * r, fm.zonal_degree);
     }
     if (fm.sun)
-        a += third_body(kMuSun, r, sun_eci_km(t_us));
+        a += third_body(kMuSun, r, sun_truth_eci_km(t_us));
     if (fm.moon)
-        a += third_body(kMuMoon, r, moon_eci_km(t_us));
+        a += third_body(kMuMoon, r, moon_truth_eci_km(t_us));
     if (fm.drag && fm.cd_area_over_mass_m2kg > 0.0) {
         double alt = r.norm() - kReEarth;
         Vec3 vrel = v - Vec3(0, 0, kWEarth).cross(r); // co-rotating atmosphere, km/s

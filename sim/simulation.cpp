@@ -1,9 +1,10 @@
 // The closed loop and its outputs (truth.csv, sensors.csv, fsw.csv, summary.json).
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <sys/stat.h>
+#include <filesystem>
 
 #include "sensors_csv.hpp"
 #include "simulation.hpp"
@@ -20,6 +21,8 @@ int axis_index(const std::string &s)
             return i;
     return -1;
 }
+
+double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 double wall_s()
 {
@@ -185,8 +188,8 @@ void Simulation::make_env(double t_s, Env &e)
     e.t_us = t0_us_ + static_cast<ts_time_us_t>(std::llround(t_s * 1e6));
     orbit_.state(t_s, e.r_eci_km, e.v_eci_kmps);
     e.A_ecef_eci = eci_to_ecef(e.t_us);
-    e.sun_eci_km = sun_eci_km(e.t_us);
-    e.moon_eci_km = moon_eci_km(e.t_us);
+    e.sun_eci_km = sun_truth_eci_km(e.t_us);
+    e.moon_eci_km = moon_truth_eci_km(e.t_us);
     e.sun_eci_unit = (e.sun_eci_km - e.r_eci_km).normalized();
     e.illumination = illumination(e.r_eci_km, e.sun_eci_km);
     e.alt_km = e.r_eci_km.norm() - kReEarth;
@@ -241,7 +244,8 @@ void Simulation::write_truth_row(FILE *f, const Env &e)
 
 void Simulation::run(const std::string &out_dir, bool progress)
 {
-    ::mkdir(out_dir.c_str(), 0777);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
     void *mem = app_mem_.data();
     std::vector<ts_app_param_t> params;
     auto free = sc_.free_entries("fsw");
@@ -271,7 +275,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
     Env env;
     uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
     long long tm_packets = 0, step_errors = 0;
-    const double w0 = wall_s();
+    const double w0 = wall_s(), c0 = cpu_s();
     double w_last = w0;
     bool fsw_header = false;
     for (long long k = 0; k <= n_frames; k++) {
@@ -321,7 +325,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
             }
         }
     }
-    const double wall = wall_s() - w0;
+    const double wall = wall_s() - w0, cpu = cpu_s() - c0;
     if (progress && wall > 2.0)
         std::fprintf(stderr, "\n");
     std::fclose(ft);
@@ -334,9 +338,13 @@ void Simulation::run(const std::string &out_dir, bool progress)
     sum_.num("duration_s", duration);
     sum_.num("frames", static_cast<double>(n_frames));
     sum_.num("run_time_s", wall);
-    sum_.num("sim.speed_x_realtime", wall > 0 ? duration / wall : 0.0);
+    sum_.num("cpu_time_s", cpu);
+    // simulated time per CPU second of this process (one core; the machine is shared)
+    sum_.num("sim.speed_x_realtime", cpu > 0 ? duration / cpu : 0.0);
+    sum_.num("sim.speed_x_realtime_wall", wall > 0 ? duration / wall : 0.0);
     sum_.num("sim.attitude_steps", att_.steps());
     sum_.num("sim.orbit_steps", orbit_.steps());
+    sum_.str("sim.truth_env", flight_env_available() ? "flight igrf.h/ephem.h" : "sim fallback (dipole)");
     sum_.num("fsw.step_errors", static_cast<double>(step_errors));
     sum_.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets));
     std::string models;

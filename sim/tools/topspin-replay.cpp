@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 #include <string>
-#include <sys/stat.h>
+#include <filesystem>
 #include <vector>
 
 #include "../sensors_csv.hpp"
@@ -64,7 +64,8 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
         throw tsim::ConfigError(std::string("fsw: application refused its parameters: ") +
                                 ts_status_name(st));
     ts_exec_t *ex = app->exec(mem.data());
-    ::mkdir(out.c_str(), 0777);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
     FILE *ff = std::fopen((out + "/fsw.csv").c_str(), "w");
     if (!ff)
         throw tsim::ConfigError(out + "/fsw.csv: cannot write");
