@@ -4,7 +4,8 @@
 
 #include "simulation.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 Mat3 misalignment_rotation(double angle_rad, const Vec3 &axis)
 {

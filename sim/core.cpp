@@ -6,7 +6,8 @@
 
 #include "core.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 Mat3 quat_to_dcm(const Vec4 &q)
 {
@@ -54,7 +55,10 @@ Vec4 quat_mul(const Vec4 &p, const Vec4 &q)
     return r;
 }
 
-Vec4 quat_conj(const Vec4 &q) { return Vec4(q[0], -q[1], -q[2], -q[3]); }
+Vec4 quat_conj(const Vec4 &q)
+{
+    return Vec4(q[0], -q[1], -q[2], -q[3]);
+}
 
 double quat_angle_between(const Vec4 &a, const Vec4 &b)
 {
@@ -62,7 +66,10 @@ double quat_angle_between(const Vec4 &a, const Vec4 &b)
     return 2.0 * std::acos(std::min(1.0, d));
 }
 
-Mat3 Attitude::A_body_eci() const { return quat_to_dcm(q_body_eci); }
+Mat3 Attitude::A_body_eci() const
+{
+    return quat_to_dcm(q_body_eci);
+}
 
 const double *ObserveCtx::fsw_value(const char *name) const
 {
@@ -72,7 +79,8 @@ const double *ObserveCtx::fsw_value(const char *name) const
     return nullptr;
 }
 
-namespace {
+namespace
+{
 std::string json_escape(const std::string &s)
 {
     std::string o = "\"";

@@ -53,7 +53,8 @@ extern "C" {
 #include "topspin/time.h"
 }
 
-namespace tsim {
+namespace tsim
+{
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
@@ -71,12 +72,13 @@ struct ConfigError : std::runtime_error {
 // Scenario: declared keys "section.key" with type, default, doc; values from INI and --set.
 enum class KeyType { Num, Int, Bool, Str, Vec, Time };
 
-class Scenario {
-public:
+class Scenario
+{
+  public:
     struct Key {
         std::string name, def, doc;
         KeyType type = KeyType::Num;
-        int n = 0; // Vec: exact count (0 = any >= 1)
+        int n = 0;                 // Vec: exact count (0 = any >= 1)
         std::string value, origin; // origin: "file:line" or "--set" or "default"
     };
     // Declare a key (models call this from declare()). Redeclaring the same key is an error.
@@ -86,11 +88,14 @@ public:
     // key in it is accepted as a number, except the explicitly declared ones.
     void declare_free_section(const std::string &section, const std::string &doc);
 
-    void load_file(const std::string &path);           // throws ConfigError
-    void set(const std::string &assignment);           // "sec.key=value", throws ConfigError
+    void load_file(const std::string &path); // throws ConfigError
+    void set(const std::string &assignment); // "sec.key=value", throws ConfigError
     void assign(const std::string &key, const std::string &value, const std::string &origin);
 
-    bool has(const std::string &key) const { return keys_.count(key) != 0; }
+    bool has(const std::string &key) const
+    {
+        return keys_.count(key) != 0;
+    }
     bool is_set(const std::string &key) const; // given explicitly (file or --set)
     double num(const std::string &key) const;
     long long integer(const std::string &key) const;
@@ -101,10 +106,16 @@ public:
     ts_time_us_t time_us(const std::string &key) const;
     // Free-section entries (key without section, value) in file order.
     std::vector<std::pair<std::string, double>> free_entries(const std::string &section) const;
-    const std::map<std::string, Key> &keys() const { return keys_; }
-    const std::vector<std::string> &files() const { return files_; }
+    const std::map<std::string, Key> &keys() const
+    {
+        return keys_;
+    }
+    const std::vector<std::string> &files() const
+    {
+        return files_;
+    }
 
-private:
+  private:
     const Key &get(const std::string &key, KeyType t) const;
     std::map<std::string, Key> keys_;
     std::map<std::string, std::string> free_docs_;
@@ -134,13 +145,13 @@ struct Env {
     ts_time_us_t t_us = 0; // onboard time (TT us since J2000)
     double t_s = 0.0;      // seconds since scenario start
     Vec3 r_eci_km = Vec3::Zero(), v_eci_kmps = Vec3::Zero();
-    Mat3 A_ecef_eci = Mat3::Identity();    // v_ecef = A v_eci
-    Vec3 sun_eci_km = Vec3::UnitX();        // Earth -> Sun
-    Vec3 moon_eci_km = Vec3::UnitY();       // Earth -> Moon
-    Vec3 sun_eci_unit = Vec3::UnitX();      // spacecraft -> Sun (unit)
-    double illumination = 1.0;             // 0 umbra .. 1 full Sun (penumbra in between)
-    Vec3 b_eci_nT = Vec3::Zero();          // truth geomagnetic field
-    double density_kgm3 = 0.0;             // atmosphere
+    Mat3 A_ecef_eci = Mat3::Identity(); // v_ecef = A v_eci
+    Vec3 sun_eci_km = Vec3::UnitX();    // Earth -> Sun
+    Vec3 moon_eci_km = Vec3::UnitY();   // Earth -> Moon
+    Vec3 sun_eci_unit = Vec3::UnitX();  // spacecraft -> Sun (unit)
+    double illumination = 1.0;          // 0 umbra .. 1 full Sun (penumbra in between)
+    Vec3 b_eci_nT = Vec3::Zero();       // truth geomagnetic field
+    double density_kgm3 = 0.0;          // atmosphere
     double alt_km = 0.0;
 };
 
@@ -162,7 +173,7 @@ struct DynCtx {
     const Env &env;
     const Spacecraft &sc;
     const ts_actuators_t &act;
-    double t_s;   // time of this stage, s since start
+    double t_s;    // time of this stage, s since start
     const Vec4 &q; // attitude at this stage
     const Vec3 &w;
     Mat3 A_body_eci;
@@ -187,40 +198,61 @@ struct ObserveCtx {
 };
 
 // summary.json: a flat JSON object of numbers and strings, in insertion order.
-class Summary {
-public:
+class Summary
+{
+  public:
     void num(const std::string &k, double v);
     void str(const std::string &k, const std::string &v);
     std::string json() const;
-    const std::vector<std::pair<std::string, std::string>> &items() const { return items_; }
+    const std::vector<std::pair<std::string, std::string>> &items() const
+    {
+        return items_;
+    }
 
-private:
+  private:
     std::vector<std::pair<std::string, std::string>> items_; // key, JSON-encoded value
 };
 
 // ---------------------------------------------------------------------------------------------
 // The extension point.
-class SimModel {
-public:
+class SimModel
+{
+  public:
     virtual ~SimModel() = default;
     virtual const char *name() const = 0;
-    // Lower runs first in every hook (built-in sensors 100, actuators 50, torques 200; default 500).
-    virtual int order() const { return 500; }
+    // Lower runs first in every hook (built-in sensors 100, actuators 50, torques 200; default
+    // 500).
+    virtual int order() const
+    {
+        return 500;
+    }
     virtual void declare(Scenario &) {}
     // Read the scenario, set up. Return false when inactive. Throw ConfigError on a bad
     // combination of values.
-    virtual bool configure(const Scenario &, Spacecraft &) { return true; }
+    virtual bool configure(const Scenario &, Spacecraft &)
+    {
+        return true;
+    }
     // Internal states integrated together with the attitude (e.g. damper rate).
-    virtual int n_states() const { return 0; }
+    virtual int n_states() const
+    {
+        return 0;
+    }
     virtual void init_states(double *) const {}
     // Same, knowing the initial attitude (default: init_states(x)).
-    virtual void init_states_at(const Attitude &, double *x) const { init_states(x); }
+    virtual void init_states_at(const Attitude &, double *x) const
+    {
+        init_states(x);
+    }
     // Add torque on the rigid body (external or internal reaction, N m, body axes) and the
     // derivatives of the model's internal states. Called at every integrator stage.
     virtual void dynamics(const DynCtx &, const double *, double *, Vec3 &) const {}
     // Internal angular momentum carried by the model (wheels, damper fluid), body axes,
     // N m s: counted in the total momentum the simulator reports.
-    virtual Vec3 internal_momentum(const double *) const { return Vec3::Zero(); }
+    virtual Vec3 internal_momentum(const double *) const
+    {
+        return Vec3::Zero();
+    }
     // Fill sensor fields for this frame (the pool is cleared before the first model runs).
     virtual void sense(const SenseCtx &, ts_sensors_t &) {}
     // After the flight step: compare flight telemetry to truth, accumulate metrics.
@@ -228,7 +260,10 @@ public:
     // After the frame's integration: discrete events (deployments), mass property changes.
     virtual void post_step(const Env &, Attitude &, Spacecraft &, double *) {}
     // Extra truth.csv columns (names once, values each output row; same count).
-    virtual std::vector<std::string> truth_columns() const { return {}; }
+    virtual std::vector<std::string> truth_columns() const
+    {
+        return {};
+    }
     virtual void truth_values(const double *, std::vector<double> &) const {}
     virtual void summary(Summary &) const {}
 };
@@ -236,13 +271,16 @@ public:
 using ModelFactory = std::unique_ptr<SimModel> (*)();
 std::vector<ModelFactory> &model_registry();
 struct ModelRegistrar {
-    explicit ModelRegistrar(ModelFactory f) { model_registry().push_back(f); }
+    explicit ModelRegistrar(ModelFactory f)
+    {
+        model_registry().push_back(f);
+    }
 };
 // Create one instance of every registered model, sorted by (order, name).
 std::vector<std::unique_ptr<SimModel>> make_models();
 
-#define TSIM_REGISTER_MODEL(Cls)                                                                \
-    const ::tsim::ModelRegistrar tsim_registrar_##Cls(                                         \
+#define TSIM_REGISTER_MODEL(Cls)                                                                   \
+    const ::tsim::ModelRegistrar tsim_registrar_##Cls(                                             \
         []() -> std::unique_ptr<::tsim::SimModel> { return std::make_unique<Cls>(); })
 
 // Gaussian helper.

@@ -4,9 +4,11 @@
 
 #include "physics.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
-namespace {
+namespace
+{
 constexpr double kArcsec = kPi / (180.0 * 3600.0);
 
 Mat3 R1(double a)
@@ -52,7 +54,10 @@ double gmst_rad(ts_time_us_t t_us)
     return g < 0 ? g + 2.0 * kPi : g;
 }
 
-Mat3 eci_to_ecef(ts_time_us_t t_us) { return R3(gmst_rad(t_us)) * precession_j2000_to_mod(t_us); }
+Mat3 eci_to_ecef(ts_time_us_t t_us)
+{
+    return R3(gmst_rad(t_us)) * precession_j2000_to_mod(t_us);
+}
 
 Vec3 sun_eci_km(ts_time_us_t t_us)
 {
@@ -60,7 +65,8 @@ Vec3 sun_eci_km(ts_time_us_t t_us)
     // of J2000 rotated to the equator (obliquity 23.43929111 deg).
     const double T = ts_time_centuries_tt(t_us);
     const double M = (357.5256 + 35999.049 * T) * kDeg;
-    const double lon = (282.94 * kDeg) + M + (6892.0 * std::sin(M) + 72.0 * std::sin(2.0 * M)) * kArcsec;
+    const double lon =
+        (282.94 * kDeg) + M + (6892.0 * std::sin(M) + 72.0 * std::sin(2.0 * M)) * kArcsec;
     const double r = (149.619 - 2.499 * std::cos(M) - 0.021 * std::cos(2.0 * M)) * 1e6;
     Vec3 ecl(r * std::cos(lon), r * std::sin(lon), 0.0);
     return R1(-23.43929111 * kDeg) * ecl;
@@ -75,8 +81,8 @@ Vec3 moon_eci_km(ts_time_us_t t_us)
     const double lp = (357.52543 + 35999.04944 * T) * kDeg;
     const double F = (93.27283 + 483202.01873 * T) * kDeg;
     const double D = (297.85027 + 445267.11135 * T) * kDeg;
-    using std::sin;
     using std::cos;
+    using std::sin;
     const double dl = 22640 * sin(l) + 769 * sin(2 * l) - 4586 * sin(l - 2 * D) +
                       2370 * sin(2 * D) - 668 * sin(lp) - 412 * sin(2 * F) -
                       212 * sin(2 * l - 2 * D) - 206 * sin(l + lp - 2 * D) + 192 * sin(l + 2 * D) -
@@ -120,15 +126,15 @@ double density_kgm3(double alt_km)
 {
     // Vallado (2013) Table 8-4: base altitude km, nominal density kg/m^3, scale height km.
     static const double tab[][3] = {
-        {0, 1.225, 7.249},          {25, 3.899e-2, 6.349},      {30, 1.774e-2, 6.682},
-        {40, 3.972e-3, 7.554},      {50, 1.057e-3, 8.382},      {60, 3.206e-4, 7.714},
-        {70, 8.770e-5, 6.549},      {80, 1.905e-5, 5.799},      {90, 3.396e-6, 5.382},
-        {100, 5.297e-7, 5.877},     {110, 9.661e-8, 7.263},     {120, 2.438e-8, 9.473},
-        {130, 8.484e-9, 12.636},    {140, 3.845e-9, 16.149},    {150, 2.070e-9, 22.523},
-        {180, 5.464e-10, 29.740},   {200, 2.789e-10, 37.105},   {250, 7.248e-11, 45.546},
-        {300, 2.418e-11, 53.628},   {350, 9.518e-12, 53.298},   {400, 3.725e-12, 58.515},
-        {450, 1.585e-12, 60.828},   {500, 6.967e-13, 63.822},   {600, 1.454e-13, 71.835},
-        {700, 3.614e-14, 88.667},   {800, 1.170e-14, 124.64},   {900, 5.245e-15, 181.05},
+        {0, 1.225, 7.249},         {25, 3.899e-2, 6.349},    {30, 1.774e-2, 6.682},
+        {40, 3.972e-3, 7.554},     {50, 1.057e-3, 8.382},    {60, 3.206e-4, 7.714},
+        {70, 8.770e-5, 6.549},     {80, 1.905e-5, 5.799},    {90, 3.396e-6, 5.382},
+        {100, 5.297e-7, 5.877},    {110, 9.661e-8, 7.263},   {120, 2.438e-8, 9.473},
+        {130, 8.484e-9, 12.636},   {140, 3.845e-9, 16.149},  {150, 2.070e-9, 22.523},
+        {180, 5.464e-10, 29.740},  {200, 2.789e-10, 37.105}, {250, 7.248e-11, 45.546},
+        {300, 2.418e-11, 53.628},  {350, 9.518e-12, 53.298}, {400, 3.725e-12, 58.515},
+        {450, 1.585e-12, 60.828},  {500, 6.967e-13, 63.822}, {600, 1.454e-13, 71.835},
+        {700, 3.614e-14, 88.667},  {800, 1.170e-14, 124.64}, {900, 5.245e-15, 181.05},
         {1000, 3.019e-15, 268.00},
     };
     if (alt_km < 0)

@@ -17,9 +17,13 @@ extern "C" {
 #define TSIM_FLIGHT_ENV 0
 #endif
 
-namespace tsim {
+namespace tsim
+{
 
-bool flight_env_available() { return TSIM_FLIGHT_ENV != 0; }
+bool flight_env_available()
+{
+    return TSIM_FLIGHT_ENV != 0;
+}
 
 Vec3 field_eci_nT(ts_time_us_t t_us, const Vec3 &r_eci_km, int degree, const Mat3 &A_ecef_eci)
 {

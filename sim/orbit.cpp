@@ -4,7 +4,8 @@
 
 #include "physics.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 void kepler_to_rv(const Kepler &k, double mu, Vec3 &r, Vec3 &v)
 {
@@ -22,10 +23,10 @@ void kepler_to_rv(const Kepler &k, double mu, Vec3 &r, Vec3 &v)
     double rn = k.a_km * (1.0 - k.e * cE);
     double nv = std::sqrt(mu / k.a_km) / rn * k.a_km;
     Vec3 v_pf(-nv * sE, nv * fac * cE, 0.0);
-    Mat3 R = (Eigen::AngleAxisd(k.raan_rad, Vec3::UnitZ()) *
-              Eigen::AngleAxisd(k.i_rad, Vec3::UnitX()) *
-              Eigen::AngleAxisd(k.argp_rad, Vec3::UnitZ()))
-                 .toRotationMatrix();
+    Mat3 R =
+        (Eigen::AngleAxisd(k.raan_rad, Vec3::UnitZ()) * Eigen::AngleAxisd(k.i_rad, Vec3::UnitX()) *
+         Eigen::AngleAxisd(k.argp_rad, Vec3::UnitZ()))
+            .toRotationMatrix();
     r = R * r_pf;
     v = R * v_pf;
 }
@@ -72,7 +73,8 @@ Vec3 zonal_accel(const Vec3 &r, int degree)
     return a;
 }
 
-namespace {
+namespace
+{
 Vec3 third_body(double mu, const Vec3 &r, const Vec3 &s)
 {
     Vec3 d = s - r;
@@ -152,7 +154,8 @@ void OrbitTruth::state(double t_s, Vec3 &r, Vec3 &v)
     const double H2 = 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5, H3 = 0.5 * s3 - s4 + 0.5 * s5;
     const double D0 = (-30 * s2 + 60 * s3 - 30 * s4) / h, D5 = -D0;
     const double D1 = (1 - 18 * s2 + 32 * s3 - 15 * s4), D4 = (-12 * s2 + 28 * s3 - 15 * s4);
-    const double D2 = (s - 4.5 * s2 + 6 * s3 - 2.5 * s4) * h, D3 = (1.5 * s2 - 4 * s3 + 2.5 * s4) * h;
+    const double D2 = (s - 4.5 * s2 + 6 * s3 - 2.5 * s4) * h,
+                 D3 = (1.5 * s2 - 4 * s3 + 2.5 * s4) * h;
     const Vec3 p0 = x0_.head<3>(), v0 = x0_.tail<3>(), p1 = x1_.head<3>(), v1 = x1_.tail<3>();
     r = H0 * p0 + H1 * h * v0 + H2 * h * h * a0_ + H3 * h * h * a1_ + H4 * h * v1 + H5 * p1;
     v = D0 * p0 + D1 * v0 + D2 * a0_ + D3 * a1_ + D4 * v1 + D5 * p1;

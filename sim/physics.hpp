@@ -7,19 +7,20 @@
 #include "core.hpp"
 #include "rkf78.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 // Constants (EGM96 / WGS-84 / IERS 2010 values, used by the truth only).
-constexpr double kMuEarth = 398600.4418;   // km^3/s^2
-constexpr double kReEarth = 6378.137;      // km
-constexpr double kJ2 = 1.08262668e-3;      // EGM96 unnormalised zonals
+constexpr double kMuEarth = 398600.4418; // km^3/s^2
+constexpr double kReEarth = 6378.137;    // km
+constexpr double kJ2 = 1.08262668e-3;    // EGM96 unnormalised zonals
 constexpr double kJ3 = -2.53265649e-6;
 constexpr double kJ4 = -1.61962159e-6;
 constexpr double kMuSun = 1.32712440018e11; // km^3/s^2
 constexpr double kMuMoon = 4902.800066;
-constexpr double kWEarth = 7.292115e-5;     // rad/s
-constexpr double kRSun = 696000.0;          // km
-constexpr double kAU = 149597870.7;         // km
+constexpr double kWEarth = 7.292115e-5; // rad/s
+constexpr double kRSun = 696000.0;      // km
+constexpr double kAU = 149597870.7;     // km
 
 // ---- frames and ephemerides ----
 Mat3 precession_j2000_to_mod(ts_time_us_t t_us); // IAU 1976 (Lieske 1977)
@@ -53,14 +54,18 @@ Vec3 zonal_accel(const Vec3 &r_km, int degree);
 Vec3 orbit_accel(const ForceModel &fm, double t_s, const Vec3 &r, const Vec3 &v);
 
 // Truth orbit: RKF7(8) adaptive between nodes every node_s, quintic Hermite in between.
-class OrbitTruth {
-public:
+class OrbitTruth
+{
+  public:
     void init(const ForceModel &fm, const Vec3 &r0, const Vec3 &v0, double node_s = 30.0,
               double tol = 1e-13);
     void state(double t_s, Vec3 &r, Vec3 &v); // t_s non-decreasing for efficiency
-    int steps() const { return steps_; }
+    int steps() const
+    {
+        return steps_;
+    }
 
-private:
+  private:
     void advance();
     void integrate_node();
     ForceModel fm_;

@@ -2,9 +2,11 @@
 // numerically in test/sim (convergence on a problem with a closed-form solution).
 #include "rkf78.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
-namespace {
+namespace
+{
 Rkf78Tableau make()
 {
     Rkf78Tableau T{};
@@ -33,8 +35,8 @@ Rkf78Tableau make()
              6.0 / 41.0, 0.0});
     row(12, {-1777.0 / 4100.0, 0.0, 0.0, -341.0 / 164.0, 4496.0 / 1025.0, -289.0 / 82.0,
              2193.0 / 4100.0, 51.0 / 82.0, 33.0 / 164.0, 12.0 / 41.0, 0.0, 1.0});
-    const double b8[13] = {0.0,         0.0,         0.0,          0.0,          0.0,
-                           34.0 / 105.0, 9.0 / 35.0,  9.0 / 35.0,   9.0 / 280.0,  9.0 / 280.0,
+    const double b8[13] = {0.0,          0.0,          0.0,         0.0,         0.0,
+                           34.0 / 105.0, 9.0 / 35.0,   9.0 / 35.0,  9.0 / 280.0, 9.0 / 280.0,
                            0.0,          41.0 / 840.0, 41.0 / 840.0};
     for (int i = 0; i < 13; i++)
         T.b8[i] = b8[i];

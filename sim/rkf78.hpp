@@ -9,7 +9,8 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace tsim {
+namespace tsim
+{
 
 struct Rkf78Tableau {
     double c[13];

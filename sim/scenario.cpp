@@ -11,9 +11,11 @@
 
 #include "core.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
-namespace {
+namespace
+{
 
 bool parse_double(const std::string &s, double &out)
 {
@@ -60,12 +62,18 @@ bool parse_bool(const std::string &s, bool &out)
 const char *type_name(KeyType t)
 {
     switch (t) {
-    case KeyType::Num: return "a number";
-    case KeyType::Int: return "an integer";
-    case KeyType::Bool: return "a boolean (0/1/true/false/yes/no/on/off)";
-    case KeyType::Str: return "a non-empty string";
-    case KeyType::Vec: return "space-separated numbers";
-    case KeyType::Time: return "an ISO 8601 UTC time YYYY-MM-DDTHH:MM:SS[.ffffff][Z]";
+    case KeyType::Num:
+        return "a number";
+    case KeyType::Int:
+        return "an integer";
+    case KeyType::Bool:
+        return "a boolean (0/1/true/false/yes/no/on/off)";
+    case KeyType::Str:
+        return "a non-empty string";
+    case KeyType::Vec:
+        return "space-separated numbers";
+    case KeyType::Time:
+        return "an ISO 8601 UTC time YYYY-MM-DDTHH:MM:SS[.ffffff][Z]";
     }
     return "?";
 }
@@ -146,9 +154,9 @@ std::string check_value(KeyType t, int n, const std::string &v)
     }
     case KeyType::Time: {
         ts_time_us_t t_us;
-        return ts_time_parse_iso8601(v.c_str(), &t_us) == TS_OK ? ""
-                                                                : std::string("expected ") +
-                                                                      type_name(t);
+        return ts_time_parse_iso8601(v.c_str(), &t_us) == TS_OK
+                   ? ""
+                   : std::string("expected ") + type_name(t);
     }
     }
     return "bad type";
@@ -206,8 +214,7 @@ void Scenario::assign(const std::string &key_in, const std::string &value_in,
     }
     std::string why = check_value(it->second.type, it->second.n, value);
     if (!why.empty())
-        throw ConfigError(origin + ": key '" + key + "': bad value '" + value + "' (" + why +
-                          ")");
+        throw ConfigError(origin + ": key '" + key + "': bad value '" + value + "' (" + why + ")");
     it->second.value = value;
     it->second.origin = origin;
 }

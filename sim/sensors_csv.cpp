@@ -7,9 +7,11 @@
 
 #include "sensors_csv.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
-namespace {
+namespace
+{
 
 enum class K { B, I64, U16, U8, D };
 struct Col {
@@ -18,7 +20,11 @@ struct Col {
     size_t off;
 };
 
-#define C_(name, kind, member) Col{name, kind, offsetof(ts_sensors_t, member)}
+#define C_(name, kind, member)                                                                     \
+    Col                                                                                            \
+    {                                                                                              \
+        name, kind, offsetof(ts_sensors_t, member)                                                 \
+    }
 
 std::vector<Col> make_cols()
 {
@@ -55,19 +61,18 @@ std::vector<Col> make_cols()
             c.push_back({p + ".axis_" + xyz[j], K::D,
                          offsetof(ts_sensors_t, gyro.axis_body) + (3 * i + j) * sizeof(double)});
     }
-    for (const Col &x : {C_("star.valid", K::B, star.valid), C_("star.t_us", K::I64, star.t_us),
-                         C_("star.q0", K::D, star.q_body_eci[0]),
-                         C_("star.q1", K::D, star.q_body_eci[1]),
-                         C_("star.q2", K::D, star.q_body_eci[2]),
-                         C_("star.q3", K::D, star.q_body_eci[3]),
-                         C_("wheels.valid", K::B, wheels.valid), C_("wheels.n", K::U8, wheels.n)})
+    for (const Col &x :
+         {C_("star.valid", K::B, star.valid), C_("star.t_us", K::I64, star.t_us),
+          C_("star.q0", K::D, star.q_body_eci[0]), C_("star.q1", K::D, star.q_body_eci[1]),
+          C_("star.q2", K::D, star.q_body_eci[2]), C_("star.q3", K::D, star.q_body_eci[3]),
+          C_("wheels.valid", K::B, wheels.valid), C_("wheels.n", K::U8, wheels.n)})
         c.push_back(x);
     for (size_t i = 0; i < TS_MAX_WHEELS; i++)
         c.push_back({"wheel" + std::to_string(i) + ".speed_radps", K::D,
                      offsetof(ts_sensors_t, wheels.speed_radps) + i * sizeof(double)});
-    for (const Col &x : {C_("ref.sun_valid", K::B, ref.sun_valid),
-                         C_("ref.field_valid", K::B, ref.field_valid),
-                         C_("ref.pos_valid", K::B, ref.pos_valid)})
+    for (const Col &x :
+         {C_("ref.sun_valid", K::B, ref.sun_valid), C_("ref.field_valid", K::B, ref.field_valid),
+          C_("ref.pos_valid", K::B, ref.pos_valid)})
         c.push_back(x);
     for (size_t j = 0; j < 3; j++) {
         c.push_back({std::string("ref.sun_eci_") + xyz[j], K::D,
@@ -165,7 +170,8 @@ bool put(ts_sensors_t &s, const Col &c, const std::string &v)
         std::memcpy(p, &x, sizeof x);
         return true;
     }
-    case K::D: break;
+    case K::D:
+        break;
     }
     return false;
 }

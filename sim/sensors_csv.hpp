@@ -9,9 +9,10 @@
 
 #include "core.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
-std::string sensors_csv_header();                                   // "t_us,sun2.valid,..."
+std::string sensors_csv_header();                                      // "t_us,sun2.valid,..."
 std::string sensors_csv_row(ts_time_us_t t_us, const ts_sensors_t &s); // no newline
 // Parse a data row against a header (columns may come in any order; unknown columns are an
 // error; absent or empty cells leave the field zero/invalid). Throws ConfigError.

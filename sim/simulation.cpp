@@ -9,9 +9,11 @@
 #include "sensors_csv.hpp"
 #include "simulation.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
-namespace {
+namespace
+{
 const char *const kAxisNames[3] = {"x", "y", "z"};
 
 int axis_index(const std::string &s)
@@ -22,7 +24,10 @@ int axis_index(const std::string &s)
     return -1;
 }
 
-double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_s()
+{
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 double wall_s()
 {
@@ -101,8 +106,11 @@ void Simulation::configure()
     const double ra = kReEarth + sc_.num("orbit.apogee_alt_km");
     if (sc_.num("orbit.perigee_alt_km") < 100.0 || ra < rp)
         throw ConfigError("orbit: need 100 km <= orbit.perigee_alt_km <= orbit.apogee_alt_km");
-    Kepler k{0.5 * (rp + ra), (ra - rp) / (ra + rp), sc_.num("orbit.inc_deg") * kDeg,
-             sc_.num("orbit.raan_deg") * kDeg, sc_.num("orbit.argp_deg") * kDeg,
+    Kepler k{0.5 * (rp + ra),
+             (ra - rp) / (ra + rp),
+             sc_.num("orbit.inc_deg") * kDeg,
+             sc_.num("orbit.raan_deg") * kDeg,
+             sc_.num("orbit.argp_deg") * kDeg,
              sc_.num("orbit.ma_deg") * kDeg};
     t0_us_ = sc_.time_us("orbit.epoch");
     fm_ = ForceModel{};
@@ -161,8 +169,8 @@ void Simulation::configure()
     InitialAttitude ia;
     const double hra = sc_.num("attitude.h_ra_deg") * kDeg,
                  hdec = sc_.num("attitude.h_dec_deg") * kDeg;
-    ia.h_dir_eci = Vec3(std::cos(hdec) * std::cos(hra), std::cos(hdec) * std::sin(hra),
-                        std::sin(hdec));
+    ia.h_dir_eci =
+        Vec3(std::cos(hdec) * std::cos(hra), std::cos(hdec) * std::sin(hra), std::sin(hdec));
     ia.nutation_rad = sc_.num("attitude.nutation_deg") * kDeg;
     ia.phase_rad = sc_.num("attitude.phase_deg") * kDeg;
     ia.spin_radps = sc_.num("spacecraft.spin_rate_rpm") * 2.0 * kPi / 60.0;
@@ -251,7 +259,8 @@ void Simulation::run(const std::string &out_dir, bool progress)
     auto free = sc_.free_entries("fsw");
     for (const auto &p : free)
         params.push_back({p.first.c_str(), p.second});
-    ts_status_t st = app_->init(mem, t0_us_, params.empty() ? nullptr : params.data(), params.size());
+    ts_status_t st =
+        app_->init(mem, t0_us_, params.empty() ? nullptr : params.data(), params.size());
     if (st != TS_OK)
         throw ConfigError(std::string("fsw: application '") + app_->name +
                           "' refused its parameters: " + ts_status_name(st));
@@ -344,7 +353,8 @@ void Simulation::run(const std::string &out_dir, bool progress)
     sum_.num("sim.speed_x_realtime_wall", wall > 0 ? duration / wall : 0.0);
     sum_.num("sim.attitude_steps", att_.steps());
     sum_.num("sim.orbit_steps", orbit_.steps());
-    sum_.str("sim.truth_env", flight_env_available() ? "flight igrf.h/ephem.h" : "sim fallback (dipole)");
+    sum_.str("sim.truth_env",
+             flight_env_available() ? "flight igrf.h/ephem.h" : "sim fallback (dipole)");
     sum_.num("fsw.step_errors", static_cast<double>(step_errors));
     sum_.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets));
     std::string models;

@@ -9,7 +9,8 @@
 #include "core.hpp"
 #include "physics.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 using StateVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 64, 1>;
 
@@ -21,22 +22,35 @@ struct InitialAttitude {
 };
 
 // Rigid-body attitude with the models' internal states; used by the closed loop and tests.
-class AttitudeTruth {
-public:
+class AttitudeTruth
+{
+  public:
     void init(const Spacecraft &sc, const Attitude &a0, std::vector<SimModel *> models,
               double rtol);
     // Advance by dt with env frozen and actuators held (zero-order hold).
     void step(const Env &env, const Spacecraft &sc, const ts_actuators_t &act, double t_s,
               double dt_s);
     Attitude att() const;
-    const StateVec &x() const { return x_; }
-    StateVec &x() { return x_; }
-    const std::vector<int> &offsets() const { return offs_; }
+    const StateVec &x() const
+    {
+        return x_;
+    }
+    StateVec &x()
+    {
+        return x_;
+    }
+    const std::vector<int> &offsets() const
+    {
+        return offs_;
+    }
     Vec3 momentum_eci(const Spacecraft &sc) const; // rigid body + models' internal momentum
     double kinetic_energy(const Spacecraft &sc) const;
-    int steps() const { return steps_; }
+    int steps() const
+    {
+        return steps_;
+    }
 
-private:
+  private:
     std::vector<SimModel *> models_;
     std::vector<int> offs_; // offset of each model's states in x_ (from 7)
     StateVec x_;
@@ -49,17 +63,24 @@ Attitude initial_attitude(const Spacecraft &sc, const Mat3 &R_body_principal,
                           const Vec3 &principal_moments, const InitialAttitude &ia);
 Mat3 misalignment_rotation(double angle_rad, const Vec3 &axis);
 
-class Simulation {
-public:
+class Simulation
+{
+  public:
     Simulation();
-    Scenario &scenario() { return sc_; }
+    Scenario &scenario()
+    {
+        return sc_;
+    }
     void configure(); // after the scenario is loaded and --set applied; throws ConfigError
     // Run for sim.duration_s, write truth.csv, sensors.csv, fsw.csv, summary.json into out_dir.
     void run(const std::string &out_dir, bool progress);
-    const Summary &summary() const { return sum_; }
+    const Summary &summary() const
+    {
+        return sum_;
+    }
     std::string scenario_name;
 
-private:
+  private:
     void declare_core_keys();
     void make_env(double t_s, Env &e);
     void write_truth_header(FILE *f);

@@ -3,7 +3,8 @@
 
 #include "builtin/coils.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 void CoilSet::declare(Scenario &sc)
 {
@@ -11,8 +12,7 @@ void CoilSet::declare(Scenario &sc)
     sc.declare("coils.axes", KeyType::Vec, "0 0 1 1 0 0 0 1 0 1 1 0",
                "body axis of each coil, 3 numbers per coil (first coils.n used)");
     sc.declare("coils.max_dipole_Am2", KeyType::Vec, "10 10 10 10", "moment limit per coil", 4);
-    sc.declare("coils.polarity", KeyType::Vec, "1 1 1 1",
-               "wiring polarity per coil (+1 or -1)", 4);
+    sc.declare("coils.polarity", KeyType::Vec, "1 1 1 1", "wiring polarity per coil (+1 or -1)", 4);
 }
 
 void CoilSet::configure(const Scenario &sc)

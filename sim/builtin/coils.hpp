@@ -4,7 +4,8 @@
 
 #include "core.hpp"
 
-namespace tsim {
+namespace tsim
+{
 
 struct CoilSet {
     int n = 0;

@@ -7,13 +7,22 @@
 // nutation decays as the INTERBALL paper says (1.5 deg to about 0.2 deg in 1 to 4 days).
 #include "core.hpp"
 
-namespace tsim {
-namespace {
+namespace tsim
+{
+namespace
+{
 
-class NutationDamper : public SimModel {
-public:
-    const char *name() const override { return "damper"; }
-    int order() const override { return 300; }
+class NutationDamper : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "damper";
+    }
+    int order() const override
+    {
+        return 300;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("damper.enabled", KeyType::Bool, "0", "spherical viscous nutation damper");
@@ -28,7 +37,10 @@ public:
             throw ConfigError("damper: need damper.inertia_kgm2 > 0 and damper.c_Nms >= 0");
         return sc.flag("damper.enabled");
     }
-    int n_states() const override { return 3; }
+    int n_states() const override
+    {
+        return 3;
+    }
     void init_states_at(const Attitude &a, double *x) const override
     {
         // the sphere starts spinning with the body (no initial slip)
@@ -42,7 +54,10 @@ public:
         const Vec3 dW = -tq / jd_ - c.w.cross(W);
         dx[0] = dW[0], dx[1] = dW[1], dx[2] = dW[2];
     }
-    Vec3 internal_momentum(const double *x) const override { return jd_ * Vec3(x[0], x[1], x[2]); }
+    Vec3 internal_momentum(const double *x) const override
+    {
+        return jd_ * Vec3(x[0], x[1], x[2]);
+    }
     std::vector<std::string> truth_columns() const override
     {
         return {"damper.slip_radps", "damper.power_W"};
@@ -58,7 +73,7 @@ public:
         slip_ = (Vec3(x[0], x[1], x[2]) - a.w_body_radps).norm();
     }
 
-private:
+  private:
     double jd_ = 0.05, c_ = 0.01, slip_ = 0;
 };
 

@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-namespace tsim {
+namespace tsim
+{
 
 struct Sampler {
     double interval_s = 1.0;

@@ -6,22 +6,33 @@
 #include "builtin/sampler.hpp"
 #include "physics.hpp"
 
-namespace tsim {
-namespace {
+namespace tsim
+{
+namespace
+{
 
 Mat3 small_rotation(const Vec3 &angles_rad)
 {
     // passive small-angle misalignment: v_sensor = (I - [a x]) v_body, orthonormalised
     if (angles_rad.norm() == 0)
         return Mat3::Identity();
-    return Eigen::AngleAxisd(angles_rad.norm(), angles_rad.normalized()).toRotationMatrix().transpose();
+    return Eigen::AngleAxisd(angles_rad.norm(), angles_rad.normalized())
+        .toRotationMatrix()
+        .transpose();
 }
 
 // Three-axis fluxgate: b = Q(sat(S M b_true + bias + C m_coils + noise))
-class Magnetometer : public SimModel {
-public:
-    const char *name() const override { return "mag"; }
-    int order() const override { return 100; }
+class Magnetometer : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "mag";
+    }
+    int order() const override
+    {
+        return 100;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("mag.enabled", KeyType::Bool, "0", "three-axis fluxgate magnetometer");
@@ -34,7 +45,8 @@ public:
         sc.declare("mag.misalignment_deg", KeyType::Vec, "0 0 0",
                    "small rotation of the sensor axes from body axes (rotation vector)", 3);
         sc.declare("mag.coil_coupling_nT_per_Am2", KeyType::Vec, "0 0 0 0 0 0 0 0 0 0 0 0",
-                   "field at the sensor per A m^2 of each coil: 3 numbers (sensor axes) per coil", 12);
+                   "field at the sensor per A m^2 of each coil: 3 numbers (sensor axes) per coil",
+                   12);
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {
@@ -80,11 +92,12 @@ public:
         o.num("mag.err_rms_nT", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) : 0.0);
     }
 
-private:
+  private:
     Sampler clk_;
     Vec3 bias_ = Vec3::Zero(), scale_ = Vec3::Ones();
     Mat3 M_ = Mat3::Identity();
-    Eigen::Matrix<double, 3, TS_MAX_COILS> coupling_ = Eigen::Matrix<double, 3, TS_MAX_COILS>::Zero();
+    Eigen::Matrix<double, 3, TS_MAX_COILS> coupling_ =
+        Eigen::Matrix<double, 3, TS_MAX_COILS>::Zero();
     CoilSet coils_;
     double noise_ = 0, lsb_ = 0, range_ = 1e9, err2_ = 0;
     long long n_ = 0;
@@ -92,10 +105,17 @@ private:
 
 // Single-axis rate gyros: rate = (1 + scale) a.w + bias(t) + white noise; the bias random-walks;
 // one gyro can fail at a given time (stuck at its last output, zero, or flagged invalid).
-class Gyros : public SimModel {
-public:
-    const char *name() const override { return "gyro"; }
-    int order() const override { return 100; }
+class Gyros : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "gyro";
+    }
+    int order() const override
+    {
+        return 100;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("gyro.n", KeyType::Int, "0", "number of single-axis gyros (0..4)");
@@ -162,7 +182,7 @@ public:
         }
     }
 
-private:
+  private:
     Sampler clk_;
     int n_ = 0, fail_ = -1;
     Vec3 axis_[TS_MAX_GYROS];
@@ -173,10 +193,17 @@ private:
 
 // Star tracker: q_meas = q_true (x) dq(noise), blocked when the boresight is within the Earth
 // exclusion angle of the Earth limb or within the Sun exclusion angle of the Sun.
-class StarTracker : public SimModel {
-public:
-    const char *name() const override { return "star"; }
-    int order() const override { return 100; }
+class StarTracker : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "star";
+    }
+    int order() const override
+    {
+        return 100;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("star.enabled", KeyType::Bool, "0", "star tracker");
@@ -237,7 +264,7 @@ public:
         o.num("star.blocked", static_cast<double>(blocked_));
     }
 
-private:
+  private:
     Sampler clk_;
     Vec3 bore_ = -Vec3::UnitZ();
     double noise_ = 0, roll_ = 0, earth_ = 0, sun_ = 0, max_rate_ = 1;

@@ -1,7 +1,7 @@
 // Sun sensors.
 // sun2: INTERBALL two-axis sun sensor. The raw codes K1, K2 (0.5 arcmin LSB) give
-//   S_x = cos d1 cos d2, S_y = (sqrt2/2)(-sin d2 + sin d1 cos d2), S_z = (sqrt2/2)(-sin d2 - sin d1 cos d2)
-//   d1 = 0.5 (K1 + 0.5 K2) + theta, d2 = 0.5 K2 + psi   (arcmin; seed002 digest s1(f))
+//   S_x = cos d1 cos d2, S_y = (sqrt2/2)(-sin d2 + sin d1 cos d2), S_z = (sqrt2/2)(-sin d2 - sin d1
+//   cos d2) d1 = 0.5 (K1 + 0.5 K2) + theta, d2 = 0.5 K2 + psi   (arcmin; seed002 digest s1(f))
 // and alpha = atan2(S_y, S_x), beta = atan2(S_z, S_x). The model inverts these for the true
 // Sun direction (plus noise), rounds the codes, and reports the quantised alpha, beta, S.
 // dss: SCD one-axis digital sun sensor: a meridian (slit) plane containing the spin axis; at each
@@ -13,15 +13,24 @@
 #include "builtin/sampler.hpp"
 #include "physics.hpp"
 
-namespace tsim {
-namespace {
+namespace tsim
+{
+namespace
+{
 
 constexpr double kArcmin = kPi / (180.0 * 60.0);
 
-class Sun2 : public SimModel {
-public:
-    const char *name() const override { return "sun2"; }
-    int order() const override { return 100; }
+class Sun2 : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "sun2";
+    }
+    int order() const override
+    {
+        return 100;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("sun2.enabled", KeyType::Bool, "0", "INTERBALL two-axis sun sensor");
@@ -55,10 +64,10 @@ public:
             return;
         }
         // invert the sensor equations: S_y + S_z = -sqrt2 sin d2, S_y - S_z = sqrt2 sin d1 cos d2
-        const double d2 = std::asin(-(sb.y() + sb.z()) / std::sqrt(2.0)) / kArcmin +
-                          gauss(c.rng, noise_);
-        const double d1 = std::atan2((sb.y() - sb.z()) / std::sqrt(2.0), sb.x()) / kArcmin +
-                          gauss(c.rng, noise_);
+        const double d2 =
+            std::asin(-(sb.y() + sb.z()) / std::sqrt(2.0)) / kArcmin + gauss(c.rng, noise_);
+        const double d1 =
+            std::atan2((sb.y() - sb.z()) / std::sqrt(2.0), sb.x()) / kArcmin + gauss(c.rng, noise_);
         const double k2 = std::round((d2 - psi_) / 0.5);
         const double k1 = std::round((d1 - theta_) / 0.5 - 0.5 * k2);
         if (k1 < 0 || k1 > 65535 || k2 < 0 || k2 > 65535) {
@@ -69,7 +78,8 @@ public:
         s.sun2.t_us = c.env.t_us;
         s.sun2.k1 = static_cast<uint16_t>(k1);
         s.sun2.k2 = static_cast<uint16_t>(k2);
-        const double e1 = (0.5 * (k1 + 0.5 * k2) + theta_) * kArcmin, e2 = (0.5 * k2 + psi_) * kArcmin;
+        const double e1 = (0.5 * (k1 + 0.5 * k2) + theta_) * kArcmin,
+                     e2 = (0.5 * k2 + psi_) * kArcmin;
         const double Sx = std::cos(e1) * std::cos(e2),
                      Sy = std::sqrt(0.5) * (-std::sin(e2) + std::sin(e1) * std::cos(e2)),
                      Sz = std::sqrt(0.5) * (-std::sin(e2) - std::sin(e1) * std::cos(e2));
@@ -84,19 +94,27 @@ public:
     {
         o.num("sun2.samples", static_cast<double>(n_));
         o.num("sun2.samples_dark_or_out_of_fov", static_cast<double>(n_dark_));
-        o.num("sun2.err_rms_arcmin", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) / kArcmin : 0.0);
+        o.num("sun2.err_rms_arcmin",
+              n_ ? std::sqrt(err2_ / static_cast<double>(n_)) / kArcmin : 0.0);
     }
 
-private:
+  private:
     Sampler clk_;
     double cos_fov_ = 0.5, theta_ = 0, psi_ = 0, noise_ = 0, min_illum_ = 0.5, err2_ = 0;
     long long n_ = 0, n_dark_ = 0;
 };
 
-class DigitalSunSensor : public SimModel {
-public:
-    const char *name() const override { return "dss"; }
-    int order() const override { return 100; }
+class DigitalSunSensor : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "dss";
+    }
+    int order() const override
+    {
+        return 100;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("dss.enabled", KeyType::Bool, "0", "SCD one-axis digital sun sensor");
@@ -129,14 +147,17 @@ public:
             // change of sign of the azimuth from + to - (unwrapped through the short way)
             const double a0 = std::remainder(prev_az_, 2 * kPi), a1 = std::remainder(az, 2 * kPi);
             if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi) {
-                const double tc = prev_t_ + (t - prev_t_) * a0 / (a0 - a1) + gauss(c.rng, timing_noise_);
+                const double tc =
+                    prev_t_ + (t - prev_t_) * a0 / (a0 - a1) + gauss(c.rng, timing_noise_);
                 count_++;
                 const double aspect = std::acos(std::clamp(sb[spin_], -1.0, 1.0)) / kDeg +
                                       gauss(c.rng, aspect_noise_);
                 s.dss.crossing = true;
                 s.dss.valid = true;
-                s.dss.t_crossing_us = c.env.t_us - static_cast<ts_time_us_t>(std::llround((t - tc) * 1e6));
-                s.dss.aspect_code = static_cast<uint16_t>(std::clamp(std::floor(aspect), 0.0, 180.0));
+                s.dss.t_crossing_us =
+                    c.env.t_us - static_cast<ts_time_us_t>(std::llround((t - tc) * 1e6));
+                s.dss.aspect_code =
+                    static_cast<uint16_t>(std::clamp(std::floor(aspect), 0.0, 180.0));
                 s.dss.toggle_bit = static_cast<uint8_t>((count_ / 16) % 2);
             }
         }
@@ -144,11 +165,15 @@ public:
         prev_t_ = t;
         have_prev_ = true;
     }
-    void summary(Summary &o) const override { o.num("dss.crossings", static_cast<double>(count_)); }
+    void summary(Summary &o) const override
+    {
+        o.num("dss.crossings", static_cast<double>(count_));
+    }
 
-private:
+  private:
     int spin_ = 2;
-    double slit_ = 0, aspect_noise_ = 0, timing_noise_ = 0, min_illum_ = 0.5, prev_az_ = 0, prev_t_ = 0;
+    double slit_ = 0, aspect_noise_ = 0, timing_noise_ = 0, min_illum_ = 0.5, prev_az_ = 0,
+           prev_t_ = 0;
     bool have_prev_ = false;
     long long count_ = 0;
 };

@@ -6,13 +6,22 @@
 #include "builtin/coils.hpp"
 #include "physics.hpp"
 
-namespace tsim {
-namespace {
+namespace tsim
+{
+namespace
+{
 
-class GravityGradient : public SimModel {
-public:
-    const char *name() const override { return "gravity_gradient"; }
-    int order() const override { return 200; }
+class GravityGradient : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "gravity_gradient";
+    }
+    int order() const override
+    {
+        return 200;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("torques.gravity_gradient", KeyType::Bool, "1", "gravity-gradient torque");
@@ -30,10 +39,17 @@ public:
     }
 };
 
-class MagneticTorque : public SimModel {
-public:
-    const char *name() const override { return "magnetic"; }
-    int order() const override { return 200; }
+class MagneticTorque : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "magnetic";
+    }
+    int order() const override
+    {
+        return 200;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("torques.magnetic", KeyType::Bool, "1", "magnetic dipole torque m x B");
@@ -59,16 +75,23 @@ public:
         t += m.cross(b_T) + p_ * c.w.cross(b_T).cross(b_T);
     }
 
-private:
+  private:
     CoilSet coils_;
     Vec3 residual_ = Vec3::Zero();
     double p_ = 0.0;
 };
 
-class AeroTorque : public SimModel {
-public:
-    const char *name() const override { return "aero"; }
-    int order() const override { return 200; }
+class AeroTorque : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "aero";
+    }
+    int order() const override
+    {
+        return 200;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("torques.aero", KeyType::Bool, "0", "aerodynamic torque");
@@ -84,13 +107,12 @@ public:
     void dynamics(const DynCtx &c, const double *, double *, Vec3 &t) const override
     {
         // F = -1/2 rho Cd A |v| v (v relative to the co-rotating atmosphere), T = r_cp x F
-        const Vec3 vrel_ms =
-            (c.env.v_eci_kmps - Vec3(0, 0, kWEarth).cross(c.env.r_eci_km)) * 1e3;
+        const Vec3 vrel_ms = (c.env.v_eci_kmps - Vec3(0, 0, kWEarth).cross(c.env.r_eci_km)) * 1e3;
         const Vec3 f = -0.5 * c.env.density_kgm3 * cda_ * vrel_ms.norm() * (c.A_body_eci * vrel_ms);
         t += cp_.cross(f);
     }
 
-private:
+  private:
     Vec3 cp_ = Vec3::Zero();
     double cda_ = 0.0;
 };

@@ -7,13 +7,22 @@
 
 #include "core.hpp"
 
-namespace tsim {
-namespace {
+namespace tsim
+{
+namespace
+{
 
-class Wheels : public SimModel {
-public:
-    const char *name() const override { return "wheels"; }
-    int order() const override { return 50; }
+class Wheels : public SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "wheels";
+    }
+    int order() const override
+    {
+        return 50;
+    }
     void declare(Scenario &sc) override
     {
         sc.declare("wheels.n", KeyType::Int, "0", "number of reaction wheels (0..4)");
@@ -44,7 +53,10 @@ public:
             throw ConfigError("wheels.inertia_kgm2: must be > 0");
         return n_ > 0;
     }
-    int n_states() const override { return n_; }
+    int n_states() const override
+    {
+        return n_;
+    }
     void init_states(double *x) const override
     {
         for (int i = 0; i < n_; i++)
@@ -100,7 +112,7 @@ public:
             v.push_back(x[i]);
     }
 
-private:
+  private:
     int n_ = 0;
     Vec3 axis_[TS_MAX_WHEELS];
     double j_ = 0.002, tmax_ = 0.005, wmax_ = 600;

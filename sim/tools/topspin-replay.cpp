@@ -12,7 +12,8 @@
 
 #include "../sensors_csv.hpp"
 
-namespace {
+namespace
+{
 int usage()
 {
     std::fprintf(stderr, "usage: topspin-replay --in sensors.csv --out DIR [--config FILE]\n"
@@ -58,8 +59,8 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
     for (const auto &p : fe)
         params.push_back({p.first.c_str(), p.second});
     const ts_time_us_t t0 = rows.begin()->first, t_end = rows.rbegin()->first;
-    ts_status_t st = app->init(mem.data(), t0, params.empty() ? nullptr : params.data(),
-                               params.size());
+    ts_status_t st =
+        app->init(mem.data(), t0, params.empty() ? nullptr : params.data(), params.size());
     if (st != TS_OK)
         throw tsim::ConfigError(std::string("fsw: application refused its parameters: ") +
                                 ts_status_name(st));

@@ -6,7 +6,8 @@
 
 #include "../simulation.hpp"
 
-namespace {
+namespace
+{
 int usage()
 {
     std::fprintf(stderr, "usage: topspin-sim SCENARIO.ini --out DIR [--duration S] [--seed N] "
@@ -79,8 +80,7 @@ int main(int argc, char **argv)
         const auto &items = sim.summary().items();
         for (const auto &it : items)
             if (it.first == "sim.speed_x_realtime" || it.first == "run_time_s")
-                std::fprintf(stderr, "topspin-sim: %s = %s\n", it.first.c_str(),
-                             it.second.c_str());
+                std::fprintf(stderr, "topspin-sim: %s = %s\n", it.first.c_str(), it.second.c_str());
     } catch (const tsim::ConfigError &e) {
         std::fprintf(stderr, "topspin-sim: %s\n", e.what());
         return 1;

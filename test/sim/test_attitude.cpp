@@ -11,7 +11,8 @@ extern "C" {
 
 using namespace tsim;
 
-namespace {
+namespace
+{
 struct Body {
     Spacecraft sc;
     Mat3 R;
@@ -74,7 +75,8 @@ TEST(torque_free_conserves_momentum_and_energy_one_day)
     CHECK_LT(std::fabs(e1 - e0) / e0, 1e-10);
 }
 
-namespace {
+namespace
+{
 // Body nutation rate: mean frequency of the transverse principal rate from upward zero crossings.
 double nutation_rate(const Body &b, double spin, double nut_rad, double &omega1)
 {
@@ -119,8 +121,7 @@ TEST(nutation_rate_is_c_omega1_interball_eq3)
     const double c = std::sqrt((120.0 - 100.0) * (120.0 - 80.0) / (100.0 * 80.0));
     double w1;
     const double w2 = nutation_rate(b, 1.0, 1e-4, w1);
-    std::printf("    omega2/omega1 = %.10f, c = %.10f, rel %.3g\n", w2 / w1, c,
-                w2 / w1 / c - 1);
+    std::printf("    omega2/omega1 = %.10f, c = %.10f, rel %.3g\n", w2 / w1, c, w2 / w1 / c - 1);
     CHECK_NEAR(w2 / (c * w1), 1.0, 1e-6);
     // at 1.5 deg nutation eq (3) is no longer exact: report the deviation (docs/sim.md)
     double w1b;

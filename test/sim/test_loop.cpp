@@ -7,7 +7,8 @@
 #include "check.hpp"
 #include "simulation.hpp"
 
-namespace {
+namespace
+{
 std::string slurp(const std::string &p)
 {
     std::ifstream is(p, std::ios::binary);

@@ -4,7 +4,8 @@
 
 #include "check.hpp"
 
-namespace tcheck {
+namespace tcheck
+{
 std::vector<Case> &cases()
 {
     static std::vector<Case> c;

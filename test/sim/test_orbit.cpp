@@ -87,7 +87,8 @@ TEST(kepler_roundtrip)
     CHECK_NEAR(std::remainder(b.ma_rad - k.ma_rad, 2 * kPi), 0, 1e-10);
 }
 
-namespace {
+namespace
+{
 // Zonal potential (without the central term): U = -mu/r sum_n Jn (Re/r)^n Pn(z/r)
 double zonal_potential(const Vec3 &r, int deg)
 {
@@ -122,7 +123,8 @@ TEST(zonal_acceleration_is_potential_gradient)
     }
 }
 
-namespace {
+namespace
+{
 struct Mean {
     double raan = 0, argp = 0, a = 0, e = 0, i = 0;
 };

@@ -6,7 +6,8 @@
 #include "check.hpp"
 #include "simulation.hpp"
 
-namespace {
+namespace
+{
 std::string write_tmp(const char *name, const std::string &text)
 {
     std::string p = std::string("/tmp/tsim_test_") + name + ".ini";
