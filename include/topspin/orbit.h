@@ -22,6 +22,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include "topspin/exec.h"
 #include "topspin/status.h"
 #include "topspin/time.h"
 
@@ -54,10 +55,14 @@ typedef struct {
     double drag_rho0_kgm3, drag_h0_km, drag_scale_km, drag_cda_m_m2kg, w_earth_radps;
 } ts_orbit_forces_t;
 
-/* Third-body table: positions at t0 and t1 (seconds since the propagator epoch), linear between. */
+/* Third-body table over [t0, t1] (seconds since the propagator epoch), exact at both ends:
+ * Sun r0 + dt dr (the chord; its 0.27 km sag over 600 s is 2e-9 of the Sun distance), Moon
+ * r0 + dt (dr + dt c) with c = half its geocentric Kepler acceleration at t0 (the chord alone
+ * sags 0.12 km over 600 s, which cost metres over an INTERBALL Tail revolution). */
 typedef struct {
     double t0_s, t1_s;
-    double r_sun_km[2][3], r_moon_km[2][3];
+    double r_sun_km[3], dr_sun_kmps[3];
+    double r_moon_km[3], dr_moon_kmps[3], c_moon_kms2[3];
     bool valid;
 } ts_orbit_bodies_t;
 
@@ -77,8 +82,8 @@ double ts_orbit_potential(const ts_orbit_forces_t *f, const double r_eci_km[3]);
 double ts_orbit_energy(const ts_orbit_forces_t *f, const double r_eci_km[3],
                        const double v_eci_kmps[3]);
 
-/* Sun and Moon at the ends of [t0_s, t1_s] from the provider (epoch_us + t seconds).
- * On a provider error the table is left unchanged. */
+/* Fill the table for [t0_s, t1_s] from the provider (at epoch_us + t seconds). On a provider
+ * error (or non-finite output) the table is left unchanged. */
 ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, void *ctx,
                                  ts_time_us_t epoch_us, double t0_s, double t1_s);
 /* Interpolated positions at t_s (linear; extrapolates outside [t0, t1]). */
@@ -91,6 +96,10 @@ void ts_orbit_bodies_at(const ts_orbit_bodies_t *b, double t_s, double r_sun_km[
  * ctx is unused (may be NULL). */
 ts_status_t ts_orbit_bodies_mean(void *ctx, ts_time_us_t t_us, double r_sun_eci_km[3],
                                  double r_moon_eci_km[3]);
+/* Flight provider: the onboard ephemeris of ephem.h (ts_sun_pos_eci: AA series, 0.01 deg;
+ * ts_moon_pos_eci: Brown/Montenbruck-Gill, a few arcmin). ctx is unused (may be NULL). */
+ts_status_t ts_orbit_bodies_onboard(void *ctx, ts_time_us_t t_us, double r_sun_eci_km[3],
+                                    double r_moon_eci_km[3]);
 
 /* ---- integrators ---- */
 #define TS_ORBIT_NY 7 /* y = [r (km), v (km/s), t (s since epoch)] */
@@ -196,7 +205,8 @@ typedef struct {
 #define TS_TC_ORBIT_UPLINK 0x0201
 #define TS_ORBIT_UPLINK_LEN 56u
 
-/* Defaults: RK4, 10 s, J2 + Sun + Moon, 600 s body table, 8 steps per call, r_min = Re. */
+/* Defaults: RK4, 10 s, J2 + Sun + Moon from ts_orbit_bodies_onboard, 600 s body table,
+ * 8 steps per call, r_min = Re. */
 void ts_orbit_config_default(ts_orbit_config_t *c);
 ts_status_t ts_orbit_init(ts_orbit_state_t *s, const ts_orbit_config_t *c);
 void ts_orbit_reset(ts_orbit_state_t *s);
@@ -219,11 +229,35 @@ ts_status_t ts_orbit_set_state(ts_orbit_state_t *s, const ts_orbit_config_t *c,
 ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_time_us_t t_us,
                           const ts_orbit_input_t *in, ts_orbit_output_t *out);
 
+/* ---- executive adapter (exec.h) ----
+ * One orbit task (ts_task_fn) and the uplink telecommand handler (ts_tc_fn) on one context.
+ * The handler validates and installs an uplink at once (a refusal is the TC's status and keeps
+ * the previous state). The task calls ts_orbit_step at its frame time and, every tm_divisor
+ * runs (0 = never), pushes telemetry TS_TM_ORBIT / TS_TM_ORBIT_STATE:
+ *   u8 status, u8 flags (bit0 valid, bit1 catching_up), f64 x y z (km), f64 vx vy vz (km/s),
+ *   u32 steps, u32 monitor_trips, f32 err_est_km   (62 bytes, big-endian). */
+#define TS_TM_ORBIT_STATE 0x01
+#define TS_TM_ORBIT_STATE_LEN 62u
+typedef struct {
+    ts_orbit_state_t state;
+    ts_orbit_config_t config;
+    ts_orbit_output_t out; /* of the last task run */
+    uint16_t tm_divisor;
+    uint32_t runs;
+} ts_orbit_app_t;
+
+ts_status_t ts_orbit_app_init(ts_orbit_app_t *a, const ts_orbit_config_t *c, uint16_t tm_divisor);
+ts_status_t ts_orbit_app_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us);
+ts_status_t ts_orbit_app_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                            const uint8_t *data, size_t len);
+
 /* Ground/test driver: propagate (r, v) over duration_s with n_steps fixed steps (regularised:
- * n_steps steps in fictitious time, mean time step duration_s / n_steps, landing on the end time
- * by Hermite interpolation with at most one extra step). Uses c->forces, method, regularized,
- * err_limit_km, body_update_s, ephem; step_s and max_steps_per_call are ignored.
- * *steps_out (may be NULL) = steps taken; *err_max_km (may be NULL) = largest DP5(4) monitor. */
+ * n_steps steps in fictitious time sized by the Kepler clock, mean time step duration_s / n_steps;
+ * perturbations change the clock, so steps are added until the end time is passed (at most
+ * n_steps/4 + 8, else TS_ERR_NOT_CONVERGED) and the end state is Hermite-interpolated). Uses
+ * c->forces, method, regularized, err_limit_km, body_update_s, ephem; step_s and max_steps_per_call
+ * are ignored. *steps_out (may be NULL) = steps taken; *err_max_km (may be NULL) = largest DP5(4)
+ * monitor. */
 ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
                                const ts_orbit_uplink_t *u0, double duration_s, uint32_t n_steps,
                                double r_km[3], double v_kmps[3], uint32_t *steps_out,
