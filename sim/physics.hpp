@@ -32,10 +32,9 @@ Vec3 moon_eci_km(ts_time_us_t t_us);
 double illumination(const Vec3 &r_eci_km, const Vec3 &sun_km);
 double density_kgm3(double alt_km); // exponential atmosphere, Vallado (2013) Table 8-4
 Vec3 field_eci_nT(ts_time_us_t t_us, const Vec3 &r_eci_km, int degree, const Mat3 &A_ecef_eci);
-// Truth Sun/Moon: the flight ephemerides when present (field.cpp), else the series above.
+// Truth Sun/Moon: the flight ephemerides (field.cpp); the series above cross-check them.
 Vec3 sun_truth_eci_km(ts_time_us_t t_us);
 Vec3 moon_truth_eci_km(ts_time_us_t t_us);
-bool flight_env_available();
 
 // ---- orbit ----
 struct Kepler {

@@ -353,8 +353,6 @@ void Simulation::run(const std::string &out_dir, bool progress)
     sum_.num("sim.speed_x_realtime_wall", wall > 0 ? duration / wall : 0.0);
     sum_.num("sim.attitude_steps", att_.steps());
     sum_.num("sim.orbit_steps", orbit_.steps());
-    sum_.str("sim.truth_env",
-             flight_env_available() ? "flight igrf.h/ephem.h" : "sim fallback (dipole)");
     sum_.num("fsw.step_errors", static_cast<double>(step_errors));
     sum_.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets));
     std::string models;

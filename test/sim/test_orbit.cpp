@@ -1,5 +1,6 @@
 // Orbit truth: integrator order, two-body against Kepler, zonal accelerations against the
 // potential gradient, J2 secular node and perigee rates against the closed-form rates.
+#include <algorithm>
 #include <cmath>
 
 #include "check.hpp"
@@ -180,4 +181,46 @@ TEST(j2_secular_node_and_perigee_rates)
     // a, e, i differ from Brouwer mean elements by O(J2))
     CHECK_NEAR(raan_rate / raan_th, 1.0, 3e-3);
     CHECK_NEAR(argp_rate / argp_th, 1.0, 3e-3);
+}
+
+TEST(flight_sun_moon_agree_with_independent_series)
+{
+    // The truth uses the flight ephemerides (ephem.h); the simulator's own Montenbruck & Gill
+    // low-precision series are an independent check of the Sun at the 0.1 deg level (their
+    // stated accuracy; the flight series claims 0.01 deg). The flight Moon is the same M&G
+    // series, so the Moon check only guards the transcription.
+    double worst_sun = 0, worst_moon = 0;
+    for (int d = 0; d < 400; d += 7) {
+        const ts_time_us_t t = 827280069184000LL + d * 86400000000LL;
+        const Vec3 a = sun_truth_eci_km(t), b = sun_eci_km(t);
+        worst_sun = std::max(worst_sun, std::acos(a.normalized().dot(b.normalized())) / kDeg);
+        CHECK_NEAR(a.norm() / b.norm(), 1.0, 1e-3);
+        const Vec3 m = moon_truth_eci_km(t), n = moon_eci_km(t);
+        worst_moon = std::max(worst_moon, std::acos(m.normalized().dot(n.normalized())) / kDeg);
+        CHECK_NEAR(m.norm() / n.norm(), 1.0, 2e-3);
+    }
+    std::printf("    flight vs M&G series: Sun %.4f deg, Moon %.4f deg worst\n", worst_sun,
+                worst_moon);
+    CHECK_LT(worst_sun, 0.12);
+    CHECK_LT(worst_moon, 0.01);
+}
+
+TEST(truth_field_is_igrf_degree_13)
+{
+    // Field magnitude at 500 km over the South Atlantic anomaly is far below the dipole value;
+    // at the same altitude over Siberia it is stronger (IGRF maps: ~23000 nT vs ~55000 nT).
+    const ts_time_us_t t = 827280069184000LL;
+    const Mat3 A = eci_to_ecef(t);
+    auto at = [&](double lat, double lon, int deg) {
+        Vec3 r_ecef = (kReEarth + 500) * Vec3(std::cos(lat * kDeg) * std::cos(lon * kDeg),
+                                              std::cos(lat * kDeg) * std::sin(lon * kDeg),
+                                              std::sin(lat * kDeg));
+        return field_eci_nT(t, A.transpose() * r_ecef, deg, A).norm();
+    };
+    const double saa = at(-26, -50, 13), sib = at(60, 100, 13);
+    std::printf("    |B| 500 km: SAA %.0f nT, Siberia %.0f nT, SAA dipole %.0f nT\n", saa, sib,
+                at(-26, -50, 1));
+    CHECK(saa > 18000 && saa < 26000);
+    CHECK(sib > 45000 && sib < 60000);
+    CHECK(at(-26, -50, 1) > saa + 3000);
 }
