@@ -489,6 +489,55 @@ static void test_onboard_provider(void)
     CU_ASSERT(c.ephem == ts_orbit_bodies_onboard);
 }
 
+static int g_fail_after;
+static ts_status_t flaky_bodies(void *ctx, ts_time_us_t t_us, double rs[3], double rm[3])
+{
+    (void)ctx;
+    if (g_fail_after-- <= 0) {
+        rs[0] = NAN;
+        return g_fail_after < -4 ? TS_ERR_RANGE : TS_OK; /* first NaN output, then an error */
+    }
+    return ts_orbit_bodies_mean(NULL, t_us, rs, rm);
+}
+
+/* A failing ephemeris: the step reports it (TS_ERR_INVALID_INPUT for NaN output, the provider's
+ * own status otherwise), no step is taken, the state stays finite and unchanged; the DP5(4)
+ * monitor trips through ts_orbit_step with the result still produced. */
+static void test_bad_ephemeris_and_monitor(void)
+{
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    c.ephem = flaky_bodies;
+    c.max_steps_per_call = 100;
+    g_fail_after = 2; /* one good table (two calls, covering [0, 600] s), then bad */
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    ts_orbit_input_t in = {true, {0, {7000, 0, 0}, {0, 7.546, 0}}};
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 600 * TS_US_PER_S, NULL, &out), TS_OK);
+    CU_ASSERT(out.valid);
+    const ts_orbit_node_t before = g_s.node;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 700 * TS_US_PER_S, NULL, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT(!out.valid);
+    CU_ASSERT_EQUAL(memcmp(&before, &g_s.node, sizeof before), 0);
+    for (int k = 0; k < 4; k++)
+        (void)ts_orbit_step(&g_s, &c, 700 * TS_US_PER_S, NULL, &out);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 700 * TS_US_PER_S, NULL, &out), TS_ERR_RANGE);
+    CU_ASSERT(ts_v3_is_finite(g_s.node.r_km) && ts_v3_is_finite(g_s.node.v_kmps));
+    CU_ASSERT_EQUAL(memcmp(&before, &g_s.node, sizeof before), 0);
+
+    ts_orbit_config_default(&c);
+    c.forces.flags = TS_ORBIT_F_J2;
+    c.method = TS_ORBIT_DP54;
+    c.step_s = 120.0;
+    c.err_limit_km = 1e-6;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 60 * TS_US_PER_S, NULL, &out), TS_ERR_LIMIT);
+    CU_ASSERT(out.valid && out.err_est_km > 1e-6);
+    CU_ASSERT_EQUAL(g_s.monitor_trips, 1);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -508,6 +557,7 @@ int main(void)
         {"mean_bodies", test_mean_bodies},
         {"bodies_table", test_bodies_table},
         {"onboard_provider", test_onboard_provider},
+        {"bad_ephemeris_and_monitor", test_bad_ephemeris_and_monitor},
     };
     return TS_RUN_SUITE("orbit", cases);
 }
