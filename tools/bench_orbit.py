@@ -6,9 +6,10 @@
 - Accuracy against the independent DOP853 reference (tools/orbit_ref.py, rtol 1e-13, the same
   force model J2 + Sun + Moon): SCD 750 km x 25 deg over 24 h with RK4 at 10 s; one revolution of
   INTERBALL Auroral (500 x 20,000 km) with regularised RK4 at 1000 steps and of INTERBALL Tail
-  (500 x 200,000 km) with regularised DP5(4) at 2000 requested steps; error against step count
+  (500 x 200,000 km) with regularised DP5(4) (and RK4) at <= 2000 steps; error against step count
   for every method (table in BUILD/bench/orbit_table.md, data in orbit_table.json, plot by
   tools/plot_orbit.py).
+- Tail with each Sundman exponent p = 1, 3/2 (the default), 2.
 - J2-only invariants over 10 SCD revolutions at the 10 s RK4 step.
 Writes BUILD/bench/parts/orbit.json (flat keys orbit.*).
 """
@@ -75,10 +76,26 @@ def accuracy(res, table):
     res["orbit.err_m.scd_24h_rk4_10s"], _ = pick("scd_24h", "rk4", False, 8640)
     res["orbit.err_m.auroral_rev"], res["orbit.steps.auroral_rev"] = pick("auroral_rev", "rk4",
                                                                           True, 1000)
-    res["orbit.err_m.tail_rev"], res["orbit.steps.tail_rev"] = pick("tail_rev", "dp54", True,
-                                                                    2000)
-    res["orbit.err_m.tail_rev_rk4"], res["orbit.steps.tail_rev_rk4"] = pick("tail_rev", "rk4",
-                                                                            True, 2000)
+    # Tail headline: <= 2000 steps actually taken (the perturbed clock adds a few: ask 1950)
+    ri, vi, period = R.interball_orbit(200000.0)
+    ref = R.reference(ri, vi, period, FORCES)
+    for method, key in (("dp54", "tail_rev"), ("rk4", "tail_rev_rk4")):
+        x, st = R.run_cli(ri, vi, period, period / 1950, method, FORCES, True)
+        res[f"orbit.err_m.{key}"], res[f"orbit.steps.{key}"] = err_m(x, ref), steps_of(st)
+        assert res[f"orbit.steps.{key}"] <= 2000
+
+
+def sundman_powers(res, table):
+    """Tail revolution at 2000 requested steps for each Sundman exponent p."""
+    r0, v0, dur = R.interball_orbit(200000.0)
+    ref = R.reference(r0, v0, dur, FORCES)
+    rows = []
+    for p in ("1", "1.5", "2"):
+        for method in ("rk4", "dp54"):
+            x, st = R.run_cli(r0, v0, dur, dur / 2000, method, FORCES, True, extra=["--sundman", p])
+            rows.append(dict(p=p, method=method, steps=steps_of(st), err_m=err_m(x, ref)))
+            res[f"orbit.err_m.tail_rev_{method}_p{p.replace('.', '_')}"] = rows[-1]["err_m"]
+    table["tail_rev_sundman"] = rows
 
 
 def invariants(res):
@@ -102,6 +119,11 @@ def invariants(res):
 def markdown(table):
     out = []
     for name, t in table.items():
+        if name == "tail_rev_sundman":
+            out.append("\n### tail_rev, 2000 requested regularised steps, by Sundman exponent p\n")
+            out.append("| p | method | steps | error (m) |\n|---|---|---|---|")
+            out += [f"| {w['p']} | {w['method']} | {w['steps']} | {w['err_m']:.3g} |" for w in t]
+            continue
         out.append(f"\n### {name} ({t['duration_s']:.0f} s), J2 + Sun + Moon, error (m) vs DOP853\n")
         counts = sorted({w["requested"] for w in t["rows"]})
         out.append("| method | " + " | ".join(f"N={n}" for n in counts) + " |")
@@ -124,6 +146,7 @@ def main(build):
     res, table = {}, {}
     cost(res)
     accuracy(res, table)
+    sundman_powers(res, table)
     invariants(res)
     bench = build / "bench"
     (bench / "parts").mkdir(parents=True, exist_ok=True)

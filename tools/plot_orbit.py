@@ -17,7 +17,7 @@ LIMITS = {"scd_24h": 1.0, "auroral_rev": 10.0, "tail_rev": 100.0}
 
 
 def main(src, dst):
-    table = json.load(open(src))
+    table = {k: v for k, v in json.load(open(src)).items() if k in TITLES}
     fig, axes = plt.subplots(1, len(table), figsize=(5 * len(table), 4.2))
     for ax, (name, t) in zip(axes, table.items()):
         for key, (label, color, fmt) in STYLE.items():

@@ -107,15 +107,24 @@ ts_status_t ts_orbit_bodies_onboard(void *ctx, ts_time_us_t t_us, double r_sun_e
 
 typedef enum { TS_ORBIT_RK4 = 0, TS_ORBIT_DP54 = 1 } ts_orbit_method_t;
 
-/* Right-hand side: physical time (dy/dt) or Sundman fictitious time s with dt = (r / L) ds
- * (docs/orbit.md s4): dy/ds = (r / L) [v, a, 1]. With L = the osculating semi-major axis, ds is
- * dE / n (E eccentric anomaly): uniform steps in s are uniform in E, and an s-revolution lasts
- * one period, so the mean time step equals the s step. */
+/* Sundman clock dt = (r / L)^p ds: p = 1 makes s the eccentric anomaly (over n), p = 3/2 the
+ * "intermediate" anomaly, p = 2 follows the true anomaly (docs/orbit.md s4). */
+typedef enum {
+    TS_ORBIT_SUNDMAN_1 = 0,
+    TS_ORBIT_SUNDMAN_3_2 = 1,
+    TS_ORBIT_SUNDMAN_2 = 2
+} ts_orbit_sundman_t;
+
+/* Right-hand side: physical time (dy/dt) or Sundman fictitious time s with dt = (r / L)^p ds
+ * (docs/orbit.md s4): dy/ds = (r / L)^p [v, a, 1], L = the osculating semi-major axis. With
+ * p = 1, ds = dE / n (E eccentric anomaly): uniform steps in s are uniform in E, and an
+ * s-revolution lasts one period. */
 typedef struct {
     const ts_orbit_forces_t *forces;
     const ts_orbit_bodies_t *bodies; /* may be NULL without Sun and Moon */
     bool regularized;
     double sundman_len_km; /* L */
+    ts_orbit_sundman_t sundman;
 } ts_orbit_rhs_t;
 
 typedef struct {
@@ -146,18 +155,29 @@ ts_status_t ts_orbit_hermite(const ts_orbit_node_t *n0, const ts_orbit_node_t *n
                              double r_km[3], double v_kmps[3]);
 
 /* ---- elements helpers ---- */
+/* Sundman clock rate dt/ds = q^p for q = r / L. */
+double ts_orbit_sundman_rate(ts_orbit_sundman_t p, double q);
 /* Osculating two-body semi-major axis (km); <= 0 or non-finite for non-elliptic states. */
 double ts_orbit_sma_km(double mu_km3s2, const double r_km[3], const double v_kmps[3]);
-/* Fictitious-time span (s) of a duration dt_s for the Sundman clock with L = a from the
- * osculating Kepler orbit of (r, v): (E(t0 + dt) - E(t0)) / n. TS_ERR_RANGE if not elliptic. */
-ts_status_t ts_orbit_sundman_span(double mu_km3s2, const double r_km[3], const double v_kmps[3],
-                                  double dt_s, double *ds_s);
+/* Semi-major axis (km) from the energy with the zonal potential that f has on:
+ * a = -GM / (2 (v^2/2 - U)). It is the one that sets the mean motion: at a 500 km perigee of a
+ * 0.94 orbit the J2 term moves the two-body osculating a by 10 % (and the step count with it). */
+double ts_orbit_energy_sma_km(const ts_orbit_forces_t *f, const double r_km[3],
+                              const double v_kmps[3]);
+/* Fictitious-time span (s) of a duration dt_s for the Sundman clock p with L = a (energy a
+ * above), on the Kepler orbit of (r, v) with that a: (1/n) int_{E0}^{E1} (1 - e cos E)^(1 - p) dE
+ * (exact for p = 1; whole revolutions by the periodic trapezoid rule, the rest by Simpson, 256
+ * intervals). TS_ERR_RANGE if not elliptic. */
+ts_status_t ts_orbit_sundman_span(const ts_orbit_forces_t *f, const double r_km[3],
+                                  const double v_kmps[3], double dt_s, ts_orbit_sundman_t p,
+                                  double *ds_s);
 
 /* ---- onboard propagator (module contract) ---- */
 typedef struct {
     ts_orbit_forces_t forces;
     ts_orbit_method_t method;
     bool regularized;
+    ts_orbit_sundman_t sundman;  /* clock exponent when regularised (default 3/2) */
     double step_s;               /* fixed step (mean time step when regularised), > 0 */
     double err_limit_km;         /* DP5(4) monitor: limit on the per-step embedded difference */
     double body_update_s;        /* third-body table interval (>= step), used with Sun/Moon */
@@ -173,6 +193,7 @@ typedef struct {
     ts_orbit_node_t node, prev; /* current and previous nodes (Hermite) */
     bool has_state, has_prev;
     double sundman_len_km;
+    double sundman_s_per_t; /* fictitious per physical time over a Kepler revolution */
     ts_orbit_bodies_t bodies;
     ts_orbit_work_t work;
     uint32_t steps, monitor_trips, uplinks, uplinks_refused;

@@ -41,7 +41,8 @@ void ts_orbit_rhs(const ts_orbit_rhs_t *rhs, const double y[TS_ORBIT_NY], double
     ts_orbit_accel(rhs->forces, rhs->bodies, y[6], &y[0], &y[3], &dy[3]);
     double g = 1.0; /* dt/ds */
     if (rhs->regularized) {
-        g = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) / rhs->sundman_len_km;
+        const double q = sqrt(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]) / rhs->sundman_len_km;
+        g = ts_orbit_sundman_rate(rhs->sundman, q);
         dy[3] *= g;
         dy[4] *= g;
         dy[5] *= g;

@@ -55,10 +55,45 @@ static double kepler_e(double m, double e)
     return E + (m - m0);
 }
 
-ts_status_t ts_orbit_sundman_span(double mu_km3s2, const double r_km[3], const double v_kmps[3],
-                                  double dt_s, double *ds_s)
+double ts_orbit_sundman_rate(ts_orbit_sundman_t p, double q)
 {
-    const double a = ts_orbit_sma_km(mu_km3s2, r_km, v_kmps);
+    return p == TS_ORBIT_SUNDMAN_1 ? q : (p == TS_ORBIT_SUNDMAN_2 ? q * q : q * sqrt(q));
+}
+
+/* (1 - e cos E)^(1 - p) */
+static double clock_weight(double e, double E, ts_orbit_sundman_t p)
+{
+    return 1.0 / ts_orbit_sundman_rate(p, 1.0 - e * cos(E)) * (1.0 - e * cos(E));
+}
+
+/* int_{E0}^{E1} weight dE: whole revolutions by the periodic trapezoid rule (spectrally
+ * accurate), the remainder by Simpson's rule. */
+static double clock_integral(double e, double E0, double E1, ts_orbit_sundman_t p)
+{
+    enum { N = 256 };
+    const double revs = floor((E1 - E0) / TS_TWO_PI);
+    double full = 0.0;
+    for (int k = 0; k < N; k++)
+        full += clock_weight(e, TS_TWO_PI * k / N, p);
+    full *= TS_TWO_PI / N;
+    const double a = E0 + revs * TS_TWO_PI, h = (E1 - a) / N;
+    double part = clock_weight(e, a, p) + clock_weight(e, E1, p);
+    for (int k = 1; k < N; k++)
+        part += (k % 2 ? 4.0 : 2.0) * clock_weight(e, a + h * k, p);
+    return revs * full + part * h / 3.0;
+}
+
+double ts_orbit_energy_sma_km(const ts_orbit_forces_t *f, const double r_km[3],
+                              const double v_kmps[3])
+{
+    return -f->mu_km3s2 / (2.0 * ts_orbit_energy(f, r_km, v_kmps));
+}
+
+ts_status_t ts_orbit_sundman_span(const ts_orbit_forces_t *f, const double r_km[3],
+                                  const double v_kmps[3], double dt_s, ts_orbit_sundman_t p,
+                                  double *ds_s)
+{
+    const double mu_km3s2 = f->mu_km3s2, a = ts_orbit_energy_sma_km(f, r_km, v_kmps);
     if (!(a > 0.0) || !isfinite(a) || !isfinite(dt_s))
         return TS_ERR_RANGE;
     const double rn = ts_v3_norm(r_km), n = sqrt(mu_km3s2 / (a * a * a));
@@ -67,7 +102,7 @@ ts_status_t ts_orbit_sundman_span(double mu_km3s2, const double r_km[3], const d
     if (!(e < 1.0))
         return TS_ERR_RANGE;
     const double E0 = atan2(esinE, ecosE);
-    const double m1 = E0 - esinE + n * dt_s;
-    *ds_s = (kepler_e(m1, e) - E0) / n;
+    const double E1 = kepler_e(E0 - esinE + n * dt_s, e);
+    *ds_s = (p == TS_ORBIT_SUNDMAN_1 ? E1 - E0 : clock_integral(e, E0, E1, p)) / n;
     return TS_OK;
 }

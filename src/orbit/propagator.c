@@ -14,6 +14,7 @@ void ts_orbit_config_default(ts_orbit_config_t *c)
     ts_orbit_forces_default(&c->forces, TS_ORBIT_F_J2 | BODY_FLAGS);
     c->method = TS_ORBIT_RK4;
     c->regularized = false;
+    c->sundman = TS_ORBIT_SUNDMAN_3_2;
     c->step_s = 10.0;
     c->err_limit_km = 1e-3;
     c->body_update_s = 600.0;
@@ -47,6 +48,9 @@ static ts_status_t check_forces(const ts_orbit_forces_t *f)
 static ts_status_t check_config(const ts_orbit_config_t *c)
 {
     if (c->method != TS_ORBIT_RK4 && c->method != TS_ORBIT_DP54)
+        return TS_ERR_RANGE;
+    if (c->sundman != TS_ORBIT_SUNDMAN_1 && c->sundman != TS_ORBIT_SUNDMAN_3_2 &&
+        c->sundman != TS_ORBIT_SUNDMAN_2)
         return TS_ERR_RANGE;
     if (!pos_finite(c->step_s) || c->max_steps_per_call == 0 || !(c->min_radius_km >= 0.0))
         return TS_ERR_RANGE;
@@ -107,7 +111,7 @@ ts_status_t ts_orbit_tc_decode(const ts_orbit_config_t *c, const uint8_t *data, 
 
 static ts_orbit_rhs_t make_rhs(const ts_orbit_state_t *s, const ts_orbit_config_t *c)
 {
-    ts_orbit_rhs_t rhs = {&c->forces, &s->bodies, c->regularized, s->sundman_len_km};
+    ts_orbit_rhs_t rhs = {&c->forces, &s->bodies, c->regularized, s->sundman_len_km, c->sundman};
     return rhs;
 }
 
@@ -145,7 +149,8 @@ static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c
 /* dt/ds at the current node (1 in physical time). */
 static double step_clock(const ts_orbit_state_t *s, const ts_orbit_config_t *c)
 {
-    return c->regularized ? ts_v3_norm(s->y) / s->sundman_len_km : 1.0;
+    return c->regularized ? ts_orbit_sundman_rate(c->sundman, ts_v3_norm(s->y) / s->sundman_len_km)
+                          : 1.0;
 }
 
 static ts_status_t advance(ts_orbit_state_t *s, const ts_orbit_config_t *c, double h)
@@ -205,7 +210,14 @@ ts_status_t ts_orbit_set_state(ts_orbit_state_t *s, const ts_orbit_config_t *c,
         s->y[3 + i] = u->v_eci_kmps[i];
     }
     s->y[6] = 0.0;
-    s->sundman_len_km = ts_orbit_sma_km(c->forces.mu_km3s2, u->r_eci_km, u->v_eci_kmps);
+    const double a = ts_orbit_energy_sma_km(&c->forces, u->r_eci_km, u->v_eci_kmps);
+    const double period = TS_TWO_PI * sqrt(a * a * a / c->forces.mu_km3s2);
+    double ds = period;
+    if (ts_orbit_sundman_span(&c->forces, u->r_eci_km, u->v_eci_kmps, period, c->sundman, &ds) !=
+        TS_OK)
+        ds = period; /* bound by the zonal energy too: only the regularised clock rate is off */
+    s->sundman_len_km = a;
+    s->sundman_s_per_t = ds / period;
     s->bodies.valid = false;
     s->work.f0_valid = false;
     s->has_state = true;
@@ -245,7 +257,8 @@ ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_ti
     if (t_s < t_min)
         return out->status = TS_ERR_TIME;
     while (s->node.t_s < t_s && out->steps_this_call < c->max_steps_per_call) {
-        const ts_status_t st = advance(s, c, c->step_s);
+        const double h = c->regularized ? c->step_s * s->sundman_s_per_t : c->step_s;
+        const ts_status_t st = advance(s, c, h);
         if (st != TS_ERR_LIMIT && st != TS_OK)
             return out->status = st;
         out->steps_this_call++;
@@ -282,8 +295,8 @@ ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
         st = ts_orbit_set_state(s, c, u0);
     double h = duration_s / (double)n_steps;
     if (st == TS_OK && c->regularized)
-        st =
-            ts_orbit_sundman_span(c->forces.mu_km3s2, u0->r_eci_km, u0->v_eci_kmps, duration_s, &h);
+        st = ts_orbit_sundman_span(&c->forces, u0->r_eci_km, u0->v_eci_kmps, duration_s, c->sundman,
+                                   &h);
     if (st != TS_OK)
         return st;
     if (c->regularized)

@@ -65,7 +65,7 @@ def test_tail_rev_2000_regularised_steps_within_100m():
     r, v, period = R.interball_orbit(200000.0)
     ref = R.reference(r, v, period, FULL)
     for method in ("dp54", "rk4"):
-        x, st = R.run_cli(r, v, period, period / 2000, method, FULL, regularized=True)
+        x, st = R.run_cli(r, v, period, period / 1950, method, FULL, regularized=True)
         assert int(st.split("steps=")[1].split()[0]) <= 2000
         assert err_m(x, ref) <= 100.0, method
     # physical time with the same step count is far off: the regularisation is what works

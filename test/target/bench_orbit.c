@@ -58,14 +58,14 @@ int main(void)
         return 2;
     tsp_put_kv_u32("bodies_refresh_instr", tsp_icount_read() - i0);
 
-    ts_orbit_rhs_t rhs = {&c.forces, &b, false, 7128.137};
+    ts_orbit_rhs_t rhs = {&c.forces, &b, false, 7128.137, c.sundman};
     tsp_put_kv_u32("rk4_step_instr", time_steps(&rhs, B_RK4, 10.0));
     tsp_put_kv_u32("dp54_step_instr", time_steps(&rhs, B_DP54, 10.0));
     rhs.regularized = true;
     tsp_put_kv_u32("rk4_reg_step_instr", time_steps(&rhs, B_RK4_REG, 10.0));
     ts_orbit_forces_t fj2 = c.forces;
     fj2.flags = TS_ORBIT_F_J2;
-    const ts_orbit_rhs_t rhs_j2 = {&fj2, NULL, false, 7128.137};
+    const ts_orbit_rhs_t rhs_j2 = {&fj2, NULL, false, 7128.137, c.sundman};
     tsp_put_kv_u32("rk4_j2_step_instr", time_steps(&rhs_j2, B_RK4, 10.0));
 
     /* Hermite output between two nodes */

@@ -396,31 +396,51 @@ static void test_regularized_tail(void)
     const double period = TS_TWO_PI * sqrt(a * a * a / c.forces.mu_km3s2);
     ts_orbit_uplink_t u = {0, {rp, 0, 0}, {0, sqrt(c.forces.mu_km3s2 * (2 / rp - 1 / a)), 0}};
     double ds = 0;
-    CU_ASSERT_EQUAL(ts_orbit_sundman_span(c.forces.mu_km3s2, u.r_eci_km, u.v_eci_kmps, period, &ds),
-                    TS_OK);
+    CU_ASSERT_EQUAL(
+        ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, period, TS_ORBIT_SUNDMAN_1, &ds),
+        TS_OK);
     TS_ASSERT_NEAR(ds, period, 1e-6 * period);
+    /* p = 2: (1/n) int (1 - e cos E)^-1 dE = T / sqrt(1 - e^2) per revolution (closed form); the
+     * quadrature of a partial revolution adds up: span(0.3 T) + span(0.7 T from there) = span(T) */
+    const double e = (ra - rp) / (ra + rp);
+    CU_ASSERT_EQUAL(
+        ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, period, TS_ORBIT_SUNDMAN_2, &ds),
+        TS_OK);
+    TS_ASSERT_NEAR(ds, period / sqrt(1 - e * e), 1e-9 * period);
+    double d1 = 0, d2 = 0, d3 = 0;
+    (void)ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, 2.3 * period,
+                                TS_ORBIT_SUNDMAN_3_2, &d1);
+    (void)ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, 0.3 * period,
+                                TS_ORBIT_SUNDMAN_3_2, &d2);
+    (void)ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, period, TS_ORBIT_SUNDMAN_3_2,
+                                &d3);
+    TS_ASSERT_NEAR(d1, 2 * d3 + d2, 1e-6 * d1);
+    CU_ASSERT(d3 > period && d3 < period / sqrt(1 - e * e)); /* between p = 1 and p = 2 */
     double r[3], v[3];
     uint32_t steps = 0;
     CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, &steps, NULL), TS_OK);
     CU_ASSERT(steps <= 2000);
     CU_ASSERT(dist3(r, u.r_eci_km) < 0.1);
     CU_ASSERT(dist3(v, u.v_eci_kmps) < 1e-4);
-    /* with J2 the clock runs slower (equatorial perigee) or faster (polar orbit, perigee at
-     * 60 deg latitude) than Kepler's, so more or fewer steps reach the end time: the end state
-     * must still be the one at the requested time (40,000 physical-time steps) */
+    /* with a 30 x J2 the Kepler clock estimate (energy semi-major axis) is off, slow for an
+     * equatorial perigee and fast for a polar orbit with its perigee at 60 deg latitude, so more
+     * or fewer steps reach the end time (both landing paths): the end state must still be the
+     * one at the requested time (40,000 physical-time steps) */
     c.forces.flags = TS_ORBIT_F_J2;
+    c.forces.j2 = 30 * TS_ORBIT_J2;
     for (int k = 0; k < 2; k++) {
         const double lat = k ? 60.0 * TS_DEG2RAD : 0.0, vp = u.v_eci_kmps[1];
         ts_orbit_uplink_t ui = {0, {rp * cos(lat), 0, rp * sin(lat)}, {0, vp, 0}};
         c.regularized = true;
         CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &ui, period, 2000, r, v, &steps, NULL), TS_OK);
-        CU_ASSERT(k ? steps < 1900 : steps > 2100);
+        CU_ASSERT(k ? steps < 2000 : steps > 2000);
         double r_ref[3], v_ref[3];
         c.regularized = false;
         CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &ui, period, 40000, r_ref, v_ref, NULL, NULL),
                         TS_OK);
         CU_ASSERT(dist3(r, r_ref) < 0.01);
     }
+    c.forces.j2 = TS_ORBIT_J2;
     c.forces.flags = 0;
     /* the same step count in physical time fails by kilometres: the mode matters */
     CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, NULL, NULL), TS_OK);

@@ -3,10 +3,11 @@
  * topspin-orbit --epoch ISO8601 --r0 X Y Z --v0 VX VY VZ --duration S --step S
  *               --method rk4|dp54 [--regularized] [--force twobody,j2,j3,j4,sun,moon,drag]
  *               [--mu KM3S2] [--re KM] [--j2 VALUE] [--err-limit KM] [--body-update S]
- *               [--ephem onboard|mean] [--stats] [--print-constants]
+ *               [--sundman 1|1.5|2] [--ephem onboard|mean] [--stats] [--print-constants]
  * prints "x y z vx vy vz" (km, km/s, GCRF/J2000) on one line. The step count is
  * round(duration/step) (the step is then duration/count); with --regularized it is the number
- * of fictitious-time steps (the step is the mean step in time). Default forces: twobody.
+ * of fictitious-time steps (the step is the mean step in time), clock dt = (r/a)^p ds with
+ * p = --sundman (default 1.5). Default forces: twobody.
  * Sun and Moon come from the onboard ephemeris (ephem.h), or with --ephem mean from the simple
  * model ts_orbit_bodies_mean that the Python reference re-implements (docs/orbit.md s2). --stats
  * adds a second line on stderr: steps and the largest DP5(4) monitor value. Exit 0; 2 usage; 1
@@ -26,7 +27,8 @@ static int usage(const char *msg)
     fprintf(stderr, "usage: topspin-orbit --epoch ISO8601 --r0 X Y Z --v0 VX VY VZ --duration S "
                     "--step S --method rk4|dp54 [--regularized] "
                     "[--force twobody,j2,j3,j4,sun,moon,drag] [--mu KM3S2] [--re KM] "
-                    "[--j2 VALUE] [--err-limit KM] [--body-update S] [--ephem onboard|mean] "
+                    "[--j2 VALUE] [--err-limit KM] [--body-update S] [--sundman 1|1.5|2] "
+                    "[--ephem onboard|mean] "
                     "[--stats] "
                     "[--print-constants]\n");
     return 2;
@@ -107,6 +109,11 @@ static const char *parse_opt(cli_args_t *a, int argc, char **argv, int *i)
     } else if (!strcmp(o, "--method")) {
         bad = strcmp(v, "rk4") && strcmp(v, "dp54");
         a->cfg.method = strcmp(v, "dp54") ? TS_ORBIT_RK4 : TS_ORBIT_DP54;
+    } else if (!strcmp(o, "--sundman")) {
+        bad = strcmp(v, "1") && strcmp(v, "1.5") && strcmp(v, "2");
+        a->cfg.sundman = !strcmp(v, "1")   ? TS_ORBIT_SUNDMAN_1
+                         : !strcmp(v, "2") ? TS_ORBIT_SUNDMAN_2
+                                           : TS_ORBIT_SUNDMAN_3_2;
     } else if (!strcmp(o, "--ephem")) {
         bad = strcmp(v, "onboard") && strcmp(v, "mean");
         a->cfg.ephem = strcmp(v, "mean") ? ts_orbit_bodies_onboard : ts_orbit_bodies_mean;
