@@ -3,15 +3,20 @@
 #include "topspin/app.h"
 
 extern const ts_app_ops_t ts_app_demo_ops;
+extern const ts_app_ops_t ts_app_rosat_ops;
 extern const ts_app_ops_t ts_app_scd_ops;
 extern const ts_app_ops_t ts_app_interball_ops;
 
+/* One line per application, so that parallel additions merge cleanly. */
+/* clang-format off */
 const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_demo_ops,
+    &ts_app_rosat_ops,
     &ts_app_scd_ops,
     &ts_app_interball_ops,
     NULL,
 };
+/* clang-format on */
 
 const ts_app_ops_t *ts_app_find(const char *name)
 {
