@@ -166,11 +166,16 @@ double ts_orbit_energy_sma_km(const ts_orbit_forces_t *f, const double r_km[3],
                               const double v_kmps[3]);
 /* Fictitious-time span (s) of a duration dt_s for the Sundman clock p with L = a (energy a
  * above), on the Kepler orbit of (r, v) with that a: (1/n) int_{E0}^{E1} (1 - e cos E)^(1 - p) dE
- * (exact for p = 1; whole revolutions by the periodic trapezoid rule, the rest by Simpson, 256
+ * (exact for p = 1; whole revolutions by the periodic trapezoid rule, the rest by Simpson, 128
  * intervals). TS_ERR_RANGE if not elliptic. */
 ts_status_t ts_orbit_sundman_span(const ts_orbit_forces_t *f, const double r_km[3],
                                   const double v_kmps[3], double dt_s, ts_orbit_sundman_t p,
                                   double *ds_s);
+/* Fictitious per physical time over one revolution of that Kepler orbit (1 for p = 1): the s
+ * step that makes the mean time step step_s is step_s times this. 64 cosines: ~10k instructions
+ * on the M7, paid at uplink in regularised mode only. */
+ts_status_t ts_orbit_sundman_s_per_t(const ts_orbit_forces_t *f, const double r_km[3],
+                                     const double v_kmps[3], ts_orbit_sundman_t p, double *ratio);
 
 /* ---- onboard propagator (module contract) ---- */
 typedef struct {

@@ -66,21 +66,27 @@ static double clock_weight(double e, double E, ts_orbit_sundman_t p)
     return 1.0 / ts_orbit_sundman_rate(p, 1.0 - e * cos(E)) * (1.0 - e * cos(E));
 }
 
-/* int_{E0}^{E1} weight dE: whole revolutions by the periodic trapezoid rule (spectrally
- * accurate), the remainder by Simpson's rule. */
+/* Mean weight over a revolution, (1/2pi) int_0^2pi weight dE, by the periodic trapezoid rule:
+ * spectrally accurate (error ~ exp(-64 acosh(1/e)), 2e-10 at e = 0.94). */
+static double clock_mean(double e, ts_orbit_sundman_t p)
+{
+    enum { N = 64 };
+    double sum = 0.0;
+    for (int k = 0; k < N; k++)
+        sum += clock_weight(e, TS_TWO_PI * k / N, p);
+    return sum / N;
+}
+
+/* int_{E0}^{E1} weight dE: whole revolutions from the mean, the remainder by Simpson's rule. */
 static double clock_integral(double e, double E0, double E1, ts_orbit_sundman_t p)
 {
-    enum { N = 256 };
+    enum { N = 128 };
     const double revs = floor((E1 - E0) / TS_TWO_PI);
-    double full = 0.0;
-    for (int k = 0; k < N; k++)
-        full += clock_weight(e, TS_TWO_PI * k / N, p);
-    full *= TS_TWO_PI / N;
     const double a = E0 + revs * TS_TWO_PI, h = (E1 - a) / N;
     double part = clock_weight(e, a, p) + clock_weight(e, E1, p);
     for (int k = 1; k < N; k++)
         part += (k % 2 ? 4.0 : 2.0) * clock_weight(e, a + h * k, p);
-    return revs * full + part * h / 3.0;
+    return revs * TS_TWO_PI * clock_mean(e, p) + part * h / 3.0;
 }
 
 double ts_orbit_energy_sma_km(const ts_orbit_forces_t *f, const double r_km[3],
@@ -89,20 +95,39 @@ double ts_orbit_energy_sma_km(const ts_orbit_forces_t *f, const double r_km[3],
     return -f->mu_km3s2 / (2.0 * ts_orbit_energy(f, r_km, v_kmps));
 }
 
+/* Energy semi-major axis, eccentricity and eccentric anomaly of (r, v); false if not elliptic. */
+static bool kepler_of(const ts_orbit_forces_t *f, const double r_km[3], const double v_kmps[3],
+                      double *a, double *e, double *E0, double *esinE0)
+{
+    *a = ts_orbit_energy_sma_km(f, r_km, v_kmps);
+    if (!(*a > 0.0) || !isfinite(*a))
+        return false;
+    const double ecosE = 1.0 - ts_v3_norm(r_km) / *a;
+    *esinE0 = ts_v3_dot(r_km, v_kmps) / sqrt(f->mu_km3s2 * *a);
+    *e = hypot(ecosE, *esinE0);
+    *E0 = atan2(*esinE0, ecosE);
+    return *e < 1.0;
+}
+
+ts_status_t ts_orbit_sundman_s_per_t(const ts_orbit_forces_t *f, const double r_km[3],
+                                     const double v_kmps[3], ts_orbit_sundman_t p, double *ratio)
+{
+    double a, e, E0, esinE0;
+    if (!kepler_of(f, r_km, v_kmps, &a, &e, &E0, &esinE0))
+        return TS_ERR_RANGE;
+    *ratio = clock_mean(e, p);
+    return TS_OK;
+}
+
 ts_status_t ts_orbit_sundman_span(const ts_orbit_forces_t *f, const double r_km[3],
                                   const double v_kmps[3], double dt_s, ts_orbit_sundman_t p,
                                   double *ds_s)
 {
-    const double mu_km3s2 = f->mu_km3s2, a = ts_orbit_energy_sma_km(f, r_km, v_kmps);
-    if (!(a > 0.0) || !isfinite(a) || !isfinite(dt_s))
+    double a, e, E0, esinE0;
+    if (!isfinite(dt_s) || !kepler_of(f, r_km, v_kmps, &a, &e, &E0, &esinE0))
         return TS_ERR_RANGE;
-    const double rn = ts_v3_norm(r_km), n = sqrt(mu_km3s2 / (a * a * a));
-    const double ecosE = 1.0 - rn / a, esinE = ts_v3_dot(r_km, v_kmps) / sqrt(mu_km3s2 * a);
-    const double e = hypot(ecosE, esinE);
-    if (!(e < 1.0))
-        return TS_ERR_RANGE;
-    const double E0 = atan2(esinE, ecosE);
-    const double E1 = kepler_e(E0 - esinE + n * dt_s, e);
+    const double n = sqrt(f->mu_km3s2 / (a * a * a));
+    const double E1 = kepler_e(E0 - esinE0 + n * dt_s, e);
     *ds_s = (p == TS_ORBIT_SUNDMAN_1 ? E1 - E0 : clock_integral(e, E0, E1, p)) / n;
     return TS_OK;
 }

@@ -210,14 +210,14 @@ ts_status_t ts_orbit_set_state(ts_orbit_state_t *s, const ts_orbit_config_t *c,
         s->y[3 + i] = u->v_eci_kmps[i];
     }
     s->y[6] = 0.0;
-    const double a = ts_orbit_energy_sma_km(&c->forces, u->r_eci_km, u->v_eci_kmps);
-    const double period = TS_TWO_PI * sqrt(a * a * a / c->forces.mu_km3s2);
-    double ds = period;
-    if (ts_orbit_sundman_span(&c->forces, u->r_eci_km, u->v_eci_kmps, period, c->sundman, &ds) !=
-        TS_OK)
-        ds = period; /* bound by the zonal energy too: only the regularised clock rate is off */
-    s->sundman_len_km = a;
-    s->sundman_s_per_t = ds / period;
+    double ratio = 1.0;
+    if (c->regularized && ts_orbit_sundman_s_per_t(&c->forces, u->r_eci_km, u->v_eci_kmps,
+                                                   c->sundman, &ratio) != TS_OK)
+        ratio = 1.0; /* unbound by the zonal energy (not by two-body): only the clock rate is off */
+    s->sundman_len_km = ts_orbit_energy_sma_km(&c->forces, u->r_eci_km, u->v_eci_kmps);
+    if (!(s->sundman_len_km > 0.0) || !isfinite(s->sundman_len_km))
+        s->sundman_len_km = ts_orbit_sma_km(c->forces.mu_km3s2, u->r_eci_km, u->v_eci_kmps);
+    s->sundman_s_per_t = ratio;
     s->bodies.valid = false;
     s->work.f0_valid = false;
     s->has_state = true;

@@ -558,6 +558,29 @@ static void test_bad_ephemeris_and_monitor(void)
     CU_ASSERT_EQUAL(g_s.monitor_trips, 1);
 }
 
+/* Regularised onboard stepping: step_s is the mean time step (p = 3/2 here, whose s-period is
+ * not the period), so one Tail revolution takes ~T/step_s steps and ends on the Kepler orbit. */
+static void test_regularized_step_mode(void)
+{
+    ts_orbit_config_t c;
+    cfg_twobody(&c, TS_ORBIT_DP54);
+    c.regularized = true;
+    const double rp = TS_ORBIT_RE_KM + 500, ra = TS_ORBIT_RE_KM + 200000, a = (rp + ra) / 2;
+    const double period = TS_TWO_PI * sqrt(a * a * a / c.forces.mu_km3s2);
+    c.step_s = period / 2000;
+    c.max_steps_per_call = 4000;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    ts_orbit_input_t in = {true,
+                           {0, {rp, 0, 0}, {0, sqrt(c.forces.mu_km3s2 * (2 / rp - 1 / a)), 0}}};
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    const ts_time_us_t t_end = (ts_time_us_t)llround(period * 1e6);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, t_end, NULL, &out), TS_OK);
+    CU_ASSERT(out.valid);
+    CU_ASSERT(out.steps_this_call >= 1995 && out.steps_this_call <= 2005);
+    CU_ASSERT(dist3(out.r_eci_km, in.uplink.r_eci_km) < 0.01);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -574,6 +597,7 @@ int main(void)
         {"frame_spread", test_frame_spread},
         {"j2_invariants", test_j2_invariants},
         {"regularized_tail", test_regularized_tail},
+        {"regularized_step_mode", test_regularized_step_mode},
         {"mean_bodies", test_mean_bodies},
         {"bodies_table", test_bodies_table},
         {"onboard_provider", test_onboard_provider},
