@@ -396,31 +396,51 @@ static void test_regularized_tail(void)
     const double period = TS_TWO_PI * sqrt(a * a * a / c.forces.mu_km3s2);
     ts_orbit_uplink_t u = {0, {rp, 0, 0}, {0, sqrt(c.forces.mu_km3s2 * (2 / rp - 1 / a)), 0}};
     double ds = 0;
-    CU_ASSERT_EQUAL(ts_orbit_sundman_span(c.forces.mu_km3s2, u.r_eci_km, u.v_eci_kmps, period, &ds),
-                    TS_OK);
+    CU_ASSERT_EQUAL(
+        ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, period, TS_ORBIT_SUNDMAN_1, &ds),
+        TS_OK);
     TS_ASSERT_NEAR(ds, period, 1e-6 * period);
+    /* p = 2: (1/n) int (1 - e cos E)^-1 dE = T / sqrt(1 - e^2) per revolution (closed form); the
+     * quadrature of a partial revolution adds up: span(0.3 T) + span(0.7 T from there) = span(T) */
+    const double e = (ra - rp) / (ra + rp);
+    CU_ASSERT_EQUAL(
+        ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, period, TS_ORBIT_SUNDMAN_2, &ds),
+        TS_OK);
+    TS_ASSERT_NEAR(ds, period / sqrt(1 - e * e), 1e-9 * period);
+    double d1 = 0, d2 = 0, d3 = 0;
+    (void)ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, 2.3 * period,
+                                TS_ORBIT_SUNDMAN_3_2, &d1);
+    (void)ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, 0.3 * period,
+                                TS_ORBIT_SUNDMAN_3_2, &d2);
+    (void)ts_orbit_sundman_span(&c.forces, u.r_eci_km, u.v_eci_kmps, period, TS_ORBIT_SUNDMAN_3_2,
+                                &d3);
+    TS_ASSERT_NEAR(d1, 2 * d3 + d2, 1e-6 * d1);
+    CU_ASSERT(d3 > period && d3 < period / sqrt(1 - e * e)); /* between p = 1 and p = 2 */
     double r[3], v[3];
     uint32_t steps = 0;
     CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, &steps, NULL), TS_OK);
     CU_ASSERT(steps <= 2000);
     CU_ASSERT(dist3(r, u.r_eci_km) < 0.1);
     CU_ASSERT(dist3(v, u.v_eci_kmps) < 1e-4);
-    /* with J2 the clock runs slower (equatorial perigee) or faster (polar orbit, perigee at
-     * 60 deg latitude) than Kepler's, so more or fewer steps reach the end time: the end state
-     * must still be the one at the requested time (40,000 physical-time steps) */
+    /* with a 30 x J2 the Kepler clock estimate (energy semi-major axis) is off, slow for an
+     * equatorial perigee and fast for a polar orbit with its perigee at 60 deg latitude, so more
+     * or fewer steps reach the end time (both landing paths): the end state must still be the
+     * one at the requested time (40,000 physical-time steps) */
     c.forces.flags = TS_ORBIT_F_J2;
+    c.forces.j2 = 30 * TS_ORBIT_J2;
     for (int k = 0; k < 2; k++) {
         const double lat = k ? 60.0 * TS_DEG2RAD : 0.0, vp = u.v_eci_kmps[1];
         ts_orbit_uplink_t ui = {0, {rp * cos(lat), 0, rp * sin(lat)}, {0, vp, 0}};
         c.regularized = true;
         CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &ui, period, 2000, r, v, &steps, NULL), TS_OK);
-        CU_ASSERT(k ? steps < 1900 : steps > 2100);
+        CU_ASSERT(k ? steps < 2000 : steps > 2000);
         double r_ref[3], v_ref[3];
         c.regularized = false;
         CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &ui, period, 40000, r_ref, v_ref, NULL, NULL),
                         TS_OK);
         CU_ASSERT(dist3(r, r_ref) < 0.01);
     }
+    c.forces.j2 = TS_ORBIT_J2;
     c.forces.flags = 0;
     /* the same step count in physical time fails by kilometres: the mode matters */
     CU_ASSERT_EQUAL(ts_orbit_propagate(&g_s, &c, &u, period, 2000, r, v, NULL, NULL), TS_OK);
@@ -489,6 +509,78 @@ static void test_onboard_provider(void)
     CU_ASSERT(c.ephem == ts_orbit_bodies_onboard);
 }
 
+static int g_fail_after;
+static ts_status_t flaky_bodies(void *ctx, ts_time_us_t t_us, double rs[3], double rm[3])
+{
+    (void)ctx;
+    if (g_fail_after-- <= 0) {
+        rs[0] = NAN;
+        return g_fail_after < -4 ? TS_ERR_RANGE : TS_OK; /* first NaN output, then an error */
+    }
+    return ts_orbit_bodies_mean(NULL, t_us, rs, rm);
+}
+
+/* A failing ephemeris: the step reports it (TS_ERR_INVALID_INPUT for NaN output, the provider's
+ * own status otherwise), no step is taken, the state stays finite and unchanged; the DP5(4)
+ * monitor trips through ts_orbit_step with the result still produced. */
+static void test_bad_ephemeris_and_monitor(void)
+{
+    ts_orbit_config_t c;
+    ts_orbit_config_default(&c);
+    c.ephem = flaky_bodies;
+    c.max_steps_per_call = 100;
+    g_fail_after = 2; /* one good table (two calls, covering [0, 600] s), then bad */
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    ts_orbit_input_t in = {true, {0, {7000, 0, 0}, {0, 7.546, 0}}};
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 600 * TS_US_PER_S, NULL, &out), TS_OK);
+    CU_ASSERT(out.valid);
+    const ts_orbit_node_t before = g_s.node;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 700 * TS_US_PER_S, NULL, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT(!out.valid);
+    CU_ASSERT_EQUAL(memcmp(&before, &g_s.node, sizeof before), 0);
+    for (int k = 0; k < 4; k++)
+        (void)ts_orbit_step(&g_s, &c, 700 * TS_US_PER_S, NULL, &out);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 700 * TS_US_PER_S, NULL, &out), TS_ERR_RANGE);
+    CU_ASSERT(ts_v3_is_finite(g_s.node.r_km) && ts_v3_is_finite(g_s.node.v_kmps));
+    CU_ASSERT_EQUAL(memcmp(&before, &g_s.node, sizeof before), 0);
+
+    ts_orbit_config_default(&c);
+    c.forces.flags = TS_ORBIT_F_J2;
+    c.method = TS_ORBIT_DP54;
+    c.step_s = 120.0;
+    c.err_limit_km = 1e-6;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 60 * TS_US_PER_S, NULL, &out), TS_ERR_LIMIT);
+    CU_ASSERT(out.valid && out.err_est_km > 1e-6);
+    CU_ASSERT_EQUAL(g_s.monitor_trips, 1);
+}
+
+/* Regularised onboard stepping: step_s is the mean time step (p = 3/2 here, whose s-period is
+ * not the period), so one Tail revolution takes ~T/step_s steps and ends on the Kepler orbit. */
+static void test_regularized_step_mode(void)
+{
+    ts_orbit_config_t c;
+    cfg_twobody(&c, TS_ORBIT_DP54);
+    c.regularized = true;
+    const double rp = TS_ORBIT_RE_KM + 500, ra = TS_ORBIT_RE_KM + 200000, a = (rp + ra) / 2;
+    const double period = TS_TWO_PI * sqrt(a * a * a / c.forces.mu_km3s2);
+    c.step_s = period / 2000;
+    c.max_steps_per_call = 4000;
+    CU_ASSERT_EQUAL(ts_orbit_init(&g_s, &c), TS_OK);
+    ts_orbit_input_t in = {true,
+                           {0, {rp, 0, 0}, {0, sqrt(c.forces.mu_km3s2 * (2 / rp - 1 / a)), 0}}};
+    ts_orbit_output_t out;
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, 0, &in, &out), TS_OK);
+    const ts_time_us_t t_end = (ts_time_us_t)llround(period * 1e6);
+    CU_ASSERT_EQUAL(ts_orbit_step(&g_s, &c, t_end, NULL, &out), TS_OK);
+    CU_ASSERT(out.valid);
+    CU_ASSERT(out.steps_this_call >= 1995 && out.steps_this_call <= 2005);
+    CU_ASSERT(dist3(out.r_eci_km, in.uplink.r_eci_km) < 0.01);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -505,9 +597,11 @@ int main(void)
         {"frame_spread", test_frame_spread},
         {"j2_invariants", test_j2_invariants},
         {"regularized_tail", test_regularized_tail},
+        {"regularized_step_mode", test_regularized_step_mode},
         {"mean_bodies", test_mean_bodies},
         {"bodies_table", test_bodies_table},
         {"onboard_provider", test_onboard_provider},
+        {"bad_ephemeris_and_monitor", test_bad_ephemeris_and_monitor},
     };
     return TS_RUN_SUITE("orbit", cases);
 }
