@@ -1,5 +1,6 @@
 // Built-in models through the registry (the same path as sim/models/*.cpp): hand-calculated
 // torques, eclipse geometry, sensor codes and error sources, damper and wheel dynamics.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -325,4 +326,44 @@ TEST(gyro_scale_bias_and_stuck_failure)
     env.t_s = 1.0;
     g->sense(c, s);
     CHECK_NEAR(s.gyro.rate_radps[1], 0.2, 1e-15); // stuck at the last good output
+}
+
+TEST(interball_scenario_damper_decay_1_to_4_days)
+{
+    // sim/scenarios/interball_nutation.ini: nutation 1.5 deg -> 0.2 deg within 1 to 4 days
+    // (INTERBALL paper). Attitude-only run of the scenario's body and damper.
+    Fixture f;
+    f.sim.scenario().load_file("sim/scenarios/interball_nutation.ini");
+    SimModel *dmp = f.get("damper", {});
+    const Scenario &sc = f.sim.scenario();
+    const Vec3 Ip = sc.vec3("spacecraft.inertia_kgm2");
+    const Mat3 R = misalignment_rotation(sc.num("spacecraft.axis_misalignment_deg") * kDeg,
+                                         sc.vec3("spacecraft.misalignment_axis"));
+    Spacecraft body;
+    body.set_inertia(R * Ip.asDiagonal() * R.transpose());
+    InitialAttitude ia;
+    ia.spin_axis = 0;
+    ia.spin_radps = sc.num("spacecraft.spin_rate_rpm") * 2 * kPi / 60;
+    ia.nutation_rad = sc.num("attitude.nutation_deg") * kDeg;
+    AttitudeTruth at;
+    at.init(body, initial_attitude(body, R, Ip, ia), {dmp}, 1e-10);
+    Env env;
+    ts_actuators_t act{};
+    double t_cross = -1, window_max = 0;
+    for (int k = 0; k < 4 * 1440 && t_cross < 0; k++) {
+        at.step(env, body, act, k * 60.0, 60.0);
+        // nutation: angle between the spin principal axis and H, max over each hour
+        const Vec3 h_b = body.inertia_body * at.att().w_body_radps;
+        const double nut = std::acos(std::fabs(R.col(0).dot(h_b.normalized()))) / kDeg;
+        window_max = std::max(window_max, nut);
+        if (k % 60 == 59) {
+            if (window_max < 0.2)
+                t_cross = (k + 1) * 60.0;
+            window_max = 0;
+        }
+    }
+    std::printf("    INTERBALL scenario: nutation below 0.2 deg after %.2f days\n",
+                t_cross / 86400);
+    CHECK(t_cross > 86400.0);
+    CHECK(t_cross < 4 * 86400.0);
 }
