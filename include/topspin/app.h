@@ -76,6 +76,10 @@ typedef struct {
         double b_eci_nT[3];
         double r_eci_km[3];
     } ref;
+    /* USSP boom deployment end switch (issue 10) */
+    struct {
+        bool valid, deployed;
+    } boom;
 } ts_sensors_t;
 
 typedef struct {

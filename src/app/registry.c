@@ -3,9 +3,11 @@
 #include "topspin/app.h"
 
 extern const ts_app_ops_t ts_app_demo_ops;
+extern const ts_app_ops_t ts_app_ussp_ops;
 
 const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_demo_ops,
+    &ts_app_ussp_ops,
     NULL,
 };
 

@@ -1,0 +1,30 @@
+/* USSP mission application: GGACS/PMACS sequencer at 1 Hz on the 10 Hz executive, with the
+ * onboard orbit + dipole field model (or the platform's reference vectors when supplied).
+ * Executive modes = ggacs phases. Telemetry: TS_TM_GGACS subtype 1 = transition
+ * (u8 from, u8 to, u16 reason, u8 retries), subtype 2 = status every 10 s
+ * (u8 phase, f32 libration window deg, f32 bound deg, f32 pole angle deg, f32 mag rate deg/s,
+ * f32 mag angle deg, u8 earth_pointing, u8 flags: bit0 caged, bit1 spring, bit2 deploy).
+ * Parameters ([fsw] section): alt_km, inc_deg, raan_deg, u0_deg (model orbit at t0),
+ * use_ref (1: use sensors.ref when valid), uncage_delay_s, mag_hold_s, mag_timeout_s,
+ * pole_cone_deg, pole_timeout_s, gg_window_s, gg_capture_deg, gg_timeout_s, spring_sign. */
+#ifndef TOPSPIN_APP_USSP_H
+#define TOPSPIN_APP_USSP_H
+
+#include "topspin/app.h"
+#include "topspin/ggacs.h"
+
+typedef struct {
+    ts_exec_t exec;
+    ts_sensors_t sensors;
+    ts_actuators_t actuators;
+    ggacs_config_t cfg;
+    ggacs_state_t st;
+    ggacs_output_t out;
+    ggacs_model_config_t model;
+    bool use_ref;
+    ts_status_t last_status;
+} ts_ussp_app_t;
+
+extern const ts_app_ops_t ts_app_ussp_ops;
+
+#endif
