@@ -1,0 +1,42 @@
+# ggacs (issue 10): USSP device laws and closed loop (C++17 + Eigen), device-law tests,
+# nominal scenario in `make test`, Monte Carlo in `make bench`.
+GG_CXX := $(CXX)
+GG_CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off \
+	-I/usr/include/eigen3 -Isim/models -Iinclude
+GG_OBJ := $(HOST)/ggacs
+GG_MODEL_SRC := $(sort $(wildcard sim/models/ussp*.cpp))
+GG_MODEL_OBJ := $(patsubst %.cpp,$(GG_OBJ)/%.o,$(GG_MODEL_SRC))
+GG_TEST_SRC := $(sort $(wildcard test/sim/test_ussp*.cpp))
+GG_TESTS := $(patsubst test/sim/%.cpp,$(HOST)/test-sim/%,$(GG_TEST_SRC))
+GG_BIN := $(HOST)/bin/topspin-ussp
+
+$(GG_OBJ)/%.o: %.cpp | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(GG_CXX) $(GG_CXXFLAGS) -MMD -MP -c $< -o $@
+$(GG_BIN): $(GG_OBJ)/tools/ussp/topspin-ussp.o $(GG_MODEL_OBJ) $(LIB)
+	@mkdir -p $(@D)
+	$(GG_CXX) $^ -linih -lm -o $@
+$(HOST)/test-sim/%: $(GG_OBJ)/test/sim/%.o $(GG_MODEL_OBJ) $(LIB)
+	@mkdir -p $(@D)
+	$(GG_CXX) $^ -linih -lm -o $@
+
+.PHONY: ggacs-sim-tests ggacs-nominal ggacs-bench
+ALL_EXTRA += $(GG_BIN) $(GG_TESTS)
+TEST_EXTRA += ggacs-sim-tests ggacs-nominal
+BENCH_EXTRA += ggacs-bench
+
+# Device-law and closed-loop tests, each printing "NAME: N passed, N failed".
+ggacs-sim-tests: $(GG_TESTS)
+	@fail=0; for t in $(GG_TESTS); do $$t || fail=1; done; exit $$fail
+
+# The nominal scenario, shortened: separation to GG capture with one seed (bounded in time).
+ggacs-nominal: $(GG_BIN) | $(DEPS_STAMP)
+	@$(PY) tools/mc_ussp.py check-nominal --bin $(GG_BIN) --out $(BUILD)/ggacs-nominal
+
+# Monte Carlo over 100 separations (all local cores) -> build/bench/parts/ggacs.json
+ggacs-bench: $(GG_BIN) | $(DEPS_STAMP)
+	@$(PY) tools/mc_ussp.py run --bin $(GG_BIN) --runs 100 --seed 10 \
+		--out $(BUILD)/ggacs-mc --bench $(BUILD)/bench/parts/ggacs.json
+
+CLEAN_EXTRA += $(GG_OBJ) $(HOST)/test-sim $(BUILD)/ggacs-nominal $(BUILD)/ggacs-mc
+-include $(shell find $(GG_OBJ) -name '*.d' 2>/dev/null)
