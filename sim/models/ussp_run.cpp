@@ -226,8 +226,11 @@ Setup read_setup(const RunOptions &o)
     s.mag_bias_nT = sc.vec("sensors.mag_bias_nT", s.mag_bias_nT);
     s.fsw_params = sc.fsw_params();
     sc.check_all_used();
-    if (!(s.dt_s > 0 && s.dt_s <= 0.1 && std::fabs(0.1 / s.dt_s - std::round(0.1 / s.dt_s)) < 1e-9))
-        throw std::runtime_error("sim.dt_s must divide the 0.1 s flight frame");
+    const bool divides = std::fabs(0.1 / s.dt_s - std::round(0.1 / s.dt_s)) < 1e-9;
+    if (s.fsw && !(s.dt_s > 0 && s.dt_s <= 0.1 && divides))
+        sc.fail("sim.dt_s", "must divide the 0.1 s flight frame");
+    if (!s.fsw && !(s.dt_s > 0 && s.dt_s <= 1.0))
+        sc.fail("sim.dt_s", "must be in (0, 1] s");
     return s;
 }
 
@@ -379,13 +382,15 @@ Result run_scenario(const RunOptions &o)
         Logs L;
         open_logs(L, o.out_dir, ops, mem.data());
         std::normal_distribution<double> N(0.0, 1.0);
-        const int n_sub = static_cast<int>(std::lround(0.1 / s.dt_s));
-        const int64_t frames = static_cast<int64_t>(std::llround(s.duration_s * 10.0));
-        const int64_t log_div = std::max<int64_t>(1, std::llround(s.log_every_s * 10.0));
+        // flight frame 0.1 s with the flight code in the loop; one physics step otherwise
+        const double frame_s = ops ? 0.1 : s.dt_s;
+        const int n_sub = ops ? static_cast<int>(std::lround(0.1 / s.dt_s)) : 1;
+        const int64_t frames = static_cast<int64_t>(std::llround(s.duration_s / frame_s));
+        const int64_t log_div = std::max<int64_t>(1, std::llround(s.log_every_s / frame_s));
         std::vector<std::pair<double, double>> alpha;
         uint32_t n_tr = ex ? ex->mode_transitions : 0;
         for (int64_t k = 0; k <= frames; k++) {
-            const double t = static_cast<double>(k) * 0.1;
+            const double t = static_cast<double>(k) * frame_s;
             if (ops) {
                 ts_sensors_t *sen = ops->sensors(mem.data());
                 Vec3 rr, vv;
