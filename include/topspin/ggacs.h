@@ -29,13 +29,13 @@
 
 /* Phases (also the executive modes of the USSP application, same numbers). */
 typedef enum {
-    GGACS_PH_CAGED = 0,  /* after separation: float caged, spring off, waiting uncage delay */
-    GGACS_PH_MAG_ACQ,    /* float uncaged, spring on: waiting for the magnetic mode */
-    GGACS_PH_MAG_MODE,   /* magnetic mode reached: waiting for a near-pole pass */
-    GGACS_PH_DEPLOY,     /* spring off, boom deploying: waiting for the deployed switch */
-    GGACS_PH_GG_ACQ,     /* boom out: waiting for GG capture (libration below the limit) */
-    GGACS_PH_GG_MODE,    /* gravity-gradient mode, monitored */
-    GGACS_PH_HOLD,       /* autonomy stopped (retries exhausted or telecommand): ground acts */
+    GGACS_PH_CAGED = 0, /* after separation: float caged, spring off, waiting uncage delay */
+    GGACS_PH_MAG_ACQ,   /* float uncaged, spring on: waiting for the magnetic mode */
+    GGACS_PH_MAG_MODE,  /* magnetic mode reached: waiting for a near-pole pass */
+    GGACS_PH_DEPLOY,    /* spring off, boom deploying: waiting for the deployed switch */
+    GGACS_PH_GG_ACQ,    /* boom out: waiting for GG capture (libration below the limit) */
+    GGACS_PH_GG_MODE,   /* gravity-gradient mode, monitored */
+    GGACS_PH_HOLD,      /* autonomy stopped (retries exhausted or telecommand): ground acts */
     GGACS_PH_COUNT
 } ggacs_phase_t;
 
@@ -70,26 +70,26 @@ typedef struct {
     /* step 1 */
     double uncage_delay_s; /* separation -> uncage + spring on */
     /* step 2: magnetic mode detection from the magnetometer */
-    double mag_rate_max_radps;  /* filtered apparent rotation rate of b in body */
-    double mag_angle_max_rad;   /* filtered angle between b and spring_sign * boom axis */
-    double mag_filter_tau_s;    /* first-order filter of both */
-    double mag_hold_s;          /* both below their limits for this long */
-    double mag_timeout_s;       /* no magnetic mode in this time: retry (spring cycled) */
-    uint8_t mag_retries;        /* then HOLD */
+    double mag_rate_max_radps; /* filtered apparent rotation rate of b in body */
+    double mag_angle_max_rad;  /* filtered angle between b and spring_sign * boom axis */
+    double mag_filter_tau_s;   /* first-order filter of both */
+    double mag_hold_s;         /* both below their limits for this long */
+    double mag_timeout_s;      /* no magnetic mode in this time: retry (spring cycled) */
+    uint8_t mag_retries;       /* then HOLD */
     /* step 3: near-pole pass from the model, confirmed by the magnetometer */
-    double pole_cone_rad;       /* model: boom axis (along spring_sign*H) within this of nadir */
-    double pole_bmag_tol;       /* |B_meas|/|B_model| - 1 within +/- this */
-    double pole_timeout_s;      /* no confirmed pass in this time: retry (re-enter MAG_ACQ) */
-    uint8_t pole_retries;       /* then HOLD */
+    double pole_cone_rad;  /* model: boom axis (along spring_sign*H) within this of nadir */
+    double pole_bmag_tol;  /* |B_meas|/|B_model| - 1 within +/- this */
+    double pole_timeout_s; /* no confirmed pass in this time: retry (re-enter MAG_ACQ) */
+    uint8_t pole_retries;  /* then HOLD */
     /* step 4: deployment */
     double deploy_timeout_s; /* per deploy pulse, waiting for the switch */
     uint8_t deploy_retries;  /* extra pulses; after them proceed flagged "assumed" */
     /* step 5: GG mode monitor */
-    double gg_window_s;       /* libration bound = max over this sliding window (1 revolution) */
-    double gg_capture_rad;    /* capture: bound below this for gg_window_s */
-    double gg_lost_rad;       /* lost / inverted: bound above this in GG mode */
-    double gg_timeout_s;      /* no capture in this time: HOLD (a boom cannot be re-stowed) */
-    double mag_max_gap_s;     /* magnetometer gap longer than this resets the filters */
+    double gg_window_s;    /* libration bound = max over this sliding window (1 revolution) */
+    double gg_capture_rad; /* capture: bound below this for gg_window_s */
+    double gg_lost_rad;    /* lost / inverted: bound above this in GG mode */
+    double gg_timeout_s;   /* no capture in this time: HOLD (a boom cannot be re-stowed) */
+    double mag_max_gap_s;  /* magnetometer gap longer than this resets the filters */
 } ggacs_config_t;
 
 /* Fill c with the default (USSP) values; boom along +z, spring_sign +1. */
@@ -107,8 +107,8 @@ typedef struct {
     bool autonomy;   /* false: autonomous transitions frozen (telecommand) */
     /* direct device overrides by telecommand: -1 none, 0 off, 1 on */
     int8_t ovr_spring, ovr_cage;
-    bool deploy_cmd;      /* boom deploy line (latched once deployment started) */
-    bool deploy_assumed;  /* proceeded without the deployed switch */
+    bool deploy_cmd;     /* boom deploy line (latched once deployment started) */
+    bool deploy_assumed; /* proceeded without the deployed switch */
     /* magnetometer filters */
     bool mag_prev_valid;
     ts_time_us_t t_mag_prev_us;
@@ -117,9 +117,9 @@ typedef struct {
     bool filt_init;
     /* libration bound, sliding-window maximum */
     double win_max_rad[GGACS_WIN_BINS];
-    int64_t win_bin;      /* index of the current bin (time / bin length) */
-    uint32_t win_filled;  /* bins filled since the window was reset */
-    double pole_prev_rad; /* previous model pole angle (minimum detection), -1 none */
+    int64_t win_bin;         /* index of the current bin (time / bin length) */
+    uint32_t win_filled;     /* bins filled since the window was reset */
+    double pole_prev_rad;    /* previous model pole angle (minimum detection), -1 none */
     ggacs_phase_t hold_from; /* phase whose device commands HOLD keeps */
     ggacs_phase_t last_from;
     uint16_t last_reason;
@@ -145,10 +145,10 @@ typedef struct {
     bool float_caged, spring_on, boom_deploy;
     /* monitors (valid when the inputs allowed them this step) */
     double mag_rate_f_radps, mag_angle_f_rad;
-    double pole_angle_rad;    /* model: angle of spring_sign*H from nadir (NaN-free, -1 unknown) */
-    double lib_bound_rad;     /* this step's lower bound on the boom-to-nadir angle, -1 unknown */
-    double lib_window_rad;    /* max of the bound over the window (libration amplitude), -1 */
-    bool earth_pointing;      /* GG phases: window bound below gg_lost_rad */
+    double pole_angle_rad; /* model: angle of spring_sign*H from nadir (NaN-free, -1 unknown) */
+    double lib_bound_rad;  /* this step's lower bound on the boom-to-nadir angle, -1 unknown */
+    double lib_window_rad; /* max of the bound over the window (libration amplitude), -1 */
+    bool earth_pointing;   /* GG phases: window bound below gg_lost_rad */
     bool deploy_assumed;
     uint8_t retries;
 } ggacs_output_t;
@@ -173,8 +173,8 @@ typedef struct {
     double g10_nT, g11_nT, h11_nT;
 } ggacs_model_config_t;
 void ggacs_model_default(ggacs_model_config_t *m); /* 800 km polar, IGRF-14 2025 dipole */
-ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us,
-                             double r_eci_km[3], double b_eci_nT[3]);
+ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us, double r_eci_km[3],
+                             double b_eci_nT[3]);
 /* Tilted dipole field at an Earth-fixed position (nT, Earth-fixed axes). */
 void ggacs_dipole_ecef(const ggacs_model_config_t *m, const double r_ecef_km[3],
                        double b_ecef_nT[3]);

@@ -3,9 +3,11 @@
 
 #include <cmath>
 
-namespace ussp {
+namespace ussp
+{
 
-namespace {
+namespace
+{
 constexpr double kPi = 3.14159265358979323846;
 }
 

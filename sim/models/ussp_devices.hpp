@@ -13,7 +13,8 @@
 #include <Eigen/Dense>
 #include <array>
 
-namespace ussp {
+namespace ussp
+{
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
@@ -23,10 +24,10 @@ constexpr double kMuEarth = 3.986004418e14;            // m^3/s^2
 
 // ---- eddy-current damper (ECD) float + magnetic spring + cage ----
 struct EcdParams {
-    double m_d_Am2 = 2.7;        // float dipole (paper)
-    double k_d_Nms = 0.0026;     // damping coefficient (paper)
-    double J_float_kgm2 = 1e-4;  // float inertia (sphere ~0.3 kg, r ~3 cm): "small"
-    double H_c_Apm = 9.0;        // magnetic spring field at the float centre (paper)
+    double m_d_Am2 = 2.7;           // float dipole (paper)
+    double k_d_Nms = 0.0026;        // damping coefficient (paper)
+    double J_float_kgm2 = 1e-4;     // float inertia (sphere ~0.3 kg, r ~3 cm): "small"
+    double H_c_Apm = 9.0;           // magnetic spring field at the float centre (paper)
     Vec3 spring_axis_body{0, 0, 1}; // direction of the spring field in body axes (boom axis)
 };
 
@@ -87,9 +88,9 @@ std::array<double, kAnnularModes> bessel_j0_zeros();
 double annular_f(double nu0);
 
 struct AnnularParams {
-    double R_m = 0.10;       // torus radius (20 cm diameter, paper s5)
-    double a_m = 0.005;      // tube radius (1 cm diameter)
-    double rho_kgm3 = 13534; // mercury
+    double R_m = 0.10;        // torus radius (20 cm diameter, paper s5)
+    double a_m = 0.005;       // tube radius (1 cm diameter)
+    double rho_kgm3 = 13534;  // mercury
     double nu_m2ps = 1.15e-7; // mercury kinematic viscosity
     Vec3 axis_body{0, 1, 0};
 };

@@ -3,7 +3,8 @@
 
 #include <cmath>
 
-namespace ussp {
+namespace ussp
+{
 
 double Orbit::mean_motion() const
 {
@@ -21,8 +22,8 @@ void Orbit::state(double t_s, Vec3 &r_eci_m, Vec3 &v_eci_mps) const
                  std::sin(inc_rad));
     r_eci_m = sma_m * (std::cos(u) * P + std::sin(u) * Q);
     // velocity of the circular motion; the slow node drift adds raan_dot z x r
-    v_eci_mps = sma_m * n * (-std::sin(u) * P + std::cos(u) * Q) +
-                raan_dot * Vec3(0, 0, 1).cross(r_eci_m);
+    v_eci_mps =
+        sma_m * n * (-std::sin(u) * P + std::cos(u) * Q) + raan_dot * Vec3(0, 0, 1).cross(r_eci_m);
 }
 
 Vec3 Field::b_eci_T(const Vec3 &r_eci_m, double t_s) const
@@ -87,8 +88,7 @@ void Dynamics::unpack(const Vec &x, State &s) const
 Dynamics::Vec Dynamics::deriv(const Vec &x, double t_s, const Devices &d) const
 {
     const Eigen::Quaterniond q = Eigen::Quaterniond(x(0), x(1), x(2), x(3)).normalized();
-    const Vec3 w = x.segment<3>(4), m_hat = x.segment<3>(7).normalized(),
-               wf = x.segment<3>(10);
+    const Vec3 w = x.segment<3>(4), m_hat = x.segment<3>(7).normalized(), wf = x.segment<3>(10);
     Vec3 r, v;
     c_.orbit.state(t_s, r, v);
     const Vec3 b = c_.field.b_eci_T(r, t_s);
@@ -113,8 +113,8 @@ Dynamics::Vec Dynamics::deriv(const Vec &x, double t_s, const Devices &d) const
         T += (c_.ecd.m_d_Am2 * (Rbe * m_hat)).cross(Rbe * b); // float rigid in the body
         dx.segment<3>(7) = w_eci.cross(m_hat);
     } else if (c_.ecd_on) {
-        const EcdTorques et = ecd_torques(c_.ecd, m_hat, b, q * c_.ecd.spring_axis_body,
-                                          d.spring_on, wf, w_eci);
+        const EcdTorques et =
+            ecd_torques(c_.ecd, m_hat, b, q * c_.ecd.spring_axis_body, d.spring_on, wf, w_eci);
         T += Rbe * et.on_body_eci;
         dx.segment<3>(7) = wf.cross(m_hat);
         dx.segment<3>(10) = et.on_float_eci / c_.ecd.J_float_kgm2;

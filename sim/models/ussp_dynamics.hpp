@@ -8,7 +8,8 @@
 #include <Eigen/Geometry>
 #include "ussp_devices.hpp"
 
-namespace ussp {
+namespace ussp
+{
 
 constexpr double kReM = 6378137.0;
 constexpr double kIgrfRefM = 6371200.0;
@@ -54,8 +55,8 @@ struct Config {
 struct Devices {
     bool caged = true;
     bool spring_on = false;
-    bool deploying = false;   // deploy line seen at least once
-    double t_deploy_s = 0.0;  // when it was first seen
+    bool deploying = false;  // deploy line seen at least once
+    double t_deploy_s = 0.0; // when it was first seen
 };
 
 struct State {
@@ -66,7 +67,8 @@ struct State {
     std::array<double, kAnnularModes> Y{};
 };
 
-class Dynamics {
+class Dynamics
+{
   public:
     explicit Dynamics(const Config &c);
     // Advance by dt from t_s (RK4). Devices are constant over the step.
@@ -77,7 +79,10 @@ class Dynamics {
     Mat3 inertia(double t_s, const Devices &d) const;
     // Angle between the boom axis and the local vertical (nadir), rad.
     double alpha_rad(const State &s, double t_s) const;
-    const Config &config() const { return c_; }
+    const Config &config() const
+    {
+        return c_;
+    }
 
   private:
     using Vec = Eigen::Matrix<double, 13 + kAnnularModes, 1>;

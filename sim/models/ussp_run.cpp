@@ -18,15 +18,18 @@ extern "C" {
 #include "topspin/time.h"
 }
 
-namespace ussp {
+namespace ussp
+{
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kD2R = kPi / 180.0;
 
 // ---- scenario: "section.key" -> value, every key must be used ----
-class Scenario {
+class Scenario
+{
   public:
     void load(const std::string &path)
     {
@@ -37,8 +40,14 @@ class Scenario {
         if (rc > 0)
             throw std::runtime_error(path + ":" + std::to_string(rc) + ": syntax error");
     }
-    void set(const std::string &k, const std::string &v) { kv_[k] = v; }
-    bool has(const std::string &k) const { return kv_.count(k) != 0; }
+    void set(const std::string &k, const std::string &v)
+    {
+        kv_[k] = v;
+    }
+    bool has(const std::string &k) const
+    {
+        return kv_.count(k) != 0;
+    }
     double num(const std::string &k, double def)
     {
         auto it = kv_.find(k);
@@ -273,10 +282,9 @@ void initial_state(Setup &s, std::mt19937_64 &rng, State &x, Devices &d, const D
     }
     if (s.random_attitude) { // Shoemake's uniform random rotation
         double u1 = U(rng), u2 = 2 * kPi * U(rng), u3 = 2 * kPi * U(rng);
-        x.q_eci_body = Eigen::Quaterniond(std::sqrt(u1) * std::cos(u3),
-                                          std::sqrt(1 - u1) * std::sin(u2),
-                                          std::sqrt(1 - u1) * std::cos(u2),
-                                          std::sqrt(u1) * std::sin(u3));
+        x.q_eci_body =
+            Eigen::Quaterniond(std::sqrt(u1) * std::cos(u3), std::sqrt(1 - u1) * std::sin(u2),
+                               std::sqrt(1 - u1) * std::cos(u2), std::sqrt(u1) * std::sin(u3));
     } else {
         x.q_eci_body = orbit_frame(s.cfg, 0.0);
     }
@@ -360,11 +368,10 @@ Result run_scenario(const RunOptions &o)
             throw std::runtime_error("fsw.app: no application '" + s.app + "'");
         std::vector<max_align_t> mem(ops ? ops->mem_bytes / sizeof(max_align_t) + 1 : 1);
         std::vector<ts_app_param_t> params;
-        std::vector<std::pair<std::string, double>> pv = {
-            {"alt_km", s.alt_km},
-            {"inc_deg", s.cfg.orbit.inc_rad / kD2R},
-            {"raan_deg", s.cfg.orbit.raan_rad / kD2R},
-            {"u0_deg", s.cfg.orbit.u0_rad / kD2R}};
+        std::vector<std::pair<std::string, double>> pv = {{"alt_km", s.alt_km},
+                                                          {"inc_deg", s.cfg.orbit.inc_rad / kD2R},
+                                                          {"raan_deg", s.cfg.orbit.raan_rad / kD2R},
+                                                          {"u0_deg", s.cfg.orbit.u0_rad / kD2R}};
         for (const auto &p : s.fsw_params) // scenario [fsw] values replace the derived ones
             pv.erase(std::remove_if(pv.begin(), pv.end(),
                                     [&](const auto &q) { return q.first == p.first; }),

@@ -9,7 +9,8 @@
 #include <vector>
 #include "ussp_dynamics.hpp"
 
-namespace ussp {
+namespace ussp
+{
 
 struct Event {
     double t_s;
@@ -18,10 +19,10 @@ struct Event {
 
 struct RunOptions {
     std::string scenario_path;
-    std::string out_dir; // empty: no files
+    std::string out_dir;                     // empty: no files
     std::map<std::string, std::string> sets; // "sec.key" -> value (--set)
-    double duration_s = -1; // < 0: scenario value
-    long seed = -1;         // < 0: scenario value
+    double duration_s = -1;                  // < 0: scenario value
+    long seed = -1;                          // < 0: scenario value
     bool quiet = false;
 };
 

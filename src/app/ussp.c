@@ -4,7 +4,7 @@
 #include "topspin/app_ussp.h"
 #include "topspin/math.h"
 
-#define USSP_SEQ_DIV 10    /* sequencer at 1 Hz */
+#define USSP_SEQ_DIV 10     /* sequencer at 1 Hz */
 #define USSP_STATUS_DIV 100 /* status packet every 10 s */
 
 static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ggacs_input_t *in)

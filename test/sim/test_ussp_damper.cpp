@@ -41,7 +41,7 @@ static double simulated_decay(double nu0, double B_over_A, int n_periods)
     p.a_m = 1.0;
     p.rho_kgm3 = 1.0;
     p.R_m = std::cbrt(B_over_A / (2 * kPi * kPi)); // B = 2 pi^2 R^3 a^2 rho, A = 1
-    p.nu_m2ps = nu0;                                // w = 1, a = 1: nu0 = nu / (w a^2)
+    p.nu_m2ps = nu0;                               // w = 1, a = 1: nu0 = nu / (w a^2)
     auto lam = bessel_j0_zeros();
     std::array<double, kAnnularModes> Y{}, k1{}, k2{}, k3{}, k4{}, Yt{};
     double phi = 0.1, w = 0.0;
@@ -72,7 +72,7 @@ static double simulated_decay(double nu0, double B_over_A, int n_periods)
         for (int k = 0; k < kAnnularModes; k++)
             Y[k] += dt / 6 * (k1[k] + 2 * k2[k] + 2 * k3[k] + k4[k]);
         const double t = (i + 1) * dt, amp = std::hypot(phi, w); // amplitude of a w = 1 pendulum
-        if (t > 20 * 2 * kPi && a_start == 0) { // skip the start-up of the fluid
+        if (t > 20 * 2 * kPi && a_start == 0) {                  // skip the start-up of the fluid
             a_start = amp;
             t_start = t;
         }
@@ -114,7 +114,8 @@ static void momentum()
     double s = 0;
     for (double l : lam)
         s += 1 / (l * l);
-    const double A = 0.05, BN = 8 * kPi * kPi * std::pow(p.R_m, 3) * p.rho_kgm3 * std::pow(p.a_m, 2) * s;
+    const double A = 0.05,
+                 BN = 8 * kPi * kPi * std::pow(p.R_m, 3) * p.rho_kgm3 * std::pow(p.a_m, 2) * s;
     std::array<double, kAnnularModes> Y{}, Yd{};
     Y.fill(1.0);
     double w = 1.0;

@@ -30,9 +30,8 @@ static void ecd_laws()
     Vec3 m(0.3, -0.5, 0.81), b(2e-5, -1e-5, 3e-5), wf(0.01, 0.02, -0.03), wb(-0.02, 0, 0.01);
     m.normalize();
     t = ecd_torques(p, m, b, Vec3(0, 1, 0), true, wf, wb);
-    CHECK_NEAR("float + body torque = m x B_earth", (t.on_float_eci + t.on_body_eci -
-                                                     (p.m_d_Am2 * m).cross(b)).norm(),
-               0.0, 1e-18);
+    CHECK_NEAR("float + body torque = m x B_earth",
+               (t.on_float_eci + t.on_body_eci - (p.m_d_Am2 * m).cross(b)).norm(), 0.0, 1e-18);
 }
 
 // Overdamped float (J -> 0) in a fixed field: k theta' = -m B sin(theta), exactly
@@ -72,8 +71,8 @@ static void spring_unique()
         for (int i = 0; i < 36000; i++)
             dyn.step(s, i * 0.1, 0.1, d);
         const Vec3 ax = s.q_eci_body * Vec3(0, 0, 1);
-        CHECK_NEAR("float ends along +spring axis (deg) from start far off", std::acos(
-                       std::clamp(ax.dot(s.m_hat_eci), -1.0, 1.0)) / D2R, 0.0, 1.0);
+        CHECK_NEAR("float ends along +spring axis (deg) from start far off",
+                   std::acos(std::clamp(ax.dot(s.m_hat_eci), -1.0, 1.0)) / D2R, 0.0, 1.0);
     }
 }
 
@@ -82,8 +81,7 @@ static void boom()
     BoomParams p;
     const double mu = 1.0 * 59.0 / 60.0;
     CHECK_NEAR("tip point mass mu L^2 = 35.4 kg m^2 (digest s4e)", mu * 36, 35.4, 0.05);
-    CHECK_NEAR("boom mass for 50 kg m^2 deployed (digest s4e: ~1.1 kg)", boom_mass_kg(p), 1.1,
-               0.1);
+    CHECK_NEAR("boom mass for 50 kg m^2 deployed (digest s4e: ~1.1 kg)", boom_mass_kg(p), 1.1, 0.1);
     Mat3 I0 = boom_inertia(p, 0, nullptr), I1 = boom_inertia(p, 6, nullptr);
     CHECK_NEAR("stowed equatorial (paper 1.91)", I0(0, 0), 1.91, 1e-12);
     CHECK_NEAR("stowed axial (paper 1.56)", I0(2, 2), 1.56, 1e-12);
@@ -108,8 +106,8 @@ static void boom()
         dyn.step(s, i * 0.1, 0.1, d);
     const Vec3 H1 = s.q_eci_body * (dyn.inertia(400, d) * s.w_body);
     CHECK_NEAR("deployment: |H1 - H0| / |H0|", (H1 - H0).norm() / H0.norm(), 0, 1e-9);
-    CHECK_NEAR("deployment: transverse rate (rad/s)",
-               std::hypot(s.w_body.x(), s.w_body.y()), 0.01 * 1.91 / 50, 1e-9);
+    CHECK_NEAR("deployment: transverse rate (rad/s)", std::hypot(s.w_body.x(), s.w_body.y()),
+               0.01 * 1.91 / 50, 1e-9);
     CHECK_NEAR("deployment: axial rate unchanged", s.w_body.z(), 0.002, 1e-9);
 }
 
@@ -139,8 +137,8 @@ static void orbit_field()
     const double k = std::pow(kIgrfRefM / o.sma_m, 3) * 1e-9;
     CHECK_NEAR("dipole at the north pole: B_z = 2 g10 (a/r)^3",
                f.b_eci_T(Vec3(0, 0, o.sma_m), 0).z(), 2 * f.g10_nT * k, 1e-15);
-    CHECK_NEAR("dipole at the equator: B_z = -g10 (a/r)^3",
-               f.b_eci_T(Vec3(o.sma_m, 0, 0), 0).z(), -f.g10_nT * k, 1e-15);
+    CHECK_NEAR("dipole at the equator: B_z = -g10 (a/r)^3", f.b_eci_T(Vec3(o.sma_m, 0, 0), 0).z(),
+               -f.g10_nT * k, 1e-15);
 }
 
 int main()

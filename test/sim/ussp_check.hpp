@@ -6,7 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-namespace ussp_check {
+namespace ussp_check
+{
 inline int &passed()
 {
     static int n = 0;
@@ -17,8 +18,7 @@ inline int &failed()
     static int n = 0;
     return n;
 }
-inline void near(const char *what, double got, double want, double tol, const char *file,
-                 int line)
+inline void near(const char *what, double got, double want, double tol, const char *file, int line)
 {
     bool ok = std::fabs(got - want) <= tol;
     (ok ? passed() : failed())++;

@@ -7,7 +7,7 @@
 #include "topspin/math.h"
 #include "ts_test.h"
 
-#define S(x) ((ts_time_us_t)((x) * 1e6))
+#define S(x) ((ts_time_us_t)((x)*1e6))
 #define D2R TS_DEG2RAD
 
 static ggacs_config_t cfg;
@@ -141,8 +141,8 @@ static void test_mag_not_settled_retry_hold(void)
         (void)ggacs_step(&st, &cfg, now, &in, &out);
         if (out.transition) {
             transitions++;
-            CU_ASSERT_EQUAL(out.reason, transitions <= 2 ? GGACS_WHY_TIMEOUT_RETRY
-                                                         : GGACS_WHY_TIMEOUT_HOLD);
+            CU_ASSERT_EQUAL(out.reason,
+                            transitions <= 2 ? GGACS_WHY_TIMEOUT_RETRY : GGACS_WHY_TIMEOUT_HOLD);
         }
         CU_ASSERT(out.mag_rate_f_radps > 0.5 * D2R || k < 60 || !st.filt_init);
     }

@@ -36,8 +36,8 @@ void ggacs_dipole_ecef(const ggacs_model_config_t *m, const double r_ecef_km[3],
     ts_v3_scale(b_ecef_nT, k, b_ecef_nT);
 }
 
-ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us,
-                             double r_eci_km[3], double b_eci_nT[3])
+ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us, double r_eci_km[3],
+                             double b_eci_nT[3])
 {
     if (!m || !r_eci_km || !b_eci_nT || !(m->sma_km > RE_KM) || !isfinite(m->inc_rad))
         return TS_ERR_ARG;
