@@ -34,9 +34,12 @@ ggacs-nominal: $(GG_BIN) | $(DEPS_STAMP)
 	@$(PY) tools/mc_ussp.py check-nominal --bin $(GG_BIN) --out $(BUILD)/ggacs-nominal
 
 # Monte Carlo over 100 separations (all local cores) -> build/bench/parts/ggacs.json
-ggacs-bench: $(GG_BIN) | $(DEPS_STAMP)
-	@$(PY) tools/mc_ussp.py run --bin $(GG_BIN) --runs 100 --seed 10 \
-		--out $(BUILD)/ggacs-mc --bench $(BUILD)/bench/parts/ggacs.json
+# (about 10 CPU-minutes; GGACS_MC_RUNS=20 for a quicker look)
+GGACS_MC_RUNS ?= 100
+ggacs-bench: $(GG_BIN) $(foreach c,$(CORES),$(BUILD)/$(c)/ggacs.elf) | $(DEPS_STAMP)
+	@$(PY) tools/mc_ussp.py run --bin $(GG_BIN) --runs $(GGACS_MC_RUNS) --seed 10 \
+		--out $(BUILD)/ggacs-mc --bench $(BUILD)/bench/parts/ggacs.json --target-build $(BUILD)
+	@$(PY) tools/plot_ussp.py --mc $(BUILD)/ggacs-mc
 
 CLEAN_EXTRA += $(GG_OBJ) $(HOST)/test-sim $(BUILD)/ggacs-nominal $(BUILD)/ggacs-mc
 -include $(shell find $(GG_OBJ) -name '*.d' 2>/dev/null)

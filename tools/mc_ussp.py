@@ -125,11 +125,31 @@ def run_all(a):
             "ggacs.alpha_max_deg": paper["ggacs"]["alpha_max_deg"],
             "ggacs.alpha_max_aero_deg": aero["ggacs"]["alpha_max_deg"],
         }
+        if a.target_build:
+            bench.update(target_figures(a.target_build))
         os.makedirs(os.path.dirname(a.bench), exist_ok=True)
         with open(a.bench, "w") as f:
             json.dump(bench, f, indent=1)
         print(json.dumps(bench, indent=1))
     return 0 if bad == 0 else 1
+
+
+def target_figures(build):
+    """Instructions (QEMU -icount) of the sequencer step and of the USSP app frames, stack and
+    state size, from the test/target/ggacs.c image on both cores."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from qemu import parse_kv, run_image
+    res = {}
+    for core, short in (("cortex-m7", "m7"), ("cortex-m4f", "m4f")):
+        rc, out = run_image(core, os.path.join(build, core, "ggacs.elf"), timeout_s=300)
+        kv = parse_kv(out)
+        if rc != 0 or kv.get("final_phase") != "2":
+            raise RuntimeError(f"ggacs target image on {core}: exit {rc}\n{out}")
+        for k in ("step_instr_mean", "step_instr_max", "frame_instr_mean", "frame_instr_max"):
+            res[f"ggacs.instr.{short}.{k.replace('_instr', '')}"] = int(kv[k])
+        res[f"ggacs.stack_measured.{short}_bytes"] = int(kv["stack_bytes"])
+    res["ggacs.app_state_bytes"] = int(kv["state_bytes"])
+    return res
 
 
 def run_one(binary, scenario, out, extra=()):
@@ -198,6 +218,7 @@ def main():
             p.add_argument("--jobs", type=int, help="workers (default: all local cores)")
             p.add_argument("--timeout", type=float, default=1800)
             p.add_argument("--bench", help="write the flat result-key JSON here")
+            p.add_argument("--target-build", help="BUILD dir: add the QEMU instruction counts")
     p = sub.add_parser("aggregate")
     p.add_argument("--out", required=True)
     p = sub.add_parser("check-nominal")
