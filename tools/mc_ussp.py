@@ -16,6 +16,7 @@ Results: MC/mc_summary.json and, with --bench, a flat JSON of the issue's result
 (ggacs.unique_fraction, ggacs.settle_time_h_p95, ggacs.alpha_max_deg from the paper scenario).
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -193,6 +194,21 @@ def check_nominal(a):
             plot_ussp.plot_run(out)
             for f in ("ussp_libration.png", "ussp_timeline.png"):
                 check(f"{scen}: plotted {f}", os.path.getsize(os.path.join(out, f)) > 10000)
+    # the same devices as a model inside topspin-sim (IGRF-13 truth, RKF7(8) orbit)
+    if a.sim_bin and os.path.exists(a.sim_bin):
+        out = os.path.join(a.out, "ussp_sim")
+        p = subprocess.run([a.sim_bin, "sim/scenarios/ussp_sim.ini", "--out", out, "--duration",
+                            "46800"], capture_output=True, text=True, timeout=900)
+        check("topspin-sim ussp_sim.ini ran", p.returncode == 0)
+        if p.returncode == 0:
+            with open(os.path.join(out, "summary.json")) as f:
+                sj = json.load(f)
+            with open(os.path.join(out, "fsw.csv")) as f:
+                phases = [int(float(r["ggacs.phase"])) for r in csv.DictReader(f)]
+            seq = [ph for i, ph in enumerate(phases) if i == 0 or ph != phases[i - 1]]
+            check(f"topspin-sim: phases {seq} = 0..5", seq == [0, 1, 2, 3, 4, 5])
+            check(f"topspin-sim: boom to the Earth (alpha_max {sj['ggacs.alpha_max_deg']:.1f} deg)",
+                  sj["ggacs.unique"] == 1)
     # reproducible from the seed: two runs with seed 7, identical summaries except run time
     r1 = run_one(a.bin, SCEN, None, ["--duration", "3600", "--seed", "7"])
     r2 = run_one(a.bin, SCEN, None, ["--duration", "3600", "--seed", "7"])
@@ -223,6 +239,7 @@ def main():
     p.add_argument("--out", required=True)
     p = sub.add_parser("check-nominal")
     p.add_argument("--bin", default="build/host/bin/topspin-ussp")
+    p.add_argument("--sim-bin", default="build/host/bin/topspin-sim")
     p.add_argument("--out", required=True)
     a = ap.parse_args()
     if a.cmd == "jobs":

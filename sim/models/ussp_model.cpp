@@ -1,0 +1,182 @@
+// USSP devices as a topspin-sim model (the simulator's extension point, sim/core.hpp): ECD float
+// (own states: dipole direction and rate, eci), magnetic spring, cage, deploying boom (inertia
+// updated every frame, -I' w reaction during the transient), boom end switch, optional gravity
+// gradient torque and magnetometer (the core has neither yet). Laws: ussp_devices.hpp and
+// docs/ggacs.md. Keys: ussp.* (all off unless ussp.enabled = 1).
+#include <cmath>
+#include <deque>
+#include <utility>
+
+#include "core.hpp"
+#include "ussp_devices.hpp"
+
+namespace
+{
+
+using tsim::KeyType;
+
+class UsspModel : public tsim::SimModel
+{
+  public:
+    const char *name() const override
+    {
+        return "ussp";
+    }
+    int order() const override
+    {
+        return 300;
+    }
+    void declare(tsim::Scenario &sc) override
+    {
+        auto N = KeyType::Num;
+        sc.declare("ussp.enabled", KeyType::Bool, "0", "USSP float, spring, cage and boom");
+        sc.declare("ussp.m_d_Am2", N, "2.7", "ECD float dipole");
+        sc.declare("ussp.k_d_Nms", N, "0.0026", "ECD damping coefficient");
+        sc.declare("ussp.J_float_kgm2", N, "3e-4", "float inertia");
+        sc.declare("ussp.H_c_Apm", N, "9", "magnetic spring field at the float");
+        sc.declare("ussp.I_eq_deployed_kgm2", N, "50", "equatorial inertia, boom out");
+        sc.declare("ussp.tip_mass_kg", N, "1", "ECD mass at the boom tip");
+        sc.declare("ussp.boom_length_m", N, "6", "boom length");
+        sc.declare("ussp.deploy_time_s", N, "300", "deployment duration");
+        sc.declare("ussp.gravity_gradient", KeyType::Bool, "1",
+                   "add the GG torque (0 if the core provides one)");
+        sc.declare("ussp.magnetometer", KeyType::Bool, "1", "fill sensors.mag (truth + noise)");
+        sc.declare("ussp.mag_noise_nT", N, "20", "magnetometer noise, 1 sigma per axis");
+    }
+    bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
+    {
+        if (!sc.flag("ussp.enabled"))
+            return false;
+        ecd_.m_d_Am2 = sc.num("ussp.m_d_Am2");
+        ecd_.k_d_Nms = sc.num("ussp.k_d_Nms");
+        ecd_.J_float_kgm2 = sc.num("ussp.J_float_kgm2");
+        ecd_.H_c_Apm = sc.num("ussp.H_c_Apm");
+        const tsim::Mat3 &I = craft.inertia_body; // stowed, boom along body z
+        boom_.I_eq_stowed = 0.5 * (I(0, 0) + I(1, 1));
+        boom_.I_ax = I(2, 2);
+        boom_.I_eq_deployed = sc.num("ussp.I_eq_deployed_kgm2");
+        boom_.m_total_kg = craft.mass_kg;
+        boom_.m_tip_kg = sc.num("ussp.tip_mass_kg");
+        boom_.L_m = sc.num("ussp.boom_length_m");
+        boom_.T_deploy_s = sc.num("ussp.deploy_time_s");
+        gg_ = sc.flag("ussp.gravity_gradient");
+        mag_ = sc.flag("ussp.magnetometer");
+        noise_nT_ = sc.num("ussp.mag_noise_nT");
+        if (!(ecd_.J_float_kgm2 > 0 && boom_.T_deploy_s > 0 && boom_.L_m > 0))
+            throw tsim::ConfigError("ussp: J_float_kgm2, deploy_time_s, boom_length_m must be > 0");
+        return true;
+    }
+    int n_states() const override
+    {
+        return 6;
+    }
+    void init_states(double *x) const override
+    {
+        for (int i = 0; i < 6; i++)
+            x[i] = i == 2 ? 1.0 : 0.0;
+    }
+    void dynamics(const tsim::DynCtx &c, const double *x, double *xdot,
+                  tsim::Vec3 &torque) const override
+    {
+        const tsim::Mat3 &A = c.A_body_eci;
+        const tsim::Vec3 b = c.env.b_eci_nT * 1e-9, w_eci = A.transpose() * c.w;
+        const tsim::Vec3 m_hat = tsim::Vec3(x[0], x[1], x[2]).normalized(), wf(x[3], x[4], x[5]);
+        tsim::Vec3 mdot = w_eci.cross(m_hat), wfdot = tsim::Vec3::Zero();
+        if (c.act.float_caged) {
+            torque += (ecd_.m_d_Am2 * ecd_.spring_axis_body).cross(A * b);
+        } else {
+            const ussp::EcdTorques t = ussp::ecd_torques(
+                ecd_, m_hat, b, A.transpose() * ecd_.spring_axis_body, c.act.spring_on, wf, w_eci);
+            torque += A * t.on_body_eci;
+            mdot = wf.cross(m_hat);
+            wfdot = t.on_float_eci / ecd_.J_float_kgm2;
+        }
+        if (gg_)
+            torque += ussp::gg_torque_body(c.sc.inertia_body, A * c.env.r_eci_km * 1e3);
+        if (deploying_) { // angular momentum of the extending boom: I w' = T - I' w - w x I w
+            double dl = 0.0;
+            const double l = ussp::boom_length_m(boom_, c.t_s - t_deploy_s_, &dl);
+            tsim::Mat3 dI;
+            (void)ussp::boom_inertia(boom_, l, &dI);
+            torque -= dl * dI * c.w;
+        }
+        for (int i = 0; i < 3; i++) {
+            xdot[i] = mdot(i);
+            xdot[3 + i] = wfdot(i);
+        }
+    }
+    void sense(const tsim::SenseCtx &c, ts_sensors_t &s) override
+    {
+        s.boom.valid = true;
+        s.boom.deployed = length(c.env.t_s) >= boom_.L_m;
+        if (!mag_)
+            return;
+        const tsim::Vec3 b = c.att.A_body_eci() * c.env.b_eci_nT;
+        for (int i = 0; i < 3; i++)
+            s.mag.b_body_nT[i] = b(i) + tsim::gauss(c.rng, noise_nT_);
+        s.mag.valid = true;
+        s.mag.t_us = c.env.t_us;
+    }
+    void observe(const tsim::ObserveCtx &c) override
+    {
+        caged_ = c.act.float_caged;
+        if (c.act.boom_deploy && !deploying_) {
+            deploying_ = true;
+            t_deploy_s_ = c.env.t_s;
+        }
+        const tsim::Vec3 boom = c.att.A_body_eci().transpose() * tsim::Vec3::UnitZ();
+        alpha_deg_ =
+            std::acos(std::clamp(boom.dot(-c.env.r_eci_km.normalized()), -1.0, 1.0)) / tsim::kDeg;
+        const double r = c.env.r_eci_km.norm() * 1e3;
+        period_s_ = 2 * tsim::kPi * std::sqrt(r * r * r / ussp::kMuEarth);
+        hist_.emplace_back(c.env.t_s, alpha_deg_);
+        while (!hist_.empty() && hist_.front().first < c.env.t_s - period_s_)
+            hist_.pop_front();
+    }
+    void post_step(const tsim::Env &env, tsim::Attitude &att, tsim::Spacecraft &craft,
+                   double *x) override
+    {
+        craft.set_inertia(ussp::boom_inertia(boom_, length(env.t_s), nullptr));
+        if (caged_) { // the caged float turns with the body, dipole along the spring axis
+            const tsim::Mat3 At = att.A_body_eci().transpose();
+            const tsim::Vec3 m = At * ecd_.spring_axis_body, w = At * att.w_body_radps;
+            for (int i = 0; i < 3; i++) {
+                x[i] = m(i);
+                x[3 + i] = w(i);
+            }
+        }
+    }
+    std::vector<std::string> truth_columns() const override
+    {
+        return {"ggacs.alpha_deg", "ggacs.boom_len_m"};
+    }
+    void truth_values(const double *, std::vector<double> &v) const override
+    {
+        v.push_back(alpha_deg_);
+        v.push_back(last_len_);
+    }
+    void summary(tsim::Summary &out) const override
+    {
+        double amax = 0;
+        for (const auto &h : hist_)
+            amax = std::max(amax, h.second);
+        out.num("ggacs.alpha_max_deg", amax); // truth, over the last revolution
+        out.num("ggacs.unique", amax < 30.0 ? 1.0 : 0.0);
+    }
+
+  private:
+    double length(double t_s)
+    {
+        last_len_ = deploying_ ? ussp::boom_length_m(boom_, t_s - t_deploy_s_, nullptr) : 0.0;
+        return last_len_;
+    }
+    ussp::EcdParams ecd_;
+    ussp::BoomParams boom_;
+    bool gg_ = true, mag_ = true, caged_ = true, deploying_ = false;
+    double noise_nT_ = 20, t_deploy_s_ = 0, alpha_deg_ = 0, period_s_ = 6000, last_len_ = 0;
+    std::deque<std::pair<double, double>> hist_;
+};
+
+TSIM_REGISTER_MODEL(UsspModel);
+
+} // namespace
