@@ -19,7 +19,7 @@ void ts_orbit_config_default(ts_orbit_config_t *c)
     c->body_update_s = 600.0;
     c->max_steps_per_call = 8;
     c->min_radius_km = TS_ORBIT_RE_KM;
-    c->ephem = ts_orbit_bodies_mean;
+    c->ephem = ts_orbit_bodies_onboard;
     c->ephem_ctx = NULL;
 }
 
@@ -142,10 +142,15 @@ static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c
 
 /* One integration step of size h (time or fictitious time). A non-finite or sub-surface result
  * is undone (TS_ERR_INVALID_INPUT). */
+/* dt/ds at the current node (1 in physical time). */
+static double step_clock(const ts_orbit_state_t *s, const ts_orbit_config_t *c)
+{
+    return c->regularized ? ts_v3_norm(s->y) / s->sundman_len_km : 1.0;
+}
+
 static ts_status_t advance(ts_orbit_state_t *s, const ts_orbit_config_t *c, double h)
 {
-    const double g = c->regularized ? ts_v3_norm(s->y) / s->sundman_len_km : 1.0;
-    ts_status_t st = ensure_bodies(s, c, h * g);
+    ts_status_t st = ensure_bodies(s, c, h * step_clock(s, c));
     if (st != TS_OK)
         return st;
     if (!s->work.f0_valid) {
@@ -252,6 +257,11 @@ ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_ti
         out->catching_up = true;
         return out->status = result;
     }
+    /* idle call (no step needed): refresh the third-body table for the next step now, so that
+     * no call pays for a step and an ephemeris refresh together (a failure is retried when the
+     * step needs the table) */
+    if (out->steps_this_call == 0)
+        (void)ensure_bodies(s, c, c->step_s * step_clock(s, c));
     const ts_status_t st = output_at(s, t_s, out);
     out->valid = (st == TS_OK);
     if (result == TS_OK)
@@ -280,13 +290,18 @@ ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
         h /= (double)n_steps;
     ts_status_t result = TS_OK;
     const uint32_t steps0 = s->steps;
-    /* n steps; regularised: more (at most 4) while the end time is not yet reached, except for
-     * a shortfall below 1e-3 of the last step, which the Hermite polynomial bridges */
-    for (uint32_t k = 0; k < n_steps + 4u; k++) {
+    /* n steps; regularised: more while the end time is not reached (perturbations change the
+     * clock rate that the Kepler span assumed), except for a shortfall below 1e-3 of the last
+     * step, which the Hermite polynomial bridges; an overshoot is interpolated back */
+    const uint32_t n_max = n_steps + n_steps / 4u + 8u;
+    for (uint32_t k = 0;; k++) {
         const double short_s = duration_s - s->node.t_s;
         const double last_s = s->has_prev ? s->node.t_s - s->prev.t_s : 0.0;
-        if (k >= n_steps && (!c->regularized || short_s <= 1e-3 * last_s))
+        if (c->regularized ? (short_s <= 1e-3 * last_s && (k >= n_steps || short_s <= 0.0))
+                           : k >= n_steps)
             break;
+        if (k >= n_max)
+            return TS_ERR_NOT_CONVERGED;
         st = advance(s, c, h);
         if (st == TS_ERR_LIMIT)
             result = TS_ERR_LIMIT;
