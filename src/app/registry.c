@@ -7,7 +7,8 @@ extern const ts_app_ops_t ts_app_scd_ops;
 extern const ts_app_ops_t ts_app_interball_ops;
 extern const ts_app_ops_t ts_app_ussp_ops;
 
-/* clang-format off: one line per application, so that parallel additions merge cleanly */
+/* One line per application, so that parallel additions merge cleanly. */
+/* clang-format off */
 const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_demo_ops,
     &ts_app_scd_ops,
