@@ -3,6 +3,7 @@
 #include "topspin/app.h"
 
 extern const ts_app_ops_t ts_app_demo_ops;
+extern const ts_app_ops_t ts_app_rosat_ops;
 extern const ts_app_ops_t ts_app_scd_ops;
 extern const ts_app_ops_t ts_app_interball_ops;
 extern const ts_app_ops_t ts_app_ussp_ops;
@@ -11,6 +12,7 @@ extern const ts_app_ops_t ts_app_ussp_ops;
 /* clang-format off */
 const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_demo_ops,
+    &ts_app_rosat_ops,
     &ts_app_scd_ops,
     &ts_app_interball_ops,
     &ts_app_ussp_ops,
