@@ -198,7 +198,7 @@ def check_nominal(a):
     if a.sim_bin and os.path.exists(a.sim_bin):
         out = os.path.join(a.out, "ussp_sim")
         p = subprocess.run([a.sim_bin, "sim/scenarios/ussp_sim.ini", "--out", out, "--duration",
-                            "46800"], capture_output=True, text=True, timeout=900)
+                            "64800"], capture_output=True, text=True, timeout=900)
         check("topspin-sim ussp_sim.ini ran", p.returncode == 0)
         if p.returncode == 0:
             with open(os.path.join(out, "summary.json")) as f:

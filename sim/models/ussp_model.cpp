@@ -1,7 +1,8 @@
 // USSP devices as a topspin-sim model (the simulator's extension point, sim/core.hpp): ECD float
 // (own states: dipole direction and rate, eci), magnetic spring, cage, deploying boom (inertia
-// updated every frame, -I' w reaction during the transient), boom end switch, optional gravity
-// gradient torque and magnetometer (the core has neither yet). Laws: ussp_devices.hpp and
+// updated every frame, -I' w reaction during the transient), boom end switch; optional own
+// gravity-gradient torque and magnetometer (off by default: the core's torques.gravity_gradient
+// and mag.* models are used). Laws: ussp_devices.hpp and
 // docs/ggacs.md. Keys: ussp.* (all off unless ussp.enabled = 1).
 #include <cmath>
 #include <deque>
@@ -38,9 +39,10 @@ class UsspModel : public tsim::SimModel
         sc.declare("ussp.tip_mass_kg", N, "1", "ECD mass at the boom tip");
         sc.declare("ussp.boom_length_m", N, "6", "boom length");
         sc.declare("ussp.deploy_time_s", N, "300", "deployment duration");
-        sc.declare("ussp.gravity_gradient", KeyType::Bool, "1",
-                   "add the GG torque (0 if the core provides one)");
-        sc.declare("ussp.magnetometer", KeyType::Bool, "1", "fill sensors.mag (truth + noise)");
+        sc.declare("ussp.gravity_gradient", KeyType::Bool, "0",
+                   "own GG torque (only with the core's torques.gravity_gradient = 0)");
+        sc.declare("ussp.magnetometer", KeyType::Bool, "0",
+                   "own simple magnetometer (the core's mag.* model is the better one)");
         sc.declare("ussp.mag_noise_nT", N, "20", "magnetometer noise, 1 sigma per axis");
     }
     bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
