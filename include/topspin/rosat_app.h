@@ -13,9 +13,13 @@
  * fall back to SURVIVAL when the sun sensor disagrees with the estimate by more than
  * fdir_sun_deg (solar-array constraint 15 deg).
  *
- * Reference vectors come from the data pool (sensors.ref: sun_eci, b_eci_nT, r_eci_km), i.e. the
- * onboard ephemeris/field model of the platform; shadow is computed onboard from r and the sun
- * (cylindrical Earth shadow), or taken as "sun sensor invalid" without a position.
+ * Reference vectors: from the data pool (sensors.ref: sun_eci, b_eci_nT, r_eci_km) when the
+ * platform supplies them; otherwise, given the position, the app fills them itself from the
+ * onboard IGRF at field_degree (ROSAT: 8th order), evaluated once per second and extrapolated
+ * linearly in between (second-order error ~0.1 nT, vs ~33 nT for a held value, which would put
+ * 0.006 deg/s into the magnetometer rate), and from the onboard solar ephemeris (every 10 s).
+ * Shadow is computed onboard from r and the sun (cylindrical Earth shadow), or taken as "sun
+ * sensor invalid" without a position.
  */
 #ifndef TOPSPIN_ROSAT_APP_H
 #define TOPSPIN_ROSAT_APP_H
@@ -53,6 +57,7 @@ typedef struct {
     ts_time_us_t mag_age_us;       /* magnetometer rate stays "available" this long */
     bool euler_coil_torque;        /* model the coil torque in the Euler prior (not as flown) */
     double earth_mu_km3s2;
+    unsigned field_degree; /* onboard IGRF degree when the pool has no field (0: none) */
 } ts_rosat_app_config_t;
 
 typedef struct {
@@ -80,6 +85,13 @@ typedef struct {
     ts_rosat_rate_meas_t sun_rate, star_rate;
     ts_time_us_t t_mag_rate_us; /* last magnetometer rate */
     ts_time_us_t t_combined_us; /* last combined sun + magnetometer evaluation */
+    /* onboard reference vectors (when the platform does not supply them) */
+    int n_field;                /* field evaluations held (0, 1, 2) */
+    ts_time_us_t t_field_us[2]; /* [0] older, [1] newer */
+    double b_field_nT[2][3];
+    ts_time_us_t t_sun_us;
+    double sun_model_eci[3];
+    bool have_sun_model;
     bool in_shadow, star_gate_ok;
     uint32_t switches_sent, frames, tm_packets, status_errors;
 } ts_rosat_app_t;

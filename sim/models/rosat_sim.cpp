@@ -431,6 +431,7 @@ int main(int argc, char **argv)
     S.sun_misalign =
         Eigen::AngleAxisd(sc.num("rosat.sun_bias_deg") * kD2R, Vector3d(0, 0.6, 0.8)).toRotationMatrix();
     const double dt = 0.1;
+    const bool onboard_models = sc.num("rosat.onboard_models") != 0.0;
 
     // ---- initial truth: -x at the sun, roll chosen so that B lies along the unobserved axis
     // u = x cross s at the middle of the first eclipse (the ROSAT failure geometry) unless
@@ -591,7 +592,10 @@ int main(int argc, char **argv)
         M.model_err_sum += merr;
         M.model_err_max = std::max(M.model_err_max, merr);
         M.model_n++;
-        se->ref.sun_valid = se->ref.field_valid = se->ref.pos_valid = true;
+        // onboard_models = 1: the platform supplies only the position and the flight code uses
+        // its own IGRF (degree fsw.field_degree) and solar ephemeris
+        se->ref.pos_valid = true;
+        se->ref.sun_valid = se->ref.field_valid = !onboard_models;
         for (int c = 0; c < 3; c++) {
             se->ref.sun_eci[c] = s[c];
             se->ref.b_eci_nT[c] = bm[c];

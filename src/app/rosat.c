@@ -2,6 +2,8 @@
  * (include/topspin/rosat_app.h; Bollner et al. 1994, seed 002 L3198). */
 #include <math.h>
 #include <string.h>
+#include "topspin/ephem.h"
+#include "topspin/igrf.h"
 #include "topspin/math.h"
 #include "topspin/rosat_app.h"
 
@@ -9,9 +11,10 @@
 
 void ts_rosat_app_defaults(ts_rosat_app_t *app)
 {
-    ts_rosat_app_config_t a = {15.0 * TS_DEG2RAD, 2.0 * TS_DEG2RAD,  300 * TS_US_PER_S,
-                               5 * TS_US_PER_S,   250 * TS_US_PER_S, false,
-                               398600.4418};
+    ts_rosat_app_config_t a = {15.0 * TS_DEG2RAD, 2.0 * TS_DEG2RAD,
+                               300 * TS_US_PER_S, 5 * TS_US_PER_S,
+                               250 * TS_US_PER_S, false,
+                               398600.4418,       8};
     app->cfg = a;
     ts_rosat_magrate_config_t m = {10 * TS_US_PER_S, TS_US_PER_S, 300 * TS_US_PER_S,
                                    5000.0,           80000.0,     15.0 * TS_DEG2RAD};
@@ -99,6 +102,8 @@ static bool set_param(ts_rosat_app_t *app, const char *key, double v, double q0[
         app->att_cfg.update_limit_rad = v * TS_DEG2RAD;
     else if (strcmp(key, "unobs_angle_deg") == 0)
         app->mag_cfg.unobs_angle_rad = v * TS_DEG2RAD;
+    else if (strcmp(key, "field_degree") == 0 && v >= 0.0 && v <= TS_IGRF_NMAX)
+        app->cfg.field_degree = (unsigned)v;
     else if (strcmp(key, "euler_coil_torque") == 0)
         app->cfg.euler_coil_torque = v != 0.0;
     else if (strcmp(key, "kp") == 0)
@@ -223,6 +228,50 @@ static ts_status_t rosat_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_
 }
 
 /* ---- the 10 Hz AMCS frame ---- */
+static void onboard_field(ts_rosat_app_t *app, ts_time_us_t t_us)
+{
+    ts_sensors_t *se = &app->sensors;
+    if (se->ref.field_valid || !se->ref.pos_valid || app->cfg.field_degree == 0)
+        return;
+    if (app->n_field == 0 || t_us - app->t_field_us[1] >= TS_US_PER_S ||
+        t_us < app->t_field_us[1]) {
+        double b[3];
+        if (ts_igrf_eci(&ts_igrf14_model, t_us, app->cfg.field_degree, se->ref.r_eci_km, b) !=
+                TS_OK ||
+            !ts_v3_is_finite(b)) /* TS_ERR_LIMIT (outside validity) also refused: stale table */
+            return;
+        app->t_field_us[0] = app->t_field_us[1];
+        ts_v3_copy(app->b_field_nT[0], app->b_field_nT[1]);
+        app->t_field_us[1] = t_us;
+        ts_v3_copy(app->b_field_nT[1], b);
+        app->n_field = app->n_field < 2 ? app->n_field + 1 : 2;
+    }
+    /* linear extrapolation from the last two evaluations (1 s apart) */
+    double k = 0.0;
+    if (app->n_field == 2 && app->t_field_us[1] > app->t_field_us[0])
+        k = (double)(t_us - app->t_field_us[1]) / (double)(app->t_field_us[1] - app->t_field_us[0]);
+    double d[3];
+    ts_v3_sub(d, app->b_field_nT[1], app->b_field_nT[0]);
+    ts_v3_axpy(se->ref.b_eci_nT, k, d, app->b_field_nT[1]);
+    se->ref.field_valid = true;
+}
+
+static void onboard_sun(ts_rosat_app_t *app, ts_time_us_t t_us)
+{
+    ts_sensors_t *se = &app->sensors;
+    if (se->ref.sun_valid)
+        return;
+    if (!app->have_sun_model || t_us - app->t_sun_us >= 10 * TS_US_PER_S || t_us < app->t_sun_us) {
+        ts_sun_eci(t_us, app->sun_model_eci, NULL);
+        app->t_sun_us = t_us;
+        app->have_sun_model = ts_v3_is_finite(app->sun_model_eci);
+    }
+    if (app->have_sun_model) {
+        ts_v3_copy(se->ref.sun_eci, app->sun_model_eci);
+        se->ref.sun_valid = true;
+    }
+}
+
 static bool compute_shadow(const ts_sensors_t *se)
 {
     if (!se->ref.pos_valid || !se->ref.sun_valid)
@@ -469,6 +518,8 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_rosat_app_t *app = (ts_rosat_app_t *)ctx;
     app->frames++;
+    onboard_field(app, t_us);
+    onboard_sun(app, t_us);
     app->in_shadow = compute_shadow(&app->sensors);
     ts_rosat_ratesel_input_t ri;
     memset(&ri, 0, sizeof ri);

@@ -2,11 +2,14 @@
  * A small synthetic environment drives the data pool (inertial hold, circular 580 km orbit,
  * axial dipole field, fixed sun, x and s gyros with drift, four wheels): 20 minutes of frames
  * starting 10 minutes before eclipse entry, so sunlit frames (sun updates, sun rate, unloading)
- * and eclipse frames (magnetometer every 10 s) are both counted. Only the app step is counted;
- * the environment is computed outside the measured interval. */
+ * and eclipse frames (magnetometer every 10 s) are both counted. The sensed field is the
+ * onboard model itself (a consistent synthetic world; accuracy is measured on the host). Only the
+ * app step is counted; the environment is computed outside the measured interval. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#include "topspin/ephem.h"
+#include "topspin/igrf.h"
 #include "topspin/math.h"
 #include "topspin/port.h"
 #include "topspin/rosat_app.h"
@@ -14,22 +17,19 @@
 #define N_FRAMES 12000u
 static ts_rosat_app_t g_app;
 
-static void environment(ts_sensors_t *se, double t_s, const double q_true[4])
+static void environment(ts_sensors_t *se, ts_time_us_t t_us, double t_s, const double q_true[4])
 {
     const double a_km = 6958.137, n = sqrt(398600.4418 / (a_km * a_km * a_km));
     const double inc = 53.0 * TS_DEG2RAD, u = TS_PI / 2.0 + n * t_s; /* eclipse from ~u = 114 deg */
     double r[3] = {a_km * cos(u), a_km * sin(u) * cos(inc), a_km * sin(u) * sin(inc)};
-    const double s_eci[3] = {-1.0, 0.0, 0.0};
-    double m[3] = {0.0, 0.0, -1.0}, ru[3], b[3];
-    (void)ts_v3_unit(ru, r);
-    double k = 30000.0 * pow(6378.137 / a_km, 3);
-    ts_v3_scale(b, 3.0 * ts_v3_dot(m, ru), ru);
-    ts_v3_sub(b, b, m);
-    ts_v3_scale(b, k, b);
+    double s_eci[3];
+    ts_sun_eci(t_us, s_eci, NULL);
+    double b[3];
+    (void)ts_igrf_eci(&ts_igrf14_model, t_us, 8, r, b);
     memset(se, 0, sizeof *se);
-    se->ref.sun_valid = se->ref.field_valid = se->ref.pos_valid = true;
-    ts_v3_copy(se->ref.sun_eci, s_eci);
-    ts_v3_copy(se->ref.b_eci_nT, b);
+    /* only the position: the app evaluates its own IGRF (degree 8, 1 Hz) and solar ephemeris,
+     * so their cost is in the count */
+    se->ref.pos_valid = true;
     ts_v3_copy(se->ref.r_eci_km, r);
     double along = ts_v3_dot(r, s_eci), perp[3];
     ts_v3_axpy(perp, -along, s_eci, r);
@@ -54,8 +54,14 @@ static void environment(ts_sensors_t *se, double t_s, const double q_true[4])
 int main(void)
 {
     const ts_time_us_t t0 = INT64_C(827290000000000); /* 2026-03-20 */
-    /* -x at the sun (sun along -x eci): body = eci */
-    double q_true[4] = {1, 0, 0, 0};
+    /* -x at the sun, z towards the celestial north (TRIAD) */
+    double q_true[4], s0[3];
+    ts_sun_eci(t0, s0, NULL);
+    const double mx[3] = {-1, 0, 0}, z[3] = {0, 0, 1};
+    ts_m3_t A;
+    if (ts_triad(&A, mx, z, s0, z) != TS_OK)
+        return 3;
+    ts_dcm_to_quat(q_true, &A);
     ts_app_param_t params[] = {{"mode", 1.0}, {"unload_inhibit_shadow", 1.0}};
     if (ts_rosat_app_init(&g_app, t0, params, 2) != TS_OK)
         return 2;
@@ -63,9 +69,10 @@ int main(void)
     uint32_t instr_max = 0;
     tsp_icount_start();
     for (uint32_t k = 0; k < N_FRAMES; k++) {
-        environment(&g_app.sensors, (double)k * 0.1, q_true);
+        ts_time_us_t t = t0 + (ts_time_us_t)k * 100000;
+        environment(&g_app.sensors, t, (double)k * 0.1, q_true);
         uint32_t i0 = tsp_icount_read();
-        (void)ts_rosat_app_step(&g_app, t0 + (ts_time_us_t)k * 100000);
+        (void)ts_rosat_app_step(&g_app, t);
         uint32_t di = tsp_icount_read() - i0;
         instr_sum += di;
         if (di > instr_max)

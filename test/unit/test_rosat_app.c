@@ -1,6 +1,8 @@
 /* ROSAT application: parameters, telecommand validation, mode logic (survival in eclipse,
  * FDIR fallback), shadow-inhibited unloading, rate-source switch telemetry. */
 #include <string.h>
+#include "topspin/ephem.h"
+#include "topspin/igrf.h"
 #include "topspin/math.h"
 #include "topspin/rosat_app.h"
 #include "ts_test.h"
@@ -171,6 +173,36 @@ static void test_fdir_fallback(void)
     CU_ASSERT(ts_v3_is_finite(g_app.rs_out.w_body_radps));
 }
 
+static void test_onboard_reference(void)
+{
+    /* the pool gives only the position (circular 580 km orbit): the app fills the field from
+     * the onboard IGRF (degree 8, once per second, extrapolated) and the sun from the ephemeris.
+     * Between evaluations the extrapolated field must stay within 1 nT of a direct synthesis
+     * (second-order term: 0.5 (2 w_orb)^2 |B| (1 s)^2 ~ 0.1 nT). */
+    CU_ASSERT_EQUAL_FATAL(ts_rosat_app_init(&g_app, T0, NULL, 0), TS_OK);
+    const double a = 6958.137, n = sqrt(398600.4418 / (a * a * a));
+    double worst = 0.0;
+    for (int k = 0; k < 100; k++) {
+        ts_time_us_t t = T0 + (ts_time_us_t)k * 100000;
+        pool(&g_app, false, 2);
+        g_app.sensors.ref.field_valid = g_app.sensors.ref.sun_valid = false;
+        double u = n * 0.1 * k;
+        ts_v3_set(g_app.sensors.ref.r_eci_km, a * cos(u), a * sin(u) * 0.6, a * sin(u) * 0.8);
+        CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
+        CU_ASSERT(g_app.sensors.ref.field_valid && g_app.sensors.ref.sun_valid);
+        double b[3], d[3], s[3];
+        CU_ASSERT_EQUAL(ts_igrf_eci(&ts_igrf14_model, t, 8, g_app.sensors.ref.r_eci_km, b), TS_OK);
+        ts_v3_sub(d, b, g_app.sensors.ref.b_eci_nT);
+        if (k >= 10) /* after the second evaluation */
+            worst = fmax(worst, ts_v3_norm(d));
+        ts_sun_eci(t, s, NULL);
+        CU_ASSERT(ts_v3_angle(s, g_app.sensors.ref.sun_eci) < 1e-3); /* 10 s hold: < 0.06 deg */
+    }
+    CU_ASSERT(worst < 1.0);
+    CU_ASSERT(worst > 0.0); /* really extrapolated, not evaluated every frame */
+    CU_ASSERT_EQUAL(g_app.status_errors, 0u);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -178,6 +210,7 @@ int main(void)
         {"telecommand validation", test_telecommands},
         {"modes, gyro loss, shadow-inhibited unloading", test_modes_and_unloading},
         {"FDIR fallback to survival, bad input", test_fdir_fallback},
+        {"onboard field and sun when the pool has only the position", test_onboard_reference},
     };
     return TS_RUN_SUITE("rosat_app", cases);
 }
