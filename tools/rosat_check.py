@@ -54,6 +54,11 @@ def check(results):
          abs(fixed["drift_est_x_arcsec_s"] - 7.0) < 3.0
          and abs(fixed["drift_est_s_arcsec_s"] + 4.0) < 3.0),
         ("rate-source switches happened and were logged", fixed["rate_switches"] >= 4),
+        ("flight's own IGRF (degree 8) and sun ephemeris: sun <= 2, eclipse <= 5 deg, "
+         "magrate <= 0.005 deg/s",
+         results["onboard"]["att_err_sun_max_deg"] <= 2.0
+         and results["onboard"]["att_err_eclipse_max_deg"] <= 5.0
+         and results["onboard"]["magrate_err_rms_dps"] <= 0.005),
         ("no module returned an error status", fixed["status_errors"] == 0
          and flown["status_errors"] == 0),
     ]
@@ -95,7 +100,9 @@ def main():
     dur = 2 * ORBIT_S if a.short else None  # full: the scenario's own duration (3 orbits)
     res = {"fixed": run(a.build, work / "fixed", dur, ["fsw.unload_inhibit_shadow=1"]),
            "flown": run(a.build, work / "flown", ORBIT_S if a.short else None,
-                        ["fsw.unload_inhibit_shadow=0"])}
+                        ["fsw.unload_inhibit_shadow=0"]),
+           "onboard": run(a.build, work / "onboard", ORBIT_S if a.short else None,
+                          ["fsw.unload_inhibit_shadow=1", "rosat.onboard_models=1"])}
     for k, r in res.items():
         print(f"rosat {k}: " + ", ".join(f"{n}={v}" for n, v in r.items()))
     npass, nfail = check(res)
@@ -109,6 +116,10 @@ def main():
             "rosat.unobservable_excursion_inhibited_deg": f["unobservable_excursion_deg"],
             "rosat.drift_est_x_arcsec_s": f["drift_est_x_arcsec_s"],
             "rosat.drift_est_s_arcsec_s": f["drift_est_s_arcsec_s"],
+            "rosat.onboard_models.att_err_sun_max_deg": res["onboard"]["att_err_sun_max_deg"],
+            "rosat.onboard_models.att_err_eclipse_max_deg":
+                res["onboard"]["att_err_eclipse_max_deg"],
+            "rosat.onboard_models.magrate_err_rms_dps": res["onboard"]["magrate_err_rms_dps"],
         }
         part.update(qemu_counts(a.build))
         parts = Path(a.build) / "bench/parts"
