@@ -7,12 +7,13 @@
 #include <fstream>
 #include <map>
 #include <string>
-#include <sys/stat.h>
+#include <filesystem>
 #include <vector>
 
 #include "../sensors_csv.hpp"
 
-namespace {
+namespace
+{
 int usage()
 {
     std::fprintf(stderr, "usage: topspin-replay --in sensors.csv --out DIR [--config FILE]\n"
@@ -58,13 +59,14 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
     for (const auto &p : fe)
         params.push_back({p.first.c_str(), p.second});
     const ts_time_us_t t0 = rows.begin()->first, t_end = rows.rbegin()->first;
-    ts_status_t st = app->init(mem.data(), t0, params.empty() ? nullptr : params.data(),
-                               params.size());
+    ts_status_t st =
+        app->init(mem.data(), t0, params.empty() ? nullptr : params.data(), params.size());
     if (st != TS_OK)
         throw tsim::ConfigError(std::string("fsw: application refused its parameters: ") +
                                 ts_status_name(st));
     ts_exec_t *ex = app->exec(mem.data());
-    ::mkdir(out.c_str(), 0777);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
     FILE *ff = std::fopen((out + "/fsw.csv").c_str(), "w");
     if (!ff)
         throw tsim::ConfigError(out + "/fsw.csv: cannot write");
