@@ -55,7 +55,11 @@ public:
         sc.declare("tos.sun_theta_arcmin", KeyType::Num, "-2048", "code offset theta (paper)");
         sc.declare("tos.sun_psi_arcmin", KeyType::Num, "-2048", "code offset psi (paper)");
         sc.declare("tos.mag_bias_nT", KeyType::Vec, "0 0 0", "magnetometer bias, body, nT", 3);
-        sc.declare("tos.ref_field_degree", KeyType::Int, "8", "onboard field model degree");
+        sc.declare("tos.ref_field_degree", KeyType::Int, "8",
+                   "field model degree of the reference block (with tos.ref_models)");
+        sc.declare("tos.ref_models", KeyType::Bool, "0",
+                   "reference block carries Sun and field (1) or only the position (0: the "
+                   "flight computes them with its own Sun series and IGRF)");
         sc.declare("tos.blackout_start_s", KeyType::Num, "-1",
                    "forced sun-sensor outage start (shadow test), s; < 0: none");
         sc.declare("tos.blackout_s", KeyType::Num, "3600", "forced outage length, s");
@@ -78,6 +82,7 @@ public:
         psi_ = sc.num("tos.sun_psi_arcmin");
         bias_ = sc.vec3("tos.mag_bias_nT");
         ref_degree_ = static_cast<int>(sc.integer("tos.ref_field_degree"));
+        ref_models_ = sc.flag("tos.ref_models");
         bo_start_ = sc.num("tos.blackout_start_s");
         bo_len_ = sc.num("tos.blackout_s");
         dark_ = sc.num("tos.eclipse_threshold");
@@ -102,14 +107,19 @@ public:
             for (int i = 0; i < 3; i++)
                 s.mag.b_body_nT[i] = b[i] + tsim::gauss(c.rng, mag_sigma_);
         }
-        // reference block: the onboard models (ephemeris Sun, degree-8 field, position)
-        s.ref.sun_valid = s.ref.field_valid = s.ref.pos_valid = true;
+        // reference block: the position (the onboard orbit's stand-in); Sun and field only with
+        // tos.ref_models (what a replay of another simulator's truth would supply)
+        s.ref.pos_valid = true;
+        for (int i = 0; i < 3; i++)
+            s.ref.r_eci_km[i] = c.env.r_eci_km[i];
+        if (!ref_models_)
+            return;
+        s.ref.sun_valid = s.ref.field_valid = true;
         const Vec3 bref = tsim::field_eci_nT(c.env.t_us, c.env.r_eci_km, ref_degree_,
                                              c.env.A_ecef_eci);
         for (int i = 0; i < 3; i++) {
             s.ref.sun_eci[i] = c.env.sun_eci_unit[i];
             s.ref.b_eci_nT[i] = bref[i];
-            s.ref.r_eci_km[i] = c.env.r_eci_km[i];
         }
     }
 
@@ -256,7 +266,7 @@ private:
         }
     }
 
-    bool own_sensors_ = true;
+    bool own_sensors_ = true, ref_models_ = false;
     double mag_sigma_ = 1.0, sun_sigma_ = 0.0, lsb_ = 0.5, fov_ = 0.5, sun_step_ = 0.2;
     double theta_ = -2048.0, psi_ = -2048.0, bo_start_ = -1.0, bo_len_ = 3600.0, dark_ = 0.5;
     double l_alt_ = 7000.0;

@@ -3,12 +3,11 @@
 #include <stddef.h>
 #include <string.h>
 #include "topspin/app_interball.h"
+#include "topspin/ephem.h"
+#include "topspin/igrf.h"
 
 enum { IB_MODE_NOMINAL, IB_MODE_COUNT };
 
-/* Obliquity of the ecliptic at J2000, 84381.448 arcsec (IAU 1976): the pole is
- * (0, -sin eps, cos eps) in the J2000 equatorial frame used for the Sun and the field. */
-#define IB_OBLIQUITY_J2000_RAD (84381.448 / 3600.0 * TS_DEG2RAD)
 #define IB_EARTH_RADIUS_KM 6378.137
 
 /* ---------------------------------------------------------------- parameters ---- */
@@ -47,6 +46,8 @@ static ts_status_t apply_special(ts_interball_app_t *app, const char *key, doubl
         c->harmonics = (unsigned)v;
     else if (strcmp(key, "tos.mode") == 0 && v >= 0.0 && v < (double)TOS_MODE_COUNT)
         app->tos.mode = (uint8_t)v;
+    else if (strcmp(key, "tos.field_degree") == 0 && v >= 1.0 && v <= (double)TS_IGRF_NMAX)
+        app->field_degree = (unsigned)v;
     else if (strcmp(key, "tos.use_codes") == 0)
         app->use_codes = v != 0.0;
     else if (strcmp(key, "tos.sun_lsb_arcmin") == 0 && v > 0.0 && v <= 60.0)
@@ -75,7 +76,37 @@ static ts_status_t apply_param(ts_interball_app_t *app, const ts_app_param_t *p)
 }
 
 /* ---------------------------------------------------------------- tasks ---- */
-static void make_input(const ts_interball_app_t *app, tos_input_t *in)
+/* Reference vectors in J2000: the reference block's Sun and field when present (replay or
+ * external simulator), else the onboard models (Sun series, IGRF of degree field_degree) at the
+ * position of the block; the J2000 ecliptic pole. */
+static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
+{
+    const ts_sensors_t *s = &app->sensors;
+    if (!s->ref.pos_valid || !ts_v3_is_finite(s->ref.r_eci_km))
+        return;
+    const double *r = s->ref.r_eci_km;
+    in->alt_km = ts_v3_norm(r) - IB_EARTH_RADIUS_KM;
+    if (s->ref.sun_valid) {
+        ts_v3_copy(in->s_ref, s->ref.sun_eci);
+    } else {
+        double rs[3];
+        ts_sun_pos_eci(t_us, rs);
+        ts_v3_sub(rs, rs, r); /* spacecraft -> Sun */
+        if (ts_v3_unit(in->s_ref, rs) != TS_OK)
+            return;
+    }
+    if (s->ref.field_valid) {
+        ts_v3_copy(in->b_ref_nT, s->ref.b_eci_nT);
+        in->field_ok = true;
+    } else {
+        ts_status_t st = ts_igrf_eci(&ts_igrf14_model, t_us, app->field_degree, r, in->b_ref_nT);
+        in->field_ok = (st == TS_OK);
+    }
+    ts_v3_copy(in->n_ref, app->n_ref);
+    in->ref_valid = true;
+}
+
+static void make_input(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
     memset(in, 0, sizeof *in);
@@ -88,22 +119,14 @@ static void make_input(const ts_interball_app_t *app, tos_input_t *in)
     in->mag_valid = s->mag.valid;
     if (s->mag.valid)
         ts_v3_copy(in->b_body_nT, s->mag.b_body_nT);
-    in->ref_valid = s->ref.sun_valid && s->ref.pos_valid;
-    in->field_ok = s->ref.field_valid;
-    if (in->ref_valid) {
-        ts_v3_copy(in->s_ref, s->ref.sun_eci);
-        if (s->ref.field_valid)
-            ts_v3_copy(in->b_ref_nT, s->ref.b_eci_nT);
-        ts_v3_copy(in->n_ref, app->n_ref);
-        in->alt_km = ts_v3_norm(s->ref.r_eci_km) - IB_EARTH_RADIUS_KM;
-    }
+    onboard_refs(app, t_us, in);
 }
 
 static ts_status_t tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_interball_app_t *app = (ts_interball_app_t *)ctx;
     tos_input_t in;
-    make_input(app, &in);
+    make_input(app, t_us, &in);
     ts_status_t st = tos_step(&app->tos, &app->cfg, t_us, &in, &app->out);
     app->last_status = st;
     ts_actuators_t *a = &app->actuators;
@@ -140,7 +163,8 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     app->sun_theta_arcmin = -2048.0;
     app->sun_psi_arcmin = -2048.0;
     app->use_codes = true;
-    ts_v3_set(app->n_ref, 0.0, -sin(IB_OBLIQUITY_J2000_RAD), cos(IB_OBLIQUITY_J2000_RAD));
+    app->field_degree = 8; /* ROSAT flew degree 8; the onboard model */
+    ts_ecliptic_pole_eci(t0_us, false, app->n_ref); /* J2000 ecliptic: same frame as Sun, field */
     ts_status_t st = tos_init(&app->tos, &app->cfg);
     if (st != TS_OK)
         return st;
