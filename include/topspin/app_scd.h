@@ -11,7 +11,8 @@
  *   spincoil.coil (0 main, 1 backup), spincoil.lead (1), spincoil.m_s_Am2 (4),
  *   spincoil.b_on_mG (120), spincoil.b_off_mG (60), spincoil.m_c_Am2 (12),
  *   spincoil.mag_rate_hz (10: magnetometer sample rate, 1..10), spincoil.spin_sign (+1: spin
- *   about +z, -1: about -z). */
+ *   about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id, spincoil.plan_n (<= 32),
+ *   spincoil.seg<i>_t_s (start, s after t0), spincoil.seg<i>_dur_s, spincoil.seg<i>_u (-1/0/1). */
 #ifndef TOPSPIN_APP_SCD_H
 #define TOPSPIN_APP_SCD_H
 
@@ -43,6 +44,14 @@ typedef struct {
     sc_auto_output_t auto_out;
     sc_mnv_output_t mnv_out;
     uint16_t mag_divisor; /* frames per magnetometer sample */
+    /* manoeuvre table given as parameters (spincoil.plan_id, spincoil.plan_n,
+     * spincoil.seg<i>_t_s / _dur_s / _u): queued as time-tagged segments at init, as a ground
+     * upload would (topspin-plan-precession --ini writes them) */
+    struct {
+        double t_s, dur_s, u;
+        uint8_t given; /* bit 0 t, bit 1 dur, bit 2 u */
+    } plan[TS_TTQ_CAPACITY];
+    double plan_id, plan_n;
     double sun_aspect_rad;
     bool sun_aspect_valid;
     uint32_t tm_packets, tm_bad;

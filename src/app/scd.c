@@ -47,6 +47,54 @@ static void defaults(ts_scd_app_t *a)
     a->mag_divisor = 1;
 }
 
+/* spincoil.seg<i>_t_s / _dur_s / _u: one field of plan entry i. */
+static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
+{
+    const char *p = k + strlen("spincoil.seg");
+    unsigned i = 0;
+    int digits = 0;
+    while (*p >= '0' && *p <= '9' && digits < 3) {
+        i = i * 10u + (unsigned)(*p++ - '0');
+        digits++;
+    }
+    if (digits == 0 || i >= TS_TTQ_CAPACITY)
+        return TS_ERR_ARG;
+    if (strcmp(p, "_t_s") == 0 && v >= 0) {
+        a->plan[i].t_s = v;
+        a->plan[i].given |= 1u;
+    } else if (strcmp(p, "_dur_s") == 0 && v > 0) {
+        a->plan[i].dur_s = v;
+        a->plan[i].given |= 2u;
+    } else if (strcmp(p, "_u") == 0 && (v == -1 || v == 0 || v == 1)) {
+        a->plan[i].u = v;
+        a->plan[i].given |= 4u;
+    } else {
+        return TS_ERR_ARG;
+    }
+    return TS_OK;
+}
+
+/* Queue the parameter table as time-tagged segment telecommands. */
+static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
+{
+    if (a->plan_n < 0 || a->plan_n > TS_TTQ_CAPACITY || a->plan_id < 0 || a->plan_id > 65535)
+        return TS_ERR_ARG;
+    for (int i = 0; i < (int)a->plan_n; i++) {
+        if (a->plan[i].given != 7u || a->plan[i].dur_s > 86400.0)
+            return TS_ERR_ARG;
+        ts_tc_t tc = {t0_us + (ts_time_us_t)llround(a->plan[i].t_s * 1e6),
+                      SC_TC_MNV_SEGMENT,
+                      SC_TC_MNV_SEGMENT_LEN,
+                      {0}};
+        sc_tc_mnv_segment_encode(tc.data, (uint16_t)a->plan_id, (int8_t)a->plan[i].u,
+                                 (uint32_t)llround(a->plan[i].dur_s));
+        ts_status_t st = ts_exec_tc_timetag(&a->exec, &tc);
+        if (st != TS_OK)
+            return st;
+    }
+    return TS_OK;
+}
+
 /* Apply one [fsw] parameter; TS_ERR_ARG for an unknown key or a bad value. */
 static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t *mode,
                                uint8_t *coil)
@@ -55,7 +103,13 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     if (!p->key || !isfinite(v))
         return TS_ERR_ARG;
     const char *k = p->key;
-    if (strcmp(k, "spincoil.on_rpm") == 0)
+    if (strncmp(k, "spincoil.seg", 12) == 0)
+        return plan_param(a, k, v);
+    if (strcmp(k, "spincoil.plan_id") == 0)
+        a->plan_id = v;
+    else if (strcmp(k, "spincoil.plan_n") == 0)
+        a->plan_n = v;
+    else if (strcmp(k, "spincoil.on_rpm") == 0)
         a->auto_cfg.on_below_radps = v * RPM;
     else if (strcmp(k, "spincoil.off_rpm") == 0)
         a->auto_cfg.off_above_radps = v * RPM;
@@ -275,7 +329,9 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
             return st;
     const ts_tc_handler_t h = {0x0400, 0x04FF, scd_tc, app};
     app->exec.t_us = t0_us;
-    return ts_exec_add_tc_handler(&app->exec, &h);
+    if ((st = ts_exec_add_tc_handler(&app->exec, &h)) != TS_OK)
+        return st;
+    return plan_queue(app, t0_us);
 }
 
 static void drain(ts_scd_app_t *app)

@@ -147,6 +147,18 @@ static void test_params(void)
     const ts_app_param_t ok[] = {{"spincoil.mag_rate_hz", 2}, {"spincoil.coil", 1}};
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, ok, 2), TS_OK);
     CU_ASSERT_EQUAL(a.mag_divisor, 5);
+    /* a manoeuvre table given as parameters is queued as time-tagged segments */
+    const ts_app_param_t plan[] = {
+        {"spincoil.plan_id", 9},     {"spincoil.plan_n", 2},  {"spincoil.seg0_t_s", 100},
+        {"spincoil.seg0_dur_s", 50}, {"spincoil.seg0_u", -1}, {"spincoil.seg1_t_s", 150},
+        {"spincoil.seg1_dur_s", 60}, {"spincoil.seg1_u", 1},
+    };
+    CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 8), TS_OK);
+    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 2);
+    CU_ASSERT_EQUAL(a.exec.ttq.items[1].t_us, T0 + 150 * TS_US_PER_S);
+    CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 7), TS_ERR_ARG); /* seg1_u missing */
+    const ts_app_param_t badseg[] = {{"spincoil.seg40_u", 1}};
+    CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, badseg, 1), TS_ERR_ARG);
     const ts_app_ops_t *ops = ts_app_find("scd");
     CU_ASSERT_PTR_NOT_NULL_FATAL(ops);
     CU_ASSERT(ops->mem_bytes >= sizeof(ts_scd_app_t));
