@@ -11,8 +11,9 @@
  *   spincoil.coil (0 main, 1 backup), spincoil.lead (1), spincoil.m_s_Am2 (4),
  *   spincoil.b_on_mG (120), spincoil.b_off_mG (60), spincoil.m_c_Am2 (12),
  *   spincoil.mag_rate_hz (10: magnetometer sample rate, 1..10), spincoil.spin_sign (+1: spin
- *   about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id, spincoil.plan_n (<= 32),
- *   spincoil.seg<i>_t_s (start, s after t0), spincoil.seg<i>_dur_s, spincoil.seg<i>_u (-1/0/1). */
+ *   about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id, spincoil.plan_n (<= 160;
+ * contiguous segments are queued as block telecommands of up to 10), spincoil.seg<i>_t_s (start, s
+ * after t0), spincoil.seg<i>_dur_s, spincoil.seg<i>_u (-1/0/1). */
 #ifndef TOPSPIN_APP_SCD_H
 #define TOPSPIN_APP_SCD_H
 
@@ -22,6 +23,7 @@
 #include "topspin/spinrate.h"
 
 enum { SCD_COIL_AXIAL = 0, SCD_COIL_PLANE_MAIN = 1, SCD_COIL_PLANE_BACKUP = 2 };
+#define SCD_PLAN_MAX 160 /* segments of a parameter table (queued as blocks of 10) */
 
 typedef struct {
     ts_exec_t exec;
@@ -48,9 +50,10 @@ typedef struct {
      * spincoil.seg<i>_t_s / _dur_s / _u): queued as time-tagged segments at init, as a ground
      * upload would (topspin-plan-precession --ini writes them) */
     struct {
-        double t_s, dur_s, u;
+        int32_t t_s, dur_s;
+        int8_t u;
         uint8_t given; /* bit 0 t, bit 1 dur, bit 2 u */
-    } plan[TS_TTQ_CAPACITY];
+    } plan[SCD_PLAN_MAX];
     double plan_id, plan_n;
     double sun_aspect_rad;
     bool sun_aspect_valid;

@@ -20,8 +20,9 @@
  * 3. Spin-axis manoeuvre executor (sc_mnv_*): a segment (manoeuvre id, polarity u in {-1,0,1},
  *    duration) drives the axial coil with dipole u m_c along s (eq 2: T = (m_r + u m_c) s x B)
  *    from its execution time for its duration. Segments arrive as time-tagged telecommands
- *    through the executive's TTQ; an abort telecommand removes the queued segments and releases
- *    the coil.
+ *    through the executive's TTQ, singly or as blocks of up to 10 contiguous segments (a
+ *    18 h manoeuvre switches ~45 times, more than the 32 TTQ slots hold as single commands);
+ *    an abort telecommand removes the queued ones and releases the coil.
  */
 #ifndef TOPSPIN_SPINCOIL_H
 #define TOPSPIN_SPINCOIL_H
@@ -116,16 +117,25 @@ ts_status_t sc_auto_step(sc_auto_state_t *s, const sc_auto_config_t *c, const sc
 ts_status_t sc_auto_config_check(const sc_auto_config_t *c);
 
 /* ---- spin-axis manoeuvre executor ---- */
+#define SC_MNV_BLOCK_MAX 10 /* contiguous segments carried by one block telecommand */
+
 typedef struct {
     double m_c_Am2;              /* axial coil moment (SCD1 6, SCD2 12 A m^2), > 0 */
     ts_time_us_t max_segment_us; /* longest accepted segment (> 0) */
 } sc_mnv_config_t;
 
 typedef struct {
-    bool active;     /* a segment is driving the coil */
-    uint16_t id;     /* manoeuvre id of the last segment */
+    int8_t polarity;     /* u: -1, 0 (coil off: a gap), +1 */
+    uint32_t duration_s; /* > 0 */
+} sc_mnv_entry_t;
+
+typedef struct {
+    bool active;     /* a segment is driving (or, with u = 0, holding off) the coil */
+    uint16_t id;     /* manoeuvre id of the last block */
     int8_t polarity; /* u of the active segment */
     ts_time_us_t t_end_us;
+    sc_mnv_entry_t block[SC_MNV_BLOCK_MAX]; /* the current block */
+    uint8_t n, next;                        /* its entries; the next one to start */
     uint32_t segments_done, segments_started, aborts;
 } sc_mnv_state_t;
 
@@ -137,14 +147,20 @@ typedef struct {
 
 ts_status_t sc_mnv_init(sc_mnv_state_t *s, const sc_mnv_config_t *c);
 void sc_mnv_reset(sc_mnv_state_t *s);
-/* Start a segment at t_us (polarity -1/0/+1, duration in (0, max_segment_us]). A new segment
- * replaces the active one (segments are contiguous). */
+/* Start a block of n (1..SC_MNV_BLOCK_MAX) contiguous segments at t_us: entry 0 now, each next
+ * one when its predecessor ends. Every entry is checked first (polarity -1/0/+1, duration in
+ * (0, max_segment_us]); a refused block changes nothing. A new block replaces the active one. */
+ts_status_t sc_mnv_block(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
+                         uint16_t id, const sc_mnv_entry_t *entries, uint8_t n);
+/* One segment: a block of one entry. */
 ts_status_t sc_mnv_segment(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                           uint16_t id, int8_t polarity, ts_time_us_t duration_us);
-/* Release the coil now. */
+                           uint16_t id, int8_t polarity, uint32_t duration_s);
+/* Release the coil now and drop the rest of the block. */
 void sc_mnv_abort(sc_mnv_state_t *s);
 ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
                         sc_mnv_output_t *out);
+/* Entries of the current block not started yet. */
+uint8_t sc_mnv_remaining(const sc_mnv_state_t *s);
 
 /* ---- telecommands (0x04xx) ---- */
 enum {
@@ -153,16 +169,24 @@ enum {
     SC_TC_SET_RATE_LIMITS = 0x0403, /* f32 on_below_rpm, f32 off_above_rpm */
     SC_TC_SET_GATE = 0x0404,        /* f32 b_on_mG, f32 b_off_mG */
     SC_TC_MNV_SEGMENT = 0x0410,     /* u16 id, i8 polarity, u32 duration_s  (time-tagged) */
-    SC_TC_MNV_ABORT = 0x0411        /* no data: remove queued segments, release the coil */
+    SC_TC_MNV_ABORT = 0x0411,       /* no data: remove queued segments, release the coil */
+    SC_TC_MNV_BLOCK = 0x0412        /* u16 id, u8 n, n x (i8 polarity, u32 duration_s) */
 };
 #define SC_TC_MNV_SEGMENT_LEN 7
+#define SC_TC_MNV_BLOCK_LEN(n) (3u + 5u * (unsigned)(n))
 
 /* Encode/decode the manoeuvre segment telecommand data (big-endian). */
 void sc_tc_mnv_segment_encode(uint8_t data[SC_TC_MNV_SEGMENT_LEN], uint16_t id, int8_t polarity,
                               uint32_t duration_s);
 ts_status_t sc_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
                                      int8_t *polarity, uint32_t *duration_s);
-/* Queued segments in the TTQ (a manoeuvre is in progress when this or the active flag is set). */
+/* Block data: returns the length written, SC_TC_MNV_BLOCK_LEN(n) (<= TS_TC_MAX_DATA), or 0 when
+ * n is not 1..SC_MNV_BLOCK_MAX. */
+size_t sc_tc_mnv_block_encode(uint8_t *data, uint16_t id, const sc_mnv_entry_t *entries, uint8_t n);
+ts_status_t sc_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                   sc_mnv_entry_t entries[SC_MNV_BLOCK_MAX], uint8_t *n);
+/* Queued segment and block telecommands in the TTQ (a manoeuvre is in progress when this, the
+ * active flag or the remaining entries are not zero). */
 uint16_t sc_mnv_pending(const ts_ttq_t *q);
 
 #endif

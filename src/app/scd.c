@@ -53,20 +53,20 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
     const char *p = k + strlen("spincoil.seg");
     unsigned i = 0;
     int digits = 0;
-    while (*p >= '0' && *p <= '9' && digits < 3) {
+    while (*p >= '0' && *p <= '9' && digits < 4) {
         i = i * 10u + (unsigned)(*p++ - '0');
         digits++;
     }
-    if (digits == 0 || i >= TS_TTQ_CAPACITY)
+    if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9)
         return TS_ERR_ARG;
     if (strcmp(p, "_t_s") == 0 && v >= 0) {
-        a->plan[i].t_s = v;
+        a->plan[i].t_s = (int32_t)v;
         a->plan[i].given |= 1u;
-    } else if (strcmp(p, "_dur_s") == 0 && v > 0) {
-        a->plan[i].dur_s = v;
+    } else if (strcmp(p, "_dur_s") == 0 && v > 0 && v <= 86400) {
+        a->plan[i].dur_s = (int32_t)v;
         a->plan[i].given |= 2u;
-    } else if (strcmp(p, "_u") == 0 && (v == -1 || v == 0 || v == 1)) {
-        a->plan[i].u = v;
+    } else if (strcmp(p, "_u") == 0 && v >= -1 && v <= 1) {
+        a->plan[i].u = (int8_t)v;
         a->plan[i].given |= 4u;
     } else {
         return TS_ERR_ARG;
@@ -74,23 +74,37 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
     return TS_OK;
 }
 
-/* Queue the parameter table as time-tagged segment telecommands. */
+/* Queue entries [i0, i0 + n) of the parameter table as one block telecommand. */
+static ts_status_t plan_block(ts_scd_app_t *a, ts_time_us_t t0_us, int i0, uint8_t n)
+{
+    sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
+    for (uint8_t j = 0; j < n; j++) {
+        e[j].polarity = a->plan[i0 + j].u;
+        e[j].duration_s = (uint32_t)a->plan[i0 + j].dur_s;
+    }
+    ts_tc_t tc = {t0_us + (ts_time_us_t)a->plan[i0].t_s * TS_US_PER_S, SC_TC_MNV_BLOCK, 0, {0}};
+    tc.len = (uint8_t)sc_tc_mnv_block_encode(tc.data, (uint16_t)a->plan_id, e, n);
+    return ts_exec_tc_timetag(&a->exec, &tc);
+}
+
+/* Queue the parameter table: runs of contiguous segments become block telecommands. */
 static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
 {
-    if (a->plan_n < 0 || a->plan_n > TS_TTQ_CAPACITY || a->plan_id < 0 || a->plan_id > 65535)
+    if (a->plan_n < 0 || a->plan_n > SCD_PLAN_MAX || a->plan_id < 0 || a->plan_id > 65535)
         return TS_ERR_ARG;
-    for (int i = 0; i < (int)a->plan_n; i++) {
-        if (a->plan[i].given != 7u || a->plan[i].dur_s > 86400.0)
+    const int n = (int)a->plan_n;
+    for (int i = 0; i < n; i++)
+        if (a->plan[i].given != 7u)
             return TS_ERR_ARG;
-        ts_tc_t tc = {t0_us + (ts_time_us_t)llround(a->plan[i].t_s * 1e6),
-                      SC_TC_MNV_SEGMENT,
-                      SC_TC_MNV_SEGMENT_LEN,
-                      {0}};
-        sc_tc_mnv_segment_encode(tc.data, (uint16_t)a->plan_id, (int8_t)a->plan[i].u,
-                                 (uint32_t)llround(a->plan[i].dur_s));
-        ts_status_t st = ts_exec_tc_timetag(&a->exec, &tc);
+    for (int i = 0; i < n;) {
+        uint8_t len = 1;
+        while (i + len < n && len < SC_MNV_BLOCK_MAX &&
+               a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s)
+            len++;
+        ts_status_t st = plan_block(a, t0_us, i, len);
         if (st != TS_OK)
             return st;
+        i += len;
     }
     return TS_OK;
 }
@@ -202,7 +216,7 @@ static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     p[n++] = (uint8_t)a->sw_out.polarity;
     p[n++] = (uint8_t)a->mnv_out.polarity;
     n += ts_put_u16(&p[n], a->mnv.id);
-    p[n++] = (uint8_t)sc_mnv_pending(&ex->ttq);
+    p[n++] = (uint8_t)(sc_mnv_pending(&ex->ttq) + sc_mnv_remaining(&a->mnv));
     n += ts_put_u32(&p[n], a->mnv.segments_done);
     n += ts_put_u32(&p[n], a->sw.activations);
     return ts_tm_push(&ex->tm, TS_TM_SPINCOIL, 1, t_us, p, n);
@@ -239,7 +253,18 @@ static ts_status_t tc_segment(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t 
     ts_status_t st = sc_tc_mnv_segment_decode(d, len, &id, &u, &dur_s);
     if (st != TS_OK)
         return st;
-    return sc_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, (ts_time_us_t)dur_s * TS_US_PER_S);
+    return sc_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, dur_s);
+}
+
+static ts_status_t tc_block(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t *d, size_t len)
+{
+    uint16_t id;
+    uint8_t n;
+    sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
+    ts_status_t st = sc_tc_mnv_block_decode(d, len, &id, e, &n);
+    if (st != TS_OK)
+        return st;
+    return sc_mnv_block(&a->mnv, &a->mnv_cfg, t_us, id, e, n);
 }
 
 static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
@@ -261,10 +286,13 @@ static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t 
         return tc_limits(a, d, len, true);
     case SC_TC_MNV_SEGMENT:
         return tc_segment(a, t_us, d, len);
+    case SC_TC_MNV_BLOCK:
+        return tc_block(a, t_us, d, len);
     case SC_TC_MNV_ABORT:
         if (len != 0)
             return TS_ERR_ARG;
         (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_SEGMENT, SC_TC_MNV_SEGMENT);
+        (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_BLOCK, SC_TC_MNV_BLOCK);
         sc_mnv_abort(&a->mnv);
         a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
         a->actuators.coil_on[SCD_COIL_AXIAL] = false;
@@ -401,7 +429,7 @@ static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"scd.b_ctrl_mG", a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS},
         {"scd.axial_polarity", (double)a->mnv_out.polarity},
         {"scd.mnv_active", a->mnv_out.active ? 1.0 : 0.0},
-        {"scd.mnv_pending", (double)sc_mnv_pending(&a->exec.ttq)},
+        {"scd.mnv_pending", (double)(sc_mnv_pending(&a->exec.ttq) + sc_mnv_remaining(&a->mnv))},
         {"scd.mnv_id", (double)a->mnv.id},
     };
     size_t n = sizeof all / sizeof all[0];

@@ -154,10 +154,13 @@ static void test_params(void)
         {"spincoil.seg1_dur_s", 60}, {"spincoil.seg1_u", 1},
     };
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 8), TS_OK);
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 2);
-    CU_ASSERT_EQUAL(a.exec.ttq.items[1].t_us, T0 + 150 * TS_US_PER_S);
+    /* contiguous (150 = 100 + 50): one block of two segments */
+    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 1);
+    CU_ASSERT_EQUAL(a.exec.ttq.items[0].opcode, SC_TC_MNV_BLOCK);
+    CU_ASSERT_EQUAL(a.exec.ttq.items[0].t_us, T0 + 100 * TS_US_PER_S);
+    CU_ASSERT_EQUAL(a.exec.ttq.items[0].data[2], 2);
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 7), TS_ERR_ARG); /* seg1_u missing */
-    const ts_app_param_t badseg[] = {{"spincoil.seg40_u", 1}};
+    const ts_app_param_t badseg[] = {{"spincoil.seg200_u", 1}};
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, badseg, 1), TS_ERR_ARG);
     const ts_app_ops_t *ops = ts_app_find("scd");
     CU_ASSERT_PTR_NOT_NULL_FATAL(ops);

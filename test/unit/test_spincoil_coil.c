@@ -299,7 +299,7 @@ static void test_maneuver_segments(void)
     sc_mnv_state_t s;
     CU_ASSERT_EQUAL_FATAL(sc_mnv_init(&s, &c), TS_OK);
     sc_mnv_output_t out;
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 1000, 7, -1, 600 * TS_US_PER_S), TS_OK);
+    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 1000, 7, -1, 600), TS_OK);
     (void)sc_mnv_step(&s, &c, 1000 + 599 * TS_US_PER_S, &out);
     CU_ASSERT(out.active);
     TS_ASSERT_NEAR(out.dipole_Am2, -12.0, 0);
@@ -309,7 +309,7 @@ static void test_maneuver_segments(void)
     CU_ASSERT_EQUAL(s.segments_done, 1);
     CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 2, 10), TS_ERR_RANGE);
     CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 1, 0), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 1, c.max_segment_us + 1), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 1, 24 * 3600 + 1), TS_ERR_RANGE);
     CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 8, 1, 100), TS_OK);
     sc_mnv_abort(&s);
     (void)sc_mnv_step(&s, &c, 1, &out);
@@ -333,6 +333,51 @@ static void test_maneuver_segments(void)
     CU_ASSERT_EQUAL(sc_tc_mnv_segment_decode(d, 6, &id, &u, &dur), TS_ERR_ARG);
 }
 
+static void test_maneuver_blocks(void)
+{
+    sc_mnv_config_t c = {12.0, 24 * 3600 * TS_US_PER_S};
+    sc_mnv_state_t s;
+    (void)sc_mnv_init(&s, &c);
+    const sc_mnv_entry_t e[3] = {{1, 100}, {0, 50}, {-1, 200}};
+    uint8_t d[TS_TC_MAX_DATA];
+    size_t len = sc_tc_mnv_block_encode(d, 5, e, 3);
+    CU_ASSERT_EQUAL(len, 18); /* 3 + 5 * 3 */
+    CU_ASSERT_EQUAL(d[2], 3);
+    CU_ASSERT_EQUAL(d[8], 0x00);  /* entry 1 polarity */
+    CU_ASSERT_EQUAL(d[13], 0xFF); /* entry 2 polarity */
+    uint16_t id;
+    uint8_t n;
+    sc_mnv_entry_t back[SC_MNV_BLOCK_MAX];
+    CU_ASSERT_EQUAL(sc_tc_mnv_block_decode(d, len, &id, back, &n), TS_OK);
+    CU_ASSERT_EQUAL(n, 3);
+    CU_ASSERT_EQUAL(back[2].duration_s, 200);
+    CU_ASSERT_EQUAL(sc_tc_mnv_block_decode(d, len - 1, &id, back, &n), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(sc_tc_mnv_block_encode(d, 5, e, 0), 0);
+    CU_ASSERT_EQUAL(sc_tc_mnv_block_encode(d, 5, e, SC_MNV_BLOCK_MAX + 1), 0);
+    CU_ASSERT(SC_TC_MNV_BLOCK_LEN(SC_MNV_BLOCK_MAX) <= TS_TC_MAX_DATA);
+    /* execution: +1 for 100 s, off 50 s, -1 for 200 s, contiguous from t = 0 */
+    CU_ASSERT_EQUAL(sc_mnv_block(&s, &c, 0, 5, e, 3), TS_OK);
+    const struct {
+        double t_s;
+        int u;
+        bool active;
+        uint8_t remaining;
+    } want[] = {{0, 1, true, 2},    {99.9, 1, true, 2},   {100, 0, true, 1}, {149.9, 0, true, 1},
+                {150, -1, true, 0}, {349.9, -1, true, 0}, {350, 0, false, 0}};
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        sc_mnv_output_t out;
+        (void)sc_mnv_step(&s, &c, (ts_time_us_t)llround(want[i].t_s * 1e6), &out);
+        CU_ASSERT_EQUAL(out.polarity, want[i].u);
+        CU_ASSERT_EQUAL(out.active, want[i].active);
+        CU_ASSERT_EQUAL(sc_mnv_remaining(&s), want[i].remaining);
+    }
+    CU_ASSERT_EQUAL(s.segments_done, 3);
+    /* a block with one bad entry is refused whole */
+    const sc_mnv_entry_t bad[2] = {{1, 100}, {2, 100}};
+    CU_ASSERT_EQUAL(sc_mnv_block(&s, &c, 0, 6, bad, 2), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(s.id, 5);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -344,6 +389,7 @@ int main(void)
         {"torque sign, both coils and spins", test_torque_sign_all_coils},
         {"28/32 rpm autonomy", test_autonomy},
         {"manoeuvre segments and TC data", test_maneuver_segments},
+        {"manoeuvre blocks: TC data and execution", test_maneuver_blocks},
     };
     return TS_RUN_SUITE("spincoil_coil", cases);
 }

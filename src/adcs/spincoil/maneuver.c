@@ -16,21 +16,47 @@ ts_status_t sc_mnv_init(sc_mnv_state_t *s, const sc_mnv_config_t *c)
     return TS_OK;
 }
 
-ts_status_t sc_mnv_segment(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                           uint16_t id, int8_t polarity, ts_time_us_t duration_us)
+static bool entry_ok(const sc_mnv_config_t *c, const sc_mnv_entry_t *e)
 {
-    if (!s || !c)
+    return e->polarity >= -1 && e->polarity <= 1 && e->duration_s > 0 &&
+           (ts_time_us_t)e->duration_s * TS_US_PER_S <= c->max_segment_us;
+}
+
+/* Begin entry s->next at t_us. */
+static void start_entry(sc_mnv_state_t *s, ts_time_us_t t_us)
+{
+    const sc_mnv_entry_t *e = &s->block[s->next++];
+    s->active = true;
+    s->polarity = e->polarity;
+    s->t_end_us = t_us + (ts_time_us_t)e->duration_s * TS_US_PER_S;
+    s->segments_started++;
+}
+
+ts_status_t sc_mnv_block(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
+                         uint16_t id, const sc_mnv_entry_t *entries, uint8_t n)
+{
+    if (!s || !c || !entries)
         return TS_ERR_ARG;
-    if (polarity < -1 || polarity > 1 || duration_us <= 0 || duration_us > c->max_segment_us)
+    if (n == 0 || n > SC_MNV_BLOCK_MAX)
         return TS_ERR_RANGE;
+    for (uint8_t i = 0; i < n; i++)
+        if (!entry_ok(c, &entries[i]))
+            return TS_ERR_RANGE;
     if (s->active)
         s->segments_done++; /* replaced by its successor */
-    s->active = true;
+    memcpy(s->block, entries, n * sizeof entries[0]);
+    s->n = n;
+    s->next = 0;
     s->id = id;
-    s->polarity = polarity;
-    s->t_end_us = t_us + duration_us;
-    s->segments_started++;
+    start_entry(s, t_us);
     return TS_OK;
+}
+
+ts_status_t sc_mnv_segment(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
+                           uint16_t id, int8_t polarity, uint32_t duration_s)
+{
+    const sc_mnv_entry_t e = {polarity, duration_s};
+    return sc_mnv_block(s, c, t_us, id, &e, 1);
 }
 
 void sc_mnv_abort(sc_mnv_state_t *s)
@@ -39,7 +65,14 @@ void sc_mnv_abort(sc_mnv_state_t *s)
         return;
     s->active = false;
     s->polarity = 0;
+    s->n = 0;
+    s->next = 0;
     s->aborts++;
+}
+
+uint8_t sc_mnv_remaining(const sc_mnv_state_t *s)
+{
+    return s->n > s->next ? (uint8_t)(s->n - s->next) : 0;
 }
 
 ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
@@ -47,10 +80,14 @@ ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_
 {
     if (!s || !c || !out)
         return TS_ERR_ARG;
-    if (s->active && t_us >= s->t_end_us) {
-        s->active = false;
-        s->polarity = 0;
+    while (s->active && t_us >= s->t_end_us) {
         s->segments_done++;
+        if (s->next < s->n) {
+            start_entry(s, s->t_end_us); /* contiguous: from the end of the previous one */
+        } else {
+            s->active = false;
+            s->polarity = 0;
+        }
     }
     out->active = s->active;
     out->polarity = 0;
@@ -84,11 +121,44 @@ ts_status_t sc_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *
     return TS_OK;
 }
 
+size_t sc_tc_mnv_block_encode(uint8_t *data, uint16_t id, const sc_mnv_entry_t *entries, uint8_t n)
+{
+    if (!data || !entries || n == 0 || n > SC_MNV_BLOCK_MAX)
+        return 0;
+    size_t k = ts_put_u16(data, id);
+    data[k++] = n;
+    for (uint8_t i = 0; i < n; i++) {
+        data[k++] = (uint8_t)entries[i].polarity;
+        k += ts_put_u32(&data[k], entries[i].duration_s);
+    }
+    return k;
+}
+
+ts_status_t sc_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                   sc_mnv_entry_t entries[SC_MNV_BLOCK_MAX], uint8_t *n)
+{
+    if (!data || !id || !entries || !n || len < 3)
+        return TS_ERR_ARG;
+    uint8_t count = data[2];
+    if (count == 0 || count > SC_MNV_BLOCK_MAX || len != SC_TC_MNV_BLOCK_LEN(count))
+        return TS_ERR_ARG;
+    for (uint8_t i = 0; i < count; i++) {
+        int8_t u = (int8_t)data[3 + 5 * i];
+        if (u < -1 || u > 1)
+            return TS_ERR_RANGE;
+        entries[i].polarity = u;
+        entries[i].duration_s = ts_get_u32(&data[4 + 5 * i]);
+    }
+    *id = ts_get_u16(data);
+    *n = count;
+    return TS_OK;
+}
+
 uint16_t sc_mnv_pending(const ts_ttq_t *q)
 {
     uint16_t n = 0;
     for (uint16_t i = 0; q && i < q->count; i++)
-        if (q->items[i].opcode == SC_TC_MNV_SEGMENT)
+        if (q->items[i].opcode == SC_TC_MNV_SEGMENT || q->items[i].opcode == SC_TC_MNV_BLOCK)
             n++;
     return n;
 }
