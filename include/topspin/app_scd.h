@@ -10,8 +10,9 @@
  *   spincoil.on_rpm (28), spincoil.off_rpm (32), spincoil.mode (1 = auto; 0 off, 2 up, 3 down),
  *   spincoil.coil (0 main, 1 backup), spincoil.lead (1), spincoil.m_s_Am2 (4),
  *   spincoil.b_on_mG (120), spincoil.b_off_mG (60), spincoil.m_c_Am2 (12),
- *   spincoil.mag_rate_hz (10: magnetometer sample rate, 1..10), spincoil.spin_sign (+1: spin
- *   about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id, spincoil.plan_n (<= 160;
+ *   spincoil.mag_rate_hz (10: magnetometer sample rate, 1..10; the switch decides at each
+ *   sample), spincoil.bias_tau_s (120: spin-plane bias low-pass; 0 = off), spincoil.spin_sign (+1:
+ * spin about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id, spincoil.plan_n (<= 160;
  * contiguous segments are queued as block telecommands of up to 10), spincoil.seg<i>_t_s (start, s
  * after t0), spincoil.seg<i>_dur_s, spincoil.seg<i>_u (-1/0/1). */
 #ifndef TOPSPIN_APP_SCD_H
@@ -34,6 +35,12 @@ typedef struct {
     sc_switch_config_t sw_cfg;
     sc_auto_config_t auto_cfg;
     sc_mnv_config_t mnv_cfg;
+    sc_bias_config_t bias_cfg;
+    double bias_tau_s; /* 0: no spin-plane bias correction */
+    sc_bias_state_t bias;
+    double b_corr_nT[3]; /* last magnetometer sample, bias corrected */
+    ts_time_us_t mag_last_us;
+    bool mag_seen, mag_new;
     sc_pulse_state_t dss;
     sc_toggle_state_t toggle;
     sc_maggyro_state_t gyro;
@@ -45,7 +52,6 @@ typedef struct {
     sc_switch_output_t sw_out;
     sc_auto_output_t auto_out;
     sc_mnv_output_t mnv_out;
-    uint16_t mag_divisor; /* frames per magnetometer sample */
     /* manoeuvre table given as parameters (spincoil.plan_id, spincoil.plan_n,
      * spincoil.seg<i>_t_s / _dur_s / _u): queued as time-tagged segments at init, as a ground
      * upload would (topspin-plan-precession --ini writes them) */

@@ -10,9 +10,11 @@
  * -sign(b) (spin down) while the hysteresis gate is open: on when |b| >= B_on (120 mG), off when
  * |b| < B_off (60 mG). The gate gives theta_on = asin(B_on/B_x), theta_off = asin(B_off/B_x) of eqs
  * 9a-b. Sampled at period dt, a decision holds for the whole sample; with lead = true the decision
- *    uses b extrapolated half a sample ahead, which centres the switching delay on zero (torque
- *    loss second order in w dt instead of first order; docs/spincoil.md s3). A sign flip of b
- *    while on (possible when w dt is large) is treated as the passage through zero that the
+ *    uses b half a sample ahead, which centres the switching delay on zero (torque loss second
+ *    order in w dt instead of first order; docs/spincoil.md s3): the field vector turned by
+ *    -w dt/2 about the spin axis when the spin rate is known (exact for the rotating field),
+ *    else b extrapolated linearly from the previous sample (overshoots near a peak). A sign flip of
+ * b while on (possible when w dt is large) is treated as the passage through zero that the
  *    continuous electronics would have seen.
  * 2. Spin-rate autonomy (sc_auto_*): enable the electronics (spin up) below 28 rpm, disable at
  *    32 rpm (thresholds by telecommand), from the sun-sensor rate; while the rate is invalid the
@@ -45,6 +47,7 @@ typedef struct {
     double b_on_nT;                             /* activation threshold (120 mG = 12000 nT) */
     double b_off_nT;                            /* release threshold (60 mG = 6000 nT), < b_on */
     bool lead;                                  /* half-sample lead compensation */
+    ts_time_us_t sample_us;                     /* decision period (> 0) */
 } sc_switch_config_t;
 
 typedef struct {
@@ -61,6 +64,8 @@ typedef struct {
     double b_body_nT[3]; /* field in body axes */
     bool enable;         /* electronics enabled (autonomy or telecommand) */
     int8_t direction;    /* +1 spin up, -1 spin down */
+    bool rate_valid;     /* spin rate known (for the rotation lead) */
+    double rate_radps;   /* spin rate about spin_axis_body */
 } sc_switch_input_t;
 
 typedef struct {
@@ -77,6 +82,42 @@ ts_status_t sc_switch_select(sc_switch_state_t *s, uint8_t coil);
 /* Invalid field, or disabled: both coils off, gate closed, TS_ERR_INVALID_INPUT for bad input. */
 ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
                            const sc_switch_input_t *in, sc_switch_output_t *out);
+
+/* ---- spin-plane magnetometer bias (for the switch and the magnetometer gyro) ----
+ * While the body spins, the spin-plane components of the field in body axes turn at -w and
+ * average to zero over whole turns, so a first-order low-pass of the spin-plane components is
+ * the axis bias (Lopes et al. estimate the same offsets with a sinusoid fit; SCD1 flew with
+ * x -16 mG, y +55 mG, comparable with the 60/120 mG gate). Ripple: B_perp / (w tau). The
+ * estimate is frozen while the spin is below min_rate or unknown. */
+typedef struct {
+    double tau_s;           /* low-pass time constant, > 0 */
+    ts_time_us_t sample_us; /* update period, > 0 */
+    double min_rate_radps;  /* no update below this spin rate, > 0 */
+    double spin_axis_body[3];
+} sc_bias_config_t;
+
+typedef struct {
+    double bias_nT[3]; /* spin-plane bias estimate (no component along the spin axis) */
+    double age_s;      /* time integrated so far */
+} sc_bias_state_t;
+
+typedef struct {
+    bool valid;
+    double b_body_nT[3];
+    bool rate_valid;
+    double rate_radps;
+} sc_bias_input_t;
+
+typedef struct {
+    bool converged;      /* age >= 3 tau: the estimate is applied */
+    double bias_nT[3];   /* applied correction (zero until converged) */
+    double b_corr_nT[3]; /* corrected sample */
+} sc_bias_output_t;
+
+ts_status_t sc_bias_init(sc_bias_state_t *s, const sc_bias_config_t *c);
+void sc_bias_reset(sc_bias_state_t *s);
+ts_status_t sc_bias_step(sc_bias_state_t *s, const sc_bias_config_t *c, const sc_bias_input_t *in,
+                         sc_bias_output_t *out);
 
 /* ---- spin-rate autonomy ---- */
 typedef enum {

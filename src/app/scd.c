@@ -38,13 +38,15 @@ static void defaults(ts_scd_app_t *a)
         120 * SC_NANOTESLA_PER_MILLIGAUSS,
         60 * SC_NANOTESLA_PER_MILLIGAUSS,
         true,
+        SCD_S(0.1),
     };
     a->sw_cfg = sw;
+    const sc_bias_config_t bias = {120.0, SCD_S(0.1), 5 * RPM, {0, 0, 1}};
+    a->bias_cfg = bias;
     a->auto_cfg.on_below_radps = 28 * RPM;
     a->auto_cfg.off_above_radps = 32 * RPM;
     a->mnv_cfg.m_c_Am2 = 12.0;
     a->mnv_cfg.max_segment_us = INT64_C(86400) * TS_US_PER_S;
-    a->mag_divisor = 1;
 }
 
 /* spincoil.seg<i>_t_s / _dur_s / _u: one field of plan entry i. */
@@ -142,12 +144,18 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     else if (strcmp(k, "spincoil.m_c_Am2") == 0)
         a->mnv_cfg.m_c_Am2 = v;
     else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 && fmod(10.0, v) == 0.0) {
-        a->mag_divisor = (uint16_t)(10.0 / v);
-        a->gyro_cfg.sample_us = (ts_time_us_t)(1e6 / v);
-        a->gyro_cfg.max_gap_us = 3 * a->gyro_cfg.sample_us + SCD_S(0.05);
-    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1))
+        const ts_time_us_t dt = (ts_time_us_t)(1e6 / v);
+        a->gyro_cfg.sample_us = dt;
+        a->gyro_cfg.max_gap_us = 3 * dt + SCD_S(0.05);
+        a->gyro_cfg.require_ref = v < 10.0; /* below 10 Hz, 120 rpm is above Nyquist */
+        a->sw_cfg.sample_us = dt;
+        a->bias_cfg.sample_us = dt;
+    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0)
+        a->bias_tau_s = v; /* 0: no bias correction */
+    else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
         a->sw_cfg.spin_axis_body[2] = v;
-    else
+        a->bias_cfg.spin_axis_body[2] = v;
+    } else
         return TS_ERR_ARG;
     return TS_OK;
 }
@@ -156,6 +164,7 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
 static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_scd_app_t *a = (ts_scd_app_t *)ctx;
+    (void)ex;
     const ts_sensors_t *sn = &a->sensors;
     sc_pulse_input_t cross = {sn->dss.valid && sn->dss.crossing, sn->dss.t_crossing_us};
     ts_status_t st = sc_pulse_step(&a->dss, &a->dss_cfg, t_us, &cross, &a->dss_out);
@@ -166,14 +175,38 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         a->sun_aspect_rad = (double)sn->dss.aspect_code * TS_DEG2RAD;
         a->sun_aspect_valid = true;
     }
-    if (ex->frame % a->mag_divisor == 0) {
+    a->mag_new = sn->mag.valid && (!a->mag_seen || sn->mag.t_us > a->mag_last_us);
+    if (a->mag_new) {
         double ref = 0.0;
         bool ref_ok = ts_scd_sun_rate(a, &ref);
-        sc_maggyro_input_t m = {sn->mag.valid, sn->mag.t_us, {0}, ref_ok, ref};
-        memcpy(m.b_body_nT, sn->mag.b_body_nT, sizeof m.b_body_nT);
+        sc_bias_input_t bi = {true, {0}, ref_ok, ref};
+        memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
+        sc_bias_output_t bo;
+        if (a->bias_tau_s > 0.0 && sc_bias_step(&a->bias, &a->bias_cfg, &bi, &bo) == TS_OK)
+            memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
+        else
+            memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
+        sc_maggyro_input_t m = {ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
+        memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
         (void)sc_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
+        a->mag_last_us = sn->mag.t_us;
+        a->mag_seen = true;
     }
     return st != TS_OK ? st : st2;
+}
+
+/* The switch decides at each new magnetometer sample and holds in between; without a sample for
+ * 2.5 periods (or when disabled) it releases the coils. */
+static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us, const sc_auto_input_t *rate)
+{
+    bool stale = !a->mag_seen || t_us - a->mag_last_us > a->sw_cfg.sample_us * 5 / 2;
+    if (!a->mag_new && !stale && a->auto_out.enable)
+        return TS_OK; /* hold the decision of the last sample */
+    sc_switch_input_t si = {a->mag_new && !stale, {0},
+                            a->auto_out.enable,   a->auto_out.direction,
+                            rate->rate_valid,     rate->rate_radps};
+    memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
+    return sc_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
 }
 
 static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
@@ -183,9 +216,7 @@ static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     sc_auto_input_t ai = {false, 0.0};
     ai.rate_valid = ts_scd_sun_rate(a, &ai.rate_radps);
     ts_status_t st = sc_auto_step(&a->autonomy, &a->auto_cfg, &ai, &a->auto_out);
-    sc_switch_input_t si = {a->sensors.mag.valid, {0}, a->auto_out.enable, a->auto_out.direction};
-    memcpy(si.b_body_nT, a->sensors.mag.b_body_nT, sizeof si.b_body_nT);
-    ts_status_t st2 = sc_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
+    ts_status_t st2 = switch_update(a, t_us, &ai);
     (void)sc_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
     ts_actuators_t *act = &a->actuators;
     act->coil_dipole_Am2[SCD_COIL_AXIAL] = a->mnv_out.dipole_Am2 * a->sw_cfg.spin_axis_body[2];
@@ -322,6 +353,7 @@ static ts_status_t init_modules(ts_scd_app_t *a, uint8_t mode, uint8_t coil)
               sc_toggle_init(&a->toggle, &a->toggle_cfg) == TS_OK &&
               sc_maggyro_init(&a->gyro, &a->gyro_cfg) == TS_OK &&
               sc_switch_init(&a->sw, &a->sw_cfg) == TS_OK &&
+              sc_bias_init(&a->bias, &a->bias_cfg) == TS_OK &&
               sc_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
               sc_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
     if (!ok)
@@ -337,10 +369,13 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
         return TS_ERR_ARG;
     memset(app, 0, sizeof *app);
     defaults(app);
+    app->bias_tau_s = app->bias_cfg.tau_s;
     uint8_t mode = SC_AUTO_AUTO, coil = SC_COIL_MAIN;
     for (size_t i = 0; i < n_params; i++)
         if (apply_param(app, &params[i], &mode, &coil) != TS_OK)
             return TS_ERR_ARG;
+    if (app->bias_tau_s > 0.0)
+        app->bias_cfg.tau_s = app->bias_tau_s;
     ts_status_t st = init_modules(app, mode, coil);
     if (st != TS_OK)
         return st;
@@ -427,6 +462,8 @@ static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"scd.coil_select", (double)a->sw.coil},
         {"scd.plane_polarity", (double)a->sw_out.polarity},
         {"scd.b_ctrl_mG", a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.bias_x_mG", a->bias.bias_nT[0] / SC_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.bias_y_mG", a->bias.bias_nT[1] / SC_NANOTESLA_PER_MILLIGAUSS},
         {"scd.axial_polarity", (double)a->mnv_out.polarity},
         {"scd.mnv_active", a->mnv_out.active ? 1.0 : 0.0},
         {"scd.mnv_pending", (double)(sc_mnv_pending(&a->exec.ttq) + sc_mnv_remaining(&a->mnv))},

@@ -64,8 +64,9 @@ def test_chosen_rate_10hz_with_lead():
     rows = run_tool("--rpm", "28,30,32", "--rate-hz", "2,10,100")
     by = {(r["rpm"], r["rate_hz"]): r for r in rows}
     for rpm in (28, 30, 32):
-        # the 10 Hz minor frame with the half-sample lead loses < 1 % of eq 12 ...
+        # the 10 Hz minor frame with the half-sample lead (either predictor) loses < 1 % ...
         assert abs(by[(rpm, 10)]["loss_lead"]) < 0.01
+        assert abs(by[(rpm, 10)]["loss_rotlead"]) < 0.01
         # ... where the uncompensated 10 Hz switch loses 2.5-4 % and the TMTC rate (2 Hz) > 35 %
         assert 0.02 < by[(rpm, 10)]["loss_nolead"] < 0.045
         assert by[(rpm, 2)]["loss_nolead"] > 0.35

@@ -146,7 +146,8 @@ static void test_params(void)
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, inv, 1), TS_ERR_ARG);
     const ts_app_param_t ok[] = {{"spincoil.mag_rate_hz", 2}, {"spincoil.coil", 1}};
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, ok, 2), TS_OK);
-    CU_ASSERT_EQUAL(a.mag_divisor, 5);
+    CU_ASSERT_EQUAL(a.sw_cfg.sample_us, 500000);
+    CU_ASSERT(a.gyro_cfg.require_ref);
     /* a manoeuvre table given as parameters is queued as time-tagged segments */
     const ts_app_param_t plan[] = {
         {"spincoil.plan_id", 9},     {"spincoil.plan_n", 2},  {"spincoil.seg0_t_s", 100},

@@ -13,7 +13,7 @@ static const double RPM = TS_TWO_PI / 60.0;
 static sc_switch_config_t scd2_switch(bool lead)
 {
     sc_switch_config_t c = {
-        {0, 0, 1}, {{1, 0, 0}, {0, 1, 0}}, 4.0, 120 * MG, 60 * MG, lead,
+        {0, 0, 1}, {{1, 0, 0}, {0, 1, 0}}, 4.0, 120 * MG, 60 * MG, lead, 100000,
     };
     return c;
 }
@@ -51,7 +51,7 @@ static void test_table1_polarity(void)
         for (int rev = 0; rev < 2; rev++) {
             for (int k = 0; k < 7200; k++) {
                 double th = (k + 0.5) * TS_TWO_PI / 7200.0; /* never exactly on a boundary */
-                sc_switch_input_t in = {true, {0}, true, (int8_t)dir};
+                sc_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
                 field_at(in.b_body_nT, th, bx, bz);
                 sc_switch_output_t out;
                 CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_OK);
@@ -77,8 +77,9 @@ static void test_table1_polarity(void)
 /* Mean torque over one revolution, brute force (torque integrated over each hold interval with
  * the exact integrals of sin and cos), for a switch sampled n times per revolution. */
 static void mean_torque(sc_switch_config_t *c, double bx, double bz, int n, double phase0,
-                        double t_mean[3])
+                        bool rot_lead, double t_mean[3])
 {
+    const double w = TS_TWO_PI / (n * (double)c->sample_us * 1e-6); /* n samples per turn */
     sc_switch_state_t s;
     (void)sc_switch_init(&s, c);
     double acc[3] = {0, 0, 0};
@@ -86,7 +87,7 @@ static void mean_torque(sc_switch_config_t *c, double bx, double bz, int n, doub
     for (int rev = 0; rev < 3; rev++) {
         for (int k = 0; k < n; k++) {
             double th = phase0 + k * dth;
-            sc_switch_input_t in = {true, {0}, true, 1};
+            sc_switch_input_t in = {true, {0}, true, 1, rot_lead, w};
             field_at(in.b_body_nT, th, bx, bz);
             sc_switch_output_t out;
             (void)sc_switch_step(&s, c, &in, &out);
@@ -111,7 +112,7 @@ static void test_mean_torque_eqs_10_12(void)
      * with Table 1 "spin up", found there by an independent brute-force integration */
     sc_switch_config_t c = scd2_switch(false);
     double t[3];
-    mean_torque(&c, 300 * MG, 200 * MG, 200000, 1e-7, t);
+    mean_torque(&c, 300 * MG, 200 * MG, 200000, 1e-7, false, t);
     const double th_on = asin(0.4), th_off = asin(0.2), ms = 4.0, bx = 3e-5, bz = 2e-5;
     double tz = ms * bx * (cos(th_on) + cos(th_off)) / TS_PI;  /* eq 12 */
     double tx = -ms * bz * (cos(th_on) + cos(th_off)) / TS_PI; /* eq 10 */
@@ -127,16 +128,17 @@ static void test_mean_torque_eqs_10_12(void)
 }
 
 /* Sampled switching: torque lost against eq 12, averaged over the sampling phase. */
-static double sampled_loss(bool lead, double rpm, double rate_hz)
+static double sampled_loss(int lead, double rpm, double rate_hz)
 {
-    sc_switch_config_t c = scd2_switch(lead);
+    sc_switch_config_t c = scd2_switch(lead != 0);
+    c.sample_us = (ts_time_us_t)llround(1e6 / rate_hz);
     int n = (int)lround(60.0 / rpm * rate_hz); /* samples per revolution (integer: phase scan) */
     double tz_ideal = 4.0 * 3e-5 * (cos(asin(0.4)) + cos(asin(0.2))) / TS_PI;
     double sum = 0;
     const int phases = 16;
     for (int p = 0; p < phases; p++) {
         double t[3];
-        mean_torque(&c, 300 * MG, 200 * MG, n, (p + 0.5) / phases * TS_TWO_PI / n, t);
+        mean_torque(&c, 300 * MG, 200 * MG, n, (p + 0.5) / phases * TS_TWO_PI / n, lead == 2, t);
         sum += t[2];
     }
     return 1.0 - sum / phases / tz_ideal;
@@ -149,13 +151,31 @@ static void test_sampling_loss_and_lead(void)
      * S = cos(on) + cos(off). 30 rpm sampled at 10 Hz: a = pi/10. */
     double a = TS_PI / 10, on = asin(0.4), off = asin(0.2), S = cos(on) + cos(off);
     double loss_hand = 1.0 - (sin(on + a) - sin(on) + sin(off) - sin(off - a)) / (a * S);
-    double loss_nolead = sampled_loss(false, 30, 10);
+    double loss_nolead = sampled_loss(0, 30, 10);
     TS_ASSERT_NEAR(loss_nolead, loss_hand, 0.004);
     CU_ASSERT(loss_nolead > 0.02);
     /* the half-sample lead centres the delay: second-order loss, below 1 % */
-    double loss_lead = sampled_loss(true, 30, 10);
+    double loss_lead = sampled_loss(1, 30, 10);
     CU_ASSERT(fabs(loss_lead) < 0.01);
     CU_ASSERT(fabs(loss_lead) < 0.3 * loss_nolead);
+    double loss_rot = sampled_loss(2, 30, 10); /* field turned half a sample ahead */
+    CU_ASSERT(fabs(loss_rot) < 0.01);
+}
+
+/* Near the gate, B_perp just below B_on: the ideal electronics never switch (eq 9a has no
+ * solution). The linear extrapolation overshoots the peak and switches; the rotation does not. */
+static void test_lead_near_threshold(void)
+{
+    for (int lead = 1; lead <= 2; lead++) {
+        sc_switch_config_t c = scd2_switch(true);
+        double t[3];
+        mean_torque(&c, 118 * MG, 200 * MG, 20, 0.37, lead == 2, t);
+        if (lead == 1) {
+            CU_ASSERT(t[2] > 0); /* spurious activations */
+        } else {
+            TS_ASSERT_NEAR(t[2], 0, 0);
+        }
+    }
 }
 
 static void test_hysteresis_sequence(void)
@@ -167,7 +187,7 @@ static void test_hysteresis_sequence(void)
     const double seq_mG[] = {0, 119.9, 120.0, 61, 60.0, 59.9, 100, -119, -125, -70, 30, 130};
     const int want[] = {0, 0, 1, 1, 1, 0, 0, 0, -1, -1, 0, 1};
     for (size_t i = 0; i < sizeof seq_mG / sizeof seq_mG[0]; i++) {
-        sc_switch_input_t in = {true, {0, seq_mG[i] * MG, 5000}, true, 1};
+        sc_switch_input_t in = {true, {0, seq_mG[i] * MG, 5000}, true, 1, false, 0};
         sc_switch_output_t out;
         CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_OK);
         if (out.polarity != want[i])
@@ -177,7 +197,7 @@ static void test_hysteresis_sequence(void)
     }
     CU_ASSERT_EQUAL(s.activations, 3);
     /* a jump through zero between two samples (coarse sampling) re-arms with the new sign */
-    sc_switch_input_t in = {true, {0, -200 * MG, 0}, true, 1};
+    sc_switch_input_t in = {true, {0, -200 * MG, 0}, true, 1, false, 0};
     sc_switch_output_t out;
     (void)sc_switch_step(&s, &c, &in, &out);
     CU_ASSERT_EQUAL(out.polarity, -1);
@@ -188,7 +208,7 @@ static void test_invalid_and_disabled(void)
     sc_switch_config_t c = scd2_switch(true);
     sc_switch_state_t s;
     CU_ASSERT_EQUAL_FATAL(sc_switch_init(&s, &c), TS_OK);
-    sc_switch_input_t in = {true, {0, 200 * MG, 0}, true, 1};
+    sc_switch_input_t in = {true, {0, 200 * MG, 0}, true, 1, false, 0};
     sc_switch_output_t out;
     (void)sc_switch_step(&s, &c, &in, &out);
     CU_ASSERT_EQUAL(out.polarity, 1);
@@ -232,7 +252,7 @@ static void test_torque_sign_all_coils(void)
                     sc_switch_state_t s;
                     (void)sc_switch_init(&s, &c);
                     (void)sc_switch_select(&s, coil);
-                    sc_switch_input_t in = {true, {0}, true, (int8_t)dir};
+                    sc_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
                     for (int i = 0; i < 3; i++)
                         in.b_body_nT[i] = 40000.0 * (2.0 * rand() / RAND_MAX - 1.0);
                     sc_switch_output_t out;
@@ -384,6 +404,7 @@ int main(void)
         {"table 1 polarity (spin up and down)", test_table1_polarity},
         {"mean torque = eqs 10-12 (digest vector)", test_mean_torque_eqs_10_12},
         {"sampling loss vs hand formula, lead", test_sampling_loss_and_lead},
+        {"lead near the gate threshold", test_lead_near_threshold},
         {"hysteresis 120/60 mG sequence", test_hysteresis_sequence},
         {"invalid input, disabled, bad config", test_invalid_and_disabled},
         {"torque sign, both coils and spins", test_torque_sign_all_coils},

@@ -39,15 +39,17 @@ static int parse_list(const char *s, double *v, int *n)
     return *n > 0 ? 0 : -1;
 }
 
-/* Mean torque over whole revolutions: coil at angle th = w t + phase, decisions every sample. */
-static torque_t run(double bx_nT, double bz_nT, double rpm, double rate_hz, double phase, bool lead)
+/* Mean torque over whole revolutions: coil at angle th = w t + phase, decisions every sample.
+ * lead: 0 none, 1 linear extrapolation, 2 rotation of the field by -w dt / 2 (rate known). */
+static torque_t run(double bx_nT, double bz_nT, double rpm, double rate_hz, double phase, int lead)
 {
     sc_switch_config_t c = {{0, 0, 1},
                             {{1, 0, 0}, {0, 1, 0}},
                             4.0,
                             120 * SC_NANOTESLA_PER_MILLIGAUSS,
                             60 * SC_NANOTESLA_PER_MILLIGAUSS,
-                            lead};
+                            lead != 0,
+                            (ts_time_us_t)llround(1e6 / rate_hz)};
     sc_switch_state_t s;
     (void)sc_switch_init(&s, &c);
     const double w = rpm * TS_TWO_PI / 60.0, dt = 1.0 / rate_hz;
@@ -56,7 +58,8 @@ static torque_t run(double bx_nT, double bz_nT, double rpm, double rate_hz, doub
     torque_t acc = {0, 0};
     for (int k = 0; k < settle + n; k++) {
         double th = phase + w * dt * k;
-        sc_switch_input_t in = {true, {bx_nT * cos(th), -bx_nT * sin(th), bz_nT}, true, 1};
+        sc_switch_input_t in = {
+            true, {bx_nT * cos(th), -bx_nT * sin(th), bz_nT}, true, 1, lead == 2, w};
         sc_switch_output_t out;
         (void)sc_switch_step(&s, &c, &in, &out);
         if (k < settle)
@@ -109,24 +112,25 @@ int main(int argc, char **argv)
     const double on = asin(120 / bx), off = asin(60 / bx);
     const double tz_ideal = 4.0 * bx * 1e-7 * (cos(on) + cos(off)) / TS_PI;  /* eq 12 */
     const double tx_ideal = -4.0 * bz * 1e-7 * (cos(on) + cos(off)) / TS_PI; /* eq 10 */
-    printf(csv ? "rpm,rate_hz,loss_nolead,loss_lead,tx_err_nolead,tx_err_lead\n"
-               : "| rpm | rate Hz | Tz loss, no lead | Tz loss, lead | Tx err, no lead | Tx err, "
-                 "lead |\n|---|---|---|---|---|---|\n");
+    printf(
+        csv ? "rpm,rate_hz,loss_nolead,loss_lead,loss_rotlead,tx_err_nolead,tx_err_rotlead\n"
+            : "| rpm | rate Hz | Tz loss, no lead | Tz loss, linear lead | Tz loss, rotation "
+              "lead | Tx err, no lead | Tx err, rotation lead |\n|---|---|---|---|---|---|---|\n");
     for (int r = 0; r < n_rpm; r++) {
         for (int h = 0; h < n_hz; h++) {
-            double loss[2] = {0, 0}, txe[2] = {0, 0};
-            for (int lead = 0; lead < 2; lead++) {
+            double loss[3] = {0, 0, 0}, txe[3] = {0, 0, 0};
+            for (int lead = 0; lead < 3; lead++) {
                 for (int p = 0; p < phases; p++) {
                     double ph = TS_TWO_PI * (p + 0.5) / phases * (rpm[r] / 60.0 / hz[h]);
-                    torque_t t = run(bx * 100, bz * 100, rpm[r], hz[h], ph, lead == 1);
+                    torque_t t = run(bx * 100, bz * 100, rpm[r], hz[h], ph, lead);
                     loss[lead] += (1.0 - t.tz / tz_ideal) / phases;
                     txe[lead] += (t.tx - tx_ideal) / tz_ideal / phases;
                 }
             }
-            printf(csv ? "%g,%g,%.5f,%.5f,%.5f,%.5f\n"
-                       : "| %g | %g | %.2f %% | %.2f %% | %.2f %% | %.2f %% |\n",
-                   rpm[r], hz[h], csv ? loss[0] : 100 * loss[0], csv ? loss[1] : 100 * loss[1],
-                   csv ? txe[0] : 100 * txe[0], csv ? txe[1] : 100 * txe[1]);
+            const double k = csv ? 1.0 : 100.0;
+            printf(csv ? "%g,%g,%.5f,%.5f,%.5f,%.5f,%.5f\n"
+                       : "| %g | %g | %.2f %% | %.2f %% | %.2f %% | %.2f %% | %.2f %% |\n",
+                   rpm[r], hz[h], k * loss[0], k * loss[1], k * loss[2], k * txe[0], k * txe[2]);
         }
     }
     return 0;

@@ -11,10 +11,19 @@ static bool unit_ok(const double v[3])
     return ts_v3_is_finite(v) && fabs(ts_v3_norm(v) - 1.0) < 1e-6;
 }
 
+/* Rodrigues: v rotated by angle about the unit axis k (active rotation). */
+static void rotate_about(double out[3], const double v[3], const double k[3], double angle)
+{
+    double kxv[3], cs = cos(angle), sn = sin(angle), kv = ts_v3_dot(k, v);
+    ts_v3_cross(kxv, k, v);
+    for (int i = 0; i < 3; i++)
+        out[i] = v[i] * cs + kxv[i] * sn + k[i] * kv * (1.0 - cs);
+}
+
 static bool config_ok(const sc_switch_config_t *c)
 {
     if (!c || !unit_ok(c->spin_axis_body) || !(c->m_s_Am2 > 0.0) || !(c->b_off_nT > 0.0) ||
-        !(c->b_on_nT > c->b_off_nT) || !isfinite(c->b_on_nT))
+        !(c->b_on_nT > c->b_off_nT) || !isfinite(c->b_on_nT) || c->sample_us <= 0)
         return false;
     for (int i = 0; i < SC_N_PLANE_COILS; i++) {
         /* a coil must lie in the spin plane, or it cannot produce spin torque */
@@ -86,7 +95,16 @@ ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
     double a[3]; /* control axis s x c: orthogonal to the coil and to the spin axis */
     ts_v3_cross(a, c->spin_axis_body, c->coil_axis_body[s->coil]);
     double b = ts_v3_dot(a, in->b_body_nT);
-    double b_eff = (c->lead && s->have_prev) ? b + 0.5 * (b - s->prev_b_nT) : b;
+    double b_eff = b;
+    if (c->lead && in->rate_valid && isfinite(in->rate_radps)) {
+        /* the field half a sample ahead: turned by -w dt / 2 about the spin axis */
+        double v[3];
+        rotate_about(v, in->b_body_nT, c->spin_axis_body,
+                     -0.5 * in->rate_radps * (double)c->sample_us * 1e-6);
+        b_eff = ts_v3_dot(a, v);
+    } else if (c->lead && s->have_prev) {
+        b_eff = b + 0.5 * (b - s->prev_b_nT);
+    }
     s->prev_b_nT = b;
     s->have_prev = true;
     gate(s, c, b_eff, in->direction);
