@@ -23,7 +23,7 @@ static void defaults(ts_scd_app_t *a)
         {1.0, SCD_S(0.05), SCD_S(60.0), 0.25, 32, 8, 3, SCD_S(120)},
         SCD_S(0.1),
         SCD_S(0.35),
-        3000.0,
+        8000.0, /* 80 mG: below it the in-plane field direction can swing fast */
         0.35,
         0.05,
         true,
