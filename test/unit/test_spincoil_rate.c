@@ -161,6 +161,7 @@ static void test_toggle_bit_spurious(void)
 /* Magnetometer samples of a body spinning at w about +z: the spin-plane field rotates at -w. */
 typedef struct {
     double rpm, b_perp_nT, b_z_nT, bias_x_nT, bias_y_nT, noise_nT;
+    double fade_period_s; /* 0, or the spin-plane field fades through zero with this period */
 } mag_case_t;
 
 static double gauss(void)
@@ -196,9 +197,12 @@ static sc_maggyro_output_t run_gyro(const mag_case_t *m, double rate_hz, double 
         double t = i / rate_hz;
         /* the inertial field direction itself turns slowly with the orbit */
         double ang = -w * t + 0.3 + 0.5 * sin(orbit * t);
+        double amp = m->b_perp_nT;
+        if (m->fade_period_s > 0)
+            amp *= fabs(cos(TS_PI * t / m->fade_period_s));
         sc_maggyro_input_t in = {true, S(t), {0}, true, w * (1.0 + ref_err)};
-        in.b_body_nT[0] = m->b_perp_nT * cos(ang) + m->bias_x_nT + m->noise_nT * gauss();
-        in.b_body_nT[1] = m->b_perp_nT * sin(ang) + m->bias_y_nT + m->noise_nT * gauss();
+        in.b_body_nT[0] = amp * cos(ang) + m->bias_x_nT + m->noise_nT * gauss();
+        in.b_body_nT[1] = amp * sin(ang) + m->bias_y_nT + m->noise_nT * gauss();
         in.b_body_nT[2] = m->b_z_nT;
         (void)sc_maggyro_step(&s, &c, S(t), &in, &o);
         if (o.valid) {
@@ -214,7 +218,7 @@ static void test_maggyro_30rpm(void)
 {
     srand(3);
     /* SCD1 biases (Lopes: x -16 mG, y +55 mG, sigma 0.5 mG) at 30 rpm, sampled at 2 and 10 Hz */
-    mag_case_t m = {30.0, 25000, 15000, -1600, 5500, 50};
+    mag_case_t m = {30.0, 25000, 15000, -1600, 5500, 50, 0};
     int nv;
     double worst;
     sc_maggyro_output_t o = run_gyro(&m, 10.0, 300.0, 0.03, &nv, &worst);
@@ -227,6 +231,20 @@ static void test_maggyro_30rpm(void)
     CU_ASSERT(worst <= 0.1);
 }
 
+static void test_maggyro_field_fades(void)
+{
+    /* the spin-plane field fades through zero every 300 s (spin axis passing the field
+     * direction): crossings are missed near the zero, the reference-narrowed gates keep the
+     * resulting double intervals out of the window */
+    srand(4);
+    mag_case_t m = {30.0, 25000, 15000, 0, 0, 50, 300.0};
+    int nv;
+    double worst;
+    (void)run_gyro(&m, 10.0, 1800.0, 0.003, &nv, &worst);
+    CU_ASSERT(nv > 5000);
+    CU_ASSERT(worst <= 0.1);
+}
+
 static void test_maggyro_aliasing_sweep(void)
 {
     /* SCD1 at 2 Hz: 120 rpm is exactly the sampling rate (PROBLEM 9), 60 rpm is Nyquist.
@@ -235,7 +253,7 @@ static void test_maggyro_aliasing_sweep(void)
     const double margin_rpm = 0.35 / (TS_TWO_PI * 0.5) * 60.0; /* 0.35 rad per 0.5 s sample */
     int bands_hit = 0;
     for (double rpm = 20.0; rpm <= 130.0; rpm += 1.3) {
-        mag_case_t m = {rpm, 25000, 15000, -1600, 5500, 50};
+        mag_case_t m = {rpm, 25000, 15000, -1600, 5500, 50, 0};
         int nv;
         double worst;
         sc_maggyro_output_t o = run_gyro(&m, 2.0, 200.0, 0.01, &nv, &worst);
@@ -278,8 +296,6 @@ static void test_maggyro_bad_input(void)
     CU_ASSERT(!o.valid);
     CU_ASSERT(!s.have_prev);
     /* no reference and require_ref: never a rate */
-    mag_case_t m = {30.0, 25000, 0, 0, 0, 0};
-    (void)m;
     sc_maggyro_config_t bad = c;
     bad.axis_y = bad.axis_x;
     CU_ASSERT_EQUAL(sc_maggyro_init(&s, &bad), TS_ERR_ARG);
@@ -297,6 +313,7 @@ int main(void)
         {"toggle bit: discretisation (Lopes eq 1)", test_toggle_bit_discretisation},
         {"toggle bit: spurious toggles, eq 1 vs eq 2", test_toggle_bit_spurious},
         {"magnetometer gyro at 30 rpm", test_maggyro_30rpm},
+        {"magnetometer gyro with a fading field", test_maggyro_field_fades},
         {"magnetometer gyro aliasing sweep (2 Hz)", test_maggyro_aliasing_sweep},
         {"magnetometer gyro bad input", test_maggyro_bad_input},
     };

@@ -90,6 +90,27 @@ static sc_pulse_input_t rising(ts_time_us_t t0, double b0, ts_time_us_t t1, doub
     return ev;
 }
 
+/* With a reference rate, narrow the fixed gates to +/- 20 % of the apparent interval it
+ * predicts: after a gap (field too small in the spin plane) or a re-initialisation the window
+ * refills with intervals that the adaptive gate could not yet check (a missed crossing would
+ * otherwise enter as a double interval). */
+static void ref_gate(const sc_maggyro_config_t *c, const sc_maggyro_input_t *in,
+                     sc_pulse_config_t *pc)
+{
+    if (!in->ref_valid || !isfinite(in->ref_rate_radps) || !(in->ref_rate_radps > 0.0))
+        return;
+    double dt = (double)c->sample_us * 1e-6;
+    double w_app = fabs(ts_wrap_pi(in->ref_rate_radps * dt)) / dt;
+    if (!(w_app > 0.0))
+        return;
+    double period_us = TS_TWO_PI / w_app * 1e6;
+    ts_time_us_t lo = (ts_time_us_t)(0.8 * period_us), hi = (ts_time_us_t)(1.2 * period_us);
+    if (lo > pc->dt_min_us && lo < pc->dt_max_us)
+        pc->dt_min_us = lo;
+    if (hi < pc->dt_max_us && hi > pc->dt_min_us)
+        pc->dt_max_us = hi;
+}
+
 /* Feed the crossings of the interval (prev, now) to both axis estimators. */
 static void feed(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
                  const sc_maggyro_input_t *in, sc_pulse_output_t *ox, sc_pulse_output_t *oy)
@@ -113,8 +134,10 @@ static void feed(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us
         ex = rising(s->prev_us, x0, in->t_us, x1, fx);
         ey = rising(s->prev_us, y0, in->t_us, y1, fy);
     }
-    (void)sc_pulse_step(&s->px, &c->pulse, t_us, &ex, ox);
-    (void)sc_pulse_step(&s->py, &c->pulse, t_us, &ey, oy);
+    sc_pulse_config_t pc = c->pulse;
+    ref_gate(c, in, &pc);
+    (void)sc_pulse_step(&s->px, &pc, t_us, &ex, ox);
+    (void)sc_pulse_step(&s->py, &pc, t_us, &ey, oy);
 }
 
 /* Combine the two axes: mean of the valid ones. */
