@@ -106,6 +106,17 @@ static void test_reinit_after_rate_step(void)
     CU_ASSERT(reinit_seen >= 1);
     CU_ASSERT(o.valid);
     TS_ASSERT_NEAR(o.rate_radps / RPM, 40.0, 1e-6);
+    /* after a re-initialisation the fixed gates let a double interval (a missed crossing) in:
+     * the window is not reported until it has left */
+    (void)sc_pulse_init(&s, &c);
+    t = 0.0;
+    const double step[] = {2, 4, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2};
+    for (size_t k = 0; k < sizeof step / sizeof step[0]; k++, t += step[k - 1]) {
+        o = feed(&s, &c, t);
+        if (o.valid)
+            TS_ASSERT_NEAR(o.rate_radps / RPM, 30.0, 1e-6);
+    }
+    CU_ASSERT(o.valid); /* rebuilt from consistent intervals */
 }
 
 /* The SCD1 extra bit at 2 Hz telemetry sampling: bit level = floor(revolutions / 16) mod 2. */

@@ -49,6 +49,22 @@ void sc_pulse_gate(const sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_tim
     *hi_us = hi;
 }
 
+/* With adaptive gates, a window is trusted only when every interval in it lies within
+ * (1 -/+ tol) of the mean: after a re-initialisation the window refills through the wide fixed
+ * gates, and a missed event (a double interval) must not be averaged in. */
+static bool window_consistent(const sc_pulse_state_t *s, const sc_pulse_config_t *c)
+{
+    if (c->adapt_tol <= 0.0 || s->n == 0)
+        return true;
+    double mean = (double)s->sum_us / (double)s->n;
+    for (uint8_t i = 0; i < s->n; i++) {
+        double d = (double)s->intervals_us[(s->head + SC_PULSE_WINDOW - 1u - i) % SC_PULSE_WINDOW];
+        if (d < mean * (1.0 - c->adapt_tol) || d > mean * (1.0 + c->adapt_tol))
+            return false;
+    }
+    return true;
+}
+
 static void push_interval(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t dt)
 {
     if (s->n == c->window) {
@@ -119,7 +135,7 @@ ts_status_t sc_pulse_step(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_ti
     }
     bool fresh = s->ever_accepted && t_us - s->last_accept_us <= c->timeout_us;
     out->n_intervals = s->n;
-    out->valid = fresh && s->n >= c->min_intervals && s->sum_us > 0;
+    out->valid = fresh && s->n >= c->min_intervals && s->sum_us > 0 && window_consistent(s, c);
     if (out->valid)
         s->rate_radps =
             6.28318530717958647692 * c->revs_per_event * (double)s->n / ((double)s->sum_us * 1e-6);
