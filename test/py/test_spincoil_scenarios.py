@@ -46,24 +46,21 @@ def run(scenario, out, *extra, timeout=300):
 def test_spinup_torque_and_rates():
     with tempfile.TemporaryDirectory() as d:
         s = run("scd2-spinup.ini", d, "--duration", "7200")
+    with tempfile.TemporaryDirectory() as d:  # without the spin-plane bias low-pass
+        raw = run("scd2-spinup.ini", d, "--duration", "7200", "--set", "fsw.spincoil.bias_tau_s=0")
     assert s["fsw.step_errors"] == 0
     assert s["spincoil.enabled_h"] > 0.8  # sunlit and below 28 rpm: the autonomy switched on
     assert s["spincoil.torque_ideal_Nm"] > 0
     assert s["spincoil.torque_rel_err"] <= 0.05
+    # the SCD1 magnetometer biases (-16, +55 mG) against the 60/120 mG gate: the correction
+    # halves the torque error at least
+    assert raw["spincoil.torque_rel_err"] > 1.5 * s["spincoil.torque_rel_err"]
     # rate measurements at 27.5-28 rpm (issue: <= 0.1 rpm at 30 rpm)
     assert s["spincoil.rate_dss_samples"] > 10000
     assert s["spincoil.rate_dss_err_max_rpm"] <= 0.1
     assert s["spincoil.rate_mag_samples"] > 10000
     assert s["spincoil.rate_mag_err_max_rpm"] <= 0.1
     assert s["spincoil.alias_reports"] == 0
-
-
-@needs_sim
-def test_spinup_without_bias_correction_is_worse():
-    """The spin-plane bias low-pass is what keeps eqs 10-12 with the SCD1 magnetometer biases."""
-    with tempfile.TemporaryDirectory() as d:
-        s = run("scd2-spinup.ini", d, "--duration", "7200", "--set", "fsw.spincoil.bias_tau_s=0")
-    assert s["spincoil.torque_rel_err"] > 0.05
 
 
 def test_planner_table_is_in_the_scenario():

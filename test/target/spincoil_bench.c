@@ -62,7 +62,7 @@ int main(void)
         /* single module calls on copies (state of the running application untouched) */
         sc_switch_state_t ss = g_app.sw;
         sc_switch_output_t so;
-        sc_switch_input_t si = {true, {0}, true, 1};
+        sc_switch_input_t si = {true, {0}, true, 1, true, w};
         ts_v3_copy(si.b_body_nT, s->mag.b_body_nT);
         i0 = tsp_icount_read();
         (void)sc_switch_step(&ss, &g_app.sw_cfg, &si, &so);
