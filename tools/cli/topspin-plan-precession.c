@@ -183,7 +183,9 @@ static int plan_run(const opts_t *o, ts_time_us_t t0, plan_t *p, FILE *log)
 {
     ts_orbit_forces_t f;
     ts_orbit_forces_default(&f, TS_ORBIT_F_J2);
-    ts_orbit_rhs_t rhs = {&f, NULL, false, 0.0};
+    ts_orbit_rhs_t rhs;
+    memset(&rhs, 0, sizeof rhs); /* physical time, no third bodies */
+    rhs.forces = &f;
     ts_orbit_work_t work;
     memset(&work, 0, sizeof work);
     double y[TS_ORBIT_NY] = {0}, h[3], tgt[3], b[3];
