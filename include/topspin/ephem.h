@@ -18,6 +18,9 @@
  * - NED: local north, east, down at a (geodetic or geocentric) latitude and longitude.
  * Time: onboard TT microseconds (time.h); UT1 = UTC for the Earth rotation angles.
  * Units: km, rad, unit vectors for directions. All functions are pure (no state, no heap).
+ * Statuses: TS_ERR_ARG for a null output (nothing written), TS_ERR_RANGE for non-finite
+ * angles (nothing written); the Sun and Moon series return TS_ERR_LIMIT (result still written)
+ * outside 1950-2050, the span over which their accuracy is stated.
  */
 #ifndef TOPSPIN_EPHEM_H
 #define TOPSPIN_EPHEM_H
@@ -42,16 +45,17 @@ double ts_gmst_rad(ts_time_us_t t_us);
 /* Earth rotation angle (IERS Conventions 2003, eq. 5.15), in [0, 2 pi). */
 double ts_era_rad(ts_time_us_t t_us);
 /* Precession matrix of date, r_mod = P r_eci (IAU 1976, Lieske et al. 1977). */
-void ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P_mod_eci);
+ts_status_t ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P_mod_eci);
 /* Mean obliquity of the ecliptic of date (IAU 1976), rad. */
 double ts_obliquity_mean_rad(ts_time_us_t t_us);
 /* Earth-fixed from inertial: r_ecef = A_ecef_eci r_eci. TS_ERR_ARG for an unknown mode. */
 ts_status_t ts_dcm_ecef_from_eci(ts_time_us_t t_us, ts_earth_rot_t mode, ts_m3_t *A_ecef_eci);
 /* Local NED from ECEF at a latitude (geodetic or geocentric: the one the caller's "down" means)
  * and longitude: v_ned = A_ned_ecef v_ecef. */
-void ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A_ned_ecef);
+ts_status_t ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A_ned_ecef);
 /* WGS-84 geodetic (lat, lon rad, h km) -> ECEF km. */
-void ts_geodetic_to_ecef(double lat_gd_rad, double lon_rad, double h_km, double r_ecef_km[3]);
+ts_status_t ts_geodetic_to_ecef(double lat_gd_rad, double lon_rad, double h_km,
+                                double r_ecef_km[3]);
 /* ECEF -> WGS-84 geodetic (fixed-point iteration on the latitude, 6 steps: < 1 mm for
  * |h| < 10^5 km). TS_ERR_SINGULAR at the Earth's centre. */
 ts_status_t ts_ecef_to_geodetic(const double r_ecef_km[3], double *lat_gd_rad, double *lon_rad,
@@ -60,15 +64,15 @@ ts_status_t ts_ecef_to_geodetic(const double r_ecef_km[3], double *lat_gd_rad, d
 /* Sun: Astronomical Almanac low-precision series (AA 2019 p. C5: 0.01 deg 1950-2050), mean
  * equinox of date (with aberration), precessed to J2000. sun_eci unit vector (geocentric,
  * apparent); dist_km (may be NULL) Earth-Sun distance. */
-void ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km);
+ts_status_t ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km);
 /* Sun position vector, km (geocentric). */
-void ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3]);
+ts_status_t ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3]);
 /* Moon: Brown's lunar theory truncated as in Montenbruck & Gill (2000) eq. 3.47-3.48 (ecliptic
  * and equinox J2000 by construction), a few arcmin; geocentric position, km. */
-void ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3]);
+ts_status_t ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3]);
 /* Ecliptic north pole in ECI: of_date = false: J2000 ecliptic (0, -sin eps0, cos eps0);
  * of_date = true: the mean ecliptic of date (IAU 1976 precession of the ecliptic). */
-void ts_ecliptic_pole_eci(ts_time_us_t t_us, bool of_date, double k_eci[3]);
+ts_status_t ts_ecliptic_pole_eci(ts_time_us_t t_us, bool of_date, double k_eci[3]);
 
 /* ---- eclipse ---- */
 typedef enum { TS_SHADOW_CYLINDRICAL = 0, TS_SHADOW_CONICAL = 1 } ts_shadow_model_t;

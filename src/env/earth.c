@@ -55,8 +55,10 @@ static void rot2(ts_m3_t *r, double a)
     r->m[2][2] = c;
 }
 
-void ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P)
+ts_status_t ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P)
 {
+    if (!P)
+        return TS_ERR_ARG;
     /* IAU 1976 precession, Lieske et al. (1977) with J2000 as the fundamental epoch:
      * P = R3(-z_A) R2(theta_A) R3(-zeta_A) */
     const double t = ts_time_centuries_tt(t_us);
@@ -69,6 +71,7 @@ void ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P)
     ts_m3_mul(P, &b, &a);
     rot3(&a, -z);
     ts_m3_mul(P, &a, P);
+    return TS_OK;
 }
 
 ts_status_t ts_dcm_ecef_from_eci(ts_time_us_t t_us, ts_earth_rot_t mode, ts_m3_t *A)
@@ -78,14 +81,18 @@ ts_status_t ts_dcm_ecef_from_eci(ts_time_us_t t_us, ts_earth_rot_t mode, ts_m3_t
     rot3(A, ts_gmst_rad(t_us));
     if (mode == TS_EARTH_ROT_J2000) {
         ts_m3_t P;
-        ts_precession_mod_from_eci(t_us, &P);
+        (void)ts_precession_mod_from_eci(t_us, &P);
         ts_m3_mul(A, A, &P);
     }
     return TS_OK;
 }
 
-void ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A)
+ts_status_t ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A)
 {
+    if (!A)
+        return TS_ERR_ARG;
+    if (!isfinite(lat_rad) || !isfinite(lon_rad))
+        return TS_ERR_RANGE;
     const double sp = sin(lat_rad), cp = cos(lat_rad), sl = sin(lon_rad), cl = cos(lon_rad);
     A->m[0][0] = -sp * cl;
     A->m[0][1] = -sp * sl;
@@ -96,17 +103,23 @@ void ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A)
     A->m[2][0] = -cp * cl;
     A->m[2][1] = -cp * sl;
     A->m[2][2] = -sp;
+    return TS_OK;
 }
 
 #define WGS84_E2 (TS_WGS84_F * (2.0 - TS_WGS84_F))
 
-void ts_geodetic_to_ecef(double lat, double lon, double h_km, double r[3])
+ts_status_t ts_geodetic_to_ecef(double lat, double lon, double h_km, double r[3])
 {
+    if (!r)
+        return TS_ERR_ARG;
+    if (!isfinite(lat) || !isfinite(lon) || !isfinite(h_km))
+        return TS_ERR_RANGE;
     const double sp = sin(lat), cp = cos(lat);
     const double n = TS_WGS84_A_KM / sqrt(1.0 - WGS84_E2 * sp * sp);
     r[0] = (n + h_km) * cp * cos(lon);
     r[1] = (n + h_km) * cp * sin(lon);
     r[2] = (n * (1.0 - WGS84_E2) + h_km) * sp;
+    return TS_OK;
 }
 
 ts_status_t ts_ecef_to_geodetic(const double r[3], double *lat, double *lon, double *h_km)

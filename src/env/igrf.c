@@ -124,7 +124,7 @@ ts_status_t ts_igrf_geodetic(const ts_igrf_model_t *m, double year, unsigned deg
         !(h_km <= 1.0e6))
         return out ? TS_ERR_RANGE : TS_ERR_ARG;
     double r_ecef[3];
-    ts_geodetic_to_ecef(lat_gd_rad, lon_rad, h_km, r_ecef);
+    (void)ts_geodetic_to_ecef(lat_gd_rad, lon_rad, h_km, r_ecef); /* inputs checked above */
     const double rho = hypot(r_ecef[0], r_ecef[1]);
     const double r_km = hypot(rho, r_ecef[2]);
     const double ct = r_ecef[2] / r_km, stt = rho / r_km;

@@ -14,15 +14,22 @@ static void ecl_to_equ(double lon, double lat, double eps, double v[3])
     v[2] = se * y + ce * sb;
 }
 
+/* TS_ERR_LIMIT outside 1950-2050, where the series' stated accuracy ends. */
+static ts_status_t series_span(ts_time_us_t t_us)
+{
+    const double t = ts_time_centuries_tt(t_us);
+    return (t < -0.5 || t > 0.5) ? TS_ERR_LIMIT : TS_OK;
+}
+
 /* Mean-of-date vector to ECI (J2000): v_eci = P^T v_mod. */
 static void mod_to_eci(ts_time_us_t t_us, const double v_mod[3], double v_eci[3])
 {
     ts_m3_t P;
-    ts_precession_mod_from_eci(t_us, &P);
+    (void)ts_precession_mod_from_eci(t_us, &P);
     ts_m3_tmul_v3(v_eci, &P, v_mod);
 }
 
-void ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
+ts_status_t ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
 {
     /* Low-precision solar coordinates: the Astronomical Almanac series (AA p. C5) in the form
      * of Meeus (1998) ch. 25 that keeps its secular terms, T = centuries TT from J2000:
@@ -36,6 +43,8 @@ void ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
      * Plus the largest term the series leaves out: the Earth's monthly motion about the
      * Earth-Moon barycentre, +6.44" sin D (D = mean elongation of the Moon; Montenbruck &
      * Pfleger, Astronomy on the Personal Computer, SUN200). */
+    if (!sun_eci)
+        return TS_ERR_ARG;
     const double t = ts_time_centuries_tt(t_us);
     const double L0 = fmod(280.46646 + t * (36000.76983 + t * 0.0003032), 360.0);
     const double M = fmod(357.52911 + t * (35999.05029 - t * 0.0001537), 360.0) * TS_DEG2RAD;
@@ -49,17 +58,23 @@ void ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
     mod_to_eci(t_us, s_mod, sun_eci);
     if (dist_km)
         *dist_km = 1.000001018 * (1.0 - e * e) / (1.0 + e * cos(M + C * TS_DEG2RAD)) * TS_AU_KM;
+    return series_span(t_us);
 }
 
-void ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3])
+ts_status_t ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3])
 {
+    if (!r_sun_eci_km)
+        return TS_ERR_ARG;
     double u[3], d;
-    ts_sun_eci(t_us, u, &d);
+    const ts_status_t st = ts_sun_eci(t_us, u, &d);
     ts_v3_scale(r_sun_eci_km, d, u);
+    return st;
 }
 
-void ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3])
+ts_status_t ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3])
 {
+    if (!r_moon_eci_km)
+        return TS_ERR_ARG;
     /* Montenbruck & Gill (2000) eq. 3.47: mean elements (deg), T = centuries TT from J2000;
      * the -1.3972 T term refers the longitude to the J2000 equinox. */
     const double t = ts_time_centuries_tt(t_us);
@@ -90,13 +105,16 @@ void ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3])
     double u[3];
     ecl_to_equ(lam, beta, TS_OBLIQUITY_J2000_RAD, u);
     ts_v3_scale(r_moon_eci_km, r, u);
+    return series_span(t_us);
 }
 
-void ts_ecliptic_pole_eci(ts_time_us_t t_us, bool of_date, double k_eci[3])
+ts_status_t ts_ecliptic_pole_eci(ts_time_us_t t_us, bool of_date, double k_eci[3])
 {
+    if (!k_eci)
+        return TS_ERR_ARG;
     if (!of_date) {
         ts_v3_set(k_eci, 0.0, -sin(TS_OBLIQUITY_J2000_RAD), cos(TS_OBLIQUITY_J2000_RAD));
-        return;
+        return TS_OK;
     }
     /* pole of the mean ecliptic of date: (0, -sin eps_A, cos eps_A) in the mean equator and
      * equinox of date, taken back to J2000 with the transposed precession matrix */
@@ -104,4 +122,5 @@ void ts_ecliptic_pole_eci(ts_time_us_t t_us, bool of_date, double k_eci[3])
     double k_mod[3];
     ts_v3_set(k_mod, 0.0, -sin(eps), cos(eps));
     mod_to_eci(t_us, k_mod, k_eci);
+    return TS_OK;
 }

@@ -189,6 +189,30 @@ static void test_eclipse(void)
     CU_ASSERT_EQUAL(ts_eclipse(bad, sun, TS_SHADOW_CONICAL, &nu, &k), TS_ERR_ARG);
 }
 
+/* Null outputs and non-finite angles are refused with nothing written; the series flag the
+ * years outside 1950-2050 but still answer. */
+static void test_bad_input(void)
+{
+    double v[3] = {1, 2, 3};
+    ts_m3_t A;
+    memset(&A, 0, sizeof A);
+    CU_ASSERT_EQUAL(ts_sun_eci(0, NULL, NULL), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_sun_pos_eci(0, NULL), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_moon_pos_eci(0, NULL), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_ecliptic_pole_eci(0, true, NULL), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_precession_mod_from_eci(0, NULL), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_geodetic_to_ecef(NAN, 0.0, 0.0, v), TS_ERR_RANGE);
+    CU_ASSERT(v[0] == 1 && v[1] == 2 && v[2] == 3);
+    CU_ASSERT_EQUAL(ts_dcm_ned_from_ecef(0.1, INFINITY, &A), TS_ERR_RANGE);
+    CU_ASSERT(A.m[0][0] == 0.0);
+    const ts_time_us_t y2100 = utc(2100, 6, 1, 0, 0, 0.0), y2026 = utc(2026, 6, 1, 0, 0, 0.0);
+    CU_ASSERT_EQUAL(ts_sun_eci(y2026, v, NULL), TS_OK);
+    CU_ASSERT_EQUAL(ts_sun_eci(y2100, v, NULL), TS_ERR_LIMIT);
+    CU_ASSERT(ts_v3_is_finite(v));
+    CU_ASSERT_EQUAL(ts_moon_pos_eci(y2100, v), TS_ERR_LIMIT);
+    CU_ASSERT(ts_v3_is_finite(v));
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -200,6 +224,7 @@ int main(void)
         {"GMST-only vs J2000-consistent rotation", test_earth_rotation_paths},
         {"WGS-84 geodetic round trip", test_geodetic},
         {"eclipse cylindrical and conical", test_eclipse},
+        {"bad input and series span", test_bad_input},
     };
     return TS_RUN_SUITE("ephem", cases);
 }
