@@ -135,7 +135,9 @@ class ScdMetrics : public tsim::SimModel
     {
         if (t28_ < 0 && rpm >= from_)
             t28_ = t;
-        if (t32_ < 0 && t28_ >= 0 && rpm >= to_)
+        // the flight autonomy stops at its measured 32 rpm: the end is counted when the truth is
+        // within 0.05 rpm of it (the sun-sensor rate error is ~0.02 rpm)
+        if (t32_ < 0 && t28_ >= 0 && rpm >= to_ - 0.05)
             t32_ = t;
         const double *en = c.fsw_value("scd.coil_enabled");
         if (!en || *en == 0.0 || n_ < 2)
