@@ -10,9 +10,11 @@
  * -sign(b) (spin down) while the hysteresis gate is open: on when |b| >= B_on (120 mG), off when
  * |b| < B_off (60 mG). The gate gives theta_on = asin(B_on/B_x), theta_off = asin(B_off/B_x) of eqs
  * 9a-b. Sampled at period dt, a decision holds for the whole sample; with lead = true the decision
- *    uses b extrapolated half a sample ahead, which centres the switching delay on zero (torque
- *    loss second order in w dt instead of first order; docs/spincoil.md s3). A sign flip of b
- *    while on (possible when w dt is large) is treated as the passage through zero that the
+ *    uses b half a sample ahead, which centres the switching delay on zero (torque loss second
+ *    order in w dt instead of first order; docs/spincoil.md s3): the field vector turned by
+ *    -w dt/2 about the spin axis when the spin rate is known (exact for the rotating field),
+ *    else b extrapolated linearly from the previous sample (overshoots near a peak). A sign flip of
+ * b while on (possible when w dt is large) is treated as the passage through zero that the
  *    continuous electronics would have seen.
  * 2. Spin-rate autonomy (sc_auto_*): enable the electronics (spin up) below 28 rpm, disable at
  *    32 rpm (thresholds by telecommand), from the sun-sensor rate; while the rate is invalid the
@@ -20,8 +22,9 @@
  * 3. Spin-axis manoeuvre executor (sc_mnv_*): a segment (manoeuvre id, polarity u in {-1,0,1},
  *    duration) drives the axial coil with dipole u m_c along s (eq 2: T = (m_r + u m_c) s x B)
  *    from its execution time for its duration. Segments arrive as time-tagged telecommands
- *    through the executive's TTQ; an abort telecommand removes the queued segments and releases
- *    the coil.
+ *    through the executive's TTQ, singly or as blocks of up to 10 contiguous segments (a
+ *    18 h manoeuvre switches ~45 times, more than the 32 TTQ slots hold as single commands);
+ *    an abort telecommand removes the queued ones and releases the coil.
  */
 #ifndef TOPSPIN_SPINCOIL_H
 #define TOPSPIN_SPINCOIL_H
@@ -44,6 +47,7 @@ typedef struct {
     double b_on_nT;                             /* activation threshold (120 mG = 12000 nT) */
     double b_off_nT;                            /* release threshold (60 mG = 6000 nT), < b_on */
     bool lead;                                  /* half-sample lead compensation */
+    ts_time_us_t sample_us;                     /* decision period (> 0) */
 } sc_switch_config_t;
 
 typedef struct {
@@ -60,6 +64,8 @@ typedef struct {
     double b_body_nT[3]; /* field in body axes */
     bool enable;         /* electronics enabled (autonomy or telecommand) */
     int8_t direction;    /* +1 spin up, -1 spin down */
+    bool rate_valid;     /* spin rate known (for the rotation lead) */
+    double rate_radps;   /* spin rate about spin_axis_body */
 } sc_switch_input_t;
 
 typedef struct {
@@ -76,6 +82,42 @@ ts_status_t sc_switch_select(sc_switch_state_t *s, uint8_t coil);
 /* Invalid field, or disabled: both coils off, gate closed, TS_ERR_INVALID_INPUT for bad input. */
 ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
                            const sc_switch_input_t *in, sc_switch_output_t *out);
+
+/* ---- spin-plane magnetometer bias (for the switch and the magnetometer gyro) ----
+ * While the body spins, the spin-plane components of the field in body axes turn at -w and
+ * average to zero over whole turns, so a first-order low-pass of the spin-plane components is
+ * the axis bias (Lopes et al. estimate the same offsets with a sinusoid fit; SCD1 flew with
+ * x -16 mG, y +55 mG, comparable with the 60/120 mG gate). Ripple: B_perp / (w tau). The
+ * estimate is frozen while the spin is below min_rate or unknown. */
+typedef struct {
+    double tau_s;           /* low-pass time constant, > 0 */
+    ts_time_us_t sample_us; /* update period, > 0 */
+    double min_rate_radps;  /* no update below this spin rate, > 0 */
+    double spin_axis_body[3];
+} sc_bias_config_t;
+
+typedef struct {
+    double bias_nT[3]; /* spin-plane bias estimate (no component along the spin axis) */
+    double age_s;      /* time integrated so far */
+} sc_bias_state_t;
+
+typedef struct {
+    bool valid;
+    double b_body_nT[3];
+    bool rate_valid;
+    double rate_radps;
+} sc_bias_input_t;
+
+typedef struct {
+    bool converged;      /* age >= 3 tau: the estimate is applied */
+    double bias_nT[3];   /* applied correction (zero until converged) */
+    double b_corr_nT[3]; /* corrected sample */
+} sc_bias_output_t;
+
+ts_status_t sc_bias_init(sc_bias_state_t *s, const sc_bias_config_t *c);
+void sc_bias_reset(sc_bias_state_t *s);
+ts_status_t sc_bias_step(sc_bias_state_t *s, const sc_bias_config_t *c, const sc_bias_input_t *in,
+                         sc_bias_output_t *out);
 
 /* ---- spin-rate autonomy ---- */
 typedef enum {
@@ -116,16 +158,25 @@ ts_status_t sc_auto_step(sc_auto_state_t *s, const sc_auto_config_t *c, const sc
 ts_status_t sc_auto_config_check(const sc_auto_config_t *c);
 
 /* ---- spin-axis manoeuvre executor ---- */
+#define SC_MNV_BLOCK_MAX 10 /* contiguous segments carried by one block telecommand */
+
 typedef struct {
     double m_c_Am2;              /* axial coil moment (SCD1 6, SCD2 12 A m^2), > 0 */
     ts_time_us_t max_segment_us; /* longest accepted segment (> 0) */
 } sc_mnv_config_t;
 
 typedef struct {
-    bool active;     /* a segment is driving the coil */
-    uint16_t id;     /* manoeuvre id of the last segment */
+    int8_t polarity;     /* u: -1, 0 (coil off: a gap), +1 */
+    uint32_t duration_s; /* > 0 */
+} sc_mnv_entry_t;
+
+typedef struct {
+    bool active;     /* a segment is driving (or, with u = 0, holding off) the coil */
+    uint16_t id;     /* manoeuvre id of the last block */
     int8_t polarity; /* u of the active segment */
     ts_time_us_t t_end_us;
+    sc_mnv_entry_t block[SC_MNV_BLOCK_MAX]; /* the current block */
+    uint8_t n, next;                        /* its entries; the next one to start */
     uint32_t segments_done, segments_started, aborts;
 } sc_mnv_state_t;
 
@@ -137,14 +188,20 @@ typedef struct {
 
 ts_status_t sc_mnv_init(sc_mnv_state_t *s, const sc_mnv_config_t *c);
 void sc_mnv_reset(sc_mnv_state_t *s);
-/* Start a segment at t_us (polarity -1/0/+1, duration in (0, max_segment_us]). A new segment
- * replaces the active one (segments are contiguous). */
+/* Start a block of n (1..SC_MNV_BLOCK_MAX) contiguous segments at t_us: entry 0 now, each next
+ * one when its predecessor ends. Every entry is checked first (polarity -1/0/+1, duration in
+ * (0, max_segment_us]); a refused block changes nothing. A new block replaces the active one. */
+ts_status_t sc_mnv_block(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
+                         uint16_t id, const sc_mnv_entry_t *entries, uint8_t n);
+/* One segment: a block of one entry. */
 ts_status_t sc_mnv_segment(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                           uint16_t id, int8_t polarity, ts_time_us_t duration_us);
-/* Release the coil now. */
+                           uint16_t id, int8_t polarity, uint32_t duration_s);
+/* Release the coil now and drop the rest of the block. */
 void sc_mnv_abort(sc_mnv_state_t *s);
 ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
                         sc_mnv_output_t *out);
+/* Entries of the current block not started yet. */
+uint8_t sc_mnv_remaining(const sc_mnv_state_t *s);
 
 /* ---- telecommands (0x04xx) ---- */
 enum {
@@ -153,16 +210,24 @@ enum {
     SC_TC_SET_RATE_LIMITS = 0x0403, /* f32 on_below_rpm, f32 off_above_rpm */
     SC_TC_SET_GATE = 0x0404,        /* f32 b_on_mG, f32 b_off_mG */
     SC_TC_MNV_SEGMENT = 0x0410,     /* u16 id, i8 polarity, u32 duration_s  (time-tagged) */
-    SC_TC_MNV_ABORT = 0x0411        /* no data: remove queued segments, release the coil */
+    SC_TC_MNV_ABORT = 0x0411,       /* no data: remove queued segments, release the coil */
+    SC_TC_MNV_BLOCK = 0x0412        /* u16 id, u8 n, n x (i8 polarity, u32 duration_s) */
 };
 #define SC_TC_MNV_SEGMENT_LEN 7
+#define SC_TC_MNV_BLOCK_LEN(n) (3u + 5u * (unsigned)(n))
 
 /* Encode/decode the manoeuvre segment telecommand data (big-endian). */
 void sc_tc_mnv_segment_encode(uint8_t data[SC_TC_MNV_SEGMENT_LEN], uint16_t id, int8_t polarity,
                               uint32_t duration_s);
 ts_status_t sc_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
                                      int8_t *polarity, uint32_t *duration_s);
-/* Queued segments in the TTQ (a manoeuvre is in progress when this or the active flag is set). */
+/* Block data: returns the length written, SC_TC_MNV_BLOCK_LEN(n) (<= TS_TC_MAX_DATA), or 0 when
+ * n is not 1..SC_MNV_BLOCK_MAX. */
+size_t sc_tc_mnv_block_encode(uint8_t *data, uint16_t id, const sc_mnv_entry_t *entries, uint8_t n);
+ts_status_t sc_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                   sc_mnv_entry_t entries[SC_MNV_BLOCK_MAX], uint8_t *n);
+/* Queued segment and block telecommands in the TTQ (a manoeuvre is in progress when this, the
+ * active flag or the remaining entries are not zero). */
 uint16_t sc_mnv_pending(const ts_ttq_t *q);
 
 #endif

@@ -7,6 +7,7 @@ extern const ts_app_ops_t ts_app_busloop_ops;
 extern const ts_app_ops_t ts_app_rosat_ops;
 extern const ts_app_ops_t ts_app_scd_ops;
 extern const ts_app_ops_t ts_app_interball_ops;
+extern const ts_app_ops_t ts_app_ussp_ops;
 
 /* One line per application, so that parallel additions merge cleanly. */
 /* clang-format off */
@@ -16,6 +17,7 @@ const ts_app_ops_t *const ts_app_registry[] = {
     &ts_app_rosat_ops,
     &ts_app_scd_ops,
     &ts_app_interball_ops,
+    &ts_app_ussp_ops,
     NULL,
 };
 /* clang-format on */
