@@ -124,6 +124,25 @@ typedef struct {
     size_t (*tm_fields)(const void *mem, ts_tm_field_t *fields, size_t max);
 } ts_app_ops_t;
 
+/* Copy up to max of the n fields in src to dst; returns how many were copied (tm_fields helper). */
+size_t ts_tm_fields_copy(ts_tm_field_t *dst, size_t max, const ts_tm_field_t *src, size_t n);
+
+/* The three data-pool accessors of ts_app_ops_t for an application struct TYPE that has the
+ * members exec, sensors and actuators: defines PREFIX_sensors, PREFIX_actuators, PREFIX_exec. */
+#define TS_APP_DEFINE_ACCESSORS(PREFIX, TYPE)                                                      \
+    static ts_sensors_t *PREFIX##_sensors(void *mem)                                               \
+    {                                                                                              \
+        return &((TYPE *)mem)->sensors;                                                            \
+    }                                                                                              \
+    static const ts_actuators_t *PREFIX##_actuators(const void *mem)                               \
+    {                                                                                              \
+        return &((const TYPE *)mem)->actuators;                                                    \
+    }                                                                                              \
+    static ts_exec_t *PREFIX##_exec(void *mem)                                                     \
+    {                                                                                              \
+        return &((TYPE *)mem)->exec;                                                               \
+    }
+
 /* NULL-terminated list of the applications built into this image. */
 extern const ts_app_ops_t *const ts_app_registry[];
 const ts_app_ops_t *ts_app_find(const char *name);

@@ -102,20 +102,7 @@ static ts_status_t demo_step(void *mem, ts_time_us_t t_us)
     return ts_demo_app_step((ts_demo_app_t *)mem, t_us);
 }
 
-static ts_sensors_t *demo_sensors(void *mem)
-{
-    return &((ts_demo_app_t *)mem)->sensors;
-}
-
-static const ts_actuators_t *demo_actuators(const void *mem)
-{
-    return &((const ts_demo_app_t *)mem)->actuators;
-}
-
-static ts_exec_t *demo_exec(void *mem)
-{
-    return &((ts_demo_app_t *)mem)->exec;
-}
+TS_APP_DEFINE_ACCESSORS(demo, ts_demo_app_t)
 
 static size_t demo_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
@@ -126,12 +113,7 @@ static size_t demo_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"demo.q3", app->demo.q_body_eci[3]},         {"demo.phase_rad", app->demo.phase_rad},
         {"demo.tm_packets", (double)app->tm_packets},
     };
-    size_t n = sizeof all / sizeof all[0];
-    if (n > max)
-        n = max;
-    for (size_t i = 0; i < n; i++)
-        f[i] = all[i];
-    return n;
+    return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }
 
 const ts_app_ops_t ts_app_demo_ops = {

@@ -209,20 +209,7 @@ static ts_status_t ib_step(void *mem, ts_time_us_t t_us)
     return ts_interball_app_step((ts_interball_app_t *)mem, t_us);
 }
 
-static ts_sensors_t *ib_sensors(void *mem)
-{
-    return &((ts_interball_app_t *)mem)->sensors;
-}
-
-static const ts_actuators_t *ib_actuators(const void *mem)
-{
-    return &((const ts_interball_app_t *)mem)->actuators;
-}
-
-static ts_exec_t *ib_exec(void *mem)
-{
-    return &((ts_interball_app_t *)mem)->exec;
-}
+TS_APP_DEFINE_ACCESSORS(ib, ts_interball_app_t)
 
 static size_t ib_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
@@ -258,12 +245,7 @@ static size_t ib_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"tos.pulses", (double)s->pulse.fired},
         {"tos.status", (double)app->last_status},
     };
-    size_t n = sizeof all / sizeof all[0];
-    if (n > max)
-        n = max;
-    for (size_t i = 0; i < n; i++)
-        f[i] = all[i];
-    return n;
+    return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }
 
 const ts_app_ops_t ts_app_interball_ops = {

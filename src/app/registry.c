@@ -31,3 +31,11 @@ const ts_app_ops_t *ts_app_find(const char *name)
             return ts_app_registry[i];
     return NULL;
 }
+
+size_t ts_tm_fields_copy(ts_tm_field_t *dst, size_t max, const ts_tm_field_t *src, size_t n)
+{
+    size_t k = n < max ? n : max;
+    for (size_t i = 0; i < k; i++)
+        dst[i] = src[i];
+    return k;
+}

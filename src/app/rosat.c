@@ -581,20 +581,7 @@ static ts_status_t op_step(void *mem, ts_time_us_t t_us)
     return ts_rosat_app_step((ts_rosat_app_t *)mem, t_us);
 }
 
-static ts_sensors_t *op_sensors(void *mem)
-{
-    return &((ts_rosat_app_t *)mem)->sensors;
-}
-
-static const ts_actuators_t *op_actuators(const void *mem)
-{
-    return &((const ts_rosat_app_t *)mem)->actuators;
-}
-
-static ts_exec_t *op_exec(void *mem)
-{
-    return &((ts_rosat_app_t *)mem)->exec;
-}
+TS_APP_DEFINE_ACCESSORS(op, ts_rosat_app_t)
 
 static size_t op_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
@@ -628,12 +615,7 @@ static size_t op_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"rosat.star_gate_ok", a->star_gate_ok ? 1.0 : 0.0},
         {"rosat.status_errors", (double)a->status_errors},
     };
-    size_t n = sizeof all / sizeof all[0];
-    if (n > max)
-        n = max;
-    for (size_t i = 0; i < n; i++)
-        f[i] = all[i];
-    return n;
+    return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }
 
 const ts_app_ops_t ts_app_rosat_ops = {

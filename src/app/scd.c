@@ -429,20 +429,7 @@ static ts_status_t scd_step(void *mem, ts_time_us_t t_us)
     return ts_scd_app_step((ts_scd_app_t *)mem, t_us);
 }
 
-static ts_sensors_t *scd_sensors(void *mem)
-{
-    return &((ts_scd_app_t *)mem)->sensors;
-}
-
-static const ts_actuators_t *scd_actuators(const void *mem)
-{
-    return &((const ts_scd_app_t *)mem)->actuators;
-}
-
-static ts_exec_t *scd_exec(void *mem)
-{
-    return &((ts_scd_app_t *)mem)->exec;
-}
+TS_APP_DEFINE_ACCESSORS(scd, ts_scd_app_t)
 
 static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
@@ -469,12 +456,7 @@ static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"scd.mnv_pending", (double)(sc_mnv_pending(&a->exec.ttq) + sc_mnv_remaining(&a->mnv))},
         {"scd.mnv_id", (double)a->mnv.id},
     };
-    size_t n = sizeof all / sizeof all[0];
-    if (n > max)
-        n = max;
-    for (size_t i = 0; i < n; i++)
-        f[i] = all[i];
-    return n;
+    return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }
 
 const ts_app_ops_t ts_app_scd_ops = {
