@@ -153,20 +153,7 @@ static ts_status_t ussp_step(void *mem, ts_time_us_t t_us)
     return ts_exec_step(&((ts_ussp_app_t *)mem)->exec, t_us);
 }
 
-static ts_sensors_t *ussp_sensors(void *mem)
-{
-    return &((ts_ussp_app_t *)mem)->sensors;
-}
-
-static const ts_actuators_t *ussp_actuators(const void *mem)
-{
-    return &((const ts_ussp_app_t *)mem)->actuators;
-}
-
-static ts_exec_t *ussp_exec(void *mem)
-{
-    return &((ts_ussp_app_t *)mem)->exec;
-}
+TS_APP_DEFINE_ACCESSORS(ussp, ts_ussp_app_t)
 
 static double deg_or_neg(double rad)
 {
@@ -191,12 +178,7 @@ static size_t ussp_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"ggacs.retries", (double)o->retries},
         {"ggacs.transitions", (double)a->st.transitions},
     };
-    size_t n = sizeof all / sizeof all[0];
-    if (n > max)
-        n = max;
-    for (size_t i = 0; i < n; i++)
-        f[i] = all[i];
-    return n;
+    return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }
 
 const ts_app_ops_t ts_app_ussp_ops = {
