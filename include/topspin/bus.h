@@ -327,7 +327,8 @@ ts_status_t ts_bus_sim_exchange(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, t
  * (payload: i64 t_us, u16 opcode, u8 timetag flag, u8 len, data). */
 ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, const ts_tc_t *tc,
                                bool timetag);
-/* Tell the flight side that the run is over (it reports and exits). */
+/* Tell the flight side that the run is over; waits for its acknowledgement (a DONE of the next
+ * frame number), TS_ERR_TIME without one. The flight side then reports and exits. */
 ts_status_t ts_bus_sim_send_end(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint8_t code);
 /* Name of telemetry field i (from the NAMES message) into out; TS_ERR_EMPTY if unknown. */
 ts_status_t ts_bus_sim_field_name(const ts_bus_sim_t *s, size_t i, char *out, size_t cap);

@@ -224,10 +224,13 @@ ts_status_t ts_bus_fsw_on_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
         return on_time(s, c, f);
     case TS_CAN_ID_STEP:
         return on_step(s, c, f);
-    case TS_CAN_ID_END:
+    case TS_CAN_ID_END: {
+        /* acknowledged with a DONE of the next frame number, so the simulator knows it arrived */
+        const int64_t done[] = {s->frame, (int64_t)TS_OK, 0};
         s->end = true;
         s->end_code = f->dlc >= 1u ? f->data[0] : 0u;
-        return TS_OK;
+        return send_msg(s, c, TS_CAN_ID_DONE, done);
+    }
     case TS_CAN_ID_TC:
         on_tc_frame(s, c, f);
         return TS_OK;

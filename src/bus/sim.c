@@ -154,7 +154,18 @@ ts_status_t ts_bus_sim_send_end(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, u
     if (!s || !c)
         return TS_ERR_ARG;
     const int64_t raw[] = {code};
-    return send_raw(s, c, TS_CAN_ID_END, raw);
+    ts_status_t st = send_raw(s, c, TS_CAN_ID_END, raw);
+    /* wait for the acknowledgement (a DONE of the next frame number) */
+    for (int n = 0; st == TS_OK && n < 10000; n++) {
+        ts_can_frame_t f;
+        if (c->tp.recv(c->tp.ctx, &f, c->timeout_us) != TS_OK) {
+            s->timeouts++;
+            return TS_ERR_TIME;
+        }
+        if (on_frame(s, c, 0, &f))
+            return TS_OK;
+    }
+    return st;
 }
 
 ts_status_t ts_bus_sim_field_name(const ts_bus_sim_t *s, size_t i, char *out, size_t cap)

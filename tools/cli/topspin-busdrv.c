@@ -37,6 +37,8 @@ static ts_loop_t g_loop;
 static ts_bus_fsw_t g_fsw;
 static ts_bus_fsw_config_t g_fsw_cfg;
 static ts_bus_sim_t g_sim;
+static int64_t g_wall_max_us;     /* slowest lockstep exchange */
+static unsigned long g_wall_slow; /* exchanges slower than 0.5 s (stalls) */
 
 /* Euler's equations, principal axes: I w' = T - w x (I w). */
 static void wdot(double out[3], const double w[3], const double tq[3])
@@ -177,15 +179,14 @@ static int open_loopback(const args_t *a, ts_can_transport_t *sim_tp, ts_can_tra
 
 static void csv_header(FILE *fp)
 {
-    fprintf(fp, "frame,t_us,w_x_radps,w_y_radps,w_z_radps,q0,q1,q2,q3,m0_Am2,m1_Am2,m2_Am2,"
-                "instr");
+    fprintf(fp, "frame,t_us,w_x_radps,w_y_radps,w_z_radps,q0,q1,q2,q3,m0_Am2,m1_Am2,m2_Am2");
     for (size_t i = 0; i < g_sim.n_fields; i++) {
         char name[64];
         if (ts_bus_sim_field_name(&g_sim, i, name, sizeof name) != TS_OK)
             snprintf(name, sizeof name, "field%zu", i);
         fprintf(fp, ",%s", name);
     }
-    fputc('\n', fp);
+    fputs(",instr\n", fp);
 }
 
 /* One CSV row; the row text also feeds a CRC-32 digest of the whole run. */
@@ -205,14 +206,12 @@ static void csv_row(FILE *fp, uint32_t *crc, unsigned long k, ts_time_us_t t, co
                         g_sim.act.coil_dipole_Am2[2]};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         n += snprintf(row + n, sizeof row - (size_t)n, ",%.17g", v[i]);
-    n += snprintf(row + n, sizeof row - (size_t)n, ",%" PRIu32, g_sim.done_instr);
     for (size_t i = 0; i < g_sim.n_fields && n < (int)sizeof row - 32; i++)
         n += snprintf(row + n, sizeof row - (size_t)n, ",%.17g", g_sim.fields[i]);
-    n += snprintf(row + n, sizeof row - (size_t)n, "\n");
-    /* the instruction count differs between host and target: keep it out of the digest */
+    /* the instruction count differs between host and target: it stays out of the digest */
     *crc = ts_crc32(*crc, row, (size_t)n);
     if (fp)
-        fputs(row, fp);
+        fprintf(fp, "%s,%" PRIu32 "\n", row, g_sim.done_instr);
 }
 
 static void send_tcs(const ts_bus_sim_config_t *c, ts_time_us_t t)
@@ -235,6 +234,8 @@ static void print_summary(unsigned long frames, uint32_t crc, const plant_t *p, 
            g_sim.timeouts, g_sim.decode_errors, g_sim.unknown_ids);
     printf("frame_instr_mean=%" PRIu64 "\nframe_instr_max=%" PRIu32 "\n",
            frames ? instr_sum / frames : 0, instr_max);
+    printf("exchange_wall_max_ms=%.1f\nexchanges_over_500ms=%lu\n", (double)g_wall_max_us * 1e-3,
+           g_wall_slow);
     printf("wall_s=%.3f\nspeed_x_realtime=%.2f\n", wall_s,
            wall_s > 0 ? (double)frames * 0.1 / wall_s : 0.0);
     ts_host_link_print_stats(st, stdout);
@@ -274,7 +275,12 @@ int main(int argc, char **argv)
         make_sensors(&p, t, &s);
         if ((long)k == a.tc_frame)
             send_tcs(&c, t);
-        if (ts_bus_sim_exchange(&g_sim, &c, t, &s) != TS_OK) {
+        int64_t w0 = ts_host_monotonic_us();
+        ts_status_t xst = ts_bus_sim_exchange(&g_sim, &c, t, &s);
+        int64_t dw = ts_host_monotonic_us() - w0;
+        g_wall_max_us = dw > g_wall_max_us ? dw : g_wall_max_us;
+        g_wall_slow += dw > 500000;
+        if (xst != TS_OK) {
             fprintf(stderr,
                     "topspin-busdrv: flight side silent for %ld ms at frame %lu: target "
                     "hung or crashed, stopping\n",
@@ -291,7 +297,7 @@ int main(int argc, char **argv)
     }
     double wall_s = (double)(ts_host_monotonic_us() - wall0) * 1e-6;
     if (a.end && rc == 0)
-        (void)ts_bus_sim_send_end(&g_sim, &c, 0);
+        printf("end_acked=%d\n", ts_bus_sim_send_end(&g_sim, &c, 0) == TS_OK);
     print_summary(k, crc, &p, wall_s, instr_sum, instr_max, tp.stats);
     if (csv)
         fclose(csv);
