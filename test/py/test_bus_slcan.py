@@ -55,6 +55,7 @@ def test_slcan_pty_equals_loopback(tmp_path):
         assert a[k] == b[k], k
     assert (tmp_path / "loop.csv").read_text() == (tmp_path / "pty.csv").read_text()
     assert a["mode"] == "1"  # the segmented time-tagged telecommand switched the mode
+    assert b["end_acked"] == "1"  # END reached the flight process and was acknowledged
     f = kv(out)
     assert f["fsw.steps"] == str(FRAMES) and f["fsw.tc_accepted"] == "2"
     assert f["fsw.decode_errors"] == "0" and f["fsw.missing_sensor_frames"] == "0"
@@ -84,7 +85,9 @@ def test_candump_log_roundtrip_with_decoder(tmp_path):
                          capture_output=True, text=True, timeout=30)
     assert dec.returncode == 0, dec.stderr
     names = [l.split()[2] for l in dec.stdout.splitlines()]
-    assert names.count("STEP") == FRAMES and names.count("DONE") == FRAMES
+    # one DONE per frame, plus the acknowledgement of END
+    assert names.count("STEP") == FRAMES and names.count("DONE") == FRAMES + 1
+    assert names.count("END") == 1
     assert "UNKNOWN" not in names
 
 

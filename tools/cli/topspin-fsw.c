@@ -102,6 +102,11 @@ static int run_lockstep(const ts_bus_fsw_config_t *c, const args_t *a)
         }
         (void)ts_bus_fsw_on_frame(&g_fsw, c, &f);
     }
+    /* let the peer read the END acknowledgement before this end goes away (closing a pty
+     * discards unread output): wait until it closes the link, at most 0.5 s */
+    ts_can_frame_t f;
+    while (c->tp.recv(c->tp.ctx, &f, 500000) == TS_OK) {
+    }
     return g_fsw.end_code;
 }
 
