@@ -23,7 +23,7 @@ static void defaults(ts_scd_app_t *a)
         {1.0, SCD_S(0.05), SCD_S(60.0), 0.25, 32, 8, 3, SCD_S(120)},
         SCD_S(0.1),
         SCD_S(0.35),
-        3000.0,
+        8000.0, /* 80 mG: below it the in-plane field direction can swing fast */
         0.35,
         0.05,
         true,
@@ -38,13 +38,77 @@ static void defaults(ts_scd_app_t *a)
         120 * SC_NANOTESLA_PER_MILLIGAUSS,
         60 * SC_NANOTESLA_PER_MILLIGAUSS,
         true,
+        SCD_S(0.1),
     };
     a->sw_cfg = sw;
+    const sc_bias_config_t bias = {120.0, SCD_S(0.1), 5 * RPM, {0, 0, 1}};
+    a->bias_cfg = bias;
     a->auto_cfg.on_below_radps = 28 * RPM;
     a->auto_cfg.off_above_radps = 32 * RPM;
     a->mnv_cfg.m_c_Am2 = 12.0;
     a->mnv_cfg.max_segment_us = INT64_C(86400) * TS_US_PER_S;
-    a->mag_divisor = 1;
+}
+
+/* spincoil.seg<i>_t_s / _dur_s / _u: one field of plan entry i. */
+static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
+{
+    const char *p = k + strlen("spincoil.seg");
+    unsigned i = 0;
+    int digits = 0;
+    while (*p >= '0' && *p <= '9' && digits < 4) {
+        i = i * 10u + (unsigned)(*p++ - '0');
+        digits++;
+    }
+    if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9)
+        return TS_ERR_ARG;
+    if (strcmp(p, "_t_s") == 0 && v >= 0) {
+        a->plan[i].t_s = (int32_t)v;
+        a->plan[i].given |= 1u;
+    } else if (strcmp(p, "_dur_s") == 0 && v > 0 && v <= 86400) {
+        a->plan[i].dur_s = (int32_t)v;
+        a->plan[i].given |= 2u;
+    } else if (strcmp(p, "_u") == 0 && v >= -1 && v <= 1) {
+        a->plan[i].u = (int8_t)v;
+        a->plan[i].given |= 4u;
+    } else {
+        return TS_ERR_ARG;
+    }
+    return TS_OK;
+}
+
+/* Queue entries [i0, i0 + n) of the parameter table as one block telecommand. */
+static ts_status_t plan_block(ts_scd_app_t *a, ts_time_us_t t0_us, int i0, uint8_t n)
+{
+    sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
+    for (uint8_t j = 0; j < n; j++) {
+        e[j].polarity = a->plan[i0 + j].u;
+        e[j].duration_s = (uint32_t)a->plan[i0 + j].dur_s;
+    }
+    ts_tc_t tc = {t0_us + (ts_time_us_t)a->plan[i0].t_s * TS_US_PER_S, SC_TC_MNV_BLOCK, 0, {0}};
+    tc.len = (uint8_t)sc_tc_mnv_block_encode(tc.data, (uint16_t)a->plan_id, e, n);
+    return ts_exec_tc_timetag(&a->exec, &tc);
+}
+
+/* Queue the parameter table: runs of contiguous segments become block telecommands. */
+static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
+{
+    if (a->plan_n < 0 || a->plan_n > SCD_PLAN_MAX || a->plan_id < 0 || a->plan_id > 65535)
+        return TS_ERR_ARG;
+    const int n = (int)a->plan_n;
+    for (int i = 0; i < n; i++)
+        if (a->plan[i].given != 7u)
+            return TS_ERR_ARG;
+    for (int i = 0; i < n;) {
+        uint8_t len = 1;
+        while (i + len < n && len < SC_MNV_BLOCK_MAX &&
+               a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s)
+            len++;
+        ts_status_t st = plan_block(a, t0_us, i, len);
+        if (st != TS_OK)
+            return st;
+        i += len;
+    }
+    return TS_OK;
 }
 
 /* Apply one [fsw] parameter; TS_ERR_ARG for an unknown key or a bad value. */
@@ -55,7 +119,13 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     if (!p->key || !isfinite(v))
         return TS_ERR_ARG;
     const char *k = p->key;
-    if (strcmp(k, "spincoil.on_rpm") == 0)
+    if (strncmp(k, "spincoil.seg", 12) == 0)
+        return plan_param(a, k, v);
+    if (strcmp(k, "spincoil.plan_id") == 0)
+        a->plan_id = v;
+    else if (strcmp(k, "spincoil.plan_n") == 0)
+        a->plan_n = v;
+    else if (strcmp(k, "spincoil.on_rpm") == 0)
         a->auto_cfg.on_below_radps = v * RPM;
     else if (strcmp(k, "spincoil.off_rpm") == 0)
         a->auto_cfg.off_above_radps = v * RPM;
@@ -74,12 +144,18 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     else if (strcmp(k, "spincoil.m_c_Am2") == 0)
         a->mnv_cfg.m_c_Am2 = v;
     else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 && fmod(10.0, v) == 0.0) {
-        a->mag_divisor = (uint16_t)(10.0 / v);
-        a->gyro_cfg.sample_us = (ts_time_us_t)(1e6 / v);
-        a->gyro_cfg.max_gap_us = 3 * a->gyro_cfg.sample_us + SCD_S(0.05);
-    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1))
+        const ts_time_us_t dt = (ts_time_us_t)(1e6 / v);
+        a->gyro_cfg.sample_us = dt;
+        a->gyro_cfg.max_gap_us = 3 * dt + SCD_S(0.05);
+        a->gyro_cfg.require_ref = v < 10.0; /* below 10 Hz, 120 rpm is above Nyquist */
+        a->sw_cfg.sample_us = dt;
+        a->bias_cfg.sample_us = dt;
+    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0)
+        a->bias_tau_s = v; /* 0: no bias correction */
+    else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
         a->sw_cfg.spin_axis_body[2] = v;
-    else
+        a->bias_cfg.spin_axis_body[2] = v;
+    } else
         return TS_ERR_ARG;
     return TS_OK;
 }
@@ -88,6 +164,7 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
 static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_scd_app_t *a = (ts_scd_app_t *)ctx;
+    (void)ex;
     const ts_sensors_t *sn = &a->sensors;
     sc_pulse_input_t cross = {sn->dss.valid && sn->dss.crossing, sn->dss.t_crossing_us};
     ts_status_t st = sc_pulse_step(&a->dss, &a->dss_cfg, t_us, &cross, &a->dss_out);
@@ -98,14 +175,38 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         a->sun_aspect_rad = (double)sn->dss.aspect_code * TS_DEG2RAD;
         a->sun_aspect_valid = true;
     }
-    if (ex->frame % a->mag_divisor == 0) {
+    a->mag_new = sn->mag.valid && (!a->mag_seen || sn->mag.t_us > a->mag_last_us);
+    if (a->mag_new) {
         double ref = 0.0;
         bool ref_ok = ts_scd_sun_rate(a, &ref);
-        sc_maggyro_input_t m = {sn->mag.valid, sn->mag.t_us, {0}, ref_ok, ref};
-        memcpy(m.b_body_nT, sn->mag.b_body_nT, sizeof m.b_body_nT);
+        sc_bias_input_t bi = {true, {0}, ref_ok, ref};
+        memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
+        sc_bias_output_t bo;
+        if (a->bias_tau_s > 0.0 && sc_bias_step(&a->bias, &a->bias_cfg, &bi, &bo) == TS_OK)
+            memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
+        else
+            memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
+        sc_maggyro_input_t m = {ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
+        memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
         (void)sc_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
+        a->mag_last_us = sn->mag.t_us;
+        a->mag_seen = true;
     }
     return st != TS_OK ? st : st2;
+}
+
+/* The switch decides at each new magnetometer sample and holds in between; without a sample for
+ * 2.5 periods (or when disabled) it releases the coils. */
+static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us, const sc_auto_input_t *rate)
+{
+    bool stale = !a->mag_seen || t_us - a->mag_last_us > a->sw_cfg.sample_us * 5 / 2;
+    if (!a->mag_new && !stale && a->auto_out.enable)
+        return TS_OK; /* hold the decision of the last sample */
+    sc_switch_input_t si = {a->mag_new && !stale, {0},
+                            a->auto_out.enable,   a->auto_out.direction,
+                            rate->rate_valid,     rate->rate_radps};
+    memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
+    return sc_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
 }
 
 static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
@@ -115,9 +216,7 @@ static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     sc_auto_input_t ai = {false, 0.0};
     ai.rate_valid = ts_scd_sun_rate(a, &ai.rate_radps);
     ts_status_t st = sc_auto_step(&a->autonomy, &a->auto_cfg, &ai, &a->auto_out);
-    sc_switch_input_t si = {a->sensors.mag.valid, {0}, a->auto_out.enable, a->auto_out.direction};
-    memcpy(si.b_body_nT, a->sensors.mag.b_body_nT, sizeof si.b_body_nT);
-    ts_status_t st2 = sc_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
+    ts_status_t st2 = switch_update(a, t_us, &ai);
     (void)sc_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
     ts_actuators_t *act = &a->actuators;
     act->coil_dipole_Am2[SCD_COIL_AXIAL] = a->mnv_out.dipole_Am2 * a->sw_cfg.spin_axis_body[2];
@@ -148,7 +247,7 @@ static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     p[n++] = (uint8_t)a->sw_out.polarity;
     p[n++] = (uint8_t)a->mnv_out.polarity;
     n += ts_put_u16(&p[n], a->mnv.id);
-    p[n++] = (uint8_t)sc_mnv_pending(&ex->ttq);
+    p[n++] = (uint8_t)(sc_mnv_pending(&ex->ttq) + sc_mnv_remaining(&a->mnv));
     n += ts_put_u32(&p[n], a->mnv.segments_done);
     n += ts_put_u32(&p[n], a->sw.activations);
     return ts_tm_push(&ex->tm, TS_TM_SPINCOIL, 1, t_us, p, n);
@@ -185,7 +284,18 @@ static ts_status_t tc_segment(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t 
     ts_status_t st = sc_tc_mnv_segment_decode(d, len, &id, &u, &dur_s);
     if (st != TS_OK)
         return st;
-    return sc_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, (ts_time_us_t)dur_s * TS_US_PER_S);
+    return sc_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, dur_s);
+}
+
+static ts_status_t tc_block(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t *d, size_t len)
+{
+    uint16_t id;
+    uint8_t n;
+    sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
+    ts_status_t st = sc_tc_mnv_block_decode(d, len, &id, e, &n);
+    if (st != TS_OK)
+        return st;
+    return sc_mnv_block(&a->mnv, &a->mnv_cfg, t_us, id, e, n);
 }
 
 static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
@@ -207,10 +317,13 @@ static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t 
         return tc_limits(a, d, len, true);
     case SC_TC_MNV_SEGMENT:
         return tc_segment(a, t_us, d, len);
+    case SC_TC_MNV_BLOCK:
+        return tc_block(a, t_us, d, len);
     case SC_TC_MNV_ABORT:
         if (len != 0)
             return TS_ERR_ARG;
         (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_SEGMENT, SC_TC_MNV_SEGMENT);
+        (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_BLOCK, SC_TC_MNV_BLOCK);
         sc_mnv_abort(&a->mnv);
         a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
         a->actuators.coil_on[SCD_COIL_AXIAL] = false;
@@ -240,6 +353,7 @@ static ts_status_t init_modules(ts_scd_app_t *a, uint8_t mode, uint8_t coil)
               sc_toggle_init(&a->toggle, &a->toggle_cfg) == TS_OK &&
               sc_maggyro_init(&a->gyro, &a->gyro_cfg) == TS_OK &&
               sc_switch_init(&a->sw, &a->sw_cfg) == TS_OK &&
+              sc_bias_init(&a->bias, &a->bias_cfg) == TS_OK &&
               sc_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
               sc_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
     if (!ok)
@@ -255,10 +369,13 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
         return TS_ERR_ARG;
     memset(app, 0, sizeof *app);
     defaults(app);
+    app->bias_tau_s = app->bias_cfg.tau_s;
     uint8_t mode = SC_AUTO_AUTO, coil = SC_COIL_MAIN;
     for (size_t i = 0; i < n_params; i++)
         if (apply_param(app, &params[i], &mode, &coil) != TS_OK)
             return TS_ERR_ARG;
+    if (app->bias_tau_s > 0.0)
+        app->bias_cfg.tau_s = app->bias_tau_s;
     ts_status_t st = init_modules(app, mode, coil);
     if (st != TS_OK)
         return st;
@@ -275,7 +392,9 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
             return st;
     const ts_tc_handler_t h = {0x0400, 0x04FF, scd_tc, app};
     app->exec.t_us = t0_us;
-    return ts_exec_add_tc_handler(&app->exec, &h);
+    if ((st = ts_exec_add_tc_handler(&app->exec, &h)) != TS_OK)
+        return st;
+    return plan_queue(app, t0_us);
 }
 
 static void drain(ts_scd_app_t *app)
@@ -343,9 +462,11 @@ static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"scd.coil_select", (double)a->sw.coil},
         {"scd.plane_polarity", (double)a->sw_out.polarity},
         {"scd.b_ctrl_mG", a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.bias_x_mG", a->bias.bias_nT[0] / SC_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.bias_y_mG", a->bias.bias_nT[1] / SC_NANOTESLA_PER_MILLIGAUSS},
         {"scd.axial_polarity", (double)a->mnv_out.polarity},
         {"scd.mnv_active", a->mnv_out.active ? 1.0 : 0.0},
-        {"scd.mnv_pending", (double)sc_mnv_pending(&a->exec.ttq)},
+        {"scd.mnv_pending", (double)(sc_mnv_pending(&a->exec.ttq) + sc_mnv_remaining(&a->mnv))},
         {"scd.mnv_id", (double)a->mnv.id},
     };
     size_t n = sizeof all / sizeof all[0];
