@@ -33,9 +33,23 @@ static const char *app_name(void)
     return sp && sp[1] ? sp + 1 : "busloop";
 }
 
+/* The applications this PIL image carries. A flight image carries one mission (the budgets of
+ * ARCHITECTURE.md s6 are per image); linking the whole registry (all five missions) would give
+ * 107 KB of .text on the M7, over the 96 KiB budget. */
+extern const ts_app_ops_t ts_app_busloop_ops, ts_app_demo_ops;
+static const ts_app_ops_t *const k_pil_apps[] = {&ts_app_busloop_ops, &ts_app_demo_ops};
+
+static const ts_app_ops_t *find_app(const char *name)
+{
+    for (size_t i = 0; i < sizeof k_pil_apps / sizeof k_pil_apps[0]; i++)
+        if (strcmp(k_pil_apps[i]->name, name) == 0)
+            return k_pil_apps[i];
+    return NULL;
+}
+
 int main(void)
 {
-    const ts_app_ops_t *app = ts_app_find(app_name());
+    const ts_app_ops_t *app = find_app(app_name());
     if (!app || app->mem_bytes > sizeof g_mem) {
         tsp_puts("pil: unknown application, or its state is larger than PIL_APP_MEM_BYTES\n");
         return 2;

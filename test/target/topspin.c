@@ -1,27 +1,24 @@
-/* Flight image main for the QEMU targets. It links every registered flight application (so that
- * `make size` measures the whole flight code) into one statically allocated state block, runs the
- * demo application for a fixed number of frames, measures instructions per minor frame (QEMU
- * -icount) and prints the telemetry checksum that tools/target_check.py compares with the host. */
+/* Flight image main for the QEMU targets: the demo mission (one mission per flight image: the
+ * budgets of ARCHITECTURE.md s6 are per image) in one statically allocated state block. It runs
+ * for a fixed number of frames, measures instructions per minor frame (QEMU -icount) and prints
+ * the telemetry checksum that tools/target_check.py compares with the host build. */
 #include <stdint.h>
 #include "topspin/app.h"
 #include "topspin/app_demo.h"
 #include "topspin/port.h"
 
 #define N_FRAMES 3000u
-#define APP_MEM_BYTES (20u * 1024u) /* one application at a time; checked below */
+#define APP_MEM_BYTES (16u * 1024u) /* checked below */
+extern const ts_app_ops_t ts_app_demo_ops;
 static uint64_t g_mem[APP_MEM_BYTES / sizeof(uint64_t)];
 
 int main(void)
 {
-    for (uint32_t i = 0; ts_app_registry[i]; i++)
-        if (ts_app_registry[i]->mem_bytes > sizeof g_mem) {
-            tsp_puts(ts_app_registry[i]->name);
-            tsp_puts(": application state larger than the image's block\n");
-            return 5;
-        }
-    const ts_app_ops_t *app = ts_app_find("demo");
-    if (!app)
-        return 2;
+    const ts_app_ops_t *app = &ts_app_demo_ops;
+    if (app->mem_bytes > sizeof g_mem) {
+        tsp_puts("demo: application state larger than the image's block\n");
+        return 5;
+    }
     /* 2026-01-01T00:00:00 TT = 9496.5 days after J2000.0 */
     const ts_time_us_t t0 = INT64_C(820497600000000);
     if (app->init(g_mem, t0, NULL, 0) != TS_OK)
