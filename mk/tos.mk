@@ -9,4 +9,4 @@ tos-bench: $(HOST)/bin/topspin-sim $(foreach c,$(CORES),$(BUILD)/$(c)/bench_tos.
 # `make run`: the INTERBALL Auroral scenario (24 h) and its plots (issue 6: the default once the
 # TS estimator lands; overrides the simulator's torque-free default).
 RUN_CMD = $(HOST)/bin/topspin-sim sim/scenarios/interball-auroral.ini --out $(BUILD)/run && \
-	$(PY) tools/plot_tos.py $(BUILD)/run
+	$(PY) tools/plot_tos.py $(BUILD)/run && $(PY) tools/plot.py $(BUILD)/run
