@@ -175,6 +175,9 @@ ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_u
 /* Copy the oldest packet (header + payload + CRC) into out; *len = its size.
  * TS_ERR_EMPTY when none; TS_ERR_ARG when cap is too small (packet kept). */
 ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len);
+/* Pop every packet (the platform's downlink stand-in): counts packets and packets failing
+ * ts_tm_check, and runs a CRC-32 over all their bytes. Any counter pointer may be NULL. */
+void ts_tm_drain(ts_tm_buf_t *tm, uint32_t *packets, uint32_t *bad, uint32_t *crc32);
 /* Validate a packet: length fields and CRC. */
 ts_status_t ts_tm_check(const uint8_t *pkt, size_t len);
 

@@ -2,7 +2,6 @@
  * time-tagged mode change; telemetry is drained and checksummed every frame. */
 #include <string.h>
 #include "topspin/app_demo.h"
-#include "topspin/crc.h"
 #include "topspin/math.h"
 
 enum { DEMO_MODE_SAFE, DEMO_MODE_NOMINAL, DEMO_MODE_COUNT };
@@ -66,24 +65,12 @@ ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
     return ts_exec_tc_timetag(&app->exec, &tc);
 }
 
-static void drain(ts_demo_app_t *app)
-{
-    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
-    size_t len;
-    while (ts_tm_pop(&app->exec.tm, pkt, sizeof pkt, &len) == TS_OK) {
-        if (ts_tm_check(pkt, len) != TS_OK)
-            app->tm_bad++;
-        app->tm_crc32 = ts_crc32(app->tm_crc32, pkt, len);
-        app->tm_packets++;
-    }
-}
-
 ts_status_t ts_demo_app_step(ts_demo_app_t *app, ts_time_us_t t_us)
 {
     if (!app)
         return TS_ERR_ARG;
     ts_status_t st = ts_exec_step(&app->exec, t_us);
-    drain(app);
+    ts_tm_drain(&app->exec.tm, &app->tm_packets, &app->tm_bad, &app->tm_crc32);
     return st;
 }
 

@@ -562,10 +562,7 @@ ts_status_t ts_rosat_app_step(ts_rosat_app_t *app, ts_time_us_t t_us)
     if (!app)
         return TS_ERR_ARG;
     ts_status_t st = ts_exec_step(&app->exec, t_us);
-    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
-    size_t len;
-    while (ts_tm_pop(&app->exec.tm, pkt, sizeof pkt, &len) == TS_OK)
-        app->tm_packets++;
+    ts_tm_drain(&app->exec.tm, &app->tm_packets, NULL, NULL);
     return st;
 }
 

@@ -397,23 +397,12 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
     return plan_queue(app, t0_us);
 }
 
-static void drain(ts_scd_app_t *app)
-{
-    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
-    size_t len;
-    while (ts_tm_pop(&app->exec.tm, pkt, sizeof pkt, &len) == TS_OK) {
-        if (ts_tm_check(pkt, len) != TS_OK)
-            app->tm_bad++;
-        app->tm_packets++;
-    }
-}
-
 ts_status_t ts_scd_app_step(ts_scd_app_t *app, ts_time_us_t t_us)
 {
     if (!app)
         return TS_ERR_ARG;
     ts_status_t st = ts_exec_step(&app->exec, t_us);
-    drain(app);
+    ts_tm_drain(&app->exec.tm, &app->tm_packets, &app->tm_bad, NULL);
     return st;
 }
 

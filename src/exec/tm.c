@@ -78,3 +78,17 @@ ts_status_t ts_tm_check(const uint8_t *pkt, size_t len)
     uint16_t crc = ts_crc16_ccitt(0xFFFF, pkt, TS_TM_HEADER_BYTES + n);
     return crc == ts_get_u16(&pkt[TS_TM_HEADER_BYTES + n]) ? TS_OK : TS_ERR_CRC;
 }
+
+void ts_tm_drain(ts_tm_buf_t *tm, uint32_t *packets, uint32_t *bad, uint32_t *crc32)
+{
+    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
+    size_t len;
+    while (ts_tm_pop(tm, pkt, sizeof pkt, &len) == TS_OK) {
+        if (bad && ts_tm_check(pkt, len) != TS_OK)
+            (*bad)++;
+        if (crc32)
+            *crc32 = ts_crc32(*crc32, pkt, len);
+        if (packets)
+            (*packets)++;
+    }
+}
