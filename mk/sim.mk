@@ -16,13 +16,13 @@ $(HOST)/obj/sim/%.o: sim/%.cpp | $(DEPS_STAMP)
 $(HOST)/obj/test/sim/%.o: test/sim/%.cpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CXX) $(SIM_CXXFLAGS) -c $< -o $@
-$(HOST)/bin/topspin-sim: $(HOST)/obj/sim/tools/topspin-sim.o $(SIM_OBJ) $(LIB)
+$(HOST)/bin/topspin-sim: $(HOST)/obj/sim/tools/topspin-sim.o $(SIM_OBJ) $(LIB_PORT) $(LIB)
 	@mkdir -p $(@D)
 	$(CXX) $^ $(SIM_LIBS) -o $@
-$(HOST)/bin/topspin-replay: $(HOST)/obj/sim/tools/topspin-replay.o $(SIM_OBJ) $(LIB)
+$(HOST)/bin/topspin-replay: $(HOST)/obj/sim/tools/topspin-replay.o $(SIM_OBJ) $(LIB_PORT) $(LIB)
 	@mkdir -p $(@D)
 	$(CXX) $^ $(SIM_LIBS) -o $@
-$(SIM_TEST): $(SIM_TEST_OBJ) $(SIM_OBJ) $(LIB)
+$(SIM_TEST): $(SIM_TEST_OBJ) $(SIM_OBJ) $(LIB_PORT) $(LIB)
 	@mkdir -p $(@D)
 	$(CXX) $^ $(SIM_LIBS) -o $@
 

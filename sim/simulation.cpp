@@ -187,7 +187,6 @@ void Simulation::configure()
         throw ConfigError("fsw.app: unknown application '" + sc_.str("fsw.app") +
                           "' (built in: " + names + ")");
     }
-    app_mem_.assign(app_->mem_bytes / sizeof(double) + 1, 0.0);
 }
 
 void Simulation::make_env(double t_s, Env &e)
@@ -254,18 +253,14 @@ void Simulation::run(const std::string &out_dir, bool progress)
 {
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
-    void *mem = app_mem_.data();
     std::vector<ts_app_param_t> params;
     auto free = sc_.free_entries("fsw");
     for (const auto &p : free)
         params.push_back({p.first.c_str(), p.second});
-    ts_status_t st =
-        app_->init(mem, t0_us_, params.empty() ? nullptr : params.data(), params.size());
-    if (st != TS_OK)
-        throw ConfigError(std::string("fsw: application '") + app_->name +
-                          "' refused its parameters: " + ts_status_name(st));
-    ts_exec_t *ex = app_->exec(mem);
-    const ts_time_us_t frame_us = ex->frame_us;
+    FlightOptions fo = flight;
+    fo.out_dir = out_dir;
+    std::unique_ptr<Flight> fl = make_flight(fo, app_, t0_us_, params);
+    const ts_time_us_t frame_us = fl->frame_us();
     const double dt = static_cast<double>(frame_us) * 1e-6;
     const double duration = sc_.num("sim.duration_s");
     const auto n_frames = static_cast<long long>(std::llround(duration / dt));
@@ -279,11 +274,10 @@ void Simulation::run(const std::string &out_dir, bool progress)
     write_truth_header(ft);
     std::fprintf(fs, "%s\n", sensors_csv_header().c_str());
 
-    std::vector<ts_tm_field_t> fields(256);
     ts_actuators_t act{};
     Env env;
-    uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
-    long long tm_packets = 0, step_errors = 0;
+    long long step_errors = 0;
+    const long long fields_every = std::max(1L, flight.fields_every);
     const double w0 = wall_s(), c0 = cpu_s();
     double w_last = w0;
     bool fsw_header = false;
@@ -291,7 +285,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
         const double t = static_cast<double>(k) * dt;
         make_env(t, env);
         const Attitude a = att_.att();
-        ts_sensors_t *s = app_->sensors(mem);
+        ts_sensors_t *s = &fl->sensors();
         std::memset(s, 0, sizeof *s);
         for (size_t i = 0; i < active_.size(); i++) {
             SenseCtx c{env, a, craft_, act, rngs_[i]};
@@ -300,14 +294,10 @@ void Simulation::run(const std::string &out_dir, bool progress)
         const bool out_row = out_every && (k % out_every == 0);
         if (out_row || sens_all)
             std::fprintf(fs, "%s\n", sensors_csv_row(env.t_us, *s).c_str());
-        if (app_->step(mem, env.t_us) != TS_OK)
+        if (fl->step(env.t_us, out_row || k % fields_every == 0) != TS_OK)
             step_errors++;
-        size_t len;
-        while (ts_tm_pop(&ex->tm, pkt, sizeof pkt, &len) == TS_OK)
-            tm_packets++;
-        act = *app_->actuators(mem);
-        fields.resize(256);
-        fields.resize(app_->tm_fields(mem, fields.data(), fields.size()));
+        act = fl->actuators();
+        const std::vector<ts_tm_field_t> &fields = fl->fields();
         ObserveCtx oc{env, a, *s, act, fields};
         for (auto *m : active_)
             m->observe(oc);
@@ -354,7 +344,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
     sum_.num("sim.attitude_steps", att_.steps());
     sum_.num("sim.orbit_steps", orbit_.steps());
     sum_.num("fsw.step_errors", static_cast<double>(step_errors));
-    sum_.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets));
+    fl->finish(sum_);
     std::string models;
     for (auto *m : active_)
         models += std::string(models.empty() ? "" : " ") + m->name();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core.hpp"
+#include "flight.hpp"
 #include "physics.hpp"
 
 namespace tsim
@@ -79,6 +80,7 @@ class Simulation
         return sum_;
     }
     std::string scenario_name;
+    FlightOptions flight; // in process (default) or over the bus (--bus)
 
   private:
     void declare_core_keys();
@@ -101,7 +103,6 @@ class Simulation
     int field_degree_ = 13;
     Summary sum_;
     const ts_app_ops_t *app_ = nullptr;
-    std::vector<double> app_mem_; // 8-byte aligned storage for the application state
 };
 
 } // namespace tsim

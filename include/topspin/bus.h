@@ -13,6 +13,7 @@
  * incomplete ones are dropped and counted after a timeout or when their slot is needed (never
  * half-applied).
  *
+ * Before frame 0 the simulator may send PARAMS (application name + parameters, segmented).
  * One lockstep minor frame (sim -> fsw, then fsw -> sim):
  *   TIME (t_us)  -> sensor frames -> STEP (frame number, sensor frame count)
  *   actuator frames -> segmented TM packets / FIELDS -> DONE (frame, status, instructions)
@@ -76,7 +77,8 @@ enum {
     TS_CAN_ID_SEG_TM = 0x06000000,     /* fsw -> ground: segmented telemetry packet */
     TS_CAN_ID_SEG_TC = 0x06000001,     /* ground -> fsw: segmented telecommand */
     TS_CAN_ID_SEG_FIELDS = 0x06000002, /* fsw -> sim: telemetry field values (f64 each) */
-    TS_CAN_ID_SEG_NAMES = 0x06000003   /* fsw -> sim: telemetry field names, '\n' separated */
+    TS_CAN_ID_SEG_NAMES = 0x06000003,  /* fsw -> sim: telemetry field names, '\n' separated */
+    TS_CAN_ID_SEG_PARAMS = 0x06000004  /* sim -> fsw: application name and parameters */
 };
 
 /* ---- table-driven signal codec ---- */
@@ -253,8 +255,14 @@ void ts_loop_init(ts_loop_t *lp);
 ts_can_transport_t ts_loop_transport(ts_loop_t *lp, unsigned end);
 
 /* ---- flight side: the executive on a bus ---- */
-#define TS_BUS_MAX_FIELDS 48
+#define TS_BUS_MAX_FIELDS 64
 #define TS_BUS_TC_SLOTS_TIMEOUT_US INT64_C(5000000)
+#define TS_BUS_MAX_PARAMS 16   /* application parameters in the PARAMS message */
+#define TS_BUS_PARAMS_TEXT 384 /* their keys, NUL-terminated, in the flight node */
+#define TS_BUS_MAX_KEY 63      /* longest application name or parameter key */
+
+/* STEP Fields signal: which telemetry fields the simulator wants with this frame. */
+enum { TS_BUS_FIELDS_DEFAULT = 0, TS_BUS_FIELDS_SEND = 1, TS_BUS_FIELDS_SKIP = 2 };
 
 typedef struct {
     const ts_app_ops_t *app;
@@ -282,6 +290,15 @@ typedef struct {
     uint32_t tc_accepted, tc_rejected, tx_errors, tm_sent, seq_errors;
     bool end;         /* END received: the platform loop should stop */
     uint8_t end_code; /* code carried by END */
+    /* run configuration from a PARAMS message (replaces the config's params at init) */
+    bool have_rx_params;
+    ts_status_t config_status; /* TS_OK, or why the configuration / init was refused */
+    uint32_t params_rejected;
+    size_t n_rx_params;
+    ts_app_param_t rx_params[TS_BUS_MAX_PARAMS];
+    char rx_text[TS_BUS_PARAMS_TEXT];
+    uint8_t fields_request; /* Fields signal of the current STEP */
+    bool names_sent;        /* NAMES goes out with the first FIELDS message */
 } ts_bus_fsw_t;
 
 ts_status_t ts_bus_fsw_init(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c);
@@ -299,6 +316,7 @@ typedef struct {
     int64_t timeout_us; /* per lockstep frame; a silent target ends the run with TS_ERR_TIME */
     ts_bus_tm_fn on_tm;
     void *tm_ctx;
+    uint8_t fields; /* TS_BUS_FIELDS_*: the Fields request sent with every STEP */
 } ts_bus_sim_config_t;
 
 typedef struct {
@@ -314,6 +332,7 @@ typedef struct {
     /* DONE of the last frame */
     uint32_t done_frame, done_instr;
     ts_status_t done_status;
+    bool done_idle; /* the flight application is not running (done_status says why) */
     uint32_t tm_packets, tm_bad, frames_sent, unknown_ids, decode_errors, timeouts;
     uint32_t tm_crc32; /* running CRC-32 over all TM packets received */
 } ts_bus_sim_t;
@@ -327,6 +346,16 @@ ts_status_t ts_bus_sim_exchange(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, t
  * (payload: i64 t_us, u16 opcode, u8 timetag flag, u8 len, data). */
 ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, const ts_tc_t *tc,
                                bool timetag);
+/* Send the run configuration before the first frame: the application the flight node must run
+ * and, when params is not NULL, its parameters (<= TS_BUS_MAX_PARAMS, keys <= TS_BUS_MAX_KEY
+ * characters, <= TS_BUS_PARAMS_TEXT bytes of keys with their NULs); params NULL: the node keeps
+ * its own parameters (ts_bus_fsw_config_t). The node initialises its application at the first
+ * TIME; when its application has another name, or init refuses the parameters, every DONE comes
+ * back with Idle set and the reason in the status. TS_ERR_RANGE when they do not fit (nothing
+ * sent). Message: u8 n, app name, u8 flags (bit 0: parameters follow), u8 count,
+ * count x (u8 n, key, f64 big-endian). */
+ts_status_t ts_bus_sim_send_params(ts_bus_sim_t *s, const ts_bus_sim_config_t *c,
+                                   const char *app_name, const ts_app_param_t *params, size_t n);
 /* Tell the flight side that the run is over; waits for its acknowledgement (a DONE of the next
  * frame number), TS_ERR_TIME without one. The flight side then reports and exits. */
 ts_status_t ts_bus_sim_send_end(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint8_t code);

@@ -1,5 +1,9 @@
 // topspin-sim SCENARIO.ini --out DIR [--duration S] [--seed N] [--set sec.key=value ...]
+//             [--bus loop|can:IFACE|slcan:PATH [--bus-timeout-ms T] [--bus-log FILE]
+//              [--bus-fields-every N] [--bus-params scenario|node]]
+// Exit status: 0 done, 1 configuration error, 2 usage, 3 the bus link failed during the run.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -11,7 +15,10 @@ namespace
 int usage()
 {
     std::fprintf(stderr, "usage: topspin-sim SCENARIO.ini --out DIR [--duration S] [--seed N] "
-                         "[--set sec.key=value ...] [--quiet] [--list-keys]\n");
+                         "[--set sec.key=value ...] [--quiet] [--list-keys]\n"
+                         "       [--bus loop|can:IFACE|slcan:PATH [--bus-timeout-ms T] "
+                         "[--bus-log FILE] [--bus-fields-every N]\n"
+                         "        [--bus-params scenario|node]]\n");
     return 2;
 }
 
@@ -28,6 +35,12 @@ int main(int argc, char **argv)
     std::string scen, out;
     std::vector<std::string> sets;
     bool quiet = false, keys = false;
+    tsim::FlightOptions flight;
+    auto positive = [](const std::string &v, long &dst) {
+        char *end = nullptr;
+        dst = std::strtol(v.c_str(), &end, 10);
+        return !v.empty() && *end == '\0' && dst > 0;
+    };
     for (int i = 1; i < argc; i++) {
         std::string a = argv[i];
         auto next = [&](std::string &dst) {
@@ -52,6 +65,22 @@ int main(int argc, char **argv)
             if (!next(v))
                 return usage();
             sets.push_back(v);
+        } else if (a == "--bus") {
+            if (!next(flight.bus))
+                return usage();
+        } else if (a == "--bus-params") {
+            if (!next(v) || (v != "scenario" && v != "node"))
+                return usage();
+            flight.send_params = v == "scenario";
+        } else if (a == "--bus-log") {
+            if (!next(flight.log_path))
+                return usage();
+        } else if (a == "--bus-timeout-ms") {
+            if (!next(v) || !positive(v, flight.timeout_ms))
+                return usage();
+        } else if (a == "--bus-fields-every") {
+            if (!next(v) || !positive(v, flight.fields_every))
+                return usage();
         } else if (a == "--quiet")
             quiet = true;
         else if (a == "--list-keys")
@@ -75,6 +104,7 @@ int main(int argc, char **argv)
         for (const auto &s : sets)
             sim.scenario().set(s);
         sim.scenario_name = scen;
+        sim.flight = flight;
         sim.configure();
         sim.run(out, !quiet);
         const auto &items = sim.summary().items();
@@ -84,6 +114,9 @@ int main(int argc, char **argv)
     } catch (const tsim::ConfigError &e) {
         std::fprintf(stderr, "topspin-sim: %s\n", e.what());
         return 1;
+    } catch (const tsim::RunError &e) {
+        std::fprintf(stderr, "\ntopspin-sim: %s\n", e.what());
+        return 3;
     }
     return 0;
 }

@@ -14,9 +14,10 @@
 /* clang-format off */
 const ts_can_msg_t ts_can_msgs[] = {
     {.id = TS_CAN_ID_TIME, .name = "TIME", .dlc = 8, .n_signals = 1, .signals = {S("TimeUs", 0, 64, true, 1.0)}},
-    {.id = TS_CAN_ID_STEP, .name = "STEP", .dlc = 6, .n_signals = 2, .signals = {S("Frame", 0, 32, false, 1.0), S("SensorFrames", 32, 16, false, 1.0)}},
-    {.id = TS_CAN_ID_DONE, .name = "DONE", .dlc = 8, .n_signals = 3, .signals =
-     {S("Frame", 0, 32, false, 1.0), S("Status", 32, 8, false, 1.0), S("Instr", 40, 24, false, 1.0)}},
+    {.id = TS_CAN_ID_STEP, .name = "STEP", .dlc = 7, .n_signals = 3, .signals =
+     {S("Frame", 0, 32, false, 1.0), S("SensorFrames", 32, 16, false, 1.0), S("Fields", 48, 8, false, 1.0)}},
+    {.id = TS_CAN_ID_DONE, .name = "DONE", .dlc = 8, .n_signals = 4, .signals =
+     {S("Frame", 0, 32, false, 1.0), S("Status", 32, 8, false, 1.0), S("Instr", 40, 23, false, 1.0), U1("Idle", 63)}},
     {.id = TS_CAN_ID_END, .name = "END", .dlc = 1, .n_signals = 1, .signals = {S("Code", 0, 8, false, 1.0)}},
     {.id = TS_CAN_ID_TC, .name = "TC", .dlc = 8, .n_signals = 7, .signals =
      {S("Opcode", 0, 16, false, 1.0), S("Len", 16, 8, false, 1.0), S("D0", 24, 8, false, 1.0),
@@ -74,6 +75,7 @@ const ts_can_msg_t ts_can_msgs[] = {
      {S("Seq", 0, 8, false, 1.0), S("Index", 8, 8, false, 1.0), S("Payload", 16, 48, false, 1.0)}}
     SEG(TS_CAN_ID_SEG_TM, "SEG_TM"), SEG(TS_CAN_ID_SEG_TC, "SEG_TC"),
     SEG(TS_CAN_ID_SEG_FIELDS, "SEG_FIELDS"), SEG(TS_CAN_ID_SEG_NAMES, "SEG_NAMES"),
+    SEG(TS_CAN_ID_SEG_PARAMS, "SEG_PARAMS"),
 };
 /* clang-format on */
 const size_t ts_can_n_msgs = sizeof ts_can_msgs / sizeof ts_can_msgs[0];

@@ -129,8 +129,9 @@ static void send_fields(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
     size_t n = c->app->tm_fields ? c->app->tm_fields(c->app_mem, fl, TS_BUS_MAX_FIELDS) : 0u;
     if (n == 0u)
         return;
-    if (s->frame == 0u)
+    if (!s->names_sent)
         send_names(s, c, fl, n);
+    s->names_sent = true;
     uint8_t msg[1 + 8 * TS_BUS_MAX_FIELDS];
     size_t k = 0;
     msg[k++] = (uint8_t)n;
@@ -144,11 +145,82 @@ static void send_fields(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
  * step), before that frame's inputs are decoded into its data pool. */
 static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_time_us_t t_us)
 {
-    if (s->started)
-        return TS_OK;
-    ts_status_t st = c->app->init(c->app_mem, t_us, c->params, c->n_params);
+    if (s->started || s->config_status != TS_OK)
+        return s->config_status;
+    ts_status_t st = s->have_rx_params
+                         ? c->app->init(c->app_mem, t_us, s->rx_params, s->n_rx_params)
+                         : c->app->init(c->app_mem, t_us, c->params, c->n_params);
     s->started = st == TS_OK;
+    s->config_status = st;
     return st;
+}
+
+/* Copy a length-prefixed string of the PARAMS message at msg[k] into dst (cap bytes with its
+ * NUL); returns the bytes consumed, 0 when it is empty, does not fit or runs past the message. */
+static size_t get_str(const uint8_t *msg, size_t len, size_t k, char *dst, size_t cap)
+{
+    if (k >= len || msg[k] == 0u || msg[k] > TS_BUS_MAX_KEY || (size_t)msg[k] + 1u > cap ||
+        k + 1u + msg[k] > len)
+        return 0u;
+    memcpy(dst, &msg[k + 1u], msg[k]);
+    dst[msg[k]] = '\0';
+    return 1u + msg[k];
+}
+
+/* PARAMS (bus.h ts_bus_sim_send_params). A message for another application, or a malformed
+ * one, refuses the run (config_status); nothing of it is applied. */
+static ts_status_t parse_params(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const uint8_t *msg,
+                                size_t len)
+{
+    char name[TS_BUS_MAX_KEY + 1];
+    size_t k = get_str(msg, len, 0u, name, sizeof name);
+    if (k == 0u || k + 2u > len || msg[k + 1u] > TS_BUS_MAX_PARAMS)
+        return TS_ERR_RANGE;
+    if (strcmp(name, c->app->name) != 0)
+        return TS_ERR_ARG;
+    s->have_rx_params = (msg[k] & 1u) != 0u;
+    size_t n = msg[k + 1u], text = 0;
+    k += 2u;
+    for (size_t i = 0; i < n; i++) {
+        size_t m = get_str(msg, len, k, &s->rx_text[text], sizeof s->rx_text - text);
+        if (m == 0u || k + m + 8u > len)
+            return TS_ERR_RANGE;
+        s->rx_params[i].key = &s->rx_text[text];
+        s->rx_params[i].value = ts_get_f64(&msg[k + m]);
+        text += m; /* key characters + NUL = m bytes */
+        k += m + 8u;
+    }
+    s->n_rx_params = n;
+    return k == len ? TS_OK : TS_ERR_RANGE;
+}
+
+static void on_params_segment(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
+                              const ts_can_frame_t *f)
+{
+    uint8_t msg[TS_SEG_MAX_BYTES];
+    size_t len;
+    ts_status_t st = ts_seg_rx_feed(&s->tc_rx, &TC_RX, s->t_next_us, f, msg, sizeof msg, &len);
+    if (st == TS_OK && len == 0u)
+        return;
+    if (st != TS_OK || s->started) { /* corrupt, or too late: the running configuration stays */
+        s->params_rejected++;
+        return;
+    }
+    st = parse_params(s, c, msg, len);
+    if (st != TS_OK)
+        s->have_rx_params = false;
+    s->config_status = st;
+    if (st != TS_OK)
+        s->params_rejected++;
+}
+
+static bool fields_wanted(const ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
+{
+    if (s->fields_request == TS_BUS_FIELDS_SEND)
+        return true;
+    if (s->fields_request == TS_BUS_FIELDS_SKIP)
+        return false;
+    return c->fields_divisor && s->frame % c->fields_divisor == 0u;
 }
 
 ts_status_t ts_bus_fsw_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_time_us_t t_us)
@@ -166,17 +238,19 @@ ts_status_t ts_bus_fsw_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_ti
         s->steps++;
         send_actuators(s, c, t_us);
         send_tm(s, c);
-        if (c->fields_divisor && s->frame % c->fields_divisor == 0u)
+        if (fields_wanted(s, c))
             send_fields(s, c);
     }
     if (st != TS_OK)
         s->step_errors++;
     s->last_step = st;
     const int64_t done[] = {s->frame, (int64_t)st,
-                            s->last_instr > 0xFFFFFFu ? 0xFFFFFF : (int64_t)s->last_instr};
+                            s->last_instr > 0x7FFFFFu ? 0x7FFFFF : (int64_t)s->last_instr,
+                            s->started ? 0 : 1};
     (void)send_msg(s, c, TS_CAN_ID_DONE, done);
     s->frame++;
     s->have_time = false;
+    s->fields_request = TS_BUS_FIELDS_DEFAULT;
     return st;
 }
 
@@ -192,6 +266,7 @@ static ts_status_t on_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const 
         s->seq_errors++;
     if ((uint32_t)raw[1] > s->sensor_frames)
         s->missing_sensor_frames += (uint32_t)raw[1] - s->sensor_frames;
+    s->fields_request = (uint8_t)raw[2];
     return ts_bus_fsw_step(s, c, s->t_next_us);
 }
 
@@ -236,6 +311,9 @@ ts_status_t ts_bus_fsw_on_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
         return TS_OK;
     case TS_CAN_ID_SEG_TC:
         on_tc_segment(s, c, f);
+        return TS_OK;
+    case TS_CAN_ID_SEG_PARAMS:
+        on_params_segment(s, c, f);
         return TS_OK;
     default:
         break;

@@ -309,7 +309,8 @@ ts_status_t ts_bus_decode_actuator(const ts_can_frame_t *f, ts_time_us_t t_frame
         a->float_caged = p[2] != 0.0;
         a->spring_on = p[3] != 0.0;
         a->boom_deploy = p[4] != 0.0;
-        a->ts_pulse_t_us = at(t_frame_us, p[5]);
+        /* the pulse time means nothing when no pulse is armed: 0, as the applications keep it */
+        a->ts_pulse_t_us = a->ts_pulse_armed ? at(t_frame_us, p[5]) : 0;
     }
     return TS_OK;
 }

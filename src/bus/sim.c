@@ -38,7 +38,7 @@ static ts_status_t send_inputs(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts
         st = c->tp.send(c->tp.ctx, &f[i]);
         s->frames_sent += st == TS_OK;
     }
-    const int64_t step[] = {s->frame, (int64_t)n};
+    const int64_t step[] = {s->frame, (int64_t)n, c->fields};
     return st == TS_OK ? send_raw(s, c, TS_CAN_ID_STEP, step) : st;
 }
 
@@ -97,6 +97,7 @@ static bool on_frame(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t
         s->done_frame = (uint32_t)raw[0];
         s->done_status = (ts_status_t)raw[1];
         s->done_instr = (uint32_t)raw[2];
+        s->done_idle = raw[3] != 0;
         return s->done_frame == s->frame;
     }
     if (f->id >= TS_CAN_ID_SEG_TM && f->id <= TS_CAN_ID_SEG_NAMES)
@@ -147,6 +148,44 @@ ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, co
     k += tc->len;
     size_t n = ts_seg_send(&c->tp, TS_CAN_ID_SEG_TC, s->tc_seq++, msg, k);
     return n == ts_seg_count(k) ? TS_OK : TS_ERR_FULL;
+}
+
+/* Append a length-prefixed string; false when it is empty, too long or does not fit. */
+static bool put_str(uint8_t *msg, size_t cap, size_t *k, const char *str)
+{
+    size_t n = str ? strlen(str) : 0u;
+    if (n == 0u || n > TS_BUS_MAX_KEY || *k + 1u + n > cap)
+        return false;
+    msg[(*k)++] = (uint8_t)n;
+    for (size_t i = 0; i < n; i++) /* length-prefixed, not NUL-terminated */
+        msg[(*k)++] = (uint8_t)str[i];
+    return true;
+}
+
+ts_status_t ts_bus_sim_send_params(ts_bus_sim_t *s, const ts_bus_sim_config_t *c,
+                                   const char *app_name, const ts_app_param_t *params, size_t n)
+{
+    if (!s || !c)
+        return TS_ERR_ARG;
+    uint8_t msg[TS_SEG_MAX_BYTES];
+    size_t k = 0, text = 0;
+    if (!params)
+        n = 0;
+    if (n > TS_BUS_MAX_PARAMS || !put_str(msg, sizeof msg, &k, app_name) || k + 2u > sizeof msg)
+        return TS_ERR_RANGE;
+    msg[k++] = params ? 1u : 0u;
+    msg[k++] = (uint8_t)n;
+    for (size_t i = 0; i < n; i++) {
+        if (!put_str(msg, sizeof msg, &k, params[i].key) || k + 8u > sizeof msg)
+            return TS_ERR_RANGE;
+        k += ts_put_f64(&msg[k], params[i].value);
+        text += strlen(params[i].key) + 1u;
+    }
+    if (text > TS_BUS_PARAMS_TEXT)
+        return TS_ERR_RANGE;
+    size_t sent = ts_seg_send(&c->tp, TS_CAN_ID_SEG_PARAMS, s->tc_seq++, msg, k);
+    s->frames_sent += (uint32_t)sent;
+    return sent == ts_seg_count(k) ? TS_OK : TS_ERR_FULL;
 }
 
 ts_status_t ts_bus_sim_send_end(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint8_t code)

@@ -246,7 +246,7 @@ static ts_status_t exchange(ts_bus_sim_t *sim, ts_time_us_t t, double bx, bool m
     memset(&s, 0, sizeof s);
     s.mag.valid = mag_valid;
     ts_v3_set(s.mag.b_body_nT, bx, 2000.0, -3000.0);
-    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL};
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
     return ts_bus_sim_exchange(sim, &c, t, &s);
 }
 
@@ -282,7 +282,7 @@ static void test_node_telecommands(void)
     node_setup();
     static ts_bus_sim_t sim;
     ts_bus_sim_init(&sim);
-    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL};
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
     const ts_time_us_t t0 = INT64_C(820497600000000);
     CU_ASSERT_EQUAL(exchange(&sim, t0, 1000.0, true), TS_OK);
     /* time-tagged SET_MODE(IDLE) at t0 + 0.3 s, segmented; a corrupted copy must not apply */
@@ -312,13 +312,94 @@ static void test_node_telecommands(void)
     CU_ASSERT_FALSE(sim.act.coil_on[0]);
 }
 
+static ts_status_t exchange_fields(ts_bus_sim_t *sim, ts_time_us_t t, uint8_t fields)
+{
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, fields};
+    return ts_bus_sim_exchange(sim, &c, t, NULL);
+}
+
+static void test_params_configure_the_node(void)
+{
+    node_setup();
+    static ts_bus_sim_t sim;
+    ts_bus_sim_init(&sim);
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
+    /* the PARAMS gain (2e-3) replaces the node's own (PARAMS[], 1e-3) */
+    const ts_app_param_t p[] = {{"busloop.gain", 2e-3}, {"busloop.m_max_Am2", 5.0}};
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "busloop", p, 2), TS_OK);
+    const ts_time_us_t t0 = INT64_C(820497600000000);
+    CU_ASSERT_EQUAL(exchange(&sim, t0, 1000.0, true), TS_OK);
+    CU_ASSERT_EQUAL(exchange(&sim, t0 + 100000, 1010.0, true), TS_OK);
+    TS_ASSERT_NEAR(sim.act.coil_dipole_Am2[0], -0.2, 1e-6); /* -2e-3 * 100 nT/s */
+    CU_ASSERT_FALSE(sim.done_idle);
+    CU_ASSERT_EQUAL(g_fsw.n_rx_params, 2u);
+    /* too late: the running configuration stays, the message is counted */
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "busloop", PARAMS, 2), TS_OK);
+    CU_ASSERT_EQUAL(exchange(&sim, t0 + 200000, 1020.0, true), TS_OK);
+    TS_ASSERT_NEAR(sim.act.coil_dipole_Am2[0], -0.2, 1e-6);
+    CU_ASSERT_EQUAL(g_fsw.params_rejected, 1u);
+    /* more parameters or key text than the node holds: refused before anything is sent */
+    ts_app_param_t many[TS_BUS_MAX_PARAMS + 1];
+    for (size_t i = 0; i < TS_BUS_MAX_PARAMS + 1u; i++)
+        many[i] = (ts_app_param_t){"busloop.gain", 1e-3};
+    const uint32_t sent = sim.frames_sent;
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "busloop", many, TS_BUS_MAX_PARAMS + 1u),
+                    TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(sim.frames_sent, sent);
+}
+
+static void test_params_for_another_app_refuse_the_run(void)
+{
+    node_setup();
+    static ts_bus_sim_t sim;
+    ts_bus_sim_init(&sim);
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "interball", NULL, 0), TS_OK);
+    CU_ASSERT_EQUAL(exchange(&sim, INT64_C(820497600000000), 1000.0, true), TS_OK);
+    CU_ASSERT_TRUE(sim.done_idle);
+    CU_ASSERT_EQUAL(sim.done_status, TS_ERR_ARG);
+    CU_ASSERT_EQUAL(g_fsw.steps, 0u);
+    CU_ASSERT_FALSE(g_fsw.started);
+    /* an unknown parameter: init refuses, the DONE says so, the app never runs */
+    node_setup();
+    ts_bus_sim_init(&sim);
+    const ts_app_param_t bad[] = {{"busloop.no_such_key", 1.0}};
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "busloop", bad, 1), TS_OK);
+    CU_ASSERT_EQUAL(exchange(&sim, INT64_C(820497600000000), 1000.0, true), TS_OK);
+    CU_ASSERT_TRUE(sim.done_idle);
+    CU_ASSERT_EQUAL(sim.done_status, TS_ERR_ARG);
+    CU_ASSERT_EQUAL(g_fsw.steps, 0u);
+}
+
+static void test_fields_on_request(void)
+{
+    node_setup();
+    g_cfg.fields_divisor = 0; /* the node would never send fields on its own */
+    static ts_bus_sim_t sim;
+    ts_bus_sim_init(&sim);
+    const ts_time_us_t t0 = INT64_C(820497600000000);
+    CU_ASSERT_EQUAL(exchange_fields(&sim, t0, TS_BUS_FIELDS_DEFAULT), TS_OK);
+    CU_ASSERT_EQUAL(sim.n_fields, 0u);
+    CU_ASSERT_EQUAL(exchange_fields(&sim, t0 + 100000, TS_BUS_FIELDS_SEND), TS_OK);
+    CU_ASSERT_TRUE(sim.n_fields > 4u);
+    char name[48]; /* names come with the first fields, even when that is not frame 0 */
+    CU_ASSERT_EQUAL(ts_bus_sim_field_name(&sim, 4, name, sizeof name), TS_OK);
+    CU_ASSERT_STRING_EQUAL(name, "busloop.m_x_Am2");
+    g_cfg.fields_divisor = 1; /* SKIP overrides the node's divisor */
+    sim.n_fields = 0;
+    CU_ASSERT_EQUAL(exchange_fields(&sim, t0 + 200000, TS_BUS_FIELDS_SKIP), TS_OK);
+    CU_ASSERT_EQUAL(sim.n_fields, 0u);
+    CU_ASSERT_EQUAL(exchange_fields(&sim, t0 + 300000, TS_BUS_FIELDS_DEFAULT), TS_OK);
+    CU_ASSERT_TRUE(sim.n_fields > 4u);
+}
+
 static void test_silent_peer_times_out(void)
 {
     ts_loop_t lp;
     ts_loop_init(&lp); /* nobody answers */
     static ts_bus_sim_t sim;
     ts_bus_sim_init(&sim);
-    ts_bus_sim_config_t c = {ts_loop_transport(&lp, 0), 1000, NULL, NULL};
+    ts_bus_sim_config_t c = {ts_loop_transport(&lp, 0), 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
     CU_ASSERT_EQUAL(ts_bus_sim_exchange(&sim, &c, 0, NULL), TS_ERR_TIME);
     CU_ASSERT_EQUAL(sim.timeouts, 1u);
     /* loopback queue full: refused and counted, nothing overwritten */
@@ -345,6 +426,9 @@ int main(void)
         {"flight node closes the loop", test_node_closes_the_loop},
         {"telecommands over the bus", test_node_telecommands},
         {"silent peer times out", test_silent_peer_times_out},
+        {"PARAMS configure the node", test_params_configure_the_node},
+        {"PARAMS for another app refuse the run", test_params_for_another_app_refuse_the_run},
+        {"fields on request", test_fields_on_request},
     };
     return TS_RUN_SUITE("bus", cases);
 }

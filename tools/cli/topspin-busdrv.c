@@ -262,7 +262,7 @@ int main(int argc, char **argv)
         tp = link.tp;
     FILE *csv = a.csv ? fopen(a.csv, "w") : NULL;
     ts_bus_sim_init(&g_sim);
-    ts_bus_sim_config_t c = {tp, a.timeout_ms * 1000, NULL, NULL};
+    ts_bus_sim_config_t c = {tp, a.timeout_ms * 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
     plant_t p = {{1, 0, 0, 0}, {W0_RADPS[0], W0_RADPS[1], W0_RADPS[2]}};
     uint32_t crc = 0, instr_max = 0;
     uint64_t instr_sum = 0;

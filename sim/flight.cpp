@@ -1,0 +1,297 @@
+// Flight side of the closed loop: in process, or a flight node on the bus link (docs/bus.md).
+#include <cstdio>
+#include <cstring>
+
+#include "flight.hpp"
+
+extern "C" {
+#include "topspin/bus.h"
+#include "topspin/bus_host.h"
+#include "topspin/crc.h"
+}
+
+namespace tsim
+{
+
+namespace
+{
+
+constexpr size_t kMaxFields = 256;
+
+// The application called directly: step, drain telemetry, read the fields every frame.
+class InProcessFlight : public Flight
+{
+  public:
+    InProcessFlight(const ts_app_ops_t *app, ts_time_us_t t0_us,
+                    const std::vector<ts_app_param_t> &params)
+        : app_(app), mem_(app->mem_bytes / sizeof(double) + 1, 0.0)
+    {
+        const ts_status_t st =
+            app_->init(mem(), t0_us, params.empty() ? nullptr : params.data(), params.size());
+        if (st != TS_OK)
+            throw ConfigError(std::string("fsw: application '") + app_->name +
+                              "' refused its parameters: " + ts_status_name(st));
+        ex_ = app_->exec(mem());
+    }
+    ts_sensors_t &sensors() override
+    {
+        return *app_->sensors(mem());
+    }
+    ts_status_t step(ts_time_us_t t_us, bool) override
+    {
+        const ts_status_t st = app_->step(mem(), t_us);
+        uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
+        size_t len;
+        while (ts_tm_pop(&ex_->tm, pkt, sizeof pkt, &len) == TS_OK) {
+            tm_packets_++;
+            tm_crc32_ = ts_crc32(tm_crc32_, pkt, len);
+        }
+        fields_.resize(kMaxFields);
+        fields_.resize(app_->tm_fields(mem(), fields_.data(), fields_.size()));
+        return st;
+    }
+    const ts_actuators_t &actuators() const override
+    {
+        return *app_->actuators(mem_.data());
+    }
+    const std::vector<ts_tm_field_t> &fields() const override
+    {
+        return fields_;
+    }
+    ts_time_us_t frame_us() const override
+    {
+        return ex_->frame_us;
+    }
+    void finish(Summary &sum) override
+    {
+        sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets_));
+        sum.num("fsw.tm_crc32", static_cast<double>(tm_crc32_));
+    }
+
+  private:
+    void *mem()
+    {
+        return mem_.data();
+    }
+    const ts_app_ops_t *app_;
+    std::vector<double> mem_; // 8-byte aligned storage for the application state
+    ts_exec_t *ex_ = nullptr;
+    std::vector<ts_tm_field_t> fields_;
+    long long tm_packets_ = 0;
+    uint32_t tm_crc32_ = 0;
+};
+
+// The flight node of "--bus loop": the same application behind ts_bus_fsw in this process,
+// run by the loopback's pump whenever the simulator end waits for an answer.
+struct LoopNode {
+    ts_loop_t loop;
+    ts_bus_fsw_t fsw;
+    ts_bus_fsw_config_t cfg;
+    std::vector<double> mem;
+};
+
+void pump_loop_node(void *ctx, unsigned end)
+{
+    auto *n = static_cast<LoopNode *>(ctx);
+    if (end != 1u)
+        return;
+    ts_can_frame_t f;
+    while (n->cfg.tp.recv(n->cfg.tp.ctx, &f, 0) == TS_OK)
+        (void)ts_bus_fsw_on_frame(&n->fsw, &n->cfg, &f);
+}
+
+std::string status_text(ts_status_t st)
+{
+    return std::string(ts_status_name(st));
+}
+
+class BusFlight : public Flight
+{
+  public:
+    BusFlight(const FlightOptions &opt, const ts_app_ops_t *app, ts_time_us_t frame_us,
+              const std::vector<ts_app_param_t> &params)
+        : opt_(opt), frame_us_(frame_us)
+    {
+        std::memset(&sens_, 0, sizeof sens_);
+        std::memset(&link_, 0, sizeof link_);
+        ts_bus_sim_init(&bus_);
+        open_transport(app);
+        cfg_ = ts_bus_sim_config_t{tp_, opt.timeout_ms * 1000, nullptr, nullptr,
+                                   static_cast<uint8_t>(TS_BUS_FIELDS_SEND)};
+        const ts_status_t st = ts_bus_sim_send_params(
+            &bus_, &cfg_, app->name, opt.send_params ? params.data() : nullptr,
+            opt.send_params ? params.size() : 0u);
+        if (st != TS_OK)
+            throw ConfigError("--bus: the " + std::to_string(params.size()) +
+                              " [fsw] parameters do not fit the PARAMS message (at most " +
+                              std::to_string(TS_BUS_MAX_PARAMS) + ", " +
+                              std::to_string(TS_BUS_PARAMS_TEXT) +
+                              " bytes of keys): start the flight side with its parameters and "
+                              "use --bus-params node");
+        const std::string p = opt.out_dir + "/bus.csv";
+        csv_ = std::fopen(p.c_str(), "w");
+        if (!csv_)
+            throw ConfigError(p + ": cannot write: " + std::strerror(errno));
+        std::fprintf(csv_, "frame,t_us,status,instr\n");
+    }
+    ~BusFlight() override
+    {
+        if (csv_)
+            std::fclose(csv_);
+        if (have_link_)
+            ts_host_link_close(&link_);
+    }
+    ts_sensors_t &sensors() override
+    {
+        return sens_;
+    }
+    ts_status_t step(ts_time_us_t t_us, bool want_fields) override
+    {
+        cfg_.fields = static_cast<uint8_t>(want_fields ? TS_BUS_FIELDS_SEND : TS_BUS_FIELDS_SKIP);
+        const uint32_t frame = bus_.frame;
+        if (ts_bus_sim_exchange(&bus_, &cfg_, t_us, &sens_) != TS_OK)
+            throw RunError("bus " + opt_.bus + ": no DONE for frame " + std::to_string(frame) +
+                           " within " + std::to_string(opt_.timeout_ms) +
+                           " ms: the flight side is silent (not started, hung or crashed)");
+        if (bus_.done_idle) {
+            const ts_status_t why = bus_.done_status;
+            (void)ts_bus_sim_send_end(&bus_, &cfg_, 1); // let the flight process exit
+            throw RunError("bus " + opt_.bus + ": the flight side is not running the application " +
+                           "(" + status_text(why) +
+                           "): it refused the configuration (another fsw.app, or a parameter "
+                           "it does not know)");
+        }
+        std::fprintf(csv_, "%u,%lld,%d,%u\n", frame, static_cast<long long>(t_us),
+                     static_cast<int>(bus_.done_status), bus_.done_instr);
+        instr_sum_ += bus_.done_instr;
+        instr_max_ = std::max(instr_max_, bus_.done_instr);
+        if (want_fields)
+            update_fields();
+        return bus_.done_status;
+    }
+    const ts_actuators_t &actuators() const override
+    {
+        return bus_.act;
+    }
+    const std::vector<ts_tm_field_t> &fields() const override
+    {
+        return fields_;
+    }
+    ts_time_us_t frame_us() const override
+    {
+        return frame_us_;
+    }
+    void finish(Summary &sum) override
+    {
+        if (ts_bus_sim_send_end(&bus_, &cfg_, 0) != TS_OK)
+            throw RunError("bus " + opt_.bus + ": the flight side did not acknowledge END");
+        const double n = static_cast<double>(bus_.frame);
+        sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(bus_.tm_packets));
+        sum.num("fsw.tm_crc32", static_cast<double>(bus_.tm_crc32));
+        sum.str("bus.transport", opt_.bus);
+        sum.num("bus.frames", n);
+        sum.num("bus.frames_sent", bus_.frames_sent);
+        sum.num("bus.timeouts", bus_.timeouts);
+        sum.num("bus.tm_packets", bus_.tm_packets);
+        sum.num("bus.tm_bad", bus_.tm_bad);
+        sum.num("bus.tm_crc32", static_cast<double>(bus_.tm_crc32));
+        sum.num("bus.decode_errors", bus_.decode_errors);
+        sum.num("bus.unknown_ids", bus_.unknown_ids);
+        sum.num("bus.instr_mean", n > 0 ? static_cast<double>(instr_sum_) / n : 0.0);
+        sum.num("bus.instr_max", instr_max_);
+        if (const ts_can_stats_t *st = tp_.stats) {
+            sum.num("can.tx_frames", st->tx_frames);
+            sum.num("can.rx_frames", st->rx_frames);
+            sum.num("can.error_frames", st->error_frames);
+            sum.num("can.enobufs", st->enobufs);
+            sum.num("can.dropped", st->dropped);
+            sum.num("can.rx_errors", st->rx_errors);
+        }
+        if (node_) {
+            sum.num("bus.node_missing_sensor_frames", node_->fsw.missing_sensor_frames);
+            sum.num("bus.node_decode_errors", node_->fsw.decode_errors);
+            sum.num("bus.node_tx_errors", node_->fsw.tx_errors);
+        }
+    }
+
+  private:
+    void open_transport(const ts_app_ops_t *app)
+    {
+        if (opt_.bus == "loop") {
+            node_ = std::make_unique<LoopNode>();
+            node_->mem.assign(app->mem_bytes / sizeof(double) + 1, 0.0);
+            ts_loop_init(&node_->loop);
+            tp_ = ts_loop_transport(&node_->loop, 0);
+            node_->cfg = ts_bus_fsw_config_t{app,     node_->mem.data(),
+                                             ts_loop_transport(&node_->loop, 1),
+                                             0,       nullptr,
+                                             nullptr, 0};
+            node_->loop.pump = pump_loop_node;
+            node_->loop.pump_ctx = node_.get();
+            if (ts_bus_fsw_init(&node_->fsw, &node_->cfg) != TS_OK)
+                throw ConfigError("--bus loop: cannot start the flight node");
+            return;
+        }
+        ts_host_link_args_t a{nullptr, nullptr, opt_.log_path.empty() ? nullptr : opt_.log_path.c_str()};
+        const auto colon = opt_.bus.find(':');
+        const std::string kind = opt_.bus.substr(0, colon), where =
+            colon == std::string::npos ? "" : opt_.bus.substr(colon + 1);
+        if (kind == "can" && !where.empty())
+            a.can_iface = where.c_str();
+        else if (kind == "slcan" && !where.empty())
+            a.slcan_path = where.c_str();
+        else
+            throw ConfigError("--bus: expected loop, can:IFACE or slcan:PATH, got '" + opt_.bus +
+                              "'");
+        if (ts_host_link_open(&link_, &a, false, "topspin-sim") != TS_OK)
+            throw ConfigError("--bus " + opt_.bus + ": cannot open the link (see above)");
+        have_link_ = true;
+        tp_ = link_.tp;
+    }
+
+    // Field names come once (NAMES, with the first FIELDS); values with every requested frame.
+    void update_fields()
+    {
+        if (names_.size() != bus_.n_fields) {
+            names_.clear();
+            char name[TS_BUS_MAX_KEY + 1];
+            for (size_t i = 0; i < bus_.n_fields; i++)
+                names_.push_back(ts_bus_sim_field_name(&bus_, i, name, sizeof name) == TS_OK
+                                     ? std::string(name)
+                                     : "field" + std::to_string(i));
+        }
+        fields_.resize(bus_.n_fields);
+        for (size_t i = 0; i < bus_.n_fields; i++)
+            fields_[i] = ts_tm_field_t{names_[i].c_str(), bus_.fields[i]};
+    }
+
+    FlightOptions opt_;
+    ts_time_us_t frame_us_;
+    std::unique_ptr<LoopNode> node_;
+    ts_host_link_t link_;
+    bool have_link_ = false;
+    ts_can_transport_t tp_{};
+    ts_bus_sim_t bus_;
+    ts_bus_sim_config_t cfg_{};
+    ts_sensors_t sens_;
+    std::vector<std::string> names_;
+    std::vector<ts_tm_field_t> fields_;
+    FILE *csv_ = nullptr;
+    uint64_t instr_sum_ = 0;
+    uint32_t instr_max_ = 0;
+};
+
+} // namespace
+
+std::unique_ptr<Flight> make_flight(const FlightOptions &opt, const ts_app_ops_t *app,
+                                    ts_time_us_t t0_us, const std::vector<ts_app_param_t> &params)
+{
+    // The in-process instance also checks the parameters and gives the frame period before
+    // anything goes on a bus.
+    auto local = std::make_unique<InProcessFlight>(app, t0_us, params);
+    if (opt.bus.empty())
+        return local;
+    return std::make_unique<BusFlight>(opt, app, local->frame_us(), params);
+}
+
+} // namespace tsim
