@@ -1,8 +1,10 @@
 /* INTERBALL mission application (issue 6): the TS estimator in the executive at 10 Hz, sun
  * sensor codes decoded onboard, reference vectors from the data pool's reference block when
- * present (replay), else the onboard Sun series and IGRF at the block's position, the J2000
- * ecliptic pole, the TS pulse to the platform timer, the
- * 10-min telemetry packet and the 0x03xx telecommands. */
+ * present (replay), else the onboard Sun series and IGRF at the position of the onboard orbit
+ * propagator (orbit.h: RK4, J2 + Sun + Moon, from an uplinked state vector; Algorithm I's
+ * "onboard orbit and field model"), the J2000 ecliptic pole, the TS pulse to the platform timer,
+ * the 10-min telemetry packet and the 0x03xx telecommands (0x0301 = orbit state uplink, same
+ * payload as 0x0201). */
 #ifndef TOPSPIN_APP_INTERBALL_H
 #define TOPSPIN_APP_INTERBALL_H
 
@@ -10,6 +12,7 @@
 #include <stdint.h>
 #include "topspin/app.h"
 #include "topspin/exec.h"
+#include "topspin/orbit.h"
 #include "topspin/tos.h"
 
 typedef struct {
@@ -19,6 +22,10 @@ typedef struct {
     tos_config_t cfg;
     tos_state_t tos;
     tos_output_t out;
+    ts_orbit_app_t orbit;    /* onboard orbit: the position for the reference vectors */
+    double orbit_r0_km[3];   /* initial state at t0 from the parameters (ground orbit */
+    double orbit_v0_kmps[3]; /* determination), installed at init */
+    unsigned orbit_given;    /* bit per parameter orbit.r0_x_km .. orbit.v0_z_kmps */
     double sun_lsb_arcmin, sun_theta_arcmin, sun_psi_arcmin; /* code decoding constants */
     double n_ref[3];                                         /* ecliptic pole, J2000 */
     unsigned field_degree; /* onboard IGRF degree when the reference block has no field */
@@ -33,7 +40,11 @@ typedef struct {
  * tos.outlier_deg, tos.alg1_alt_max_km, tos.l0_alt_min_km, tos.search_alt_min_km,
  * tos.alg2_step_s, tos.mode (tos_mode_t), tos.use_codes, tos.sun_lsb_arcmin,
  * tos.sun_theta_arcmin, tos.sun_psi_arcmin, tos.field_degree (1..13, default 8),
- * tos.max_phase_unc_deg. Unknown key or bad value: refused. */
+ * tos.max_phase_unc_deg; the initial orbit state at t0 (J2000, all six or none): orbit.r0_x_km,
+ * orbit.r0_y_km, orbit.r0_z_km, orbit.v0_x_kmps, orbit.v0_y_kmps, orbit.v0_z_kmps; orbit.step_s
+ * (propagator step, default 10 s). Unknown key or bad value: refused. The position is taken from
+ * the reference block when it carries one (replay, external simulator), else from the onboard
+ * orbit; without either, no reference vectors and no Algorithm I. */
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
                                   const ts_app_param_t *params, size_t n_params);
 ts_status_t ts_interball_app_step(ts_interball_app_t *app, ts_time_us_t t_us);

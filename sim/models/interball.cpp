@@ -57,6 +57,9 @@ public:
         sc.declare("tos.mag_bias_nT", KeyType::Vec, "0 0 0", "magnetometer bias, body, nT", 3);
         sc.declare("tos.ref_field_degree", KeyType::Int, "8",
                    "field model degree of the reference block (with tos.ref_models)");
+        sc.declare("tos.ref_position", KeyType::Bool, "1",
+                   "reference block carries the truth position (0: the flight's onboard orbit, "
+                   "from [fsw] orbit.r0_*/v0_*, gives it)");
         sc.declare("tos.ref_models", KeyType::Bool, "0",
                    "reference block carries Sun and field (1) or only the position (0: the "
                    "flight computes them with its own Sun series and IGRF)");
@@ -83,6 +86,7 @@ public:
         bias_ = sc.vec3("tos.mag_bias_nT");
         ref_degree_ = static_cast<int>(sc.integer("tos.ref_field_degree"));
         ref_models_ = sc.flag("tos.ref_models");
+        ref_position_ = sc.flag("tos.ref_position");
         bo_start_ = sc.num("tos.blackout_start_s");
         bo_len_ = sc.num("tos.blackout_s");
         dark_ = sc.num("tos.eclipse_threshold");
@@ -109,8 +113,8 @@ public:
         }
         // reference block: the position (the onboard orbit's stand-in); Sun and field only with
         // tos.ref_models (what a replay of another simulator's truth would supply)
-        s.ref.pos_valid = true;
-        for (int i = 0; i < 3; i++)
+        s.ref.pos_valid = ref_position_;
+        for (int i = 0; i < 3 && ref_position_; i++)
             s.ref.r_eci_km[i] = c.env.r_eci_km[i];
         if (!ref_models_)
             return;
@@ -139,6 +143,7 @@ public:
         g_last_ = g;
         t_last_ = t;
         track_truth_rate(t);
+        score_orbit(c);
         score_pulse(c, t, g);
         score_rate_and_l(c, t);
     }
@@ -165,9 +170,21 @@ public:
         if (bo_start_ >= 0.0)
             out.num("tos.shadow_drift_deg", shadow_.max);
         out.num("tos.pulses_doubled", static_cast<double>(doubled_));
+        out.num("tos.orbit_err_max_km", orbit_err_max_km_);
     }
 
 private:
+    // the flight's onboard orbit (telemetry orbit.*) against the truth position
+    void score_orbit(const tsim::ObserveCtx &c)
+    {
+        const double *v = c.fsw_value("orbit.valid"), *x = c.fsw_value("orbit.r_x_km"),
+                     *y = c.fsw_value("orbit.r_y_km"), *z = c.fsw_value("orbit.r_z_km");
+        if (!v || !x || !y || !z || *v == 0.0)
+            return;
+        const double e = (Vec3(*x, *y, *z) - c.env.r_eci_km).norm();
+        orbit_err_max_km_ = std::max(orbit_err_max_km_, e);
+    }
+
     static void declare_if(tsim::Scenario &sc, const char *k, const char *def, const char *doc)
     {
         if (!sc.has(k))
@@ -266,7 +283,8 @@ private:
         }
     }
 
-    bool own_sensors_ = true, ref_models_ = false;
+    bool own_sensors_ = true, ref_models_ = false, ref_position_ = true;
+    double orbit_err_max_km_ = -1.0; // onboard orbit vs truth position (-1: no onboard orbit)
     double mag_sigma_ = 1.0, sun_sigma_ = 0.0, lsb_ = 0.5, fov_ = 0.5, sun_step_ = 0.2;
     double theta_ = -2048.0, psi_ = -2048.0, bo_start_ = -1.0, bo_len_ = 3600.0, dark_ = 0.5;
     double l_alt_ = 7000.0;

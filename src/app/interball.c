@@ -33,9 +33,47 @@ static const ib_param_t k_params[] = {
     {"tos.alg2_step_s", offsetof(tos_config_t, alg2_step_s), 1.0},
 };
 
+/* Initial orbit state parameters: orbit.r0_x_km .. orbit.v0_z_kmps (bit i of orbit_given). */
+static const char *const k_orbit_keys[6] = {"orbit.r0_x_km",   "orbit.r0_y_km",
+                                            "orbit.r0_z_km",   "orbit.v0_x_kmps",
+                                            "orbit.v0_y_kmps", "orbit.v0_z_kmps"};
+
+/* Zonal harmonics J2..J<degree> of the onboard force model (Sun and Moon stay on). */
+static void set_zonals(ts_orbit_config_t *c, unsigned degree)
+{
+    const uint32_t zonals = TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4;
+    const uint32_t want = degree >= 4u   ? zonals
+                          : degree == 3u ? (TS_ORBIT_F_J2 | TS_ORBIT_F_J3)
+                                         : TS_ORBIT_F_J2;
+    c->forces.flags = (c->forces.flags & ~zonals) | want;
+}
+
+static bool apply_orbit_param(ts_interball_app_t *app, const char *key, double v)
+{
+    for (unsigned i = 0; i < 6u; i++) {
+        if (strcmp(key, k_orbit_keys[i]) == 0) {
+            double *dst = i < 3u ? &app->orbit_r0_km[i] : &app->orbit_v0_kmps[i - 3u];
+            *dst = v;
+            app->orbit_given |= 1u << i;
+            return true;
+        }
+    }
+    if (strcmp(key, "orbit.step_s") == 0 && v >= 0.1 && v <= 600.0) {
+        app->orbit.config.step_s = v;
+        return true;
+    }
+    if (strcmp(key, "orbit.zonal_degree") == 0 && v >= 2.0 && v <= 4.0 && v == floor(v)) {
+        set_zonals(&app->orbit.config, (unsigned)v);
+        return true;
+    }
+    return false;
+}
+
 static ts_status_t apply_special(ts_interball_app_t *app, const char *key, double v)
 {
     tos_config_t *c = &app->cfg;
+    if (apply_orbit_param(app, key, v))
+        return TS_OK;
     if (strcmp(key, "tos.period_min_s") == 0 && v > 0.0)
         c->omega_max_radps = TS_TWO_PI / v;
     else if (strcmp(key, "tos.period_max_s") == 0 && v > 0.0)
@@ -76,15 +114,28 @@ static ts_status_t apply_param(ts_interball_app_t *app, const ts_app_param_t *p)
 }
 
 /* ---------------------------------------------------------------- tasks ---- */
+/* Position for the reference vectors: the reference block's when it carries one (replay,
+ * external simulator), else the onboard orbit at this frame (its task runs first); NULL: none. */
+static const double *position_eci_km(const ts_interball_app_t *app, ts_time_us_t t_us)
+{
+    const ts_sensors_t *s = &app->sensors;
+    if (s->ref.pos_valid && ts_v3_is_finite(s->ref.r_eci_km))
+        return s->ref.r_eci_km;
+    const ts_orbit_output_t *o = &app->orbit.out;
+    if (o->valid && o->t_us == t_us && ts_v3_is_finite(o->r_eci_km))
+        return o->r_eci_km;
+    return NULL;
+}
+
 /* Reference vectors in J2000: the reference block's Sun and field when present (replay or
  * external simulator), else the onboard models (Sun series, IGRF of degree field_degree) at the
- * position of the block; the J2000 ecliptic pole. */
+ * position (position_eci_km); the J2000 ecliptic pole. */
 static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
-    if (!s->ref.pos_valid || !ts_v3_is_finite(s->ref.r_eci_km))
+    const double *r = position_eci_km(app, t_us);
+    if (!r)
         return;
-    const double *r = s->ref.r_eci_km;
     in->alt_km = ts_v3_norm(r) - IB_EARTH_RADIUS_KM;
     if (s->ref.sun_valid) {
         ts_v3_copy(in->s_ref, s->ref.sun_eci);
@@ -142,14 +193,40 @@ static ts_status_t tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     return st;
 }
 
+/* The onboard orbit, once it has a state (parameters or uplink); before that the position can
+ * only come from the reference block, which is not an error. */
+static ts_status_t orbit_task_fn(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+{
+    ts_interball_app_t *app = (ts_interball_app_t *)ctx;
+    if (!app->orbit.state.has_state)
+        return TS_OK;
+    return ts_orbit_app_task(&app->orbit, ex, t_us);
+}
+
 static ts_status_t tos_tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
                                   const uint8_t *data, size_t len)
 {
     ts_interball_app_t *app = (ts_interball_app_t *)ctx;
-    (void)ex;
-    if (opcode == TOS_TC_SET_ORBIT)
-        return TS_ERR_STATE; /* this build takes the position from the reference block */
+    if (opcode == TOS_TC_SET_ORBIT) /* the onboard orbit's state uplink (orbit.h) */
+        return ts_orbit_app_tc(&app->orbit, ex, t_us, TS_TC_ORBIT_UPLINK, data, len);
     return tos_tc(&app->tos, &app->cfg, t_us, opcode, data, len);
+}
+
+/* Install the initial state given by the parameters (all six, or none: then the position comes
+ * from the reference block or a later uplink). */
+static ts_status_t init_orbit(ts_interball_app_t *app, ts_time_us_t t0_us)
+{
+    if (app->orbit_given == 0u)
+        return TS_OK;
+    if (app->orbit_given != 0x3Fu)
+        return TS_ERR_ARG;
+    ts_orbit_uplink_t u = {t0_us, {0}, {0}};
+    ts_v3_copy(u.r_eci_km, app->orbit_r0_km);
+    ts_v3_copy(u.v_eci_kmps, app->orbit_v0_kmps);
+    if (ts_orbit_init(&app->orbit.state, &app->orbit.config) != TS_OK ||
+        ts_orbit_set_state(&app->orbit.state, &app->orbit.config, &u) != TS_OK)
+        return TS_ERR_ARG;
+    return TS_OK;
 }
 
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
@@ -168,9 +245,16 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     ts_status_t st = tos_init(&app->tos, &app->cfg);
     if (st != TS_OK)
         return st;
+    ts_orbit_config_t oc;
+    ts_orbit_config_default(&oc); /* RK4 10 s, Sun + Moon (ephem.h) */
+    set_zonals(&oc, 4u);          /* J2..J4: J3/J4 are km over a day at a 500 km perigee */
+    if ((st = ts_orbit_app_init(&app->orbit, &oc, 0)) != TS_OK)
+        return st;
     for (size_t i = 0; i < n_params; i++)
         if (apply_param(app, &params[i]) != TS_OK)
             return TS_ERR_ARG;
+    if ((st = init_orbit(app, t0_us)) != TS_OK)
+        return st;
     uint8_t mode = app->tos.mode;
     if ((st = tos_init(&app->tos, &app->cfg)) != TS_OK)
         return st;
@@ -178,10 +262,16 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, IB_MODE_COUNT, IB_MODE_NOMINAL);
     if (st != TS_OK)
         return st;
+    /* the orbit task first: the TS task of the same frame uses its position */
+    const ts_task_t orbit_task = {"orbit", 1, 0, orbit_task_fn, app};
     const ts_task_t task = {"tos", 1, 0, tos_task, app};
     const ts_tc_handler_t tc = {0x0300, 0x03ff, tos_tc_handler, app};
-    if ((st = ts_exec_add_task(&app->exec, &task)) != TS_OK ||
-        (st = ts_exec_add_tc_handler(&app->exec, &tc)) != TS_OK)
+    const ts_tc_handler_t orbit_tc = {TS_TC_ORBIT_UPLINK, TS_TC_ORBIT_UPLINK, ts_orbit_app_tc,
+                                      &app->orbit};
+    if ((st = ts_exec_add_task(&app->exec, &orbit_task)) != TS_OK ||
+        (st = ts_exec_add_task(&app->exec, &task)) != TS_OK ||
+        (st = ts_exec_add_tc_handler(&app->exec, &tc)) != TS_OK ||
+        (st = ts_exec_add_tc_handler(&app->exec, &orbit_tc)) != TS_OK)
         return st;
     app->exec.t_us = t0_us;
     return TS_OK;
@@ -244,6 +334,11 @@ static size_t ib_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"tos.reacq", (double)s->reacq},
         {"tos.pulses", (double)s->pulse.fired},
         {"tos.status", (double)app->last_status},
+        {"orbit.valid", app->orbit.out.valid ? 1.0 : 0.0},
+        {"orbit.r_x_km", app->orbit.out.r_eci_km[0]},
+        {"orbit.r_y_km", app->orbit.out.r_eci_km[1]},
+        {"orbit.r_z_km", app->orbit.out.r_eci_km[2]},
+        {"orbit.steps", (double)app->orbit.state.steps},
     };
     return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }
