@@ -52,3 +52,16 @@ bench-bus: | $(DEPS_STAMP)
 
 TEST_EXTRA += pil-short
 BENCH_EXTRA += bench-bus
+
+# SocketCAN transport unit test (test/unit/test_can_host.c): links the host transport with its
+# system calls wrapped, so ENOBUFS / EINTR / timeouts / error frames run without kernel CAN.
+CAN_HOST_WRAP := -Wl,--wrap=write,--wrap=read,--wrap=poll,--wrap=nanosleep,--wrap=socket \
+	-Wl,--wrap=setsockopt,--wrap=bind,--wrap=if_nametoindex
+$(HOST)/test/test_can_host: $(HOST)/obj/test/unit/test_can_host.o $(TEST_COMMON_OBJ) \
+		$(HOST)/obj/src/port/host/can_host.o $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) $^ $(HEAP_WRAP) $(CAN_HOST_WRAP) $(CUNIT_LIBS) -lm -o $@
+$(ASAN)/test/test_can_host: $(ASAN)/obj/test/unit/test_can_host.o $(TEST_COMMON_OBJ_ASAN) \
+		$(ASAN)/obj/src/port/host/can_host.o $(LIB_ASAN)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) $(SAN_FLAGS) $^ $(HEAP_WRAP) $(CAN_HOST_WRAP) $(CUNIT_LIBS) -lm -o $@

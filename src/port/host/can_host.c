@@ -23,8 +23,8 @@ enum { KIND_SOCKETCAN = 1, KIND_SLCAN = 2 };
 /* fsw receives time, step, telecommands and sensors; the simulator the rest */
 const ts_can_filter_t ts_can_filters_fsw[] = {
     {TS_CAN_ID_TIME, 0x1FFFFFFE}, /* TIME, STEP */
-    {TS_CAN_ID_END, 0x1FFFFFFF},  {TS_CAN_ID_TC, 0x1FFFFFFF},
-    {0x04000000, 0x1F000000},     {TS_CAN_ID_SEG_TC, 0x1FFFFFFF},
+    {TS_CAN_ID_END, 0x1FFFFFFF},    {TS_CAN_ID_TC, 0x1FFFFFFF}, {0x04000000, 0x1F000000},
+    {TS_CAN_ID_SEG_TC, 0x1FFFFFFF}, {0x06000004, 0x1FFFFFFF}, /* SEG_PARAMS (run configuration) */
 };
 const size_t ts_can_n_filters_fsw = sizeof ts_can_filters_fsw / sizeof ts_can_filters_fsw[0];
 const ts_can_filter_t ts_can_filters_sim[] = {
@@ -241,13 +241,19 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
     for (;;) {
         int r = wait_readable(h->fd, deadline, timeout_us);
         if (r <= 0) {
-            h->stats.timeouts += r == 0;
+            h->stats.timeouts += r == 0 && timeout_us != 0; /* a poll finding nothing is none */
             h->stats.rx_errors += r < 0;
             return TS_ERR_EMPTY;
         }
         struct can_frame cf;
         ssize_t n = read(h->fd, &cf, sizeof cf);
-        if (n != (ssize_t)sizeof cf) {
+        if (n < 0 && (errno == EINTR || errno == EAGAIN))
+            continue;
+        if (n <= 0) { /* interface gone / socket error: report, never spin on it */
+            h->stats.rx_errors++;
+            return TS_ERR_EMPTY;
+        }
+        if (n != (ssize_t)sizeof cf) { /* not a classic CAN frame: skipped */
             h->stats.rx_errors++;
             continue;
         }
@@ -293,7 +299,7 @@ static ts_status_t slcan_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadl
         if (r > 0 && n < 0 && errno == EINTR)
             continue;
         if (r <= 0 || n <= 0) {
-            h->stats.timeouts += r == 0;
+            h->stats.timeouts += r == 0 && timeout_us != 0;
             h->stats.rx_errors += r != 0;
             return TS_ERR_EMPTY; /* timeout, or the peer went away */
         }
