@@ -4,6 +4,9 @@ BUS_VM := $(BUILD)/vm
 BUS_ROOTFS := $(BUS_VM)/rootfs
 BUS_STATIC_CLIS := topspin-fsw topspin-busdrv
 CAN_FRAMES ?= 50
+# closed-loop scenario of the VM run (topspin-sim --bus can:vcan0 against topspin-fsw), seconds
+CAN_SCENARIO ?= sim/scenarios/scd2-spinup.ini
+CAN_DURATION ?= 30
 
 # Debian's kernel (downloaded, not installed) and its CAN modules
 $(BUS_VM)/vmlinux: vm/fetch_kernel.sh | $(DEPS_STAMP)
@@ -13,24 +16,35 @@ $(BUS_VM)/vmlinux: vm/fetch_kernel.sh | $(DEPS_STAMP)
 $(BUS_VM)/bin/%: $(HOST)/obj/tools/cli/%.o $(LIB_PORT) $(LIB)
 	@mkdir -p $(@D)
 	$(CC) $(HOST_CFLAGS) -static $^ -lm -o $@
+# topspin-sim: the objects of $(HOST)/bin/topspin-sim (mk/sim.mk), linked -static and stripped;
+# the recipe expands SIM_OBJ / SIM_LIBS when it runs (mk/sim.mk is read after this file).
+# libccd has no static archive in Debian and no simulator source uses it.
+$(BUS_VM)/bin/topspin-sim: $(HOST)/bin/topspin-sim $(LIB_PORT) $(LIB)
+	@mkdir -p $(@D)
+	$(CXX) -static -s $(HOST)/obj/sim/tools/topspin-sim.o $(SIM_OBJ) $(LIB_PORT) $(LIB) \
+		$(filter-out -lccd,$(SIM_LIBS)) -o $@
 $(BUS_VM)/bin/qexit: vm/qexit.c
 	@mkdir -p $(@D)
 	$(CC) -O2 -static $< -o $@
+$(BUS_VM)/bin/errinj: vm/errinj.c
+	@mkdir -p $(@D)
+	$(CC) -std=c11 -O2 -Wall -Wextra -Werror -static $< -o $@
 
-$(BUS_VM)/initrd.cpio.gz: vm/init $(BUS_VM)/vmlinux $(BUS_VM)/bin/qexit \
-		$(addprefix $(BUS_VM)/bin/,$(BUS_STATIC_CLIS))
-	@rm -rf $(BUS_ROOTFS) && mkdir -p $(BUS_ROOTFS)/{bin,proc,sys,dev,tmp,lib/modules}
+$(BUS_VM)/initrd.cpio.gz: vm/init $(BUS_VM)/vmlinux $(BUS_VM)/bin/qexit $(BUS_VM)/bin/errinj \
+		$(BUS_VM)/bin/topspin-sim $(addprefix $(BUS_VM)/bin/,$(BUS_STATIC_CLIS)) $(CAN_SCENARIO)
+	@rm -rf $(BUS_ROOTFS) && mkdir -p $(BUS_ROOTFS)/{bin,proc,sys,dev,tmp,scen,lib/modules}
 	@cp /bin/busybox $(BUS_ROOTFS)/bin/busybox
 	@cp vm/init $(BUS_ROOTFS)/init && chmod +x $(BUS_ROOTFS)/init
 	@cp $(BUS_VM)/bin/* $(BUS_ROOTFS)/bin/
+	@cp $(CAN_SCENARIO) $(BUS_ROOTFS)/scen/
 	@cp $(BUS_VM)/modules/*.ko $(BUS_ROOTFS)/lib/modules/
 	@cd $(BUS_ROOTFS) && find . | cpio -o -H newc --quiet | gzip -1 > ../initrd.cpio.gz
 
 .PHONY: test-can can-vm pil pil-short bench-bus
 can-vm: $(BUS_VM)/vmlinux $(BUS_VM)/initrd.cpio.gz
 test-can: | $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory can-vm $(HOST)/bin/topspin-busdrv >/dev/null
-	@$(PY) tools/can_vm.py $(BUILD) $(CAN_FRAMES)
+	@$(MAKE) --no-print-directory can-vm $(HOST)/bin/topspin-busdrv $(HOST)/bin/topspin-sim >/dev/null
+	@$(PY) tools/can_vm.py $(BUILD) $(CAN_FRAMES) --scenario $(CAN_SCENARIO) --duration $(CAN_DURATION)
 
 TEST_EXTRA += test-can
 CLEAN_EXTRA += $(BUS_VM) $(BUILD)/pil
