@@ -4,8 +4,10 @@ candump log decodes with cantools; a flight process that dies ends the driver's 
 message in bounded time; a silent link ends topspin-fsw."""
 import os
 import re
+import select
 import subprocess
 import time
+import tty
 from pathlib import Path
 
 import cantools
@@ -112,3 +114,91 @@ def test_silent_link_ends_flight_process():
     _, err = fsw.communicate(timeout=10)
     assert fsw.returncode == 3 and "link silent" in err
     assert time.monotonic() - t0 < 5
+
+
+# ---- real-time mode (topspin-fsw --realtime): pacing, frame count, onboard time ----
+def crc16_ccitt_false(data):
+    crc = 0xFFFF
+    for b in data:
+        crc ^= b << 8
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1021) if crc & 0x8000 else crc << 1
+            crc &= 0xFFFF
+    return crc
+
+
+def host_onboard_s(unix_s):
+    """TT seconds since J2000.0 for a Unix (UTC) time: J2000.0 = 2000-01-01T12:00:00 TT, i.e.
+    Unix 946728000 - 32.184 s - (TAI - UTC); TAI - UTC = 37 s since 2017-01-01."""
+    return unix_s - 946728000 + 32.184 + 37
+
+
+def test_realtime_mode_paces_frames_and_follows_time_messages():
+    """--realtime --frames N: exactly N frames (DONE 0..N-1, status 0), never faster than one per
+    100 ms; onboard time from the host clock until a TIME message arrives, then from TIME. Bounds
+    are exact inequalities (a frame cannot run early; a packet's time lies between instants the
+    test observed), so a loaded machine only makes the run longer, never fails it."""
+    N, SYNC_AFTER = 35, 15
+    T0_US = int(host_onboard_s(time.time()) * 1e6) + 86400 * 10**6  # one day ahead
+    t_start, unix_start = time.monotonic(), time.time()  # before the process exists
+    fsw, pty = start_fsw("--realtime", "--frames", str(N))
+    fd = os.open(pty, os.O_RDWR | os.O_NOCTTY)
+    tty.setraw(fd)
+    t_open = time.monotonic()
+    done, segs, packets = [], {}, []  # packets: (onboard_us, arrival monotonic, arrival unix)
+    t_sent = unix_sent = None
+    buf = b""
+    try:
+        while len(done) < N and time.monotonic() - t_open < 60:
+            r, _, _ = select.select([fd], [], [], 1.0)
+            if not r:
+                continue
+            buf += os.read(fd, 4096)
+            *lines, buf = buf.split(b"\r")
+            now, unix_now = time.monotonic(), time.time()
+            for line in lines:
+                line = line.decode()
+                if not line.startswith("T"):
+                    continue
+                ident, dlc = int(line[1:9], 16), int(line[9])
+                data = bytes.fromhex(line[10:10 + 2 * dlc])
+                if ident == DB.get_message_by_name("DONE").frame_id:
+                    m = DB.decode_message(ident, data)
+                    done.append((m["Frame"], m["Status"], now))
+                elif ident == 0x06000000:  # SEG_TM: seq, index, payload
+                    seq, idx = data[0], data[1]
+                    segs.setdefault(seq, {})[idx] = data[2:]
+                    s = segs[seq]
+                    if 0 in s:
+                        length = s[0][0] | s[0][1] << 8
+                        n_seg = 1 + -(-(length - 2) // 6)
+                        if len(s) == n_seg:
+                            msg = (s[0][4:6] + b"".join(s[i] for i in range(1, n_seg)))[:length]
+                            assert crc16_ccitt_false(msg) == s[0][2] | s[0][3] << 8
+                            assert crc16_ccitt_false(msg[:-2]) == int.from_bytes(msg[-2:], "big")
+                            packets.append((int.from_bytes(msg[4:12], "big", signed=True), now, unix_now))
+                            del segs[seq]
+            if t_sent is None and len(done) >= SYNC_AFTER:
+                os.write(fd, ("T%08X8%s\r" % (DB.get_message_by_name("TIME").frame_id,
+                                              DB.encode_message("TIME", {"TimeUs": T0_US}).hex().upper())).encode())
+                t_sent, unix_sent = time.monotonic(), time.time()
+    finally:
+        os.close(fd)  # the flight process sees the link close and exits
+    out, err = fsw.communicate(timeout=10)
+    assert fsw.returncode == 0, err
+    f = kv(out)
+    assert f["fsw.steps"] == str(N) and f["fsw.frames"] == str(N) and f["fsw.step_errors"] == "0"
+    assert [d[0] for d in done] == list(range(N))
+    assert all(d[1] == 0 for d in done)
+    # pacing: frame k runs no earlier than (k + 1) x 100 ms after the process started
+    for k, (_, _, t) in enumerate(done):
+        assert t - t_start >= (k + 1) * 0.1, (k, t - t_start)
+    # onboard time: host clock before the TIME message, TIME + elapsed after it
+    before = [p for p in packets if p[0] < T0_US - 3600 * 10**6]
+    after = [p for p in packets if p[0] >= T0_US - 3600 * 10**6]
+    assert len(before) >= 1 and len(after) >= 1 and len(before) + len(after) == len(packets)
+    for t_us, _, unix_arr in before:
+        assert host_onboard_s(unix_start) <= t_us * 1e-6 <= host_onboard_s(unix_arr) + 0.001
+    for t_us, t_arr, _ in after:
+        assert T0_US <= t_us <= T0_US + (t_arr - t_sent) * 1e6 + 1000
+    assert sorted(p[0] for p in after) == [p[0] for p in after]  # monotonic after the sync

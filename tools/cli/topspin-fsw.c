@@ -92,6 +92,17 @@ static ts_time_us_t host_onboard_us(void)
     return t + (ts_time_us_t)ts_time_tai_minus_utc(t) * TS_US_PER_S;
 }
 
+/* Let the peer read the last frames before this end goes away (closing a pty discards unread
+ * output): wait until it closes the link, at most 0.5 s (frames still arriving are ignored). */
+static void linger(const ts_bus_fsw_config_t *c)
+{
+    const int64_t until = ts_host_monotonic_us() + 500000;
+    ts_can_frame_t f;
+    for (int64_t now = ts_host_monotonic_us(); now < until; now = ts_host_monotonic_us())
+        if (c->tp.recv(c->tp.ctx, &f, until - now) != TS_OK)
+            break;
+}
+
 static int run_lockstep(const ts_bus_fsw_config_t *c, const args_t *a)
 {
     while (!g_fsw.end) {
@@ -102,11 +113,7 @@ static int run_lockstep(const ts_bus_fsw_config_t *c, const args_t *a)
         }
         (void)ts_bus_fsw_on_frame(&g_fsw, c, &f);
     }
-    /* let the peer read the END acknowledgement before this end goes away (closing a pty
-     * discards unread output): wait until it closes the link, at most 0.5 s */
-    ts_can_frame_t f;
-    while (c->tp.recv(c->tp.ctx, &f, 500000) == TS_OK) {
-    }
+    linger(c);
     return g_fsw.end_code;
 }
 
@@ -133,6 +140,7 @@ static int run_realtime(const ts_bus_fsw_config_t *c, const args_t *a)
         next += frame_us;
         n++;
     }
+    linger(c);
     return 0;
 }
 
