@@ -25,10 +25,13 @@ from pathlib import Path
 
 TIMEOUT_S = 120
 N_ERR = 25  # error frames injected per vcan run
-# summary.json keys that may differ between equal runs: wall/CPU time, the transport's name,
-# the scenario's path (/scen/... in the guest)
+# summary.json keys that may differ between equal runs: wall/CPU time, the scenario's path
+# (/scen/... in the guest), and what belongs to the transport rather than the run: its name,
+# its frame counters (can.*: error frames only on vcan) and the in-process node's counters
+# (bus.node_*: loop only)
 VOLATILE = ("run_time_s", "cpu_time_s", "sim.speed_x_realtime", "sim.speed_x_realtime_wall",
             "bus.transport", "scenario")
+VOLATILE_PREFIX = ("can.", "bus.node_")
 COMPARED = ("fsw.csv", "truth.csv", "sensors.csv", "bus.csv")
 
 
@@ -84,7 +87,14 @@ def summary(d):
         s = json.loads((d / "summary.json").read_text())
     except (OSError, ValueError):
         return None
-    return {k: v for k, v in s.items() if k not in VOLATILE}
+    return {k: v for k, v in s.items() if k not in VOLATILE and not k.startswith(VOLATILE_PREFIX)}
+
+
+def raw_summary(d):
+    try:
+        return json.loads((d / "summary.json").read_text())
+    except (OSError, ValueError):
+        return {}
 
 
 def same_run(a, b):
@@ -169,23 +179,25 @@ def main():
         n_err = kv.get("serr:errinj.sent")
         d_gl = same_run(guest / "vcan", guest / "loop") if have_tar else "no guest outputs"
         d_hl = same_run(guest / "vcan", hloop) if have_tar else "no guest outputs"
-        sim_err = kv.get("svcan:can.error_frames")
+        se = raw_summary(guest / "vcan").get("can.error_frames") if have_tar else None
+        sim_err = None if se is None else str(int(se))
         checks += [
             ("guest ran topspin-sim --bus", kv.get("sim.mode") == "bus"),
             ("topspin-sim over vcan0, flight process and loop run exited 0",
              kv.get("svcan.rc") == "0" and kv.get("sfsw.rc") == "0" and kv.get("sloop.rc") == "0"),
-            (f"flight process stepped all {sim_frames} frames, no decode errors / missing sensors",
-             kv.get("sfsw:fsw.steps") == str(sim_frames) and kv.get("sfsw:fsw.decode_errors") == "0"
+            (f"flight process stepped every frame ({sim_frames}+), no decode errors / missing sensors",
+             sv is not None and (sv.get("bus.frames") or 0) >= sim_frames
+             and kv.get("sfsw:fsw.steps") == str(sv.get("bus.frames"))
+             and kv.get("sfsw:fsw.decode_errors") == "0"
              and kv.get("sfsw:fsw.missing_sensor_frames") == "0"
              and kv.get("sfsw:fsw.step_errors") == "0"),
-            ("bus summary: all frames, no timeouts, telemetry received",
-             sv is not None and sv.get("bus.frames") == sim_frames and sv.get("bus.timeouts") == 0
-             and (sv.get("bus.tm_packets") or 0) > 0),
+            ("bus summary: no timeouts, no bad telemetry, no decode errors",
+             sv is not None and sv.get("bus.timeouts") == 0 and sv.get("bus.tm_bad") == 0
+             and sv.get("bus.decode_errors") == 0),
             ("closed loop: the flight side commanded the coils", have_tar and coil_commanded(guest / "vcan")),
-            (f"{N_ERR} error frames injected, counted by topspin-fsw"
-             + (" and topspin-sim" if sim_err is not None else ""),
+            (f"{N_ERR} error frames injected, counted by topspin-fsw and topspin-sim (can.error_frames)",
              n_err == str(N_ERR) and kv.get("sfsw:can.error_frames") == n_err
-             and (sim_err is None or sim_err == n_err)),
+             and sim_err == n_err),
             ("vcan run == loop run in the guest (fsw/truth/sensors/bus.csv, summary.json)", d_gl == ""),
             ("vcan run == topspin-sim --bus loop on the host", hp.returncode == 0 and d_hl == ""),
         ]

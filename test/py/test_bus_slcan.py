@@ -2,6 +2,7 @@
 (topspin-busdrv) over SLCAN on a pty give exactly the loopback (in-process) run; the recorded
 candump log decodes with cantools; a flight process that dies ends the driver's run with a clear
 message in bounded time; a silent link ends topspin-fsw."""
+import json
 import os
 import re
 import select
@@ -11,6 +12,7 @@ import tty
 from pathlib import Path
 
 import cantools
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(os.environ.get("TOPSPIN_BUILD", ROOT / "build")) / "host" / "bin"
@@ -202,3 +204,68 @@ def test_realtime_mode_paces_frames_and_follows_time_messages():
     for t_us, t_arr, _ in after:
         assert T0_US <= t_us <= T0_US + (t_arr - t_sent) * 1e6 + 1000
     assert sorted(p[0] for p in after) == [p[0] for p in after]  # monotonic after the sync
+
+
+# ---- the real simulator over SLCAN on a pty (topspin-sim --bus slcan:PTY) ----
+SIM = BIN / "topspin-sim"
+SCEN = ROOT / "sim" / "scenarios" / "scd2-spinup.ini"  # coils switch within the first 30 s
+SIM_ARGS = ["--duration", "20", "--set", "sim.output_interval_s=0.1"]
+# summary.json keys that differ between equal runs: wall/CPU time, and what belongs to the
+# transport: its name, its counters (can.*), the in-process node's counters (bus.node_*, loop)
+VOLATILE = {"run_time_s", "cpu_time_s", "sim.speed_x_realtime", "sim.speed_x_realtime_wall",
+            "bus.transport"}
+VOLATILE_PREFIX = ("can.", "bus.node_")
+
+
+def sim_has_bus():
+    p = subprocess.run([str(SIM)], capture_output=True, text=True, timeout=30)
+    return "--bus" in p.stderr + p.stdout
+
+
+def sim(out, bus, timeout=120):
+    return subprocess.run([str(SIM), str(SCEN), *SIM_ARGS, "--bus", bus, "--out", str(out)],
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def summary(d):
+    return {k: v for k, v in json.loads((d / "summary.json").read_text()).items()
+            if k not in VOLATILE and not k.startswith(VOLATILE_PREFIX)}
+
+
+@pytest.mark.skipif(not sim_has_bus(), reason="topspin-sim has no --bus option in this build")
+def test_sim_over_slcan_pty_equals_loop(tmp_path):
+    ref = sim(tmp_path / "loop", "loop")
+    assert ref.returncode == 0, ref.stderr
+    fsw, pty = start_fsw("--app", "scd")
+    try:
+        run = sim(tmp_path / "pty", f"slcan:{pty}")
+        out, _ = fsw.communicate(timeout=10)
+    finally:
+        fsw.kill()
+    assert run.returncode == 0, run.stderr
+    assert fsw.returncode == 0
+    f = kv(out)
+    assert f["fsw.step_errors"] == "0"
+    assert f["fsw.decode_errors"] == "0" and f["fsw.missing_sensor_frames"] == "0"
+    for name in ("fsw.csv", "truth.csv", "sensors.csv", "bus.csv"):
+        assert (tmp_path / "loop" / name).read_text() == (tmp_path / "pty" / name).read_text(), name
+    a, b = summary(tmp_path / "loop"), summary(tmp_path / "pty")
+    assert a == b
+    assert a["bus.frames"] == int(f["fsw.steps"]) >= 200 and a["bus.timeouts"] == 0
+    rows = (tmp_path / "pty" / "fsw.csv").read_text().splitlines()
+    col = rows[0].split(",").index("act.coil1_on")
+    assert any(r.split(",")[col] != "0" for r in rows[1:])  # the loop is closed: a coil switched
+
+
+@pytest.mark.skipif(not sim_has_bus(), reason="topspin-sim has no --bus option in this build")
+def test_sim_refuses_flight_node_running_another_app(tmp_path):
+    fsw, pty = start_fsw("--app", "busloop")
+    t0 = time.monotonic()
+    try:
+        run = sim(tmp_path / "x", f"slcan:{pty}", timeout=60)
+        fsw.communicate(timeout=15)
+    finally:
+        fsw.kill()
+    assert run.returncode == 3, run.stderr  # the bus link failed during the run
+    assert "refused the configuration" in run.stderr, run.stderr
+    assert time.monotonic() - t0 < 30
