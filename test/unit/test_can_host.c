@@ -9,10 +9,12 @@
  * from docs/bus.md, not taken from the code under test). */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <fcntl.h>
 #include <net/if.h>
 #include <poll.h>
 #include <string.h>
 #include <sys/socket.h>
+#include <termios.h>
 #include <time.h>
 #include <unistd.h>
 #include <linux/can.h>
@@ -451,6 +453,67 @@ static void test_error_frames_counted_and_skipped(void)
     close_pair();
 }
 
+/* SLCAN on a new pty: frames, malformed lines and timeouts are counted separately, and the
+ * counts accumulate (a later timeout or poll error does not reset the malformed-line count). */
+static void test_slcan_pty_counters(void)
+{
+    ts_host_can_t h;
+    reset_faults();
+    CU_ASSERT_EQUAL_FATAL(ts_slcan_open(&h, "pty"), TS_OK);
+    CU_ASSERT_EQUAL_FATAL(strncmp(h.pty_name, "/dev/pts/", 9), 0);
+    int peer = open(h.pty_name, O_RDWR | O_NOCTTY);
+    CU_ASSERT_FATAL(peer >= 0);
+    struct termios t;
+    CU_ASSERT_EQUAL(tcgetattr(peer, &t), 0);
+    cfmakeraw(&t);
+    CU_ASSERT_EQUAL(tcsetattr(peer, TCSANOW, &t), 0);
+    ts_can_transport_t tp = ts_host_can_transport(&h);
+    /* a short line, a frame, a line with two digits too many, one longer than any frame
+     * (overflow), an adapter answer (a command: skipped, no error), a frame */
+    static const char in[] = "T12\rT040000303112233\rT040000308112233445566778899\r"
+                             "T0400003081122334455667788AABBCCDDEEFF\rV1013\r"
+                             "T0100000180102030405060708\r";
+    CU_ASSERT_EQUAL(__real_write(peer, in, sizeof in - 1), (ssize_t)(sizeof in - 1));
+    ts_can_frame_t f;
+    CU_ASSERT_EQUAL_FATAL(tp.recv(tp.ctx, &f, 1000000), TS_OK);
+    CU_ASSERT_EQUAL(f.id, 0x04000030u);
+    CU_ASSERT_EQUAL(f.dlc, 3);
+    CU_ASSERT_EQUAL(f.data[0], 0x11);
+    CU_ASSERT_EQUAL(f.data[2], 0x33);
+    CU_ASSERT_EQUAL(h.stats.rx_errors, 1u);
+    CU_ASSERT_EQUAL_FATAL(tp.recv(tp.ctx, &f, 1000000), TS_OK);
+    CU_ASSERT_EQUAL(f.id, 0x01000001u);
+    CU_ASSERT_EQUAL(f.data[7], 0x08);
+    CU_ASSERT_EQUAL(h.stats.rx_errors, 3u); /* + the two bad lengths */
+    CU_ASSERT_EQUAL(h.stats.rx_frames, 2u);
+    CU_ASSERT_EQUAL(tp.recv(tp.ctx, &f, 20000), TS_ERR_EMPTY);
+    CU_ASSERT_EQUAL(h.stats.timeouts, 1u);
+    CU_ASSERT_EQUAL(h.stats.rx_errors, 3u);
+    CU_ASSERT_EQUAL(tp.recv(tp.ctx, &f, 0), TS_ERR_EMPTY); /* a poll is no timeout */
+    CU_ASSERT_EQUAL(h.stats.timeouts, 1u);
+    /* frames sent arrive as Lawicel lines */
+    ts_can_frame_t o = frame(0x01000002, 0xA0);
+    o.dlc = 2;
+    CU_ASSERT_EQUAL(tp.send(tp.ctx, &o), TS_OK);
+    char line[64] = {0};
+    ssize_t n = 0;
+    for (int i = 0; i < 100 && (n == 0 || line[n - 1] != '\r'); i++) {
+        struct pollfd p = {peer, POLLIN, 0};
+        if (__real_poll(&p, 1, 10) > 0) {
+            ssize_t r = __real_read(peer, line + n, sizeof line - 1 - (size_t)n);
+            n += r > 0 ? r : 0;
+        }
+    }
+    CU_ASSERT_STRING_EQUAL(line, "T010000022A0A1\r");
+    /* the peer goes away: an error, counted on top of the earlier ones */
+    close(peer);
+    CU_ASSERT_EQUAL(tp.recv(tp.ctx, &f, 1000000), TS_ERR_EMPTY);
+    CU_ASSERT_EQUAL(h.stats.rx_errors, 4u);
+    CU_ASSERT_EQUAL(tp.recv(tp.ctx, &f, 1000000), TS_ERR_EMPTY);
+    CU_ASSERT_EQUAL(h.stats.rx_errors, 5u);
+    ts_host_can_close(&h);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -464,6 +527,7 @@ int main(void)
         {"receive timeouts counted, EINTR survives", test_receive_timeouts_counted},
         {"error frames counted and skipped, short reads, peer gone",
          test_error_frames_counted_and_skipped},
+        {"SLCAN pty: frames, malformed lines, timeouts, peer gone", test_slcan_pty_counters},
     };
     return TS_RUN_SUITE("can_host", cases);
 }

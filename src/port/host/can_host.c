@@ -290,10 +290,13 @@ static ts_status_t slcan_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadl
                               int64_t timeout_us)
 {
     for (;;) {
-        while (h->rx_pos < h->rx_len)
-            if (ts_slcan_rx_byte(&h->slcan, h->rxbuf[h->rx_pos++], f) == TS_OK)
-                return TS_OK;
-        h->stats.rx_errors = h->slcan.errors;
+        const uint32_t e0 = h->slcan.errors; /* malformed lines are rx errors of the link */
+        ts_status_t st = TS_ERR_EMPTY;
+        while (st != TS_OK && h->rx_pos < h->rx_len)
+            st = ts_slcan_rx_byte(&h->slcan, h->rxbuf[h->rx_pos++], f);
+        h->stats.rx_errors += h->slcan.errors - e0;
+        if (st == TS_OK)
+            return TS_OK;
         int r = wait_readable(h->fd, deadline, timeout_us);
         ssize_t n = r > 0 ? read(h->fd, h->rxbuf, sizeof h->rxbuf) : 0;
         if (r > 0 && n < 0 && errno == EINTR)
