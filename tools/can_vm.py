@@ -146,6 +146,7 @@ def main():
     ini = configparser.ConfigParser(inline_comment_prefixes=(";", "#"), strict=False)
     ini.read_string(scen.read_text())
     app = ini.get("fsw", "app", fallback="demo")
+    n_params = len([k for k in ini["fsw"] if k != "app"]) if ini.has_section("fsw") else 0
     sim = build / "host" / "bin" / "topspin-sim"
     want_sim = sim_has_bus(sim)
     sim_frames = int(round(o.duration * 10))
@@ -191,6 +192,12 @@ def main():
              and kv.get("sfsw:fsw.decode_errors") == "0"
              and kv.get("sfsw:fsw.missing_sensor_frames") == "0"
              and kv.get("sfsw:fsw.step_errors") == "0"),
+            (f"run configuration over vcan0: PARAMS received ({n_params} [fsw] parameters)",
+             kv.get("sfsw:fsw.params_received") == "1" and kv.get("sfsw:fsw.params_n") == str(n_params)
+             and kv.get("sfsw:fsw.config_status") == "0"),
+            ("flight process running another app: refused, topspin-sim stops (3), fsw ends (1)",
+             kv.get("rsim.rc") == "3" and kv.get("rsim.refused") == "1" and kv.get("rfsw.rc") == "1"
+             and kv.get("rfsw:fsw.steps") == "0"),
             ("bus summary: no timeouts, no bad telemetry, no decode errors",
              sv is not None and sv.get("bus.timeouts") == 0 and sv.get("bus.tm_bad") == 0
              and sv.get("bus.decode_errors") == 0),
@@ -201,7 +208,7 @@ def main():
             ("vcan run == loop run in the guest (fsw/truth/sensors/bus.csv, summary.json)", d_gl == ""),
             ("vcan run == topspin-sim --bus loop on the host", hp.returncode == 0 and d_hl == ""),
         ]
-        sim_line = (f"topspin-sim {scen.name} {o.duration:g} s ({sim_frames} frames) over vcan0: "
+        sim_line = (f"topspin-sim {scen.name} {o.duration:g} s ({sv.get('bus.frames') if sv else '?'} frames) over vcan0: "
                     f"{kv.get('svcan.wall_s', '?')} s in the guest, tm_crc32 "
                     f"{sv.get('bus.tm_crc32') if sv else '?'}, error frames fsw "
                     f"{kv.get('sfsw:can.error_frames')} sim {sim_err}")

@@ -245,6 +245,7 @@ def test_sim_over_slcan_pty_equals_loop(tmp_path):
     assert run.returncode == 0, run.stderr
     assert fsw.returncode == 0
     f = kv(out)
+    assert f["fsw.params_received"] == "1" and f["fsw.params_n"] == "1"  # spincoil.mag_rate_hz
     assert f["fsw.step_errors"] == "0"
     assert f["fsw.decode_errors"] == "0" and f["fsw.missing_sensor_frames"] == "0"
     for name in ("fsw.csv", "truth.csv", "sensors.csv", "bus.csv"):

@@ -144,7 +144,7 @@ static int run_realtime(const ts_bus_fsw_config_t *c, const args_t *a)
     return 0;
 }
 
-static void print_summary(const ts_can_stats_t *st)
+static void print_summary(const ts_can_stats_t *st, size_t a_n_params)
 {
     const ts_bus_fsw_t *s = &g_fsw;
     printf("fsw.frames=%" PRIu32 "\nfsw.steps=%" PRIu32 "\nfsw.step_errors=%" PRIu32
@@ -155,6 +155,11 @@ static void print_summary(const ts_can_stats_t *st)
            s->frame, s->steps, s->step_errors, s->rx_frames, s->unknown_ids, s->decode_errors,
            s->missing_sensor_frames, s->tc_accepted, s->tc_rejected, s->seq_errors, s->tm_sent,
            s->tx_errors);
+    /* run configuration: received from the simulator (PARAMS) or the command line's */
+    printf("fsw.params_received=%d\nfsw.params_n=%zu\nfsw.params_rejected=%" PRIu32
+           "\nfsw.config_status=%d\n",
+           s->have_rx_params ? 1 : 0, s->have_rx_params ? s->n_rx_params : a_n_params,
+           s->params_rejected, (int)s->config_status);
     ts_host_link_print_stats(st, stdout);
 }
 
@@ -178,7 +183,7 @@ int main(int argc, char **argv)
     if (ts_bus_fsw_init(&g_fsw, &c) != TS_OK)
         return 1;
     int rc = a.realtime ? run_realtime(&c, &a) : run_lockstep(&c, &a);
-    print_summary(link.tp.stats);
+    print_summary(link.tp.stats, a.n_params);
     fflush(stdout);
     ts_host_link_close(&link);
     return rc;
