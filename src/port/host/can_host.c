@@ -23,8 +23,9 @@ enum { KIND_SOCKETCAN = 1, KIND_SLCAN = 2 };
 /* fsw receives time, step, telecommands and sensors; the simulator the rest */
 const ts_can_filter_t ts_can_filters_fsw[] = {
     {TS_CAN_ID_TIME, 0x1FFFFFFE}, /* TIME, STEP */
-    {TS_CAN_ID_END, 0x1FFFFFFF},  {TS_CAN_ID_TC, 0x1FFFFFFF},
-    {0x04000000, 0x1F000000},     {TS_CAN_ID_SEG_TC, 0x1FFFFFFF},
+    {TS_CAN_ID_END, 0x1FFFFFFF},    {TS_CAN_ID_TC, 0x1FFFFFFF},
+    {0x04000000, 0x1F000000},                                           /* sensors */
+    {TS_CAN_ID_SEG_TC, 0x1FFFFFFF}, {TS_CAN_ID_SEG_PARAMS, 0x1FFFFFFF}, /* run configuration */
 };
 const size_t ts_can_n_filters_fsw = sizeof ts_can_filters_fsw / sizeof ts_can_filters_fsw[0];
 const ts_can_filter_t ts_can_filters_sim[] = {
@@ -241,13 +242,19 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
     for (;;) {
         int r = wait_readable(h->fd, deadline, timeout_us);
         if (r <= 0) {
-            h->stats.timeouts += r == 0;
+            h->stats.timeouts += r == 0 && timeout_us != 0; /* a poll finding nothing is none */
             h->stats.rx_errors += r < 0;
             return TS_ERR_EMPTY;
         }
         struct can_frame cf;
         ssize_t n = read(h->fd, &cf, sizeof cf);
-        if (n != (ssize_t)sizeof cf) {
+        if (n < 0 && (errno == EINTR || errno == EAGAIN))
+            continue;
+        if (n <= 0) { /* interface gone / socket error: report, never spin on it */
+            h->stats.rx_errors++;
+            return TS_ERR_EMPTY;
+        }
+        if (n != (ssize_t)sizeof cf) { /* not a classic CAN frame: skipped */
             h->stats.rx_errors++;
             continue;
         }
@@ -284,16 +291,19 @@ static ts_status_t slcan_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadl
                               int64_t timeout_us)
 {
     for (;;) {
-        while (h->rx_pos < h->rx_len)
-            if (ts_slcan_rx_byte(&h->slcan, h->rxbuf[h->rx_pos++], f) == TS_OK)
-                return TS_OK;
-        h->stats.rx_errors = h->slcan.errors;
+        const uint32_t e0 = h->slcan.errors; /* malformed lines are rx errors of the link */
+        ts_status_t st = TS_ERR_EMPTY;
+        while (st != TS_OK && h->rx_pos < h->rx_len)
+            st = ts_slcan_rx_byte(&h->slcan, h->rxbuf[h->rx_pos++], f);
+        h->stats.rx_errors += h->slcan.errors - e0;
+        if (st == TS_OK)
+            return TS_OK;
         int r = wait_readable(h->fd, deadline, timeout_us);
         ssize_t n = r > 0 ? read(h->fd, h->rxbuf, sizeof h->rxbuf) : 0;
         if (r > 0 && n < 0 && errno == EINTR)
             continue;
         if (r <= 0 || n <= 0) {
-            h->stats.timeouts += r == 0;
+            h->stats.timeouts += r == 0 && timeout_us != 0;
             h->stats.rx_errors += r != 0;
             return TS_ERR_EMPTY; /* timeout, or the peer went away */
         }
