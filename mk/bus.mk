@@ -1,5 +1,5 @@
-# Bus link (issue 8): SocketCAN system test in a Debian-kernel VM (test-can, part of make test)
-# and processor-in-the-loop on the emulated Cortex-M7 (pil; a short PIL run is part of make test).
+# Bus link (issue 8): SocketCAN system test in a Debian-kernel VM (test-can, part of make test).
+# Processor-in-the-loop on the emulated Cortex-M7 is in mk/pil.mk.
 BUS_VM := $(BUILD)/vm
 BUS_ROOTFS := $(BUS_VM)/rootfs
 BUS_STATIC_CLIS := topspin-fsw topspin-busdrv
@@ -26,29 +26,11 @@ $(BUS_VM)/initrd.cpio.gz: vm/init $(BUS_VM)/vmlinux $(BUS_VM)/bin/qexit \
 	@cp $(BUS_VM)/modules/*.ko $(BUS_ROOTFS)/lib/modules/
 	@cd $(BUS_ROOTFS) && find . | cpio -o -H newc --quiet | gzip -1 > ../initrd.cpio.gz
 
-.PHONY: test-can can-vm pil pil-short bench-bus
+.PHONY: test-can can-vm
 can-vm: $(BUS_VM)/vmlinux $(BUS_VM)/initrd.cpio.gz
 test-can: | $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory can-vm $(HOST)/bin/topspin-busdrv >/dev/null
 	@$(PY) tools/can_vm.py $(BUILD) $(CAN_FRAMES)
 
 TEST_EXTRA += test-can
-CLEAN_EXTRA += $(BUS_VM) $(BUILD)/pil
-
-# PIL: flight image on mps2-an500 (Cortex-M7) over SLCAN/UART0 in lockstep with topspin-busdrv,
-# compared with the same run in SIL. SCENARIO names the flight application (default busloop).
-SCENARIO ?= busloop
-PIL_FRAMES ?= 600
-PIL_SHORT_FRAMES ?= 30
-pil: | $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/cortex-m7/pil.elf $(HOST)/bin/topspin-busdrv >/dev/null
-	@$(PY) tools/pil.py $(BUILD) --app $(SCENARIO) --frames $(PIL_FRAMES)
-pil-short: | $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory $(BUILD)/cortex-m7/pil.elf $(HOST)/bin/topspin-busdrv >/dev/null
-	@$(PY) tools/pil.py $(BUILD) --app busloop --frames $(PIL_SHORT_FRAMES) --out $(BUILD)/pil-short
-bench-bus: | $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory $(BUILD)/cortex-m7/pil.elf $(HOST)/bin/topspin-busdrv >/dev/null
-	@$(PY) tools/pil.py $(BUILD) --app busloop --frames $(PIL_FRAMES) --bench $(BUILD)/bench/parts/bus.json
-
-TEST_EXTRA += pil-short
-BENCH_EXTRA += bench-bus
+CLEAN_EXTRA += $(BUS_VM)

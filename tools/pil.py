@@ -1,19 +1,27 @@
 #!/usr/bin/env python3
-"""Processor-in-the-loop run (make pil, make pil-short): the flight image build/cortex-m7/pil.elf
-runs on qemu-system-arm -M mps2-an500 (Cortex-M7) with -icount and speaks SLCAN over UART0 (a Unix
-socket) to the lockstep driver topspin-busdrv, one simulator step per flight minor frame. The same
-scenario then runs in SIL (topspin-busdrv --loopback: the flight code linked into the host
-process, same codec) and every value of the two per-frame CSVs (truth, commands, every telemetry
-field) is compared. Image sizes, worst-case stack and per-frame instruction counts are checked
-against the budgets of ARCHITECTURE.md s6. A hung or crashed target ends the run within the
-driver's timeout with a clear message.
+"""Processor-in-the-loop run (make pil, make pil-short, make bench-pil; docs/pil.md).
 
-Usage: pil.py BUILD_DIR [--frames N] [--app NAME] [--elf PATH] [--out DIR] [--bench FILE]
+The flight image of the scenario's application, build/cortex-m7/pil-<fsw.app>.elf, runs on
+qemu-system-arm -M mps2-an500 (Cortex-M7) with -icount shift=0 and speaks SLCAN over UART0 (a Unix
+socket) to topspin-sim SCENARIO --bus slcan:unix:SOCK, one simulator step per flight minor frame.
+The same scenario then runs in SIL (topspin-sim --bus loop: the same flight node and codec in the
+simulator's process) and every value of fsw.csv and truth.csv, the bus.csv handshake columns and
+the summary.json metrics are compared (relative deviation |a-b|/max(|a|,|b|), tolerance 1e-9,
+target bit-identical). Image sizes, the painted-stack high-water mark and the instruction counts
+(per frame from DONE, per task from the executive's counter hook) are checked against the budgets
+of ARCHITECTURE.md s6. A target that hangs, crashes or never answers ends the run within the
+simulator's bus timeout with a clear message.
+
+Usage: pil.py BUILD_DIR SCENARIO.ini [--duration S] [--set sec.key=value ...] [--elf PATH]
+              [--out DIR] [--bench FILE] [--timeout-ms T] [--fields-every N]
 Writes OUT/summary.json (default BUILD_DIR/pil) and prints 'pil: N passed, N failed'."""
 import argparse
+import configparser
 import csv
 import json
+import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -24,6 +32,11 @@ BUDGET = {"text": 96 * 1024, "data_bss": 24 * 1024, "stack": 4 * 1024,
           "instr_mean": 25000, "instr_max": 150000}
 REL_TOL = 1e-9
 QEMU_GRACE_S = 10
+FRAME_S = 0.1
+# summary.json keys that measure the host or the transport, not the run: shown, not compared
+NOT_COMPARED_PREFIXES = ("can.", "bus.node_")
+NOT_COMPARED = {"run_time_s", "cpu_time_s", "sim.speed_x_realtime", "sim.speed_x_realtime_wall",
+                "bus.transport", "bus.instr_mean", "bus.instr_max", "scenario"}
 
 
 def sizes(elf):
@@ -35,64 +48,123 @@ def sizes(elf):
         if len(p) >= 2 and p[0].startswith(".") and p[1].isdigit():
             sec[p[0]] = int(p[1])
     text = sec.get(".text", 0) + sec.get(".ARM.exidx", 0)
-    return text, sec.get(".data", 0) + sec.get(".bss", 0)
+    return text, sec.get(".data", 0), sec.get(".bss", 0)
 
 
 def kv(text):
-    d = {}
+    d, tasks = {}, []
     for line in text.splitlines():
         line = line.strip()
         if "=" in line and " " not in line:
             k, v = line.split("=", 1)
-            d[k] = v
-    return d
+            if k == "pil.task":
+                tasks.append(v)
+            else:
+                d[k] = v
+    return d, tasks
+
+
+def parse_tasks(lines):
+    out = []
+    for v in lines:
+        p = v.split(",")
+        if len(p) != 7:
+            continue
+        out.append({"index": int(p[0]), "name": p[1], "divisor": int(p[2]), "offset": int(p[3]),
+                    "runs": int(p[4]), "instr_mean": int(p[5]), "instr_max": int(p[6])})
+    return out
+
+
+def scenario_app(path, sets):
+    for s in sets:
+        k, _, v = s.partition("=")
+        if k.strip() == "fsw.app":
+            return v.strip()
+    cp = configparser.ConfigParser(inline_comment_prefixes=(";", "#"), strict=False)
+    cp.read(path)
+    return cp.get("fsw", "app", fallback="demo").strip()
 
 
 def rel_dev(a, b):
-    if a == b:
+    if a == b or (math.isnan(a) and math.isnan(b)):
         return 0.0
+    if math.isnan(a) or math.isnan(b) or math.isinf(a) or math.isinf(b):
+        return math.inf
     return abs(a - b) / max(abs(a), abs(b))
 
 
-def compare(pil_csv, sil_csv):
-    """Max relative deviation over every value but the instruction count, and how many differ."""
-    with open(pil_csv) as fa, open(sil_csv) as fb:
+def compare_csv(pa, pb, skip=()):
+    """(max relative deviation, values differing, values compared, first difference or None)."""
+    with open(pa) as fa, open(pb) as fb:
         ra, rb = list(csv.reader(fa)), list(csv.reader(fb))
-    if not ra or ra[0] != rb[0] or len(ra) != len(rb):
-        return float("inf"), -1, 0
-    skip = {ra[0].index("instr")}
-    worst, differ, n = 0.0, 0, 0
-    for xa, xb in zip(ra[1:], rb[1:]):
-        for j, (a, b) in enumerate(zip(xa, xb)):
-            if j in skip:
-                continue
+    if not ra or not rb or ra[0] != rb[0] or len(ra) != len(rb):
+        return math.inf, -1, 0, f"{pa.name}: header or row count differs ({len(ra)} vs {len(rb)} rows)"
+    cols = [j for j, name in enumerate(ra[0]) if name not in skip]
+    worst, differ, n, first = 0.0, 0, 0, None
+    for i, (xa, xb) in enumerate(zip(ra[1:], rb[1:]), start=1):
+        for j in cols:
+            try:
+                d = rel_dev(float(xa[j]), float(xb[j]))
+            except (ValueError, IndexError):
+                d = 0.0 if xa[j:j + 1] == xb[j:j + 1] else math.inf
             n += 1
-            d = rel_dev(float(a), float(b))
-            differ += d != 0.0
+            if d != 0.0:
+                differ += 1
+                if first is None:
+                    first = f"{pa.name} row {i} {ra[0][j]}: {xa[j]} vs {xb[j]}"
             worst = max(worst, d)
-    return worst, differ, n
+    return worst, differ, n, first
 
 
-def run_pil(build, elf, app, frames, out, timeout_ms):
-    sock = os.path.join(tempfile.mkdtemp(prefix="topspin-pil-"), "uart0.sock")
+def compare_summary(sa, sb):
+    """Side-by-side metrics and the worst relative deviation of the compared numeric ones."""
+    side, worst, n, first = {}, 0.0, 0, None
+    for k in sorted(set(sa) | set(sb)):
+        a, b = sa.get(k), sb.get(k)
+        compared = k not in NOT_COMPARED and not k.startswith(NOT_COMPARED_PREFIXES)
+        entry = {"pil": a, "sil": b}
+        if compared:
+            if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+                d = rel_dev(float(a), float(b))
+            else:
+                d = 0.0 if a == b else math.inf
+            entry["rel_dev"] = d if d != math.inf else None
+            n += 1
+            if d > 0.0 and first is None:
+                first = f"summary {k}: {a} vs {b}"
+            worst = max(worst, d)
+        side[k] = entry
+    return side, worst, n, first
+
+
+def run_pil(build, elf, scenario, args, out, log):
+    """Start QEMU with the image, run topspin-sim against it; returns (sim rc, sim stderr,
+    qemu rc, qemu console, wall seconds of the simulator run)."""
+    tmp = tempfile.mkdtemp(prefix="topspin-pil-")
+    sock = os.path.join(tmp, "uart0.sock")
     qemu = subprocess.Popen(
         ["qemu-system-arm", "-M", "mps2-an500", "-nographic", "-monitor", "none",
          "-chardev", f"socket,id=u0,path={sock},server=on,wait=on", "-serial", "chardev:u0",
-         "-semihosting-config", f"enable=on,target=native,arg=pil,arg={app}",
+         "-semihosting-config", "enable=on,target=native",
          "-icount", "shift=0,align=off,sleep=off", "-kernel", str(elf)],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     t0 = time.monotonic()
     while not os.path.exists(sock) and qemu.poll() is None and time.monotonic() - t0 < 10:
         time.sleep(0.005)
-    drv_cmd = [str(build / "host" / "bin" / "topspin-busdrv"), "--slcan", f"unix:{sock}",
-               "--frames", str(frames), "--csv", str(out / "pil.csv"), "--timeout-ms", str(timeout_ms)]
+    frames = round(args.duration / FRAME_S) if args.duration else 0
+    cmd = [str(build / "host" / "bin" / "topspin-sim"), str(scenario), "--out", str(out),
+           "--quiet", "--bus", f"slcan:unix:{sock}", "--bus-timeout-ms", str(args.timeout_ms)]
+    cmd += sim_args(args)
+    if log:
+        cmd += ["--bus-log", str(log)]
+    # backstop only: the simulator's own bus timeout ends a run with a silent target
+    backstop = 60 + frames * FRAME_S * 2
     t1 = time.monotonic()
     try:
-        drv = subprocess.run(drv_cmd, capture_output=True, text=True,
-                             timeout=frames * timeout_ms / 1000 + 30)
-        drv_rc, drv_out, drv_err = drv.returncode, drv.stdout, drv.stderr
+        sim = subprocess.run(cmd, capture_output=True, text=True, timeout=backstop)
+        rc, err = sim.returncode, (sim.stderr + sim.stdout).strip()
     except subprocess.TimeoutExpired:
-        drv_rc, drv_out, drv_err = -1, "", "driver did not finish (killed)"
+        rc, err = -1, f"topspin-sim did not finish within {backstop:.0f} s (killed)"
     wall = time.monotonic() - t1
     try:
         qout, _ = qemu.communicate(timeout=QEMU_GRACE_S)
@@ -100,91 +172,183 @@ def run_pil(build, elf, app, frames, out, timeout_ms):
         qemu.kill()
         qout, _ = qemu.communicate()
         qout += f"\n(target did not exit within {QEMU_GRACE_S} s after the run: killed)"
-    return drv_rc, drv_out, drv_err, qemu.returncode, qout, wall
+    shutil.rmtree(tmp, ignore_errors=True)
+    return rc, err, qemu.returncode, qout, wall
+
+
+def sim_args(args):
+    a = []
+    if args.duration:
+        a += ["--duration", str(args.duration)]
+    for s in args.set:
+        a += ["--set", s]
+    if args.fields_every:
+        a += ["--bus-fields-every", str(args.fields_every)]
+    return a
+
+
+def run_sil(build, scenario, args, out):
+    cmd = [str(build / "host" / "bin" / "topspin-sim"), str(scenario), "--out", str(out), "--quiet",
+           "--bus", "loop"] + sim_args(args)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    return p.returncode, (p.stderr + p.stdout).strip()
+
+
+def rate_groups(tasks, frames, frame_mean):
+    """Per rate group (tasks of one divisor): runs, instructions per run of the group (sum of its
+    tasks' means), worst run (sum of its tasks' maxima: an upper bound)."""
+    groups = {}
+    for t in tasks:
+        g = groups.setdefault(t["divisor"], {"rate_hz": round(1.0 / (FRAME_S * t["divisor"]), 6),
+                                             "tasks": [], "runs": 0, "instr_mean": 0,
+                                             "instr_max_bound": 0})
+        g["tasks"].append(t["name"])
+        g["runs"] = max(g["runs"], t["runs"])
+        g["instr_mean"] += t["instr_mean"]
+        g["instr_max_bound"] += t["instr_max"]
+    task_per_frame = sum(t["instr_mean"] * t["runs"] for t in tasks) / frames if frames else 0
+    return ({f"{d}": g for d, g in sorted(groups.items())},
+            round(frame_mean - task_per_frame) if frames else -1)
+
+
+def fail_early(out, msg, console, q_rc):
+    print(f"pil: FAIL: {msg}")
+    print(f"pil: target console (exit status {q_rc}):\n{console.strip()[-2000:]}")
+    (out / "summary.json").write_text(json.dumps({"pil.error": msg}, indent=1) + "\n")
+    print("pil: 0 passed, 1 failed")
+    return 1
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("build")
-    ap.add_argument("--frames", type=int, default=600)
-    ap.add_argument("--app", default="busloop")
+    ap.add_argument("scenario")
+    ap.add_argument("--duration", type=float, default=0)
+    ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--elf")
     ap.add_argument("--out")
     ap.add_argument("--bench")
+    ap.add_argument("--log", action="store_true", help="candump log of the PIL bus traffic")
     ap.add_argument("--timeout-ms", type=int, default=5000)
+    ap.add_argument("--fields-every", type=int, default=0)
     a = ap.parse_args()
     build = Path(a.build)
-    elf = Path(a.elf) if a.elf else build / "cortex-m7" / "pil.elf"
+    app = scenario_app(a.scenario, a.set)
+    elf = Path(a.elf) if a.elf else build / "cortex-m7" / f"pil-{app}.elf"
     out = Path(a.out) if a.out else build / "pil"
-    out.mkdir(parents=True, exist_ok=True)
+    shutil.rmtree(out / "pil", ignore_errors=True)
+    shutil.rmtree(out / "sil", ignore_errors=True)
+    (out / "pil").mkdir(parents=True, exist_ok=True)
+    (out / "sil").mkdir(parents=True, exist_ok=True)
+    if not elf.exists():
+        return fail_early(out, f"no PIL image {elf} for fsw.app '{app}' (mk/pil.mk PIL_APPS)", "", None)
 
-    drv_rc, drv_out, drv_err, q_rc, q_out, wall = run_pil(build, elf, a.app, a.frames, out, a.timeout_ms)
+    rc, err, q_rc, q_out, wall = run_pil(build, elf, a.scenario, a, out / "pil",
+                                         out / "pil" / "can.log" if a.log else None)
     (out / "target.log").write_text(q_out)
-    if drv_rc != 0:
-        print(f"pil: FAIL: target on mps2-an500 did not complete the run: {drv_err.strip()}")
-        print(f"pil: target console (exit status {q_rc}):\n{q_out.strip()[-2000:]}")
-        print("pil: 0 passed, 1 failed")
-        return 1
-    t = kv(q_out)
-    d = kv(drv_out)
-    sil = subprocess.run([str(build / "host" / "bin" / "topspin-busdrv"), "--loopback", "--app", a.app,
-                          "--frames", str(a.frames), "--csv", str(out / "sil.csv")],
-                         capture_output=True, text=True, timeout=120)
-    s = kv(sil.stdout)
-    worst, differ, n_vals = compare(out / "pil.csv", out / "sil.csv")
-    text, data_bss = sizes(elf)
+    if rc != 0:
+        return fail_early(out, f"target on mps2-an500 did not complete the run: {err[-1500:]}", q_out, q_rc)
+    t, task_lines = kv(q_out)
+    tasks = parse_tasks(task_lines)
+    s_rc, s_err = run_sil(build, a.scenario, a, out / "sil")
+    if s_rc != 0:
+        return fail_early(out, f"SIL run (--bus loop) failed: {s_err[-1500:]}", q_out, q_rc)
+    sp = json.loads((out / "pil" / "summary.json").read_text())
+    ss = json.loads((out / "sil" / "summary.json").read_text())
+
+    cmp = {}
+    for name, skip in (("fsw.csv", ()), ("truth.csv", ()), ("bus.csv", ("instr",))):
+        cmp[name] = compare_csv(out / "pil" / name, out / "sil" / name, skip)
+    side, s_worst, s_n, s_first = compare_summary(sp, ss)
+    worst = max([c[0] for c in cmp.values()] + [s_worst])
+    n_vals = sum(c[2] for c in cmp.values()) + s_n
+    differ = sum(c[1] if c[1] >= 0 else c[2] + 1 for c in cmp.values()) + sum(
+        1 for e in side.values() if "rel_dev" in e and e["rel_dev"] != 0.0)
+    first = next((c[3] for c in cmp.values() if c[3]), s_first)
+
+    text, data, bss = sizes(elf)
+    frames = int(sp.get("bus.frames", 0))
     mean, mx = int(t.get("pil.frame_instr_mean", -1)), int(t.get("pil.frame_instr_max", -1))
     stack = int(t.get("pil.stack_bytes", -1))
-    speed = a.frames * 0.1 / wall if wall > 0 else 0.0
+    sim_s = frames * FRAME_S
+    speed = sim_s / wall if wall > 0 else 0.0
+    groups, exec_overhead = rate_groups(tasks, int(t.get("pil.frames", 0)), mean)
+    metric_keys = [k for k in side if "rel_dev" in side[k] and k not in ("fsw.app", "seed")]
     summary = {
-        "pil.max_rel_dev": worst if worst != float("inf") else None,
+        "pil.max_rel_dev": worst if worst != math.inf else None,
         "pil.frame_instr_mean": mean,
         "pil.frame_instr_max": mx,
         "pil.stack_bytes": stack,
         "pil.speed_x_realtime": round(speed, 2),
-        "pil.app": a.app,
-        "pil.frames": a.frames,
+        "pil.scenario": str(a.scenario),
+        "pil.app": app,
+        "pil.image": str(elf),
+        "pil.duration_s": sim_s,
+        "pil.frames": frames,
+        "pil.wall_s": round(wall, 3),
         "pil.values_compared": n_vals,
         "pil.values_differing": differ,
         "pil.bit_identical": differ == 0 and n_vals > 0,
+        "pil.first_difference": first,
         "pil.text_bytes": text,
-        "pil.data_bss_bytes": data_bss,
-        "pil.frame_instr_by_slot": [int(t.get(f"pil.slot{i}_instr_mean", -1)) for i in range(10)],
-        "pil.run_crc32": d.get("run_crc32"),
-        "sil.run_crc32": s.get("run_crc32"),
-        "pil.tm_crc32": d.get("tm_crc32"),
-        "sil.tm_crc32": s.get("tm_crc32"),
-        "pil.tm_packets": int(d.get("tm_packets", 0)),
-        "pil.wall_s": round(wall, 3),
+        "pil.data_bytes": data,
+        "pil.bss_bytes": bss,
+        "pil.data_bss_bytes": data + bss,
+        "pil.instr_by_rate_group": groups,
+        "pil.instr_by_task": tasks,
+        "pil.exec_overhead_instr_mean": exec_overhead,
+        "pil.bus_instr_mean": sp.get("bus.instr_mean"),
+        "pil.bus_instr_max": sp.get("bus.instr_max"),
+        "pil.target": {k: t[k] for k in sorted(t)},
         "pil.budgets": BUDGET,
+        "pil.compare": {k: {"max_rel_dev": v[0] if v[0] != math.inf else None, "differing": v[1],
+                            "compared": v[2]} for k, v in cmp.items()},
+        "pil.metrics": {k: side[k] for k in metric_keys},
+        "pil.transport": {k: side[k] for k in side if k not in metric_keys},
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    c_f, c_t = cmp["fsw.csv"], cmp["truth.csv"]
     checks = [
         ("target exited cleanly at END", q_rc == 0 and "FAULT" not in q_out),
-        ("target stepped every frame", t.get("pil.frames") == str(a.frames)),
-        ("no decode / SLCAN errors on the target", t.get("pil.decode_errors") == "0"
-         and t.get("pil.slcan_errors") == "0" and t.get("pil.missing_sensor_frames") == "0"),
-        ("telemetry packets intact", d.get("tm_bad") == "0" and int(d.get("tm_packets", 0)) > 0),
-        (f"PIL == SIL: max rel dev {worst:.3g} <= {REL_TOL:g} over {n_vals} values", worst <= REL_TOL and n_vals > 0),
-        ("telemetry stream identical (CRC-32)", d.get("tm_crc32") == s.get("tm_crc32")),
-        ("run digest identical (CRC-32 of every value)", d.get("run_crc32") == s.get("run_crc32")),
+        (f"target ran the scenario's application ({app})", t.get("pil.app") == app),
+        ("target stepped every frame", frames > 0 and t.get("pil.frames") == str(frames)),
+        ("no step / decode / sequence / SLCAN errors on the target",
+         all(t.get(k) == "0" for k in ("pil.step_errors", "pil.decode_errors", "pil.seq_errors",
+                                        "pil.slcan_errors", "pil.missing_sensor_frames"))),
+        ("no bus timeouts, telemetry packets intact",
+         sp.get("bus.timeouts") == 0 and sp.get("bus.tm_bad") == 0),
+        (f"fsw.csv PIL == SIL: max rel dev {c_f[0]:.3g} over {c_f[2]} values", c_f[0] <= REL_TOL and c_f[2] > 0),
+        (f"truth.csv PIL == SIL: max rel dev {c_t[0]:.3g} over {c_t[2]} values", c_t[0] <= REL_TOL and c_t[2] > 0),
+        (f"bus.csv frames, times, statuses identical ({cmp['bus.csv'][2]} values)",
+         cmp["bus.csv"][0] == 0.0 and cmp["bus.csv"][2] > 0),
+        (f"summary metrics PIL == SIL: max rel dev {s_worst:.3g} over {s_n} keys", s_worst <= REL_TOL and s_n > 0),
+        ("telemetry stream identical (CRC-32)", sp.get("bus.tm_crc32") == ss.get("bus.tm_crc32")),
         (f".text {text} B <= {BUDGET['text']}", 0 < text <= BUDGET["text"]),
-        (f".data+.bss {data_bss} B <= {BUDGET['data_bss']}", 0 < data_bss <= BUDGET["data_bss"]),
+        (f".data+.bss {data + bss} B <= {BUDGET['data_bss']}", 0 < data + bss <= BUDGET["data_bss"]),
         (f"stack {stack} B <= {BUDGET['stack']}", 0 < stack <= BUDGET["stack"]),
         (f"frame instructions mean {mean} <= {BUDGET['instr_mean']}", 0 < mean <= BUDGET["instr_mean"]),
         (f"frame instructions max {mx} <= {BUDGET['instr_max']}", 0 < mx <= BUDGET["instr_max"]),
+        ("per-task instruction counts reported", len(tasks) > 0 and all(x["runs"] > 0 for x in tasks)),
     ]
     ok = 0
     for name, good in checks:
         print(f"{'PASS' if good else 'FAIL'} {name}")
         ok += bool(good)
-    print(f"pil: {a.app} on mps2-an500, {a.frames} frames in {wall:.2f} s = {speed:.1f}x real time; "
-          f"bit-identical to SIL: {summary['pil.bit_identical']}; summary {out / 'summary.json'}")
+    if first:
+        print(f"pil: first difference: {first}")
+    print(f"pil: {app} ({a.scenario}, {sim_s:g} s) on mps2-an500: {wall:.2f} s = {speed:.1f}x real "
+          f"time; bit-identical to SIL: {summary['pil.bit_identical']}; summary {out / 'summary.json'}")
     if a.bench:
         keys = ("pil.max_rel_dev", "pil.frame_instr_mean", "pil.frame_instr_max", "pil.stack_bytes",
-                "pil.speed_x_realtime", "pil.text_bytes", "pil.data_bss_bytes")
+                "pil.speed_x_realtime", "pil.text_bytes", "pil.data_bss_bytes", "pil.frames",
+                "pil.wall_s", "pil.exec_overhead_instr_mean")
+        b = {k: summary[k] for k in keys}
+        b["pil.app"] = app
+        for d, g in groups.items():
+            b[f"pil.group{d}_instr_mean"] = g["instr_mean"]
+            b[f"pil.group{d}_instr_max_bound"] = g["instr_max_bound"]
         Path(a.bench).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.bench).write_text(json.dumps({k: summary[k] for k in keys}, indent=1) + "\n")
+        Path(a.bench).write_text(json.dumps(b, indent=1) + "\n")
     print(f"pil: {ok} passed, {len(checks) - ok} failed")
     return 0 if ok == len(checks) else 1
 

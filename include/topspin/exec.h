@@ -140,6 +140,12 @@ struct ts_exec {
     uint32_t time_errors; /* frames refused because time did not advance */
     ts_ttq_t ttq;
     ts_tm_buf_t tm;
+    /* Optional per-task instruction counter (PIL: QEMU -icount, tsp_icount_read). NULL after
+     * ts_exec_init: ts_exec_step behaves as without it. When set, every task run is bracketed
+     * by two reads and the difference accumulated per task (same index as tasks[]). */
+    uint32_t (*icount)(void);
+    uint64_t task_instr_sum[TS_EXEC_MAX_TASKS];
+    uint32_t task_instr_max[TS_EXEC_MAX_TASKS];
 };
 
 /* Initialise: frame period (> 0, us), number of modes (1..255), initial mode. */

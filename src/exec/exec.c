@@ -173,7 +173,14 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
         const ts_task_t *tk = &ex->tasks[i];
         if ((ex->frame + tk->divisor - tk->offset) % tk->divisor != 0)
             continue;
+        const uint32_t i0 = ex->icount ? ex->icount() : 0u;
         ts_status_t st = tk->fn(tk->ctx, ex, t_us);
+        if (ex->icount) {
+            const uint32_t d = ex->icount() - i0;
+            ex->task_instr_sum[i] += d;
+            if (d > ex->task_instr_max[i])
+                ex->task_instr_max[i] = d;
+        }
         ts_task_stats_t *s = &ex->task_stats[i];
         s->runs++;
         s->last = st;

@@ -1,93 +1,151 @@
-/* Processor-in-the-loop flight image (tools/pil.py, make pil): the flight application runs on the
- * emulated Cortex-M7 (mps2-an500) behind the bus link's flight node, speaking SLCAN over UART0 to
- * the host's lockstep simulator, one application frame per STEP. The instruction count of every
- * application frame (QEMU -icount) goes back in the DONE message; at END the image prints its
- * figures on the semihosting console (frames, mean/max instructions, per-slot means, stack) and
- * exits. The application is the first semihosting command-line argument (default busloop). */
+/* Processor-in-the-loop flight image (tools/pil.py, make pil, docs/pil.md): one mission
+ * application runs on the emulated Cortex-M7 (mps2-an500) behind the bus link's flight node,
+ * speaking SLCAN over UART0 to the host simulator in lockstep, one application frame per STEP.
+ *
+ * The application is chosen at compile time (a flight image carries one mission; the budgets of
+ * ARCHITECTURE.md s6 are per image): -DPIL_APP_INTERBALL, _SCD, _DEMO, _ROSAT, _USSP, default
+ * busloop (mk/pil.mk builds build/cortex-m7/pil-<app>.elf; plain pil.elf is the busloop image).
+ *
+ * The instruction count of every application frame (QEMU -icount, SysTick) goes back in the DONE
+ * message; the executive's per-task counter hook (exec.h icount) accumulates every task's
+ * instructions. At END the image prints its figures on the semihosting console and exits:
+ *   pil.app=NAME, pil.frames, pil.frame_instr_mean / _max, pil.stack_bytes, error counters,
+ *   pil.task=INDEX,NAME,DIVISOR,OFFSET,RUNS,MEAN,MAX (one line per task). */
 #include <string.h>
 #include "topspin/bus.h"
 #include "topspin/port.h"
 #include "topspin/port_uart.h"
 
-#define SLOTS 10u /* frame index mod 10: the 10 Hz frame positions of the 1 Hz group */
-/* application state: the largest application of the registry fits (ARCHITECTURE.md s6 budget:
- * .data + .bss <= 24 KiB for the whole image) */
-#define PIL_APP_MEM_BYTES 18432u
-static unsigned char g_mem[PIL_APP_MEM_BYTES] __attribute__((aligned(8)));
+#if defined(PIL_APP_INTERBALL)
+#include "topspin/app_interball.h"
+typedef ts_interball_app_t pil_app_t;
+#define PIL_APP_OPS ts_app_interball_ops
+#elif defined(PIL_APP_SCD)
+#include "topspin/app_scd.h"
+typedef ts_scd_app_t pil_app_t;
+#define PIL_APP_OPS ts_app_scd_ops
+#elif defined(PIL_APP_DEMO)
+#include "topspin/app_demo.h"
+typedef ts_demo_app_t pil_app_t;
+#define PIL_APP_OPS ts_app_demo_ops
+#elif defined(PIL_APP_ROSAT)
+#include "topspin/math.h"
+#include "topspin/rosat_app.h"
+typedef ts_rosat_app_t pil_app_t;
+#define PIL_APP_OPS ts_app_rosat_ops
+#elif defined(PIL_APP_USSP)
+#include "topspin/app_ussp.h"
+typedef ts_ussp_app_t pil_app_t;
+#define PIL_APP_OPS ts_app_ussp_ops
+#else
+#include "topspin/app_busloop.h"
+typedef ts_busloop_app_t pil_app_t;
+#define PIL_APP_OPS ts_app_busloop_ops
+#endif
+
+extern const ts_app_ops_t PIL_APP_OPS;
+
+static pil_app_t g_app; /* the application's state block, exactly its size */
 static ts_bus_fsw_t g_fsw;
 static tsp_uart_can_t g_uart;
-static char g_cmdline[80];
 
-/* SYS_GET_CMDLINE (0x15): "image arg ..." from -semihosting-config ...,arg=... */
-static const char *app_name(void)
+/* A console line without printf: text and unsigned decimals. */
+typedef struct {
+    char s[96];
+    size_t n;
+} line_t;
+
+static void put_str(line_t *l, const char *s)
 {
-    static volatile uint32_t blk[2];
-    blk[0] = (uint32_t)(uintptr_t)g_cmdline;
-    blk[1] = sizeof g_cmdline - 1u;
-    register uint32_t r0 __asm("r0") = 0x15u;
-    register volatile uint32_t *r1 __asm("r1") = blk;
-    __asm volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
-    if (r0 != 0u)
-        return "busloop";
-    const char *sp = strchr(g_cmdline, ' ');
-    return sp && sp[1] ? sp + 1 : "busloop";
+    while (*s && l->n + 1u < sizeof l->s)
+        l->s[l->n++] = *s++;
+    l->s[l->n] = '\0';
 }
 
-/* The applications this PIL image carries. A flight image carries one mission (the budgets of
- * ARCHITECTURE.md s6 are per image); linking the whole registry (all five missions) would give
- * 107 KB of .text on the M7, over the 96 KiB budget. */
-extern const ts_app_ops_t ts_app_busloop_ops, ts_app_demo_ops;
-static const ts_app_ops_t *const k_pil_apps[] = {&ts_app_busloop_ops, &ts_app_demo_ops};
-
-static const ts_app_ops_t *find_app(const char *name)
+static void put_u32(line_t *l, uint32_t v)
 {
-    for (size_t i = 0; i < sizeof k_pil_apps / sizeof k_pil_apps[0]; i++)
-        if (strcmp(k_pil_apps[i]->name, name) == 0)
-            return k_pil_apps[i];
-    return NULL;
+    char d[10];
+    size_t k = 0;
+    do {
+        d[k++] = (char)('0' + v % 10u);
+        v /= 10u;
+    } while (v && k < sizeof d);
+    while (k && l->n + 1u < sizeof l->s)
+        l->s[l->n++] = d[--k];
+    l->s[l->n] = '\0';
+}
+
+static void report_tasks(const ts_exec_t *ex)
+{
+    for (uint8_t i = 0; ex && i < ex->n_tasks; i++) {
+        const ts_task_t *t = &ex->tasks[i];
+        const uint32_t runs = ex->task_stats[i].runs;
+        line_t l = {{0}, 0};
+        put_str(&l, "pil.task=");
+        put_u32(&l, i);
+        put_str(&l, ",");
+        put_str(&l, t->name ? t->name : "?");
+        put_str(&l, ",");
+        put_u32(&l, t->divisor);
+        put_str(&l, ",");
+        put_u32(&l, t->offset);
+        put_str(&l, ",");
+        put_u32(&l, runs);
+        put_str(&l, ",");
+        put_u32(&l, runs ? (uint32_t)(ex->task_instr_sum[i] / runs) : 0u);
+        put_str(&l, ",");
+        put_u32(&l, ex->task_instr_max[i]);
+        put_str(&l, "\n");
+        tsp_puts(l.s);
+    }
 }
 
 int main(void)
 {
-    const ts_app_ops_t *app = find_app(app_name());
-    if (!app || app->mem_bytes > sizeof g_mem) {
-        tsp_puts("pil: unknown application, or its state is larger than PIL_APP_MEM_BYTES\n");
+    const ts_app_ops_t *app = &PIL_APP_OPS;
+    if (app->mem_bytes != sizeof g_app) {
+        tsp_puts("pil: application state size does not match its type\n");
         return 2;
     }
     tsp_uart_init();
-    tsp_icount_start(); /* also keeps a QEMU timer running: avoids the 1 s UART RX stall */
-    ts_bus_fsw_config_t c = {app,  g_mem, tsp_uart_can_transport(&g_uart), 1, tsp_icount_read,
+    tsp_icount_start();
+    ts_bus_fsw_config_t c = {app,  &g_app, tsp_uart_can_transport(&g_uart), 1, tsp_icount_read,
                              NULL, 0};
     if (ts_bus_fsw_init(&g_fsw, &c) != TS_OK)
         return 3;
-    uint64_t slot_sum[SLOTS] = {0};
-    uint32_t slot_n[SLOTS] = {0};
+    ts_exec_t *ex = NULL;
     while (!g_fsw.end) {
         ts_can_frame_t f;
-        uint32_t steps = g_fsw.steps;
         if (c.tp.recv(c.tp.ctx, &f, -1) != TS_OK)
             continue;
         (void)ts_bus_fsw_on_frame(&g_fsw, &c, &f);
-        if (g_fsw.steps != steps) {
-            slot_sum[steps % SLOTS] += g_fsw.last_instr;
-            slot_n[steps % SLOTS]++;
+        /* the application is initialised by the node at its first TIME: hook the executive's
+         * per-task counter then, before the first STEP */
+        if (!ex && g_fsw.started) {
+            ex = app->exec(&g_app);
+            if (ex)
+                ex->icount = tsp_icount_read;
         }
     }
+    line_t l = {{0}, 0};
+    put_str(&l, "pil.app=");
+    put_str(&l, app->name);
+    put_str(&l, "\n");
+    tsp_puts(l.s);
     tsp_put_kv_u32("pil.frames", g_fsw.steps);
     tsp_put_kv_u32("pil.frame_instr_mean",
                    g_fsw.steps ? (uint32_t)(g_fsw.sum_instr / g_fsw.steps) : 0u);
     tsp_put_kv_u32("pil.frame_instr_max", g_fsw.max_instr);
-    static const char *const KEYS[SLOTS] = {"pil.slot0_instr_mean", "pil.slot1_instr_mean",
-                                            "pil.slot2_instr_mean", "pil.slot3_instr_mean",
-                                            "pil.slot4_instr_mean", "pil.slot5_instr_mean",
-                                            "pil.slot6_instr_mean", "pil.slot7_instr_mean",
-                                            "pil.slot8_instr_mean", "pil.slot9_instr_mean"};
-    for (unsigned i = 0; i < SLOTS; i++)
-        tsp_put_kv_u32(KEYS[i], slot_n[i] ? (uint32_t)(slot_sum[i] / slot_n[i]) : 0u);
+    tsp_put_kv_u32("pil.step_errors", g_fsw.step_errors);
     tsp_put_kv_u32("pil.decode_errors", g_fsw.decode_errors);
     tsp_put_kv_u32("pil.missing_sensor_frames", g_fsw.missing_sensor_frames);
     tsp_put_kv_u32("pil.tc_accepted", g_fsw.tc_accepted);
+    tsp_put_kv_u32("pil.tc_rejected", g_fsw.tc_rejected);
+    tsp_put_kv_u32("pil.seq_errors", g_fsw.seq_errors);
     tsp_put_kv_u32("pil.slcan_errors", g_uart.rx.errors);
+    tsp_put_kv_u32("pil.uart_rx_frames", g_uart.stats.rx_frames);
+    tsp_put_kv_u32("pil.uart_tx_frames", g_uart.stats.tx_frames);
+    report_tasks(ex);
     tsp_put_kv_u32("pil.stack_bytes", tsp_stack_used_bytes());
     return g_fsw.end_code;
 }
