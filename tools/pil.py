@@ -2,8 +2,12 @@
 """Processor-in-the-loop run (make pil, make pil-short, make bench-pil; docs/pil.md).
 
 The flight image of the scenario's application, build/cortex-m7/pil-<fsw.app>.elf, runs on
-qemu-system-arm -M mps2-an500 (Cortex-M7) with -icount shift=0 and speaks SLCAN over UART0 (a Unix
-socket) to topspin-sim SCENARIO --bus slcan:unix:SOCK, one simulator step per flight minor frame.
+qemu-system-arm -M mps2-an500 (Cortex-M7) with -icount shift=0 and speaks SLCAN to
+topspin-sim SCENARIO --bus slcan:unix:SOCK, one simulator step per flight minor frame. The SLCAN
+byte stream goes over UART0 (--link uart: QEMU's socket chardev) or, by default, through
+semihosting reads and writes of two FIFOs that this script bridges to the simulator's socket
+(--link shlink: the CMSDK UART model moves one received byte per QEMU main-loop iteration, about
+40 us per byte here; docs/pil.md has the figures).
 The same scenario then runs in SIL (topspin-sim --bus loop: the same flight node and codec in the
 simulator's process) and every value of fsw.csv and truth.csv, the bus.csv handshake columns and
 the summary.json metrics are compared (relative deviation |a-b|/max(|a|,|b|), tolerance 1e-9,
@@ -13,7 +17,8 @@ of ARCHITECTURE.md s6. A target that hangs, crashes or never answers ends the ru
 simulator's bus timeout with a clear message.
 
 Usage: pil.py BUILD_DIR SCENARIO.ini [--duration S] [--set sec.key=value ...] [--elf PATH]
-              [--out DIR] [--bench FILE] [--timeout-ms T] [--fields-every N]
+              [--link shlink|uart] [--out DIR] [--bench FILE] [--timeout-ms T] [--fields-every N]
+              [--log]
 Writes OUT/summary.json (default BUILD_DIR/pil) and prints 'pil: N passed, N failed'."""
 import argparse
 import configparser
@@ -21,10 +26,14 @@ import csv
 import json
 import math
 import os
+import select
 import shutil
+import signal
+import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -137,20 +146,85 @@ def compare_summary(sa, sb):
     return side, worst, n, first
 
 
+class Relay(threading.Thread):
+    """Bridge between the simulator's SLCAN Unix socket (this end listens) and the image's two
+    semihosting FIFOs (--link shlink): bytes pass unchanged in both directions. Ends when either
+    side goes away; closing the target's receive FIFO then ends the image (end of file)."""
+
+    def __init__(self, sock_path, rx_fifo, tx_fifo, qemu):
+        super().__init__(daemon=True)
+        self.srv = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        self.srv.bind(sock_path)
+        self.srv.listen(1)
+        # O_RDWR: opening a FIFO this way does not wait for the other end (Linux)
+        self.rx = os.open(rx_fifo, os.O_RDWR)
+        self.tx = os.open(tx_fifo, os.O_RDWR)
+        self.qemu = qemu
+        self.stop = False
+        self.bytes_in = self.bytes_out = self.chunks_in = self.chunks_out = 0
+
+    def run(self):
+        conn = None
+        try:
+            self.srv.settimeout(0.2)
+            while conn is None and not self.stop and self.qemu.poll() is None:
+                try:
+                    conn, _ = self.srv.accept()
+                except socket.timeout:
+                    pass
+            while conn is not None and not self.stop and self.qemu.poll() is None:
+                ready, _, _ = select.select([conn, self.tx], [], [], 0.2)
+                if conn in ready:
+                    b = conn.recv(65536)
+                    if not b:
+                        break
+                    os.write(self.rx, b)
+                    self.bytes_in += len(b)
+                    self.chunks_in += 1
+                if self.tx in ready:
+                    b = os.read(self.tx, 65536)
+                    conn.sendall(b)
+                    self.bytes_out += len(b)
+                    self.chunks_out += 1
+        except OSError:
+            pass
+        finally:
+            for fd in (self.rx, self.tx):
+                try:
+                    os.close(fd)
+                except OSError:
+                    pass
+            if conn is not None:
+                conn.close()
+            self.srv.close()
+
+
 def run_pil(build, elf, scenario, args, out, log):
     """Start QEMU with the image, run topspin-sim against it; returns (sim rc, sim stderr,
-    qemu rc, qemu console, wall seconds of the simulator run)."""
+    qemu rc, qemu console, wall seconds of the simulator run, link statistics)."""
     tmp = tempfile.mkdtemp(prefix="topspin-pil-")
-    sock = os.path.join(tmp, "uart0.sock")
-    qemu = subprocess.Popen(
-        ["qemu-system-arm", "-M", "mps2-an500", "-nographic", "-monitor", "none",
-         "-chardev", f"socket,id=u0,path={sock},server=on,wait=on", "-serial", "chardev:u0",
-         "-semihosting-config", "enable=on,target=native",
-         "-icount", "shift=0,align=off,sleep=off", "-kernel", str(elf)],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    t0 = time.monotonic()
-    while not os.path.exists(sock) and qemu.poll() is None and time.monotonic() - t0 < 10:
-        time.sleep(0.005)
+    sock = os.path.join(tmp, "slcan.sock")
+    qemu_cmd = ["qemu-system-arm", "-M", "mps2-an500", "-nographic", "-monitor", "none",
+                "-icount", "shift=0,align=off,sleep=off", "-kernel", str(elf)]
+    relay = None
+    if args.link == "uart":
+        qemu_cmd += ["-chardev", f"socket,id=u0,path={sock},server=on,wait=on",
+                     "-serial", "chardev:u0", "-semihosting-config",
+                     "enable=on,target=native,arg=pil,arg=uart"]
+    else:
+        rx, tx = os.path.join(tmp, "rx.fifo"), os.path.join(tmp, "tx.fifo")
+        os.mkfifo(rx)
+        os.mkfifo(tx)
+        qemu_cmd += ["-serial", "null", "-semihosting-config",
+                     f"enable=on,target=native,arg=pil,arg=shlink,arg={rx},arg={tx}"]
+    qemu = subprocess.Popen(qemu_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if args.link == "uart":
+        t0 = time.monotonic()
+        while not os.path.exists(sock) and qemu.poll() is None and time.monotonic() - t0 < 10:
+            time.sleep(0.005)
+    else:
+        relay = Relay(sock, rx, tx, qemu)
+        relay.start()
     frames = round(args.duration / FRAME_S) if args.duration else 0
     cmd = [str(build / "host" / "bin" / "topspin-sim"), str(scenario), "--out", str(out),
            "--quiet", "--bus", f"slcan:unix:{sock}", "--bus-timeout-ms", str(args.timeout_ms)]
@@ -160,20 +234,35 @@ def run_pil(build, elf, scenario, args, out, log):
     # backstop only: the simulator's own bus timeout ends a run with a silent target
     backstop = 60 + frames * FRAME_S * 2
     t1 = time.monotonic()
+    hang = None
+    if args.hang_after_s is not None:  # test of the harness: freeze the emulator mid-run
+        hang = threading.Timer(args.hang_after_s, lambda: qemu.poll() is None and
+                               os.kill(qemu.pid, signal.SIGSTOP))
+        hang.start()
     try:
         sim = subprocess.run(cmd, capture_output=True, text=True, timeout=backstop)
         rc, err = sim.returncode, (sim.stderr + sim.stdout).strip()
     except subprocess.TimeoutExpired:
         rc, err = -1, f"topspin-sim did not finish within {backstop:.0f} s (killed)"
     wall = time.monotonic() - t1
+    if hang is not None:
+        hang.cancel()
+    grace = QEMU_GRACE_S if rc == 0 else 1  # after a failed run the target may wait forever
     try:
-        qout, _ = qemu.communicate(timeout=QEMU_GRACE_S)
+        qout, _ = qemu.communicate(timeout=grace)
     except subprocess.TimeoutExpired:
+        os.kill(qemu.pid, signal.SIGCONT)
         qemu.kill()
         qout, _ = qemu.communicate()
-        qout += f"\n(target did not exit within {QEMU_GRACE_S} s after the run: killed)"
+        qout += f"\n(target did not exit within {grace} s after the run: killed)"
+    link = {"link": args.link}
+    if relay is not None:
+        relay.stop = True
+        relay.join(timeout=5)
+        link.update({"bytes_to_target": relay.bytes_in, "bytes_from_target": relay.bytes_out,
+                     "chunks_to_target": relay.chunks_in, "chunks_from_target": relay.chunks_out})
     shutil.rmtree(tmp, ignore_errors=True)
-    return rc, err, qemu.returncode, qout, wall
+    return rc, err, qemu.returncode, qout, wall, link
 
 
 def sim_args(args):
@@ -231,6 +320,10 @@ def main():
     ap.add_argument("--log", action="store_true", help="candump log of the PIL bus traffic")
     ap.add_argument("--timeout-ms", type=int, default=5000)
     ap.add_argument("--fields-every", type=int, default=0)
+    ap.add_argument("--bench-prefix", default="pil.", help="key prefix of the --bench file")
+    ap.add_argument("--hang-after-s", type=float, help=argparse.SUPPRESS)
+    ap.add_argument("--link", choices=("shlink", "uart"), default="shlink",
+                    help="shlink: SLCAN through semihosting FIFOs (default); uart: SLCAN on UART0")
     a = ap.parse_args()
     build = Path(a.build)
     app = scenario_app(a.scenario, a.set)
@@ -243,7 +336,7 @@ def main():
     if not elf.exists():
         return fail_early(out, f"no PIL image {elf} for fsw.app '{app}' (mk/pil.mk PIL_APPS)", "", None)
 
-    rc, err, q_rc, q_out, wall = run_pil(build, elf, a.scenario, a, out / "pil",
+    rc, err, q_rc, q_out, wall, link = run_pil(build, elf, a.scenario, a, out / "pil",
                                          out / "pil" / "can.log" if a.log else None)
     (out / "target.log").write_text(q_out)
     if rc != 0:
@@ -286,6 +379,7 @@ def main():
         "pil.duration_s": sim_s,
         "pil.frames": frames,
         "pil.wall_s": round(wall, 3),
+        "pil.link": link,
         "pil.values_compared": n_vals,
         "pil.values_differing": differ,
         "pil.bit_identical": differ == 0 and n_vals > 0,
@@ -334,6 +428,9 @@ def main():
     for name, good in checks:
         print(f"{'PASS' if good else 'FAIL'} {name}")
         ok += bool(good)
+    summary["pil.checks"] = {name: bool(good) for name, good in checks}
+    summary["pil.checks_failed"] = len(checks) - ok
+    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
     if first:
         print(f"pil: first difference: {first}")
     print(f"pil: {app} ({a.scenario}, {sim_s:g} s) on mps2-an500: {wall:.2f} s = {speed:.1f}x real "
@@ -344,9 +441,13 @@ def main():
                 "pil.wall_s", "pil.exec_overhead_instr_mean")
         b = {k: summary[k] for k in keys}
         b["pil.app"] = app
+        b["pil.link"] = a.link
+        b["pil.bit_identical"] = summary["pil.bit_identical"]
+        b["pil.checks_failed"] = len(checks) - ok
         for d, g in groups.items():
             b[f"pil.group{d}_instr_mean"] = g["instr_mean"]
             b[f"pil.group{d}_instr_max_bound"] = g["instr_max_bound"]
+        b = {a.bench_prefix + k[len("pil."):]: v for k, v in b.items()}
         Path(a.bench).parent.mkdir(parents=True, exist_ok=True)
         Path(a.bench).write_text(json.dumps(b, indent=1) + "\n")
     print(f"pil: {ok} passed, {len(checks) - ok} failed")

@@ -6,6 +6,10 @@
  * ARCHITECTURE.md s6 are per image): -DPIL_APP_INTERBALL, _SCD, _DEMO, _ROSAT, _USSP, default
  * busloop (mk/pil.mk builds build/cortex-m7/pil-<app>.elf; plain pil.elf is the busloop image).
  *
+ * The link is chosen on the semihosting command line: "pil uart" (or none): SLCAN on CMSDK UART0;
+ * "pil shlink RX TX": the same SLCAN byte stream through semihosting reads and writes of the host
+ * FIFOs RX and TX (port_shlink.h; tools/pil.py bridges them to the simulator).
+ *
  * The instruction count of every application frame (QEMU -icount, SysTick) goes back in the DONE
  * message; the executive's per-task counter hook (exec.h icount) accumulates every task's
  * instructions. At END the image prints its figures on the semihosting console and exits:
@@ -14,6 +18,7 @@
 #include <string.h>
 #include "topspin/bus.h"
 #include "topspin/port.h"
+#include "topspin/port_shlink.h"
 #include "topspin/port_uart.h"
 
 #if defined(PIL_APP_INTERBALL)
@@ -48,6 +53,7 @@ extern const ts_app_ops_t PIL_APP_OPS;
 static pil_app_t g_app; /* the application's state block, exactly its size */
 static ts_bus_fsw_t g_fsw;
 static tsp_uart_can_t g_uart;
+static tsp_shlink_t g_link;
 
 /* A console line without printf: text and unsigned decimals. */
 typedef struct {
@@ -100,6 +106,22 @@ static void report_tasks(const ts_exec_t *ex)
     }
 }
 
+/* Split the command line into at most max words in place; returns how many. */
+static size_t words(char *s, const char **w, size_t max)
+{
+    size_t n = 0;
+    while (*s && n < max) {
+        while (*s == ' ')
+            *s++ = '\0';
+        if (!*s)
+            break;
+        w[n++] = s;
+        while (*s && *s != ' ')
+            s++;
+    }
+    return n;
+}
+
 int main(void)
 {
     const ts_app_ops_t *app = &PIL_APP_OPS;
@@ -107,16 +129,34 @@ int main(void)
         tsp_puts("pil: application state size does not match its type\n");
         return 2;
     }
-    tsp_uart_init();
+    char cmd[192];
+    const char *w[4] = {"pil", "uart", "", ""};
+    const size_t nw = tsp_cmdline(cmd, sizeof cmd) == TS_OK ? words(cmd, w, 4) : 0u;
+    const bool shlink = nw >= 4u && strcmp(w[1], "shlink") == 0;
+    ts_can_transport_t tp;
+    if (shlink) {
+        if (tsp_shlink_open(&g_link, w[2], w[3]) != TS_OK) {
+            tsp_puts("pil: cannot open the host link files\n");
+            return 4;
+        }
+        tp = tsp_shlink_transport(&g_link);
+    } else {
+        tsp_uart_init();
+        tp = tsp_uart_can_transport(&g_uart);
+    }
     tsp_icount_start();
-    ts_bus_fsw_config_t c = {app,  &g_app, tsp_uart_can_transport(&g_uart), 1, tsp_icount_read,
-                             NULL, 0};
+    ts_bus_fsw_config_t c = {app, &g_app, tp, 1, tsp_icount_read, NULL, 0};
     if (ts_bus_fsw_init(&g_fsw, &c) != TS_OK)
         return 3;
     ts_exec_t *ex = NULL;
     while (!g_fsw.end) {
         ts_can_frame_t f;
-        if (c.tp.recv(c.tp.ctx, &f, -1) != TS_OK)
+        const ts_status_t st = c.tp.recv(c.tp.ctx, &f, -1);
+        if (st == TS_ERR_STATE) {
+            tsp_puts("pil: the host closed the link before END\n");
+            return 5;
+        }
+        if (st != TS_OK)
             continue;
         (void)ts_bus_fsw_on_frame(&g_fsw, &c, &f);
         /* the application is initialised by the node at its first TIME: hook the executive's
@@ -127,9 +167,13 @@ int main(void)
                 ex->icount = tsp_icount_read;
         }
     }
+    if (shlink)
+        tsp_shlink_flush(&g_link); /* the acknowledgement of END is still in the buffer */
     line_t l = {{0}, 0};
     put_str(&l, "pil.app=");
     put_str(&l, app->name);
+    put_str(&l, "\npil.link=");
+    put_str(&l, shlink ? "shlink" : "uart");
     put_str(&l, "\n");
     tsp_puts(l.s);
     tsp_put_kv_u32("pil.frames", g_fsw.steps);
@@ -142,9 +186,12 @@ int main(void)
     tsp_put_kv_u32("pil.tc_accepted", g_fsw.tc_accepted);
     tsp_put_kv_u32("pil.tc_rejected", g_fsw.tc_rejected);
     tsp_put_kv_u32("pil.seq_errors", g_fsw.seq_errors);
-    tsp_put_kv_u32("pil.slcan_errors", g_uart.rx.errors);
-    tsp_put_kv_u32("pil.uart_rx_frames", g_uart.stats.rx_frames);
-    tsp_put_kv_u32("pil.uart_tx_frames", g_uart.stats.tx_frames);
+    tsp_put_kv_u32("pil.slcan_errors", shlink ? g_link.rx.errors : g_uart.rx.errors);
+    const ts_can_stats_t *ls = c.tp.stats;
+    tsp_put_kv_u32("pil.link_rx_frames", ls->rx_frames);
+    tsp_put_kv_u32("pil.link_tx_frames", ls->tx_frames);
+    tsp_put_kv_u32("pil.link_reads", g_link.reads);
+    tsp_put_kv_u32("pil.link_writes", g_link.writes);
     report_tasks(ex);
     tsp_put_kv_u32("pil.stack_bytes", tsp_stack_used_bytes());
     return g_fsw.end_code;
