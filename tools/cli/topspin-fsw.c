@@ -92,6 +92,17 @@ static ts_time_us_t host_onboard_us(void)
     return t + (ts_time_us_t)ts_time_tai_minus_utc(t) * TS_US_PER_S;
 }
 
+/* Let the peer read the last frames before this end goes away (closing a pty discards unread
+ * output): wait until it closes the link, at most 0.5 s (frames still arriving are ignored). */
+static void linger(const ts_bus_fsw_config_t *c)
+{
+    const int64_t until = ts_host_monotonic_us() + 500000;
+    ts_can_frame_t f;
+    for (int64_t now = ts_host_monotonic_us(); now < until; now = ts_host_monotonic_us())
+        if (c->tp.recv(c->tp.ctx, &f, until - now) != TS_OK)
+            break;
+}
+
 static int run_lockstep(const ts_bus_fsw_config_t *c, const args_t *a)
 {
     while (!g_fsw.end) {
@@ -102,11 +113,7 @@ static int run_lockstep(const ts_bus_fsw_config_t *c, const args_t *a)
         }
         (void)ts_bus_fsw_on_frame(&g_fsw, c, &f);
     }
-    /* let the peer read the END acknowledgement before this end goes away (closing a pty
-     * discards unread output): wait until it closes the link, at most 0.5 s */
-    ts_can_frame_t f;
-    while (c->tp.recv(c->tp.ctx, &f, 500000) == TS_OK) {
-    }
+    linger(c);
     return g_fsw.end_code;
 }
 
@@ -133,10 +140,11 @@ static int run_realtime(const ts_bus_fsw_config_t *c, const args_t *a)
         next += frame_us;
         n++;
     }
+    linger(c);
     return 0;
 }
 
-static void print_summary(const ts_can_stats_t *st)
+static void print_summary(const ts_can_stats_t *st, size_t a_n_params)
 {
     const ts_bus_fsw_t *s = &g_fsw;
     printf("fsw.frames=%" PRIu32 "\nfsw.steps=%" PRIu32 "\nfsw.step_errors=%" PRIu32
@@ -147,6 +155,11 @@ static void print_summary(const ts_can_stats_t *st)
            s->frame, s->steps, s->step_errors, s->rx_frames, s->unknown_ids, s->decode_errors,
            s->missing_sensor_frames, s->tc_accepted, s->tc_rejected, s->seq_errors, s->tm_sent,
            s->tx_errors);
+    /* run configuration: received from the simulator (PARAMS) or the command line's */
+    printf("fsw.params_received=%d\nfsw.params_n=%zu\nfsw.params_rejected=%" PRIu32
+           "\nfsw.config_status=%d\n",
+           s->have_rx_params ? 1 : 0, s->have_rx_params ? s->n_rx_params : a_n_params,
+           s->params_rejected, (int)s->config_status);
     ts_host_link_print_stats(st, stdout);
 }
 
@@ -170,7 +183,7 @@ int main(int argc, char **argv)
     if (ts_bus_fsw_init(&g_fsw, &c) != TS_OK)
         return 1;
     int rc = a.realtime ? run_realtime(&c, &a) : run_lockstep(&c, &a);
-    print_summary(link.tp.stats);
+    print_summary(link.tp.stats, a.n_params);
     fflush(stdout);
     ts_host_link_close(&link);
     return rc;
