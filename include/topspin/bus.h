@@ -139,7 +139,7 @@ ts_status_t ts_bus_decode_actuator(const ts_can_frame_t *f, ts_time_us_t t_frame
 
 /* ---- segmentation ---- */
 #define TS_SEG_MAX_BYTES 1024 /* largest message; 1 + ceil((1024 - 2) / 6) = 172 segments */
-#define TS_SEG_SLOTS 4        /* messages reassembled at once per receiver */
+#define TS_SEG_SLOTS 3        /* messages reassembled at once per receiver (1.1 KB each) */
 #define TS_SEG_FIRST_BYTES 2  /* payload bytes in segment 0 */
 #define TS_SEG_NEXT_BYTES 6   /* payload bytes in later segments */
 
