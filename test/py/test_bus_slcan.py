@@ -119,6 +119,9 @@ def test_silent_link_ends_flight_process():
 
 
 # ---- real-time mode (topspin-fsw --realtime): pacing, frame count, onboard time ----
+# Every bound below is an inequality between instants the test observed (a frame cannot run
+# early; a packet's onboard time lies between two clock readings of the test), and nothing
+# waits on a race: a loaded machine makes these tests longer, it cannot fail them.
 def crc16_ccitt_false(data):
     crc = 0xFFFF
     for b in data:
@@ -135,75 +138,118 @@ def host_onboard_s(unix_s):
     return unix_s - 946728000 + 32.184 + 37
 
 
-def test_realtime_mode_paces_frames_and_follows_time_messages():
-    """--realtime --frames N: exactly N frames (DONE 0..N-1, status 0), never faster than one per
-    100 ms; onboard time from the host clock until a TIME message arrives, then from TIME. Bounds
-    are exact inequalities (a frame cannot run early; a packet's time lies between instants the
-    test observed), so a loaded machine only makes the run longer, never fails it."""
-    N, SYNC_AFTER = 35, 15
-    T0_US = int(host_onboard_s(time.time()) * 1e6) + 86400 * 10**6  # one day ahead
+class PtyPeer:
+    """The test's end of topspin-fsw's SLCAN pty: DONE frames and telemetry packets (SEG_TM
+    reassembled, segment-set CRC and packet CRC checked) with their arrival instants."""
+
+    def __init__(self, pty):
+        self.fd = os.open(pty, os.O_RDWR | os.O_NOCTTY)
+        tty.setraw(self.fd)
+        self.buf, self.segs = b"", {}
+        self.done, self.packets = [], []  # (frame, status, t_arr); (onboard_us, t_arr, unix_arr)
+
+    def send(self, name, **signals):
+        m = DB.get_message_by_name(name)
+        data = DB.encode_message(name, signals).hex().upper()
+        os.write(self.fd, ("T%08X%d%s\r" % (m.frame_id, len(data) // 2, data)).encode())
+
+    def poll(self, timeout=1.0):
+        r, _, _ = select.select([self.fd], [], [], timeout)
+        if not r:
+            return
+        try:
+            self.buf += os.read(self.fd, 4096)
+        except OSError:  # the flight process closed its end
+            return
+        *lines, self.buf = self.buf.split(b"\r")
+        now, unix_now = time.monotonic(), time.time()
+        for line in lines:
+            line = line.decode()
+            if not line.startswith("T"):
+                continue
+            ident, dlc = int(line[1:9], 16), int(line[9])
+            data = bytes.fromhex(line[10:10 + 2 * dlc])
+            if ident == DB.get_message_by_name("DONE").frame_id:
+                m = DB.decode_message(ident, data)
+                self.done.append((m["Frame"], m["Status"], now))
+            elif ident == 0x06000000:  # SEG_TM: seq, index, payload
+                s = self.segs.setdefault(data[0], {})
+                s[data[1]] = data[2:]
+                if 0 in s:
+                    length = s[0][0] | s[0][1] << 8
+                    n_seg = 1 + -(-(length - 2) // 6)
+                    if len(s) == n_seg:
+                        msg = (s[0][4:6] + b"".join(s[i] for i in range(1, n_seg)))[:length]
+                        assert crc16_ccitt_false(msg) == s[0][2] | s[0][3] << 8
+                        assert crc16_ccitt_false(msg[:-2]) == int.from_bytes(msg[-2:], "big")
+                        self.packets.append((int.from_bytes(msg[4:12], "big", signed=True), now,
+                                             unix_now))
+                        del self.segs[data[0]]
+
+    def close(self):
+        os.close(self.fd)
+
+
+def test_realtime_mode_runs_n_frames_paced_on_host_time():
+    """--realtime --frames N: exactly N frames (DONE 0..N-1, status 0), frame k no earlier than
+    (k + 1) x 100 ms after the start; without TIME messages the onboard time is the host's TT."""
+    N = 25
     t_start, unix_start = time.monotonic(), time.time()  # before the process exists
     fsw, pty = start_fsw("--realtime", "--frames", str(N))
-    fd = os.open(pty, os.O_RDWR | os.O_NOCTTY)
-    tty.setraw(fd)
-    t_open = time.monotonic()
-    done, segs, packets = [], {}, []  # packets: (onboard_us, arrival monotonic, arrival unix)
-    t_sent = unix_sent = None
-    buf = b""
+    peer = PtyPeer(pty)
     try:
-        while len(done) < N and time.monotonic() - t_open < 60:
-            r, _, _ = select.select([fd], [], [], 1.0)
-            if not r:
-                continue
-            buf += os.read(fd, 4096)
-            *lines, buf = buf.split(b"\r")
-            now, unix_now = time.monotonic(), time.time()
-            for line in lines:
-                line = line.decode()
-                if not line.startswith("T"):
-                    continue
-                ident, dlc = int(line[1:9], 16), int(line[9])
-                data = bytes.fromhex(line[10:10 + 2 * dlc])
-                if ident == DB.get_message_by_name("DONE").frame_id:
-                    m = DB.decode_message(ident, data)
-                    done.append((m["Frame"], m["Status"], now))
-                elif ident == 0x06000000:  # SEG_TM: seq, index, payload
-                    seq, idx = data[0], data[1]
-                    segs.setdefault(seq, {})[idx] = data[2:]
-                    s = segs[seq]
-                    if 0 in s:
-                        length = s[0][0] | s[0][1] << 8
-                        n_seg = 1 + -(-(length - 2) // 6)
-                        if len(s) == n_seg:
-                            msg = (s[0][4:6] + b"".join(s[i] for i in range(1, n_seg)))[:length]
-                            assert crc16_ccitt_false(msg) == s[0][2] | s[0][3] << 8
-                            assert crc16_ccitt_false(msg[:-2]) == int.from_bytes(msg[-2:], "big")
-                            packets.append((int.from_bytes(msg[4:12], "big", signed=True), now, unix_now))
-                            del segs[seq]
-            if t_sent is None and len(done) >= SYNC_AFTER:
-                os.write(fd, ("T%08X8%s\r" % (DB.get_message_by_name("TIME").frame_id,
-                                              DB.encode_message("TIME", {"TimeUs": T0_US}).hex().upper())).encode())
-                t_sent, unix_sent = time.monotonic(), time.time()
+        while len(peer.done) < N and time.monotonic() - t_start < 60:
+            peer.poll()
     finally:
-        os.close(fd)  # the flight process sees the link close and exits
+        peer.close()  # the flight process sees the link close and exits
     out, err = fsw.communicate(timeout=10)
     assert fsw.returncode == 0, err
     f = kv(out)
     assert f["fsw.steps"] == str(N) and f["fsw.frames"] == str(N) and f["fsw.step_errors"] == "0"
-    assert [d[0] for d in done] == list(range(N))
-    assert all(d[1] == 0 for d in done)
-    # pacing: frame k runs no earlier than (k + 1) x 100 ms after the process started
-    for k, (_, _, t) in enumerate(done):
+    assert [d[0] for d in peer.done] == list(range(N))
+    assert all(d[1] == 0 for d in peer.done)
+    for k, (_, _, t) in enumerate(peer.done):
         assert t - t_start >= (k + 1) * 0.1, (k, t - t_start)
-    # onboard time: host clock before the TIME message, TIME + elapsed after it
-    before = [p for p in packets if p[0] < T0_US - 3600 * 10**6]
-    after = [p for p in packets if p[0] >= T0_US - 3600 * 10**6]
-    assert len(before) >= 1 and len(after) >= 1 and len(before) + len(after) == len(packets)
+    assert len(peer.packets) >= 2  # the 1 Hz busloop summary and housekeeping
+    for t_us, _, unix_arr in peer.packets:
+        assert host_onboard_s(unix_start) <= t_us * 1e-6 <= host_onboard_s(unix_arr) + 0.001
+
+
+def test_realtime_mode_follows_time_messages():
+    """After a TIME message (one day ahead of the host clock) the onboard time is TIME + the
+    time elapsed since it arrived, monotonic; END stops the real-time loop."""
+    T0_US = int(host_onboard_s(time.time()) * 1e6) + 86400 * 10**6
+    t_start, unix_start = time.monotonic(), time.time()
+    fsw, pty = start_fsw("--realtime")
+    peer = PtyPeer(pty)
+    t_sent = None
+    try:
+        while time.monotonic() - t_start < 60:
+            peer.poll()
+            if t_sent is None and peer.done:  # after the first frame: synchronise
+                peer.send("TIME", TimeUs=T0_US)
+                t_sent = time.monotonic()
+            if sum(p[0] >= T0_US for p in peer.packets) >= 2:
+                break
+        peer.send("END", Code=0)
+        t_end = time.monotonic()
+        while time.monotonic() - t_end < 5 and fsw.poll() is None:
+            peer.poll(0.1)
+    finally:
+        peer.close()
+    out, err = fsw.communicate(timeout=10)
+    assert fsw.returncode == 0, err
+    before = [p for p in peer.packets if p[0] < T0_US - 3600 * 10**6]
+    after = [p for p in peer.packets if p[0] >= T0_US - 3600 * 10**6]
+    assert len(after) >= 2, (len(before), len(after))
     for t_us, _, unix_arr in before:
         assert host_onboard_s(unix_start) <= t_us * 1e-6 <= host_onboard_s(unix_arr) + 0.001
     for t_us, t_arr, _ in after:
         assert T0_US <= t_us <= T0_US + (t_arr - t_sent) * 1e6 + 1000
-    assert sorted(p[0] for p in after) == [p[0] for p in after]  # monotonic after the sync
+    assert sorted(p[0] for p in after) == [p[0] for p in after]
+    frames = [d[0] for d in peer.done]
+    assert frames == list(range(len(frames)))  # + the acknowledgement of END (next number)
+    assert int(kv(out)["fsw.steps"]) == len(frames) - 1
 
 
 # ---- the real simulator over SLCAN on a pty (topspin-sim --bus slcan:PTY) ----
