@@ -180,8 +180,10 @@ def main():
         n_err = kv.get("serr:errinj.sent")
         d_gl = same_run(guest / "vcan", guest / "loop") if have_tar else "no guest outputs"
         d_hl = same_run(guest / "vcan", hloop) if have_tar else "no guest outputs"
-        se = raw_summary(guest / "vcan").get("can.error_frames") if have_tar else None
-        sim_err = None if se is None else str(int(se))
+        rs = raw_summary(guest / "vcan") if have_tar else {}
+        sim_err = None if rs.get("can.error_frames") is None else str(int(rs["can.error_frames"]))
+        sim_drop = None if rs.get("can.dropped") is None else str(int(rs["can.dropped"]))
+        n_ovf = kv.get("serr:errinj.overflow")
         checks += [
             ("guest ran topspin-sim --bus", kv.get("sim.mode") == "bus"),
             ("topspin-sim over vcan0, flight process and loop run exited 0",
@@ -205,6 +207,9 @@ def main():
             (f"{N_ERR} error frames injected, counted by topspin-fsw and topspin-sim (can.error_frames)",
              n_err == str(N_ERR) and kv.get("sfsw:can.error_frames") == n_err
              and sim_err == n_err),
+            (f"RX overflow error frames ({n_ovf}) counted as frames lost (can.dropped) by both ends",
+             n_ovf is not None and int(n_ovf) > 0 and kv.get("sfsw:can.dropped") == n_ovf
+             and sim_drop == n_ovf),
             ("vcan run == loop run in the guest (fsw/truth/sensors/bus.csv, summary.json)", d_gl == ""),
             ("vcan run == topspin-sim --bus loop on the host", hp.returncode == 0 and d_hl == ""),
         ]
@@ -227,9 +232,11 @@ def main():
         ("telecommands accepted over vcan0", kv.get("fsw:fsw.tc_accepted") == "2"),
         ("telemetry packets all good", kv.get("vcan:tm_bad") == "0" and int(kv.get("vcan:tm_packets", 0)) > 0),
         ("no receive timeouts on the driver side", kv.get("vcan:timeouts") == "0"),
-        (f"{N_ERR} error frames counted by both ends (driver run)",
+        (f"{N_ERR} error frames counted by both ends (driver run), overflows as can.dropped",
          kv.get("err:errinj.sent") == str(N_ERR) and kv.get("fsw:can.error_frames") == str(N_ERR)
-         and kv.get("vcan:can.error_frames") == str(N_ERR)),
+         and kv.get("vcan:can.error_frames") == str(N_ERR)
+         and kv.get("fsw:can.dropped") == kv.get("err:errinj.overflow")
+         and kv.get("vcan:can.dropped") == kv.get("err:errinj.overflow")),
         ("vcan run == loopback run in the guest", kv.get("vcan:run_crc32") is not None
          and kv.get("vcan:run_crc32") == kv.get("loop:run_crc32")
          and kv.get("vcan:tm_crc32") == kv.get("loop:tm_crc32")),
