@@ -326,28 +326,29 @@ def main():
                     help="shlink: SLCAN through semihosting FIFOs (default); uart: SLCAN on UART0")
     a = ap.parse_args()
     build = Path(a.build)
-    app = scenario_app(a.scenario, a.set)
-    elf = Path(a.elf) if a.elf else build / "cortex-m7" / f"pil-{app}.elf"
     out = Path(a.out) if a.out else build / "pil"
     shutil.rmtree(out / "pil", ignore_errors=True)
     shutil.rmtree(out / "sil", ignore_errors=True)
     (out / "pil").mkdir(parents=True, exist_ok=True)
     (out / "sil").mkdir(parents=True, exist_ok=True)
+    # SIL first: it also tells which application the scenario runs (fsw.app and its default)
+    s_rc, s_err = run_sil(build, a.scenario, a, out / "sil")
+    if s_rc != 0:
+        return fail_early(out, f"SIL run (--bus loop) failed: {s_err[-1500:]}", "", None)
+    ss = json.loads((out / "sil" / "summary.json").read_text())
+    app = ss.get("fsw.app") or scenario_app(a.scenario, a.set)
+    elf = Path(a.elf) if a.elf else build / "cortex-m7" / f"pil-{app}.elf"
     if not elf.exists():
         return fail_early(out, f"no PIL image {elf} for fsw.app '{app}' (mk/pil.mk PIL_APPS)", "", None)
 
     rc, err, q_rc, q_out, wall, link = run_pil(build, elf, a.scenario, a, out / "pil",
-                                         out / "pil" / "can.log" if a.log else None)
+                                               out / "pil" / "can.log" if a.log else None)
     (out / "target.log").write_text(q_out)
     if rc != 0:
         return fail_early(out, f"target on mps2-an500 did not complete the run: {err[-1500:]}", q_out, q_rc)
     t, task_lines = kv(q_out)
     tasks = parse_tasks(task_lines)
-    s_rc, s_err = run_sil(build, a.scenario, a, out / "sil")
-    if s_rc != 0:
-        return fail_early(out, f"SIL run (--bus loop) failed: {s_err[-1500:]}", q_out, q_rc)
     sp = json.loads((out / "pil" / "summary.json").read_text())
-    ss = json.loads((out / "sil" / "summary.json").read_text())
 
     cmp = {}
     for name, skip in (("fsw.csv", ()), ("truth.csv", ()), ("bus.csv", ("instr",))):
@@ -440,9 +441,7 @@ def main():
                 "pil.speed_x_realtime", "pil.text_bytes", "pil.data_bss_bytes", "pil.frames",
                 "pil.wall_s", "pil.exec_overhead_instr_mean")
         b = {k: summary[k] for k in keys}
-        b["pil.app"] = app
-        b["pil.link"] = a.link
-        b["pil.bit_identical"] = summary["pil.bit_identical"]
+        b["pil.bit_identical"] = int(summary["pil.bit_identical"])
         b["pil.checks_failed"] = len(checks) - ok
         for d, g in groups.items():
             b[f"pil.group{d}_instr_mean"] = g["instr_mean"]
