@@ -235,9 +235,10 @@ def run_pil(build, elf, scenario, args, out, log):
     backstop = 60 + frames * FRAME_S * 2
     t1 = time.monotonic()
     hang = None
-    if args.hang_after_s is not None:  # test of the harness: freeze the emulator mid-run
+    if args.hang_after_s is not None:  # tests of the harness: freeze or kill the emulator mid-run
+        sig = signal.SIGKILL if args.crash else signal.SIGSTOP
         hang = threading.Timer(args.hang_after_s, lambda: qemu.poll() is None and
-                               os.kill(qemu.pid, signal.SIGSTOP))
+                               os.kill(qemu.pid, sig))
         hang.start()
     try:
         sim = subprocess.run(cmd, capture_output=True, text=True, timeout=backstop)
@@ -300,7 +301,18 @@ def rate_groups(tasks, frames, frame_mean):
             round(frame_mean - task_per_frame) if frames else -1)
 
 
+def target_state(console, q_rc):
+    if q_rc is None:
+        return ""
+    if q_rc < 0:
+        return f"; the emulator was killed by signal {-q_rc}"
+    if "FAULT" in console:
+        return f"; the target crashed (fault handler, exit status {q_rc})"
+    return f"; the target exited with status {q_rc}"
+
+
 def fail_early(out, msg, console, q_rc):
+    msg += target_state(console, q_rc)
     print(f"pil: FAIL: {msg}")
     print(f"pil: target console (exit status {q_rc}):\n{console.strip()[-2000:]}")
     (out / "summary.json").write_text(json.dumps({"pil.error": msg}, indent=1) + "\n")
@@ -322,6 +334,7 @@ def main():
     ap.add_argument("--fields-every", type=int, default=0)
     ap.add_argument("--bench-prefix", default="pil.", help="key prefix of the --bench file")
     ap.add_argument("--hang-after-s", type=float, help=argparse.SUPPRESS)
+    ap.add_argument("--crash", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--link", choices=("shlink", "uart"), default="shlink",
                     help="shlink: SLCAN through semihosting FIFOs (default); uart: SLCAN on UART0")
     a = ap.parse_args()

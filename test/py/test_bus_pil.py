@@ -1,6 +1,6 @@
-"""PIL harness robustness (tools/pil.py): a target that never answers, one that hangs in the middle
-of a run, and one that runs another application all end the run within the bus timeout with a
-clear message and a failing status, never a hang."""
+"""PIL harness robustness (tools/pil.py): a target that never answers, one that hangs or dies in the
+middle of a run, and one that runs another application all end the run within the bus timeout
+with a clear message and a failing status, never a hang."""
 import os
 import subprocess
 import sys
@@ -33,12 +33,16 @@ def test_silent_target_fails_fast_and_clearly(tmp_path, link):
     assert dt < 30
 
 
-def test_target_hung_mid_run_ends_within_timeout(tmp_path):
-    # the emulator is frozen (SIGSTOP) 1.5 s into a run that would take much longer
-    p, dt = pil(tmp_path, "--duration", "3600", "--hang-after-s", "1.5")
+@pytest.mark.parametrize("crash", [False, True])
+def test_target_hung_or_killed_mid_run_ends_within_timeout(tmp_path, crash):
+    # the emulator is frozen (SIGSTOP) or killed (SIGKILL) 1.5 s into a run that would take longer
+    p, dt = pil(tmp_path, "--duration", "3600", "--hang-after-s", "1.5",
+                *(["--crash"] if crash else []))
     assert p.returncode == 1, p.stdout
     assert "did not complete the run" in p.stdout and "silent" in p.stdout, p.stdout
     assert "no DONE for frame 0 " not in p.stdout  # it was running: frames had completed
+    if crash:
+        assert "killed by signal 9" in p.stdout, p.stdout
     assert dt < 30
 
 
