@@ -43,7 +43,11 @@ enum {
     TS_ORBIT_F_J4 = 1u << 2,
     TS_ORBIT_F_SUN = 1u << 3,
     TS_ORBIT_F_MOON = 1u << 4,
-    TS_ORBIT_F_DRAG = 1u << 5
+    TS_ORBIT_F_DRAG = 1u << 5,
+    /* zonal harmonics about the mean pole of date (IAU 1976 precession, evaluated at each
+     * third-body table refresh: needs SUN or MOON) instead of the J2000 z axis: 0.36 deg in 2026,
+     * 3 km per day on a 500 km perigee (docs/orbit.md s3) */
+    TS_ORBIT_F_POLE_OF_DATE = 1u << 6
 }; /* the central two-body term is always on */
 
 typedef struct {
@@ -64,6 +68,8 @@ typedef struct {
     double r_sun_km[3], dr_sun_kmps[3];
     double r_moon_km[3], dr_moon_kmps[3], c_moon_kms2[3];
     bool valid;
+    double pole_eci[3]; /* mean pole of date at t0 (unit, GCRF), with TS_ORBIT_F_POLE_OF_DATE */
+    bool pole_valid;
 } ts_orbit_bodies_t;
 
 /* Provider of Sun and Moon geocentric positions (GCRF, km) at onboard time t_us. */

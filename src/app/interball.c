@@ -248,6 +248,7 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     ts_orbit_config_t oc;
     ts_orbit_config_default(&oc); /* RK4 10 s, Sun + Moon (ephem.h) */
     set_zonals(&oc, 4u);          /* J2..J4: J3/J4 are km over a day at a 500 km perigee */
+    oc.forces.flags |= TS_ORBIT_F_POLE_OF_DATE; /* about the pole of date, as the Earth is */
     if ((st = ts_orbit_app_init(&app->orbit, &oc, 0)) != TS_OK)
         return st;
     for (size_t i = 0; i < n_params; i++)

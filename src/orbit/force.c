@@ -4,6 +4,7 @@
  * Pines' form in seed000 digest s1.1 item 4). The unit tests differentiate ts_orbit_potential
  * numerically to check every term. */
 #include <math.h>
+#include "topspin/math.h"
 #include "topspin/orbit.h"
 
 void ts_orbit_forces_default(ts_orbit_forces_t *f, uint32_t flags)
@@ -24,12 +25,15 @@ void ts_orbit_forces_default(ts_orbit_forces_t *f, uint32_t flags)
     f->w_earth_radps = TS_ORBIT_W_EARTH_RADPS;
 }
 
-/* Zonal perturbations added to a (u2 = (z/r)^2, ir2 = 1/r^2, ir3 = 1/r^3). */
-static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], double ir2, double ir3,
-                        double a[3])
+/* Zonal perturbations added to a (u2 = (z/r)^2, ir2 = 1/r^2, ir3 = 1/r^3). The field is
+ * symmetric about the unit axis pole (NULL: the z axis), z = r . pole: the gradient of a zonal
+ * potential U(r, z) is dU/dr r/r + dU/dz pole, so a = kxy r + ((kz - kxy) z + cz) pole with the
+ * coefficients of the z-axis forms below. */
+static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], const double *pole,
+                        double ir2, double ir3, double a[3])
 {
     const double mu = f->mu_km3s2, re2 = f->re_km * f->re_km;
-    const double z = r[2], u2 = z * z * ir2;
+    const double z = pole ? ts_v3_dot(r, pole) : r[2], u2 = z * z * ir2;
     double kxy = 0.0, kz = 0.0, cz = 0.0; /* a_xy += kxy (x, y); a_z += kz z + cz */
     if (f->flags & TS_ORBIT_F_J2) {
         const double k2 = 1.5 * f->j2 * mu * re2 * ir3 * ir2;
@@ -50,6 +54,12 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], double ir
         const double k4 = 1.875 * f->j4 * mu * re2 * re2 * ir3 * ir2 * ir2;
         kxy += k4 * (1.0 - 14.0 * u2 + 21.0 * u2 * u2);
         kz += k4 * (5.0 - (70.0 / 3.0) * u2 + 21.0 * u2 * u2);
+    }
+    if (pole) {
+        const double kp = (kz - kxy) * z + cz;
+        for (int i = 0; i < 3; i++)
+            a[i] += kxy * r[i] + kp * pole[i];
+        return;
     }
     a[0] += kxy * r[0];
     a[1] += kxy * r[1];
@@ -114,8 +124,9 @@ void ts_orbit_accel(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, doub
     a_eci_kms2[0] = k0 * r[0];
     a_eci_kms2[1] = k0 * r[1];
     a_eci_kms2[2] = k0 * r[2];
+    const bool of_date = (f->flags & TS_ORBIT_F_POLE_OF_DATE) && b != NULL && b->pole_valid;
     if (f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4))
-        accel_zonal(f, r, ir2, ir3, a_eci_kms2);
+        accel_zonal(f, r, of_date ? b->pole_eci : NULL, ir2, ir3, a_eci_kms2);
     if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON)))
         accel_bodies(f, b, t_s, r, a_eci_kms2);
     if (f->flags & TS_ORBIT_F_DRAG)

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "topspin/exec.h"
 #include "topspin/math.h"
+#include "topspin/ephem.h"
 #include "topspin/orbit.h"
 
 #define BODY_FLAGS (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON)
@@ -127,6 +128,18 @@ static void node_from_y(ts_orbit_state_t *s)
     }
 }
 
+/* Mean pole of date in GCRF: the third row of P (r_mod = P r_eci), i.e. P^T e_z. The pole moves
+ * 0.014 arcsec per day: one value per table (<= 600 s) is exact enough. */
+static ts_status_t fill_pole(ts_orbit_bodies_t *b, ts_time_us_t t_us)
+{
+    ts_m3_t P;
+    const ts_status_t st = ts_precession_mod_from_eci(t_us, &P);
+    for (int i = 0; i < 3 && st == TS_OK; i++)
+        b->pole_eci[i] = P.m[2][i];
+    b->pole_valid = st == TS_OK;
+    return st;
+}
+
 /* Keep the third-body table covering [t, t + dt_est]; a refill invalidates the cached f0. */
 static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c, double dt_est)
 {
@@ -137,8 +150,10 @@ static ts_status_t ensure_bodies(ts_orbit_state_t *s, const ts_orbit_config_t *c
     if (b->valid && t >= b->t0_s && t + dt_est <= b->t1_s)
         return TS_OK;
     const double span = fmax(c->body_update_s, 1.5 * dt_est);
-    const ts_status_t st =
+    ts_status_t st =
         ts_orbit_bodies_fill(&s->bodies, c->ephem, c->ephem_ctx, s->epoch_us, t, t + span);
+    if (st == TS_OK && (c->forces.flags & TS_ORBIT_F_POLE_OF_DATE))
+        st = fill_pole(&s->bodies, s->epoch_us + (ts_time_us_t)llround(t * 1e6));
     if (st == TS_OK)
         s->work.f0_valid = false;
     return st;

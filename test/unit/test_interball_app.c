@@ -54,9 +54,11 @@ static void test_initial_state_is_propagated(void)
     g_frame = 0;
     run_frames(6000); /* 600 s */
     CU_ASSERT_EQUAL(field("orbit.valid"), 1.0);
-    /* the same state through the stand-alone propagator, same force model (J2 + Sun + Moon) */
+    /* the same state through the stand-alone propagator, same force model (J2 about the pole of
+     * date + Sun + Moon) */
     ts_orbit_config_t c;
     ts_orbit_config_default(&c);
+    c.forces.flags |= TS_ORBIT_F_POLE_OF_DATE; /* the app's zonals are about the pole of date */
     static ts_orbit_state_t ref;
     const ts_orbit_uplink_t u = {T0, {R0[0], R0[1], R0[2]}, {V0[0], V0[1], V0[2]}};
     double r[3], v[3];

@@ -3,6 +3,7 @@
  * identities; none is copied from the code under test. */
 #include <math.h>
 #include <string.h>
+#include "topspin/ephem.h"
 #include "topspin/exec.h"
 #include "topspin/math.h"
 #include "topspin/orbit.h"
@@ -121,6 +122,47 @@ static ts_status_t fixed_bodies(void *ctx, ts_time_us_t t_us, double rs[3], doub
 }
 
 /* Third body: zero at the geocentre; on the Sun line the tide is 2 mu r / d^3 (1 + O(r/d)). */
+/* Zonals about a tilted pole (TS_ORBIT_F_POLE_OF_DATE): the same as rotating the position into
+ * the mean-of-date frame, taking the z-axis forms there and rotating the acceleration back. */
+static void test_zonal_pole_of_date(void)
+{
+    ts_m3_t P;
+    CU_ASSERT_EQUAL_FATAL(ts_precession_mod_from_eci(INT64_C(848491200000000), &P), TS_OK);
+    ts_orbit_forces_t fz, fp;
+    const uint32_t zon = TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4;
+    ts_orbit_forces_default(&fz, zon);
+    ts_orbit_forces_default(&fp, zon | TS_ORBIT_F_POLE_OF_DATE);
+    ts_orbit_bodies_t b;
+    memset(&b, 0, sizeof b);
+    for (int i = 0; i < 3; i++)
+        b.pole_eci[i] = P.m[2][i];
+    b.pole_valid = true;
+    const double rs[3][3] = {
+        {6878.0, 120.0, -35.0}, {-1200.0, 4500.0, 5300.0}, {3000.0, -2000.0, -6100.0}};
+    const double v[3] = {0.0, 7.6, 0.0};
+    for (int k = 0; k < 3; k++) {
+        double r_mod[3], a_mod[3], a_ref[3], a[3];
+        ts_m3_mul_v3(r_mod, &P, rs[k]);
+        ts_orbit_accel(&fz, NULL, 0.0, r_mod, v, a_mod);
+        ts_m3_tmul_v3(a_ref, &P, a_mod);
+        ts_orbit_accel(&fp, &b, 0.0, rs[k], v, a);
+        for (int i = 0; i < 3; i++)
+            TS_ASSERT_NEAR(a[i], a_ref[i], 1e-17); /* |a| ~ 8e-3 km/s^2: 1e-15 relative */
+        /* and the tilt matters: the J2000-axis field is off by ~J2 x 0.36 deg */
+        double a_j2000[3];
+        ts_orbit_accel(&fz, NULL, 0.0, rs[k], v, a_j2000);
+        CU_ASSERT_TRUE(fabs(a_j2000[0] - a[0]) + fabs(a_j2000[1] - a[1]) + fabs(a_j2000[2] - a[2]) >
+                       1e-9);
+    }
+    /* without a pole in the table the flag falls back to the z axis */
+    b.pole_valid = false;
+    double a0[3], a1[3];
+    ts_orbit_accel(&fp, &b, 0.0, rs[1], v, a0);
+    ts_orbit_accel(&fz, NULL, 0.0, rs[1], v, a1);
+    for (int i = 0; i < 3; i++)
+        CU_ASSERT_EQUAL(a0[i], a1[i]);
+}
+
 static void test_third_body_tide(void)
 {
     ts_orbit_forces_t f;
@@ -587,6 +629,7 @@ int main(void)
         {"basilisk_rk4_vector", test_basilisk_rk4_vector},
         {"j2_hand_values", test_j2_hand_values},
         {"zonal_gradient", test_zonal_gradient},
+        {"zonal_pole_of_date", test_zonal_pole_of_date},
         {"third_body_tide", test_third_body_tide},
         {"drag", test_drag},
         {"convergence_order", test_convergence_order},
