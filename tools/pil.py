@@ -61,16 +61,18 @@ def sizes(elf):
 
 
 def kv(text):
-    d, tasks = {}, []
+    d, tasks, groups = {}, [], []
     for line in text.splitlines():
         line = line.strip()
         if "=" in line and " " not in line:
             k, v = line.split("=", 1)
             if k == "pil.task":
                 tasks.append(v)
+            elif k == "pil.group":
+                groups.append(v)
             else:
                 d[k] = v
-    return d, tasks
+    return d, tasks, groups
 
 
 def parse_tasks(lines):
@@ -284,20 +286,20 @@ def run_sil(build, scenario, args, out):
     return p.returncode, (p.stderr + p.stdout).strip()
 
 
-def rate_groups(tasks, frames, frame_mean):
-    """Per rate group (tasks of one divisor): runs, instructions per run of the group (sum of its
-    tasks' means), worst run (sum of its tasks' maxima: an upper bound)."""
+def rate_groups(tasks, group_lines, frames, frame_mean):
+    """Per rate group (the tasks of one divisor), measured on the target: frames in which any of
+    its tasks ran, mean and worst instructions of the whole group in such a frame."""
     groups = {}
-    for t in tasks:
-        g = groups.setdefault(t["divisor"], {"rate_hz": round(1.0 / (FRAME_S * t["divisor"]), 6),
-                                             "tasks": [], "runs": 0, "instr_mean": 0,
-                                             "instr_max_bound": 0})
-        g["tasks"].append(t["name"])
-        g["runs"] = max(g["runs"], t["runs"])
-        g["instr_mean"] += t["instr_mean"]
-        g["instr_max_bound"] += t["instr_max"]
+    for v in group_lines:
+        p = [int(x) for x in v.split(",")]
+        if len(p) != 4:
+            continue
+        d = p[0]
+        groups[str(d)] = {"rate_hz": round(1.0 / (FRAME_S * d), 6),
+                          "tasks": [t["name"] for t in tasks if t["divisor"] == d],
+                          "frames": p[1], "instr_mean": p[2], "instr_max": p[3]}
     task_per_frame = sum(t["instr_mean"] * t["runs"] for t in tasks) / frames if frames else 0
-    return ({f"{d}": g for d, g in sorted(groups.items())},
+    return (dict(sorted(groups.items(), key=lambda kv_: int(kv_[0]))),
             round(frame_mean - task_per_frame) if frames else -1)
 
 
@@ -359,7 +361,7 @@ def main():
     (out / "target.log").write_text(q_out)
     if rc != 0:
         return fail_early(out, f"target on mps2-an500 did not complete the run: {err[-1500:]}", q_out, q_rc)
-    t, task_lines = kv(q_out)
+    t, task_lines, group_lines = kv(q_out)
     tasks = parse_tasks(task_lines)
     sp = json.loads((out / "pil" / "summary.json").read_text())
 
@@ -379,7 +381,7 @@ def main():
     stack = int(t.get("pil.stack_bytes", -1))
     sim_s = frames * FRAME_S
     speed = sim_s / wall if wall > 0 else 0.0
-    groups, exec_overhead = rate_groups(tasks, int(t.get("pil.frames", 0)), mean)
+    groups, exec_overhead = rate_groups(tasks, group_lines, int(t.get("pil.frames", 0)), mean)
     metric_keys = [k for k in side if "rel_dev" in side[k] and k not in ("fsw.app", "seed")]
     summary = {
         "pil.max_rel_dev": worst if worst != math.inf else None,
@@ -436,7 +438,9 @@ def main():
         (f"stack {stack} B <= {BUDGET['stack']}", 0 < stack <= BUDGET["stack"]),
         (f"frame instructions mean {mean} <= {BUDGET['instr_mean']}", 0 < mean <= BUDGET["instr_mean"]),
         (f"frame instructions max {mx} <= {BUDGET['instr_max']}", 0 < mx <= BUDGET["instr_max"]),
-        ("per-task instruction counts reported", len(tasks) > 0 and all(x["runs"] > 0 for x in tasks)),
+        ("per-task and per-rate-group instruction counts reported",
+         len(tasks) > 0 and all(x["runs"] > 0 for x in tasks) and len(groups) > 0
+         and {x["divisor"] for x in tasks} == {int(d) for d in groups}),
     ]
     ok = 0
     for name, good in checks:
@@ -458,7 +462,7 @@ def main():
         b["pil.checks_failed"] = len(checks) - ok
         for d, g in groups.items():
             b[f"pil.group{d}_instr_mean"] = g["instr_mean"]
-            b[f"pil.group{d}_instr_max_bound"] = g["instr_max_bound"]
+            b[f"pil.group{d}_instr_max"] = g["instr_max"]
         b = {a.bench_prefix + k[len("pil."):]: v for k, v in b.items()}
         Path(a.bench).parent.mkdir(parents=True, exist_ok=True)
         Path(a.bench).write_text(json.dumps(b, indent=1) + "\n")

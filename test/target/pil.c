@@ -14,7 +14,9 @@
  * message; the executive's per-task counter hook (exec.h icount) accumulates every task's
  * instructions. At END the image prints its figures on the semihosting console and exits:
  *   pil.app=NAME, pil.frames, pil.frame_instr_mean / _max, pil.stack_bytes, error counters,
- *   pil.task=INDEX,NAME,DIVISOR,OFFSET,RUNS,MEAN,MAX (one line per task). */
+ *   pil.task=INDEX,NAME,DIVISOR,OFFSET,RUNS,MEAN,MAX (one line per task),
+ *   pil.group=DIVISOR,FRAMES,MEAN,MAX (one line per rate group: the instructions of all its tasks
+ * in a frame in which any of them ran). */
 #include <string.h>
 #include "topspin/bus.h"
 #include "topspin/port.h"
@@ -55,6 +57,25 @@ static ts_bus_fsw_t g_fsw;
 static tsp_uart_can_t g_uart;
 static tsp_shlink_t g_link;
 
+/* Rate groups (tasks of one divisor): instructions of the group in each frame it runs, from the
+ * per-task sums of the executive's counter hook before and after the frame. */
+#define PIL_MAX_GROUPS 8u
+typedef struct {
+    uint16_t divisor;
+    uint32_t frames; /* frames in which a task of the group ran */
+    uint64_t sum;
+    uint32_t max;
+} pil_group_t;
+
+typedef struct {
+    pil_group_t g[PIL_MAX_GROUPS];
+    uint32_t n;
+    uint64_t prev_sum[TS_EXEC_MAX_TASKS];
+    uint32_t prev_runs[TS_EXEC_MAX_TASKS];
+} pil_groups_t;
+
+static pil_groups_t g_groups;
+
 /* A console line without printf: text and unsigned decimals. */
 typedef struct {
     char s[96];
@@ -79,6 +100,54 @@ static void put_u32(line_t *l, uint32_t v)
     while (k && l->n + 1u < sizeof l->s)
         l->s[l->n++] = d[--k];
     l->s[l->n] = '\0';
+}
+
+static void account_groups(pil_groups_t *gs, const ts_exec_t *ex)
+{
+    uint32_t instr[PIL_MAX_GROUPS] = {0};
+    bool ran[PIL_MAX_GROUPS] = {false};
+    for (uint8_t i = 0; i < ex->n_tasks; i++) {
+        const uint32_t d = (uint32_t)(ex->task_instr_sum[i] - gs->prev_sum[i]);
+        const bool r = ex->task_stats[i].runs != gs->prev_runs[i];
+        gs->prev_sum[i] = ex->task_instr_sum[i];
+        gs->prev_runs[i] = ex->task_stats[i].runs;
+        uint32_t k = 0;
+        while (k < gs->n && gs->g[k].divisor != ex->tasks[i].divisor)
+            k++;
+        if (k == gs->n) {
+            if (gs->n == PIL_MAX_GROUPS)
+                continue; /* more divisors than groups kept: reported per task only */
+            gs->g[gs->n++].divisor = ex->tasks[i].divisor;
+        }
+        instr[k] += d;
+        ran[k] = ran[k] || r;
+    }
+    for (uint32_t k = 0; k < gs->n; k++) {
+        if (!ran[k])
+            continue;
+        gs->g[k].frames++;
+        gs->g[k].sum += instr[k];
+        if (instr[k] > gs->g[k].max)
+            gs->g[k].max = instr[k];
+    }
+}
+
+static void report_groups(const pil_groups_t *gs)
+{
+    for (uint32_t k = 0; k < gs->n; k++) {
+        const pil_group_t *g = &gs->g[k];
+        line_t l = {{0}, 0};
+        put_str(&l, "pil.group=");
+        put_u32(&l, g->divisor);
+        put_str(&l, ",");
+        put_u32(&l, g->frames);
+        put_str(&l, ",");
+        put_u32(&l, g->frames ? (uint32_t)(g->sum / g->frames) : 0u);
+        put_str(&l, ",");
+        put_u32(&l, g->max);
+        put_str(&l, "\n");
+        tsp_puts(l.s);
+    }
 }
 
 static void report_tasks(const ts_exec_t *ex)
@@ -158,7 +227,10 @@ int main(void)
         }
         if (st != TS_OK)
             continue;
+        const uint32_t steps = g_fsw.steps;
         (void)ts_bus_fsw_on_frame(&g_fsw, &c, &f);
+        if (ex && g_fsw.steps != steps)
+            account_groups(&g_groups, ex);
         /* the application is initialised by the node at its first TIME: hook the executive's
          * per-task counter then, before the first STEP */
         if (!ex && g_fsw.started) {
@@ -193,6 +265,7 @@ int main(void)
     tsp_put_kv_u32("pil.link_reads", g_link.reads);
     tsp_put_kv_u32("pil.link_writes", g_link.writes);
     report_tasks(ex);
+    report_groups(&g_groups);
     tsp_put_kv_u32("pil.stack_bytes", tsp_stack_used_bytes());
     return g_fsw.end_code;
 }
