@@ -224,6 +224,8 @@ def main():
             print(hp.stderr[-2000:])
 
     checks += [
+        ("missing interface: topspin-fsw --can can9 says 'No such device', exit 1",
+         kv.get("nodev.rc") == "1" and kv.get("nodev.msg") == "1"),
         ("driver over vcan0 ran all frames", kv.get("vcan:frames") == str(frames)),
         ("flight process stepped every frame", kv.get("fsw:fsw.steps") == str(frames)),
         ("no decode errors or missing sensor frames",

@@ -316,3 +316,16 @@ def test_sim_refuses_flight_node_running_another_app(tmp_path):
     assert run.returncode == 3, run.stderr  # the bus link failed during the run
     assert "refused the configuration" in run.stderr, run.stderr
     assert time.monotonic() - t0 < 30
+
+
+def test_socketcan_unavailable_is_a_clear_error(tmp_path):
+    """This host's kernel has no CAN (the VM test has): both programs say so and exit 1 at once;
+    inside the VM a missing interface gives 'No such device' (tools/can_vm.py)."""
+    if Path("/proc/net/can").exists():
+        pytest.skip("this kernel has CAN support")
+    f = subprocess.run([str(BIN / "topspin-fsw"), "--can", "vcan0"], capture_output=True,
+                       text=True, timeout=10)
+    assert f.returncode == 1 and "cannot open SocketCAN interface vcan0" in f.stderr
+    s = subprocess.run([str(SIM), str(SCEN), "--duration", "1", "--bus", "can:vcan0", "--out",
+                        str(tmp_path / "x")], capture_output=True, text=True, timeout=30)
+    assert s.returncode == 1 and "cannot open SocketCAN interface vcan0" in s.stderr
