@@ -37,3 +37,14 @@ sim-bench: $(SIM_BINS)
 	@$(PY) tools/sim_bench.py $(BUILD)
 
 RUN_CMD = $(HOST)/bin/topspin-sim sim/scenarios/leo_spinner.ini --out $(BUILD)/run && $(PY) tools/plot.py $(BUILD)/run
+
+# Sun-sensor shadowing (sim/builtin/shadow.cpp, libccd): the static VM simulator (mk/bus.mk) is
+# built without libccd and must refuse a scenario with shadow parts, with a clear message.
+.PHONY: sim-shadow-noccd
+TEST_EXTRA += sim-shadow-noccd
+sim-shadow-noccd: $(BUS_VM)/bin/topspin-sim
+	@out=$$(timeout 60 $(BUS_VM)/bin/topspin-sim sim/scenarios/interball-shadow.ini \
+		--out $(BUILD)/shadow-noccd --duration 1 --quiet 2>&1); rc=$$?; \
+	if [ $$rc -eq 1 ] && echo "$$out" | grep -q "shadow.parts: this topspin-sim is built without libccd"; \
+	then echo "sim-shadow-noccd: 1 passed, 0 failed"; \
+	else echo "$$out"; echo "sim-shadow-noccd: 0 passed, 1 failed (exit $$rc)"; exit 1; fi

@@ -7,10 +7,14 @@
 // dss: SCD one-axis digital sun sensor: a meridian (slit) plane containing the spin axis; at each
 // crossing of the Sun through it, the crossing time and the Sun aspect angle (angle from the spin
 // axis, 1 deg LSB); an extra bit toggles every 16th crossing (Lopes; seed002 digest s6).
+// Both: a sample (sun2) or crossing (dss) whose line of sight to the Sun, from the sensor's
+// position in body axes, is blocked by a shadow.* part (builtin/shadow.hpp, libccd) gives no
+// output and is counted in *.samples_shadowed / *.crossings_shadowed.
 #include <algorithm>
 #include <cmath>
 
 #include "builtin/sampler.hpp"
+#include "builtin/shadow.hpp"
 #include "physics.hpp"
 
 namespace tsim
@@ -41,6 +45,8 @@ class Sun2 : public SimModel
         sc.declare("sun2.noise_arcmin", KeyType::Num, "0.3", "1-sigma noise on d1 and d2");
         sc.declare("sun2.min_illumination", KeyType::Num, "0.5",
                    "visible solar-disc fraction below which there is no output");
+        sc.declare("sun2.position_m", KeyType::Vec, "0 0 0",
+                   "sensor position, body axes, m (origin of the line of sight for shadow.*)", 3);
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {
@@ -52,6 +58,9 @@ class Sun2 : public SimModel
         psi_ = sc.num("sun2.psi_arcmin");
         noise_ = sc.num("sun2.noise_arcmin");
         min_illum_ = sc.num("sun2.min_illumination");
+        pos_ = sc.vec3("sun2.position_m");
+        shadow_.configure(sc);
+        shadow_.check_sensor(pos_, "sun2.position_m");
         return sc.flag("sun2.enabled");
     }
     void sense(const SenseCtx &c, ts_sensors_t &s) override
@@ -61,6 +70,10 @@ class Sun2 : public SimModel
         const Vec3 sb = c.att.A_body_eci() * c.env.sun_eci_unit;
         if (sb.x() < cos_fov_ || c.env.illumination < min_illum_) {
             n_dark_++;
+            return;
+        }
+        if (shadow_.blocked(pos_, sb)) {
+            n_shadowed_++;
             return;
         }
         // invert the sensor equations: S_y + S_z = -sqrt2 sin d2, S_y - S_z = sqrt2 sin d1 cos d2
@@ -94,6 +107,8 @@ class Sun2 : public SimModel
     {
         o.num("sun2.samples", static_cast<double>(n_));
         o.num("sun2.samples_dark_or_out_of_fov", static_cast<double>(n_dark_));
+        if (!shadow_.empty())
+            o.num("sun2.samples_shadowed", static_cast<double>(n_shadowed_));
         o.num("sun2.err_rms_arcmin",
               n_ ? std::sqrt(err2_ / static_cast<double>(n_)) / kArcmin : 0.0);
     }
@@ -101,7 +116,9 @@ class Sun2 : public SimModel
   private:
     Sampler clk_;
     double cos_fov_ = 0.5, theta_ = 0, psi_ = 0, noise_ = 0, min_illum_ = 0.5, err2_ = 0;
-    long long n_ = 0, n_dark_ = 0;
+    long long n_ = 0, n_dark_ = 0, n_shadowed_ = 0;
+    Vec3 pos_ = Vec3::Zero();
+    Shadow shadow_;
 };
 
 class DigitalSunSensor : public SimModel
@@ -123,6 +140,8 @@ class DigitalSunSensor : public SimModel
         sc.declare("dss.aspect_noise_deg", KeyType::Num, "0.1", "1-sigma aspect noise");
         sc.declare("dss.timing_noise_s", KeyType::Num, "0.001", "1-sigma crossing-time noise");
         sc.declare("dss.min_illumination", KeyType::Num, "0.5", "no crossing detected below");
+        sc.declare("dss.position_m", KeyType::Vec, "0 0 0",
+                   "sensor position, body axes, m (origin of the line of sight for shadow.*)", 3);
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {
@@ -132,6 +151,9 @@ class DigitalSunSensor : public SimModel
         aspect_noise_ = sc.num("dss.aspect_noise_deg");
         timing_noise_ = sc.num("dss.timing_noise_s");
         min_illum_ = sc.num("dss.min_illumination");
+        pos_ = sc.vec3("dss.position_m");
+        shadow_.configure(sc);
+        shadow_.check_sensor(pos_, "dss.position_m");
         return sc.flag("dss.enabled");
     }
     void sense(const SenseCtx &c, ts_sensors_t &s) override
@@ -146,7 +168,9 @@ class DigitalSunSensor : public SimModel
             // the body turns with positive spin: the Sun azimuth decreases; a crossing is a
             // change of sign of the azimuth from + to - (unwrapped through the short way)
             const double a0 = std::remainder(prev_az_, 2 * kPi), a1 = std::remainder(az, 2 * kPi);
-            if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi) {
+            if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi && crossing_shadowed(sb, u, v)) {
+                n_shadowed_++;
+            } else if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi) {
                 const double tc =
                     prev_t_ + (t - prev_t_) * a0 / (a0 - a1) + gauss(c.rng, timing_noise_);
                 count_++;
@@ -168,14 +192,31 @@ class DigitalSunSensor : public SimModel
     void summary(Summary &o) const override
     {
         o.num("dss.crossings", static_cast<double>(count_));
+        if (!shadow_.empty())
+            o.num("dss.crossings_shadowed", static_cast<double>(n_shadowed_));
     }
 
   private:
+    // line of sight at the crossing: the Sun in the slit plane at its current aspect angle
+    bool crossing_shadowed(const Vec3 &sb, int u, int v) const
+    {
+        if (shadow_.empty())
+            return false;
+        const double rho = std::hypot(sb[u], sb[v]);
+        Vec3 sc = Vec3::Zero();
+        sc[spin_] = sb[spin_];
+        sc[u] = rho * std::cos(slit_);
+        sc[v] = rho * std::sin(slit_);
+        return shadow_.blocked(pos_, sc);
+    }
+
     int spin_ = 2;
     double slit_ = 0, aspect_noise_ = 0, timing_noise_ = 0, min_illum_ = 0.5, prev_az_ = 0,
            prev_t_ = 0;
     bool have_prev_ = false;
-    long long count_ = 0;
+    long long count_ = 0, n_shadowed_ = 0;
+    Vec3 pos_ = Vec3::Zero();
+    Shadow shadow_;
 };
 
 } // namespace

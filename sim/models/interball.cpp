@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 
+#include "builtin/shadow.hpp"
 #include "core.hpp"
 #include "physics.hpp"
 
@@ -54,6 +55,8 @@ public:
         sc.declare("tos.sun_step_s", KeyType::Num, "0.2", "sun sensor sample step (>= 0.2 s)");
         sc.declare("tos.sun_theta_arcmin", KeyType::Num, "-2048", "code offset theta (paper)");
         sc.declare("tos.sun_psi_arcmin", KeyType::Num, "-2048", "code offset psi (paper)");
+        sc.declare("tos.sun_position_m", KeyType::Vec, "0 0 0",
+                   "sun sensor position, body axes, m (line of sight for shadow.* parts)", 3);
         sc.declare("tos.mag_bias_nT", KeyType::Vec, "0 0 0", "magnetometer bias, body, nT", 3);
         sc.declare("tos.ref_field_degree", KeyType::Int, "8",
                    "field model degree of the reference block (with tos.ref_models)");
@@ -91,6 +94,9 @@ public:
         bo_len_ = sc.num("tos.blackout_s");
         dark_ = sc.num("tos.eclipse_threshold");
         l_alt_ = sc.num("tos.l0_alt_min_km");
+        sun_pos_ = sc.vec3("tos.sun_position_m");
+        parts_.configure(sc);
+        parts_.check_sensor(sun_pos_, "tos.sun_position_m");
         if (lsb_ <= 0.0 || sun_step_ < 0.2 || ref_degree_ < 1 || ref_degree_ > 13 ||
             mag_sigma_ < 0.0 || sun_sigma_ < 0.0)
             throw tsim::ConfigError("tos: bad sensor settings (lsb > 0, step >= 0.2 s, degree 1..13)");
@@ -171,6 +177,8 @@ public:
             out.num("tos.shadow_drift_deg", shadow_.max);
         out.num("tos.pulses_doubled", static_cast<double>(doubled_));
         out.num("tos.orbit_err_max_km", orbit_err_max_km_);
+        if (!parts_.empty())
+            out.num("tos.sun_samples_shadowed", static_cast<double>(n_sun_shadowed_));
     }
 
 private:
@@ -202,6 +210,10 @@ private:
         if (k % every != 0 || c.env.illumination < dark_ || blackout(c.env.t_s) ||
             std::acos(std::fmin(1.0, sb.x())) > fov_)
             return;
+        if (parts_.blocked(sun_pos_, sb)) { // shadowed by a spacecraft part: no output
+            n_sun_shadowed_++;
+            return;
+        }
         // invert the paper's S(delta1, delta2): S_y + S_z = -sqrt2 sin d2, S_y - S_z = sqrt2 sin d1 cos d2
         double d2 = std::asin(std::fmax(-1.0, std::fmin(1.0, -(sb.y() + sb.z()) / std::sqrt(2.0))));
         double d1 = std::atan2((sb.y() - sb.z()) / std::sqrt(2.0), sb.x());
@@ -288,6 +300,9 @@ private:
     double mag_sigma_ = 1.0, sun_sigma_ = 0.0, lsb_ = 0.5, fov_ = 0.5, sun_step_ = 0.2;
     double theta_ = -2048.0, psi_ = -2048.0, bo_start_ = -1.0, bo_len_ = 3600.0, dark_ = 0.5;
     double l_alt_ = 7000.0;
+    tsim::Shadow parts_; // shadow.* parts in the sun sensor's line of sight
+    Vec3 sun_pos_ = Vec3::Zero();
+    long n_sun_shadowed_ = 0;
     Vec3 bias_ = Vec3::Zero(), pole_ = Vec3::UnitZ();
     Mat3 inertia_ = Mat3::Identity();
     int ref_degree_ = 8;
