@@ -98,6 +98,10 @@ typedef struct {
     double alg2_trial_rel;    /* trial spacing as a fraction of 2 pi / window */
     double pulse_jump_rad;    /* pulse correction above this flags a re-acquisition */
     double max_phase_unc_rad; /* lock dropped when the predicted 3-sigma phase exceeds this */
+    /* (J_spin - J_transverse) / J_spin of the gravity-gradient precession of L0 (not in the
+     * paper); < 0: c / (1 + c) from c_ratio (axisymmetric body); 0: L0 held fixed as in the paper
+     */
+    double gg_ratio;
 } tos_config_t;
 
 typedef struct {
@@ -112,6 +116,8 @@ typedef struct {
     double alt_km;       /* altitude for the gates */
     bool field_ok;       /* the field model is usable here (besides the altitude gate) */
     bool manoeuvre;      /* attitude-control manoeuvre (re-targeting) in progress */
+    bool pos_valid;      /* position known (L0 gravity-gradient precession) */
+    double r_eci_km[3];  /* position, inertial (same frame as s_ref) */
 } tos_input_t;
 
 /* A fitted gamma model (eq 10 plus optional harmonics), valid from t_ref_us. */
@@ -221,6 +227,8 @@ typedef struct {
     uint8_t n_hist;
     bool l0_known, window_done, have_t_first, ever_locked, in_manoeuvre;
     bool fit2_fresh; /* an Algorithm II fit (L_m) was made at this step */
+    bool have_t_gg;  /* l0_ref is propagated to t_gg_us */
+    int64_t t_gg_us;
 } tos_state_t;
 
 typedef struct {
@@ -287,6 +295,12 @@ ts_status_t tos_alg2_solve(const tos_alg2_acc_t *a, double c_ratio, bool search,
 void tos_alg2_l_body(const tos_alg2_fit_t *fit, int64_t t_us, double l_body[3]);
 /* Sun direction in body from the fitted eqs (1)-(2) at t. */
 void tos_alg2_s_body(const tos_alg2_fit_t *fit, int64_t t_us, double s_body[3]);
+/* Gravity-gradient precession of the angular momentum direction l (unit, inertial) over dt_s at
+ * position r_eci_km: the spin-averaged torque 3 mu / r^3 (J_s - J_t) (l.r^) (r^ x l) divided by
+ * |H| = J_s omega1 turns l about r^ by 3 mu / r^3 (k / omega1) (l.r^) dt, k = (J_s - J_t) / J_s.
+ * Exact for a fixed position; TS_ERR_ARG for r = 0 or omega1 <= 0 (l unchanged). */
+ts_status_t tos_l0_precess(double l[3], const double r_eci_km[3], double k, double omega1_radps,
+                           double dt_s);
 /* Pulse scheduler: next instant from the solution, once per spin, never doubled. */
 void tos_pulse_update(tos_pulse_t *p, const tos_solution_t *sol, int64_t t_us, bool usable,
                       double jump_rad, bool *jumped);

@@ -86,6 +86,8 @@ static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_i
         return;
     const double *r = s->ref.r_eci_km;
     in->alt_km = ts_v3_norm(r) - IB_EARTH_RADIUS_KM;
+    ts_v3_copy(in->r_eci_km, r);
+    in->pos_valid = true;
     if (s->ref.sun_valid) {
         ts_v3_copy(in->s_ref, s->ref.sun_eci);
     } else {

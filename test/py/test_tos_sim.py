@@ -55,3 +55,14 @@ def test_tail_l0_from_alg1():
     s = run("interball-tail.ini", duration=3000)
     assert s["tos.L_scored"] >= 1
     assert s["tos.L_err_deg"] <= 0.05
+
+
+def test_tail_alg2_phase():
+    # 6 h from perigee: Algorithm II from ~25,000 km (~1 h 45 min) on, with the truth's angular
+    # momentum turned ~0.03 deg by the gravity gradient after L0 was estimated (onboard L0 must
+    # follow it: at 3 deg Sun-L separation that alone was 0.5 deg of phase, docs/tos.md)
+    s = run("interball-tail.ini", duration=21600)
+    assert s["tos.pulses_scored"] > 150
+    assert s["tos.phase_err_rms_deg"] <= 0.2
+    assert s["tos.phase_err_max_deg"] <= 0.5
+    assert s["tos.pulses_doubled"] == 0

@@ -569,6 +569,81 @@ static void test_bad_input_keeps_state(void)
     CU_ASSERT_EQUAL(tos_step(NULL, &c, 0, &in, &out), TS_ERR_ARG);
 }
 
+/* Gravity-gradient precession of L0 against the torque itself: T = 3 mu / r^5 r x (J r) with the
+ * spin-averaged inertia J = J_t 1 + (J_s - J_t) l l^T, dl = T dt / (J_s omega1) over 0.01 s. */
+static void test_l0_precess_torque(void)
+{
+    const double mu = 398600.4418, js = 500.0, jt = 375.0, w = TS_TWO_PI / 120.0;
+    const double r[3] = {7000.0, 3000.0, -2000.0};
+    double l[3], jr[3], trq[3], lnew[3];
+    unit3(l, 1.0, 2.0, 0.5);
+    double rn = ts_v3_norm(r), lr = ts_v3_dot(l, r);
+    for (int i = 0; i < 3; i++)
+        jr[i] = jt * r[i] + (js - jt) * lr * l[i];
+    ts_v3_cross(trq, r, jr);
+    ts_v3_copy(lnew, l);
+    CU_ASSERT_EQUAL_FATAL(tos_l0_precess(lnew, r, (js - jt) / js, w, 0.01), TS_OK);
+    for (int i = 0; i < 3; i++) {
+        double want = 3.0 * mu / pow(rn, 5.0) * trq[i] / (js * w) * 0.01;
+        TS_ASSERT_NEAR(lnew[i] - l[i], want, 1e-6 * fabs(want) + 1e-18);
+    }
+    /* exact rotation about r at a fixed position: 100 x 10 s = 1 x 1000 s, |l| and l.r kept */
+    double a[3], b[3];
+    ts_v3_copy(a, l);
+    ts_v3_copy(b, l);
+    for (int k = 0; k < 100; k++)
+        CU_ASSERT_EQUAL(tos_l0_precess(a, r, 0.25, w, 10.0), TS_OK);
+    CU_ASSERT_EQUAL(tos_l0_precess(b, r, 0.25, w, 1000.0), TS_OK);
+    for (int i = 0; i < 3; i++)
+        TS_ASSERT_NEAR(a[i], b[i], 1e-13);
+    TS_ASSERT_NEAR(ts_v3_norm(a), 1.0, 1e-14);
+    TS_ASSERT_NEAR(ts_v3_dot(a, r), lr, 1e-9);
+    CU_ASSERT(fabs(a[0] - l[0]) > 1e-5); /* it did move: ~0.3 deg at 7,900 km in 1000 s */
+    const double zero[3] = {0, 0, 0};
+    CU_ASSERT_EQUAL(tos_l0_precess(a, zero, 0.25, w, 1.0), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(tos_l0_precess(a, r, 0.25, 0.0, 1.0), TS_ERR_ARG);
+}
+
+/* In tos_step, a known L0 follows the precession at the input position (closed form for a fixed
+ * position: rotation about r by 3 mu / r^3 (k / omega1) (l.r^) t); gg_ratio = 0 holds it. */
+static void test_l0_follows_precession(void)
+{
+    const double mu = 398600.4418, w = TS_TWO_PI / 120.0, r[3] = {0.0, 9000.0, 4000.0};
+    for (int variant = 0; variant < 2; variant++) {
+        tos_config_t c;
+        tos_config_default(&c);
+        c.gg_ratio = variant ? 0.0 : 0.25;
+        static tos_state_t s;
+        CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+        uint8_t d[32];
+        double l[3];
+        unit3(l, 0.6, 0.0, 0.8);
+        CU_ASSERT_EQUAL_FATAL(tos_tc(&s, &c, 0, TOS_TC_SET_L0, d, put_f64s(d, l, 3)), TS_OK);
+        size_t n = ts_put_i64(d, 0);
+        double gw[2] = {0.0, w};
+        n += put_f64s(&d[n], gw, 2);
+        CU_ASSERT_EQUAL_FATAL(tos_tc(&s, &c, 0, TOS_TC_SET_PHASE_RATE, d, n), TS_OK);
+        tos_input_t in;
+        tos_output_t out;
+        memset(&in, 0, sizeof in);
+        in.pos_valid = true;
+        ts_v3_copy(in.r_eci_km, r);
+        for (int k = 0; k <= 20000; k++) /* 2000 s at 10 Hz */
+            (void)tos_step(&s, &c, (int64_t)k * 100000, &in, &out);
+        double u[3], ul[3], want[3];
+        CU_ASSERT_EQUAL_FATAL(ts_v3_unit(u, r), TS_OK);
+        double rn = ts_v3_norm(r), lu = ts_v3_dot(l, u);
+        double phi = 3.0 * mu / (rn * rn * rn) * (c.gg_ratio / w) * lu * 2000.0;
+        ts_v3_cross(ul, u, l);
+        for (int i = 0; i < 3; i++)
+            want[i] = l[i] * cos(phi) + ul[i] * sin(phi) + u[i] * lu * (1.0 - cos(phi));
+        for (int i = 0; i < 3; i++)
+            TS_ASSERT_NEAR(s.l0_ref[i], want[i], 1e-9);
+        if (!variant)
+            CU_ASSERT(fabs(phi) > 1e-3); /* ~0.1 deg: the test can see a missing propagation */
+    }
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -583,6 +658,8 @@ int main(void)
         {"Algorithm II on Euler-Poinsot motion (eqs 3-5)", test_alg2_euler_poinsot},
         {"telecommands validated", test_telecommands},
         {"bad input keeps the state", test_bad_input_keeps_state},
+        {"L0 gravity-gradient precession = torque / |H|", test_l0_precess_torque},
+        {"L0 follows the precession in tos_step (gg_ratio 0: fixed)", test_l0_follows_precession},
     };
     return TS_RUN_SUITE("tos", cases);
 }

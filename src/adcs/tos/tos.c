@@ -42,6 +42,7 @@ void tos_config_default(tos_config_t *c)
     c->alg2_trial_rel = 0.1;
     c->pulse_jump_rad = 5.0 * TS_DEG2RAD;
     c->max_phase_unc_rad = 0.25 * TS_DEG2RAD;
+    c->gg_ratio = -1.0; /* from c_ratio */
 }
 
 static bool in_range(double v, double lo, double hi)
@@ -66,7 +67,7 @@ ts_status_t tos_config_check(const tos_config_t *c)
               in_range(c->search_alt_min_km, 0.0, 1e7) && in_range(c->alg2_step_s, 0.2, 60.0) &&
               c->window_s / c->alg2_step_s < (double)(TOS_ALG2_MAX_SAMPLES - 1) &&
               in_range(c->alg2_trial_rel, 1e-3, 1.0) && in_range(c->pulse_jump_rad, 0.0, TS_PI) &&
-              in_range(c->max_phase_unc_rad, 1e-6, TS_PI);
+              in_range(c->max_phase_unc_rad, 1e-6, TS_PI) && in_range(c->gg_ratio, -1.0, 1.0);
     return ok ? TS_OK : TS_ERR_RANGE;
 }
 
@@ -262,8 +263,55 @@ static void close_gamma_window(tos_state_t *s, const tos_config_t *c, int64_t t_
     s->window_done = true;
 }
 
+/* ---------------------------------------------------------------- L0 precession ---- */
+#define TOS_MU_KM3S2 398600.4418 /* Earth GM */
+
+ts_status_t tos_l0_precess(double l[3], const double r_eci_km[3], double k, double omega1_radps,
+                           double dt_s)
+{
+    double u[3], ul[3];
+    if (!(omega1_radps > 0.0) || !isfinite(k) || !isfinite(dt_s) ||
+        ts_v3_unit(u, r_eci_km) != TS_OK)
+        return TS_ERR_ARG;
+    double r = ts_v3_norm(r_eci_km);
+    double d = ts_v3_dot(l, u);
+    double phi = 3.0 * TOS_MU_KM3S2 / (r * r * r) * (k / omega1_radps) * d * dt_s;
+    double cp = cos(phi), sp = sin(phi);
+    ts_v3_cross(ul, u, l);
+    for (size_t i = 0; i < 3; i++) /* Rodrigues: rotation about u by phi */
+        l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);
+    return TS_OK;
+}
+
+/* L0 follows the gravity-gradient torque between its estimates: with S and L 3 deg apart, the
+ * 0.03 deg that H turns after perigee would cost 0.5 deg of Algorithm II phase (docs/tos.md). */
+static double gg_k(const tos_config_t *c)
+{
+    return c->gg_ratio < 0.0 ? c->c_ratio / (1.0 + c->c_ratio) : c->gg_ratio;
+}
+
+static double spin_rate(const tos_state_t *s)
+{
+    return s->sol.valid ? -s->sol.x[1] : s->omega_seed;
+}
+
+static void propagate_l0(tos_state_t *s, const tos_config_t *c, int64_t t_us, const tos_input_t *in)
+{
+    double k = gg_k(c), w = spin_rate(s);
+    if (s->l0_known && s->have_t_gg && in->pos_valid && k != 0.0 && t_us > s->t_gg_us &&
+        tos_l0_precess(s->l0_ref, in->r_eci_km, k, w, (double)(t_us - s->t_gg_us) * 1e-6) ==
+            TS_OK) {
+        double l[3];
+        if (ts_v3_unit(l, s->l0_ref) == TS_OK)
+            ts_v3_copy(s->l0_ref, l);
+    }
+    s->have_t_gg = true;
+    s->t_gg_us = t_us;
+}
+
 /* L0 = M^T L_m (paper, Algorithm II) from the attitudes kept during an Algorithm I window. */
-static void update_l0(tos_state_t *s, const tos_alg2_fit_t *fit)
+static void update_l0(tos_state_t *s, const tos_config_t *c, const tos_alg2_fit_t *fit,
+                      int64_t t_us, const tos_input_t *in)
 {
     double sum[3] = {0, 0, 0}, l_b[3], l_r[3], l0[3];
     ts_m3_t M;
@@ -271,6 +319,10 @@ static void update_l0(tos_state_t *s, const tos_alg2_fit_t *fit)
         tos_alg2_l_body(fit, s->a2.t_att_us[i], l_b);
         ts_quat_to_dcm(&M, s->a2.q_att[i]);
         ts_m3_tmul_v3(l_r, &M, l_b);
+        /* brought to now along the precession (rate at the current position) */
+        if (in->pos_valid && gg_k(c) != 0.0)
+            (void)tos_l0_precess(l_r, in->r_eci_km, gg_k(c), spin_rate(s),
+                                 (double)(t_us - s->a2.t_att_us[i]) * 1e-6);
         ts_v3_add(sum, sum, l_r);
     }
     if (s->a2.n_att == 0 || ts_v3_unit(l0, sum) != TS_OK)
@@ -336,7 +388,7 @@ static void close_alg2_window(tos_state_t *s, const tos_config_t *c, int64_t t_u
     s->fit2_fresh = true;
     tos_alg2_l_body(&fit, t_us, s->l_body);
     if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km)
-        update_l0(s, &fit);
+        update_l0(s, c, &fit, t_us, in);
     if (alg == ALG_2) {
         s->omega_seed = fit.omega1;
         if (s->l0_known)
@@ -497,7 +549,7 @@ static void gamma_sample(tos_state_t *s, const tos_config_t *c, int64_t t_us, co
         (double)(t_us - t_last) < (c->sample_step_s - 0.05) * 1e6)
         return;
     take_gamma(s, c, t_us, g, sn * sn);
-    if (alg == ALG_1)
+    if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km) /* where L_m is fitted (sun_sample) */
         keep_attitude(s, c, t_us, &M);
 }
 
@@ -602,6 +654,7 @@ ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const 
         s->in_manoeuvre = true;
     } else {
         s->in_manoeuvre = false;
+        propagate_l0(s, c, t_us, in);
         run_estimation(s, c, t_us, in);
     }
     bool usable = s->sol.valid && (double)(t_us - s->sol.t_end_us) <= c->shadow_extrap_s * 1e6 &&
