@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """INTERBALL TS estimator benchmark (issue 6): instruction counts on the QEMU targets
 (tos.instr.<core>.alg1_step per 30 s Algorithm I step, tos.instr.<core>.alg2_solve per 10-min
-Algorithm II solve) and the full 24 h closed-loop runs of the Auroral and Tail scenarios
+Algorithm II solve, tos.instr.<core>.l0_precess per L0 precession step) and the full 24 h closed-loop runs of the Auroral and Tail scenarios
 (their summary.json tos.* keys, prefixed tos.auroral. / tos.tail.). Writes
 BUILD/bench/parts/tos.json."""
 import json
@@ -26,6 +26,7 @@ def instr(build, res):
         res[f"tos.instr.{s}.alg1_step_max"] = int(kv["alg1_step_max"])
         res[f"tos.instr.{s}.alg2_sample"] = int(kv["alg2_sample"])
         res[f"tos.instr.{s}.alg2_solve"] = int(kv["alg2_solve"])
+        res[f"tos.instr.{s}.l0_precess"] = int(kv["l0_precess"])
         res[f"tos.stack_measured.{s}_bytes"] = int(kv["stack_bytes"])
     res["tos.state_bytes"] = int(kv["state_bytes"])
 

@@ -31,6 +31,7 @@ static const ib_param_t k_params[] = {
     {"tos.l0_alt_min_km", offsetof(tos_config_t, l0_alt_min_km), 1.0},
     {"tos.search_alt_min_km", offsetof(tos_config_t, search_alt_min_km), 1.0},
     {"tos.alg2_step_s", offsetof(tos_config_t, alg2_step_s), 1.0},
+    {"tos.gg_ratio", offsetof(tos_config_t, gg_ratio), 1.0},
 };
 
 /* Initial orbit state parameters: orbit.r0_x_km .. orbit.v0_z_kmps (bit i of orbit_given). */

@@ -57,12 +57,51 @@ def test_tail_l0_from_alg1():
     assert s["tos.L_err_deg"] <= 0.05
 
 
-def test_tail_alg2_phase():
-    # 6 h from perigee: Algorithm II from ~25,000 km (~1 h 45 min) on, with the truth's angular
-    # momentum turned ~0.03 deg by the gravity gradient after L0 was estimated (onboard L0 must
-    # follow it: at 3 deg Sun-L separation that alone was 0.5 deg of phase, docs/tos.md)
-    s = run("interball-tail.ini", duration=21600)
+def test_tail_alg2_phase_and_l0():
+    # 6 h from perigee: Algorithm II from ~25,000 km (~1 h 45 min) on. The gravity gradient turns
+    # the truth's angular momentum ~0.03 deg after L0 was estimated (and 0.26 deg in the perigee
+    # pass); at 3 deg Sun-L separation a fixed L0 costs 0.5 deg of phase (docs/tos.md)
+    np = pytest.importorskip("numpy")
+    with tempfile.TemporaryDirectory() as d:
+        cmd = [str(SIM), str(ROOT / "sim" / "scenarios" / "interball-tail.ini"), "--out", d,
+               "--duration", "21600", "--set", "sim.output_interval_s=10"]
+        subprocess.run(cmd, check=True, timeout=120, stdout=subprocess.DEVNULL)
+        s = json.loads((Path(d) / "summary.json").read_text())
+        tr = np.genfromtxt(Path(d) / "truth.csv", delimiter=",", names=True)
+        fs = np.genfromtxt(Path(d) / "fsw.csv", delimiter=",", names=True)
     assert s["tos.pulses_scored"] > 150
     assert s["tos.phase_err_rms_deg"] <= 0.2
     assert s["tos.phase_err_max_deg"] <= 0.5
     assert s["tos.pulses_doubled"] == 0
+    h = np.column_stack([tr["h_eci_x_Nms"], tr["h_eci_y_Nms"], tr["h_eci_z_Nms"]])
+    h /= np.linalg.norm(h, axis=1)[:, None]
+    l0 = np.column_stack([fs["tosl0_x"], fs["tosl0_y"], fs["tosl0_z"]])
+    alg2 = fs["tosalg"] == 2
+    assert alg2.sum() > 1000
+    err = np.degrees(np.arccos(np.clip((h[alg2] * l0[alg2]).sum(1), -1, 1)))
+    assert err.max() <= 0.01  # fixed L0 (tos.gg_ratio = 0): 0.023..0.042 deg off here
+    # the truth H itself does move (the test would pass trivially otherwise)
+    moved = np.degrees(np.arccos(np.clip(h[alg2][0] @ h[alg2][-1], -1, 1)))
+    assert moved > 0.002
+    # the onboard model, checked against the simulator's physics independently of the flight
+    # code: dL/dt = 3 mu / r^3 (k / w) (L.r^)(r^ x L), k = 1 - 375 / 500, integrated along the
+    # truth positions from perigee (RK2, 1 s steps) follows the truth H through the 0.26 deg turn
+    mu, k, w = 398600.4418, 0.25, 2.0 * np.pi / 120.0
+    r = np.column_stack([tr["r_eci_x_km"], tr["r_eci_y_km"], tr["r_eci_z_km"]])
+
+    def rate(l, rr):
+        ru = rr / np.linalg.norm(rr)
+        return 3.0 * mu / np.linalg.norm(rr) ** 3 * (k / w) * (l @ ru) * np.cross(ru, l)
+
+    l, worst = h[0].copy(), 0.0
+    for i in range(len(r) - 1):
+        dt = tr["t_s"][i + 1] - tr["t_s"][i]
+        for j in range(10):
+            ra = r[i] + (r[i + 1] - r[i]) * (j / 10.0)
+            rb = r[i] + (r[i + 1] - r[i]) * ((j + 0.5) / 10.0)
+            lm = l + 0.05 * dt * rate(l, ra)
+            l = l + 0.1 * dt * rate(lm, rb)
+            l /= np.linalg.norm(l)
+        worst = max(worst, np.degrees(np.arccos(np.clip(l @ h[i + 1], -1, 1))))
+    assert np.degrees(np.arccos(np.clip(h[0] @ h[-1], -1, 1))) > 0.2
+    assert worst <= 0.002

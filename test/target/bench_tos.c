@@ -86,6 +86,12 @@ int main(void)
     tsp_put_kv_u32("alg2_solve", solve);
     tsp_put_kv_u32("alg2_ok", st == TS_OK ? 1u : 0u);
     tsp_put_kv_u32("alg2_omega_ppm_err", (uint32_t)(fabs(g_fit.omega1 / w1 - 1.0) * 1e6));
+    /* L0 precession: one step per second of tos_step with a position */
+    double l0[3] = {0.6, 0.0, 0.8}, r[3] = {7000.0, 3000.0, -2000.0};
+    i0 = tsp_icount_read();
+    for (uint32_t k = 0; k < 100; k++)
+        (void)tos_l0_precess(l0, r, 0.25, w1, 0.1);
+    tsp_put_kv_u32("l0_precess", (tsp_icount_read() - i0) / 100u);
     tsp_put_kv_u32("state_bytes", (uint32_t)sizeof(tos_state_t));
     tsp_put_kv_u32("stack_bytes", tsp_stack_used_bytes());
     return (st == TS_OK && (out.flags & TOS_F_LOCKED)) ? 0 : 3;

@@ -265,6 +265,7 @@ static void close_gamma_window(tos_state_t *s, const tos_config_t *c, int64_t t_
 
 /* ---------------------------------------------------------------- L0 precession ---- */
 #define TOS_MU_KM3S2 398600.4418 /* Earth GM */
+#define TOS_GG_STEP_US 1000000
 
 ts_status_t tos_l0_precess(double l[3], const double r_eci_km[3], double k, double omega1_radps,
                            double dt_s)
@@ -297,6 +298,8 @@ static double spin_rate(const tos_state_t *s)
 
 static void propagate_l0(tos_state_t *s, const tos_config_t *c, int64_t t_us, const tos_input_t *in)
 {
+    if (s->have_t_gg && t_us >= s->t_gg_us && t_us - s->t_gg_us < TOS_GG_STEP_US)
+        return; /* 1 s steps: ~1e-7 rad each; exact for the position of the step */
     double k = gg_k(c), w = spin_rate(s);
     if (s->l0_known && s->have_t_gg && in->pos_valid && k != 0.0 && t_us > s->t_gg_us &&
         tos_l0_precess(s->l0_ref, in->r_eci_km, k, w, (double)(t_us - s->t_gg_us) * 1e-6) ==
