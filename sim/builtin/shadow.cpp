@@ -159,7 +159,7 @@ void Shadow::check_sensor(const Vec3 &p_body, const std::string &key) const
 {
     for (size_t i = 0; i < parts_.size(); i++)
         if (parts_[i].contains(p_body))
-            throw ConfigError(key + ": the sensor lies inside shadow part " +
+            throw ConfigError(key + ": the sensor lies inside or on shadow part " +
                               std::to_string(i + 1) + " (it would always be shadowed)");
 }
 

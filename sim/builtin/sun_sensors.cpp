@@ -168,7 +168,7 @@ class DigitalSunSensor : public SimModel
             // the body turns with positive spin: the Sun azimuth decreases; a crossing is a
             // change of sign of the azimuth from + to - (unwrapped through the short way)
             const double a0 = std::remainder(prev_az_, 2 * kPi), a1 = std::remainder(az, 2 * kPi);
-            if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi && crossing_shadowed(sb, u, v)) {
+            if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi && crossing_shadowed(sb, a0 / (a0 - a1))) {
                 n_shadowed_++;
             } else if (a0 > 0 && a1 <= 0 && a0 - a1 < kPi) {
                 const double tc =
@@ -186,6 +186,7 @@ class DigitalSunSensor : public SimModel
             }
         }
         prev_az_ = az;
+        prev_spin_ = sb[spin_];
         prev_t_ = t;
         have_prev_ = true;
     }
@@ -197,14 +198,17 @@ class DigitalSunSensor : public SimModel
     }
 
   private:
-    // line of sight at the crossing: the Sun in the slit plane at its current aspect angle
-    bool crossing_shadowed(const Vec3 &sb, int u, int v) const
+    // line of sight at the crossing: the Sun in the slit plane, its spin-axis component
+    // interpolated between the frames at the crossing's phase fraction
+    bool crossing_shadowed(const Vec3 &sb, double frac) const
     {
         if (shadow_.empty())
             return false;
-        const double rho = std::hypot(sb[u], sb[v]);
+        const int u = (spin_ + 1) % 3, v = (spin_ + 2) % 3;
+        const double c = std::clamp(prev_spin_ + frac * (sb[spin_] - prev_spin_), -1.0, 1.0);
+        const double rho = std::sqrt(1.0 - c * c);
         Vec3 sc = Vec3::Zero();
-        sc[spin_] = sb[spin_];
+        sc[spin_] = c;
         sc[u] = rho * std::cos(slit_);
         sc[v] = rho * std::sin(slit_);
         return shadow_.blocked(pos_, sc);
@@ -212,7 +216,7 @@ class DigitalSunSensor : public SimModel
 
     int spin_ = 2;
     double slit_ = 0, aspect_noise_ = 0, timing_noise_ = 0, min_illum_ = 0.5, prev_az_ = 0,
-           prev_t_ = 0;
+           prev_t_ = 0, prev_spin_ = 0;
     bool have_prev_ = false;
     long long count_ = 0, n_shadowed_ = 0;
     Vec3 pos_ = Vec3::Zero();

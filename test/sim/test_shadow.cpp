@@ -252,7 +252,10 @@ TEST(shadow_keys_default_off_and_errors)
     CHECK(err({"shadow.parts=1", "shadow.part1_size_m=1 1 -1"}).find("shadow.part1_size_m") == 0);
     CHECK(err({"shadow.parts=1", "shadow.part1_size_m=1", "shadow.part1_type=sphere",
                "shadow.part1_center_m=0.2 0 0"})
-              .find("sun2.position_m: the sensor lies inside shadow part 1") == 0);
+              .find("sun2.position_m: the sensor lies inside or on shadow part 1") == 0);
+    // on the surface (a box face through the origin) is refused too
+    CHECK(err({"shadow.parts=1", "shadow.part1_size_m=1 1 1", "shadow.part1_center_m=0.5 0 0"})
+              .find("sun2.position_m: the sensor lies inside or on shadow part 1") == 0);
     CHECK(err({"shadow.parts=1", "shadow.part1_size_m=1", "shadow.part1_type=sphere",
                "shadow.part1_center_m=0.2 0 0", "sun2.position_m=1 0 0"})
               .empty());
@@ -428,4 +431,64 @@ TEST(shadow_cost_per_line_of_sight)
         CHECK(hits > 0);
         CHECK_LT(us, 100.0);
     }
+}
+
+TEST(shadow_scd_dss_crossings_above_the_spin_plane)
+{
+    // SCD spinner (leo_spinner.ini, 32 rpm about z, Sun ~90 deg from the spin axis with ~1 deg of
+    // nutation, 600 s) with a 0.1 x 0.4 x 1 m box 1.5 m along the DSS slit (+X), from z = 0 to
+    // z = 1: it shadows the crossings whose Sun elevation above the spin plane is in (0, 34.6 deg)
+    // and none below. Each crossing found in the truth (the Sun azimuth about z changing sign from
+    // + to -, elevation interpolated between the frames) is checked against sensors.csv, except
+    // within 0.05 deg of the edge (second-order interpolation error of the elevation: < 0.02 deg).
+    const std::string out = "/tmp/tsim_shadow_scd";
+    Simulation sim;
+    sim.scenario().load_file("sim/scenarios/leo_spinner.ini");
+    for (const char *s :
+         {"sim.duration_s=600", "sim.output_interval_s=0.1", "sim.sensors_every_frame=1",
+          "shadow.parts=1", "shadow.part1_center_m=1.5 0 0.5", "shadow.part1_size_m=0.1 0.4 1.0"})
+        sim.scenario().set(s);
+    sim.configure();
+    sim.run(out, false);
+    const Summary &sm = sim.summary();
+    auto truth = read_csv(out + "/truth.csv");
+    auto sens = read_csv(out + "/sensors.csv");
+    const size_t n = truth["t_s"].size();
+    CHECK(n == sens["dss.crossing"].size() && n > 5000);
+    const double edge = 0.05 * kDeg;
+    long above = 0, below = 0, edge_n = 0, wrong = 0, total = 0;
+    double prev_az = 0.0, prev_z = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const Vec4 q(truth["q0"][i], truth["q1"][i], truth["q2"][i], truth["q3"][i]);
+        const Vec3 sb = (quat_to_dcm(q) *
+                         Vec3(truth["sun_eci_x"][i], truth["sun_eci_y"][i], truth["sun_eci_z"][i]))
+                            .normalized();
+        const double az = std::atan2(sb.y(), sb.x());
+        if (i > 0 && truth["illumination"][i] >= 0.5 && prev_az > 0 && az <= 0 &&
+            prev_az - az < kPi) {
+            total++;
+            const double e = std::asin(prev_z + prev_az / (prev_az - az) * (sb.z() - prev_z));
+            const bool seen = sens["dss.crossing"][i] > 0.5;
+            if (e > edge) {
+                above++;
+                wrong += seen;
+            } else if (e < -edge) {
+                below++;
+                wrong += !seen;
+            } else {
+                edge_n++;
+            }
+        }
+        prev_az = az;
+        prev_z = sb.z();
+    }
+    const double n_seen = summary_value(sm, "dss.crossings"),
+                 n_sh = summary_value(sm, "dss.crossings_shadowed");
+    std::printf("    SCD DSS: %ld crossings in the truth, %ld above the spin plane, %ld below, %ld "
+                "within 0.05 deg; sensor: %.0f seen, %.0f shadowed, %ld wrong\n",
+                total, above, below, edge_n, n_seen, n_sh, wrong);
+    CHECK(above > 30 && below > 30);
+    CHECK(wrong == 0);
+    CHECK(n_seen + n_sh == static_cast<double>(total));
+    CHECK(n_sh >= static_cast<double>(above) && n_sh <= static_cast<double>(above + edge_n));
 }
