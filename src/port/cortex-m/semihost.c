@@ -63,19 +63,26 @@ void tsp_exit(int status)
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
 #define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
-static uint32_t icount_start_ticks;
+/* SysTick is a 24-bit down counter (a wrap every 2^24 ticks = 671 M instructions); the reads
+ * extend it in software to a 32-bit tick count, so that the difference of two reads is right even
+ * when the counter wrapped in between (it used to come out near 2^32 then). */
+static uint32_t icount_last_cvr, icount_ticks;
 
 void tsp_icount_start(void)
 {
     SYST_RVR = 0x00FFFFFFu;
     SYST_CVR = 0u;
     SYST_CSR = 5u; /* enable, processor clock, no interrupt */
-    icount_start_ticks = SYST_CVR;
+    icount_last_cvr = SYST_CVR;
+    icount_ticks = 0u;
 }
 
 uint32_t tsp_icount_read(void)
 {
-    /* SysTick counts down; 25 MHz timer vs 1 ns per instruction at -icount shift=0 */
-    uint32_t now = SYST_CVR;
-    return ((icount_start_ticks - now) & 0x00FFFFFFu) * 40u;
+    /* SysTick counts down; 25 MHz timer vs 1 ns per instruction at -icount shift=0. The product
+     * wraps modulo 2^32 like the tick count, so differences of reads stay exact. */
+    const uint32_t now = SYST_CVR;
+    icount_ticks += (icount_last_cvr - now) & 0x00FFFFFFu;
+    icount_last_cvr = now;
+    return icount_ticks * 40u;
 }
