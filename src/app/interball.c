@@ -137,6 +137,8 @@ static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_i
     if (!r)
         return;
     in->alt_km = ts_v3_norm(r) - IB_EARTH_RADIUS_KM;
+    ts_v3_copy(in->r_eci_km, r);
+    in->pos_valid = true;
     if (s->ref.sun_valid) {
         ts_v3_copy(in->s_ref, s->ref.sun_eci);
     } else {
@@ -248,6 +250,7 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     ts_orbit_config_t oc;
     ts_orbit_config_default(&oc); /* RK4 10 s, Sun + Moon (ephem.h) */
     set_zonals(&oc, 4u);          /* J2..J4: J3/J4 are km over a day at a 500 km perigee */
+    oc.forces.flags |= TS_ORBIT_F_POLE_OF_DATE; /* about the pole of date, as the Earth is */
     if ((st = ts_orbit_app_init(&app->orbit, &oc, 0)) != TS_OK)
         return st;
     for (size_t i = 0; i < n_params; i++)
