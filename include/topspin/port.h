@@ -14,8 +14,8 @@ void tsp_put_kv_hex(const char *key, uint32_t v);
 void tsp_exit(int status) __attribute__((noreturn));
 /* Free-running count of executed instructions since tsp_icount_start(), valid when QEMU runs with
  * -icount shift=0 (SysTick at 25 MHz advances once per 40 instructions: resolution 40). On the
- * host it returns 0. Differences of reads are exact (modulo 2^32) when consecutive reads are less than
- * 2^24 ticks (671 M instructions) apart. */
+ * host it returns 0. Differences of reads are exact (modulo 2^32) when consecutive reads are less
+ * than 2^24 ticks (671 M instructions) apart. */
 void tsp_icount_start(void);
 uint32_t tsp_icount_read(void);
 /* Deepest stack address touched so far, from a painted stack (Cortex-M); 0 on the host. */
