@@ -243,8 +243,13 @@ def run_pil(build, elf, scenario, args, out, log):
                                os.kill(qemu.pid, sig))
         hang.start()
     try:
-        sim = subprocess.run(cmd, capture_output=True, text=True, timeout=backstop)
+        # restore_signals=False: the simulator inherits SIGPIPE ignored, so a link closed under it
+        # (the emulator died) is a write error it reports, not a silent death by SIGPIPE
+        sim = subprocess.run(cmd, capture_output=True, text=True, timeout=backstop,
+                             restore_signals=False)
         rc, err = sim.returncode, (sim.stderr + sim.stdout).strip()
+        if rc < 0:
+            err += f" (topspin-sim ended by signal {-rc})"
     except subprocess.TimeoutExpired:
         rc, err = -1, f"topspin-sim did not finish within {backstop:.0f} s (killed)"
     wall = time.monotonic() - t1
