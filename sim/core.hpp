@@ -87,6 +87,9 @@ class Scenario
     // A section whose keys are free (e.g. [fsw] parameters passed to the flight app): every
     // key in it is accepted as a number, except the explicitly declared ones.
     void declare_free_section(const std::string &section, const std::string &doc);
+    // A section whose keys are free and whose values are text, parsed by the caller (with the
+    // origin "file:line" for its messages), e.g. [uplink].
+    void declare_text_section(const std::string &section, const std::string &doc);
 
     void load_file(const std::string &path); // throws ConfigError
     void set(const std::string &assignment); // "sec.key=value", throws ConfigError
@@ -106,6 +109,11 @@ class Scenario
     ts_time_us_t time_us(const std::string &key) const;
     // Free-section entries (key without section, value) in file order.
     std::vector<std::pair<std::string, double>> free_entries(const std::string &section) const;
+    struct TextEntry {
+        std::string key, value, origin; // key without the section
+    };
+    // Text-section entries in file order (a repeated key replaces the earlier value).
+    std::vector<TextEntry> text_entries(const std::string &section) const;
     const std::map<std::string, Key> &keys() const
     {
         return keys_;
@@ -120,6 +128,8 @@ class Scenario
     std::map<std::string, Key> keys_;
     std::map<std::string, std::string> free_docs_;
     std::vector<std::pair<std::string, std::pair<std::string, double>>> free_;
+    std::map<std::string, std::string> text_docs_;
+    std::vector<std::pair<std::string, TextEntry>> text_;
     std::vector<std::string> files_;
 };
 

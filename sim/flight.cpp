@@ -62,6 +62,10 @@ class InProcessFlight : public Flight
     {
         return ex_->frame_us;
     }
+    void send_tc(const ts_tc_t &tc, bool timetag) override
+    {
+        (void)(timetag ? ts_exec_tc_timetag(ex_, &tc) : ts_exec_tc_immediate(ex_, &tc));
+    }
     void finish(Summary &sum) override
     {
         sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets_));
@@ -98,6 +102,13 @@ void pump_loop_node(void *ctx, unsigned end)
     ts_can_frame_t f;
     while (n->cfg.tp.recv(n->cfg.tp.ctx, &f, 0) == TS_OK)
         (void)ts_bus_fsw_on_frame(&n->fsw, &n->cfg, &f);
+}
+
+std::string hex16(unsigned v)
+{
+    char b[8];
+    std::snprintf(b, sizeof b, "%04X", v & 0xFFFFu);
+    return b;
 }
 
 std::string status_text(ts_status_t st)
@@ -180,6 +191,12 @@ class BusFlight : public Flight
     ts_time_us_t frame_us() const override
     {
         return frame_us_;
+    }
+    void send_tc(const ts_tc_t &tc, bool timetag) override
+    {
+        if (ts_bus_sim_send_tc(&bus_, &cfg_, &tc, timetag) != TS_OK)
+            throw RunError("bus " + opt_.bus + ": telecommand 0x" + hex16(tc.opcode) +
+                           " could not be sent (transport refused it)");
     }
     void finish(Summary &sum) override
     {

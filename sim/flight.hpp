@@ -11,6 +11,10 @@
 
 #include "core.hpp"
 
+extern "C" {
+#include "topspin/exec.h"
+}
+
 namespace tsim
 {
 
@@ -42,6 +46,10 @@ class Flight
     virtual const ts_actuators_t &actuators() const = 0;
     virtual const std::vector<ts_tm_field_t> &fields() const = 0;
     virtual ts_time_us_t frame_us() const = 0;
+    // Uplink a telecommand before the next step (immediate, or time-tagged for tc.t_us). In
+    // process it is handed to the executive; on the bus it goes out as a TC / SEG_TC message.
+    // The flight side's verdict is its own (telemetry, counters), not returned here.
+    virtual void send_tc(const ts_tc_t &tc, bool timetag) = 0;
     // End of run (on the bus: END and its acknowledgement); adds its metrics to the summary.
     virtual void finish(Summary &sum) = 0;
 };

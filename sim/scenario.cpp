@@ -188,6 +188,11 @@ void Scenario::declare_free_section(const std::string &section, const std::strin
     free_docs_[section] = doc;
 }
 
+void Scenario::declare_text_section(const std::string &section, const std::string &doc)
+{
+    text_docs_[section] = doc;
+}
+
 void Scenario::assign(const std::string &key_in, const std::string &value_in,
                       const std::string &origin)
 {
@@ -195,6 +200,16 @@ void Scenario::assign(const std::string &key_in, const std::string &value_in,
     auto it = keys_.find(key);
     if (it == keys_.end()) {
         std::string sec = key.substr(0, key.find('.'));
+        if (text_docs_.count(sec) && key.size() > sec.size() + 1) {
+            std::string sub = key.substr(sec.size() + 1);
+            for (auto &t : text_)
+                if (t.first == sec && t.second.key == sub) {
+                    t.second = TextEntry{sub, value, origin};
+                    return;
+                }
+            text_.push_back({sec, TextEntry{sub, value, origin}});
+            return;
+        }
         if (free_docs_.count(sec) && key.size() > sec.size() + 1) {
             double d;
             if (!parse_double(value, d))
@@ -314,6 +329,15 @@ std::vector<std::pair<std::string, double>> Scenario::free_entries(const std::st
     for (const auto &f : free_)
         if (f.first == sec)
             out.push_back(f.second);
+    return out;
+}
+
+std::vector<Scenario::TextEntry> Scenario::text_entries(const std::string &sec) const
+{
+    std::vector<TextEntry> out;
+    for (const auto &t : text_)
+        if (t.first == sec)
+            out.push_back(t.second);
     return out;
 }
 

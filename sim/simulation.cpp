@@ -97,6 +97,7 @@ void Simulation::declare_core_keys()
     sc_.declare("env.field_degree", KeyType::Int, "13", "truth IGRF degree (1 = dipole)");
     sc_.declare("fsw.app", KeyType::Str, "demo", "flight application (ts_app_registry name)");
     sc_.declare_free_section("fsw", "numeric parameters passed to the flight application");
+    sc_.declare_text_section("uplink", "telecommands: KEY = SEND_S OPCODE [DATA_HEX|-] [@TAG_S]");
 }
 
 void Simulation::configure()
@@ -179,6 +180,7 @@ void Simulation::configure()
     att_.init(craft_, a0, active_, sc_.num("attitude.rtol"));
 
     // Flight application
+    uplinks_ = parse_uplinks(sc_, t0_us_);
     app_ = ts_app_find(sc_.str("fsw.app").c_str());
     if (!app_) {
         std::string names;
@@ -278,6 +280,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
     Env env;
     long long step_errors = 0;
     const long long fields_every = std::max(1L, flight.fields_every);
+    size_t next_uplink = 0;
     const double w0 = wall_s(), c0 = cpu_s();
     double w_last = w0;
     bool fsw_header = false;
@@ -294,6 +297,10 @@ void Simulation::run(const std::string &out_dir, bool progress)
         const bool out_row = out_every && (k % out_every == 0);
         if (out_row || sens_all)
             std::fprintf(fs, "%s\n", sensors_csv_row(env.t_us, *s).c_str());
+        while (next_uplink < uplinks_.size() && uplinks_[next_uplink].send_s <= t + 1e-9) {
+            const Uplink &u = uplinks_[next_uplink++];
+            fl->send_tc(u.tc, u.timetag);
+        }
         if (fl->step(env.t_us, out_row || k % fields_every == 0) != TS_OK)
             step_errors++;
         act = fl->actuators();
@@ -344,6 +351,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
     sum_.num("sim.attitude_steps", att_.steps());
     sum_.num("sim.orbit_steps", orbit_.steps());
     sum_.num("fsw.step_errors", static_cast<double>(step_errors));
+    sum_.num("uplink.sent", static_cast<double>(next_uplink));
     fl->finish(sum_);
     std::string models;
     for (auto *m : active_)

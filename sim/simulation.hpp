@@ -8,6 +8,7 @@
 
 #include "core.hpp"
 #include "flight.hpp"
+#include "uplink.hpp"
 #include "physics.hpp"
 
 namespace tsim
@@ -101,6 +102,7 @@ class Simulation
     int spin_axis_ = 2;
     ts_time_us_t t0_us_ = 0;
     int field_degree_ = 13;
+    std::vector<Uplink> uplinks_;
     Summary sum_;
     const ts_app_ops_t *app_ = nullptr;
 };

@@ -171,3 +171,47 @@ def test_params_node_keeps_its_own(tmp_path):
     # a scenario whose parameters do not fit the PARAMS message says what to do
     r = sim("scd2-precession.ini", tmp_path / "big", "--bus", "loop", duration=1)
     assert r.returncode == 1 and "--bus-params node" in r.stderr
+
+
+UPLINK = ("uplink.off=10 0x0401 00",      # SC_TC_SET_MODE(OFF), immediate, sent at 10 s
+          "uplink.up=5 0x0401 02 @30")    # SC_TC_SET_MODE(UP), sent at 5 s, time-tagged for 30 s
+
+
+def uplink_run(out, *extra):
+    sets = []
+    for u in UPLINK + ("sim.output_interval_s=0.1",):
+        sets += ["--set", u]
+    return sim("scd2-spinup.ini", out, *sets, *extra, duration=40)
+
+
+def test_uplink_telecommands(tmp_path):
+    """[uplink] telecommands reach the flight executive at the right frame, in process and over
+    the bus (single-frame TC and segmented time-tagged SEG_TC), with the same effect."""
+    assert uplink_run(tmp_path / "in").returncode == 0
+    r = uplink_run(tmp_path / "loop", "--bus", "loop")
+    assert r.returncode == 0, r.stderr
+    p, pty = start_fsw("--app", "scd")
+    try:
+        r = uplink_run(tmp_path / "pty", "--bus", f"slcan:{pty}")
+        out, _ = p.communicate(timeout=20)
+    finally:
+        p.kill()
+    assert r.returncode == 0, r.stderr
+    assert "fsw.tc_accepted=2" in out and "fsw.tc_rejected=0" in out
+    rows_in = rows(tmp_path / "in" / "fsw.csv")
+    assert rows_in == rows(tmp_path / "loop" / "fsw.csv") == rows(tmp_path / "pty" / "fsw.csv")
+    col = rows_in[0].index("scd.auto_mode")
+    t0 = int(rows_in[1][0])
+    for r in rows_in[1:]:
+        t = (int(r[0]) - t0) / 1e6
+        want = 1.0 if t < 10.0 - 1e-6 else (0.0 if t < 30.0 - 1e-6 else 2.0)
+        assert float(r[col]) == want, (t, r[col])
+    assert json.loads((tmp_path / "in" / "summary.json").read_text())["uplink.sent"] == 2
+
+
+def test_uplink_errors_name_the_key(tmp_path):
+    for bad, why in (("uplink.x=10 0x0401 0G", "bad data"), ("uplink.x=-1 0x0401", "bad send"),
+                     ("uplink.x=1 0x10000", "bad opcode"), ("uplink.x=1 0x0401 00 30", "time tag"),
+                     ("uplink.x=1", "expected")):
+        r = sim("scd2-spinup.ini", tmp_path / "x", "--set", bad, duration=1)
+        assert r.returncode == 1 and "uplink.x" in r.stderr and why in r.stderr, (bad, r.stderr)
