@@ -9,8 +9,8 @@
 #include <stdbool.h>
 #include "topspin/bus.h"
 
-#define TSP_SHLINK_RX_BYTES 256u
-#define TSP_SHLINK_TX_BYTES 384u
+#define TSP_SHLINK_RX_BYTES 128u
+#define TSP_SHLINK_TX_BYTES 256u
 
 typedef struct {
     int32_t rx_fd, tx_fd;
