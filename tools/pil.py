@@ -4,10 +4,10 @@
 The flight image of the scenario's application, build/cortex-m7/pil-<fsw.app>.elf, runs on
 qemu-system-arm -M mps2-an500 (Cortex-M7) with -icount shift=0 and speaks SLCAN to
 topspin-sim SCENARIO --bus slcan:unix:SOCK, one simulator step per flight minor frame. The SLCAN
-byte stream goes over UART0 (--link uart: QEMU's socket chardev) or, by default, through
+byte stream goes over UART0 (--link uart, the default: QEMU's socket chardev) or through
 semihosting reads and writes of two FIFOs that this script bridges to the simulator's socket
-(--link shlink: the CMSDK UART model moves one received byte per QEMU main-loop iteration, about
-40 us per byte here; docs/pil.md has the figures).
+(--link shlink, ~50x faster: the CMSDK UART model moves one received byte per QEMU main-loop
+iteration, about 40 us per byte here; docs/pil.md has the figures).
 The same scenario then runs in SIL (topspin-sim --bus loop: the same flight node and codec in the
 simulator's process) and every value of fsw.csv and truth.csv, the bus.csv handshake columns and
 the summary.json metrics are compared (relative deviation |a-b|/max(|a|,|b|), tolerance 1e-9,
@@ -342,8 +342,8 @@ def main():
     ap.add_argument("--bench-prefix", default="pil.", help="key prefix of the --bench file")
     ap.add_argument("--hang-after-s", type=float, help=argparse.SUPPRESS)
     ap.add_argument("--crash", action="store_true", help=argparse.SUPPRESS)
-    ap.add_argument("--link", choices=("shlink", "uart"), default="shlink",
-                    help="shlink: SLCAN through semihosting FIFOs (default); uart: SLCAN on UART0")
+    ap.add_argument("--link", choices=("shlink", "uart"), default="uart",
+                    help="uart: SLCAN on UART0 (default); shlink: SLCAN through semihosting FIFOs")
     a = ap.parse_args()
     build = Path(a.build)
     out = Path(a.out) if a.out else build / "pil"

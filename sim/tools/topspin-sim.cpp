@@ -2,6 +2,7 @@
 //             [--bus loop|can:IFACE|slcan:PATH [--bus-timeout-ms T] [--bus-log FILE]
 //              [--bus-fields-every N] [--bus-params scenario|node]]
 // Exit status: 0 done, 1 configuration error, 2 usage, 3 the bus link failed during the run.
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +33,8 @@ void list_keys(const tsim::Scenario &sc)
 
 int main(int argc, char **argv)
 {
+    // a bus peer that closes its socket must end the run with a message, not kill us silently
+    std::signal(SIGPIPE, SIG_IGN);
     std::string scen, out;
     std::vector<std::string> sets;
     bool quiet = false, keys = false;

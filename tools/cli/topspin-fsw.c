@@ -11,6 +11,7 @@
 #include <inttypes.h>
 #include <stdalign.h>
 #include <stddef.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -165,6 +166,7 @@ static void print_summary(const ts_can_stats_t *st, size_t a_n_params)
 
 int main(int argc, char **argv)
 {
+    (void)signal(SIGPIPE, SIG_IGN); /* a closed link is reported, not a silent death */
     args_t a = {.app = "busloop", .idle_s = 10.0, .fields_divisor = 1};
     if (parse_args(&a, argc, argv) != 0)
         return usage();
