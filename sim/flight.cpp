@@ -104,13 +104,6 @@ void pump_loop_node(void *ctx, unsigned end)
         (void)ts_bus_fsw_on_frame(&n->fsw, &n->cfg, &f);
 }
 
-std::string hex16(unsigned v)
-{
-    char b[8];
-    std::snprintf(b, sizeof b, "%04X", v & 0xFFFFu);
-    return b;
-}
-
 std::string status_text(ts_status_t st)
 {
     return std::string(ts_status_name(st));
@@ -160,7 +153,10 @@ class BusFlight : public Flight
     {
         cfg_.fields = static_cast<uint8_t>(want_fields ? TS_BUS_FIELDS_SEND : TS_BUS_FIELDS_SKIP);
         const uint32_t frame = bus_.frame;
-        if (ts_bus_sim_exchange(&bus_, &cfg_, t_us, &sens_) != TS_OK)
+        const ts_status_t st = ts_bus_sim_exchange_tc(&bus_, &cfg_, t_us, &sens_,
+                                                      pending_tc_.data(), pending_tc_.size());
+        pending_tc_.clear();
+        if (st != TS_OK)
             throw RunError("bus " + opt_.bus + ": no DONE for frame " + std::to_string(frame) +
                            " within " + std::to_string(opt_.timeout_ms) +
                            " ms: the flight side is silent (not started, hung or crashed)");
@@ -194,9 +190,7 @@ class BusFlight : public Flight
     }
     void send_tc(const ts_tc_t &tc, bool timetag) override
     {
-        if (ts_bus_sim_send_tc(&bus_, &cfg_, &tc, timetag) != TS_OK)
-            throw RunError("bus " + opt_.bus + ": telecommand 0x" + hex16(tc.opcode) +
-                           " could not be sent (transport refused it)");
+        pending_tc_.push_back(ts_bus_tc_t{tc, timetag}); // goes out with the next frame's TIME
     }
     void finish(Summary &sum) override
     {
@@ -294,6 +288,7 @@ class BusFlight : public Flight
     std::vector<std::string> names_;
     std::vector<ts_tm_field_t> fields_;
     FILE *csv_ = nullptr;
+    std::vector<ts_bus_tc_t> pending_tc_;
     uint64_t instr_sum_ = 0;
     uint32_t instr_max_ = 0;
 };

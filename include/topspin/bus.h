@@ -342,6 +342,17 @@ void ts_bus_sim_init(ts_bus_sim_t *s);
  * in s->act. TS_ERR_TIME when no DONE came within the timeout. */
 ts_status_t ts_bus_sim_exchange(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
                                 const ts_sensors_t *sens);
+/* One telecommand of a frame (ts_bus_sim_exchange_tc). */
+typedef struct {
+    ts_tc_t tc;
+    bool timetag;
+} ts_bus_tc_t;
+
+/* ts_bus_sim_exchange with n_tc telecommands sent right after TIME (before the sensors and STEP):
+ * the node has then started its application, so they apply before this frame's step, frame 0
+ * included (a TC sent before the first TIME finds no running application and is refused). */
+ts_status_t ts_bus_sim_exchange_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
+                                   const ts_sensors_t *sens, const ts_bus_tc_t *tcs, size_t n_tc);
 /* Send a telecommand: single frame when immediate with <= 5 data bytes, else segmented
  * (payload: i64 t_us, u16 opcode, u8 timetag flag, u8 len, data). */
 ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, const ts_tc_t *tc,

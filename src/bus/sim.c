@@ -26,10 +26,13 @@ static ts_status_t send_raw(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint3
 }
 
 static ts_status_t send_inputs(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
-                               const ts_sensors_t *sens)
+                               const ts_sensors_t *sens, const ts_bus_tc_t *tcs, size_t n_tc)
 {
     const int64_t t[] = {t_us};
     ts_status_t st = send_raw(s, c, TS_CAN_ID_TIME, t);
+    /* after TIME: the node has started its application, so even frame 0's telecommands apply */
+    for (size_t i = 0; i < n_tc && st == TS_OK; i++)
+        st = ts_bus_sim_send_tc(s, c, &tcs[i].tc, tcs[i].timetag);
     ts_can_frame_t f[TS_BUS_MAX_SENSOR_FRAMES];
     uint32_t bad = 0;
     size_t n = sens ? ts_bus_encode_sensors(sens, t_us, f, TS_BUS_MAX_SENSOR_FRAMES, &bad) : 0u;
@@ -110,9 +113,15 @@ static bool on_frame(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t
 ts_status_t ts_bus_sim_exchange(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
                                 const ts_sensors_t *sens)
 {
-    if (!s || !c || !c->tp.send || !c->tp.recv)
+    return ts_bus_sim_exchange_tc(s, c, t_us, sens, NULL, 0);
+}
+
+ts_status_t ts_bus_sim_exchange_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t t_us,
+                                   const ts_sensors_t *sens, const ts_bus_tc_t *tcs, size_t n_tc)
+{
+    if (!s || !c || !c->tp.send || !c->tp.recv || (n_tc > 0u && !tcs))
         return TS_ERR_ARG;
-    ts_status_t st = send_inputs(s, c, t_us, sens);
+    ts_status_t st = send_inputs(s, c, t_us, sens, tcs, n_tc);
     if (st != TS_OK)
         return st;
     for (;;) {
