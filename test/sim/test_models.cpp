@@ -5,28 +5,14 @@
 #include <cstring>
 
 #include "check.hpp"
+#include "model_fixture.hpp"
 #include "simulation.hpp"
 
 using namespace tsim;
 
 namespace
 {
-struct Fixture {
-    Simulation sim; // declares every key
-    std::vector<std::unique_ptr<SimModel>> models = make_models();
-    Spacecraft sc;
-    SimModel *get(const char *name, std::initializer_list<const char *> sets)
-    {
-        for (const char *s : sets)
-            sim.scenario().set(s);
-        for (auto &m : models)
-            if (std::strcmp(m->name(), name) == 0) {
-                m->configure(sim.scenario(), sc);
-                return m.get();
-            }
-        throw std::runtime_error(std::string("no model ") + name);
-    }
-};
+using Fixture = ModelFixture;
 
 Vec3 torque_of(const SimModel *m, const Env &env, const Spacecraft &sc, const Vec4 &q,
                const Vec3 &w, const ts_actuators_t &act)

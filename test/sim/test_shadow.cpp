@@ -13,6 +13,7 @@
 
 #include "builtin/shadow.hpp"
 #include "check.hpp"
+#include "model_fixture.hpp"
 #include "simulation.hpp"
 
 using namespace tsim;
@@ -90,23 +91,7 @@ bool boom_blocks(const Vec3 &d, double x0, double r, double y1, double y2)
     return std::max(ya, yb) >= y1 && std::min(ya, yb) <= y2;
 }
 
-struct Fixture {
-    Simulation sim;
-    std::vector<std::unique_ptr<SimModel>> models = make_models();
-    Spacecraft sc;
-    SimModel *get(const char *name, std::initializer_list<const char *> sets)
-    {
-        for (const char *s : sets)
-            sim.scenario().set(s);
-        for (auto &m : models)
-            if (std::strcmp(m->name(), name) == 0) {
-                if (!m->configure(sim.scenario(), sc))
-                    throw std::runtime_error(std::string("model inactive: ") + name);
-                return m.get();
-            }
-        throw std::runtime_error(std::string("no model ") + name);
-    }
-};
+using Fixture = ModelFixture;
 
 // Tolerance of the shadow edges. libccd's GJK takes the origin as touching a simplex segment or
 // triangle when the squared distance is below CCD_EPS (DBL_EPSILON, in m^2 here): contact is
