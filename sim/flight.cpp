@@ -156,6 +156,9 @@ class BusFlight : public Flight
         const ts_status_t st = ts_bus_sim_exchange_tc(&bus_, &cfg_, t_us, &sens_,
                                                       pending_tc_.data(), pending_tc_.size());
         pending_tc_.clear();
+        if (st != TS_OK && st != TS_ERR_TIME)
+            throw RunError("bus " + opt_.bus + ": the transport refused a frame of frame " +
+                           std::to_string(frame) + " (" + status_text(st) + ")");
         if (st != TS_OK)
             throw RunError("bus " + opt_.bus + ": no DONE for frame " + std::to_string(frame) +
                            " within " + std::to_string(opt_.timeout_ms) +

@@ -186,6 +186,8 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
 uint32_t ts_seg_rx_expire(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_us_t t_us);
 
 /* ---- SLCAN (Lawicel ASCII) line codec ---- */
+/* Value of one hexadecimal digit (either case), -1 for any other character (SLCAN, candump). */
+int ts_hex_digit(char c);
 #define TS_SLCAN_MAX_LINE 32 /* "T" + 8 id + 1 dlc + 16 data + "\r" = 27 */
 
 /* Encode a data frame as "tIIILDD..\r" / "TIIIIIIIILDD..\r" (RTR: r/R). Returns the number of

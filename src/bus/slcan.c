@@ -8,7 +8,7 @@
 
 static const char HEX[] = "0123456789ABCDEF";
 
-static int hexval(char c)
+int ts_hex_digit(char c)
 {
     if (c >= '0' && c <= '9')
         return c - '0';
@@ -50,7 +50,7 @@ static ts_status_t parse_hex(const char *s, size_t n, uint32_t *v)
 {
     uint32_t x = 0;
     for (size_t i = 0; i < n; i++) {
-        int h = hexval(s[i]);
+        int h = ts_hex_digit(s[i]);
         if (h < 0)
             return TS_ERR_ARG;
         x = (x << 4) | (uint32_t)h;

@@ -130,9 +130,6 @@ def test_refused_run_ends_with_a_message(tmp_path):
 
 
 def test_silent_flight_side_times_out(tmp_path):
-    p, pty = start_fsw("--app", "interball")
-    p.kill()  # the pty is gone with it: nothing will answer
-    p.wait()
     master, slave = os.openpty()  # a pty nobody serves
     try:
         t0 = time.monotonic()

@@ -24,17 +24,6 @@ int ts_canlog_write(FILE *fp, int64_t t_us, const char *iface, const ts_can_fram
     return n;
 }
 
-static int hexv(char c)
-{
-    if (c >= '0' && c <= '9')
-        return c - '0';
-    if (c >= 'A' && c <= 'F')
-        return c - 'A' + 10;
-    if (c >= 'a' && c <= 'f')
-        return c - 'a' + 10;
-    return -1;
-}
-
 static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
 {
     const char *hash = strchr(p, '#');
@@ -45,7 +34,7 @@ static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
         return TS_ERR_ARG;
     memset(f, 0, sizeof *f);
     for (size_t i = 0; i < nid; i++) {
-        int h = hexv(p[i]);
+        int h = ts_hex_digit(p[i]);
         if (h < 0)
             return TS_ERR_ARG;
         f->id = (f->id << 4) | (uint32_t)h;
@@ -56,8 +45,8 @@ static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
         f->flags |= TS_CAN_FLAG_RTR;
         return ts_can_frame_check(f);
     }
-    while (hexv(d[0]) >= 0 && hexv(d[1]) >= 0 && f->dlc < 8u) {
-        f->data[f->dlc++] = (uint8_t)(hexv(d[0]) * 16 + hexv(d[1]));
+    while (ts_hex_digit(d[0]) >= 0 && ts_hex_digit(d[1]) >= 0 && f->dlc < 8u) {
+        f->data[f->dlc++] = (uint8_t)(ts_hex_digit(d[0]) * 16 + ts_hex_digit(d[1]));
         d += 2;
     }
     if (*d && *d != '\n' && *d != '\r' && *d != ' ')
