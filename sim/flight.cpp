@@ -40,12 +40,7 @@ class InProcessFlight : public Flight
     ts_status_t step(ts_time_us_t t_us, bool) override
     {
         const ts_status_t st = app_->step(mem(), t_us);
-        uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
-        size_t len;
-        while (ts_tm_pop(&ex_->tm, pkt, sizeof pkt, &len) == TS_OK) {
-            tm_packets_++;
-            tm_crc32_ = ts_crc32(tm_crc32_, pkt, len);
-        }
+        ts_tm_drain(&ex_->tm, &tm_);
         fields_.resize(kMaxFields);
         fields_.resize(app_->tm_fields(mem(), fields_.data(), fields_.size()));
         return st;
@@ -68,8 +63,10 @@ class InProcessFlight : public Flight
     }
     void finish(Summary &sum) override
     {
-        sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets_));
-        sum.num("fsw.tm_crc32", static_cast<double>(tm_crc32_));
+        sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_.packets));
+        sum.num("fsw.tm_crc32", static_cast<double>(tm_.crc32));
+        sum.num("fsw.tm_bad", static_cast<double>(tm_.bad));
+        sum.num("fsw.tm_seq_gaps", static_cast<double>(tm_.seq_gaps));
     }
 
   private:
@@ -81,8 +78,7 @@ class InProcessFlight : public Flight
     std::vector<double> mem_; // 8-byte aligned storage for the application state
     ts_exec_t *ex_ = nullptr;
     std::vector<ts_tm_field_t> fields_;
-    long long tm_packets_ = 0;
-    uint32_t tm_crc32_ = 0;
+    ts_tm_sink_t tm_{};
 };
 
 // The flight node of "--bus loop": the same application behind ts_bus_fsw in this process,
@@ -200,15 +196,17 @@ class BusFlight : public Flight
         if (ts_bus_sim_send_end(&bus_, &cfg_, 0) != TS_OK)
             throw RunError("bus " + opt_.bus + ": the flight side did not acknowledge END");
         const double n = static_cast<double>(bus_.frame);
-        sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(bus_.tm_packets));
-        sum.num("fsw.tm_crc32", static_cast<double>(bus_.tm_crc32));
+        sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(bus_.tm.packets));
+        sum.num("fsw.tm_crc32", static_cast<double>(bus_.tm.crc32));
+        sum.num("fsw.tm_bad", static_cast<double>(bus_.tm.bad));
+        sum.num("fsw.tm_seq_gaps", static_cast<double>(bus_.tm.seq_gaps));
         sum.str("bus.transport", opt_.bus);
         sum.num("bus.frames", n);
         sum.num("bus.frames_sent", bus_.frames_sent);
         sum.num("bus.timeouts", bus_.timeouts);
-        sum.num("bus.tm_packets", bus_.tm_packets);
-        sum.num("bus.tm_bad", bus_.tm_bad);
-        sum.num("bus.tm_crc32", static_cast<double>(bus_.tm_crc32));
+        sum.num("bus.tm_packets", bus_.tm.packets);
+        sum.num("bus.tm_bad", bus_.tm.bad);
+        sum.num("bus.tm_crc32", static_cast<double>(bus_.tm.crc32));
         sum.num("bus.decode_errors", bus_.decode_errors);
         sum.num("bus.unknown_ids", bus_.unknown_ids);
         sum.num("bus.instr_mean", n > 0 ? static_cast<double>(instr_sum_) / n : 0.0);

@@ -8,6 +8,8 @@ Emits, for include/topspin/igrf.h:
 - ts_igrf14_table: every epoch of the file (piecewise-linear IGRF/DGRF history, the last column
   being the 5-year forecast that carries the secular variation), for host tools and tests;
 - ts_igrf14_model: the newest epoch with its secular variation, the table a flight image uses;
+- ts_igrf14_model_prev: the definitive interval before it (DGRF -> IGRF), and the list
+  ts_igrf14_onboard of both (the intervals a flight image carries, refs.h);
 - the precomputed Schmidt recursion factors of the synthesis (src/env/igrf_internal.h), computed
   here in double from exact integers so that the flight code needs no sqrt in its loops.
 Only the Python standard library is used (it runs before the venv exists).
@@ -86,6 +88,18 @@ def carr(name, ctype, vals, per_line=6):
     return f"const {ctype} {name}[{len(vals)}] = {{\n" + "\n".join(body) + "\n};\n"
 
 
+def model(name, epochs, g, h, i, gsv, hsv):
+    """C initialiser of one interval [epochs[i], epochs[i+1]] with its secular variation."""
+    nmax = max(n for n in range(1, 14) if any(g[i][idx(n, m)] or h[i][idx(n, m)]
+                                              for m in range(n + 1)))
+    c = [f"const ts_igrf_model_t {name} = {{",
+         f"    .epoch_yr = {epochs[i]:.1f}, .valid_from_yr = {epochs[i]:.1f}, "
+         f".valid_to_yr = {epochs[i + 1]:.1f}, .nmax = {nmax},"]
+    for field, vals in (("g_nT", g[i]), ("h_nT", h[i]), ("gdot_nTpyr", gsv), ("hdot_nTpyr", hsv)):
+        c.append(f"    .{field} = {{" + ", ".join(f"{v:.17g}" for v in vals) + "},")
+    return c + ["};", ""]
+
+
 def main(src, outdir):
     src = Path(src)
     out = Path(outdir)
@@ -128,12 +142,16 @@ def main(src, outdir):
     c.append(f"    .n_epochs = {ne}, .nmax = {nmax}, .epoch_yr = ts_igrf14_epochs_yr, "
              ".g_nT = k_g_nT, .h_nT = k_h_nT};")
     c.append("")
-    c.append("const ts_igrf_model_t ts_igrf14_model = {")
-    c.append(f"    .epoch_yr = {epochs[prev]:.1f}, .valid_from_yr = {epochs[prev]:.1f}, "
-             f".valid_to_yr = {epochs[last]:.1f}, .nmax = {nmax},")
-    for name, vals in (("g_nT", g[prev]), ("h_nT", h[prev]), ("gdot_nTpyr", gsv), ("hdot_nTpyr", hsv)):
-        c.append(f"    .{name} = {{" + ", ".join(f"{v:.17g}" for v in vals) + "},")
-    c += ["};", ""]
+    c += model("ts_igrf14_model", epochs, g, h, prev, gsv, hsv)
+    # the definitive interval before it (DGRF -> IGRF epoch, linear as the official synthesis)
+    older = prev - 1
+    span_o = epochs[prev] - epochs[older]
+    gsv_o = [(g[prev][k] - g[older][k]) / span_o for k in range(NCOEF)]
+    hsv_o = [(h[prev][k] - h[older][k]) / span_o for k in range(NCOEF)]
+    c += model("ts_igrf14_model_prev", epochs, g, h, older, gsv_o, hsv_o)
+    c.append("const ts_igrf_model_t *const ts_igrf14_onboard[] = "
+             "{&ts_igrf14_model_prev, &ts_igrf14_model, NULL};")
+    c.append("")
     a, b, cc, d = recursion_factors()
     for ctype, suf in (("double", ""), ("float", "_f")):
         c.append(carr(f"ts_igrf_rec_a{suf}", ctype, a))

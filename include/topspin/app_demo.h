@@ -20,13 +20,11 @@ typedef struct {
     ts_sensors_t sensors;
     ts_actuators_t actuators;
     ts_demo_state_t demo;
-    uint32_t tm_crc32; /* running CRC-32 over all telemetry packets drained */
-    uint32_t tm_packets, tm_bad;
 } ts_demo_app_t;
 
 /* Initialise at onboard time t0 and queue a time-tagged switch to NOMINAL at t0 + 3 s. */
 ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us);
-/* Run one minor frame at t_us and drain (CRC-check and checksum) its telemetry. */
+/* Run one minor frame at t_us; its telemetry stays in app->exec.tm for the platform. */
 ts_status_t ts_demo_app_step(ts_demo_app_t *app, ts_time_us_t t_us);
 
 #endif

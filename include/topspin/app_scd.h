@@ -63,7 +63,6 @@ typedef struct {
     double plan_id, plan_n;
     double sun_aspect_rad;
     bool sun_aspect_valid;
-    uint32_t tm_packets, tm_bad;
 } ts_scd_app_t;
 
 ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,

@@ -334,9 +334,9 @@ typedef struct {
     /* DONE of the last frame */
     uint32_t done_frame, done_instr;
     ts_status_t done_status;
-    bool done_idle; /* the flight application is not running (done_status says why) */
-    uint32_t tm_packets, tm_bad, frames_sent, unknown_ids, decode_errors, timeouts;
-    uint32_t tm_crc32; /* running CRC-32 over all TM packets received */
+    bool done_idle;  /* the flight application is not running (done_status says why) */
+    ts_tm_sink_t tm; /* the telemetry packets received: counts, sequence gaps, CRC-32 */
+    uint32_t frames_sent, unknown_ids, decode_errors, timeouts;
 } ts_bus_sim_t;
 
 void ts_bus_sim_init(ts_bus_sim_t *s);

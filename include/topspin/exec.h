@@ -181,9 +181,20 @@ ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_u
 /* Copy the oldest packet (header + payload + CRC) into out; *len = its size.
  * TS_ERR_EMPTY when none; TS_ERR_ARG when cap is too small (packet kept). */
 ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len);
-/* Pop every packet (the platform's downlink stand-in): counts packets and packets failing
- * ts_tm_check, and runs a CRC-32 over all their bytes. Any counter pointer may be NULL. */
-void ts_tm_drain(ts_tm_buf_t *tm, uint32_t *packets, uint32_t *bad, uint32_t *crc32);
+/* What the receiving end of a downlink (a platform, the bus peer, the simulator) counts of
+ * the packets it gets: packets, packets failing ts_tm_check, sequence-count gaps (a packet whose
+ * sequence count is not the previous one + 1, modulo 2^16) and a CRC-32 over all their bytes.
+ * Applications never drain their own telemetry (app.h): the platform feeds every packet it
+ * takes out of the executive's buffer to a sink. Zero-initialise before the first packet. */
+typedef struct {
+    uint32_t packets, bad, seq_gaps;
+    uint32_t crc32;
+    uint16_t next_seq;
+    bool started;
+} ts_tm_sink_t;
+void ts_tm_sink_feed(ts_tm_sink_t *sink, const uint8_t *pkt, size_t len);
+/* Pop every packet of tm into sink (the platform's downlink stand-in). */
+void ts_tm_drain(ts_tm_buf_t *tm, ts_tm_sink_t *sink);
 /* Validate a packet: length fields and CRC. */
 ts_status_t ts_tm_check(const uint8_t *pkt, size_t len);
 

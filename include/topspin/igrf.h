@@ -71,6 +71,11 @@ typedef struct {
 /* Generated at build time from data/igrf/IGRF14.shc (tools/igrf_gen.py). */
 extern const ts_igrf_table_t ts_igrf14_table;
 extern const ts_igrf_model_t ts_igrf14_model; /* epoch 2025.0 + SV, valid 2025.0-2030.0 */
+/* The definitive interval before it: DGRF 2020 with the linear change to IGRF 2025, valid
+ * 2020.0-2025.0; ts_igrf14_onboard = {&ts_igrf14_model_prev, &ts_igrf14_model, NULL}: the
+ * intervals a flight image carries, oldest first (refs.h chooses among them by date). */
+extern const ts_igrf_model_t ts_igrf14_model_prev;
+extern const ts_igrf_model_t *const ts_igrf14_onboard[];
 
 typedef struct {
     double b_ned_nT[3];  /* X north, Y east, Z down, local frame of the input */

@@ -93,7 +93,7 @@ typedef struct {
     double sun_model_eci[3];
     bool have_sun_model;
     bool in_shadow, star_gate_ok;
-    uint32_t switches_sent, frames, tm_packets, status_errors;
+    uint32_t switches_sent, frames, status_errors;
 } ts_rosat_app_t;
 
 ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,

@@ -69,9 +69,7 @@ ts_status_t ts_demo_app_step(ts_demo_app_t *app, ts_time_us_t t_us)
 {
     if (!app)
         return TS_ERR_ARG;
-    ts_status_t st = ts_exec_step(&app->exec, t_us);
-    ts_tm_drain(&app->exec.tm, &app->tm_packets, &app->tm_bad, &app->tm_crc32);
-    return st;
+    return ts_exec_step(&app->exec, t_us);
 }
 
 /* ---- ts_app_ops_t adapter ---- */
@@ -95,10 +93,13 @@ static size_t demo_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
     const ts_demo_app_t *app = (const ts_demo_app_t *)mem;
     const ts_tm_field_t all[] = {
-        {"exec.mode", (double)app->exec.mode},        {"demo.q0", app->demo.q_body_eci[0]},
-        {"demo.q1", app->demo.q_body_eci[1]},         {"demo.q2", app->demo.q_body_eci[2]},
-        {"demo.q3", app->demo.q_body_eci[3]},         {"demo.phase_rad", app->demo.phase_rad},
-        {"demo.tm_packets", (double)app->tm_packets},
+        {"exec.mode", (double)app->exec.mode},
+        {"demo.q0", app->demo.q_body_eci[0]},
+        {"demo.q1", app->demo.q_body_eci[1]},
+        {"demo.q2", app->demo.q_body_eci[2]},
+        {"demo.q3", app->demo.q_body_eci[3]},
+        {"demo.phase_rad", app->demo.phase_rad},
+        {"demo.tm_packets", (double)app->exec.tm.produced},
     };
     return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }

@@ -561,9 +561,7 @@ ts_status_t ts_rosat_app_step(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
     if (!app)
         return TS_ERR_ARG;
-    ts_status_t st = ts_exec_step(&app->exec, t_us);
-    ts_tm_drain(&app->exec.tm, &app->tm_packets, NULL, NULL);
-    return st;
+    return ts_exec_step(&app->exec, t_us);
 }
 
 /* ---- ts_app_ops_t adapter ---- */

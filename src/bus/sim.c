@@ -61,10 +61,7 @@ static void on_message(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint32_t i
                        const uint8_t *msg, size_t len)
 {
     if (id == TS_CAN_ID_SEG_TM) {
-        s->tm_packets++;
-        if (ts_tm_check(msg, len) != TS_OK)
-            s->tm_bad++;
-        s->tm_crc32 = ts_crc32(s->tm_crc32, msg, len);
+        ts_tm_sink_feed(&s->tm, msg, len);
         if (c->on_tm)
             c->on_tm(c->tm_ctx, msg, len);
     } else if (id == TS_CAN_ID_SEG_FIELDS) {

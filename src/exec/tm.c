@@ -79,16 +79,27 @@ ts_status_t ts_tm_check(const uint8_t *pkt, size_t len)
     return crc == ts_get_u16(&pkt[TS_TM_HEADER_BYTES + n]) ? TS_OK : TS_ERR_CRC;
 }
 
-void ts_tm_drain(ts_tm_buf_t *tm, uint32_t *packets, uint32_t *bad, uint32_t *crc32)
+void ts_tm_sink_feed(ts_tm_sink_t *sink, const uint8_t *pkt, size_t len)
+{
+    if (!sink || !pkt)
+        return;
+    sink->packets++;
+    if (ts_tm_check(pkt, len) != TS_OK) {
+        sink->bad++; /* a damaged header carries no trustworthy sequence count */
+    } else {
+        uint16_t seq = ts_get_u16(&pkt[2]);
+        if (sink->started && seq != sink->next_seq)
+            sink->seq_gaps++;
+        sink->next_seq = (uint16_t)(seq + 1u);
+        sink->started = true;
+    }
+    sink->crc32 = ts_crc32(sink->crc32, pkt, len);
+}
+
+void ts_tm_drain(ts_tm_buf_t *tm, ts_tm_sink_t *sink)
 {
     uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
     size_t len;
-    while (ts_tm_pop(tm, pkt, sizeof pkt, &len) == TS_OK) {
-        if (bad && ts_tm_check(pkt, len) != TS_OK)
-            (*bad)++;
-        if (crc32)
-            *crc32 = ts_crc32(*crc32, pkt, len);
-        if (packets)
-            (*packets)++;
-    }
+    while (ts_tm_pop(tm, pkt, sizeof pkt, &len) == TS_OK)
+        ts_tm_sink_feed(sink, pkt, len);
 }

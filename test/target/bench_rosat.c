@@ -16,6 +16,7 @@
 
 #define N_FRAMES 12000u
 static ts_rosat_app_t g_app;
+static ts_tm_sink_t g_sink; /* this platform's downlink: the application never drains */
 
 static void environment(ts_sensors_t *se, ts_time_us_t t_us, double t_s, const double q_true[4])
 {
@@ -77,6 +78,7 @@ int main(void)
         instr_sum += di;
         if (di > instr_max)
             instr_max = di;
+        ts_tm_drain(&g_app.exec.tm, &g_sink);
     }
     double err = ts_quat_angle_between(g_app.att.q_body_eci, q_true) * TS_RAD2DEG;
     tsp_put_kv_u32("frames", N_FRAMES);
@@ -84,7 +86,7 @@ int main(void)
     tsp_put_kv_u32("frame_instr_max", instr_max);
     tsp_put_kv_u32("stack_bytes", tsp_stack_used_bytes());
     tsp_put_kv_u32("app_bytes", (uint32_t)sizeof g_app);
-    tsp_put_kv_u32("tm_packets", g_app.tm_packets);
+    tsp_put_kv_u32("tm_packets", g_sink.packets);
     tsp_put_kv_u32("status_errors", g_app.status_errors);
     tsp_put_kv_u32("att_err_mdeg", (uint32_t)(err * 1000.0));
     return g_app.status_errors == 0 ? 0 : 4;

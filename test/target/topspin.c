@@ -23,7 +23,8 @@ int main(void)
     const ts_time_us_t t0 = INT64_C(820497600000000);
     if (app->init(g_mem, t0, NULL, 0) != TS_OK)
         return 2;
-    const ts_exec_t *ex = app->exec(g_mem);
+    ts_exec_t *ex = app->exec(g_mem);
+    static ts_tm_sink_t sink; /* this platform's downlink: the application never drains */
     uint64_t instr_sum = 0;
     uint32_t instr_max = 0;
     tsp_icount_start();
@@ -34,14 +35,15 @@ int main(void)
         instr_sum += di;
         if (di > instr_max)
             instr_max = di;
+        ts_tm_drain(&ex->tm, &sink);
     }
-    const ts_demo_app_t *demo = (const ts_demo_app_t *)(const void *)g_mem;
     tsp_put_kv_u32("frames", N_FRAMES);
-    tsp_put_kv_u32("tm_packets", demo->tm_packets);
-    tsp_put_kv_u32("tm_bad", demo->tm_bad);
-    tsp_put_kv_hex("tm_crc32", demo->tm_crc32);
+    tsp_put_kv_u32("tm_packets", sink.packets);
+    tsp_put_kv_u32("tm_bad", sink.bad);
+    tsp_put_kv_u32("tm_seq_gaps", sink.seq_gaps);
+    tsp_put_kv_hex("tm_crc32", sink.crc32);
     tsp_put_kv_u32("frame_instr_mean", (uint32_t)(instr_sum / N_FRAMES));
     tsp_put_kv_u32("frame_instr_max", instr_max);
     tsp_put_kv_u32("stack_bytes", tsp_stack_used_bytes());
-    return demo->tm_bad == 0 ? 0 : 4;
+    return sink.bad == 0 && sink.seq_gaps == 0 ? 0 : 4;
 }

@@ -32,6 +32,7 @@ static void sensors_at(ts_scd_app_t *a, double t_s, double rpm, double *last_cro
 static void test_autonomy_closed_frames(void)
 {
     static ts_scd_app_t a;
+    ts_tm_sink_t sink = {0}; /* the platform drains, the application never does */
     CU_ASSERT_EQUAL_FATAL(ts_scd_app_init(&a, T0, NULL, 0), TS_OK);
     double last = -1, torque_z = 0;
     int on_frames = 0;
@@ -39,6 +40,7 @@ static void test_autonomy_closed_frames(void)
         double t = 0.1 * k;
         sensors_at(&a, t, 27.0, &last);
         CU_ASSERT_EQUAL(ts_scd_app_step(&a, T0 + k * 100000), TS_OK);
+        ts_tm_drain(&a.exec.tm, &sink);
         /* spin torque of the commanded dipoles: T = m x B, z component */
         const ts_actuators_t *act = &a.actuators;
         const double *b = a.sensors.mag.b_body_nT;
@@ -54,8 +56,9 @@ static void test_autonomy_closed_frames(void)
     CU_ASSERT(torque_z > 0); /* spin up */
     CU_ASSERT(a.gyro_out.valid);
     TS_ASSERT_NEAR(a.gyro_out.rate_radps / RPM, 27.0, 0.1);
-    CU_ASSERT(a.tm_packets > 100);
-    CU_ASSERT_EQUAL(a.tm_bad, 0);
+    CU_ASSERT(sink.packets > 100);
+    CU_ASSERT_EQUAL(sink.bad, 0);
+    CU_ASSERT_EQUAL(sink.seq_gaps, 0);
     /* 33 rpm: the autonomy releases */
     for (int k = 1201; k <= 1800; k++) {
         sensors_at(&a, 0.1 * k, 33.0, &last);

@@ -227,7 +227,7 @@ static void print_summary(unsigned long frames, uint32_t crc, const plant_t *p, 
 {
     printf("frames=%lu\ntm_packets=%" PRIu32 "\ntm_bad=%" PRIu32 "\ntm_crc32=%08" PRIx32
            "\nrun_crc32=%08" PRIx32 "\n",
-           frames, g_sim.tm_packets, g_sim.tm_bad, g_sim.tm_crc32, crc);
+           frames, g_sim.tm.packets, g_sim.tm.bad, g_sim.tm.crc32, crc);
     printf("w_final_radps=%.17g,%.17g,%.17g\nmode=%.0f\n", p->w[0], p->w[1], p->w[2],
            g_sim.n_fields ? g_sim.fields[0] : -1.0);
     printf("timeouts=%" PRIu32 "\ndecode_errors=%" PRIu32 "\nunknown_ids=%" PRIu32 "\n",

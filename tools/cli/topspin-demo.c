@@ -28,13 +28,17 @@ int main(int argc, char **argv)
     const ts_time_us_t t0 = INT64_C(820497600000000);
     if (ts_demo_app_init(&g_app, t0) != TS_OK)
         return 1;
-    for (unsigned long k = 0; k < frames; k++)
+    ts_tm_sink_t sink = {0}; /* this platform's downlink: the application never drains */
+    for (unsigned long k = 0; k < frames; k++) {
         (void)ts_demo_app_step(&g_app, t0 + (ts_time_us_t)k * g_app.exec.frame_us);
+        ts_tm_drain(&g_app.exec.tm, &sink);
+    }
     const ts_exec_t *ex = &g_app.exec;
     printf("frames=%lu\n", frames);
-    printf("tm_packets=%" PRIu32 "\n", g_app.tm_packets);
-    printf("tm_bad=%" PRIu32 "\n", g_app.tm_bad);
-    printf("tm_crc32=%08" PRIx32 "\n", g_app.tm_crc32);
+    printf("tm_packets=%" PRIu32 "\n", sink.packets);
+    printf("tm_bad=%" PRIu32 "\n", sink.bad);
+    printf("tm_seq_gaps=%" PRIu32 "\n", sink.seq_gaps);
+    printf("tm_crc32=%08" PRIx32 "\n", sink.crc32);
     printf("mode=%u mode_transitions=%" PRIu32 "\n", ex->mode, ex->mode_transitions);
     printf("ttq_executed=%" PRIu32 " tc_accepted=%" PRIu32 " tc_rejected=%" PRIu32 "\n",
            ex->ttq.executed, ex->tc_accepted, ex->tc_rejected);
@@ -42,5 +46,5 @@ int main(int argc, char **argv)
         printf("task %-8s divisor=%u runs=%" PRIu32 " errors=%" PRIu32 "\n", ex->tasks[i].name,
                ex->tasks[i].divisor, ex->task_stats[i].runs, ex->task_stats[i].errors);
     printf("spin_phase_deg=%.6f\n", g_app.demo.phase_rad * 57.29577951308232);
-    return g_app.tm_bad == 0 ? 0 : 1;
+    return sink.bad == 0 && sink.seq_gaps == 0 ? 0 : 1;
 }
