@@ -13,6 +13,7 @@
 #include "topspin/app.h"
 #include "topspin/exec.h"
 #include "topspin/orbit.h"
+#include "topspin/refs.h"
 #include "topspin/tos.h"
 
 typedef struct {
@@ -27,8 +28,8 @@ typedef struct {
     double orbit_v0_kmps[3]; /* determination), installed at init */
     unsigned orbit_given;    /* bit per parameter orbit.r0_x_km .. orbit.v0_z_kmps */
     double sun_lsb_arcmin, sun_theta_arcmin, sun_psi_arcmin; /* code decoding constants */
-    double n_ref[3];                                         /* ecliptic pole, J2000 */
-    unsigned field_degree; /* onboard IGRF degree when the reference block has no field */
+    ts_refs_config_t refs_cfg; /* reference vectors: block or onboard orbit + models */
+    ts_refs_state_t refs;
     uint32_t tm_windows, step_errors;
     ts_status_t last_status;
     bool use_codes; /* decode K1/K2 (else take sun2.s_body) */
@@ -43,7 +44,8 @@ typedef struct {
  * tos.max_phase_unc_deg, tos.gg_ratio (L0 gravity-gradient precession, (J_s - J_t) / J_s; < 0:
  * c / (1 + c), default; 0: L0 fixed as in the paper); the initial orbit state at t0 (J2000, all
  * six or none): orbit.r0_x_km, orbit.r0_y_km, orbit.r0_z_km, orbit.v0_x_kmps, orbit.v0_y_kmps,
- * orbit.v0_z_kmps; orbit.step_s (propagator step, default 10 s). Unknown key or bad value: refused.
+ * orbit.v0_z_kmps; orbit.step_s (propagator step, default 10 s); refs.pole_of_date (0: J2000
+ * ecliptic pole, default; 1: of date). Unknown key or bad value: refused.
  * The position is taken from the reference block when it carries one (replay, external simulator),
  * else from the onboard orbit; without either, no reference vectors and no Algorithm I. */
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,

@@ -45,6 +45,7 @@ typedef struct {
     bool field_extrapolate;       /* between evaluations: linear from the last two (else held) */
     ts_time_us_t sun_period_us;   /* onboard Sun series every period (0: every step), held */
     bool sun_from_spacecraft;     /* Sun direction from the spacecraft (parallax), else Earth */
+    bool sun_apparent;            /* apparent Sun (annual aberration, ts_sun_eci), else geometric */
     bool pole_of_date;            /* ecliptic pole of date (IAU 1976), else of J2000 */
     ts_time_us_t max_age_us;      /* oldest onboard position accepted (0: this step's only) */
     /* NULL-terminated list of field models in chronological order; NULL: ts_igrf14_onboard */
@@ -83,7 +84,8 @@ typedef struct {
     double field_age_yr; /* model age of the newer evaluation */
     bool field_stale;
     ts_time_us_t t_sun_us;
-    double sun_geo_eci_km[3]; /* geocentric Sun position at t_sun_us */
+    double sun_geo_eci[3]; /* at t_sun_us: geocentric position (km), or unit when apparent */
+    double sun_dist_km;    /* Earth-Sun distance (apparent series) */
     bool have_sun;
     ts_time_us_t t_pole_us;
     double pole_eci[3]; /* ecliptic pole at t_pole_us (re-evaluated daily: it moves 47"/cy) */

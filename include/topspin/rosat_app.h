@@ -28,6 +28,7 @@
 #include <stdint.h>
 #include "topspin/app.h"
 #include "topspin/exec.h"
+#include "topspin/refs.h"
 #include "topspin/rosat_att.h"
 #include "topspin/rosat_ctrl.h"
 #include "topspin/rosat_magrate.h"
@@ -85,13 +86,10 @@ typedef struct {
     ts_rosat_rate_meas_t sun_rate, star_rate;
     ts_time_us_t t_mag_rate_us; /* last magnetometer rate */
     ts_time_us_t t_combined_us; /* last combined sun + magnetometer evaluation */
-    /* onboard reference vectors (when the platform does not supply them) */
-    int n_field;                /* field evaluations held (0, 1, 2) */
-    ts_time_us_t t_field_us[2]; /* [0] older, [1] newer */
-    double b_field_nT[2][3];
-    ts_time_us_t t_sun_us;
-    double sun_model_eci[3];
-    bool have_sun_model;
+    /* reference vectors: the platform's reference block, else the onboard models (refs.h) */
+    ts_refs_config_t refs_cfg;
+    ts_refs_state_t refs;
+    ts_refs_output_t ref;
     bool in_shadow, star_gate_ok;
     uint32_t switches_sent, frames, status_errors;
 } ts_rosat_app_t;

@@ -3,7 +3,6 @@
 #include <stddef.h>
 #include <string.h>
 #include "topspin/app_interball.h"
-#include "topspin/ephem.h"
 #include "topspin/igrf.h"
 
 enum { IB_MODE_NOMINAL, IB_MODE_COUNT };
@@ -85,8 +84,11 @@ static ts_status_t apply_special(ts_interball_app_t *app, const char *key, doubl
         c->harmonics = (unsigned)v;
     else if (strcmp(key, "tos.mode") == 0 && v >= 0.0 && v < (double)TOS_MODE_COUNT)
         app->tos.mode = (uint8_t)v;
-    else if (strcmp(key, "tos.field_degree") == 0 && v >= 1.0 && v <= (double)TS_IGRF_NMAX)
-        app->field_degree = (unsigned)v;
+    else if (strcmp(key, "tos.field_degree") == 0 && v >= 1.0 && v <= (double)TS_IGRF_NMAX &&
+             v == floor(v))
+        app->refs_cfg.field_degree = (unsigned)v;
+    else if (strcmp(key, "refs.pole_of_date") == 0 && (v == 0.0 || v == 1.0))
+        app->refs_cfg.pole_of_date = v == 1.0;
     else if (strcmp(key, "tos.use_codes") == 0)
         app->use_codes = v != 0.0;
     else if (strcmp(key, "tos.sun_lsb_arcmin") == 0 && v > 0.0 && v <= 60.0)
@@ -115,52 +117,40 @@ static ts_status_t apply_param(ts_interball_app_t *app, const ts_app_param_t *p)
 }
 
 /* ---------------------------------------------------------------- tasks ---- */
-/* Position for the reference vectors: the reference block's when it carries one (replay,
- * external simulator), else the onboard orbit at this frame (its task runs first); NULL: none. */
-static const double *position_eci_km(const ts_interball_app_t *app, ts_time_us_t t_us)
+/* Reference vectors (refs.h): the reference block's position, Sun and field when present
+ * (replay, external simulator), else the onboard orbit at this frame (its task runs first) with
+ * the Sun series seen from the spacecraft and IGRF of degree tos.field_degree; the ecliptic pole
+ * of J2000 (default) or of date (refs.pole_of_date). */
+static void onboard_refs(ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
-    if (s->ref.pos_valid && ts_v3_is_finite(s->ref.r_eci_km))
-        return s->ref.r_eci_km;
     const ts_orbit_output_t *o = &app->orbit.out;
-    if (o->valid && o->t_us == t_us && ts_v3_is_finite(o->r_eci_km))
-        return o->r_eci_km;
-    return NULL;
-}
-
-/* Reference vectors in J2000: the reference block's Sun and field when present (replay or
- * external simulator), else the onboard models (Sun series, IGRF of degree field_degree) at the
- * position (position_eci_km); the J2000 ecliptic pole. */
-static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
-{
-    const ts_sensors_t *s = &app->sensors;
-    const double *r = position_eci_km(app, t_us);
-    if (!r)
+    ts_refs_input_t ri;
+    memset(&ri, 0, sizeof ri);
+    ri.block_pos_valid = s->ref.pos_valid;
+    ri.block_sun_valid = s->ref.sun_valid;
+    ri.block_field_valid = s->ref.field_valid;
+    ts_v3_copy(ri.block_r_eci_km, s->ref.r_eci_km);
+    ts_v3_copy(ri.block_sun_eci, s->ref.sun_eci);
+    ts_v3_copy(ri.block_b_eci_nT, s->ref.b_eci_nT);
+    ri.orbit_valid = o->valid;
+    ri.orbit_t_us = o->t_us;
+    ts_v3_copy(ri.orbit_r_eci_km, o->r_eci_km);
+    ts_refs_output_t r;
+    (void)ts_refs_step(&app->refs, &app->refs_cfg, t_us, &ri, &r);
+    if (!r.pos_valid || !r.sun_valid)
         return;
-    in->alt_km = ts_v3_norm(r) - IB_EARTH_RADIUS_KM;
-    ts_v3_copy(in->r_eci_km, r);
+    in->alt_km = r.alt_km;
+    ts_v3_copy(in->r_eci_km, r.r_eci_km);
     in->pos_valid = true;
-    if (s->ref.sun_valid) {
-        ts_v3_copy(in->s_ref, s->ref.sun_eci);
-    } else {
-        double rs[3];
-        ts_sun_pos_eci(t_us, rs);
-        ts_v3_sub(rs, rs, r); /* spacecraft -> Sun */
-        if (ts_v3_unit(in->s_ref, rs) != TS_OK)
-            return;
-    }
-    if (s->ref.field_valid) {
-        ts_v3_copy(in->b_ref_nT, s->ref.b_eci_nT);
-        in->field_ok = true;
-    } else {
-        ts_status_t st = ts_igrf_eci(&ts_igrf14_model, t_us, app->field_degree, r, in->b_ref_nT);
-        in->field_ok = (st == TS_OK);
-    }
-    ts_v3_copy(in->n_ref, app->n_ref);
+    ts_v3_copy(in->s_ref, r.sun_eci);
+    ts_v3_copy(in->b_ref_nT, r.b_eci_nT);
+    in->field_ok = r.field_valid && !r.field_stale;
+    ts_v3_copy(in->n_ref, r.pole_eci);
     in->ref_valid = true;
 }
 
-static void make_input(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
+static void make_input(ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
     memset(in, 0, sizeof *in);
@@ -243,8 +233,8 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     app->sun_theta_arcmin = -2048.0;
     app->sun_psi_arcmin = -2048.0;
     app->use_codes = true;
-    app->field_degree = 8; /* ROSAT flew degree 8; the onboard model */
-    ts_ecliptic_pole_eci(t0_us, false, app->n_ref); /* J2000 ecliptic: same frame as Sun, field */
+    app->refs_cfg.field_degree = 8;          /* ROSAT flew degree 8; the onboard model */
+    app->refs_cfg.sun_from_spacecraft = true; /* the Moon-distance apogee: parallax matters */
     ts_status_t st = tos_init(&app->tos, &app->cfg);
     if (st != TS_OK)
         return st;
@@ -257,7 +247,8 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     for (size_t i = 0; i < n_params; i++)
         if (apply_param(app, &params[i]) != TS_OK)
             return TS_ERR_ARG;
-    if ((st = init_orbit(app, t0_us)) != TS_OK)
+    if ((st = init_orbit(app, t0_us)) != TS_OK ||
+        (st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK)
         return st;
     uint8_t mode = app->tos.mode;
     if ((st = tos_init(&app->tos, &app->cfg)) != TS_OK)

@@ -162,6 +162,11 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
     ts_status_t st = init_modules(app, t0_us, q0);
     if (st != TS_OK)
         return st;
+    /* onboard models as flown: IGRF every 1 s, extrapolated; the apparent Sun every 10 s */
+    app->refs_cfg = (ts_refs_config_t){app->cfg.field_degree, TS_US_PER_S, true, 10 * TS_US_PER_S,
+                                       false, true, false, 0, NULL};
+    if ((st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK)
+        return st;
     if (ts_quat_normalize(app->q_target_eci, have_qt ? qt : q0) != TS_OK)
         return TS_ERR_RANGE;
     if ((st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, TS_ROSAT_MODE_COUNT, mode)) !=
@@ -228,60 +233,36 @@ static ts_status_t rosat_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_
 }
 
 /* ---- the 10 Hz AMCS frame ---- */
-static void onboard_field(ts_rosat_app_t *app, ts_time_us_t t_us)
+/* Reference vectors (refs.h) from the platform's reference block, else the onboard models at the
+ * block's position: IGRF every 1 s, linearly extrapolated in between; the apparent Sun every
+ * 10 s. A stale field model (date beyond its secular-variation range) is refused, as flown. */
+static void onboard_refs(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
-    ts_sensors_t *se = &app->sensors;
-    if (se->ref.field_valid || !se->ref.pos_valid || app->cfg.field_degree == 0)
-        return;
-    if (app->n_field == 0 || t_us - app->t_field_us[1] >= TS_US_PER_S ||
-        t_us < app->t_field_us[1]) {
-        double b[3];
-        if (ts_igrf_eci(&ts_igrf14_model, t_us, app->cfg.field_degree, se->ref.r_eci_km, b) !=
-                TS_OK ||
-            !ts_v3_is_finite(b)) /* TS_ERR_LIMIT (outside validity) also refused: stale table */
-            return;
-        app->t_field_us[0] = app->t_field_us[1];
-        ts_v3_copy(app->b_field_nT[0], app->b_field_nT[1]);
-        app->t_field_us[1] = t_us;
-        ts_v3_copy(app->b_field_nT[1], b);
-        app->n_field = app->n_field < 2 ? app->n_field + 1 : 2;
-    }
-    /* linear extrapolation from the last two evaluations (1 s apart) */
-    double k = 0.0;
-    if (app->n_field == 2 && app->t_field_us[1] > app->t_field_us[0])
-        k = (double)(t_us - app->t_field_us[1]) / (double)(app->t_field_us[1] - app->t_field_us[0]);
-    double d[3];
-    ts_v3_sub(d, app->b_field_nT[1], app->b_field_nT[0]);
-    ts_v3_axpy(se->ref.b_eci_nT, k, d, app->b_field_nT[1]);
-    se->ref.field_valid = true;
+    const ts_sensors_t *se = &app->sensors;
+    ts_refs_input_t ri;
+    memset(&ri, 0, sizeof ri);
+    ri.block_pos_valid = se->ref.pos_valid;
+    ri.block_sun_valid = se->ref.sun_valid;
+    ri.block_field_valid = se->ref.field_valid;
+    ts_v3_copy(ri.block_r_eci_km, se->ref.r_eci_km);
+    ts_v3_copy(ri.block_sun_eci, se->ref.sun_eci);
+    ts_v3_copy(ri.block_b_eci_nT, se->ref.b_eci_nT);
+    (void)ts_refs_step(&app->refs, &app->refs_cfg, t_us, &ri, &app->ref);
+    if (app->ref.field_stale)
+        app->ref.field_valid = false;
 }
 
-static void onboard_sun(ts_rosat_app_t *app, ts_time_us_t t_us)
+static bool compute_shadow(const ts_rosat_app_t *app)
 {
-    ts_sensors_t *se = &app->sensors;
-    if (se->ref.sun_valid)
-        return;
-    if (!app->have_sun_model || t_us - app->t_sun_us >= 10 * TS_US_PER_S || t_us < app->t_sun_us) {
-        ts_sun_eci(t_us, app->sun_model_eci, NULL);
-        app->t_sun_us = t_us;
-        app->have_sun_model = ts_v3_is_finite(app->sun_model_eci);
-    }
-    if (app->have_sun_model) {
-        ts_v3_copy(se->ref.sun_eci, app->sun_model_eci);
-        se->ref.sun_valid = true;
-    }
-}
-
-static bool compute_shadow(const ts_sensors_t *se)
-{
-    if (!se->ref.pos_valid || !se->ref.sun_valid)
+    const ts_sensors_t *se = &app->sensors;
+    if (!app->ref.pos_valid || !app->ref.sun_valid)
         return !se->sun2.valid;
     double s[3];
-    if (ts_v3_unit(s, se->ref.sun_eci) != TS_OK)
+    if (ts_v3_unit(s, app->ref.sun_eci) != TS_OK)
         return !se->sun2.valid;
     /* cylindrical shadow: behind the Earth and within one Earth radius of the sun line */
-    double along = ts_v3_dot(se->ref.r_eci_km, s), perp[3];
-    ts_v3_axpy(perp, -along, s, se->ref.r_eci_km);
+    double along = ts_v3_dot(app->ref.r_eci_km, s), perp[3];
+    ts_v3_axpy(perp, -along, s, app->ref.r_eci_km);
     return along < 0.0 && ts_v3_norm(perp) < EARTH_RADIUS_KM;
 }
 
@@ -309,8 +290,8 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
     memset(&mi, 0, sizeof mi);
     mi.mag_valid = se->mag.valid;
     ts_v3_copy(mi.b_body_nT, se->mag.b_body_nT);
-    mi.ref_valid = se->ref.field_valid;
-    ts_v3_copy(mi.b_ref_nT, se->ref.b_eci_nT);
+    mi.ref_valid = app->ref.field_valid;
+    ts_v3_copy(mi.b_ref_nT, app->ref.b_eci_nT);
     memcpy(mi.q_body_ref, app->att.q_body_eci, sizeof mi.q_body_ref);
     mi.coils_on = app->ctrl_out.coils_on;
     for (uint8_t i = 0; i < ri->n_gyro; i++)
@@ -327,8 +308,8 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_rate_meas_t *m = &app->sun_rate;
     m->fresh = false;
-    m->available = se->sun2.valid && se->ref.sun_valid && app->have_sun_prev;
-    if (!se->sun2.valid || !se->ref.sun_valid || !ts_v3_is_finite(se->sun2.s_body)) {
+    m->available = se->sun2.valid && app->ref.sun_valid && app->have_sun_prev;
+    if (!se->sun2.valid || !app->ref.sun_valid || !ts_v3_is_finite(se->sun2.s_body)) {
         app->have_sun_prev = false;
         return;
     }
@@ -336,7 +317,7 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
         return;
     if (app->have_sun_prev) {
         double dref[3], dref_b[3];
-        ts_v3_sub(dref, se->ref.sun_eci, app->sun_prev_eci);
+        ts_v3_sub(dref, app->ref.sun_eci, app->sun_prev_eci);
         ts_quat_rotate_frame(dref_b, app->att.q_body_eci, dref);
         double dt_s = (double)(t_us - app->t_sun_prev_us) * 1e-6;
         if (ts_rosat_vector_rate(m->w_body_radps, app->sun_prev_body, se->sun2.s_body, dref_b,
@@ -349,7 +330,7 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
     app->have_sun_prev = true;
     app->t_sun_prev_us = t_us;
     ts_v3_copy(app->sun_prev_body, se->sun2.s_body);
-    ts_v3_copy(app->sun_prev_eci, se->ref.sun_eci);
+    ts_v3_copy(app->sun_prev_eci, app->ref.sun_eci);
 }
 
 static void star_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
@@ -384,11 +365,10 @@ static void star_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
  * onboard position, optionally the coil torque with the model field. */
 static void known_torque(const ts_rosat_app_t *app, double T[3])
 {
-    const ts_sensors_t *se = &app->sensors;
     ts_v3_copy(T, app->ctrl_out.torque_body_Nm);
-    if (se->ref.pos_valid) {
+    if (app->ref.pos_valid) {
         double r_b[3];
-        ts_quat_rotate_frame(r_b, app->att.q_body_eci, se->ref.r_eci_km);
+        ts_quat_rotate_frame(r_b, app->att.q_body_eci, app->ref.r_eci_km);
         double r = ts_v3_norm(r_b);
         if (r > EARTH_RADIUS_KM) { /* T_gg = 3 mu / r^5 r x J r (km -> m: r^-3 in m) */
             double Jr[3], g[3];
@@ -397,9 +377,9 @@ static void known_torque(const ts_rosat_app_t *app, double T[3])
             ts_v3_axpy(T, 3.0 * app->cfg.earth_mu_km3s2 / (r * r * r * r * r), g, T);
         }
     }
-    if (app->cfg.euler_coil_torque && app->ctrl_out.coils_on && se->ref.field_valid) {
+    if (app->cfg.euler_coil_torque && app->ctrl_out.coils_on && app->ref.field_valid) {
         double b_b[3], mxb[3];
-        ts_quat_rotate_frame(b_b, app->att.q_body_eci, se->ref.b_eci_nT);
+        ts_quat_rotate_frame(b_b, app->att.q_body_eci, app->ref.b_eci_nT);
         ts_v3_cross(mxb, app->ctrl_out.coil_dipole_Am2, b_b);
         ts_v3_axpy(T, 1e-9, mxb, T);
     }
@@ -434,12 +414,12 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
     ai.gyros_used_mask = gmask;
     ai.n_gyro = ri->n_gyro;
     memcpy(ai.gyro_axis_body, ri->gyro_axis_body, sizeof ai.gyro_axis_body);
-    ai.sun_valid = se->sun2.valid && se->ref.sun_valid;
+    ai.sun_valid = se->sun2.valid && app->ref.sun_valid;
     ts_v3_copy(ai.sun_body, se->sun2.s_body);
-    ts_v3_copy(ai.sun_eci, se->ref.sun_eci);
-    ai.mag_valid = app->mag_out.sampled && se->ref.field_valid; /* clean (coil-free) samples */
+    ts_v3_copy(ai.sun_eci, app->ref.sun_eci);
+    ai.mag_valid = app->mag_out.sampled && app->ref.field_valid; /* clean (coil-free) samples */
     ts_v3_copy(ai.b_body_nT, se->mag.b_body_nT);
-    ts_v3_copy(ai.b_eci_nT, se->ref.b_eci_nT);
+    ts_v3_copy(ai.b_eci_nT, app->ref.b_eci_nT);
     if (ts_rosat_att_step(&app->att, &app->att_cfg, t_us, &ai, &app->att_out) != TS_OK)
         app->status_errors++;
     if (app->att_out.sun_used && app->att_out.mag_used)
@@ -451,10 +431,10 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
 static void fdir_sun(const ts_rosat_app_t *app, ts_exec_t *ex)
 {
     const ts_sensors_t *se = &app->sensors;
-    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !se->ref.sun_valid)
+    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !app->ref.sun_valid)
         return;
     double s_pred[3];
-    ts_quat_rotate_frame(s_pred, app->att.q_body_eci, se->ref.sun_eci);
+    ts_quat_rotate_frame(s_pred, app->att.q_body_eci, app->ref.sun_eci);
     if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad)
         (void)ts_exec_set_mode(ex, TS_ROSAT_MODE_SURVIVAL, 0x0550);
 }
@@ -482,8 +462,8 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
     ci.sun_valid = se->sun2.valid;
     ts_v3_copy(ci.sun_body, se->sun2.s_body);
     ci.in_shadow = app->in_shadow;
-    ci.field_valid = se->ref.field_valid;
-    ts_quat_rotate_frame(ci.b_body_nT, app->att.q_body_eci, se->ref.b_eci_nT);
+    ci.field_valid = app->ref.field_valid;
+    ts_quat_rotate_frame(ci.b_body_nT, app->att.q_body_eci, app->ref.b_eci_nT);
     ci.wheels_valid = se->wheels.valid && se->wheels.n >= app->ctrl_cfg.n_wheels;
     memcpy(ci.wheel_speed_radps, se->wheels.speed_radps, sizeof ci.wheel_speed_radps);
     if (ts_rosat_ctrl_step(&app->ctrl, &app->ctrl_cfg, t_us, &ci, &app->ctrl_out) != TS_OK)
@@ -518,9 +498,8 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_rosat_app_t *app = (ts_rosat_app_t *)ctx;
     app->frames++;
-    onboard_field(app, t_us);
-    onboard_sun(app, t_us);
-    app->in_shadow = compute_shadow(&app->sensors);
+    onboard_refs(app, t_us);
+    app->in_shadow = compute_shadow(app);
     ts_rosat_ratesel_input_t ri;
     memset(&ri, 0, sizeof ri);
     uint8_t gmask = gyro_inputs(app, &ri);

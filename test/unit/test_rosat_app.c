@@ -175,8 +175,10 @@ static void test_fdir_fallback(void)
 
 static void test_onboard_reference(void)
 {
-    /* the pool gives only the position (circular 580 km orbit): the app fills the field from
-     * the onboard IGRF (degree 8, once per second, extrapolated) and the sun from the ephemeris.
+    /* the pool gives only the position (circular 580 km orbit): the reference layer gives the field
+     * from
+     * the onboard IGRF (degree 8, once per second, extrapolated) and the sun from the ephemeris;
+     * the input pool itself is never written (issue 20).
      * Between evaluations the extrapolated field must stay within 1 nT of a direct synthesis
      * (second-order term: 0.5 (2 w_orb)^2 |B| (1 s)^2 ~ 0.1 nT). */
     CU_ASSERT_EQUAL_FATAL(ts_rosat_app_init(&g_app, T0, NULL, 0), TS_OK);
@@ -189,14 +191,15 @@ static void test_onboard_reference(void)
         double u = n * 0.1 * k;
         ts_v3_set(g_app.sensors.ref.r_eci_km, a * cos(u), a * sin(u) * 0.6, a * sin(u) * 0.8);
         CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
-        CU_ASSERT(g_app.sensors.ref.field_valid && g_app.sensors.ref.sun_valid);
+        CU_ASSERT(g_app.ref.field_valid && g_app.ref.sun_valid);
+        CU_ASSERT(!g_app.sensors.ref.field_valid && !g_app.sensors.ref.sun_valid); /* pool kept */
         double b[3], d[3], s[3];
         CU_ASSERT_EQUAL(ts_igrf_eci(&ts_igrf14_model, t, 8, g_app.sensors.ref.r_eci_km, b), TS_OK);
-        ts_v3_sub(d, b, g_app.sensors.ref.b_eci_nT);
+        ts_v3_sub(d, b, g_app.ref.b_eci_nT);
         if (k >= 10) /* after the second evaluation */
             worst = fmax(worst, ts_v3_norm(d));
         ts_sun_eci(t, s, NULL);
-        CU_ASSERT(ts_v3_angle(s, g_app.sensors.ref.sun_eci) < 1e-3); /* 10 s hold: < 0.06 deg */
+        CU_ASSERT(ts_v3_angle(s, g_app.ref.sun_eci) < 1e-3); /* 10 s hold: < 0.06 deg */
     }
     CU_ASSERT(worst < 1.0);
     CU_ASSERT(worst > 0.0); /* really extrapolated, not evaluated every frame */

@@ -86,19 +86,28 @@ static void sun(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_us_t t_us
         return;
     }
     if (due(s->have_sun, s->t_sun_us, c->sun_period_us, t_us)) {
-        s->have_sun =
-            ts_sun_pos_eci(t_us, s->sun_geo_eci_km) == TS_OK && ts_v3_is_finite(s->sun_geo_eci_km);
+        const ts_status_t st = c->sun_apparent ? ts_sun_eci(t_us, s->sun_geo_eci, &s->sun_dist_km)
+                                               : ts_sun_pos_eci(t_us, s->sun_geo_eci);
+        s->have_sun = st == TS_OK && ts_v3_is_finite(s->sun_geo_eci);
         s->t_sun_us = t_us;
     }
     if (!s->have_sun)
         return;
     double d[3];
+    if (c->sun_apparent && !c->sun_from_spacecraft) {
+        ts_v3_copy(out->sun_eci, s->sun_geo_eci); /* the series gives the unit vector */
+        out->sun_valid = true;
+        out->sun_source = TS_REFS_SRC_MODEL;
+        return;
+    }
+    if (c->sun_apparent)
+        ts_v3_scale(d, s->sun_dist_km, s->sun_geo_eci);
+    else
+        ts_v3_copy(d, s->sun_geo_eci);
     if (c->sun_from_spacecraft) {
         if (!out->pos_valid)
             return;
-        ts_v3_sub(d, s->sun_geo_eci_km, out->r_eci_km); /* spacecraft -> Sun */
-    } else {
-        ts_v3_copy(d, s->sun_geo_eci_km);
+        ts_v3_sub(d, d, out->r_eci_km); /* spacecraft -> Sun */
     }
     if (ts_v3_unit(out->sun_eci, d) == TS_OK) {
         out->sun_valid = true;
