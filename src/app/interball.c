@@ -233,7 +233,7 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     app->sun_theta_arcmin = -2048.0;
     app->sun_psi_arcmin = -2048.0;
     app->use_codes = true;
-    app->refs_cfg.field_degree = 8;          /* ROSAT flew degree 8; the onboard model */
+    app->refs_cfg.field_degree = 8;           /* ROSAT flew degree 8; the onboard model */
     app->refs_cfg.sun_from_spacecraft = true; /* the Moon-distance apogee: parallax matters */
     ts_status_t st = tos_init(&app->tos, &app->cfg);
     if (st != TS_OK)

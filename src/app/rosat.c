@@ -163,8 +163,8 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
     if (st != TS_OK)
         return st;
     /* onboard models as flown: IGRF every 1 s, extrapolated; the apparent Sun every 10 s */
-    app->refs_cfg = (ts_refs_config_t){app->cfg.field_degree, TS_US_PER_S, true, 10 * TS_US_PER_S,
-                                       false, true, false, 0, NULL};
+    app->refs_cfg = (ts_refs_config_t){
+        app->cfg.field_degree, TS_US_PER_S, true, 10 * TS_US_PER_S, false, true, false, 0, NULL};
     if ((st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK)
         return st;
     if (ts_quat_normalize(app->q_target_eci, have_qt ? qt : q0) != TS_OK)

@@ -7,6 +7,11 @@
 #define USSP_SEQ_DIV 10     /* sequencer at 1 Hz */
 #define USSP_STATUS_DIV 100 /* status packet every 10 s */
 
+/* Position and model field for the pole-pass prediction and the libration monitor: the
+ * reference block when use_ref is set and it carries both, else the onboard circular orbit
+ * (ggacs_model_eval) with the field of the reference layer (refs.h: IGRF of degree
+ * refs.field_degree at that position) or, with refs.field_degree = 0, the tilted dipole of the
+ * flight model (the fast-loop and paper comparison). */
 static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ggacs_input_t *in)
 {
     const ts_sensors_t *s = &a->sensors;
@@ -17,6 +22,17 @@ static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ggacs_input_t *in)
         return;
     }
     in->model_valid = ggacs_model_eval(&a->model, t_us, in->r_eci_km, in->b_model_eci_nT) == TS_OK;
+    if (!in->model_valid || a->refs_cfg.field_degree == 0u)
+        return;
+    ts_refs_input_t ri;
+    memset(&ri, 0, sizeof ri);
+    ri.orbit_valid = true;
+    ri.orbit_t_us = t_us;
+    ts_v3_copy(ri.orbit_r_eci_km, in->r_eci_km);
+    ts_refs_output_t r;
+    (void)ts_refs_step(&a->refs, &a->refs_cfg, t_us, &ri, &r);
+    in->model_valid = r.field_valid && !r.field_stale;
+    ts_v3_copy(in->b_model_eci_nT, r.b_eci_nT);
 }
 
 static void put_f32_deg(uint8_t *p, size_t *n, double rad)
@@ -90,12 +106,14 @@ typedef struct {
 static ts_status_t apply_params(ts_ussp_app_t *a, const ts_app_param_t *params, size_t n)
 {
     double use_ref = 0.0, alt_km = a->model.sma_km - 6378.137;
+    double field_degree = (double)a->refs_cfg.field_degree;
     const param_map_t map[] = {
         {"alt_km", &alt_km, 1.0},
         {"inc_deg", &a->model.inc_rad, TS_DEG2RAD},
         {"raan_deg", &a->model.raan_rad, TS_DEG2RAD},
         {"u0_deg", &a->model.u0_rad, TS_DEG2RAD},
         {"use_ref", &use_ref, 1.0},
+        {"refs.field_degree", &field_degree, 1.0},
         {"spring_sign", &a->cfg.spring_sign, 1.0},
         {"uncage_delay_s", &a->cfg.uncage_delay_s, 1.0},
         {"mag_hold_s", &a->cfg.mag_hold_s, 1.0},
@@ -114,6 +132,10 @@ static ts_status_t apply_params(ts_ussp_app_t *a, const ts_app_param_t *params, 
             return TS_ERR_ARG;
         *map[j].dst = params[i].value * map[j].scale;
     }
+    if (!(field_degree >= 0.0) || field_degree > (double)TS_IGRF_NMAX ||
+        field_degree != floor(field_degree))
+        return TS_ERR_RANGE;
+    a->refs_cfg.field_degree = (unsigned)field_degree;
     a->model.sma_km = 6378.137 + alt_km;
     a->use_ref = use_ref != 0.0;
     return TS_OK;
@@ -129,7 +151,10 @@ static ts_status_t ussp_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
     ggacs_config_default(&a->cfg);
     ggacs_model_default(&a->model);
     a->model.t0_us = t0_us;
+    a->refs_cfg.field_degree = 10; /* the real field (issue 20); 0: the flight's tilted dipole */
     ts_status_t st = apply_params(a, params, n_params);
+    if (st == TS_OK)
+        st = ts_refs_init(&a->refs, &a->refs_cfg);
     if (st == TS_OK)
         st = ggacs_init(&a->st, &a->cfg);
     if (st == TS_OK)
