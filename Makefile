@@ -141,7 +141,9 @@ size: target
 # ---- checks ----
 LINT_SRC := $(FLIGHT_SRC) $(PORT_HOST_SRC) $(PORT_CM_SRC)
 FORMAT_SRC := $(LINT_SRC) $(shell find include test tools -name '*.[ch]' 2>/dev/null)
-lint: | $(DEPS_STAMP)
+lint: $(LIB) | $(DEPS_STAMP)
+	@echo "lint: module rules (layers, header = folder = suite, ts_<module>_ prefixes)"
+	@python3 tools/lint_modules.py $(LIB)
 	@echo "lint: cppcheck on $(words $(LINT_SRC)) files"
 	@cppcheck --quiet --error-exitcode=1 --std=c11 --enable=warning,style,performance,portability \
 		--inline-suppr --suppressions-list=tools/cppcheck.supp -Iinclude -I$(BUILD)/gen $(LINT_SRC)

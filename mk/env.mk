@@ -8,8 +8,8 @@ $(BUILD)/gen/igrf_table.c: tools/igrf_gen.py $(IGRF_SHC)
 	python3 tools/igrf_gen.py $(IGRF_SHC) $(@D)
 
 # every build of the object that compiles the generated table waits for it
-$(HOST)/obj/src/env/igrf_data.o $(ASAN)/obj/src/env/igrf_data.o \
-$(foreach c,$(CORES),$(BUILD)/$(c)/obj/src/env/igrf_data.o): $(IGRF_GEN)
+$(HOST)/obj/src/env/igrf/igrf_data.o $(ASAN)/obj/src/env/igrf/igrf_data.o \
+$(foreach c,$(CORES),$(BUILD)/$(c)/obj/src/env/igrf/igrf_data.o): $(IGRF_GEN)
 
 lint: $(IGRF_GEN)
 

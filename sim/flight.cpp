@@ -6,8 +6,8 @@
 
 extern "C" {
 #include "topspin/bus.h"
-#include "topspin/bus_host.h"
-#include "topspin/crc.h"
+#include "topspin/port_host.h"
+#include "topspin/codec.h"
 }
 
 namespace tsim

@@ -10,7 +10,7 @@ Emits, for include/topspin/igrf.h:
 - ts_igrf14_model: the newest epoch with its secular variation, the table a flight image uses;
 - ts_igrf14_model_prev: the definitive interval before it (DGRF -> IGRF), and the list
   ts_igrf14_onboard of both (the intervals a flight image carries, refs.h);
-- the precomputed Schmidt recursion factors of the synthesis (src/env/igrf_internal.h), computed
+- the precomputed Schmidt recursion factors of the synthesis (src/env/igrf/igrf_internal.h), computed
   here in double from exact integers so that the flight code needs no sqrt in its loops.
 Only the Python standard library is used (it runs before the venv exists).
 """

@@ -18,11 +18,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include "topspin/base.h" /* TS_MAX_GYROS, TS_MAX_WHEELS, TS_MAX_COILS */
 #include "topspin/exec.h"
-
-#define TS_MAX_GYROS 4
-#define TS_MAX_WHEELS 4
-#define TS_MAX_COILS 4
 
 typedef struct {
     /* two-axis sun sensor (INTERBALL type): raw K1/K2 codes and the derived unit vector */

@@ -12,7 +12,7 @@
 #include <stdint.h>
 #include "topspin/app.h"
 #include "topspin/exec.h"
-#include "topspin/orbit.h"
+#include "topspin/app_orbit.h"
 #include "topspin/refs.h"
 #include "topspin/tos.h"
 

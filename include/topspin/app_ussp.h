@@ -20,10 +20,10 @@ typedef struct {
     ts_exec_t exec;
     ts_sensors_t sensors;
     ts_actuators_t actuators;
-    ggacs_config_t cfg;
-    ggacs_state_t st;
-    ggacs_output_t out;
-    ggacs_model_config_t model;
+    ts_ggacs_config_t cfg;
+    ts_ggacs_state_t st;
+    ts_ggacs_output_t out;
+    ts_ggacs_model_config_t model;
     bool use_ref;
     ts_refs_config_t refs_cfg; /* the model field: IGRF at the model orbit's position */
     ts_refs_state_t refs;

@@ -30,6 +30,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include "topspin/codec.h" /* payload byte codec (base layer) */
 #include "topspin/status.h"
 #include "topspin/time.h"
 
@@ -197,17 +198,5 @@ void ts_tm_sink_feed(ts_tm_sink_t *sink, const uint8_t *pkt, size_t len);
 void ts_tm_drain(ts_tm_buf_t *tm, ts_tm_sink_t *sink);
 /* Validate a packet: length fields and CRC. */
 ts_status_t ts_tm_check(const uint8_t *pkt, size_t len);
-
-/* Big-endian field writers/readers for payloads. */
-size_t ts_put_u16(uint8_t *p, uint16_t v);
-size_t ts_put_u32(uint8_t *p, uint32_t v);
-size_t ts_put_i64(uint8_t *p, int64_t v);
-size_t ts_put_f64(uint8_t *p, double v);
-size_t ts_put_f32(uint8_t *p, float v);
-uint16_t ts_get_u16(const uint8_t *p);
-uint32_t ts_get_u32(const uint8_t *p);
-int64_t ts_get_i64(const uint8_t *p);
-double ts_get_f64(const uint8_t *p);
-float ts_get_f32(const uint8_t *p);
 
 #endif

@@ -29,39 +29,39 @@
 
 /* Phases (also the executive modes of the USSP application, same numbers). */
 typedef enum {
-    GGACS_PH_CAGED = 0, /* after separation: float caged, spring off, waiting uncage delay */
-    GGACS_PH_MAG_ACQ,   /* float uncaged, spring on: waiting for the magnetic mode */
-    GGACS_PH_MAG_MODE,  /* magnetic mode reached: waiting for a near-pole pass */
-    GGACS_PH_DEPLOY,    /* spring off, boom deploying: waiting for the deployed switch */
-    GGACS_PH_GG_ACQ,    /* boom out: waiting for GG capture (libration below the limit) */
-    GGACS_PH_GG_MODE,   /* gravity-gradient mode, monitored */
-    GGACS_PH_HOLD,      /* autonomy stopped (retries exhausted or telecommand): ground acts */
-    GGACS_PH_COUNT
-} ggacs_phase_t;
+    TS_GGACS_PH_CAGED = 0, /* after separation: float caged, spring off, waiting uncage delay */
+    TS_GGACS_PH_MAG_ACQ,   /* float uncaged, spring on: waiting for the magnetic mode */
+    TS_GGACS_PH_MAG_MODE,  /* magnetic mode reached: waiting for a near-pole pass */
+    TS_GGACS_PH_DEPLOY,    /* spring off, boom deploying: waiting for the deployed switch */
+    TS_GGACS_PH_GG_ACQ,    /* boom out: waiting for GG capture (libration below the limit) */
+    TS_GGACS_PH_GG_MODE,   /* gravity-gradient mode, monitored */
+    TS_GGACS_PH_HOLD,      /* autonomy stopped (retries exhausted or telecommand): ground acts */
+    TS_GGACS_PH_COUNT
+} ts_ggacs_phase_t;
 
 /* Why a transition happened (telemetry "reason"; 0x06xx = the telecommand opcode). */
 typedef enum {
-    GGACS_WHY_NONE = 0,
-    GGACS_WHY_DELAY,         /* uncage delay elapsed */
-    GGACS_WHY_MAG_SETTLED,   /* magnetometer: field steady in body and along the boom axis */
-    GGACS_WHY_POLE_PASS,     /* model near-pole pass confirmed by the magnetometer */
-    GGACS_WHY_DEPLOYED,      /* boom deployed switch */
-    GGACS_WHY_GG_CAPTURED,   /* libration bound below the capture limit for the hold time */
-    GGACS_WHY_GG_LOST,       /* libration bound above the loss limit in GG mode */
-    GGACS_WHY_TIMEOUT_RETRY, /* a step timed out: retried */
-    GGACS_WHY_TIMEOUT_HOLD,  /* a step timed out with no retry left: HOLD */
-    GGACS_WHY_DEPLOY_ASSUMED /* no switch after all deploy pulses: proceed, flagged */
-} ggacs_why_t;
+    TS_GGACS_WHY_NONE = 0,
+    TS_GGACS_WHY_DELAY,         /* uncage delay elapsed */
+    TS_GGACS_WHY_MAG_SETTLED,   /* magnetometer: field steady in body and along the boom axis */
+    TS_GGACS_WHY_POLE_PASS,     /* model near-pole pass confirmed by the magnetometer */
+    TS_GGACS_WHY_DEPLOYED,      /* boom deployed switch */
+    TS_GGACS_WHY_GG_CAPTURED,   /* libration bound below the capture limit for the hold time */
+    TS_GGACS_WHY_GG_LOST,       /* libration bound above the loss limit in GG mode */
+    TS_GGACS_WHY_TIMEOUT_RETRY, /* a step timed out: retried */
+    TS_GGACS_WHY_TIMEOUT_HOLD,  /* a step timed out with no retry left: HOLD */
+    TS_GGACS_WHY_DEPLOY_ASSUMED /* no switch after all deploy pulses: proceed, flagged */
+} ts_ggacs_why_t;
 
 /* Telecommands (opcode range 0x06xx). */
 enum {
-    GGACS_TC_NEXT = 0x0601,      /* force the transition out of the current phase; no data */
-    GGACS_TC_SET_PHASE = 0x0602, /* data: u8 phase; enters it with fresh timers */
-    GGACS_TC_AUTONOMY = 0x0603,  /* data: u8 0/1: freeze / resume autonomous transitions */
-    GGACS_TC_SPRING = 0x0604,    /* data: u8 0/1: direct spring command (overrides phase) */
-    GGACS_TC_DEPLOY = 0x0605,    /* no data: deploy now (spring off, boom out) */
-    GGACS_TC_CAGE = 0x0606,      /* data: u8 0/1: direct cage command */
-    GGACS_TC_RELEASE = 0x0607    /* no data: drop direct device overrides */
+    TS_GGACS_TC_NEXT = 0x0601,      /* force the transition out of the current phase; no data */
+    TS_GGACS_TC_SET_PHASE = 0x0602, /* data: u8 phase; enters it with fresh timers */
+    TS_GGACS_TC_AUTONOMY = 0x0603,  /* data: u8 0/1: freeze / resume autonomous transitions */
+    TS_GGACS_TC_SPRING = 0x0604,    /* data: u8 0/1: direct spring command (overrides phase) */
+    TS_GGACS_TC_DEPLOY = 0x0605,    /* no data: deploy now (spring off, boom out) */
+    TS_GGACS_TC_CAGE = 0x0606,      /* data: u8 0/1: direct cage command */
+    TS_GGACS_TC_RELEASE = 0x0607    /* no data: drop direct device overrides */
 };
 
 typedef struct {
@@ -90,15 +90,16 @@ typedef struct {
     double gg_lost_rad;    /* lost / inverted: bound above this in GG mode */
     double gg_timeout_s;   /* no capture in this time: HOLD (a boom cannot be re-stowed) */
     double mag_max_gap_s;  /* magnetometer gap longer than this resets the filters */
-} ggacs_config_t;
+} ts_ggacs_config_t;
 
 /* Fill c with the default (USSP) values; boom along +z, spring_sign +1. */
-void ggacs_config_default(ggacs_config_t *c);
+void ts_ggacs_config_default(ts_ggacs_config_t *c);
 
-#define GGACS_WIN_BINS 32 /* sliding-window maximum of the libration bound, bins of window/32 */
+/* sliding-window maximum of the libration bound, bins of window/32 */
+#define TS_GGACS_WIN_BINS 32
 
 typedef struct {
-    ggacs_phase_t phase;
+    ts_ggacs_phase_t phase;
     ts_time_us_t t_phase_us; /* entry time of the current phase (timers) */
     ts_time_us_t t_ok_us;    /* start of the current "condition met" interval, or -1 */
     bool started;
@@ -116,16 +117,16 @@ typedef struct {
     double rate_f_radps, angle_f_rad;
     bool filt_init;
     /* libration bound, sliding-window maximum */
-    double win_max_rad[GGACS_WIN_BINS];
-    int64_t win_bin;         /* index of the current bin (time / bin length) */
-    uint32_t win_filled;     /* bins filled since the window was reset */
-    double pole_prev_rad;    /* previous model pole angle (minimum detection), -1 none */
-    ggacs_phase_t hold_from; /* phase whose device commands HOLD keeps */
-    ggacs_phase_t last_from;
+    double win_max_rad[TS_GGACS_WIN_BINS];
+    int64_t win_bin;            /* index of the current bin (time / bin length) */
+    uint32_t win_filled;        /* bins filled since the window was reset */
+    double pole_prev_rad;       /* previous model pole angle (minimum detection), -1 none */
+    ts_ggacs_phase_t hold_from; /* phase whose device commands HOLD keeps */
+    ts_ggacs_phase_t last_from;
     uint16_t last_reason;
     /* counters for telemetry */
     uint32_t transitions, bad_inputs;
-} ggacs_state_t;
+} ts_ggacs_state_t;
 
 typedef struct {
     bool mag_valid;
@@ -134,13 +135,13 @@ typedef struct {
     double r_eci_km[3];
     double b_model_eci_nT[3];
     bool boom_switch_valid, boom_deployed; /* deployment end switch */
-} ggacs_input_t;
+} ts_ggacs_input_t;
 
 typedef struct {
-    ggacs_phase_t phase;
+    ts_ggacs_phase_t phase;
     bool transition; /* a phase change happened in this step */
-    ggacs_phase_t from;
-    uint16_t reason; /* ggacs_why_t or the telecommand opcode */
+    ts_ggacs_phase_t from;
+    uint16_t reason; /* ts_ggacs_why_t or the telecommand opcode */
     /* device commands */
     bool float_caged, spring_on, boom_deploy;
     /* monitors (valid when the inputs allowed them this step) */
@@ -151,17 +152,17 @@ typedef struct {
     bool earth_pointing;   /* GG phases: window bound below gg_lost_rad */
     bool deploy_assumed;
     uint8_t retries;
-} ggacs_output_t;
+} ts_ggacs_output_t;
 
-ts_status_t ggacs_init(ggacs_state_t *s, const ggacs_config_t *c);
-void ggacs_reset(ggacs_state_t *s);
+ts_status_t ts_ggacs_init(ts_ggacs_state_t *s, const ts_ggacs_config_t *c);
+void ts_ggacs_reset(ts_ggacs_state_t *s);
 /* One step. Invalid or non-finite inputs: the monitors that need them are skipped, timers still
  * run, TS_ERR_INVALID_INPUT is returned (the outputs stay defined). */
-ts_status_t ggacs_step(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                       const ggacs_input_t *in, ggacs_output_t *out);
-/* Telecommand (opcode GGACS_TC_*, data as documented). Validates everything before applying. */
-ts_status_t ggacs_command(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                          uint16_t opcode, const uint8_t *data, size_t len);
+ts_status_t ts_ggacs_step(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                          const ts_ggacs_input_t *in, ts_ggacs_output_t *out);
+/* Telecommand (opcode TS_GGACS_TC_*, data as documented). Validates everything before applying. */
+ts_status_t ts_ggacs_command(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                             uint16_t opcode, const uint8_t *data, size_t len);
 
 /* Onboard reference model of the USSP application: circular orbit with the J2 node drift and a
  * tilted-dipole field (IGRF degree-1 Gauss coefficients) rotating with the Earth (ERA only; the
@@ -171,20 +172,20 @@ typedef struct {
     double sma_km, inc_rad, raan_rad, u0_rad; /* argument of latitude u0 at t0 */
     ts_time_us_t t0_us;
     double g10_nT, g11_nT, h11_nT;
-} ggacs_model_config_t;
-void ggacs_model_default(ggacs_model_config_t *m); /* 800 km polar, IGRF-14 2025 dipole */
-ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us, double r_eci_km[3],
-                             double b_eci_nT[3]);
+} ts_ggacs_model_config_t;
+void ts_ggacs_model_default(ts_ggacs_model_config_t *m); /* 800 km polar, IGRF-14 2025 dipole */
+ts_status_t ts_ggacs_model_eval(const ts_ggacs_model_config_t *m, ts_time_us_t t_us,
+                                double r_eci_km[3], double b_eci_nT[3]);
 /* Tilted dipole field at an Earth-fixed position (nT, Earth-fixed axes). */
-void ggacs_dipole_ecef(const ggacs_model_config_t *m, const double r_ecef_km[3],
-                       double b_ecef_nT[3]);
+void ts_ggacs_dipole_ecef(const ts_ggacs_model_config_t *m, const double r_ecef_km[3],
+                          double b_ecef_nT[3]);
 
 /* Pieces, public for tests. */
 /* Lower bound of the angle between boom axis and nadir from one field measurement:
  * | angle(b_body, boom) - angle(b_model, nadir) | (spherical triangle inequality). */
-double ggacs_lib_bound(const double b_body_nT[3], const double boom_axis_body[3],
-                       const double b_model_eci_nT[3], const double r_eci_km[3]);
+double ts_ggacs_lib_bound(const double b_body_nT[3], const double boom_axis_body[3],
+                          const double b_model_eci_nT[3], const double r_eci_km[3]);
 /* Angle between s*b_model and nadir (-r). */
-double ggacs_pole_angle(const double b_model_eci_nT[3], const double r_eci_km[3], double sign);
+double ts_ggacs_pole_angle(const double b_model_eci_nT[3], const double r_eci_km[3], double sign);
 
 #endif

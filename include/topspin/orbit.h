@@ -22,7 +22,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/status.h"
 #include "topspin/time.h"
 
@@ -260,28 +260,6 @@ ts_status_t ts_orbit_set_state(ts_orbit_state_t *s, const ts_orbit_config_t *c,
  * non-finite or sub-surface state (the step is undone and the state kept). */
 ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_time_us_t t_us,
                           const ts_orbit_input_t *in, ts_orbit_output_t *out);
-
-/* ---- executive adapter (exec.h) ----
- * One orbit task (ts_task_fn) and the uplink telecommand handler (ts_tc_fn) on one context.
- * The handler validates and installs an uplink at once (a refusal is the TC's status and keeps
- * the previous state). The task calls ts_orbit_step at its frame time and, every tm_divisor
- * runs (0 = never), pushes telemetry TS_TM_ORBIT / TS_TM_ORBIT_STATE:
- *   u8 status, u8 flags (bit0 valid, bit1 catching_up), f64 x y z (km), f64 vx vy vz (km/s),
- *   u32 steps, u32 monitor_trips, f32 err_est_km   (62 bytes, big-endian). */
-#define TS_TM_ORBIT_STATE 0x01
-#define TS_TM_ORBIT_STATE_LEN 62u
-typedef struct {
-    ts_orbit_state_t state;
-    ts_orbit_config_t config;
-    ts_orbit_output_t out; /* of the last task run */
-    uint16_t tm_divisor;
-    uint32_t runs;
-} ts_orbit_app_t;
-
-ts_status_t ts_orbit_app_init(ts_orbit_app_t *a, const ts_orbit_config_t *c, uint16_t tm_divisor);
-ts_status_t ts_orbit_app_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us);
-ts_status_t ts_orbit_app_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
-                            const uint8_t *data, size_t len);
 
 /* Ground/test driver: propagate (r, v) over duration_s with n_steps fixed steps (regularised:
  * n_steps steps in fictitious time sized by the Kepler clock, mean time step duration_s / n_steps;

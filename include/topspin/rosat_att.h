@@ -31,7 +31,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
-#include "topspin/app.h"
+#include "topspin/base.h"
 #include "topspin/status.h"
 #include "topspin/time.h"
 

@@ -20,7 +20,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
-#include "topspin/app.h"
+#include "topspin/base.h"
 #include "topspin/status.h"
 #include "topspin/time.h"
 
@@ -81,7 +81,7 @@ ts_status_t ts_rosat_ctrl_step(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_con
                                ts_time_us_t t_us, const ts_rosat_ctrl_input_t *in,
                                ts_rosat_ctrl_output_t *out);
 /* Eq (C3) alone: dipole for momentum excess dh in field b (body); TS_ERR_SINGULAR for b ~ 0. */
-ts_status_t ts_rosat_unload_dipole(double m_Am2[3], const double dh_Nms[3], const double b_nT[3],
-                                   double gain_per_s, double m_max_Am2);
+ts_status_t ts_rosat_ctrl_unload_dipole(double m_Am2[3], const double dh_Nms[3],
+                                        const double b_nT[3], double gain_per_s, double m_max_Am2);
 
 #endif

@@ -25,7 +25,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
-#include "topspin/app.h"
+#include "topspin/base.h"
 #include "topspin/status.h"
 #include "topspin/time.h"
 
@@ -86,9 +86,10 @@ ts_status_t ts_rosat_magrate_step(ts_rosat_magrate_state_t *s, const ts_rosat_ma
  * v1_b, v2_b measured in body at t1, t2 = t1 + dt_s; dvref_b = A (v_r2 - v_r1) already rotated
  * into body axes. Works for any vector (field in nT, unit sun vector). TS_ERR_SINGULAR when
  * |v| is ~0; TS_ERR_ARG when dt_s <= 0. */
-ts_status_t ts_rosat_vector_rate(double w_perp_b[3], const double v1_b[3], const double v2_b[3],
-                                 const double dvref_b[3], double dt_s);
+ts_status_t ts_rosat_magrate_vector_rate(double w_perp_b[3], const double v1_b[3],
+                                         const double v2_b[3], const double dvref_b[3],
+                                         double dt_s);
 /* Observability metric max_i |v^.g_i| over n unit axes (0 when n == 0). */
-double ts_rosat_obs_metric(const double v_unit_b[3], const double axes_b[][3], uint8_t n);
+double ts_rosat_magrate_obs_metric(const double v_unit_b[3], const double axes_b[][3], uint8_t n);
 
 #endif

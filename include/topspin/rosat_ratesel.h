@@ -28,7 +28,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
-#include "topspin/app.h"
+#include "topspin/base.h"
 #include "topspin/math.h"
 #include "topspin/status.h"
 #include "topspin/time.h"
@@ -40,7 +40,7 @@ typedef enum {
     TS_ROSAT_RATE_MAG,      /* magnetometer rate, perpendicular to B */
     TS_ROSAT_RATE_EULER,    /* propagation of Euler's equations */
     TS_ROSAT_RATE_COUNT
-} ts_rosat_rate_src_t;
+} ts_rosat_ratesel_src_t;
 
 /* Reasons logged with a switch. */
 enum {
@@ -66,14 +66,14 @@ typedef struct {
     ts_time_us_t t_us;
     uint8_t from, to;
     uint8_t reason;
-} ts_rosat_rate_switch_t;
+} ts_rosat_ratesel_switch_t;
 
 typedef struct {
-    ts_rosat_rate_src_t src;
+    ts_rosat_ratesel_src_t src;
     bool started;
     uint16_t bad_count;                       /* consecutive bad steps of src */
     uint16_t good_count[TS_ROSAT_RATE_COUNT]; /* consecutive good steps per source */
-    ts_rosat_rate_switch_t log[TS_ROSAT_RATESEL_LOG];
+    ts_rosat_ratesel_switch_t log[TS_ROSAT_RATESEL_LOG];
     uint32_t n_switches;    /* total; log holds the newest TS_ROSAT_RATESEL_LOG */
     double w_body_radps[3]; /* last composed rate */
     bool have_rate;
@@ -88,14 +88,14 @@ typedef struct {
     bool fresh;     /* a new measurement arrived this step */
     double w_body_radps[3];
     double dir_b[3]; /* SUN/MAG: unit direction whose rate component is unobserved */
-} ts_rosat_rate_meas_t;
+} ts_rosat_ratesel_meas_t;
 
 typedef struct {
     uint8_t n_gyro;
     bool gyro_valid[TS_MAX_GYROS];
-    double gyro_axis_body[TS_MAX_GYROS][3];        /* unit */
-    double gyro_rate_radps[TS_MAX_GYROS];          /* bias-corrected */
-    ts_rosat_rate_meas_t src[TS_ROSAT_RATE_COUNT]; /* STAR, SUN, MAG used; GYRO/EULER ignored */
+    double gyro_axis_body[TS_MAX_GYROS][3];           /* unit */
+    double gyro_rate_radps[TS_MAX_GYROS];             /* bias-corrected */
+    ts_rosat_ratesel_meas_t src[TS_ROSAT_RATE_COUNT]; /* STAR, SUN, MAG used; GYRO/EULER ignored */
     double torque_body_Nm[3]; /* known torque on the body over the last step (wheel reaction) */
     double prior_scale;       /* >= 1: sigma_prior multiplier (unmodelled torques active) */
     double h_wheels_body_Nms[3];
@@ -103,7 +103,7 @@ typedef struct {
 
 typedef struct {
     double w_body_radps[3];
-    ts_rosat_rate_src_t src;
+    ts_rosat_ratesel_src_t src;
     uint8_t n_gyro_used;
     bool switched;
     double cond; /* condition estimate of N */
@@ -118,10 +118,11 @@ ts_status_t ts_rosat_ratesel_step(ts_rosat_ratesel_state_t *s, const ts_rosat_ra
                                   ts_rosat_ratesel_output_t *out);
 /* Switch i counted from the newest (0); TS_ERR_EMPTY if not held. */
 ts_status_t ts_rosat_ratesel_log_get(const ts_rosat_ratesel_state_t *s, uint32_t i,
-                                     ts_rosat_rate_switch_t *out);
+                                     ts_rosat_ratesel_switch_t *out);
 /* One step of Euler's equations for a rigid body with wheels (explicit midpoint). */
-void ts_rosat_euler_step(double w_out[3], const ts_m3_t *J, const ts_m3_t *J_inv, const double w[3],
-                         const double torque_Nm[3], const double h_w[3], double dt_s);
-const char *ts_rosat_rate_src_name(ts_rosat_rate_src_t s);
+void ts_rosat_ratesel_euler_step(double w_out[3], const ts_m3_t *J, const ts_m3_t *J_inv,
+                                 const double w[3], const double torque_Nm[3], const double h_w[3],
+                                 double dt_s);
+const char *ts_rosat_ratesel_src_name(ts_rosat_ratesel_src_t s);
 
 #endif

@@ -35,7 +35,7 @@
 extern "C" {
 #include "topspin/igrf.h"
 #include "topspin/math.h"
-#include "topspin/rosat_app.h"
+#include "topspin/app_rosat.h"
 #include "topspin/time.h"
 }
 

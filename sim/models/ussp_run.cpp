@@ -383,7 +383,7 @@ Result run_scenario(const RunOptions &o)
             throw std::runtime_error("fsw: application init refused the [fsw] parameters");
         ts_exec_t *ex = ops ? ops->exec(mem.data()) : nullptr;
         if (ops && s.gg_start) { // start in GG acquisition (boom already out)
-            ts_tc_t tc{0, GGACS_TC_SET_PHASE, 1, {GGACS_PH_GG_ACQ}};
+            ts_tc_t tc{0, TS_GGACS_TC_SET_PHASE, 1, {TS_GGACS_PH_GG_ACQ}};
             ts_exec_tc_immediate(ex, &tc);
         }
         Logs L;
@@ -426,11 +426,11 @@ Result run_scenario(const RunOptions &o)
                     r.events.push_back(e);
                     if (L.on)
                         L.events << t << "," << e.from << "," << e.to << "," << e.reason << "\n";
-                    if (e.to == GGACS_PH_MAG_MODE && r.mag_mode_time_h < 0)
+                    if (e.to == TS_GGACS_PH_MAG_MODE && r.mag_mode_time_h < 0)
                         r.mag_mode_time_h = t / 3600;
-                    if (e.to == GGACS_PH_DEPLOY && r.deploy_time_h < 0)
+                    if (e.to == TS_GGACS_PH_DEPLOY && r.deploy_time_h < 0)
                         r.deploy_time_h = t / 3600;
-                    if (e.to == GGACS_PH_GG_MODE && r.gg_mode_time_h < 0)
+                    if (e.to == TS_GGACS_PH_GG_MODE && r.gg_mode_time_h < 0)
                         r.gg_mode_time_h = t / 3600;
                 }
                 uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];

@@ -1,11 +1,11 @@
 /* ROSAT mission application: module wiring, modes, telecommands, telemetry
- * (include/topspin/rosat_app.h; Bollner et al. 1994, seed 002 L3198). */
+ * (include/topspin/app_rosat.h; Bollner et al. 1994, seed 002 L3198). */
 #include <math.h>
 #include <string.h>
 #include "topspin/ephem.h"
 #include "topspin/igrf.h"
 #include "topspin/math.h"
-#include "topspin/rosat_app.h"
+#include "topspin/app_rosat.h"
 
 #define EARTH_RADIUS_KM 6378.137
 
@@ -306,7 +306,7 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
 static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
     const ts_sensors_t *se = &app->sensors;
-    ts_rosat_rate_meas_t *m = &app->sun_rate;
+    ts_rosat_ratesel_meas_t *m = &app->sun_rate;
     m->fresh = false;
     m->available = se->sun2.valid && app->ref.sun_valid && app->have_sun_prev;
     if (!se->sun2.valid || !app->ref.sun_valid || !ts_v3_is_finite(se->sun2.s_body)) {
@@ -320,8 +320,8 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
         ts_v3_sub(dref, app->ref.sun_eci, app->sun_prev_eci);
         ts_quat_rotate_frame(dref_b, app->att.q_body_eci, dref);
         double dt_s = (double)(t_us - app->t_sun_prev_us) * 1e-6;
-        if (ts_rosat_vector_rate(m->w_body_radps, app->sun_prev_body, se->sun2.s_body, dref_b,
-                                 dt_s) == TS_OK) {
+        if (ts_rosat_magrate_vector_rate(m->w_body_radps, app->sun_prev_body, se->sun2.s_body,
+                                         dref_b, dt_s) == TS_OK) {
             m->fresh = true;
             m->quality = 1.0;
             (void)ts_v3_unit(m->dir_b, se->sun2.s_body);
@@ -336,7 +336,7 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
 static void star_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
     const ts_sensors_t *se = &app->sensors;
-    ts_rosat_rate_meas_t *m = &app->star_rate;
+    ts_rosat_ratesel_meas_t *m = &app->star_rate;
     m->fresh = false;
     double q[4];
     if (!se->star.valid || ts_quat_normalize(q, se->star.q_body_eci) != TS_OK) {
@@ -389,7 +389,7 @@ static void select_rate(ts_rosat_app_t *app, ts_time_us_t t_us, ts_rosat_ratesel
 {
     ri->src[TS_ROSAT_RATE_STAR] = app->star_rate;
     ri->src[TS_ROSAT_RATE_SUN] = app->sun_rate;
-    ts_rosat_rate_meas_t *mm = &ri->src[TS_ROSAT_RATE_MAG];
+    ts_rosat_ratesel_meas_t *mm = &ri->src[TS_ROSAT_RATE_MAG];
     mm->available = app->mag.rates > 0 && t_us - app->t_mag_rate_us <= app->cfg.mag_age_us;
     mm->fresh = app->mag_out.new_rate;
     /* quality from the geometry: 0.5 (q_exit) exactly at the unobservability threshold */
@@ -481,7 +481,7 @@ static void send_switches(ts_rosat_app_t *app, ts_exec_t *ex)
 {
     while (app->switches_sent < app->rs.n_switches) {
         uint32_t back = app->rs.n_switches - 1u - app->switches_sent;
-        ts_rosat_rate_switch_t e;
+        ts_rosat_ratesel_switch_t e;
         if (ts_rosat_ratesel_log_get(&app->rs, back, &e) == TS_OK) {
             uint8_t p[3 + 8];
             p[0] = e.from;

@@ -9,10 +9,10 @@
 
 /* Position and model field for the pole-pass prediction and the libration monitor: the
  * reference block when use_ref is set and it carries both, else the onboard circular orbit
- * (ggacs_model_eval) with the field of the reference layer (refs.h: IGRF of degree
+ * (ts_ggacs_model_eval) with the field of the reference layer (refs.h: IGRF of degree
  * refs.field_degree at that position) or, with refs.field_degree = 0, the tilted dipole of the
  * flight model (the fast-loop and paper comparison). */
-static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ggacs_input_t *in)
+static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ts_ggacs_input_t *in)
 {
     const ts_sensors_t *s = &a->sensors;
     if (a->use_ref && s->ref.pos_valid && s->ref.field_valid) {
@@ -21,7 +21,8 @@ static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ggacs_input_t *in)
         in->model_valid = true;
         return;
     }
-    in->model_valid = ggacs_model_eval(&a->model, t_us, in->r_eci_km, in->b_model_eci_nT) == TS_OK;
+    in->model_valid =
+        ts_ggacs_model_eval(&a->model, t_us, in->r_eci_km, in->b_model_eci_nT) == TS_OK;
     if (!in->model_valid || a->refs_cfg.field_degree == 0u)
         return;
     ts_refs_input_t ri;
@@ -55,14 +56,14 @@ static ts_status_t seq_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)ctx;
     const ts_sensors_t *s = &a->sensors;
-    ggacs_input_t in;
+    ts_ggacs_input_t in;
     memset(&in, 0, sizeof in);
     in.mag_valid = s->mag.valid;
     ts_v3_copy(in.b_body_nT, s->mag.b_body_nT);
     in.boom_switch_valid = s->boom.valid;
     in.boom_deployed = s->boom.deployed;
     model_inputs(a, t_us, &in);
-    a->last_status = ggacs_step(&a->st, &a->cfg, t_us, &in, &a->out);
+    a->last_status = ts_ggacs_step(&a->st, &a->cfg, t_us, &in, &a->out);
     a->actuators.float_caged = a->out.float_caged;
     a->actuators.spring_on = a->out.spring_on;
     a->actuators.boom_deploy = a->out.boom_deploy;
@@ -73,7 +74,7 @@ static ts_status_t seq_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 static ts_status_t status_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     const ts_ussp_app_t *a = (const ts_ussp_app_t *)ctx;
-    const ggacs_output_t *o = &a->out;
+    const ts_ggacs_output_t *o = &a->out;
     uint8_t p[1 + 5 * 4 + 2];
     size_t n = 0;
     p[n++] = (uint8_t)o->phase;
@@ -92,7 +93,7 @@ static ts_status_t tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint1
                               const uint8_t *data, size_t len)
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)ctx;
-    ts_status_t st = ggacs_command(&a->st, &a->cfg, t_us, opcode, data, len);
+    ts_status_t st = ts_ggacs_command(&a->st, &a->cfg, t_us, opcode, data, len);
     sync_mode(a, ex, t_us);
     return st;
 }
@@ -148,17 +149,17 @@ static ts_status_t ussp_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
     if (!a || (n_params > 0 && !params))
         return TS_ERR_ARG;
     memset(a, 0, sizeof *a);
-    ggacs_config_default(&a->cfg);
-    ggacs_model_default(&a->model);
+    ts_ggacs_config_default(&a->cfg);
+    ts_ggacs_model_default(&a->model);
     a->model.t0_us = t0_us;
     a->refs_cfg.field_degree = 10; /* the real field (issue 20); 0: the flight's tilted dipole */
     ts_status_t st = apply_params(a, params, n_params);
     if (st == TS_OK)
         st = ts_refs_init(&a->refs, &a->refs_cfg);
     if (st == TS_OK)
-        st = ggacs_init(&a->st, &a->cfg);
+        st = ts_ggacs_init(&a->st, &a->cfg);
     if (st == TS_OK)
-        st = ts_exec_init(&a->exec, TS_EXEC_DEFAULT_FRAME_US, GGACS_PH_COUNT, GGACS_PH_CAGED);
+        st = ts_exec_init(&a->exec, TS_EXEC_DEFAULT_FRAME_US, TS_GGACS_PH_COUNT, TS_GGACS_PH_CAGED);
     a->exec.t_us = t0_us;
     const ts_task_t tasks[] = {
         {"ggacs", USSP_SEQ_DIV, 0, seq_task, a},
@@ -188,7 +189,7 @@ static double deg_or_neg(double rad)
 static size_t ussp_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
     const ts_ussp_app_t *a = (const ts_ussp_app_t *)mem;
-    const ggacs_output_t *o = &a->out;
+    const ts_ggacs_output_t *o = &a->out;
     const ts_tm_field_t all[] = {
         {"ggacs.phase", (double)o->phase},
         {"ggacs.lib_window_deg", deg_or_neg(o->lib_window_rad)},

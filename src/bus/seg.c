@@ -9,7 +9,7 @@
  * reused or after the timeout. */
 #include <string.h>
 #include "topspin/bus.h"
-#include "topspin/crc.h"
+#include "topspin/codec.h"
 
 #define SEG_MAX_COUNT (1u + (TS_SEG_MAX_BYTES - TS_SEG_FIRST_BYTES + 5u) / 6u)
 

@@ -2,7 +2,7 @@
  * (TIME, sensors, STEP out; actuators, telemetry, fields, DONE in) and telecommand uplink. */
 #include <string.h>
 #include "topspin/bus.h"
-#include "topspin/crc.h"
+#include "topspin/codec.h"
 
 static const ts_seg_rx_config_t SIM_RX = {0}; /* lockstep: a message is complete within a frame */
 

@@ -1,6 +1,6 @@
 /* Telemetry packet FIFO (packet layout in exec.h). */
 #include <string.h>
-#include "topspin/crc.h"
+#include "topspin/codec.h"
 #include "topspin/exec.h"
 
 void ts_tm_init(ts_tm_buf_t *tm)

@@ -2,7 +2,7 @@
  * over minor frames, Hermite output at the frame time, DP5(4) error monitor (docs/orbit.md s6). */
 #include <math.h>
 #include <string.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/math.h"
 #include "topspin/ephem.h"
 #include "topspin/orbit.h"

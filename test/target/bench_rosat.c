@@ -12,7 +12,7 @@
 #include "topspin/igrf.h"
 #include "topspin/math.h"
 #include "topspin/port.h"
-#include "topspin/rosat_app.h"
+#include "topspin/app_rosat.h"
 
 #define N_FRAMES 12000u
 static ts_rosat_app_t g_app;

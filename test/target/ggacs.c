@@ -9,7 +9,7 @@
 #define N_FRAMES 12000u /* 20 min: CAGED -> MAG_ACQ -> MAG_MODE */
 #define N_STEPS 2000u
 static ts_ussp_app_t g_app;
-static ggacs_state_t g_st;
+static ts_ggacs_state_t g_st;
 
 static void measure_frames(ts_time_us_t t0)
 {
@@ -40,16 +40,16 @@ static void measure_frames(ts_time_us_t t0)
 /* The sequencer alone in GG acquisition (monitor, window, model inputs given). */
 static void measure_step(ts_time_us_t t0)
 {
-    ggacs_config_t c;
-    ggacs_config_default(&c);
-    if (ggacs_init(&g_st, &c) != TS_OK)
+    ts_ggacs_config_t c;
+    ts_ggacs_config_default(&c);
+    if (ts_ggacs_init(&g_st, &c) != TS_OK)
         tsp_exit(3);
-    const uint8_t ph = GGACS_PH_GG_ACQ;
-    (void)ggacs_command(&g_st, &c, t0, GGACS_TC_SET_PHASE, &ph, 1);
-    ggacs_input_t in;
+    const uint8_t ph = TS_GGACS_PH_GG_ACQ;
+    (void)ts_ggacs_command(&g_st, &c, t0, TS_GGACS_TC_SET_PHASE, &ph, 1);
+    ts_ggacs_input_t in;
     memset(&in, 0, sizeof in);
     in.mag_valid = in.model_valid = true;
-    ggacs_output_t out;
+    ts_ggacs_output_t out;
     uint64_t sum = 0;
     uint32_t mx = 0;
     for (uint32_t k = 0; k < N_STEPS; k++) {
@@ -59,7 +59,7 @@ static void measure_step(ts_time_us_t t0)
         in.b_model_eci_nT[0] = -40000.0;
         in.b_model_eci_nT[1] = 500.0 * (double)(k % 5);
         uint32_t i0 = tsp_icount_read();
-        (void)ggacs_step(&g_st, &c, t0 + (ts_time_us_t)(k + 1) * 1000000, &in, &out);
+        (void)ts_ggacs_step(&g_st, &c, t0 + (ts_time_us_t)(k + 1) * 1000000, &in, &out);
         uint32_t di = tsp_icount_read() - i0;
         sum += di;
         mx = di > mx ? di : mx;

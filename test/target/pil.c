@@ -37,7 +37,7 @@ typedef ts_demo_app_t pil_app_t;
 #define PIL_APP_OPS ts_app_demo_ops
 #elif defined(PIL_APP_ROSAT)
 #include "topspin/math.h"
-#include "topspin/rosat_app.h"
+#include "topspin/app_rosat.h"
 typedef ts_rosat_app_t pil_app_t;
 #define PIL_APP_OPS ts_app_rosat_ops
 #elif defined(PIL_APP_USSP)

@@ -20,7 +20,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
-#include "topspin/bus_host.h"
+#include "topspin/port_host.h"
 #include "ts_test.h"
 
 /* ---- wrapped system calls (test state; this is a test program, not flight code) ---- */

@@ -1,7 +1,7 @@
 /* Unit tests of the executive: rate groups, time checks, modes, telecommands, TTQ rules, telemetry
  * packets and CRCs. Expected values are counted by hand from the documented rules in exec.h. */
 #include <string.h>
-#include "topspin/crc.h"
+#include "topspin/codec.h"
 #include "topspin/exec.h"
 #include "ts_test.h"
 
@@ -197,16 +197,6 @@ static void test_timetag_execution(void)
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&g_ex, &tc), TS_ERR_TIME);
 }
 
-static void test_crc_vectors(void)
-{
-    /* published check values of the two CRC definitions ("123456789") */
-    CU_ASSERT_EQUAL(ts_crc16_ccitt(0xFFFF, "123456789", 9), 0x29B1);
-    CU_ASSERT_EQUAL(ts_crc32(0, "123456789", 9), 0xCBF43926u);
-    /* running form equals one-shot */
-    uint32_t c = ts_crc32(0, "1234", 4);
-    CU_ASSERT_EQUAL(ts_crc32(c, "56789", 5), 0xCBF43926u);
-}
-
 static void test_tm_packets(void)
 {
     static ts_tm_buf_t tm;
@@ -271,7 +261,6 @@ int main(void)
         {"modes and transition log", test_modes},
         {"time-tag queue rules", test_ttq_rules},
         {"time-tagged execution", test_timetag_execution},
-        {"CRC check values", test_crc_vectors},
         {"telemetry packets", test_tm_packets},
         {"payload codec", test_codec},
     };

@@ -1,7 +1,7 @@
 /* IGRF table upload by telecommand: accepted when complete, CRC-correct and in range; refused
  * otherwise with the old table kept. */
 #include <string.h>
-#include "topspin/crc.h"
+#include "topspin/codec.h"
 #include "topspin/exec.h"
 #include "topspin/igrf.h"
 #include "ts_test.h"

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 #include "topspin/exec.h"
-#include "topspin/orbit.h"
+#include "topspin/app_orbit.h"
 #include "ts_test.h"
 
 static ts_exec_t g_ex;

@@ -4,7 +4,7 @@
 #include "topspin/ephem.h"
 #include "topspin/igrf.h"
 #include "topspin/math.h"
-#include "topspin/rosat_app.h"
+#include "topspin/app_rosat.h"
 #include "ts_test.h"
 
 static ts_rosat_app_t g_app;

@@ -32,12 +32,12 @@ static void test_unload_law(void)
 {
     /* by hand: dh = x, B = B z: m = k (x cross z) B / B^2 = -k/B y; T = m x B = -k x */
     double dh[3] = {1, 0, 0}, b[3] = {0, 0, 30000}, m[3];
-    CU_ASSERT_EQUAL(ts_rosat_unload_dipole(m, dh, b, 0.01, 1e9), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_ctrl_unload_dipole(m, dh, b, 0.01, 1e9), TS_OK);
     TS_ASSERT_NEAR(m[1], -0.01 / 30000e-9, 1e-9);
     TS_ASSERT_NEAR(m[0], 0.0, 1e-12);
     /* general: T = m x B = -k dh_perp for any dh, B */
     double dh2[3] = {0.3, -1.2, 0.7}, b2[3] = {12000, -25000, 31000}, T[3], bT[3], bu[3], dp[3];
-    CU_ASSERT_EQUAL(ts_rosat_unload_dipole(m, dh2, b2, 0.01, 1e9), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_ctrl_unload_dipole(m, dh2, b2, 0.01, 1e9), TS_OK);
     ts_v3_scale(bT, 1e-9, b2);
     ts_v3_cross(T, m, bT);
     (void)ts_v3_unit(bu, b2);
@@ -46,12 +46,12 @@ static void test_unload_law(void)
         TS_ASSERT_NEAR(T[i], -0.01 * dp[i], 1e-12);
     /* clamp keeps the direction */
     double m2[3];
-    CU_ASSERT_EQUAL(ts_rosat_unload_dipole(m2, dh2, b2, 0.01, 50.0), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_ctrl_unload_dipole(m2, dh2, b2, 0.01, 50.0), TS_OK);
     double mx = fmax(fabs(m2[0]), fmax(fabs(m2[1]), fabs(m2[2])));
     TS_ASSERT_NEAR(mx, 50.0, 1e-9);
     TS_ASSERT_NEAR(ts_v3_angle(m, m2), 0.0, 1e-9);
     double z[3] = {0, 0, 0};
-    CU_ASSERT_EQUAL(ts_rosat_unload_dipole(m2, dh2, z, 0.01, 50.0), TS_ERR_SINGULAR);
+    CU_ASSERT_EQUAL(ts_rosat_ctrl_unload_dipole(m2, dh2, z, 0.01, 50.0), TS_ERR_SINGULAR);
 }
 
 static ts_rosat_ctrl_input_t base_in(void)

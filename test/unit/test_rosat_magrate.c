@@ -31,13 +31,13 @@ static void test_hand_case(void)
     double a = 0.01, B = 30000.0, dt = 2.0;
     double v1[3] = {0, -0.5 * a * B * dt, B}, v2[3] = {0, 0.5 * a * B * dt, B}, dref[3] = {0, 0, 0};
     double w[3];
-    CU_ASSERT_EQUAL(ts_rosat_vector_rate(w, v1, v2, dref, dt), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_magrate_vector_rate(w, v1, v2, dref, dt), TS_OK);
     TS_ASSERT_NEAR(w[0], a, 1e-12);
     TS_ASSERT_NEAR(w[1], 0.0, 1e-12);
     TS_ASSERT_NEAR(w[2], 0.0, 1e-12);
-    CU_ASSERT_EQUAL(ts_rosat_vector_rate(w, v1, v2, dref, 0.0), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_rosat_magrate_vector_rate(w, v1, v2, dref, 0.0), TS_ERR_ARG);
     double z[3] = {0, 0, 0};
-    CU_ASSERT_EQUAL(ts_rosat_vector_rate(w, z, z, dref, dt), TS_ERR_SINGULAR);
+    CU_ASSERT_EQUAL(ts_rosat_magrate_vector_rate(w, z, z, dref, dt), TS_ERR_SINGULAR);
 }
 
 /* Body rotating at constant w in a field that itself turns (model term) -> w_perp. */

@@ -66,7 +66,7 @@ static int run(ts_rosat_ratesel_state_t *s, const ts_rosat_ratesel_config_t *c,
 
 static void expect_last(const ts_rosat_ratesel_state_t *s, int from, int to, int reason)
 {
-    ts_rosat_rate_switch_t e;
+    ts_rosat_ratesel_switch_t e;
     CU_ASSERT_EQUAL_FATAL(ts_rosat_ratesel_log_get(s, 0, &e), TS_OK);
     CU_ASSERT_EQUAL(e.from, from);
     CU_ASSERT_EQUAL(e.to, to);
@@ -126,7 +126,7 @@ static void test_every_transition(void)
     expect_last(&s, G, ST, TS_ROSAT_SW_GYROS);
     /* the log holds every switch in order, newest first */
     CU_ASSERT(s.n_switches >= 10);
-    ts_rosat_rate_switch_t e0, e1;
+    ts_rosat_ratesel_switch_t e0, e1;
     CU_ASSERT_EQUAL(ts_rosat_ratesel_log_get(&s, 0, &e0), TS_OK);
     CU_ASSERT_EQUAL(ts_rosat_ratesel_log_get(&s, 1, &e1), TS_OK);
     CU_ASSERT_EQUAL(e1.to, e0.from);
@@ -177,7 +177,7 @@ static void test_composition(void)
     }
     double b[3] = {0.3, 0.9, -0.2};
     (void)ts_v3_unit(b, b);
-    ts_rosat_rate_meas_t *m = &in.src[MA];
+    ts_rosat_ratesel_meas_t *m = &in.src[MA];
     m->available = m->fresh = true;
     m->quality = 1.0;
     ts_v3_copy(m->dir_b, b);
@@ -195,7 +195,7 @@ static void test_composition(void)
     double w_pred[3], zero[3] = {0, 0, 0};
     ts_m3_t Ji;
     CU_ASSERT_EQUAL_FATAL(ts_m3_inverse(&Ji, &c.inertia_kgm2), TS_OK);
-    ts_rosat_euler_step(w_pred, &c.inertia_kgm2, &Ji, o.w_body_radps, zero, zero, 0.1);
+    ts_rosat_ratesel_euler_step(w_pred, &c.inertia_kgm2, &Ji, o.w_body_radps, zero, zero, 0.1);
     double u_before = ts_v3_dot(u, w_pred);
     double w2[3]; /* truth changes along u by 1e-4 rad/s: invisible */
     ts_v3_axpy(w2, 1e-4, u, w);
@@ -225,12 +225,12 @@ static void test_euler_step(void)
     J.m[2][2] = 3000;
     CU_ASSERT_EQUAL_FATAL(ts_m3_inverse(&Ji, &J), TS_OK);
     double w[3] = {0, 0, 1e-3}, T[3] = {0, 0, 0.3}, h[3] = {0, 0, 0}, out[3];
-    ts_rosat_euler_step(out, &J, &Ji, w, T, h, 0.1);
+    ts_rosat_ratesel_euler_step(out, &J, &Ji, w, T, h, 0.1);
     TS_ASSERT_NEAR(out[2], 1e-3 + 0.3 * 0.1 / 3000.0, 1e-15);
     TS_ASSERT_NEAR(out[0], 0.0, 1e-18);
     /* gyroscopic coupling with wheel momentum: w = wx x, h = hz z -> J_y dw_y/dt = wx hz */
     double w1[3] = {1e-3, 0, 0}, h1[3] = {0, 0, 20.0}, T0[3] = {0, 0, 0};
-    ts_rosat_euler_step(out, &J, &Ji, w1, T0, h1, 0.1);
+    ts_rosat_ratesel_euler_step(out, &J, &Ji, w1, T0, h1, 0.1);
     TS_ASSERT_NEAR(out[1], 1e-3 * 20.0 * 0.1 / 2000.0, 1e-10);
 }
 

@@ -18,8 +18,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "topspin/bus_host.h"
-#include "topspin/crc.h"
+#include "topspin/port_host.h"
+#include "topspin/codec.h"
 #include "topspin/math.h"
 
 static const double INERTIA_KGM2[3] = {10.0, 12.0, 8.0};

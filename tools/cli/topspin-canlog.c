@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "topspin/bus_host.h"
+#include "topspin/port_host.h"
 
 static uint64_t g_rng;
 

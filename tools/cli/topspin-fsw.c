@@ -15,7 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "topspin/bus_host.h"
+#include "topspin/port_host.h"
 
 #define MAX_PARAMS 32
 static alignas(max_align_t) unsigned char g_mem[1u << 18];

@@ -3,10 +3,10 @@
 #include <math.h>
 #include <string.h>
 #include "ggacs_internal.h"
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/math.h"
 
-void ggacs_config_default(ggacs_config_t *c)
+void ts_ggacs_config_default(ts_ggacs_config_t *c)
 {
     memset(c, 0, sizeof *c);
     ts_v3_set(c->boom_axis_body, 0.0, 0.0, 1.0);
@@ -36,7 +36,7 @@ static bool pos(double x)
     return isfinite(x) && x > 0.0;
 }
 
-static ts_status_t check_config(const ggacs_config_t *c)
+static ts_status_t check_config(const ts_ggacs_config_t *c)
 {
     if (!ts_v3_is_finite(c->boom_axis_body) || fabs(ts_v3_norm(c->boom_axis_body) - 1.0) > 1e-6)
         return TS_ERR_RANGE;
@@ -56,34 +56,34 @@ static ts_status_t check_config(const ggacs_config_t *c)
     return TS_OK;
 }
 
-ts_status_t ggacs_init(ggacs_state_t *s, const ggacs_config_t *c)
+ts_status_t ts_ggacs_init(ts_ggacs_state_t *s, const ts_ggacs_config_t *c)
 {
     if (!s || !c)
         return TS_ERR_ARG;
     ts_status_t st = check_config(c);
     if (st != TS_OK)
         return st;
-    ggacs_reset(s);
+    ts_ggacs_reset(s);
     return TS_OK;
 }
 
-void ggacs_reset(ggacs_state_t *s)
+void ts_ggacs_reset(ts_ggacs_state_t *s)
 {
     memset(s, 0, sizeof *s);
-    s->phase = GGACS_PH_CAGED;
-    s->hold_from = GGACS_PH_CAGED;
+    s->phase = TS_GGACS_PH_CAGED;
+    s->hold_from = TS_GGACS_PH_CAGED;
     s->autonomy = true;
     s->ovr_spring = -1;
     s->ovr_cage = -1;
     s->t_ok_us = -1;
     s->pole_prev_rad = -1.0;
-    ggacs_filters_reset(s);
-    ggacs_window_reset(s);
+    ts_ggacs_filters_reset(s);
+    ts_ggacs_window_reset(s);
 }
 
-static void enter(ggacs_state_t *s, ggacs_phase_t to, ts_time_us_t t_us, uint16_t why)
+static void enter(ts_ggacs_state_t *s, ts_ggacs_phase_t to, ts_time_us_t t_us, uint16_t why)
 {
-    if (to == GGACS_PH_HOLD && s->phase != GGACS_PH_HOLD)
+    if (to == TS_GGACS_PH_HOLD && s->phase != TS_GGACS_PH_HOLD)
         s->hold_from = s->phase;
     s->last_from = s->phase;
     s->last_reason = why;
@@ -92,12 +92,12 @@ static void enter(ggacs_state_t *s, ggacs_phase_t to, ts_time_us_t t_us, uint16_
     s->t_ok_us = -1;
     s->pole_prev_rad = -1.0;
     s->transitions++;
-    if (why != GGACS_WHY_TIMEOUT_RETRY)
+    if (why != TS_GGACS_WHY_TIMEOUT_RETRY)
         s->retries = 0;
-    if (to == GGACS_PH_DEPLOY)
+    if (to == TS_GGACS_PH_DEPLOY)
         s->deploy_cmd = true;
-    if (to == GGACS_PH_GG_ACQ)
-        ggacs_window_reset(s);
+    if (to == TS_GGACS_PH_GG_ACQ)
+        ts_ggacs_window_reset(s);
 }
 
 static double since_s(ts_time_us_t t_us, ts_time_us_t t0_us)
@@ -106,7 +106,7 @@ static double since_s(ts_time_us_t t_us, ts_time_us_t t0_us)
 }
 
 /* "Condition held continuously for hold_s": t_ok_us marks the start of the current run. */
-static bool held(ggacs_state_t *s, bool cond, ts_time_us_t t_us, double hold_s)
+static bool held(ts_ggacs_state_t *s, bool cond, ts_time_us_t t_us, double hold_s)
 {
     if (!cond) {
         s->t_ok_us = -1;
@@ -118,35 +118,36 @@ static bool held(ggacs_state_t *s, bool cond, ts_time_us_t t_us, double hold_s)
 }
 
 /* A step timed out: retry (re-enter to_retry with fresh timers) or HOLD. */
-static void on_timeout(ggacs_state_t *s, ggacs_phase_t to_retry, uint8_t max_retries,
+static void on_timeout(ts_ggacs_state_t *s, ts_ggacs_phase_t to_retry, uint8_t max_retries,
                        ts_time_us_t t_us)
 {
     if (s->retries < max_retries) {
         s->retries++;
-        enter(s, to_retry, t_us, GGACS_WHY_TIMEOUT_RETRY);
-        ggacs_filters_reset(s);
+        enter(s, to_retry, t_us, TS_GGACS_WHY_TIMEOUT_RETRY);
+        ts_ggacs_filters_reset(s);
     } else {
-        enter(s, GGACS_PH_HOLD, t_us, GGACS_WHY_TIMEOUT_HOLD);
+        enter(s, TS_GGACS_PH_HOLD, t_us, TS_GGACS_WHY_TIMEOUT_HOLD);
     }
 }
 
-static void step_mag_acq(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us, bool mag)
+static void step_mag_acq(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                         bool mag)
 {
     bool settled = mag && s->filt_init && s->rate_f_radps < c->mag_rate_max_radps &&
                    s->angle_f_rad < c->mag_angle_max_rad;
     if (held(s, settled, t_us, c->mag_hold_s))
-        enter(s, GGACS_PH_MAG_MODE, t_us, GGACS_WHY_MAG_SETTLED);
+        enter(s, TS_GGACS_PH_MAG_MODE, t_us, TS_GGACS_WHY_MAG_SETTLED);
     else if (since_s(t_us, s->t_phase_us) > c->mag_timeout_s)
-        on_timeout(s, GGACS_PH_MAG_ACQ, c->mag_retries, t_us);
+        on_timeout(s, TS_GGACS_PH_MAG_ACQ, c->mag_retries, t_us);
 }
 
 /* Deploy at the minimum of the model pole angle inside the cone, when the magnetometer agrees:
  * |B| matches the model and the field is still along the spring axis (magnetic mode holds). */
-static void step_mag_mode(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                          const ggacs_input_t *in, bool mag, bool model, ggacs_output_t *out)
+static void step_mag_mode(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                          const ts_ggacs_input_t *in, bool mag, bool model, ts_ggacs_output_t *out)
 {
     if (model) {
-        double a = ggacs_pole_angle(in->b_model_eci_nT, in->r_eci_km, c->spring_sign);
+        double a = ts_ggacs_pole_angle(in->b_model_eci_nT, in->r_eci_km, c->spring_sign);
         out->pole_angle_rad = a;
         bool confirmed = false;
         if (mag) {
@@ -159,19 +160,19 @@ static void step_mag_mode(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_
         bool at_min = s->pole_prev_rad >= 0.0 && a >= s->pole_prev_rad;
         s->pole_prev_rad = a;
         if (a < c->pole_cone_rad && at_min && confirmed) {
-            enter(s, GGACS_PH_DEPLOY, t_us, GGACS_WHY_POLE_PASS);
+            enter(s, TS_GGACS_PH_DEPLOY, t_us, TS_GGACS_WHY_POLE_PASS);
             return;
         }
     }
     if (since_s(t_us, s->t_phase_us) > c->pole_timeout_s)
-        on_timeout(s, GGACS_PH_MAG_MODE, c->pole_retries, t_us);
+        on_timeout(s, TS_GGACS_PH_MAG_MODE, c->pole_retries, t_us);
 }
 
-static void step_deploy(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                        const ggacs_input_t *in)
+static void step_deploy(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                        const ts_ggacs_input_t *in)
 {
     if (in->boom_switch_valid && in->boom_deployed) {
-        enter(s, GGACS_PH_GG_ACQ, t_us, GGACS_WHY_DEPLOYED);
+        enter(s, TS_GGACS_PH_GG_ACQ, t_us, TS_GGACS_WHY_DEPLOYED);
         return;
     }
     if (!s->deploy_cmd) { /* re-arm step of a retry: the pulse is fired again now */
@@ -186,43 +187,43 @@ static void step_deploy(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t 
         s->deploy_cmd = false; /* one step low, then high again: a fresh pulse */
     } else {
         s->deploy_assumed = true;
-        enter(s, GGACS_PH_GG_ACQ, t_us, GGACS_WHY_DEPLOY_ASSUMED);
+        enter(s, TS_GGACS_PH_GG_ACQ, t_us, TS_GGACS_WHY_DEPLOY_ASSUMED);
     }
 }
 
-static void step_gg(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us, double wmax)
+static void step_gg(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us, double wmax)
 {
-    if (s->phase == GGACS_PH_GG_ACQ) {
+    if (s->phase == TS_GGACS_PH_GG_ACQ) {
         if (wmax >= 0.0 && wmax < c->gg_capture_rad)
-            enter(s, GGACS_PH_GG_MODE, t_us, GGACS_WHY_GG_CAPTURED);
+            enter(s, TS_GGACS_PH_GG_MODE, t_us, TS_GGACS_WHY_GG_CAPTURED);
         else if (since_s(t_us, s->t_phase_us) > c->gg_timeout_s)
-            enter(s, GGACS_PH_HOLD, t_us, GGACS_WHY_TIMEOUT_HOLD);
+            enter(s, TS_GGACS_PH_HOLD, t_us, TS_GGACS_WHY_TIMEOUT_HOLD);
     } else if (wmax > c->gg_lost_rad) {
-        enter(s, GGACS_PH_GG_ACQ, t_us, GGACS_WHY_GG_LOST);
+        enter(s, TS_GGACS_PH_GG_ACQ, t_us, TS_GGACS_WHY_GG_LOST);
     }
 }
 
-static void autonomy(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                     const ggacs_input_t *in, bool mag, bool model, ggacs_output_t *out)
+static void autonomy(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                     const ts_ggacs_input_t *in, bool mag, bool model, ts_ggacs_output_t *out)
 {
     switch (s->phase) {
-    case GGACS_PH_CAGED:
+    case TS_GGACS_PH_CAGED:
         if (since_s(t_us, s->t_phase_us) >= c->uncage_delay_s) {
-            enter(s, GGACS_PH_MAG_ACQ, t_us, GGACS_WHY_DELAY);
-            ggacs_filters_reset(s);
+            enter(s, TS_GGACS_PH_MAG_ACQ, t_us, TS_GGACS_WHY_DELAY);
+            ts_ggacs_filters_reset(s);
         }
         break;
-    case GGACS_PH_MAG_ACQ:
+    case TS_GGACS_PH_MAG_ACQ:
         step_mag_acq(s, c, t_us, mag);
         break;
-    case GGACS_PH_MAG_MODE:
+    case TS_GGACS_PH_MAG_MODE:
         step_mag_mode(s, c, t_us, in, mag, model, out);
         break;
-    case GGACS_PH_DEPLOY:
+    case TS_GGACS_PH_DEPLOY:
         step_deploy(s, c, t_us, in);
         break;
-    case GGACS_PH_GG_ACQ:
-    case GGACS_PH_GG_MODE:
+    case TS_GGACS_PH_GG_ACQ:
+    case TS_GGACS_PH_GG_MODE:
         step_gg(s, c, t_us, out->lib_window_rad);
         break;
     default: /* HOLD: ground acts */
@@ -230,36 +231,36 @@ static void autonomy(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_u
     }
 }
 
-static void devices(const ggacs_state_t *s, ggacs_output_t *out)
+static void devices(const ts_ggacs_state_t *s, ts_ggacs_output_t *out)
 {
-    ggacs_phase_t p = s->phase == GGACS_PH_HOLD ? s->hold_from : s->phase;
-    out->float_caged = p == GGACS_PH_CAGED;
-    out->spring_on = p == GGACS_PH_MAG_ACQ || p == GGACS_PH_MAG_MODE;
-    out->boom_deploy = p >= GGACS_PH_DEPLOY && s->deploy_cmd;
+    ts_ggacs_phase_t p = s->phase == TS_GGACS_PH_HOLD ? s->hold_from : s->phase;
+    out->float_caged = p == TS_GGACS_PH_CAGED;
+    out->spring_on = p == TS_GGACS_PH_MAG_ACQ || p == TS_GGACS_PH_MAG_MODE;
+    out->boom_deploy = p >= TS_GGACS_PH_DEPLOY && s->deploy_cmd;
     if (s->ovr_spring >= 0)
         out->spring_on = s->ovr_spring == 1;
     if (s->ovr_cage >= 0)
         out->float_caged = s->ovr_cage == 1;
 }
 
-static void monitors(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                     const ggacs_input_t *in, bool mag, bool model, ggacs_output_t *out)
+static void monitors(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                     const ts_ggacs_input_t *in, bool mag, bool model, ts_ggacs_output_t *out)
 {
     if (mag)
-        ggacs_filters_update(s, c, t_us, in->b_body_nT);
+        ts_ggacs_filters_update(s, c, t_us, in->b_body_nT);
     out->lib_bound_rad = -1.0;
-    bool gg = s->phase == GGACS_PH_GG_ACQ || s->phase == GGACS_PH_GG_MODE;
+    bool gg = s->phase == TS_GGACS_PH_GG_ACQ || s->phase == TS_GGACS_PH_GG_MODE;
     if (mag && model) {
         out->lib_bound_rad =
-            ggacs_lib_bound(in->b_body_nT, c->boom_axis_body, in->b_model_eci_nT, in->r_eci_km);
+            ts_ggacs_lib_bound(in->b_body_nT, c->boom_axis_body, in->b_model_eci_nT, in->r_eci_km);
         if (gg)
-            ggacs_window_add(s, c, t_us, out->lib_bound_rad);
+            ts_ggacs_window_add(s, c, t_us, out->lib_bound_rad);
     }
-    out->lib_window_rad = gg ? ggacs_window_max(s) : -1.0;
+    out->lib_window_rad = gg ? ts_ggacs_window_max(s) : -1.0;
 }
 
-ts_status_t ggacs_step(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                       const ggacs_input_t *in, ggacs_output_t *out)
+ts_status_t ts_ggacs_step(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                          const ts_ggacs_input_t *in, ts_ggacs_output_t *out)
 {
     if (!s || !c || !in || !out)
         return TS_ERR_ARG;
@@ -274,14 +275,14 @@ ts_status_t ggacs_step(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t
     s->t_last_us = t_us;
     memset(out, 0, sizeof *out);
     out->pole_angle_rad = -1.0;
-    bool mag = ggacs_mag_ok(in), model = ggacs_model_ok(in);
+    bool mag = ts_ggacs_mag_ok(in), model = ts_ggacs_model_ok(in);
     if ((in->mag_valid && !mag) || (in->model_valid && !model))
         s->bad_inputs++;
     uint32_t n0 = s->transitions;
     monitors(s, c, t_us, in, mag, model, out);
     if (s->autonomy)
         autonomy(s, c, t_us, in, mag, model, out);
-    if (s->phase != GGACS_PH_GG_ACQ && s->phase != GGACS_PH_GG_MODE)
+    if (s->phase != TS_GGACS_PH_GG_ACQ && s->phase != TS_GGACS_PH_GG_MODE)
         out->lib_window_rad = -1.0;
     devices(s, out);
     out->phase = s->phase;
@@ -296,12 +297,12 @@ ts_status_t ggacs_step(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t
     return mag ? TS_OK : TS_ERR_INVALID_INPUT;
 }
 
-static ts_status_t cmd_next(ggacs_state_t *s, ts_time_us_t t_us, uint16_t op)
+static ts_status_t cmd_next(ts_ggacs_state_t *s, ts_time_us_t t_us, uint16_t op)
 {
-    ggacs_phase_t p = s->phase == GGACS_PH_HOLD ? s->hold_from : s->phase;
-    if (p >= GGACS_PH_GG_MODE)
+    ts_ggacs_phase_t p = s->phase == TS_GGACS_PH_HOLD ? s->hold_from : s->phase;
+    if (p >= TS_GGACS_PH_GG_MODE)
         return TS_ERR_STATE;
-    enter(s, (ggacs_phase_t)(p + 1), t_us, op);
+    enter(s, (ts_ggacs_phase_t)(p + 1), t_us, op);
     return TS_OK;
 }
 
@@ -313,42 +314,42 @@ static ts_status_t cmd_u8_bool(const uint8_t *data, size_t len, int8_t *dst)
     return TS_OK;
 }
 
-ts_status_t ggacs_command(ggacs_state_t *s, const ggacs_config_t *c, ts_time_us_t t_us,
-                          uint16_t opcode, const uint8_t *data, size_t len)
+ts_status_t ts_ggacs_command(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
+                             uint16_t opcode, const uint8_t *data, size_t len)
 {
     if (!s || !c)
         return TS_ERR_ARG;
     int8_t v = 0;
     ts_status_t st;
     switch (opcode) {
-    case GGACS_TC_NEXT:
+    case TS_GGACS_TC_NEXT:
         return len == 0 ? cmd_next(s, t_us, opcode) : TS_ERR_ARG;
-    case GGACS_TC_SET_PHASE:
+    case TS_GGACS_TC_SET_PHASE:
         if (!data || len != 1)
             return TS_ERR_ARG;
-        if (data[0] >= GGACS_PH_COUNT)
+        if (data[0] >= TS_GGACS_PH_COUNT)
             return TS_ERR_RANGE;
-        enter(s, (ggacs_phase_t)data[0], t_us, opcode);
+        enter(s, (ts_ggacs_phase_t)data[0], t_us, opcode);
         return TS_OK;
-    case GGACS_TC_AUTONOMY:
+    case TS_GGACS_TC_AUTONOMY:
         if ((st = cmd_u8_bool(data, len, &v)) == TS_OK)
             s->autonomy = v == 1;
         return st;
-    case GGACS_TC_SPRING:
+    case TS_GGACS_TC_SPRING:
         return cmd_u8_bool(data, len, &s->ovr_spring);
-    case GGACS_TC_CAGE:
+    case TS_GGACS_TC_CAGE:
         return cmd_u8_bool(data, len, &s->ovr_cage);
-    case GGACS_TC_RELEASE:
+    case TS_GGACS_TC_RELEASE:
         if (len != 0)
             return TS_ERR_ARG;
         s->ovr_spring = -1;
         s->ovr_cage = -1;
         return TS_OK;
-    case GGACS_TC_DEPLOY:
+    case TS_GGACS_TC_DEPLOY:
         if (len != 0)
             return TS_ERR_ARG;
-        if (s->phase < GGACS_PH_DEPLOY || s->phase == GGACS_PH_HOLD)
-            enter(s, GGACS_PH_DEPLOY, t_us, opcode);
+        if (s->phase < TS_GGACS_PH_DEPLOY || s->phase == TS_GGACS_PH_HOLD)
+            enter(s, TS_GGACS_PH_DEPLOY, t_us, opcode);
         s->deploy_cmd = true;
         return TS_OK;
     default:

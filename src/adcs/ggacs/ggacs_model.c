@@ -9,7 +9,7 @@
 #define J2 1.08262668e-3
 #define IGRF_REF_KM 6371.2 /* IGRF reference radius */
 
-void ggacs_model_default(ggacs_model_config_t *m)
+void ts_ggacs_model_default(ts_ggacs_model_config_t *m)
 {
     m->sma_km = RE_KM + 800.0;
     m->inc_rad = 90.0 * TS_DEG2RAD;
@@ -24,8 +24,8 @@ void ggacs_model_default(ggacs_model_config_t *m)
 
 /* B = (a/r)^3 [3 (d.r^) r^ - d], d = (g11, h11, g10): the degree-1 term of the IGRF potential
  * V = a (a/r)^2 [g10 cos(th) + (g11 cos(ph) + h11 sin(ph)) sin(th)], B = -grad V. */
-void ggacs_dipole_ecef(const ggacs_model_config_t *m, const double r_ecef_km[3],
-                       double b_ecef_nT[3])
+void ts_ggacs_dipole_ecef(const ts_ggacs_model_config_t *m, const double r_ecef_km[3],
+                          double b_ecef_nT[3])
 {
     double d[3] = {m->g11_nT, m->h11_nT, m->g10_nT}, u[3];
     double r = ts_v3_norm(r_ecef_km);
@@ -36,8 +36,8 @@ void ggacs_dipole_ecef(const ggacs_model_config_t *m, const double r_ecef_km[3],
     ts_v3_scale(b_ecef_nT, k, b_ecef_nT);
 }
 
-ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us, double r_eci_km[3],
-                             double b_eci_nT[3])
+ts_status_t ts_ggacs_model_eval(const ts_ggacs_model_config_t *m, ts_time_us_t t_us,
+                                double r_eci_km[3], double b_eci_nT[3])
 {
     if (!m || !r_eci_km || !b_eci_nT || !(m->sma_km > RE_KM) || !isfinite(m->inc_rad))
         return TS_ERR_ARG;
@@ -55,7 +55,7 @@ ts_status_t ggacs_model_eval(const ggacs_model_config_t *m, ts_time_us_t t_us, d
     double ce = cos(era), se = sin(era), r_ecef[3], b_ecef[3];
     ts_v3_set(r_ecef, ce * r_eci_km[0] + se * r_eci_km[1], -se * r_eci_km[0] + ce * r_eci_km[1],
               r_eci_km[2]);
-    ggacs_dipole_ecef(m, r_ecef, b_ecef);
+    ts_ggacs_dipole_ecef(m, r_ecef, b_ecef);
     ts_v3_set(b_eci_nT, ce * b_ecef[0] - se * b_ecef[1], se * b_ecef[0] + ce * b_ecef[1],
               b_ecef[2]);
     return TS_OK;

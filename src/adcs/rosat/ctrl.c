@@ -36,8 +36,8 @@ void ts_rosat_ctrl_reset(ts_rosat_ctrl_state_t *s)
         memset(s, 0, sizeof *s);
 }
 
-ts_status_t ts_rosat_unload_dipole(double m_Am2[3], const double dh_Nms[3], const double b_nT[3],
-                                   double gain_per_s, double m_max_Am2)
+ts_status_t ts_rosat_ctrl_unload_dipole(double m_Am2[3], const double dh_Nms[3],
+                                        const double b_nT[3], double gain_per_s, double m_max_Am2)
 {
     double b_T[3];
     ts_v3_scale(b_T, 1e-9, b_nT);
@@ -113,8 +113,8 @@ static void unload(const ts_rosat_ctrl_config_t *c, const ts_rosat_ctrl_input_t 
         return; /* blanking window: coils off, the magnetometer samples */
     double dh[3];
     ts_v3_sub(dh, out->h_wheels_body_Nms, c->h_bias_body_Nms);
-    if (ts_rosat_unload_dipole(out->coil_dipole_Am2, dh, in->b_body_nT, c->unload_gain_per_s,
-                               c->coil_max_Am2) == TS_OK)
+    if (ts_rosat_ctrl_unload_dipole(out->coil_dipole_Am2, dh, in->b_body_nT, c->unload_gain_per_s,
+                                    c->coil_max_Am2) == TS_OK)
         out->coils_on = ts_v3_norm(out->coil_dipole_Am2) > 0.0;
 }
 

@@ -24,8 +24,8 @@ void ts_rosat_magrate_reset(ts_rosat_magrate_state_t *s)
     s->t_coils_off_us = INT64_MIN / 4; /* coils off "since ever" */
 }
 
-ts_status_t ts_rosat_vector_rate(double w_perp_b[3], const double v1_b[3], const double v2_b[3],
-                                 const double dvref_b[3], double dt_s)
+ts_status_t ts_rosat_magrate_vector_rate(double w_perp_b[3], const double v1_b[3],
+                                         const double v2_b[3], const double dvref_b[3], double dt_s)
 {
     if (!(dt_s > 0.0))
         return TS_ERR_ARG;
@@ -44,7 +44,7 @@ ts_status_t ts_rosat_vector_rate(double w_perp_b[3], const double v1_b[3], const
     return TS_OK;
 }
 
-double ts_rosat_obs_metric(const double v_unit_b[3], const double axes_b[][3], uint8_t n)
+double ts_rosat_magrate_obs_metric(const double v_unit_b[3], const double axes_b[][3], uint8_t n)
 {
     double m = 0.0;
     for (uint8_t i = 0; i < n; i++)
@@ -87,8 +87,8 @@ static void make_rate(ts_rosat_magrate_state_t *s, const ts_rosat_magrate_input_
     ts_v3_add(dvref_b, d1, d2);
     ts_v3_scale(dvref_b, 0.5, dvref_b);
     double dt_s = (double)(t_us - s->t_prev_us) * 1e-6;
-    if (ts_rosat_vector_rate(out->w_perp_body_radps, s->b_prev_body_nT, in->b_body_nT, dvref_b,
-                             dt_s) == TS_OK) {
+    if (ts_rosat_magrate_vector_rate(out->w_perp_body_radps, s->b_prev_body_nT, in->b_body_nT,
+                                     dvref_b, dt_s) == TS_OK) {
         out->new_rate = true;
         out->t_rate_us = s->t_prev_us + (t_us - s->t_prev_us) / 2;
         s->rates++;
@@ -117,7 +117,7 @@ ts_status_t ts_rosat_magrate_step(ts_rosat_magrate_state_t *s, const ts_rosat_ma
     out->sampled = true;
     s->samples++;
     (void)ts_v3_unit(out->b_unit_body, in->b_body_nT);
-    out->obs_metric = ts_rosat_obs_metric(out->b_unit_body, in->gyro_axis_body, in->n_gyro);
+    out->obs_metric = ts_rosat_magrate_obs_metric(out->b_unit_body, in->gyro_axis_body, in->n_gyro);
     out->unobservable = out->obs_metric < sin(c->unobs_angle_rad);
     s->unobservable = out->unobservable;
     s->obs_metric = out->obs_metric;

@@ -6,7 +6,7 @@
 
 static const char *const src_names[TS_ROSAT_RATE_COUNT] = {"gyro", "star", "sun", "mag", "euler"};
 
-const char *ts_rosat_rate_src_name(ts_rosat_rate_src_t s)
+const char *ts_rosat_ratesel_src_name(ts_rosat_ratesel_src_t s)
 {
     return (unsigned)s < TS_ROSAT_RATE_COUNT ? src_names[s] : "?";
 }
@@ -36,7 +36,7 @@ void ts_rosat_ratesel_reset(ts_rosat_ratesel_state_t *s)
 }
 
 ts_status_t ts_rosat_ratesel_log_get(const ts_rosat_ratesel_state_t *s, uint32_t i,
-                                     ts_rosat_rate_switch_t *out)
+                                     ts_rosat_ratesel_switch_t *out)
 {
     if (!s || !out)
         return TS_ERR_ARG;
@@ -46,8 +46,9 @@ ts_status_t ts_rosat_ratesel_log_get(const ts_rosat_ratesel_state_t *s, uint32_t
     return TS_OK;
 }
 
-void ts_rosat_euler_step(double w_out[3], const ts_m3_t *J, const ts_m3_t *J_inv, const double w[3],
-                         const double torque_Nm[3], const double h_w[3], double dt_s)
+void ts_rosat_ratesel_euler_step(double w_out[3], const ts_m3_t *J, const ts_m3_t *J_inv,
+                                 const double w[3], const double torque_Nm[3], const double h_w[3],
+                                 double dt_s)
 {
     /* J dw/dt = T - w x (J w + h_w): rigid body with wheel momentum h_w (body axes) */
     double wk[3], wm[3];
@@ -80,7 +81,7 @@ static uint8_t usable_gyros(const ts_rosat_ratesel_config_t *c, const ts_rosat_r
     return n;
 }
 
-static bool meas_ok(const ts_rosat_rate_meas_t *m, double qmin)
+static bool meas_ok(const ts_rosat_ratesel_meas_t *m, double qmin)
 {
     return m->available && isfinite(m->quality) && m->quality >= qmin &&
            ts_v3_is_finite(m->w_body_radps) && ts_v3_is_finite(m->dir_b);
@@ -98,13 +99,13 @@ static bool src_ok(int k, uint8_t n_used, const ts_rosat_ratesel_input_t *in, do
 
 static void log_switch(ts_rosat_ratesel_state_t *s, ts_time_us_t t_us, int to, uint8_t reason)
 {
-    ts_rosat_rate_switch_t *e = &s->log[s->n_switches % TS_ROSAT_RATESEL_LOG];
+    ts_rosat_ratesel_switch_t *e = &s->log[s->n_switches % TS_ROSAT_RATESEL_LOG];
     e->t_us = t_us;
     e->from = (uint8_t)s->src;
     e->to = (uint8_t)to;
     e->reason = reason;
     s->n_switches++;
-    s->src = (ts_rosat_rate_src_t)to;
+    s->src = (ts_rosat_ratesel_src_t)to;
     s->bad_count = 0;
 }
 
@@ -196,7 +197,7 @@ static ts_status_t compose(const ts_rosat_ratesel_state_t *s, const ts_rosat_rat
     }
     int src = (int)s->src;
     if (src != TS_ROSAT_RATE_GYRO && src != TS_ROSAT_RATE_EULER && in->src[src].fresh) {
-        const ts_rosat_rate_meas_t *m = &in->src[src];
+        const ts_rosat_ratesel_meas_t *m = &in->src[src];
         double sig = src_sigma(c, src);
         for (int r = 0; r < 3; r++)
             for (int q = 0; q < 3; q++)
@@ -228,8 +229,8 @@ ts_status_t ts_rosat_ratesel_step(ts_rosat_ratesel_state_t *s, const ts_rosat_ra
         ts_m3_t J_inv;
         if (ts_m3_inverse(&J_inv, &c->inertia_kgm2) != TS_OK)
             return TS_ERR_RANGE; /* config changed to a singular inertia: state kept */
-        ts_rosat_euler_step(w_prior, &c->inertia_kgm2, &J_inv, s->w_body_radps, T, h,
-                            (double)(t_us - s->t_us) * 1e-6);
+        ts_rosat_ratesel_euler_step(w_prior, &c->inertia_kgm2, &J_inv, s->w_body_radps, T, h,
+                                    (double)(t_us - s->t_us) * 1e-6);
     }
     double w[3];
     ts_status_t st = compose(s, c, in, use, w_prior, w, &out->cond);

@@ -3,7 +3,7 @@
  * before anything changes. */
 #include <math.h>
 #include <string.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/tos.h"
 
 /* A linear gamma model from an uplinked phase and rate: pulses start at once. */

@@ -1,5 +1,5 @@
 /* Host CAN transports: SocketCAN raw sockets and SLCAN over serial ports, ptys and Unix sockets
- * (see include/topspin/bus_host.h). */
+ * (see include/topspin/port_host.h). */
 #define _GNU_SOURCE
 #include <errno.h>
 #include <fcntl.h>
@@ -16,7 +16,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
-#include "topspin/bus_host.h"
+#include "topspin/port_host.h"
 
 enum { KIND_SOCKETCAN = 1, KIND_SLCAN = 2 };
 

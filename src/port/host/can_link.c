@@ -2,7 +2,7 @@
 #include <errno.h>
 #include <inttypes.h>
 #include <string.h>
-#include "topspin/bus_host.h"
+#include "topspin/port_host.h"
 
 int ts_host_link_arg(ts_host_link_args_t *a, int argc, char **argv, int *i)
 {

@@ -2,7 +2,7 @@
  * can-utils candump -l / -L and canplayer: writer, parser, replay transport, recording tap. */
 #include <inttypes.h>
 #include <string.h>
-#include "topspin/bus_host.h"
+#include "topspin/port_host.h"
 
 int ts_canlog_write(FILE *fp, int64_t t_us, const char *iface, const ts_can_frame_t *f)
 {

@@ -1,8 +1,8 @@
 /* IGRF table upload by telecommand with CRC and range checks (include/topspin/igrf.h). */
 #include <math.h>
 #include <string.h>
-#include "topspin/crc.h"
-#include "topspin/exec.h"
+#include "topspin/codec.h"
+#include "topspin/codec.h"
 #include "topspin/igrf.h"
 
 #define BEGIN_LEN 29 /* 3 f64 + u8 + u32 */

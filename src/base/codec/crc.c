@@ -1,5 +1,5 @@
 /* CRC-16/CCITT-FALSE and CRC-32, nibble-table implementations (64 bytes of tables, no big LUT). */
-#include "topspin/crc.h"
+#include "topspin/codec.h"
 
 uint16_t ts_crc16_ccitt(uint16_t crc, const void *data, size_t len)
 {

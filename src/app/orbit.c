@@ -1,8 +1,7 @@
 /* Executive adapter of the orbit propagator: periodic task, uplink telecommand, telemetry
  * (orbit.h, exec.h). */
 #include <string.h>
-#include "topspin/exec.h"
-#include "topspin/orbit.h"
+#include "topspin/app_orbit.h"
 
 ts_status_t ts_orbit_app_init(ts_orbit_app_t *a, const ts_orbit_config_t *c, uint16_t tm_divisor)
 {

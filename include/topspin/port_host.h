@@ -7,8 +7,8 @@
  * - candump log files ("(sec.usec) iface ID#DATA"), read and written, and a recording wrapper
  *   that logs every frame sent and received through another transport.
  * Platform code: reads clocks and files, never linked into the flight library. */
-#ifndef TOPSPIN_BUS_HOST_H
-#define TOPSPIN_BUS_HOST_H
+#ifndef TOPSPIN_PORT_HOST_H
+#define TOPSPIN_PORT_HOST_H
 
 #include <stdio.h>
 #include "topspin/bus.h"

@@ -21,8 +21,8 @@
  * Shadow is computed onboard from r and the sun (cylindrical Earth shadow), or taken as "sun
  * sensor invalid" without a position.
  */
-#ifndef TOPSPIN_ROSAT_APP_H
-#define TOPSPIN_ROSAT_APP_H
+#ifndef TOPSPIN_APP_ROSAT_H
+#define TOPSPIN_APP_ROSAT_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -83,7 +83,7 @@ typedef struct {
     bool have_sun_prev, have_star_prev;
     ts_time_us_t t_sun_prev_us, t_star_prev_us;
     double sun_prev_body[3], sun_prev_eci[3], q_star_prev[4];
-    ts_rosat_rate_meas_t sun_rate, star_rate;
+    ts_rosat_ratesel_meas_t sun_rate, star_rate;
     ts_time_us_t t_mag_rate_us; /* last magnetometer rate */
     ts_time_us_t t_combined_us; /* last combined sun + magnetometer evaluation */
     /* reference vectors: the platform's reference block, else the onboard models (refs.h) */

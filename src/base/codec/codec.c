@@ -1,6 +1,6 @@
 /* Big-endian field codec for telemetry/telecommand payloads (byte order independent of host). */
 #include <string.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 
 size_t ts_put_u16(uint8_t *p, uint16_t v)
 {
