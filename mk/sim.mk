@@ -1,6 +1,8 @@
 # Simulator and harness (issue 3): C++17 + Eigen, links the flight library with extern "C".
-SIM_CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -Iinclude \
-	-I$(BUILD)/gen -Isim -isystem /usr/include/eigen3 -MMD -MP
+# The one C++ flag set of the project (every C++ object is compiled by the rules below, once):
+# -ffp-contract=off as for the flight code, so no fused multiply-add changes the rounding.
+SIM_CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off \
+	-Iinclude -I$(BUILD)/gen -Isim -isystem /usr/include/eigen3 -MMD -MP
 SIM_LIBS := -linih -lccd -lm
 # core + built-in models + everyone's sim/models/*.cpp (registered by static constructors,
 # so they are linked as objects, not from an archive)
@@ -8,7 +10,8 @@ SIM_SRC := $(sort $(wildcard sim/*.cpp sim/builtin/*.cpp sim/models/*.cpp))
 SIM_OBJ := $(patsubst %.cpp,$(HOST)/obj/%.o,$(SIM_SRC))
 SIM_BINS := $(HOST)/bin/topspin-sim $(HOST)/bin/topspin-replay
 SIM_TEST := $(HOST)/test/sim_tests
-SIM_TEST_OBJ := $(patsubst %.cpp,$(HOST)/obj/%.o,$(sort $(wildcard test/sim/*.cpp)))
+# the one C++ test runner: every test/sim/ case (USSP device laws in test/sim/ussp/ included)
+SIM_TEST_OBJ := $(patsubst %.cpp,$(HOST)/obj/%.o,$(sort $(wildcard test/sim/*.cpp test/sim/ussp/*.cpp)))
 
 $(HOST)/obj/sim/%.o: sim/%.cpp | $(DEPS_STAMP)
 	@mkdir -p $(@D)

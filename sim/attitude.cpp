@@ -28,7 +28,9 @@ Attitude initial_attitude(const Spacecraft &sc, const Mat3 &R_bp, const Vec3 &Ip
     Attitude a;
     a.w_body_radps = sc.inertia_inv * h_b;
     // Body attitude: rotate h_b onto the inertial direction, then turn by the phase about it.
-    const Vec3 hb = h_b.normalized(), hi = ia.h_dir_eci.normalized();
+    // no spin (a three-axis stabilised craft): the spin principal axis points along h_dir
+    const Vec3 hb = h_b.norm() > 0 ? h_b.normalized() : Vec3(R_bp.col(s)),
+               hi = ia.h_dir_eci.normalized();
     Mat3 R_ib = Eigen::Quaterniond::FromTwoVectors(hb, hi).toRotationMatrix(); // v_i = R v_b
     R_ib = Eigen::AngleAxisd(ia.phase_rad, hi).toRotationMatrix() * R_ib;
     a.q_body_eci = dcm_to_quat(R_ib.transpose());

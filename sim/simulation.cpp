@@ -95,6 +95,10 @@ void Simulation::declare_core_keys()
     sc_.declare("sim.sensors_every_frame", KeyType::Bool, "0",
                 "write sensors.csv every frame (needed for an exact replay)");
     sc_.declare("env.field_degree", KeyType::Int, "13", "truth IGRF degree (1 = dipole)");
+    sc_.declare("env.field_model", KeyType::Str, "igrf",
+                "truth field: igrf, dipole (tilted, rotating) or dipole_axial (paper)");
+    sc_.declare("orbit.model", KeyType::Str, "full",
+                "full (orbit.zonal_degree, third_body, drag) or twobody (point-mass Earth only)");
     sc_.declare("fsw.app", KeyType::Str, "demo", "flight application (ts_app_registry name)");
     sc_.declare_free_section("fsw", "numeric parameters passed to the flight application");
     sc_.declare_text_section("uplink", "telecommands: KEY = SEND_S OPCODE [DATA_HEX|-] [@TAG_S]");
@@ -121,6 +125,10 @@ void Simulation::configure()
         throw ConfigError("orbit.zonal_degree: must be 0, 2, 3 or 4");
     fm_.sun = fm_.moon = sc_.flag("orbit.third_body");
     fm_.drag = sc_.flag("orbit.drag");
+    if (sc_.str("orbit.model") == "twobody")
+        fm_.zonal_degree = 0, fm_.sun = fm_.moon = fm_.drag = false;
+    else if (sc_.str("orbit.model") != "full")
+        throw ConfigError("orbit.model: '" + sc_.str("orbit.model") + "': must be full or twobody");
     craft_.mass_kg = sc_.num("spacecraft.mass_kg");
     if (craft_.mass_kg <= 0)
         throw ConfigError("spacecraft.mass_kg: must be > 0");
@@ -153,6 +161,7 @@ void Simulation::configure()
     field_degree_ = static_cast<int>(sc_.integer("env.field_degree"));
     if (field_degree_ < 1 || field_degree_ > 13)
         throw ConfigError("env.field_degree: must be 1..13");
+    field_model_ = parse_field_model(sc_.str("env.field_model"));
     if (sc_.num("sim.duration_s") <= 0)
         throw ConfigError("sim.duration_s: must be > 0");
 
@@ -203,7 +212,7 @@ void Simulation::make_env(double t_s, Env &e)
     e.illumination = illumination(e.r_eci_km, e.sun_eci_km);
     e.alt_km = e.r_eci_km.norm() - kReEarth;
     e.density_kgm3 = density_kgm3(e.alt_km);
-    e.b_eci_nT = field_eci_nT(e.t_us, e.r_eci_km, field_degree_, e.A_ecef_eci);
+    e.b_eci_nT = field_model_eci_nT(field_model_, e.t_us, e.r_eci_km, field_degree_, e.A_ecef_eci);
 }
 
 void Simulation::write_truth_header(FILE *f)

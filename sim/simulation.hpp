@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "builtin/field_models.hpp"
 #include "core.hpp"
 #include "flight.hpp"
 #include "uplink.hpp"
@@ -80,6 +81,15 @@ class Simulation
     {
         return sum_;
     }
+    // after configure(): the environment snapshot at t_s (t_s non-decreasing) and the attitude
+    void env_at(double t_s, Env &e)
+    {
+        make_env(t_s, e);
+    }
+    Attitude attitude() const
+    {
+        return att_.att();
+    }
     std::string scenario_name;
     FlightOptions flight; // in process (default) or over the bus (--bus)
 
@@ -102,6 +112,7 @@ class Simulation
     int spin_axis_ = 2;
     ts_time_us_t t0_us_ = 0;
     int field_degree_ = 13;
+    FieldModel field_model_ = FieldModel::Igrf;
     std::vector<Uplink> uplinks_;
     Summary sum_;
     const ts_app_ops_t *app_ = nullptr;

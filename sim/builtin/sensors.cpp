@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "builtin/coils.hpp"
+#include "builtin/mag_sensor.hpp"
+#include "builtin/mounting.hpp"
 #include "builtin/sampler.hpp"
 #include "physics.hpp"
 
@@ -11,17 +13,7 @@ namespace tsim
 namespace
 {
 
-Mat3 small_rotation(const Vec3 &angles_rad)
-{
-    // passive small-angle misalignment: v_sensor = (I - [a x]) v_body, orthonormalised
-    if (angles_rad.norm() == 0)
-        return Mat3::Identity();
-    return Eigen::AngleAxisd(angles_rad.norm(), angles_rad.normalized())
-        .toRotationMatrix()
-        .transpose();
-}
-
-// Three-axis fluxgate: b = Q(sat(S M b_true + bias + C m_coils + noise))
+// Three-axis fluxgate: b = Q(sat(S M b_true + bias + C m_coils + noise)) (builtin/mag_sensor.hpp)
 class Magnetometer : public SimModel
 {
   public:
@@ -51,17 +43,17 @@ class Magnetometer : public SimModel
     bool configure(const Scenario &sc, Spacecraft &) override
     {
         clk_.interval_s = 1.0 / sc.num("mag.rate_hz");
-        bias_ = sc.vec3("mag.bias_nT");
-        noise_ = sc.num("mag.noise_nT");
-        lsb_ = sc.num("mag.lsb_nT");
-        range_ = sc.num("mag.range_nT");
-        scale_ = sc.vec3("mag.scale");
-        M_ = small_rotation(sc.vec3("mag.misalignment_deg") * kDeg);
+        m_.bias = sc.vec3("mag.bias_nT");
+        m_.noise_nT = sc.num("mag.noise_nT");
+        m_.lsb_nT = sc.num("mag.lsb_nT");
+        m_.range_nT = sc.num("mag.range_nT");
+        m_.scale = sc.vec3("mag.scale");
+        m_.M = axes_rotation(sc.vec3("mag.misalignment_deg") * kDeg);
         auto cc = sc.vec("mag.coil_coupling_nT_per_Am2");
         for (int i = 0; i < TS_MAX_COILS; i++)
-            coupling_.col(i) = Vec3(cc[3 * i], cc[3 * i + 1], cc[3 * i + 2]);
-        coils_.configure(sc);
-        if (sc.num("mag.rate_hz") <= 0 || lsb_ < 0 || range_ <= 0)
+            m_.coupling.col(i) = Vec3(cc[3 * i], cc[3 * i + 1], cc[3 * i + 2]);
+        m_.coils.configure(sc);
+        if (sc.num("mag.rate_hz") <= 0 || m_.lsb_nT < 0 || m_.range_nT <= 0)
             throw ConfigError("mag: need mag.rate_hz > 0, mag.lsb_nT >= 0, mag.range_nT > 0");
         return sc.flag("mag.enabled");
     }
@@ -70,15 +62,7 @@ class Magnetometer : public SimModel
         if (!clk_.due(c.env.t_s))
             return;
         const Vec3 b_true = c.att.A_body_eci() * c.env.b_eci_nT;
-        Vec3 b = scale_.asDiagonal() * (M_ * b_true) + bias_;
-        for (int i = 0; i < coils_.n; i++)
-            b += coupling_.col(i) * coils_.applied(c.act, i);
-        for (int i = 0; i < 3; i++) {
-            b[i] += gauss(c.rng, noise_);
-            b[i] = std::clamp(b[i], -range_, range_);
-            if (lsb_ > 0)
-                b[i] = lsb_ * std::round(b[i] / lsb_);
-        }
+        const Vec3 b = m_.measure(b_true, c.act, c.rng);
         s.mag.valid = true;
         s.mag.t_us = c.env.t_us;
         for (int i = 0; i < 3; i++)
@@ -89,17 +73,13 @@ class Magnetometer : public SimModel
     void summary(Summary &o) const override
     {
         o.num("mag.samples", static_cast<double>(n_));
-        o.num("mag.err_rms_nT", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) : 0.0);
+        o.num("mag.err_rms_nT", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) : NAN);
     }
 
   private:
     Sampler clk_;
-    Vec3 bias_ = Vec3::Zero(), scale_ = Vec3::Ones();
-    Mat3 M_ = Mat3::Identity();
-    Eigen::Matrix<double, 3, TS_MAX_COILS> coupling_ =
-        Eigen::Matrix<double, 3, TS_MAX_COILS>::Zero();
-    CoilSet coils_;
-    double noise_ = 0, lsb_ = 0, range_ = 1e9, err2_ = 0;
+    MagSensor m_;
+    double err2_ = 0;
     long long n_ = 0;
 };
 

@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "builtin/mounting.hpp"
 #include "builtin/sampler.hpp"
 #include "builtin/shadow.hpp"
+#include "builtin/sun2_codes.hpp"
 #include "physics.hpp"
 
 namespace tsim
@@ -47,6 +49,11 @@ class Sun2 : public SimModel
                    "visible solar-disc fraction below which there is no output");
         sc.declare("sun2.position_m", KeyType::Vec, "0 0 0",
                    "sensor position, body axes, m (origin of the line of sight for shadow.*)", 3);
+        sc.declare("sun2.mount_deg", KeyType::Vec, "0 0 0",
+                   "rotation vector of the sensor axes from body axes (0 0 180: boresight on -x)",
+                   3);
+        sc.declare("sun2.misalignment_deg", KeyType::Vec, "0 0 0",
+                   "small rotation of the sensor axes after the mounting (rotation vector)", 3);
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {
@@ -59,6 +66,9 @@ class Sun2 : public SimModel
         noise_ = sc.num("sun2.noise_arcmin");
         min_illum_ = sc.num("sun2.min_illumination");
         pos_ = sc.vec3("sun2.position_m");
+        // v_sensor = A_sb v_body: the mounting, then the misalignment (both rotations of the axes)
+        A_mount_ = axes_rotation(sc.vec3("sun2.mount_deg") * kDeg);
+        A_sb_ = axes_rotation(sc.vec3("sun2.misalignment_deg") * kDeg) * A_mount_;
         shadow_.configure(sc);
         shadow_.check_sensor(pos_, "sun2.position_m");
         return sc.flag("sun2.enabled");
@@ -67,39 +77,36 @@ class Sun2 : public SimModel
     {
         if (!clk_.due(c.env.t_s))
             return;
-        const Vec3 sb = c.att.A_body_eci() * c.env.sun_eci_unit;
+        const Vec3 sun_body = c.att.A_body_eci() * c.env.sun_eci_unit;
+        const Vec3 sb = A_sb_ * sun_body; // sensor axes
         if (sb.x() < cos_fov_ || c.env.illumination < min_illum_) {
             n_dark_++;
             return;
         }
-        if (shadow_.blocked(pos_, sb)) {
+        if (shadow_.blocked(pos_, sun_body)) {
             n_shadowed_++;
             return;
         }
-        // invert the sensor equations: S_y + S_z = -sqrt2 sin d2, S_y - S_z = sqrt2 sin d1 cos d2
-        const double d2 =
-            std::asin(-(sb.y() + sb.z()) / std::sqrt(2.0)) / kArcmin + gauss(c.rng, noise_);
-        const double d1 =
-            std::atan2((sb.y() - sb.z()) / std::sqrt(2.0), sb.x()) / kArcmin + gauss(c.rng, noise_);
-        const double k2 = std::round((d2 - psi_) / 0.5);
-        const double k1 = std::round((d1 - theta_) / 0.5 - 0.5 * k2);
-        if (k1 < 0 || k1 > 65535 || k2 < 0 || k2 > 65535) {
+        // invert the sensor equations (builtin/sun2_codes.hpp), noise on d1 and d2, quantise
+        double a1 = 0, a2 = 0;
+        sun2_angles(sb, a1, a2);
+        const double d2 = a2 / kArcmin + gauss(c.rng, noise_);
+        const double d1 = a1 / kArcmin + gauss(c.rng, noise_);
+        Vec3 S;
+        if (!sun2_encode(d1, d2, theta_, psi_, 0.5, s.sun2.k1, s.sun2.k2, S)) {
             n_dark_++;
             return;
         }
         s.sun2.valid = true;
         s.sun2.t_us = c.env.t_us;
-        s.sun2.k1 = static_cast<uint16_t>(k1);
-        s.sun2.k2 = static_cast<uint16_t>(k2);
-        const double e1 = (0.5 * (k1 + 0.5 * k2) + theta_) * kArcmin,
-                     e2 = (0.5 * k2 + psi_) * kArcmin;
-        const double Sx = std::cos(e1) * std::cos(e2),
-                     Sy = std::sqrt(0.5) * (-std::sin(e2) + std::sin(e1) * std::cos(e2)),
-                     Sz = std::sqrt(0.5) * (-std::sin(e2) - std::sin(e1) * std::cos(e2));
-        s.sun2.s_body[0] = Sx, s.sun2.s_body[1] = Sy, s.sun2.s_body[2] = Sz;
+        const double Sx = S.x(), Sy = S.y(), Sz = S.z();
+        // the flight code sees the sensor's unit vector in body axes through the nominal mounting
+        // (the misalignment is an error it does not know)
+        const Vec3 s_b = A_mount_.transpose() * Vec3(Sx, Sy, Sz);
+        s.sun2.s_body[0] = s_b.x(), s.sun2.s_body[1] = s_b.y(), s.sun2.s_body[2] = s_b.z();
         s.sun2.alpha_rad = std::atan2(Sy, Sx);
         s.sun2.beta_rad = std::atan2(Sz, Sx);
-        const double err = std::acos(std::clamp(sb.dot(Vec3(Sx, Sy, Sz)), -1.0, 1.0));
+        const double err = std::acos(std::clamp(sun_body.dot(s_b), -1.0, 1.0));
         err2_ += err * err;
         n_++;
     }
@@ -118,6 +125,7 @@ class Sun2 : public SimModel
     double cos_fov_ = 0.5, theta_ = 0, psi_ = 0, noise_ = 0, min_illum_ = 0.5, err2_ = 0;
     long long n_ = 0, n_dark_ = 0, n_shadowed_ = 0;
     Vec3 pos_ = Vec3::Zero();
+    Mat3 A_mount_ = Mat3::Identity(), A_sb_ = Mat3::Identity();
     Shadow shadow_;
 };
 

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <deque>
 
+#include "builtin/mag_sensor.hpp"
+#include "builtin/mounting.hpp"
 #include "builtin/shadow.hpp"
+#include "builtin/sun2_codes.hpp"
 #include "core.hpp"
 #include "physics.hpp"
 
@@ -58,6 +61,11 @@ public:
         sc.declare("tos.sun_position_m", KeyType::Vec, "0 0 0",
                    "sun sensor position, body axes, m (line of sight for shadow.* parts)", 3);
         sc.declare("tos.mag_bias_nT", KeyType::Vec, "0 0 0", "magnetometer bias, body, nT", 3);
+        sc.declare("tos.mag_scale", KeyType::Vec, "1 1 1", "magnetometer scale factor per axis",
+                   3);
+        sc.declare("tos.mag_misalignment_deg", KeyType::Vec, "0 0 0",
+                   "magnetometer axes rotation from body axes (rotation vector)", 3);
+        sc.declare("tos.mag_lsb_nT", KeyType::Num, "0", "magnetometer quantisation (0: none)");
         sc.declare("tos.ref_field_degree", KeyType::Int, "8",
                    "field model degree of the reference block (with tos.ref_models)");
         sc.declare("tos.ref_position", KeyType::Bool, "1",
@@ -86,7 +94,13 @@ public:
         sun_step_ = sc.num("tos.sun_step_s");
         theta_ = sc.num("tos.sun_theta_arcmin");
         psi_ = sc.num("tos.sun_psi_arcmin");
-        bias_ = sc.vec3("tos.mag_bias_nT");
+        mag_.bias = sc.vec3("tos.mag_bias_nT");
+        mag_.noise_nT = mag_sigma_;
+        mag_.scale = sc.vec3("tos.mag_scale");
+        mag_.M = tsim::axes_rotation(sc.vec3("tos.mag_misalignment_deg") * tsim::kDeg);
+        mag_.lsb_nT = sc.num("tos.mag_lsb_nT");
+        if (mag_.lsb_nT < 0)
+            throw tsim::ConfigError("tos.mag_lsb_nT: must be >= 0");
         ref_degree_ = static_cast<int>(sc.integer("tos.ref_field_degree"));
         ref_models_ = sc.flag("tos.ref_models");
         ref_position_ = sc.flag("tos.ref_position");
@@ -113,9 +127,9 @@ public:
             sense_sun(c, A, s);
             s.mag.valid = true;
             s.mag.t_us = c.env.t_us;
-            Vec3 b = A * c.env.b_eci_nT + bias_;
+            const Vec3 b = mag_.measure(A * c.env.b_eci_nT, c.act, c.rng);
             for (int i = 0; i < 3; i++)
-                s.mag.b_body_nT[i] = b[i] + tsim::gauss(c.rng, mag_sigma_);
+                s.mag.b_body_nT[i] = b[i];
         }
         // reference block: the position (the onboard orbit's stand-in); Sun and field only with
         // tos.ref_models (what a replay of another simulator's truth would supply)
@@ -214,23 +228,17 @@ private:
             n_sun_shadowed_++;
             return;
         }
-        // invert the paper's S(delta1, delta2): S_y + S_z = -sqrt2 sin d2, S_y - S_z = sqrt2 sin d1 cos d2
-        double d2 = std::asin(std::fmax(-1.0, std::fmin(1.0, -(sb.y() + sb.z()) / std::sqrt(2.0))));
-        double d1 = std::atan2((sb.y() - sb.z()) / std::sqrt(2.0), sb.x());
+        // the built-in sensor's equations (builtin/sun2_codes.hpp) with this model's keys
+        double d1 = 0, d2 = 0;
+        tsim::sun2_angles(sb, d1, d2);
         d1 += tsim::gauss(c.rng, sun_sigma_);
         d2 += tsim::gauss(c.rng, sun_sigma_);
-        const double k2 = std::round((d2 / kArcmin - psi_) / lsb_);
-        const double k1 = std::round((d1 / kArcmin - theta_) / lsb_ - 0.5 * k2);
-        if (k1 < 0 || k2 < 0 || k1 > 65535 || k2 > 65535)
+        Vec3 sq;
+        if (!tsim::sun2_encode(d1 / kArcmin, d2 / kArcmin, theta_, psi_, lsb_, s.sun2.k1,
+                               s.sun2.k2, sq))
             return;
         s.sun2.valid = true;
         s.sun2.t_us = c.env.t_us;
-        s.sun2.k1 = static_cast<uint16_t>(k1);
-        s.sun2.k2 = static_cast<uint16_t>(k2);
-        const double q1 = (lsb_ * (k1 + 0.5 * k2) + theta_) * kArcmin, q2 = (lsb_ * k2 + psi_) * kArcmin;
-        const double h = std::sqrt(0.5);
-        Vec3 sq(std::cos(q1) * std::cos(q2), h * (-std::sin(q2) + std::sin(q1) * std::cos(q2)),
-                h * (-std::sin(q2) - std::sin(q1) * std::cos(q2)));
         for (int i = 0; i < 3; i++)
             s.sun2.s_body[i] = sq[i];
         s.sun2.alpha_rad = std::atan2(sq.y(), sq.x());
@@ -303,7 +311,8 @@ private:
     tsim::Shadow parts_; // shadow.* parts in the sun sensor's line of sight
     Vec3 sun_pos_ = Vec3::Zero();
     long n_sun_shadowed_ = 0;
-    Vec3 bias_ = Vec3::Zero(), pole_ = Vec3::UnitZ();
+    tsim::MagSensor mag_; // the built-in magnetometer's error model, from the tos.* keys
+    Vec3 pole_ = Vec3::UnitZ();
     Mat3 inertia_ = Mat3::Identity();
     int ref_degree_ = 8;
     // truth tracking

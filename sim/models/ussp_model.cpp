@@ -6,6 +6,7 @@
 // docs/ggacs.md. Keys: ussp.* (all off unless ussp.enabled = 1).
 #include <cmath>
 #include <deque>
+#include <string>
 #include <utility>
 
 #include "core.hpp"
@@ -44,6 +45,9 @@ class UsspModel : public tsim::SimModel
         sc.declare("ussp.magnetometer", KeyType::Bool, "0",
                    "own simple magnetometer (the core's mag.* model is the better one)");
         sc.declare("ussp.mag_noise_nT", N, "20", "magnetometer noise, 1 sigma per axis");
+        sc.declare("ussp.start", KeyType::Str, "separation",
+                   "separation (caged, boom stowed) or gg (boom out, float free along B: the "
+                   "paper's gravity-gradient start; set the attitude keys to the orbit frame)");
     }
     bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
     {
@@ -66,6 +70,15 @@ class UsspModel : public tsim::SimModel
         noise_nT_ = sc.num("ussp.mag_noise_nT");
         if (!(ecd_.J_float_kgm2 > 0 && boom_.T_deploy_s > 0 && boom_.L_m > 0))
             throw tsim::ConfigError("ussp: J_float_kgm2, deploy_time_s, boom_length_m must be > 0");
+        const std::string start = sc.str("ussp.start");
+        if (start != "separation" && start != "gg")
+            throw tsim::ConfigError("ussp.start: '" + start + "': must be separation or gg");
+        gg_start_ = start == "gg";
+        if (gg_start_) { // boom out since long ago: deployed inertia from the first frame
+            deploying_ = true;
+            t_deploy_s_ = -1e9;
+            craft.set_inertia(ussp::boom_inertia(boom_, boom_.L_m, nullptr));
+        }
         return true;
     }
     int n_states() const override
@@ -138,6 +151,14 @@ class UsspModel : public tsim::SimModel
     void post_step(const tsim::Env &env, tsim::Attitude &att, tsim::Spacecraft &craft,
                    double *x) override
     {
+        if (gg_start_ && !float_set_) { // the free float starts along the field
+            const tsim::Vec3 m = env.b_eci_nT.normalized();
+            for (int i = 0; i < 3; i++) {
+                x[i] = m(i);
+                x[3 + i] = 0.0;
+            }
+            float_set_ = true;
+        }
         craft.set_inertia(ussp::boom_inertia(boom_, length(env.t_s), nullptr));
         if (caged_) { // the caged float turns with the body, dipole along the spring axis
             const tsim::Mat3 At = att.A_body_eci().transpose();
@@ -174,7 +195,8 @@ class UsspModel : public tsim::SimModel
     }
     ussp::EcdParams ecd_;
     ussp::BoomParams boom_;
-    bool gg_ = true, mag_ = true, caged_ = true, deploying_ = false;
+    bool gg_ = true, mag_ = true, caged_ = true, deploying_ = false, gg_start_ = false,
+         float_set_ = false;
     double noise_nT_ = 20, t_deploy_s_ = 0, alpha_deg_ = 0, period_s_ = 6000, last_len_ = 0;
     std::deque<std::pair<double, double>> hist_;
 };

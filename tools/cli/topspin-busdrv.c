@@ -1,6 +1,7 @@
-/* topspin-busdrv: a minimal lockstep "simulator" on the bus link, standing in for topspin-sim
- * --bus: a rigid body in a constant inertial field (the loop tests the link, not the physics),
- * perfect sensors, magnetic coils, driven through the bus frame by frame.
+/* topspin-busdrv: a pure bus exerciser on the lockstep link (no physics: the closed loop is
+ * topspin-sim --bus): a fixed sensor pattern (attitude turning at a constant rate in a constant
+ * inertial field and Sun, perfect sensors) goes out frame by frame, whatever the flight side
+ * commands; the commands and telemetry fields are recorded and digested.
  *
  * Usage: topspin-busdrv (--loopback [--app NAME] | --can IFACE | --slcan PATH)
  *                       [--frames N] [--csv FILE] [--timeout-ms T] [--tc-frame K] [--log FILE]
@@ -22,7 +23,6 @@
 #include "topspin/crc.h"
 #include "topspin/math.h"
 
-static const double INERTIA_KGM2[3] = {10.0, 12.0, 8.0};
 static const double B_ECI_NT[3] = {20000.0, -5000.0, 30000.0};
 static const double SUN_ECI[3] = {0.6, 0.8, 0.0};
 static const double W0_RADPS[3] = {0.02, -0.01, 0.05};
@@ -30,7 +30,7 @@ static const ts_time_us_t T0_US = INT64_C(820497600000000); /* 2026-01-01T12:00:
 
 typedef struct {
     double q[4], w[3];
-} plant_t;
+} plant_t; /* the sensor pattern's attitude and rate */
 
 static alignas(max_align_t) unsigned char g_mem[1u << 18];
 static ts_loop_t g_loop;
@@ -40,41 +40,11 @@ static ts_bus_sim_t g_sim;
 static int64_t g_wall_max_us;     /* slowest lockstep exchange */
 static unsigned long g_wall_slow; /* exchanges slower than 0.5 s (stalls) */
 
-/* Euler's equations, principal axes: I w' = T - w x (I w). */
-static void wdot(double out[3], const double w[3], const double tq[3])
+/* The sensor pattern: the attitude turns at the constant rate W0 (kinematics only). The
+ * commands are recorded, never fed back: there is no plant here (topspin-sim is the one plant). */
+static void pattern_step(plant_t *p, double dt)
 {
-    double h[3] = {INERTIA_KGM2[0] * w[0], INERTIA_KGM2[1] * w[1], INERTIA_KGM2[2] * w[2]}, c[3];
-    ts_v3_cross(c, w, h);
-    for (int i = 0; i < 3; i++)
-        out[i] = (tq[i] - c[i]) / INERTIA_KGM2[i];
-}
-
-static void plant_step(plant_t *p, const ts_actuators_t *act, double dt)
-{
-    const int nsub = 10;
-    double h = dt / nsub, m[3];
-    for (int i = 0; i < 3; i++)
-        m[i] = act->coil_on[i] ? act->coil_dipole_Am2[i] : 0.0;
-    for (int k = 0; k < nsub; k++) {
-        double b[3], tq[3], k1[3], k2[3], k3[3], k4[3], w1[3], w_old[3];
-        ts_quat_rotate_frame(b, p->q, B_ECI_NT);
-        ts_v3_scale(b, 1e-9, b);
-        ts_v3_cross(tq, m, b);
-        ts_v3_copy(w_old, p->w);
-        wdot(k1, p->w, tq);
-        ts_v3_axpy(w1, h / 2, k1, p->w);
-        wdot(k2, w1, tq);
-        ts_v3_axpy(w1, h / 2, k2, p->w);
-        wdot(k3, w1, tq);
-        ts_v3_axpy(w1, h, k3, p->w);
-        wdot(k4, w1, tq);
-        for (int i = 0; i < 3; i++)
-            p->w[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-        double wm[3];
-        ts_v3_add(wm, w_old, p->w);
-        ts_v3_scale(wm, 0.5, wm);
-        ts_quat_propagate(p->q, p->q, wm, h);
-    }
+    ts_quat_propagate(p->q, p->q, p->w, dt);
 }
 
 static void make_sensors(const plant_t *p, ts_time_us_t t, ts_sensors_t *s)
@@ -293,7 +263,7 @@ int main(int argc, char **argv)
         instr_sum += g_sim.done_instr;
         instr_max = g_sim.done_instr > instr_max ? g_sim.done_instr : instr_max;
         csv_row(csv, &crc, k, t, &p);
-        plant_step(&p, &g_sim.act, 0.1);
+        pattern_step(&p, 0.1);
     }
     double wall_s = (double)(ts_host_monotonic_us() - wall0) * 1e-6;
     if (a.end && rc == 0)

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "ussp_check.hpp"
-#include "ussp_devices.hpp"
+#include "models/ussp_devices.hpp"
 
 using namespace ussp;
 static const double kPi = 3.14159265358979323846;
@@ -133,10 +133,9 @@ static void momentum()
     CHECK_NEAR("B_N / B (modes carry the liquid inertia)", BN / annular_B(p), 1.0, 0.02);
 }
 
-int main()
+TEST(ussp_damper)
 {
     zeros();
     optimum();
     momentum();
-    return ussp_check::report("test_ussp_damper");
 }

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "ussp_check.hpp"
-#include "ussp_dynamics.hpp"
+#include "models/ussp_dynamics.hpp"
 
 using namespace ussp;
 
@@ -141,7 +141,7 @@ static void orbit_field()
                -f.g10_nT * k, 1e-15);
 }
 
-int main()
+TEST(ussp_devices)
 {
     ecd_laws();
     float_relaxation();
@@ -149,5 +149,4 @@ int main()
     boom();
     torques();
     orbit_field();
-    return ussp_check::report("test_ussp_devices");
 }

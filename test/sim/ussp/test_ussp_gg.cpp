@@ -3,7 +3,7 @@
 // boom from the local vertical over one revolution is alpha_max = 3 deg (ours: within +/- 1);
 // with the aerodynamic torque at 800 km it stays within the 5-7 deg specification.
 #include "ussp_check.hpp"
-#include "ussp_run.hpp"
+#include "models/ussp_run.hpp"
 
 static ussp::Result run(const char *path)
 {
@@ -16,7 +16,7 @@ static ussp::Result run(const char *path)
     return r;
 }
 
-int main()
+TEST(ussp_gg)
 {
     const ussp::Result p = run("sim/scenarios/ussp_paper.ini");
     CHECK_TRUE("paper scenario ran", p.ok);
@@ -36,5 +36,4 @@ int main()
     o.sets.clear();
     o.sets["orbit.no_such_key"] = "1";
     CHECK_TRUE("unknown key refused", !ussp::run_scenario(o).ok);
-    return ussp_check::report("test_ussp_gg");
 }
