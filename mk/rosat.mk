@@ -9,3 +9,11 @@ rosat-scenario: $(HOST)/bin/topspin-sim | $(DEPS_STAMP)
 BENCH_EXTRA += rosat-bench
 rosat-bench: $(HOST)/bin/topspin-sim $(BUILD)/cortex-m7/bench_rosat.elf | $(DEPS_STAMP)
 	@$(PY) tools/rosat_check.py --build $(BUILD) --bench
+
+# ROSAT in PIL (make test): 60 s of the scenario on the emulated Cortex-M7 over the semihosting
+# link, compared with SIL (tools/pil.py; the full PIL run is make pil SCENARIO=...rosat-2gyro.ini)
+.PHONY: rosat-pil-short
+TEST_EXTRA += rosat-pil-short
+rosat-pil-short: $(HOST)/bin/topspin-sim $(BUILD)/$(PIL_CORE)/pil-rosat.elf | $(DEPS_STAMP)
+	@$(PY) tools/pil.py $(BUILD) sim/scenarios/rosat-2gyro.ini --duration 60 --link shlink \
+		--out $(BUILD)/rosat-pil-short

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Plots of a ROSAT run (topspin-rosat-sim output directory): attitude and pointing error, the
+"""Plots of a ROSAT run (topspin-sim rosat-2gyro.ini output directory: truth.csv rosat.* columns,
+fsw.csv rosat.rate_src / rosat.unobservable): attitude and pointing error, the
 rate error about the unobserved axis x cross s, the magnetometer-rate error, the selected rate
 source, with eclipses shaded. Usage: plot_rosat.py DIR [DIR2] -> DIR/rosat_*.png (DIR2: a second
 variant overlaid on the pointing plot)."""
@@ -36,17 +37,32 @@ def shade(ax, d):
         ax.axvspan(start / 60, t[-1] / 60, color="0.85", lw=0)
 
 
+def run_cols(path):
+    """truth.csv rosat.* columns and the fsw.csv rate source / flag, under the short names."""
+    t = load(path / "truth.csv")
+    f = load(path / "fsw.csv")
+    d = {"t_s": t["t_s"], "in_shadow": t["rosat.in_shadow"], "att_err_deg": t["rosat.att_err_deg"],
+         "point_err_deg": t["rosat.point_err_deg"], "w_err_u_dps": t["rosat.w_err_u_dps"],
+         "rate_src": f["rosat.rate_src"], "unobservable": f["rosat.unobservable"]}
+    seen, m = set(), {"t_s": [], "err_dps": []}
+    for ts, e in zip(t["rosat.mag_rate_t_s"], t["rosat.mag_rate_err_dps"]):
+        if ts >= 0 and ts not in seen:
+            seen.add(ts)
+            m["t_s"].append(ts)
+            m["err_dps"].append(e)
+    return d, m
+
+
 def main(dirs):
     d0 = Path(dirs[0])
-    d = load(d0 / "rosat.csv")
-    m = load(d0 / "magrate.csv")
+    d, m = run_cols(d0)
     tm = [x / 60 for x in d["t_s"]]
     fig, ax = plt.subplots(4, 1, figsize=(10, 11), sharex=True)
     shade(ax[0], d)
     ax[0].plot(tm, d["att_err_deg"], label="estimate vs truth")
     ax[0].plot(tm, d["point_err_deg"], label="truth vs target (pointing)")
     if len(dirs) > 1:
-        d2 = load(Path(dirs[1]) / "rosat.csv")
+        d2, _ = run_cols(Path(dirs[1]))
         ax[0].plot([x / 60 for x in d2["t_s"]], d2["point_err_deg"], "r--", lw=0.8,
                    label="pointing, unloading in shadow")
     ax[0].axhline(2, color="g", ls=":", lw=0.8)

@@ -148,6 +148,8 @@ class Rosat : public SimModel
                 const Vec3 we(field(c, "rosat.w_perp_x_radps"), field(c, "rosat.w_perp_y_radps"),
                               field(c, "rosat.w_perp_z_radps"));
                 mag_err_ = (we - wp).norm() / kDeg;
+                last_mag_err_ = mag_err_;
+                last_mag_t_ = t_rate - 1e-6 * static_cast<double>(c.env.t_us) + c.env.t_s;
                 mag_sq_ += mag_err_ * mag_err_;
                 mag_n_++;
             }
@@ -189,13 +191,16 @@ class Rosat : public SimModel
     }
     std::vector<std::string> truth_columns() const override
     {
+        // the latest magnetometer rate's error and its time (pair midpoint, s since start) are
+        // held between rates (-1: no rate yet)
         return {"rosat.att_err_deg", "rosat.point_err_deg", "rosat.in_shadow",
-                "rosat.unobs_truth", "rosat.w_err_u_dps",   "rosat.mag_rate_err_dps"};
+                "rosat.unobs_truth", "rosat.w_err_u_dps",   "rosat.mag_rate_err_dps",
+                "rosat.mag_rate_t_s"};
     }
     void truth_values(const double *, std::vector<double> &v) const override
     {
         v.insert(v.end(), {err_deg_, point_deg_, shadow_ ? 1.0 : 0.0, unobs_truth_ ? 1.0 : 0.0,
-                           w_err_u_, std::isfinite(mag_err_) ? mag_err_ : -1.0});
+                           w_err_u_, last_mag_err_, last_mag_t_});
     }
     void summary(Summary &o) const override
     {
@@ -242,7 +247,8 @@ class Rosat : public SimModel
     Vec4 q_target_ = Vec4(1, 0, 0, 0);
     std::deque<Sample> hist_;
     // frame values (truth.csv columns)
-    double err_deg_ = 0, point_deg_ = 0, w_err_u_ = 0, mag_err_ = NAN;
+    double err_deg_ = 0, point_deg_ = 0, w_err_u_ = 0, mag_err_ = NAN, last_mag_err_ = -1,
+           last_mag_t_ = -1;
     bool unobs_truth_ = false, shadow_ = false;
     // metrics
     bool prev_shadow_ = false, have_t_ = false;
