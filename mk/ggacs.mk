@@ -31,3 +31,10 @@ ggacs-bench: $(GG_BIN) $(foreach c,$(CORES),$(BUILD)/$(c)/ggacs.elf) | $(DEPS_ST
 	@$(PY) tools/plot_ussp.py --mc $(BUILD)/ggacs-mc
 
 CLEAN_EXTRA += $(BUILD)/ggacs-nominal $(BUILD)/ggacs-mc
+
+# USSP on the one plant: the paper comparison on topspin-sim (ussp_paper_sim.ini) and the cost
+# of a campaign run on topspin-sim against the fast loop -> build/bench/parts/ggacs_sim.json
+.PHONY: ggacs-sim-bench
+BENCH_EXTRA += ggacs-sim-bench
+ggacs-sim-bench: $(GG_BIN) $(HOST)/bin/topspin-sim | $(DEPS_STAMP)
+	@$(PY) tools/ussp_cost.py --build $(BUILD) --bench $(BUILD)/bench/parts/ggacs_sim.json
