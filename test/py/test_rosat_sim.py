@@ -1,38 +1,27 @@
 """ROSAT under topspin-sim, the one plant (issue 14): the gyro-degraded closed loop
 (sim/scenarios/rosat-2gyro.ini, fsw.app = rosat) over the bus loop differs from the in-process run
-only by the codec's rounding, a remote
-topspin-fsw on an SLCAN pty gives the loop run, the scenario's keys are checked, and the
-as-flown lesson shows up within one eclipse. The accuracy targets over two orbits are
-tools/rosat_check.py --short (make rosat-scenario); the full three orbits are make rosat-bench."""
+only by the codec's rounding, a remote topspin-fsw on an SLCAN pty gives exactly the loop run, the
+ROSAT model's keys are checked and its metrics without samples are null. The accuracy targets
+over two orbits are tools/rosat_check.py --short (make rosat-scenario), the full three orbits
+make rosat-bench, PIL make rosat-pil-short."""
 import csv
 import json
 import math
 import os
-import re
 import subprocess
-import time
 from pathlib import Path
+
+from test_sim_bus import rows, start_fsw, summary  # the bus tests' helpers (same directory)
 
 ROOT = Path(__file__).resolve().parents[2]
 BIN = Path(os.environ.get("TOPSPIN_BUILD", ROOT / "build")) / "host" / "bin"
 SCEN = ROOT / "sim" / "scenarios" / "rosat-2gyro.ini"
-TIMING = ("run_time_s", "cpu_time_s", "sim.speed_x_realtime", "sim.speed_x_realtime_wall")
 
 
 def sim(out, *extra, duration=120, timeout=300):
     return subprocess.run([str(BIN / "topspin-sim"), str(SCEN), "--out", str(out), "--duration",
                            str(duration), "--quiet", *extra],
                           capture_output=True, text=True, timeout=timeout)
-
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.reader(f))
-
-
-def summary(d):
-    s = json.loads((Path(d) / "summary.json").read_text())
-    return {k: v for k, v in s.items() if k not in TIMING and not k.startswith(("bus.", "can."))}
 
 
 def quat_angle_deg(ra, rb):
@@ -65,16 +54,9 @@ def test_loop_differs_only_by_codec_rounding(tmp_path):
 
 
 def test_slcan_pty_equals_loop(tmp_path):
-    p = subprocess.Popen([str(BIN / "topspin-fsw"), "--slcan", "pty", "--idle-timeout", "10",
-                          "--app", "rosat"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
+    p, pty = start_fsw("--app", "rosat")
     try:
-        t0, line = time.monotonic(), ""
-        while "SLCAN pty" not in line and time.monotonic() - t0 < 5:
-            line = p.stderr.readline()
-        m = re.search(r"SLCAN pty (\S+)", line)
-        assert m, f"topspin-fsw did not announce its pty: {line!r}"
-        r = sim(tmp_path / "pty", "--bus", f"slcan:{m.group(1)}", duration=20)
+        r = sim(tmp_path / "pty", "--bus", f"slcan:{pty}", duration=20)
         out, _ = p.communicate(timeout=20)
     finally:
         p.kill()
@@ -110,3 +92,22 @@ def test_no_sample_metrics_are_null(tmp_path):
     assert s["rosat.field_model_samples"] == 601
     # the onboard model error is the paper's ~1 deg (0.8 mean, 1.2 max over three orbits)
     assert 0.3 < s["rosat.field_model_err_mean_deg"] < 1.5
+
+
+def test_gyro_failure_switches_the_rate_source_at_once(tmp_path):
+    # three gyros (x, s, y) until the y gyro fails (invalid) at 300 s: ROSAT's late-1993 event.
+    # With three usable gyros the source is GYRO (0); the loss of one switches at once
+    # (docs/rosat.md s3) to the composite rate; the estimate stays within the 2 deg target.
+    r = sim(tmp_path / "f", "--set", "gyro.n=3",
+            "--set", "gyro.axes=1 0 0 0.57735026919 0.57735026919 0.57735026919 0 1 0",
+            "--set", "gyro.fail_index=2", "--set", "gyro.fail_time_s=300",
+            "--set", "gyro.fail_mode=invalid", duration=600)
+    assert r.returncode == 0, r.stderr
+    f = list(csv.DictReader(open(tmp_path / "f" / "fsw.csv")))
+    t0 = int(f[0]["t_us"])
+    src = [(round((int(x["t_us"]) - t0) * 1e-6), float(x["rosat.rate_src"])) for x in f]
+    assert all(s == 0 for t, s in src if t < 300)
+    assert all(s != 0 for t, s in src if t >= 300)
+    assert float(f[-1]["rosat.status_errors"]) == 0
+    t = list(csv.DictReader(open(tmp_path / "f" / "truth.csv")))
+    assert max(float(x["rosat.att_err_deg"]) for x in t) <= 2.0

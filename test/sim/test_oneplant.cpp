@@ -81,40 +81,44 @@ TEST(orbit_model_twobody_keeps_the_circular_radius)
     CHECK(threw);
 }
 
+// One model's sense() on a hand-made environment (attitude identity, no actuators).
+struct Probe {
+    ModelFixture f;
+    SimModel *m;
+    std::mt19937_64 rng{1};
+    Env env;
+    Attitude att;
+    ts_actuators_t act{};
+    Probe(const char *name, std::initializer_list<const char *> sets) : m(f.get(name, sets)) {}
+    ts_sensors_t sense(double t_s)
+    {
+        env.t_s = t_s;
+        ts_sensors_t s{};
+        SenseCtx c{env, att, f.sc, act, rng};
+        m->sense(c, s);
+        return s;
+    }
+};
+
 TEST(sun2_mounted_on_minus_x)
 {
     // mount 0 0 180: sensor +x = body -x, sensor +y = body -y. The Sun on body -x gives the
     // centre codes, and the reported s_body is the Sun direction in body axes.
-    ModelFixture f;
-    SimModel *s2 =
-        f.get("sun2", {"sun2.enabled=1", "sun2.noise_arcmin=0", "sun2.mount_deg=0 0 180"});
-    std::mt19937_64 rng(1);
-    Env env;
-    env.sun_eci_unit = -Vec3::UnitX();
-    Attitude att;
-    ts_actuators_t act{};
-    ts_sensors_t s{};
-    SenseCtx c{env, att, f.sc, act, rng};
-    s2->sense(c, s);
-    CHECK(s.sun2.valid);
-    CHECK(s.sun2.k2 == 32768);
-    CHECK(s.sun2.k1 == 16384);
+    Probe p("sun2", {"sun2.enabled=1", "sun2.noise_arcmin=0", "sun2.mount_deg=0 0 180"});
+    p.env.sun_eci_unit = -Vec3::UnitX();
+    ts_sensors_t s = p.sense(0.0);
+    CHECK(s.sun2.valid && s.sun2.k2 == 32768 && s.sun2.k1 == 16384);
     CHECK_NEAR(s.sun2.s_body[0], -1.0, 1e-12);
     // a direction 10 deg off -x towards +y: s_body follows it within the code LSB
     const Vec3 d = Vec3(-std::cos(10 * kDeg), std::sin(10 * kDeg), 0);
-    env.sun_eci_unit = d;
-    env.t_s = 1.0;
-    s2->sense(c, s);
+    p.env.sun_eci_unit = d;
+    s = p.sense(1.0);
     CHECK(s.sun2.valid);
-    CHECK_LT(
-        std::acos(std::min(1.0, Vec3(s.sun2.s_body[0], s.sun2.s_body[1], s.sun2.s_body[2]).dot(d))),
-        0.5 * kDeg / 60);
+    const Vec3 sb(s.sun2.s_body[0], s.sun2.s_body[1], s.sun2.s_body[2]);
+    CHECK_LT(std::acos(std::min(1.0, sb.dot(d))), 0.5 * kDeg / 60);
     // the Sun on +x is behind the sensor
-    env.sun_eci_unit = Vec3::UnitX();
-    env.t_s = 2.0;
-    ts_sensors_t s3{};
-    s2->sense(c, s3);
-    CHECK(!s3.sun2.valid);
+    p.env.sun_eci_unit = Vec3::UnitX();
+    CHECK(!p.sense(2.0).sun2.valid);
 }
 
 TEST(zero_spin_points_the_spin_axis_along_h)
@@ -136,33 +140,23 @@ TEST(zero_spin_points_the_spin_axis_along_h)
 TEST(rosat_reference_field_is_the_turned_frozen_model)
 {
     // the onboard field model differs from the truth by about the configured rotation
-    ModelFixture f;
-    SimModel *m = f.get("rosat", {"rosat.enabled=1", "rosat.model_err_deg=3",
-                                  "rosat.model_degree=13", "rosat.model_epoch_yr=2026.5"});
+    Probe p("rosat", {"rosat.enabled=1", "rosat.model_err_deg=3", "rosat.model_degree=13",
+                      "rosat.model_epoch_yr=2026.5"});
     const ts_time_us_t t = 836827200000000LL; // 2026-07-09, the model epoch's date
-    Env env;
-    env.t_us = t;
-    env.r_eci_km = Vec3(4000, -3000, 5000);
-    env.A_ecef_eci = eci_to_ecef(t);
-    env.b_eci_nT = field_eci_nT(t, env.r_eci_km, 13, env.A_ecef_eci);
-    Attitude att;
-    ts_actuators_t act{};
-    ts_sensors_t s{};
-    std::mt19937_64 rng(1);
-    SenseCtx c{env, att, f.sc, act, rng};
-    m->sense(c, s);
+    p.env.t_us = t;
+    p.env.r_eci_km = Vec3(4000, -3000, 5000);
+    p.env.A_ecef_eci = eci_to_ecef(t);
+    p.env.b_eci_nT = field_eci_nT(t, p.env.r_eci_km, 13, p.env.A_ecef_eci);
+    const ts_sensors_t s = p.sense(0.0);
     CHECK(s.ref.pos_valid && s.ref.field_valid && s.ref.sun_valid);
     const Vec3 b(s.ref.b_eci_nT[0], s.ref.b_eci_nT[1], s.ref.b_eci_nT[2]);
     // frozen coefficients of a date 0.02 yr away: the rotation dominates (3 deg about an axis
     // not along B: between 0 and 3 deg plus the secular change)
-    const double ang =
-        std::acos(std::min(1.0, b.normalized().dot(env.b_eci_nT.normalized()))) / kDeg;
-    CHECK(ang > 0.5 && ang < 3.1);
-    CHECK_NEAR(b.norm() / env.b_eci_nT.norm(), 1.0, 1e-3);
-    ModelFixture g;
-    SimModel *o = g.get("rosat", {"rosat.enabled=1", "rosat.onboard_models=1"});
-    ts_sensors_t s2{};
-    SenseCtx c2{env, att, g.sc, act, rng};
-    o->sense(c2, s2);
+    const double ang = std::acos(std::min(1.0, b.normalized().dot(p.env.b_eci_nT.normalized())));
+    CHECK(ang / kDeg > 0.5 && ang / kDeg < 3.1);
+    CHECK_NEAR(b.norm() / p.env.b_eci_nT.norm(), 1.0, 1e-3);
+    Probe o("rosat", {"rosat.enabled=1", "rosat.onboard_models=1"});
+    o.env = p.env;
+    const ts_sensors_t s2 = o.sense(0.0);
     CHECK(s2.ref.pos_valid && !s2.ref.field_valid && !s2.ref.sun_valid);
 }
