@@ -986,10 +986,11 @@ def scatter_grid(plt, s, vals, table, cols_disp, esc):
 
 def write_html(out, a, rows, table, stats, named, worst, cols_disp, res):
     import html
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     esc = html.escape
+    if not getattr(a, "no_plots", False):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
     h = [f"<!doctype html><html><head><meta charset='utf-8'><title>topspin-mc {esc(a.scenario)}"
          "</title><style>body{font-family:sans-serif;margin:1em}table{border-collapse:collapse}"
          "td,th{border:1px solid #999;padding:2px 6px;text-align:right}pre{font-size:11px;"
@@ -1022,6 +1023,8 @@ def write_html(out, a, rows, table, stats, named, worst, cols_disp, res):
                      f"{esc(f['stderr_tail'] or '')}</pre><pre>{esc(f['repro'])}</pre>")
     plot_metrics = [s for s in stats if s["metric"] in named and s["n"]] or \
         [s for s in stats if s["n"]][:6]
+    if getattr(a, "no_plots", False):
+        plot_metrics = []
     for s in plot_metrics:
         vals, _, _ = metric_values(rows, {"metric": s["metric"], "valid_if": s["valid_if"]})
         xs = [x for _, x in vals]
@@ -1051,8 +1054,8 @@ def write_html(out, a, rows, table, stats, named, worst, cols_disp, res):
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    if len(argv) == 2 and argv[0] == "--run-one":  # a Slurm array task
-        with open(argv[1]) as f:
+    if "--run-one" in argv[:-1]:  # a Slurm array task: topspin-mc --run-one SPEC.json
+        with open(argv[argv.index("--run-one") + 1]) as f:
             st = execute(json.load(f))
         return 0 if st["status"] == "ok" else 1
     ap = argparse.ArgumentParser(prog="topspin-mc", description=__doc__,
@@ -1074,6 +1077,7 @@ def main(argv=None):
                     "timeout is recorded as failed)")
     ap.add_argument("--keep-csv", action="store_true", help="keep the per-run CSV rows "
                     "(default: sim.output_interval_s=0, the summaries do not change)")
+    ap.add_argument("--no-plots", action="store_true", help="report.html without the plots")
     ap.add_argument("--chunk", type=int, help="slurm: runs per array task (default: N/100)")
     ap.add_argument("--sbatch-args", help="slurm: extra sbatch options, e.g. '-p main'")
     ap.add_argument("--slurm-timeout", type=float, default=86400, help="slurm: give up after, s")

@@ -224,7 +224,7 @@ def test_local_campaign_outputs_resume_and_repro(tmp_path):
         summary_wo_timing(out / "run_00002/summary.json")
     # resume: nothing is re-run
     m0 = [(out / f"run_{i:05d}/status.json").stat().st_mtime_ns for i in range(4)]
-    p = run_mc(args)
+    p = run_mc(args + ["--no-plots"])
     assert p.returncode == 0 and "resuming" in p.stderr and "4 runs finished, 0 to run" in p.stderr
     assert m0 == [(out / f"run_{i:05d}/status.json").stat().st_mtime_ns for i in range(4)]
     # another seed in the same folder is refused (a different campaign)
@@ -239,7 +239,7 @@ def test_failed_runs_are_recorded_with_stderr_and_rerun(tmp_path):
     disp.write_text("[dispersions]\nspacecraft.spin_rate_rpm = choice 5 fast\n")
     out = tmp_path / "mc"
     args = [ROOT / "sim/scenarios/torque_free.ini", "--runs", 6, "--out", out, "--duration", 20,
-            "--dispersions", disp, "--jobs", 2]
+            "--dispersions", disp, "--jobs", 2, "--no-plots"]
     p = run_mc(args)
     assert p.returncode == 1
     st = [json.loads((out / f"run_{i:05d}/status.json").read_text()) for i in range(6)]

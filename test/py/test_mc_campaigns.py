@@ -1,0 +1,98 @@
+"""The campaigns of issue 17 (tools/mc/*.ini) as 20-run smoke campaigns with short durations:
+every run finishes, every dispersion lands in the run's drawn values inside its range, the
+acceptance table is produced. The real campaigns are `make mc-bench` (docs/mc.md)."""
+import csv
+import json
+import math
+import os
+import shlex
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+BUILD = Path(os.environ.get("TOPSPIN_BUILD", ROOT / "build"))
+SIM = BUILD / "host" / "bin" / "topspin-sim"
+MC = BUILD / "host" / "bin" / "topspin-mc"
+RUNS = 20
+
+# campaign, scenario, smoke duration (s), ranges checked in the drawn values
+CAMPAIGNS = [
+    ("interball-auroral", "interball-auroral.ini", 900,
+     {"disp.spacecraft.spin_rate_rpm": (0.3, 2.0), "disp.attitude.nutation_deg": (0, 1.5)}),
+    ("interball-tail", "interball-tail.ini", 900,
+     {"disp.spacecraft.spin_rate_rpm": (0.3, 2.0), "disp.attitude.nutation_deg": (0, 0.5)}),
+    ("scd2-spinup", "scd2-spinup.ini", 900, {"disp.spacecraft.inertia_kgm2[2]": (12, 15)}),
+    ("scd2-precession", "scd2-precession.ini", 900, {}),
+    ("ussp", "ussp_sim.ini", 900, {"disp.ussp.deploy_time_s": (200, 400),
+                                  "disp.ussp.k_d_Nms": (0.0022, 0.0030)}),
+]
+
+
+def sim_keys():
+    if not SIM.exists():
+        return set()
+    p = subprocess.run([str(SIM), "--list-keys"], capture_output=True, text=True, timeout=60)
+    return {ln.split()[0] for ln in p.stdout.splitlines() if ln.strip()}
+
+
+@pytest.mark.skipif(not SIM.exists() or not MC.exists(), reason="needs make all")
+@pytest.mark.parametrize("name,scen,dur,ranges", CAMPAIGNS, ids=[c[0] for c in CAMPAIGNS])
+def test_smoke_campaign(tmp_path, name, scen, dur, ranges):
+    out = tmp_path / name
+    p = subprocess.run([str(MC), str(ROOT / "sim/scenarios" / scen), "--runs", str(RUNS),
+                        "--out", str(out), "--seed", "1", "--duration", str(dur), "--jobs", "2", "--no-plots",
+                        "--dispersions", str(ROOT / f"tools/mc/{name}.disp.ini"),
+                        "--acceptance", str(ROOT / f"tools/mc/{name}.accept.ini")],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    with open(out / "runs.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == RUNS and all(r["status"] == "ok" for r in rows)
+    for col, (lo, hi) in ranges.items():
+        xs = [float(r[col]) for r in rows]
+        assert all(lo <= x <= hi for x in xs), (col, xs)
+        assert len(set(xs)) == RUNS  # dispersed, every run its own value
+    # each run ran with its drawn values: the --set list of its status is the draw
+    st = json.loads((out / "run_00003" / "status.json").read_text())
+    sets = dict(st["sets"])
+    argv = shlex.split(st["repro"])
+    given = {argv[k + 1].split("=", 1)[0]: argv[k + 1].split("=", 1)[1]
+             for k in range(len(argv) - 1) if argv[k] == "--set"}
+    assert given == sets
+    for col in ranges:
+        key = col[len("disp."):].split("[")[0]
+        assert key in sets
+    rep = json.loads((out / "report.json").read_text())
+    acc = [s for s in rep["stats"] if s["op"]]
+    assert acc and all(s["n"] + s["no_sample"] + s["runs_not_ok"] == RUNS for s in acc)
+    for s in acc:
+        if s["n"]:
+            assert s["pass"] + s["fail"] == s["n"] and math.isfinite(s["p99"])
+    # (the plots of report.html are tested in test_mc.py; --no-plots here for the time budget)
+    assert "Acceptance" in (out / "report.html").read_text() and (out / "runs.parquet").exists()
+
+
+def test_rosat_campaign_pending_or_runs(tmp_path):
+    """ROSAT 2-gyro: written against rosat-2gyro.ini's keys; it runs once fsw.app = rosat runs
+    under topspin-sim (its keys appear in --list-keys)."""
+    keys = sim_keys()
+    text = (ROOT / "tools/mc/rosat-2gyro.disp.ini").read_text()
+    import sys
+    sys.path.insert(0, str(ROOT / "tools"))
+    import topspin_mc as mc
+    disps = mc.load_dispersions(None, str(ROOT / "tools/mc/rosat-2gyro.disp.ini"))
+    scen = mc.read_ini(str(ROOT / "sim/scenarios/rosat-2gyro.ini"))
+    for k in disps:  # every key is one of the scenario's
+        sec, key = k.split(".", 1)
+        assert any(kk == key for kk, _, _ in scen.get(sec, [])), k
+    assert "PENDING" in text
+    if "rosat.gyro_bias_x_arcsec_s" not in keys:
+        pytest.skip("ROSAT campaign pending: fsw.app = rosat does not run under topspin-sim yet "
+                    "(no rosat.* keys in topspin-sim --list-keys)")
+    p = subprocess.run([str(MC), str(ROOT / "sim/scenarios/rosat-2gyro.ini"), "--runs", "4",
+                        "--out", str(tmp_path / "r"), "--duration", "600", "--dispersions",
+                        str(ROOT / "tools/mc/rosat-2gyro.disp.ini")],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr

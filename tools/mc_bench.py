@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""`make mc-bench` (issue 17): the Monte Carlo campaigns of tools/mc/ with topspin-mc on the local
+cores, and the Dask scaling from one worker to two. Writes flat bench keys (build/bench/parts/
+mc.json): mc.<campaign>.<metric>.p99 / .pass_rate / .verdict_pass, mc.<campaign>.runs,
+.failed, .duration_s, .runs_per_hour, and mc.dask.scaling_efficiency.
+
+The big campaigns run shortened scenarios here (DURATION below, documented in docs/mc.md); the
+full-length campaign is the same command without --duration (docs/mc.md prints it).
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+# campaign: scenario, duration of the bench runs (s; None = the scenario's full length), runs
+CAMPAIGNS = {
+    "interball_auroral": ("interball-auroral", "interball-auroral.ini", 21600, 1000),
+    "interball_tail": ("interball-tail", "interball-tail.ini", 14400, 1000),
+    "scd2_spinup": ("scd2-spinup", "scd2-spinup.ini", 21600, 1000),
+    "scd2_precession": ("scd2-precession", "scd2-precession.ini", None, 1000),
+    "ussp": ("ussp", "ussp_sim.ini", 64800, 1000),
+}
+
+
+def run_campaign(mc, name, files, scen, dur, runs, out, jobs, seed=1):
+    cmd = [mc, os.path.join(ROOT, "sim/scenarios", scen), "--runs", str(runs), "--out", out,
+           "--seed", str(seed), "--dispersions", os.path.join(ROOT, f"tools/mc/{files}.disp.ini"),
+           "--acceptance", os.path.join(ROOT, f"tools/mc/{files}.accept.ini")]
+    if dur:
+        cmd += ["--duration", str(dur)]
+    if jobs:
+        cmd += ["--jobs", str(jobs)]
+    print("mc-bench:", " ".join(cmd), flush=True)
+    t0 = time.monotonic()
+    p = subprocess.run(cmd, text=True)
+    wall = time.monotonic() - t0
+    with open(os.path.join(out, "report.json")) as f:
+        rep = json.load(f)
+    return p.returncode, rep, wall
+
+
+def keys_of(name, rep, dur):
+    k = {f"mc.{name}.runs": rep["runs"], f"mc.{name}.failed": rep["failed"],
+         f"mc.{name}.duration_s": dur}
+    if rep["executed_now"]:
+        k[f"mc.{name}.runs_per_hour"] = rep["runs_per_hour"]
+    for s in rep["stats"]:
+        if s["op"] is None and not s.get("source"):
+            continue
+        m = s["metric"]
+        if s["n"]:
+            k[f"mc.{name}.{m}.p99"] = s["p99"]
+            k[f"mc.{name}.{m}.max"] = s["max"]
+        k[f"mc.{name}.{m}.n"] = s["n"]
+        if s["op"] and s.get("pass_rate") is not None:
+            k[f"mc.{name}.{m}.pass_rate"] = s["pass_rate"]
+            k[f"mc.{name}.{m}.fail_rate_upper95"] = s["fail_rate_upper95"]
+    return k
+
+
+def dask_scaling(mc, out, runs):
+    """The same campaign size through a Dask scheduler with one worker, then with two."""
+    sys.path.insert(0, HERE)
+    import mc_cluster
+    walls = {}
+    cl = mc_cluster.DaskCluster(os.path.join(out, "cluster"))
+    try:
+        for nw in (1, 2):
+            cl.add_workers(nw - len(cl.workers))
+            d = os.path.join(out, f"w{nw}")
+            cmd = [mc, os.path.join(ROOT, "sim/scenarios/interball-auroral.ini"), "--runs",
+                   str(runs), "--out", d, "--seed", "1000", "--duration", "3600",
+                   "--dispersions", os.path.join(ROOT, "tools/mc/interball-auroral.disp.ini"),
+                   "--engine", f"dask://{cl.address}"]
+            print("mc-bench:", " ".join(cmd), flush=True)
+            t0 = time.monotonic()
+            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+            walls[nw] = time.monotonic() - t0
+    finally:
+        cl.stop()
+    return {"mc.dask.runs": runs, "mc.dask.wall_s_1_worker": walls[1],
+            "mc.dask.wall_s_2_workers": walls[2],
+            "mc.dask.runs_per_hour_1_worker": runs / walls[1] * 3600,
+            "mc.dask.runs_per_hour_2_workers": runs / walls[2] * 3600,
+            "mc.dask.scaling_efficiency": walls[1] / (2 * walls[2])}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--build", default="build")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--bench", required=True)
+    ap.add_argument("--runs", type=int, help="runs per campaign (default: the table above)")
+    ap.add_argument("--jobs", type=int, help="local workers (default: all cores)")
+    ap.add_argument("--only", help="comma-separated campaign names")
+    ap.add_argument("--dask-runs", type=int, default=24)
+    a = ap.parse_args()
+    mc = os.path.abspath(os.path.join(a.build, "host", "bin", "topspin-mc"))
+    res = {"mc.host_cpus": os.cpu_count()}
+    rc = 0
+    names = a.only.split(",") if a.only else list(CAMPAIGNS)
+    for name in names:
+        if name == "dask":
+            continue
+        files, scen, dur, runs = CAMPAIGNS[name]
+        r, rep, _ = run_campaign(mc, name, files, scen, dur, a.runs or runs,
+                                 os.path.join(a.out, name), a.jobs)
+        rc |= r
+        res.update(keys_of(name, rep, dur))
+    if not a.only or "dask" in names:
+        res.update(dask_scaling(mc, os.path.join(a.out, "dask"), a.dask_runs))
+    os.makedirs(os.path.dirname(os.path.abspath(a.bench)), exist_ok=True)
+    with open(a.bench, "w") as f:
+        json.dump(res, f, indent=1)
+    print(json.dumps(res, indent=1))
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main())
