@@ -438,15 +438,18 @@ def execute(spec):
 
     t0 = tm.monotonic()
     st = {k: spec[k] for k in ("index", "seed", "sets", "draws", "repro")}
-    try:
-        p = sp.run(spec["cmd"], capture_output=True, text=True, timeout=spec["timeout"],
-                   preexec_fn=pdeath, cwd=spec["cwd"])
-        rc, err = p.returncode, p.stderr
-        status = "ok" if rc == 0 else ("crashed" if rc < 0 else "failed")
-    except sp.TimeoutExpired as e:
-        rc, status = None, "timeout"
-        err = (e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or ""))
-        err += f"\ntopspin-mc: killed after the timeout of {spec['timeout']} s"
+    try:  # own process group: a timeout kills the run and anything it started
+        p = sp.Popen(spec["cmd"], stdout=sp.PIPE, stderr=sp.PIPE, text=True, preexec_fn=pdeath,
+                     cwd=spec["cwd"], start_new_session=True)
+        try:
+            _, err = p.communicate(timeout=spec["timeout"])
+            rc = p.returncode
+            status = "ok" if rc == 0 else ("crashed" if rc < 0 else "failed")
+        except sp.TimeoutExpired:
+            o.killpg(p.pid, signal.SIGKILL)
+            _, err = p.communicate()
+            rc, status = None, "timeout"
+            err += f"\ntopspin-mc: killed after the timeout of {spec['timeout']} s"
     except OSError as e:
         rc, status, err = None, "failed", f"topspin-mc: cannot start {spec['cmd'][0]}: {e}"
     st["wall_s"] = tm.monotonic() - t0
@@ -963,8 +966,10 @@ def scatter_grid(plt, s, vals, table, cols_disp, esc):
     by = dict(vals)
     nc = min(5, len(cols_disp))
     nr = math.ceil(len(cols_disp) / nc)
-    fig, axs = plt.subplots(nr, nc, figsize=(2.1 * nc, 1.7 * nr), squeeze=False)
-    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=0.98, wspace=0.08, hspace=0.45)
+    hgt = 1.8 * nr + 0.1
+    fig, axs = plt.subplots(nr, nc, figsize=(2.1 * nc, hgt), squeeze=False)
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.02, top=1 - 0.36 / hgt, wspace=0.08,
+                        hspace=0.5)
     ys = list(by.values())
     for k, c in enumerate(cols_disp):
         axx = axs[k // nc][k % nc]

@@ -265,3 +265,31 @@ def test_unknown_dispersion_key_is_refused(tmp_path):
     p = run_mc([ROOT / "sim/scenarios/torque_free.ini", "--runs", 2, "--out", tmp_path / "o",
                 "--dispersions", disp])
     assert p.returncode == 2 and "spacecraft.inertia" in p.stderr and "--list-keys" in p.stderr
+
+
+@needs_sim
+def test_crashed_and_hung_runs_are_recorded(tmp_path):
+    """A simulator that dies on a signal or hangs: recorded as crashed (with the signal) or
+    timeout, with its stderr; the other runs are kept."""
+    fake = tmp_path / "fake-sim"
+    fake.write_text(f"""#!/bin/bash
+for a in "$@"; do case "$a" in --list-keys) exec {SIM} --list-keys;; esac; done
+seed=0; prev=""; for a in "$@"; do [ "$prev" = --seed ] && seed=$a; prev=$a; done
+case $seed in
+  2) echo "about to crash" >&2; kill -SEGV $$;;
+  3) echo "hanging" >&2; exec sleep 30;;
+esac
+exec {SIM} "$@"
+""")
+    fake.chmod(0o755)
+    out = tmp_path / "mc"
+    p = run_mc([ROOT / "sim/scenarios/torque_free.ini", "--runs", 4, "--out", out, "--seed", 0,
+                "--duration", 10, "--sim", fake, "--timeout", 3, "--jobs", 2, "--no-plots"])
+    assert p.returncode == 1
+    st = [json.loads((out / f"run_{i:05d}/status.json").read_text()) for i in range(4)]
+    assert [s["status"] for s in st] == ["ok", "ok", "crashed", "timeout"]
+    assert st[2]["signal"] == "SIGSEGV" and "about to crash" in st[2]["stderr_tail"]
+    assert "hanging" in st[3]["stderr_tail"] and "timeout" in st[3]["stderr_tail"]
+    rep = json.loads((out / "report.json").read_text())
+    assert [f["run"] for f in rep["failed_runs"]] == [2, 3]
+    assert [w["run"] for w in rep["worst"]][:2] == [2, 3] or not rep["worst"]
