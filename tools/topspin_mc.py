@@ -21,6 +21,7 @@ import json
 import math
 import os
 import shlex
+import shutil
 import subprocess
 import sys
 import time
@@ -694,6 +695,17 @@ def campaign(a):
         raise McError(f"--sim {a.sim}: not an executable topspin-sim (run `make all`)")
     if a.runs < 1:
         raise McError("--runs N: N must be >= 1")
+    if not (a.engine in ("local", "slurm") or
+            (a.engine.startswith("dask://") and ":" in a.engine[len("dask://"):])):
+        raise McError(f"--engine {a.engine}: allowed local, dask://HOST:PORT, slurm")
+    if a.engine.startswith("dask://"):
+        try:
+            import distributed  # noqa: F401
+        except ImportError:
+            raise McError("--engine dask://: the distributed package is not installed "
+                          "(tools/requirements.txt, make deps)") from None
+    if a.engine == "slurm" and not shutil.which("sbatch"):
+        raise McError("--engine slurm: no sbatch on PATH (Slurm client, mk/mc.apt)")
     scen_sections = read_ini(a.scenario)
     disps = load_dispersions(a.scenario, a.dispersions)
     check_keys(disps, list_keys(sim), scen_sections, a.scenario)
@@ -748,11 +760,9 @@ def campaign(a):
             run_local(todo, jobs, prog)
         elif a.engine.startswith("dask://"):
             run_dask(todo, "tcp://" + a.engine[len("dask://"):], prog, cid)
-        elif a.engine == "slurm":
+        else:
             run_slurm(todo, out, a.jobs, a.chunk, shlex.split(a.sbatch_args or ""), prog,
                       a.slurm_timeout)
-        else:
-            raise McError(f"--engine {a.engine}: allowed local, dask://HOST:PORT, slurm")
         prog.tick(None, force=True)
     wall = time.monotonic() - t0
     for s in specs:
