@@ -5,7 +5,7 @@
 # Bench: `make mc-bench` (in BENCH_EXTRA) -> build/bench/parts/mc.json, docs/mc.md.
 MC_BIN := $(HOST)/bin/topspin-mc
 ALL_EXTRA += $(MC_BIN)
-$(MC_BIN): tools/topspin_mc.py mk/mc.mk | $(DEPS_STAMP)
+$(MC_BIN): mk/mc.mk | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	@{ echo '#!/bin/sh'; \
 	  echo '# topspin-mc (issue 17, tools/topspin_mc.py) with the project venv; docs/mc.md'; \

@@ -74,13 +74,13 @@ def dask_scaling(mc, out, runs):
             cl.add_workers(nw - len(cl.workers))
             d = os.path.join(out, f"w{nw}")
             cmd = [mc, os.path.join(ROOT, "sim/scenarios/interball-auroral.ini"), "--runs",
-                   str(runs), "--out", d, "--seed", "1000", "--duration", "3600",
+                   str(runs), "--out", d, "--seed", "1000", "--duration", "7200",
                    "--dispersions", os.path.join(ROOT, "tools/mc/interball-auroral.disp.ini"),
-                   "--engine", f"dask://{cl.address}"]
+                   "--engine", f"dask://{cl.address}", "--no-plots"]
             print("mc-bench:", " ".join(cmd), flush=True)
-            t0 = time.monotonic()
             subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-            walls[nw] = time.monotonic() - t0
+            with open(os.path.join(d, "report.json")) as f:
+                walls[nw] = json.load(f)["wall_s"]  # the engine phase: submit to last result
     finally:
         cl.stop()
     return {"mc.dask.runs": runs, "mc.dask.wall_s_1_worker": walls[1],
