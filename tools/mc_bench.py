@@ -102,7 +102,6 @@ def main():
     a = ap.parse_args()
     mc = os.path.abspath(os.path.join(a.build, "host", "bin", "topspin-mc"))
     res = {"mc.host_cpus": os.cpu_count()}
-    rc = 0
     names = a.only.split(",") if a.only else list(CAMPAIGNS)
     for name in names:
         if name == "dask":
@@ -110,7 +109,8 @@ def main():
         files, scen, dur, runs = CAMPAIGNS[name]
         r, rep, _ = run_campaign(mc, name, files, scen, dur, a.runs or runs,
                                  os.path.join(a.out, name), a.jobs)
-        rc |= r
+        if r:  # recorded (mc.<campaign>.failed, report.md), not a reason to stop the bench
+            print(f"mc-bench: {name}: {rep['failed']} runs failed", file=sys.stderr)
         res.update(keys_of(name, rep, dur))
     if not a.only or "dask" in names:
         res.update(dask_scaling(mc, os.path.join(a.out, "dask"), a.dask_runs))
@@ -118,7 +118,7 @@ def main():
     with open(a.bench, "w") as f:
         json.dump(res, f, indent=1)
     print(json.dumps(res, indent=1))
-    return rc
+    return 0
 
 
 if __name__ == "__main__":
