@@ -41,7 +41,9 @@ typedef struct {
  * tos.alg2_step_s, tos.mode (tos_mode_t), tos.use_codes, tos.sun_lsb_arcmin,
  * tos.sun_theta_arcmin, tos.sun_psi_arcmin, tos.field_degree (1..13, default 8),
  * tos.max_phase_unc_deg, tos.gg_ratio (L0 gravity-gradient precession, (J_s - J_t) / J_s; < 0:
- * c / (1 + c), default; 0: L0 fixed as in the paper); the initial orbit state at t0 (J2000, all
+ * c / (1 + c), default; 0: L0 fixed as in the paper), tos.min_span_s, tos.phase_floor_deg,
+ * tos.reject_sigma (rate/phase history, issue 21), tos.window_offset_s (first window length: shifts
+ * the window grid); the initial orbit state at t0 (J2000, all
  * six or none): orbit.r0_x_km, orbit.r0_y_km, orbit.r0_z_km, orbit.v0_x_kmps, orbit.v0_y_kmps,
  * orbit.v0_z_kmps; orbit.step_s (propagator step, default 10 s). Unknown key or bad value: refused.
  * The position is taken from the reference block when it carries one (replay, external simulator),

@@ -49,16 +49,18 @@ typedef enum {
 
 /* Quality flags (output.flags, telemetry). */
 enum {
-    TOS_F_LOCKED = 1u << 0,       /* a solution is valid now: pulses armed */
-    TOS_F_EXTRAP = 1u << 1,       /* pulses extrapolated beyond the nominal interval (shadow) */
-    TOS_F_POOR_GEOM = 1u << 2,    /* last window refused: Sun-field (or Sun-L) geometry too poor */
-    TOS_F_AMBIGUOUS = 1u << 3,    /* unwrapping ambiguous (rate prior too wide for the step) */
-    TOS_F_REACQ = 1u << 4,        /* re-acquisition after a jump, manoeuvre, gap or outliers */
-    TOS_F_ILLCOND = 1u << 5,      /* last window's normal equations ill-conditioned */
-    TOS_F_RESIDUAL = 1u << 6,     /* last window's residual above limit */
-    TOS_F_ALG2 = 1u << 7,         /* the active solution comes from Algorithm II */
-    TOS_F_L_KNOWN = 1u << 8,      /* L0 known (estimated or uplinked) */
-    TOS_F_OMEGA_CLAMPED = 1u << 9 /* Algorithm II parabola vertex outside the trial bracket */
+    TOS_F_LOCKED = 1u << 0,        /* a solution is valid now: pulses armed */
+    TOS_F_EXTRAP = 1u << 1,        /* pulses extrapolated beyond the nominal interval (shadow) */
+    TOS_F_POOR_GEOM = 1u << 2,     /* last window refused: Sun-field (or Sun-L) geometry too poor */
+    TOS_F_AMBIGUOUS = 1u << 3,     /* unwrapping ambiguous (rate prior too wide for the step) */
+    TOS_F_REACQ = 1u << 4,         /* re-acquisition after a jump, manoeuvre, gap or outliers */
+    TOS_F_ILLCOND = 1u << 5,       /* last window's normal equations ill-conditioned */
+    TOS_F_RESIDUAL = 1u << 6,      /* last window's residual above limit */
+    TOS_F_ALG2 = 1u << 7,          /* the active solution comes from Algorithm II */
+    TOS_F_L_KNOWN = 1u << 8,       /* L0 known (estimated or uplinked) */
+    TOS_F_OMEGA_CLAMPED = 1u << 9, /* Algorithm II parabola vertex outside the trial bracket */
+    TOS_F_SHORT = 1u << 10,        /* last window's data span or count below the history gate */
+    TOS_F_HIST_REJECT = 1u << 11   /* a history phase was voted out of the rate fit */
 };
 
 /* Telecommand opcodes (range 0x03xx). Data big-endian. */
@@ -102,6 +104,13 @@ typedef struct {
      * paper); < 0: c / (1 + c) from c_ratio (axisymmetric body); 0: L0 held fixed as in the paper
      */
     double gg_ratio;
+    /* Rate/phase history (issue 21): a window enters it only with >= min_samples samples over
+     * >= min_span_s of data; each window phase counts with sqrt(formal^2 + phase_floor^2); a
+     * phase more than reject_sigma off the line through the others is voted out. */
+    double min_span_s;
+    double phase_floor_rad;
+    double reject_sigma;
+    double window_offset_s; /* first window ends this long after the first step (0: window_s) */
 } tos_config_t;
 
 typedef struct {
@@ -133,9 +142,10 @@ typedef struct {
     double c_ratio;
     double resid_rms_rad;
     double cond;
-    int64_t t_mid_us;        /* centre of the data: phase uncertainty grows from here */
+    int64_t t_mid_us;        /* where the phase is best known (the data's weighted centroid) */
     double sigma_phase_rad;  /* 1-sigma phase at t_mid */
     double sigma_rate_radps; /* 1-sigma rate (one window, or the long-baseline line) */
+    double span_s;           /* real time span of the data (first to last sample) */
     uint16_t n;
 } tos_solution_t;
 
@@ -151,6 +161,7 @@ typedef struct {
     double yy, wsum;
     uint16_t n, n_geom_skipped, n_outliers, consecutive_outliers;
     bool have_prev;
+    int64_t t_first_us; /* first committed sample */
     int64_t t_prev_us;
     double gamma_prev; /* last accepted unwrapped gamma */
     bool have_pending; /* newest sample, committed once the next one confirms it */
@@ -214,14 +225,17 @@ typedef struct {
     double l0_ref[3]; /* L in the inertial frame */
     double l_body[3]; /* last L_m */
     tos_pulse_t pulse;
-    int64_t hist_t_us[TOS_HIST]; /* phase-connected window centres (oldest first) */
+    int64_t hist_t_us[TOS_HIST]; /* phase-connected window centroids (oldest first) */
     double hist_gamma[TOS_HIST];
-    tos_solution_t sol;  /* solution in use for the pulses */
-    tos_alg2_fit_t fit2; /* last Algorithm II fit */
+    float hist_sigma[TOS_HIST]; /* 1-sigma of each phase (formal and floor) */
+    int64_t t_win_end_us;       /* the accumulating window closes here */
+    tos_solution_t sol;         /* solution in use for the pulses */
+    tos_alg2_fit_t fit2;        /* last Algorithm II fit */
     tos_accum_t acc;
     tos_alg2_acc_t a2;
     uint32_t flags; /* sticky window flags (cleared when a window succeeds) */
     uint32_t windows_ok, windows_refused, reacq;
+    uint16_t windows_short, hist_rejects; /* windows kept out of the history; phases voted out */
     uint8_t mode;
     uint8_t active_alg; /* 1 or 2 for the accumulating window, 0 none */
     uint8_t n_hist;
@@ -236,9 +250,10 @@ typedef struct {
     bool pulse_armed;
     int64_t pulse_t_us;
     bool pulse_extrapolating;
-    double gamma_rad;    /* model gamma at t, wrapped to (-pi, pi] */
-    double omega1_radps; /* -c2 of the solution in use */
-    bool window_done;    /* a window closed at this step: telemetry due */
+    double gamma_rad;       /* model gamma at t, wrapped to (-pi, pi] */
+    double omega1_radps;    /* -c2 of the solution in use */
+    double phase_sigma_rad; /* predicted 1-sigma phase at t (the lock gate uses 3 x this) */
+    bool window_done;       /* a window closed at this step: telemetry due */
     uint8_t active_alg;
 } tos_output_t;
 
@@ -301,6 +316,9 @@ void tos_alg2_s_body(const tos_alg2_fit_t *fit, int64_t t_us, double s_body[3]);
  * Exact for a fixed position; TS_ERR_ARG for r = 0 or omega1 <= 0 (l unchanged). */
 ts_status_t tos_l0_precess(double l[3], const double r_eci_km[3], double k, double omega1_radps,
                            double dt_s);
+/* Rate/phase history: connect the solution's centroid phase to the history, fit the line with
+ * residual-based rejection and put its phase, rate and uncertainties into sol. */
+void tos_hist_connect(tos_state_t *s, const tos_config_t *c, tos_solution_t *sol);
 /* Pulse scheduler: next instant from the solution, once per spin, never doubled. */
 void tos_pulse_update(tos_pulse_t *p, const tos_solution_t *sol, int64_t t_us, bool usable,
                       double jump_rad, bool *jumped);

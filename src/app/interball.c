@@ -32,6 +32,10 @@ static const ib_param_t k_params[] = {
     {"tos.search_alt_min_km", offsetof(tos_config_t, search_alt_min_km), 1.0},
     {"tos.alg2_step_s", offsetof(tos_config_t, alg2_step_s), 1.0},
     {"tos.gg_ratio", offsetof(tos_config_t, gg_ratio), 1.0},
+    {"tos.min_span_s", offsetof(tos_config_t, min_span_s), 1.0},
+    {"tos.phase_floor_deg", offsetof(tos_config_t, phase_floor_rad), TS_DEG2RAD},
+    {"tos.reject_sigma", offsetof(tos_config_t, reject_sigma), 1.0},
+    {"tos.window_offset_s", offsetof(tos_config_t, window_offset_s), 1.0},
 };
 
 /* Initial orbit state parameters: orbit.r0_x_km .. orbit.v0_z_kmps (bit i of orbit_given). */
@@ -314,6 +318,7 @@ static size_t ib_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"exec.mode", (double)app->exec.mode},
         {"tos.gamma_rad", o->gamma_rad},
         {"tos.omega1_radps", o->omega1_radps},
+        {"tos.phase_sigma_deg", o->phase_sigma_rad / TS_DEG2RAD},
         {"tos.flags", (double)o->flags},
         {"tos.locked", (o->flags & TOS_F_LOCKED) ? 1.0 : 0.0},
         {"tos.extrapolating", o->pulse_extrapolating ? 1.0 : 0.0},
@@ -335,6 +340,8 @@ static size_t ib_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"tos.n_samples", (double)s->sol.n},
         {"tos.windows_ok", (double)s->windows_ok},
         {"tos.windows_refused", (double)s->windows_refused},
+        {"tos.windows_short", (double)s->windows_short},
+        {"tos.hist_rejects", (double)s->hist_rejects},
         {"tos.reacq", (double)s->reacq},
         {"tos.pulses", (double)s->pulse.fired},
         {"tos.status", (double)app->last_status},

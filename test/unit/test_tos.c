@@ -279,12 +279,84 @@ static void spikes(double t, tos_input_t *in)
     }
 }
 
+/* Issue 21: the eclipse ends 76 s before a window boundary and those 76 s carry a rate error of
+ * 9.3e-4 (the external stream's); the short window must stay out of the rate/phase history. */
+static void rotate_body_x(tos_input_t *in, double angle)
+{
+    ts_m3_t R;
+    double v[3];
+    rot_x(&R, angle);
+    ts_m3_mul_v3(v, &R, in->s_body);
+    ts_v3_copy(in->s_body, v);
+    ts_m3_mul_v3(v, &R, in->b_body_nT);
+    ts_v3_copy(in->b_body_nT, v);
+}
+
+static void short_after_shadow(double t, tos_input_t *in)
+{
+    if (t > 1500.0 && t < 2324.0)
+        in->sun_valid = false;
+    else if (t >= 2324.0 && t < 2400.0) /* gamma off by -9.3e-4 w1 (t - 2324 s) */
+        rotate_body_x(in, 9.3e-4 * (TS_TWO_PI / 120.0) * (t - 2324.0));
+}
+
+static void test_alg1_short_window_kept_out(void)
+{
+    rig_t r;
+    rig_init(&r, 120.0, 60.0);
+    tos_config_t c;
+    tos_config_default(&c);
+    c.phase_floor_rad = 0.0; /* noise-free rig */
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 2400.5, &st, short_after_shadow);
+    CU_ASSERT(st.flags_or & TOS_F_SHORT);
+    CU_ASSERT_EQUAL(s.windows_short, 1u);
+    run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 2400.5, 3600.0, &st2, NULL);
+    /* drawn through, the short window's rate would carry 4.9e-5 rad/s over ~600 s: 0.03 rad */
+    CU_ASSERT(st2.pulses >= 9);
+    CU_ASSERT(st2.max_err < 1e-4);
+    /* the pre-shadow window (data 1200..1500 s) is referenced at its data, not at 1500 s */
+    CU_ASSERT(s.hist_t_us[1] - s.hist_t_us[0] > 0);
+}
+
+/* A window whose phase is 0.3 deg off (e.g. a field-model error) is voted out of the line. */
+static void bad_window(double t, tos_input_t *in)
+{
+    if (t >= 3000.0 && t < 3600.0)
+        rotate_body_x(in, 0.3 * DEG);
+}
+
+static void test_alg1_bad_window_voted_out(void)
+{
+    rig_t r;
+    rig_init(&r, 120.0, 60.0);
+    tos_config_t c;
+    tos_config_default(&c); /* default 0.02 deg floor: 0.3 deg is 15 sigma */
+    static tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    run_stats_t st = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 0.0, 3600.5, &st, bad_window);
+    CU_ASSERT(s.hist_rejects >= 1u);
+    CU_ASSERT(st.flags_or & TOS_F_HIST_REJECT);
+    run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
+    run_rig(&r, &c, &s, 3600.5, 4200.0, &st2, NULL);
+    CU_ASSERT(st2.pulses >= 4);
+    /* drawn through, the line would carry about half of the 5.2e-3 rad to the newest window */
+    CU_ASSERT(st2.max_err < 5e-4);
+}
+
 static void test_alg1_shadow_and_bad_samples(void)
 {
     rig_t r;
     rig_init(&r, 100.0, 50.0);
     tos_config_t c;
     tos_config_default(&c);
+    /* the rig is noise-free and nutation-free: no per-window phase floor, so the 3-sigma gate
+     * (formal uncertainties only) lets the whole hour through */
+    c.phase_floor_rad = 0.0;
     static tos_state_t s;
     CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
@@ -653,6 +725,9 @@ int main(void)
         {"Algorithm I, rigid spin: lock, pulses", test_alg1_rigid_spin},
         {"Algorithm I, paper 30 s step; ambiguity guard", test_alg1_paper_30s_and_periods},
         {"Algorithm I, shadow 1 h, invalid and spiked samples", test_alg1_shadow_and_bad_samples},
+        {"Algorithm I, a window cut short stays out of the history",
+         test_alg1_short_window_kept_out},
+        {"Algorithm I, one bad window voted out of the rate line", test_alg1_bad_window_voted_out},
         {"Algorithm I, poor Sun-field geometry flagged", test_alg1_poor_geometry},
         {"Algorithm I, re-targeting re-acquires", test_alg1_retarget_reacquires},
         {"Algorithm II on Euler-Poinsot motion (eqs 3-5)", test_alg2_euler_poinsot},

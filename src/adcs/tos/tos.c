@@ -13,7 +13,8 @@
 #define ALG_FLD_L 4u /* given L (L_m = +X) + field */
 #define L0_WEIGHT_CAP 10.0
 #define WINDOW_FLAGS                                                                               \
-    (TOS_F_POOR_GEOM | TOS_F_AMBIGUOUS | TOS_F_ILLCOND | TOS_F_RESIDUAL | TOS_F_OMEGA_CLAMPED)
+    (TOS_F_POOR_GEOM | TOS_F_AMBIGUOUS | TOS_F_ILLCOND | TOS_F_RESIDUAL | TOS_F_OMEGA_CLAMPED |    \
+     TOS_F_SHORT | TOS_F_HIST_REJECT)
 
 void tos_config_default(tos_config_t *c)
 {
@@ -42,7 +43,11 @@ void tos_config_default(tos_config_t *c)
     c->alg2_trial_rel = 0.1;
     c->pulse_jump_rad = 5.0 * TS_DEG2RAD;
     c->max_phase_unc_rad = 0.25 * TS_DEG2RAD;
-    c->gg_ratio = -1.0; /* from c_ratio */
+    c->gg_ratio = -1.0;    /* from c_ratio */
+    c->min_span_s = 240.0; /* two spins at the slowest nominal rate; issue 21: 76 s failed */
+    c->phase_floor_rad = 0.02 * TS_DEG2RAD;
+    c->reject_sigma = 4.0;
+    c->window_offset_s = 0.0;
 }
 
 static bool in_range(double v, double lo, double hi)
@@ -67,7 +72,10 @@ ts_status_t tos_config_check(const tos_config_t *c)
               in_range(c->search_alt_min_km, 0.0, 1e7) && in_range(c->alg2_step_s, 0.2, 60.0) &&
               c->window_s / c->alg2_step_s < (double)(TOS_ALG2_MAX_SAMPLES - 1) &&
               in_range(c->alg2_trial_rel, 1e-3, 1.0) && in_range(c->pulse_jump_rad, 0.0, TS_PI) &&
-              in_range(c->max_phase_unc_rad, 1e-6, TS_PI) && in_range(c->gg_ratio, -1.0, 1.0);
+              in_range(c->max_phase_unc_rad, 1e-6, TS_PI) && in_range(c->gg_ratio, -1.0, 1.0) &&
+              in_range(c->min_span_s, 0.0, c->window_s) && in_range(c->phase_floor_rad, 0.0, 0.1) &&
+              in_range(c->reject_sigma, 1.0, 100.0) &&
+              in_range(c->window_offset_s, 0.0, c->window_s);
     return ok ? TS_OK : TS_ERR_RANGE;
 }
 
@@ -119,6 +127,10 @@ static double rate_prior(const tos_state_t *s)
 static void open_windows(tos_state_t *s, const tos_config_t *c, int64_t t_us)
 {
     double w = rate_prior(s);
+    /* the first window may be shortened, which shifts the whole grid (tos.window_offset_s) */
+    double len =
+        (t_us == s->t_first_us && c->window_offset_s > 0.0) ? c->window_offset_s : c->window_s;
+    s->t_win_end_us = t_us + (int64_t)llround(len * 1e6);
     tos_accum_open(&s->acc, t_us, c->harmonics, w, c->c_ratio);
     double seed = (s->omega_seed > 0.0) ? s->omega_seed : w;
     s->a2.open = false;
@@ -152,71 +164,14 @@ static void lock_rate(tos_state_t *s, double omega)
         s->omega_seed = omega;
 }
 
-/* Long-baseline rate: the window-centre phases of consecutive accepted windows are connected
- * (2 pi resolved by the previous rate) and fitted by a line; its slope replaces the one-window
- * slope, which matters for the 1 h shadow extrapolation (paper s1(c)). */
-static void connect_phase(tos_state_t *s, const tos_config_t *c, tos_solution_t *sol)
-{
-    int64_t t_mid = sol->t_ref_us + (sol->t_end_us - sol->t_ref_us) / 2;
-    double g_mid = tos_model_gamma(sol, t_mid, NULL);
-    /* formal uncertainties of an evenly sampled line: phase r/sqrt(n), slope r sqrt(12/n)/span */
-    double n_s = (double)(sol->n ? sol->n : 1u);
-    double span_s = fmin(n_s * c->sample_step_s, (double)(sol->t_end_us - sol->t_ref_us) * 1e-6);
-    sol->t_mid_us = t_mid;
-    sol->sigma_phase_rad = sol->resid_rms_rad / sqrt(n_s);
-    sol->sigma_rate_radps = sol->resid_rms_rad * sqrt(12.0 / n_s) / fmax(span_s, 1.0);
-    if (s->n_hist > 0) {
-        size_t last = s->n_hist - 1u;
-        double dt = (double)(t_mid - s->hist_t_us[last]) * 1e-6;
-        double pred = s->hist_gamma[last] + sol->x[1] * dt;
-        double r = ts_wrap_pi(g_mid - pred);
-        if (fabs(r) > c->pulse_jump_rad || dt > c->shadow_extrap_s + c->window_s) {
-            s->n_hist = 0; /* discontinuity: restart the history */
-        } else {
-            g_mid = pred + r;
-        }
-    }
-    if (s->n_hist == TOS_HIST) {
-        memmove(&s->hist_t_us[0], &s->hist_t_us[1], (TOS_HIST - 1) * sizeof(int64_t));
-        memmove(&s->hist_gamma[0], &s->hist_gamma[1], (TOS_HIST - 1) * sizeof(double));
-        s->n_hist--;
-    }
-    s->hist_t_us[s->n_hist] = t_mid;
-    s->hist_gamma[s->n_hist] = g_mid;
-    s->n_hist++;
-    s->omega_long = 0.0;
-    if (s->n_hist < 2)
-        return;
-    double st = 0, sg = 0, stt = 0, stg = 0, n = (double)s->n_hist;
-    for (size_t i = 0; i < s->n_hist; i++) {
-        double t = (double)(s->hist_t_us[i] - t_mid) * 1e-6;
-        st += t;
-        sg += s->hist_gamma[i];
-        stt += t * t;
-        stg += t * s->hist_gamma[i];
-    }
-    double slope = (n * stg - st * sg) / (n * stt - st * st);
-    if (!(-slope >= c->omega_min_radps && -slope <= c->omega_max_radps))
-        return;
-    s->omega_long = -slope;
-    /* line through n equally spaced phases (spacing ~ window): sigma sqrt(12 / (n (n^2 - 1))) */
-    sol->sigma_rate_radps =
-        fmin(sol->sigma_rate_radps,
-             sol->sigma_phase_rad * sqrt(12.0 / (n * (n * n - 1.0))) / c->window_s);
-    /* keep the newest window's phase at its centre, take the long-baseline slope */
-    double tau_mid = (double)(t_mid - sol->t_ref_us) * 1e-6;
-    sol->x[0] += (sol->x[1] - slope) * tau_mid;
-    sol->x[1] = slope;
-}
-
 static void accept_solution(tos_state_t *s, const tos_config_t *c, const tos_solution_t *sol_in,
                             int64_t t_us)
 {
     tos_solution_t sol_v = *sol_in;
     tos_solution_t *sol = &sol_v;
-    connect_phase(s, c, sol);
-    s->sol = *sol;
     s->flags &= ~(uint32_t)WINDOW_FLAGS;
+    tos_hist_connect(s, c, sol); /* may set TOS_F_HIST_REJECT for this window */
+    s->sol = *sol;
     s->windows_ok++;
     if (!s->ever_locked) {
         s->ever_locked = true;
@@ -232,6 +187,13 @@ static bool window_usable(tos_state_t *s, const tos_config_t *c, const tos_accum
     if (a->n < c->min_samples)
         return false; /* no data (shadow, gap): not a quality problem */
     uint32_t f = 0;
+    if (st == TS_OK || st == TS_ERR_ILLCOND) {
+        if (sol->span_s < c->min_span_s) { /* cut short: kept out of the rate/phase history */
+            s->flags |= TOS_F_SHORT;
+            s->windows_short++;
+            return false;
+        }
+    }
     if (a->wsum / (double)a->n < c->min_mean_weight)
         f |= TOS_F_POOR_GEOM;
     if (st != TS_OK) /* ill-conditioned or rank deficient */
@@ -348,7 +310,13 @@ static void alg2_gamma_fit(tos_state_t *s, const tos_config_t *c, const tos_alg2
     tos_solution_t sol;
     memset(&a, 0, sizeof a);
     tos_accum_open(&a, fit->t0_us, 0u, 0.0, c->c_ratio);
-    double span_s = (double)(t_end_us - fit->t0_us) * 1e-6;
+    /* model points where the sun samples are (first to last), never in an empty part */
+    double span_s = (double)(s->a2.n_grid - 1u) * s->a2.dt_s;
+    if (span_s < c->min_span_s) {
+        s->flags |= TOS_F_SHORT;
+        s->windows_short++;
+        return;
+    }
     for (size_t i = 0; i < TOS_ALG2_GAMMA_POINTS; i++) {
         int64_t t = fit->t0_us +
                     (int64_t)(span_s * 1e6 * ((double)i + 0.5) / (double)TOS_ALG2_GAMMA_POINTS);
@@ -590,7 +558,7 @@ static void run_estimation(tos_state_t *s, const tos_config_t *c, int64_t t_us,
         close_windows(s, c, t_us, in);
         s->active_alg = (uint8_t)alg;
         open_windows(s, c, t_us);
-    } else if ((double)(t_us - s->acc.t0_us) >= c->window_s * 1e6) {
+    } else if (t_us >= s->t_win_end_us) {
         close_windows(s, c, t_us, in);
         open_windows(s, c, t_us);
     }
@@ -628,13 +596,12 @@ static void fill_output(const tos_state_t *s, const tos_config_t *c, int64_t t_u
     out->active_alg = s->active_alg;
 }
 
-/* Predicted 3-sigma phase of the extrapolated solution within the limit. */
-static bool phase_unc_ok(const tos_solution_t *sol, const tos_config_t *c, int64_t t_us)
+/* Predicted 1-sigma phase of the (extrapolated) solution at t. */
+static double phase_sigma(const tos_solution_t *sol, int64_t t_us)
 {
     double dt = (double)(t_us - sol->t_mid_us) * 1e-6;
     double sr = sol->sigma_rate_radps * dt;
-    return 3.0 * sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + sr * sr) <=
-           c->max_phase_unc_rad;
+    return sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + sr * sr);
 }
 
 ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const tos_input_t *in,
@@ -660,8 +627,9 @@ ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const 
         propagate_l0(s, c, t_us, in);
         run_estimation(s, c, t_us, in);
     }
+    double sig = s->sol.valid ? phase_sigma(&s->sol, t_us) : 0.0;
     bool usable = s->sol.valid && (double)(t_us - s->sol.t_end_us) <= c->shadow_extrap_s * 1e6 &&
-                  phase_unc_ok(&s->sol, c, t_us);
+                  3.0 * sig <= c->max_phase_unc_rad;
     bool jumped;
     tos_pulse_update(&s->pulse, &s->sol, t_us, usable, c->pulse_jump_rad, &jumped);
     if (jumped) {
@@ -669,5 +637,6 @@ ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const 
         s->reacq++;
     }
     fill_output(s, c, t_us, usable, out);
+    out->phase_sigma_rad = sig;
     return st;
 }

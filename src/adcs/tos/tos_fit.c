@@ -105,10 +105,42 @@ void tos_accum_add(tos_accum_t *a, int64_t t_us, double gamma_unwrapped, double 
     }
     a->yy += w * gamma_unwrapped * gamma_unwrapped;
     a->wsum += w;
+    if (a->n == 0)
+        a->t_first_us = t_us;
     a->n++;
     a->have_prev = true;
     a->t_prev_us = t_us;
     a->gamma_prev = gamma_unwrapped;
+}
+
+/* Formal uncertainties of the line part from the real sample times and weights: covariance
+ * s0^2 N^-1 with s0^2 = r^2 sum(w) / (n - p) (weights |S x H|^2 are relative); the phase is
+ * referenced where its variance is smallest (the weighted centroid of the data, with harmonics
+ * the marginal one), so it is never extrapolated into an empty part of the window. */
+static void line_uncertainty(const tos_accum_t *a, const tos_config_t *c, tos_solution_t *sol)
+{
+    double e[TOS_NPAR_MAX] = {0}, c0[TOS_NPAR_MAX] = {0}, c1[TOS_NPAR_MAX] = {0}, cond;
+    e[0] = 1.0;
+    ts_status_t s0 = ts_cholesky_solve(a->npar, a->N, e, c0, c->cond_limit * 1e4, &cond);
+    e[0] = 0.0;
+    e[1] = 1.0;
+    ts_status_t s1 = ts_cholesky_solve(a->npar, a->N, e, c1, c->cond_limit * 1e4, &cond);
+    double dof = (double)a->n - (double)a->npar;
+    double v0 = sol->resid_rms_rad * sol->resid_rms_rad * a->wsum / fmax(dof, 1.0);
+    double c00 = c0[0], c01 = c0[1], c11 = c1[1];
+    double u = (c11 > 0.0) ? -c01 / c11 : 0.0; /* kiloseconds from the window start */
+    double tau = (double)(a->t_first_us - a->t0_us) * 1e-6;
+    double tau_last = (double)(a->t_prev_us - a->t0_us) * 1e-6;
+    if ((s0 != TS_OK && s0 != TS_ERR_ILLCOND) || (s1 != TS_OK && s1 != TS_ERR_ILLCOND) ||
+        !(c11 > 0.0)) {
+        u = 0.5 * (tau + tau_last) / TOS_TAU_SCALE_S;
+        c00 = c11 = c01 = 0.0;
+    }
+    u = fmin(fmax(u * TOS_TAU_SCALE_S, tau), tau_last); /* inside the data */
+    sol->t_mid_us = a->t0_us + (int64_t)llround(u * 1e6);
+    u /= TOS_TAU_SCALE_S;
+    sol->sigma_phase_rad = sqrt(fmax(v0 * (c00 + 2.0 * u * c01 + u * u * c11), 0.0));
+    sol->sigma_rate_radps = sqrt(fmax(v0 * c11, 0.0)) / TOS_TAU_SCALE_S;
 }
 
 ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t t_end_us,
@@ -137,6 +169,8 @@ ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t
     sol->resid_rms_rad = sqrt(fmax(r2, 0.0));
     sol->cond = cond;
     sol->n = a->n;
+    sol->span_s = (double)(a->t_prev_us - a->t_first_us) * 1e-6;
+    line_uncertainty(a, c, sol);
     return st;
 }
 
