@@ -2,7 +2,10 @@
 """Plots of an INTERBALL TS run (issue 6): `tools/plot_tos.py RUN_DIR` reads truth.csv and fsw.csv
 of topspin-sim and writes RUN_DIR/tos_phase.png (TS phase error of every pulse, lock and
 extrapolation flags, altitude, Sun-sensor illumination) and RUN_DIR/tos_rate.png (estimated spin
-rate against the truth phase rate)."""
+rate against the truth phase rate). `tools/plot_tos.py --sweep SWEEP.json OUT.png` plots the
+issue-21 eclipse-exit sweep (tools/tos_bench.py): RMS, max and after-exit max phase error against the
+offset of the window grid, one line per case, with the issue's bars."""
+import json
 import csv
 import math
 import sys
@@ -58,5 +61,29 @@ def main(run):
     print(f"plot_tos: wrote {run / 'tos_phase.png'} and {run / 'tos_rate.png'} ({len(pulses)} pulses)")
 
 
+def plot_sweep(sweep_json, out_png):
+    data = json.loads(Path(sweep_json).read_text())
+    fig, ax = plt.subplots(2, 1, sharex=True, figsize=(10, 7))
+    for case, rows in data.items():
+        x = [r["offset_s"] for r in rows]
+        ax[0].plot(x, [r.get("rms_deg", float("nan")) for r in rows], ".-", label=case)
+        ax[1].plot(x, [r.get("max_deg", float("nan")) for r in rows], ".-", label=f"{case} max")
+    for y, c in ((0.08, "r"), (0.05, "m")):
+        ax[0].axhline(y, color=c, lw=0.6, ls="--")
+    for y, c in ((0.25, "r"), (0.2, "m")):
+        ax[1].axhline(y, color=c, lw=0.6, ls="--")
+    ax[0].set_ylabel("phase error RMS (deg)")
+    ax[1].set_ylabel("phase error max (deg)")
+    ax[1].set_xlabel("window grid offset tos.window_offset_s (s); exit phase = (exit - offset) mod 600")
+    ax[0].legend(fontsize=8)
+    ax[0].set_title("INTERBALL TS: error against the eclipse-exit phase of the window grid (issue 21)")
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    print(f"plot_tos: wrote {out_png}")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if sys.argv[1] == "--sweep":
+        plot_sweep(sys.argv[2], sys.argv[3])
+    else:
+        main(sys.argv[1])

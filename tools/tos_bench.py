@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """INTERBALL TS estimator benchmark (issue 6): instruction counts on the QEMU targets
 (tos.instr.<core>.alg1_step per 30 s Algorithm I step, tos.instr.<core>.alg2_solve per 10-min
-Algorithm II solve, tos.instr.<core>.l0_precess per L0 precession step) and the full 24 h closed-loop runs of the Auroral and Tail scenarios
-(their summary.json tos.* keys, prefixed tos.auroral. / tos.tail.). Writes
-BUILD/bench/parts/tos.json."""
+Algorithm II solve, tos.instr.<core>.l0_precess per L0 precession step), the full 24 h closed-loop
+runs of the Auroral and Tail scenarios (their summary.json tos.* keys, prefixed tos.auroral. /
+tos.tail.) and the issue-21 eclipse-exit sweeps (tools/tos_sweep.py, 20 window-grid offsets per
+case: tos.sweep.<case>.rms_deg / max_deg worst over the sweep, tos.gate_coverage over all of them,
+plot BUILD/bench/tos_sweep.png). Writes BUILD/bench/parts/tos.json."""
 import json
 import subprocess
 import sys
@@ -11,6 +13,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from qemu import parse_kv, run_image  # noqa: E402
+import tos_sweep  # noqa: E402
 
 SHORT = {"cortex-m7": "m7", "cortex-m4f": "m4f"}
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,13 +47,60 @@ def scenario(build, name, tag, res, extra=()):
             res[f"tos.{tag}.{k[4:]}"] = v
 
 
+def l0_effect(build, res):
+    """Algorithm II (issue 21): the onboard L0 against the truth H on the Tail run, and the pulse
+    error it can cause, |L0 error normal to the S-H plane| / sin(S, H), against the measured
+    error of the Algorithm II pulses."""
+    import numpy as np
+    d = Path(build) / "bench" / "tos-tail"
+    tr = np.genfromtxt(d / "truth.csv", delimiter=",", names=True)
+    fs = np.genfromtxt(d / "fsw.csv", delimiter=",", names=True)
+    h = np.column_stack([tr["h_eci_x_Nms"], tr["h_eci_y_Nms"], tr["h_eci_z_Nms"]])
+    h /= np.linalg.norm(h, axis=1)[:, None]
+    s = np.column_stack([tr["sun_eci_x"], tr["sun_eci_y"], tr["sun_eci_z"]])
+    s /= np.linalg.norm(s, axis=1)[:, None]
+    l0 = np.column_stack([fs["tosl0_x"], fs["tosl0_y"], fs["tosl0_z"]])
+    a2 = fs["tosalg"] == 2
+    if not a2.any():
+        return
+    nrm = np.cross(s, h)
+    sep = np.linalg.norm(nrm, axis=1)
+    nrm /= sep[:, None]
+    err = np.degrees(np.arccos(np.clip((h * l0).sum(1), -1.0, 1.0)))
+    bound = np.degrees(np.abs(((l0 - h) * nrm).sum(1))) / sep
+    res["tos.tail.l0_err_max_deg"] = float(err[a2].max())
+    res["tos.tail.l0_pulse_bound_max_deg"] = float(bound[a2].max())
+    res["tos.tail.alg2_pulse_err_max_deg"] = float(np.abs(tr["toslast_pulse_err_deg"][a2]).max())
+
+
+def sweeps(build, res, n=20):
+    """Worst case over n exit offsets per case; gate coverage over every swept pulse."""
+    rows_all, gin, gn = {}, 0, 0
+    for case in tos_sweep.CASES:
+        rows, worst = tos_sweep.sweep(build, case, n)
+        rows_all[case] = rows
+        for k in ("rms_deg", "max_deg", "after_exit_max_deg", "pulses_min", "missing_max",
+                  "offsets"):
+            res[f"tos.sweep.{case}.{k}"] = worst[k]
+        gin, gn = gin + worst["gate_in"], gn + worst["gate_n"]
+    if gn:  # no pulse, no coverage (absent, with its count)
+        res["tos.gate_coverage"] = gin / gn
+    res["tos.gate_pulses"] = gn
+    out = Path(build) / "bench"
+    (out / "tos-sweep.json").write_text(json.dumps(rows_all, indent=1))
+    subprocess.run([sys.executable, str(ROOT / "tools/plot_tos.py"), "--sweep",
+                    str(out / "tos-sweep.json"), str(out / "tos_sweep.png")], check=True)
+
+
 def main(build):
     res = {}
     instr(build, res)
+    sweeps(build, res)
     scenario(build, "interball-auroral", "auroral", res)
     scenario(build, "interball-auroral", "auroral_5nT", res,
              ["--set", "sensors.mag_noise_nT=5", "--set", "sensors.sun_noise_deg=0.05"])
     scenario(build, "interball-tail", "tail", res)
+    l0_effect(build, res)
     out = Path(build) / "bench" / "parts"
     out.mkdir(parents=True, exist_ok=True)
     (out / "tos.json").write_text(json.dumps(res, indent=1, sort_keys=True))

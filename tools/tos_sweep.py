@@ -28,14 +28,15 @@ WINDOW_S = 600.0
 
 # case -> (scenario, duration_s, extra --set). ext: issue 21's external stream (torque-free 0.5 rpm
 # 400/300/200, 500 x 20,000 km from apogee, 26 min eclipse after perigee, 2 Hz sensors);
-# auroral: the Auroral scenario up to one hour after the first natural eclipse exit.
+# auroral: the Auroral scenario (forced 1 h outage at 4 h) to 1 h after the first natural eclipse
+# exit (21,130 s).
 INTERBALL_CLASS = ["sensors.mag_noise_nT=1", "sensors.sun_noise_deg=0.005"]
 FIVE_NT = ["sensors.mag_noise_nT=5", "sensors.sun_noise_deg=0.05"]
 CASES = {
     "ext_5nT": ("interball-ext.ini", 16200, FIVE_NT),
     "ext_ib": ("interball-ext.ini", 16200, INTERBALL_CLASS),
-    "auroral_5nT": ("interball-auroral.ini", 17400, FIVE_NT),
-    "auroral_ib": ("interball-auroral.ini", 17400, INTERBALL_CLASS),
+    "auroral_5nT": ("interball-auroral.ini", 24900, FIVE_NT),
+    "auroral_ib": ("interball-auroral.ini", 24900, INTERBALL_CLASS),
 }
 TARGETS = {"5nT": (0.08, 0.25), "ib": (0.05, 0.2)}  # issue 21: RMS, max (deg)
 

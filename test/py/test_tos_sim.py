@@ -105,3 +105,20 @@ def test_tail_alg2_phase_and_l0():
         worst = max(worst, np.degrees(np.arccos(np.clip(l @ h[i + 1], -1, 1))))
     assert np.degrees(np.arccos(np.clip(h[0] @ h[-1], -1, 1))) > 0.2
     assert worst <= 0.002
+
+
+@pytest.mark.parametrize("offset", [420.0, 450.0])
+def test_ext_stream_eclipse_exit(offset):
+    # issue 21, short version of the ext_5nT sweep (tools/tos_sweep.py, 20 offsets in make bench):
+    # the window-grid offsets at which the eclipse exit (12,280 s) falls 140 and 170 s before a
+    # window boundary, the worst of the sweep before the fix (0.39 and 0.61 deg max). Bars: the
+    # issue's 5 nT / 0.05 deg targets and gate coverage >= 99.7 % (here: every pulse).
+    import sys
+    sys.path.insert(0, str(ROOT / "tools"))
+    import tos_sweep
+    r = tos_sweep.run_one(BUILD, "ext_5nT", offset)
+    assert r["exits"] and abs(r["exits"][0] - 12280.0) < 30.0
+    assert r["pulses"] >= 120 and r["after_exit_pulses"] >= 25
+    assert r["rms_deg"] <= 0.08
+    assert r["max_deg"] <= 0.25
+    assert r["gate_in"] >= 0.997 * r["gate_n"] and r["gate_n"] == r["pulses"]

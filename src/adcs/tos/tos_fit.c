@@ -180,7 +180,11 @@ double tos_model_gamma(const tos_solution_t *sol, int64_t t_us, double *rate_out
     double tau = (double)(t_us - sol->t_ref_us) * 1e-6;
     regressors(sol->harm, sol->w_harm, sol->c_ratio, tau, f, df);
     double g = sol->x[0] + sol->x[1] * tau, r = sol->x[1];
-    for (size_t i = 2; i < sol->npar; i++) {
+    /* the nutation terms are fitted on one window at frequencies known to ~1e-3 (c from the
+     * inertia, principal axes off the body axes): never carried further than one window length
+     * past the data, e.g. across an eclipse (issue 21) */
+    size_t npar = (t_us - sol->t_end_us <= sol->t_end_us - sol->t_ref_us) ? sol->npar : 2u;
+    for (size_t i = 2; i < npar; i++) {
         g += sol->x[i] * f[i];
         r += sol->x[i] * df[i];
     }
