@@ -19,9 +19,9 @@ typedef struct {
     ts_exec_t exec;
     ts_sensors_t sensors;
     ts_actuators_t actuators;
-    tos_config_t cfg;
-    tos_state_t tos;
-    tos_output_t out;
+    ts_tos_config_t cfg;
+    ts_tos_state_t tos;
+    ts_tos_output_t out;
     ts_orbit_app_t orbit;    /* onboard orbit: the position for the reference vectors */
     double orbit_r0_km[3];   /* initial state at t0 from the parameters (ground orbit */
     double orbit_v0_kmps[3]; /* determination), installed at init */
@@ -38,7 +38,7 @@ typedef struct {
  * tos.shadow_extrap_s, tos.eps_deg, tos.period_min_s, tos.period_max_s, tos.c_ratio,
  * tos.harmonics (bits: 1 spin, 2 nutation), tos.min_sun_field_deg, tos.max_resid_deg,
  * tos.outlier_deg, tos.alg1_alt_max_km, tos.l0_alt_min_km, tos.search_alt_min_km,
- * tos.alg2_step_s, tos.mode (tos_mode_t), tos.use_codes, tos.sun_lsb_arcmin,
+ * tos.alg2_step_s, tos.mode (ts_tos_mode_t), tos.use_codes, tos.sun_lsb_arcmin,
  * tos.sun_theta_arcmin, tos.sun_psi_arcmin, tos.field_degree (1..13, default 8),
  * tos.max_phase_unc_deg, tos.gg_ratio (L0 gravity-gradient precession, (J_s - J_t) / J_s; < 0:
  * c / (1 + c), default; 0: L0 fixed as in the paper), tos.min_span_s, tos.phase_floor_deg,

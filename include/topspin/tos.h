@@ -27,53 +27,54 @@
 #include "topspin/status.h"
 #include "topspin/time.h"
 
-#define TOS_NPAR_MAX 8           /* gamma model: c1, c2 + up to three sin/cos pairs */
-#define TOS_ALG2_MAX_SAMPLES 256 /* Algorithm II grid samples per window (5 s x 20 min = 240) */
-#define TOS_ALG2_NTRIAL 3        /* three-point parabolic omega1 search */
-#define TOS_ALG2_GAMMA_POINTS 24 /* model points per window for the Algorithm II gamma fit */
-#define TOS_L0_ATT_SAMPLES 8     /* attitudes kept per window for L0 = M^T L_m */
-#define TOS_HIST 6               /* phase-connected window centres for the long-baseline rate */
+#define TS_TOS_NPAR_MAX 8           /* gamma model: c1, c2 + up to three sin/cos pairs */
+#define TS_TOS_ALG2_MAX_SAMPLES 256 /* Algorithm II grid samples per window (5 s x 20 min = 240)   \
+                                     */
+#define TS_TOS_ALG2_NTRIAL 3        /* three-point parabolic omega1 search */
+#define TS_TOS_ALG2_GAMMA_POINTS 24 /* model points per window for the Algorithm II gamma fit */
+#define TS_TOS_L0_ATT_SAMPLES 8     /* attitudes kept per window for L0 = M^T L_m */
+#define TS_TOS_HIST 6               /* phase-connected window centres for the long-baseline rate */
 
 /* gamma model harmonics (config.harmonics bits) */
-#define TOS_HARM_SPIN 1u /* sin/cos(w1 tau): pole not orthogonal to a tilted spin axis */
-#define TOS_HARM_NUT 2u  /* sin/cos(w1 (1 +/- c) tau): nutation seen through the spin */
+#define TS_TOS_HARM_SPIN 1u /* sin/cos(w1 tau): pole not orthogonal to a tilted spin axis */
+#define TS_TOS_HARM_NUT 2u  /* sin/cos(w1 (1 +/- c) tau): nutation seen through the spin */
 
 typedef enum {
-    TOS_MODE_AUTO = 0, /* altitude gates choose Algorithm I or II */
-    TOS_MODE_ALG1,     /* Sun + magnetometer/field model only */
-    TOS_MODE_ALG2,     /* Sun + L (fitted L_m, known L0) only */
-    TOS_MODE_SUN_L,    /* non-standard (a): given L0 with the sun sensor, L_m = +X */
-    TOS_MODE_FIELD_L,  /* non-standard (b): given L0 with the magnetometer, L_m = +X */
-    TOS_MODE_COUNT
-} tos_mode_t;
+    TS_TOS_MODE_AUTO = 0, /* altitude gates choose Algorithm I or II */
+    TS_TOS_MODE_ALG1,     /* Sun + magnetometer/field model only */
+    TS_TOS_MODE_ALG2,     /* Sun + L (fitted L_m, known L0) only */
+    TS_TOS_MODE_SUN_L,    /* non-standard (a): given L0 with the sun sensor, L_m = +X */
+    TS_TOS_MODE_FIELD_L,  /* non-standard (b): given L0 with the magnetometer, L_m = +X */
+    TS_TOS_MODE_COUNT
+} ts_tos_mode_t;
 
 /* Quality flags (output.flags, telemetry). */
 enum {
-    TOS_F_LOCKED = 1u << 0,        /* a solution is valid now: pulses armed */
-    TOS_F_EXTRAP = 1u << 1,        /* pulses extrapolated beyond the nominal interval (shadow) */
-    TOS_F_POOR_GEOM = 1u << 2,     /* last window refused: Sun-field (or Sun-L) geometry too poor */
-    TOS_F_AMBIGUOUS = 1u << 3,     /* unwrapping ambiguous (rate prior too wide for the step) */
-    TOS_F_REACQ = 1u << 4,         /* re-acquisition after a jump, manoeuvre, gap or outliers */
-    TOS_F_ILLCOND = 1u << 5,       /* last window's normal equations ill-conditioned */
-    TOS_F_RESIDUAL = 1u << 6,      /* last window's residual above limit */
-    TOS_F_ALG2 = 1u << 7,          /* the active solution comes from Algorithm II */
-    TOS_F_L_KNOWN = 1u << 8,       /* L0 known (estimated or uplinked) */
-    TOS_F_OMEGA_CLAMPED = 1u << 9, /* Algorithm II parabola vertex outside the trial bracket */
-    TOS_F_SHORT = 1u << 10,        /* last window's data span or count below the history gate */
-    TOS_F_HIST_REJECT = 1u << 11   /* a history phase was voted out of the rate fit */
+    TS_TOS_F_LOCKED = 1u << 0,    /* a solution is valid now: pulses armed */
+    TS_TOS_F_EXTRAP = 1u << 1,    /* pulses extrapolated beyond the nominal interval (shadow) */
+    TS_TOS_F_POOR_GEOM = 1u << 2, /* last window refused: Sun-field (or Sun-L) geometry too poor */
+    TS_TOS_F_AMBIGUOUS = 1u << 3, /* unwrapping ambiguous (rate prior too wide for the step) */
+    TS_TOS_F_REACQ = 1u << 4,     /* re-acquisition after a jump, manoeuvre, gap or outliers */
+    TS_TOS_F_ILLCOND = 1u << 5,   /* last window's normal equations ill-conditioned */
+    TS_TOS_F_RESIDUAL = 1u << 6,  /* last window's residual above limit */
+    TS_TOS_F_ALG2 = 1u << 7,      /* the active solution comes from Algorithm II */
+    TS_TOS_F_L_KNOWN = 1u << 8,   /* L0 known (estimated or uplinked) */
+    TS_TOS_F_OMEGA_CLAMPED = 1u << 9, /* Algorithm II parabola vertex outside the trial bracket */
+    TS_TOS_F_SHORT = 1u << 10,        /* last window's data span or count below the history gate */
+    TS_TOS_F_HIST_REJECT = 1u << 11   /* a history phase was voted out of the rate fit */
 };
 
 /* Telecommand opcodes (range 0x03xx). Data big-endian. */
 enum {
-    TOS_TC_SET_L0 = 0x0302,         /* 3 x f64: L direction in the inertial frame (unit +/- 1e-3) */
-    TOS_TC_SET_C = 0x0303,          /* f64: c of eq (3), 0 < c <= 2 */
-    TOS_TC_SET_PHASE_RATE = 0x0304, /* i64 t_us, f64 gamma_rad, f64 omega1_radps */
-    TOS_TC_SET_TS = 0x0305,         /* i64 t_ts_us, f64 period_s */
-    TOS_TC_SET_MODE = 0x0306,       /* u8 tos_mode_t */
-    TOS_TC_SET_STEP = 0x0307        /* f64 Algorithm I sampling step, s (0.2 .. 60) */
+    TS_TOS_TC_SET_L0 = 0x0302, /* 3 x f64: L direction in the inertial frame (unit +/- 1e-3) */
+    TS_TOS_TC_SET_C = 0x0303,  /* f64: c of eq (3), 0 < c <= 2 */
+    TS_TOS_TC_SET_PHASE_RATE = 0x0304, /* i64 t_us, f64 gamma_rad, f64 omega1_radps */
+    TS_TOS_TC_SET_TS = 0x0305,         /* i64 t_ts_us, f64 period_s */
+    TS_TOS_TC_SET_MODE = 0x0306,       /* u8 ts_tos_mode_t */
+    TS_TOS_TC_SET_STEP = 0x0307        /* f64 Algorithm I sampling step, s (0.2 .. 60) */
 };
 /* 0x0301 (initial orbit: i64 t_us + 6 x f64 km, km/s) is handled by the application. */
-#define TOS_TC_SET_ORBIT 0x0301
+#define TS_TOS_TC_SET_ORBIT 0x0301
 
 typedef struct {
     double sample_step_s;   /* Algorithm I sampling step (paper: 30 s); >= 0.2 */
@@ -85,7 +86,7 @@ typedef struct {
     double omega_max_radps;
     double lock_rate_tol;     /* relative rate uncertainty once locked */
     double c_ratio;           /* eq (3) */
-    unsigned harmonics;       /* TOS_HARM_* bits */
+    unsigned harmonics;       /* TS_TOS_HARM_* bits */
     double min_sin_sv;        /* per-sample gate on |S x H| (or |S x L|) */
     double min_mean_weight;   /* window gate on the mean |S x H|^2 weight */
     unsigned min_samples;     /* samples needed to close a window */
@@ -111,7 +112,7 @@ typedef struct {
     double phase_floor_rad;
     double reject_sigma;
     double window_offset_s; /* first window ends this long after the first step (0: window_s) */
-} tos_config_t;
+} ts_tos_config_t;
 
 typedef struct {
     bool sun_valid;
@@ -127,112 +128,112 @@ typedef struct {
     bool manoeuvre;      /* attitude-control manoeuvre (re-targeting) in progress */
     bool pos_valid;      /* position known (L0 gravity-gradient precession) */
     double r_eci_km[3];  /* position, inertial (same frame as s_ref) */
-} tos_input_t;
+} ts_tos_input_t;
 
 /* A fitted gamma model (eq 10 plus optional harmonics), valid from t_ref_us. */
 typedef struct {
     bool valid;
     bool from_alg2;
-    int64_t t_ref_us; /* tau = 0 */
-    int64_t t_end_us; /* end of the data window: extrapolation starts here */
+    ts_time_us_t t_ref_us; /* tau = 0 */
+    ts_time_us_t t_end_us; /* end of the data window: extrapolation starts here */
     uint8_t npar;
-    unsigned harm;          /* harmonics in x[2..] */
-    double x[TOS_NPAR_MAX]; /* c1, c2 (rad, rad/s), then sin/cos amplitudes */
-    double w_harm;          /* omega1 used for the harmonic regressors */
+    unsigned harm;             /* harmonics in x[2..] */
+    double x[TS_TOS_NPAR_MAX]; /* c1, c2 (rad, rad/s), then sin/cos amplitudes */
+    double w_harm;             /* omega1 used for the harmonic regressors */
     double c_ratio;
     double resid_rms_rad;
     double cond;
-    int64_t t_mid_us;        /* where the phase is best known (the data's weighted centroid) */
+    ts_time_us_t t_mid_us;   /* where the phase is best known (the data's weighted centroid) */
     double sigma_phase_rad;  /* 1-sigma phase at t_mid */
     double sigma_rate_radps; /* 1-sigma rate (one window, or the long-baseline line) */
     double span_s;           /* real time span of the data (first to last sample) */
     uint16_t n;
-} tos_solution_t;
+} ts_tos_solution_t;
 
 /* Window accumulator of the weighted normal equations for the gamma model. */
 typedef struct {
     bool open;
-    int64_t t0_us;
+    ts_time_us_t t0_us;
     uint8_t npar;
     unsigned harm;
     double w_harm;
-    double N[TOS_NPAR_MAX * TOS_NPAR_MAX]; /* lower triangle used */
-    double b[TOS_NPAR_MAX];
+    double N[TS_TOS_NPAR_MAX * TS_TOS_NPAR_MAX]; /* lower triangle used */
+    double b[TS_TOS_NPAR_MAX];
     double yy, wsum;
     uint16_t n, n_geom_skipped, n_outliers, consecutive_outliers;
     bool have_prev;
-    int64_t t_first_us; /* first committed sample */
-    int64_t t_prev_us;
+    ts_time_us_t t_first_us; /* first committed sample */
+    ts_time_us_t t_prev_us;
     double gamma_prev; /* last accepted unwrapped gamma */
     bool have_pending; /* newest sample, committed once the next one confirms it */
-    int64_t t_pend_us;
+    ts_time_us_t t_pend_us;
     double g_pend, w_pend;
     bool rate_locked; /* rate prior from a solution (else config bounds) */
     double omega_prior;
-} tos_accum_t;
+} ts_tos_accum_t;
 
 /* Algorithm II: sun-only fit of eqs (1)-(2) by eqs (12)-(16). */
 typedef struct {
     bool open;
-    int64_t t0_us;
+    ts_time_us_t t0_us;
     double dt_s;
     uint16_t n_grid; /* grid indices used so far (last index + 1) */
     uint16_t n;      /* valid samples */
-    float alpha[TOS_ALG2_MAX_SAMPLES], beta[TOS_ALG2_MAX_SAMPLES];
-    uint8_t valid[TOS_ALG2_MAX_SAMPLES / 8];
-    double omega_trial[TOS_ALG2_NTRIAL];
-    ts_sincos_gen_t g1[TOS_ALG2_NTRIAL], g2[TOS_ALG2_NTRIAL]; /* eq (16) */
-    uint16_t gen_index;                                       /* grid index of g1/g2 */
-    double Nm[TOS_ALG2_NTRIAL][25]; /* M_A(w) = M_B(w): same sample times */
-    double ba[TOS_ALG2_NTRIAL][5], bb[TOS_ALG2_NTRIAL][5];
+    float alpha[TS_TOS_ALG2_MAX_SAMPLES], beta[TS_TOS_ALG2_MAX_SAMPLES];
+    uint8_t valid[TS_TOS_ALG2_MAX_SAMPLES / 8];
+    double omega_trial[TS_TOS_ALG2_NTRIAL];
+    ts_sincos_gen_t g1[TS_TOS_ALG2_NTRIAL], g2[TS_TOS_ALG2_NTRIAL]; /* eq (16) */
+    uint16_t gen_index;                                             /* grid index of g1/g2 */
+    double Nm[TS_TOS_ALG2_NTRIAL][25]; /* M_A(w) = M_B(w): same sample times */
+    double ba[TS_TOS_ALG2_NTRIAL][5], bb[TS_TOS_ALG2_NTRIAL][5];
     double aa, bbsum; /* sum alpha^2, sum beta^2 */
     double s_ref[3];  /* Sun (inertial) at the window start: fixed over 10 min */
     double n_ref[3];  /* ecliptic pole (inertial) at the window start */
     /* L0 estimation from Algorithm I attitudes inside the window */
     uint8_t n_att;
-    double q_att[TOS_L0_ATT_SAMPLES][4];
-    int64_t t_att_us[TOS_L0_ATT_SAMPLES];
-    int64_t t_att_next_us;
-} tos_alg2_acc_t;
+    double q_att[TS_TOS_L0_ATT_SAMPLES][4];
+    ts_time_us_t t_att_us[TS_TOS_L0_ATT_SAMPLES];
+    ts_time_us_t t_att_next_us;
+} ts_tos_alg2_acc_t;
 
 /* Result of one Algorithm II window. */
 typedef struct {
     bool valid;
-    int64_t t0_us;
+    ts_time_us_t t0_us;
     double A[5], B[5];
     double omega1, omega2;
     double J; /* eq (12) at the minimum, rad^2 */
-    double J_trial[TOS_ALG2_NTRIAL];
-    double omega_trial[TOS_ALG2_NTRIAL];
+    double J_trial[TS_TOS_ALG2_NTRIAL];
+    double omega_trial[TS_TOS_ALG2_NTRIAL];
     double cond;
     uint16_t n;
     bool clamped;
-} tos_alg2_fit_t;
+} ts_tos_alg2_fit_t;
 
 typedef struct {
     bool armed;
-    int64_t next_us;
+    ts_time_us_t next_us;
     bool have_last;
-    int64_t last_us; /* last pulse instant reached */
+    ts_time_us_t last_us; /* last pulse instant reached */
     uint32_t fired, jumps;
-} tos_pulse_t;
+} ts_tos_pulse_t;
 
 typedef struct {
     double omega_seed; /* Algorithm II omega1 seed (w13 of the paper: -c2) */
     double l0_weight;  /* accumulated weight of the L0 estimate */
     double omega_long; /* rate of the line through the history (0: none) */
-    int64_t t_first_us, t_lock_us, t_last_data_us;
+    ts_time_us_t t_first_us, t_lock_us, t_last_data_us;
     double l0_ref[3]; /* L in the inertial frame */
     double l_body[3]; /* last L_m */
-    tos_pulse_t pulse;
-    int64_t hist_t_us[TOS_HIST]; /* phase-connected window centroids (oldest first) */
-    double hist_gamma[TOS_HIST];
-    float hist_sigma[TOS_HIST]; /* 1-sigma of each phase (formal and floor) */
-    int64_t t_win_end_us;       /* the accumulating window closes here */
-    tos_solution_t sol;         /* solution in use for the pulses */
-    tos_alg2_fit_t fit2;        /* last Algorithm II fit */
-    tos_accum_t acc;
-    tos_alg2_acc_t a2;
+    ts_tos_pulse_t pulse;
+    ts_time_us_t hist_t_us[TS_TOS_HIST]; /* phase-connected window centroids (oldest first) */
+    double hist_gamma[TS_TOS_HIST];
+    float hist_sigma[TS_TOS_HIST]; /* 1-sigma of each phase (formal and floor) */
+    ts_time_us_t t_win_end_us;     /* the accumulating window closes here */
+    ts_tos_solution_t sol;         /* solution in use for the pulses */
+    ts_tos_alg2_fit_t fit2;        /* last Algorithm II fit */
+    ts_tos_accum_t acc;
+    ts_tos_alg2_acc_t a2;
     uint32_t flags; /* sticky window flags (cleared when a window succeeds) */
     uint32_t windows_ok, windows_refused, reacq;
     uint16_t windows_short, hist_rejects; /* windows kept out of the history; phases voted out */
@@ -242,85 +243,88 @@ typedef struct {
     bool l0_known, window_done, have_t_first, ever_locked, in_manoeuvre;
     bool fit2_fresh; /* an Algorithm II fit (L_m) was made at this step */
     bool have_t_gg;  /* l0_ref is propagated to t_gg_us */
-    int64_t t_gg_us;
-} tos_state_t;
+    ts_time_us_t t_gg_us;
+} ts_tos_state_t;
 
 typedef struct {
     uint32_t flags;
     bool pulse_armed;
-    int64_t pulse_t_us;
+    ts_time_us_t pulse_t_us;
     bool pulse_extrapolating;
     double gamma_rad;       /* model gamma at t, wrapped to (-pi, pi] */
     double omega1_radps;    /* -c2 of the solution in use */
     double phase_sigma_rad; /* predicted 1-sigma phase at t (the lock gate uses 3 x this) */
     bool window_done;       /* a window closed at this step: telemetry due */
     uint8_t active_alg;
-} tos_output_t;
+} ts_tos_output_t;
 
 /* ---- module contract ---- */
-void tos_config_default(tos_config_t *c);
-ts_status_t tos_config_check(const tos_config_t *c);
-ts_status_t tos_init(tos_state_t *s, const tos_config_t *c);
-void tos_reset(tos_state_t *s);
-ts_status_t tos_step(tos_state_t *s, const tos_config_t *c, int64_t t_us, const tos_input_t *in,
-                     tos_output_t *out);
+void ts_tos_config_default(ts_tos_config_t *c);
+ts_status_t ts_tos_config_check(const ts_tos_config_t *c);
+ts_status_t ts_tos_init(ts_tos_state_t *s, const ts_tos_config_t *c);
+void ts_tos_reset(ts_tos_state_t *s);
+ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
+                        const ts_tos_input_t *in, ts_tos_output_t *out);
 /* Validate and apply a telecommand (0x0302..0x0307); refused ones change nothing. */
-ts_status_t tos_tc(tos_state_t *s, tos_config_t *c, int64_t t_us, uint16_t opcode,
-                   const uint8_t *data, size_t len);
+ts_status_t ts_tos_tc(ts_tos_state_t *s, ts_tos_config_t *c, ts_time_us_t t_us, uint16_t opcode,
+                      const uint8_t *data, size_t len);
 /* Serialise the 10-min telemetry set (interval start, A1..A5, B1..B5, omega1, omega2, L cosines,
  * TS instants, quality); returns the payload length (0 when cap is too small). */
-size_t tos_tm_payload(const tos_state_t *s, uint8_t *buf, size_t cap);
-#define TOS_TM_PAYLOAD_BYTES 208
+size_t ts_tos_tm_payload(const ts_tos_state_t *s, uint8_t *buf, size_t cap);
+#define TS_TOS_TM_PAYLOAD_BYTES 208
 
 /* ---- pieces (public for tests, tools and benchmarks) ---- */
 /* Sun-sensor input (paper, "Input of measured parameters"): raw codes K1, K2 to the unit vector
  * S_m, delta1 = lsb (K1 + K2/2) + theta, delta2 = lsb K2 + psi (arcmin; paper: lsb = 0.5),
  * S = (cos d1 cos d2, (-sin d2 + sin d1 cos d2)/sqrt2, (-sin d2 - sin d1 cos d2)/sqrt2). */
-void tos_sun_decode(uint16_t k1, uint16_t k2, double lsb_arcmin, double theta_arcmin,
-                    double psi_arcmin, double s_body[3]);
+void ts_tos_sun_decode(uint16_t k1, uint16_t k2, double lsb_arcmin, double theta_arcmin,
+                       double psi_arcmin, double s_body[3]);
 /* Eqs (6)-(9): gamma of the pole from a vector pair measured in body (v1 exact, v2 second) and
  * known in the inertial frame. *sin_out = |v1_b x v2_b|. TS_ERR_SINGULAR for parallel pairs or a
  * pole along X. A_b_r (may be NULL) receives M. */
-ts_status_t tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
-                      const double v2_r[3], const double n_r[3], double *gamma_rad, double *sin_out,
-                      ts_m3_t *A_b_r);
+ts_status_t ts_tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                         const double v2_r[3], const double n_r[3], double *gamma_rad,
+                         double *sin_out, ts_m3_t *A_b_r);
 /* Paper's epsilon rule (s1(c) step 4): the value congruent to gamma_new (mod 2 pi) such that the
  * decrement gamma_prev - result lies in [eps, eps + 2 pi). */
-double tos_unwrap_eps(double gamma_prev, double gamma_new, double eps);
+double ts_tos_unwrap_eps(double gamma_prev, double gamma_new, double eps);
 /* Window accumulator. */
-void tos_accum_open(tos_accum_t *a, int64_t t0_us, unsigned harm, double w_harm, double c_ratio);
+void ts_tos_accum_open(ts_tos_accum_t *a, ts_time_us_t t0_us, unsigned harm, double w_harm,
+                       double c_ratio);
 /* Add one unwrapped sample with weight w. */
-void tos_accum_add(tos_accum_t *a, int64_t t_us, double gamma_unwrapped, double w, double c_ratio);
+void ts_tos_accum_add(ts_tos_accum_t *a, ts_time_us_t t_us, double gamma_unwrapped, double w,
+                      double c_ratio);
 /* Solve the window; TS_ERR_RANK / TS_ERR_ILLCOND as ts_cholesky_solve. */
-ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t t_end_us,
-                            tos_solution_t *sol);
+ts_status_t ts_tos_accum_solve(const ts_tos_accum_t *a, const ts_tos_config_t *c,
+                               ts_time_us_t t_end_us, ts_tos_solution_t *sol);
 /* Model gamma (unwrapped) and its rate at t. */
-double tos_model_gamma(const tos_solution_t *sol, int64_t t_us, double *rate_out);
+double ts_tos_model_gamma(const ts_tos_solution_t *sol, ts_time_us_t t_us, double *rate_out);
 /* Eq (11): first TS instant strictly after t_after_us (gamma = 0 mod 2 pi). */
-ts_status_t tos_next_ts(const tos_solution_t *sol, int64_t t_after_us, int64_t *t_ts_us);
+ts_status_t ts_tos_next_ts(const ts_tos_solution_t *sol, ts_time_us_t t_after_us,
+                           ts_time_us_t *t_ts_us);
 /* Algorithm II. */
-void tos_alg2_open(tos_alg2_acc_t *a, int64_t t0_us, double dt_s, double omega_seed,
-                   double trial_step, double c_ratio);
+void ts_tos_alg2_open(ts_tos_alg2_acc_t *a, ts_time_us_t t0_us, double dt_s, double omega_seed,
+                      double trial_step, double c_ratio);
 /* Add the sun angles of grid sample t_us (alpha = atan2(Sy,Sx), beta = atan2(Sz,Sx)). */
-ts_status_t tos_alg2_add(tos_alg2_acc_t *a, int64_t t_us, double alpha, double beta,
-                         double c_ratio);
-ts_status_t tos_alg2_solve(const tos_alg2_acc_t *a, double c_ratio, bool search, double cond_limit,
-                           tos_alg2_fit_t *fit);
+ts_status_t ts_tos_alg2_add(ts_tos_alg2_acc_t *a, ts_time_us_t t_us, double alpha, double beta,
+                            double c_ratio);
+ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool search,
+                              double cond_limit, ts_tos_alg2_fit_t *fit);
 /* L_m at t from a fit: unit(1, tan alpha_L, tan beta_L). */
-void tos_alg2_l_body(const tos_alg2_fit_t *fit, int64_t t_us, double l_body[3]);
+void ts_tos_alg2_l_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double l_body[3]);
 /* Sun direction in body from the fitted eqs (1)-(2) at t. */
-void tos_alg2_s_body(const tos_alg2_fit_t *fit, int64_t t_us, double s_body[3]);
+void ts_tos_alg2_s_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3]);
 /* Gravity-gradient precession of the angular momentum direction l (unit, inertial) over dt_s at
  * position r_eci_km: the spin-averaged torque 3 mu / r^3 (J_s - J_t) (l.r^) (r^ x l) divided by
  * |H| = J_s omega1 turns l about r^ by 3 mu / r^3 (k / omega1) (l.r^) dt, k = (J_s - J_t) / J_s.
  * Exact for a fixed position; TS_ERR_ARG for r = 0 or omega1 <= 0 (l unchanged). */
-ts_status_t tos_l0_precess(double l[3], const double r_eci_km[3], double k, double omega1_radps,
-                           double dt_s);
+ts_status_t ts_tos_l0_precess(double l[3], const double r_eci_km[3], double k, double omega1_radps,
+                              double dt_s);
 /* Rate/phase history: connect the solution's centroid phase to the history, fit the line with
  * residual-based rejection and put its phase, rate and uncertainties into sol. */
-void tos_hist_connect(tos_state_t *s, const tos_config_t *c, tos_solution_t *sol);
+void ts_tos_hist_connect(ts_tos_state_t *s, const ts_tos_config_t *c, ts_tos_solution_t *sol);
 /* Pulse scheduler: next instant from the solution, once per spin, never doubled. */
-void tos_pulse_update(tos_pulse_t *p, const tos_solution_t *sol, int64_t t_us, bool usable,
-                      double jump_rad, bool *jumped);
+void ts_tos_pulse_update(ts_tos_pulse_t *p, const ts_tos_solution_t *sol, ts_time_us_t t_us,
+                         bool usable, double jump_rad, bool *jumped);
 
 #endif

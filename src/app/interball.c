@@ -13,29 +13,29 @@ enum { IB_MODE_NOMINAL, IB_MODE_COUNT };
 /* ---------------------------------------------------------------- parameters ---- */
 typedef struct {
     const char *key;
-    size_t off;   /* offset of a double in tos_config_t */
+    size_t off;   /* offset of a double in ts_tos_config_t */
     double scale; /* parameter unit -> config unit */
 } ib_param_t;
 
 static const ib_param_t k_params[] = {
-    {"tos.sample_step_s", offsetof(tos_config_t, sample_step_s), 1.0},
-    {"tos.window_s", offsetof(tos_config_t, window_s), 1.0},
-    {"tos.extrap_s", offsetof(tos_config_t, extrap_s), 1.0},
-    {"tos.shadow_extrap_s", offsetof(tos_config_t, shadow_extrap_s), 1.0},
-    {"tos.eps_deg", offsetof(tos_config_t, eps_rad), TS_DEG2RAD},
-    {"tos.c_ratio", offsetof(tos_config_t, c_ratio), 1.0},
-    {"tos.max_resid_deg", offsetof(tos_config_t, max_resid_rad), TS_DEG2RAD},
-    {"tos.outlier_deg", offsetof(tos_config_t, outlier_rad), TS_DEG2RAD},
-    {"tos.max_phase_unc_deg", offsetof(tos_config_t, max_phase_unc_rad), TS_DEG2RAD},
-    {"tos.alg1_alt_max_km", offsetof(tos_config_t, alg1_alt_max_km), 1.0},
-    {"tos.l0_alt_min_km", offsetof(tos_config_t, l0_alt_min_km), 1.0},
-    {"tos.search_alt_min_km", offsetof(tos_config_t, search_alt_min_km), 1.0},
-    {"tos.alg2_step_s", offsetof(tos_config_t, alg2_step_s), 1.0},
-    {"tos.gg_ratio", offsetof(tos_config_t, gg_ratio), 1.0},
-    {"tos.min_span_s", offsetof(tos_config_t, min_span_s), 1.0},
-    {"tos.phase_floor_deg", offsetof(tos_config_t, phase_floor_rad), TS_DEG2RAD},
-    {"tos.reject_sigma", offsetof(tos_config_t, reject_sigma), 1.0},
-    {"tos.window_offset_s", offsetof(tos_config_t, window_offset_s), 1.0},
+    {"tos.sample_step_s", offsetof(ts_tos_config_t, sample_step_s), 1.0},
+    {"tos.window_s", offsetof(ts_tos_config_t, window_s), 1.0},
+    {"tos.extrap_s", offsetof(ts_tos_config_t, extrap_s), 1.0},
+    {"tos.shadow_extrap_s", offsetof(ts_tos_config_t, shadow_extrap_s), 1.0},
+    {"tos.eps_deg", offsetof(ts_tos_config_t, eps_rad), TS_DEG2RAD},
+    {"tos.c_ratio", offsetof(ts_tos_config_t, c_ratio), 1.0},
+    {"tos.max_resid_deg", offsetof(ts_tos_config_t, max_resid_rad), TS_DEG2RAD},
+    {"tos.outlier_deg", offsetof(ts_tos_config_t, outlier_rad), TS_DEG2RAD},
+    {"tos.max_phase_unc_deg", offsetof(ts_tos_config_t, max_phase_unc_rad), TS_DEG2RAD},
+    {"tos.alg1_alt_max_km", offsetof(ts_tos_config_t, alg1_alt_max_km), 1.0},
+    {"tos.l0_alt_min_km", offsetof(ts_tos_config_t, l0_alt_min_km), 1.0},
+    {"tos.search_alt_min_km", offsetof(ts_tos_config_t, search_alt_min_km), 1.0},
+    {"tos.alg2_step_s", offsetof(ts_tos_config_t, alg2_step_s), 1.0},
+    {"tos.gg_ratio", offsetof(ts_tos_config_t, gg_ratio), 1.0},
+    {"tos.min_span_s", offsetof(ts_tos_config_t, min_span_s), 1.0},
+    {"tos.phase_floor_deg", offsetof(ts_tos_config_t, phase_floor_rad), TS_DEG2RAD},
+    {"tos.reject_sigma", offsetof(ts_tos_config_t, reject_sigma), 1.0},
+    {"tos.window_offset_s", offsetof(ts_tos_config_t, window_offset_s), 1.0},
 };
 
 /* Initial orbit state parameters: orbit.r0_x_km .. orbit.v0_z_kmps (bit i of orbit_given). */
@@ -76,7 +76,7 @@ static bool apply_orbit_param(ts_interball_app_t *app, const char *key, double v
 
 static ts_status_t apply_special(ts_interball_app_t *app, const char *key, double v)
 {
-    tos_config_t *c = &app->cfg;
+    ts_tos_config_t *c = &app->cfg;
     if (apply_orbit_param(app, key, v))
         return TS_OK;
     if (strcmp(key, "tos.period_min_s") == 0 && v > 0.0)
@@ -87,7 +87,7 @@ static ts_status_t apply_special(ts_interball_app_t *app, const char *key, doubl
         c->min_sin_sv = sin(v * TS_DEG2RAD);
     else if (strcmp(key, "tos.harmonics") == 0 && v >= 0.0 && v <= 3.0)
         c->harmonics = (unsigned)v;
-    else if (strcmp(key, "tos.mode") == 0 && v >= 0.0 && v < (double)TOS_MODE_COUNT)
+    else if (strcmp(key, "tos.mode") == 0 && v >= 0.0 && v < (double)TS_TOS_MODE_COUNT)
         app->tos.mode = (uint8_t)v;
     else if (strcmp(key, "tos.field_degree") == 0 && v >= 1.0 && v <= (double)TS_IGRF_NMAX)
         app->field_degree = (unsigned)v;
@@ -135,7 +135,7 @@ static const double *position_eci_km(const ts_interball_app_t *app, ts_time_us_t
 /* Reference vectors in J2000: the reference block's Sun and field when present (replay or
  * external simulator), else the onboard models (Sun series, IGRF of degree field_degree) at the
  * position (position_eci_km); the J2000 ecliptic pole. */
-static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
+static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
     const double *r = position_eci_km(app, t_us);
@@ -164,14 +164,14 @@ static void onboard_refs(const ts_interball_app_t *app, ts_time_us_t t_us, tos_i
     in->ref_valid = true;
 }
 
-static void make_input(const ts_interball_app_t *app, ts_time_us_t t_us, tos_input_t *in)
+static void make_input(const ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
     memset(in, 0, sizeof *in);
     in->sun_valid = s->sun2.valid;
     if (s->sun2.valid && app->use_codes)
-        tos_sun_decode(s->sun2.k1, s->sun2.k2, app->sun_lsb_arcmin, app->sun_theta_arcmin,
-                       app->sun_psi_arcmin, in->s_body);
+        ts_tos_sun_decode(s->sun2.k1, s->sun2.k2, app->sun_lsb_arcmin, app->sun_theta_arcmin,
+                          app->sun_psi_arcmin, in->s_body);
     else if (s->sun2.valid)
         ts_v3_copy(in->s_body, s->sun2.s_body);
     in->mag_valid = s->mag.valid;
@@ -180,20 +180,20 @@ static void make_input(const ts_interball_app_t *app, ts_time_us_t t_us, tos_inp
     onboard_refs(app, t_us, in);
 }
 
-static ts_status_t tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
+static ts_status_t ts_tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_interball_app_t *app = (ts_interball_app_t *)ctx;
-    tos_input_t in;
+    ts_tos_input_t in;
     make_input(app, t_us, &in);
-    ts_status_t st = tos_step(&app->tos, &app->cfg, t_us, &in, &app->out);
+    ts_status_t st = ts_tos_step(&app->tos, &app->cfg, t_us, &in, &app->out);
     app->last_status = st;
     ts_actuators_t *a = &app->actuators;
     a->ts_pulse_armed = app->out.pulse_armed;
     a->ts_pulse_t_us = app->out.pulse_t_us;
     a->ts_pulse_extrapolating = app->out.pulse_extrapolating;
     if (app->out.window_done) {
-        uint8_t p[TOS_TM_PAYLOAD_BYTES];
-        size_t n = tos_tm_payload(&app->tos, p, sizeof p);
+        uint8_t p[TS_TOS_TM_PAYLOAD_BYTES];
+        size_t n = ts_tos_tm_payload(&app->tos, p, sizeof p);
         if (n > 0 && ts_tm_push(&ex->tm, TS_TM_TOS, 1, t_us, p, n) == TS_OK)
             app->tm_windows++;
     }
@@ -210,13 +210,13 @@ static ts_status_t orbit_task_fn(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     return ts_orbit_app_task(&app->orbit, ex, t_us);
 }
 
-static ts_status_t tos_tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
-                                  const uint8_t *data, size_t len)
+static ts_status_t ts_tos_tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                                     const uint8_t *data, size_t len)
 {
     ts_interball_app_t *app = (ts_interball_app_t *)ctx;
-    if (opcode == TOS_TC_SET_ORBIT) /* the onboard orbit's state uplink (orbit.h) */
+    if (opcode == TS_TOS_TC_SET_ORBIT) /* the onboard orbit's state uplink (orbit.h) */
         return ts_orbit_app_tc(&app->orbit, ex, t_us, TS_TC_ORBIT_UPLINK, data, len);
-    return tos_tc(&app->tos, &app->cfg, t_us, opcode, data, len);
+    return ts_tos_tc(&app->tos, &app->cfg, t_us, opcode, data, len);
 }
 
 /* Install the initial state given by the parameters (all six, or none: then the position comes
@@ -242,14 +242,14 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     if (!app || (n_params > 0 && !params))
         return TS_ERR_ARG;
     memset(app, 0, sizeof *app);
-    tos_config_default(&app->cfg);
+    ts_tos_config_default(&app->cfg);
     app->sun_lsb_arcmin = 0.5;
     app->sun_theta_arcmin = -2048.0;
     app->sun_psi_arcmin = -2048.0;
     app->use_codes = true;
     app->field_degree = 8; /* ROSAT flew degree 8; the onboard model */
     ts_ecliptic_pole_eci(t0_us, false, app->n_ref); /* J2000 ecliptic: same frame as Sun, field */
-    ts_status_t st = tos_init(&app->tos, &app->cfg);
+    ts_status_t st = ts_tos_init(&app->tos, &app->cfg);
     if (st != TS_OK)
         return st;
     ts_orbit_config_t oc;
@@ -264,7 +264,7 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     if ((st = init_orbit(app, t0_us)) != TS_OK)
         return st;
     uint8_t mode = app->tos.mode;
-    if ((st = tos_init(&app->tos, &app->cfg)) != TS_OK)
+    if ((st = ts_tos_init(&app->tos, &app->cfg)) != TS_OK)
         return st;
     app->tos.mode = mode;
     st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, IB_MODE_COUNT, IB_MODE_NOMINAL);
@@ -272,8 +272,8 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
         return st;
     /* the orbit task first: the TS task of the same frame uses its position */
     const ts_task_t orbit_task = {"orbit", 1, 0, orbit_task_fn, app};
-    const ts_task_t task = {"tos", 1, 0, tos_task, app};
-    const ts_tc_handler_t tc = {0x0300, 0x03ff, tos_tc_handler, app};
+    const ts_task_t task = {"tos", 1, 0, ts_tos_task, app};
+    const ts_tc_handler_t tc = {0x0300, 0x03ff, ts_tos_tc_handler, app};
     const ts_tc_handler_t orbit_tc = {TS_TC_ORBIT_UPLINK, TS_TC_ORBIT_UPLINK, ts_orbit_app_tc,
                                       &app->orbit};
     if ((st = ts_exec_add_task(&app->exec, &orbit_task)) != TS_OK ||
@@ -312,15 +312,15 @@ TS_APP_DEFINE_ACCESSORS(ib, ts_interball_app_t)
 static size_t ib_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
     const ts_interball_app_t *app = (const ts_interball_app_t *)mem;
-    const tos_state_t *s = &app->tos;
-    const tos_output_t *o = &app->out;
+    const ts_tos_state_t *s = &app->tos;
+    const ts_tos_output_t *o = &app->out;
     const ts_tm_field_t all[] = {
         {"exec.mode", (double)app->exec.mode},
         {"tos.gamma_rad", o->gamma_rad},
         {"tos.omega1_radps", o->omega1_radps},
         {"tos.phase_sigma_deg", o->phase_sigma_rad / TS_DEG2RAD},
         {"tos.flags", (double)o->flags},
-        {"tos.locked", (o->flags & TOS_F_LOCKED) ? 1.0 : 0.0},
+        {"tos.locked", (o->flags & TS_TOS_F_LOCKED) ? 1.0 : 0.0},
         {"tos.extrapolating", o->pulse_extrapolating ? 1.0 : 0.0},
         {"tos.alg", (double)o->active_alg},
         {"tos.alg2_solution", s->sol.from_alg2 ? 1.0 : 0.0},

@@ -94,7 +94,7 @@ static void test_uplink_without_initial_state(void)
     CU_ASSERT_EQUAL(g_app.step_errors, 0u);
     ts_tc_t tc;
     memset(&tc, 0, sizeof tc);
-    tc.opcode = TOS_TC_SET_ORBIT; /* INTERBALL's own opcode for the same 56-byte uplink */
+    tc.opcode = TS_TOS_TC_SET_ORBIT; /* INTERBALL's own opcode for the same 56-byte uplink */
     size_t n = ts_put_i64(tc.data, T0 + 1000000);
     for (int i = 0; i < 3; i++)
         n += ts_put_f64(tc.data + n, R0[i]);

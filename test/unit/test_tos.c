@@ -45,33 +45,33 @@ static void test_digest_vector(void)
     unit3(h0, -0.2, 0.5, -0.84);
     ts_m3_t A0, R, A;
     digest_frame(&A0, s0, n);
-    tos_config_t c;
-    tos_config_default(&c);
-    tos_accum_t acc;
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
+    ts_tos_accum_t acc;
     memset(&acc, 0, sizeof acc);
-    tos_accum_open(&acc, 0, 0u, 0.0, c.c_ratio);
+    ts_tos_accum_open(&acc, 0, 0u, 0.0, c.c_ratio);
     for (int i = 0; i <= 20; i++) { /* every 30 s over 0..600 s */
         double t = 30.0 * i, sm[3], hm[3], g, sn;
         rot_x(&R, w1 * t);
         ts_m3_mul(&A, &R, &A0);
         ts_m3_mul_v3(sm, &A, s0);
         ts_m3_mul_v3(hm, &A, h0);
-        CU_ASSERT_EQUAL(tos_gamma(sm, hm, s0, h0, n, &g, &sn, NULL), TS_OK);
+        CU_ASSERT_EQUAL(ts_tos_gamma(sm, hm, s0, h0, n, &g, &sn, NULL), TS_OK);
         if (i == 0)
             TS_ASSERT_NEAR(g, TS_PI / 2, 1e-12); /* N along +Z at t = 0 by construction */
         if (acc.have_prev)
-            g = tos_unwrap_eps(acc.gamma_prev, g, TS_PI / 4); /* the paper's epsilon rule */
-        tos_accum_add(&acc, (int64_t)(t * 1e6), g, 1.0, c.c_ratio);
+            g = ts_tos_unwrap_eps(acc.gamma_prev, g, TS_PI / 4); /* the paper's epsilon rule */
+        ts_tos_accum_add(&acc, (int64_t)(t * 1e6), g, 1.0, c.c_ratio);
     }
-    tos_solution_t sol;
-    CU_ASSERT_EQUAL_FATAL(tos_accum_solve(&acc, &c, 600000000, &sol), TS_OK);
+    ts_tos_solution_t sol;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_accum_solve(&acc, &c, 600000000, &sol), TS_OK);
     TS_ASSERT_NEAR(sol.x[1], -0.0523599, 1e-7); /* digest: c2 = -w1 */
     TS_ASSERT_NEAR(sol.x[0], TS_PI / 2, 1e-10); /* digest: c1 = pi/2 */
     TS_ASSERT_NEAR(sol.resid_rms_rad, 0.0, 1e-9);
     int64_t t1, t2, t3;
-    CU_ASSERT_EQUAL(tos_next_ts(&sol, 0, &t1), TS_OK);
-    CU_ASSERT_EQUAL(tos_next_ts(&sol, t1, &t2), TS_OK);
-    CU_ASSERT_EQUAL(tos_next_ts(&sol, t2, &t3), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_next_ts(&sol, 0, &t1), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_next_ts(&sol, t1, &t2), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_next_ts(&sol, t2, &t3), TS_OK);
     TS_ASSERT_NEAR((double)t1 * 1e-6, 30.0, 1e-6); /* digest: TS at 30, 150, 270 s */
     TS_ASSERT_NEAR((double)t2 * 1e-6, 150.0, 1e-6);
     TS_ASSERT_NEAR((double)t3 * 1e-6, 270.0, 1e-6);
@@ -100,11 +100,11 @@ static void test_literal_eq8_fails(void)
         ts_m3_mul(&A, &R, &A0);
         ts_m3_mul_v3(sm, &A, s0);
         ts_m3_mul_v3(hm, &A, h0);
-        CU_ASSERT_EQUAL(tos_gamma(sm, hm, s0, h0, n, &g, &sn, &M), TS_OK);
+        CU_ASSERT_EQUAL(ts_tos_gamma(sm, hm, s0, h0, n, &g, &sn, &M), TS_OK);
         ts_m3_tmul_v3(nb, &M, n); /* M^T = W0 Wm^T: the printed eq (8) */
         g = atan2(nb[2], nb[1]);
         if (i > 0)
-            g = tos_unwrap_eps(gprev, g, TS_PI / 4);
+            g = ts_tos_unwrap_eps(gprev, g, TS_PI / 4);
         gprev = g;
         sum_t += t;
         sum_g += g;
@@ -118,11 +118,11 @@ static void test_literal_eq8_fails(void)
 static void test_unwrap_eps_hand(void)
 {
     /* decrement moved into [eps, eps + 2 pi): hand cases with eps = pi/4 */
-    TS_ASSERT_NEAR(tos_unwrap_eps(0.0, -1.0, TS_PI / 4), -1.0, 1e-15);
-    TS_ASSERT_NEAR(tos_unwrap_eps(0.0, -0.5, TS_PI / 4), -0.5 - TS_TWO_PI, 1e-15);
-    TS_ASSERT_NEAR(tos_unwrap_eps(0.0, 3.0, TS_PI / 4), 3.0 - TS_TWO_PI, 1e-15);
+    TS_ASSERT_NEAR(ts_tos_unwrap_eps(0.0, -1.0, TS_PI / 4), -1.0, 1e-15);
+    TS_ASSERT_NEAR(ts_tos_unwrap_eps(0.0, -0.5, TS_PI / 4), -0.5 - TS_TWO_PI, 1e-15);
+    TS_ASSERT_NEAR(ts_tos_unwrap_eps(0.0, 3.0, TS_PI / 4), 3.0 - TS_TWO_PI, 1e-15);
     /* -10 -> 2: decrement -12 + 2 pi m in [pi/4, pi/4 + 2 pi) for m = 3 (6.85 rad) */
-    TS_ASSERT_NEAR(tos_unwrap_eps(-10.0, 2.0, TS_PI / 4), 2.0 - 6 * TS_PI, 1e-12);
+    TS_ASSERT_NEAR(ts_tos_unwrap_eps(-10.0, 2.0, TS_PI / 4), 2.0 - 6 * TS_PI, 1e-12);
 }
 
 /* ---------------------------------------------------------------- closed Algorithm I ---- */
@@ -144,7 +144,7 @@ static void rig_init(rig_t *r, double period_s, double sun_h_angle_deg)
     ts_m3_tmul_v3(r->h_r, &r->A0, hb);
 }
 
-static void rig_input(const rig_t *r, double t_s, tos_input_t *in)
+static void rig_input(const rig_t *r, double t_s, ts_tos_input_t *in)
 {
     ts_m3_t R, A;
     memset(in, 0, sizeof *in);
@@ -172,11 +172,11 @@ typedef struct {
     uint32_t flags_or;
 } run_stats_t;
 
-static void run_rig(const rig_t *r, tos_config_t *c, tos_state_t *s, double t0_s, double t1_s,
-                    run_stats_t *st, void (*perturb)(double, tos_input_t *))
+static void run_rig(const rig_t *r, ts_tos_config_t *c, ts_tos_state_t *s, double t0_s, double t1_s,
+                    run_stats_t *st, void (*perturb)(double, ts_tos_input_t *))
 {
-    tos_input_t in;
-    tos_output_t out;
+    ts_tos_input_t in;
+    ts_tos_output_t out;
     int64_t last_pulse = -1, armed_t = 0;
     bool armed = false;
     for (int64_t t = (int64_t)(t0_s * 1e6); t < (int64_t)(t1_s * 1e6); t += 100000) {
@@ -190,9 +190,9 @@ static void run_rig(const rig_t *r, tos_config_t *c, tos_state_t *s, double t0_s
         rig_input(r, (double)t * 1e-6, &in);
         if (perturb)
             perturb((double)t * 1e-6, &in);
-        CU_ASSERT_EQUAL(tos_step(s, c, t, &in, &out), TS_OK);
+        CU_ASSERT_EQUAL(ts_tos_step(s, c, t, &in, &out), TS_OK);
         st->flags_or |= out.flags;
-        if ((out.flags & TOS_F_LOCKED) && st->first_lock_s < 0)
+        if ((out.flags & TS_TOS_F_LOCKED) && st->first_lock_s < 0)
             st->first_lock_s = (double)t * 1e-6;
         armed = out.pulse_armed;
         armed_t = out.pulse_t_us;
@@ -204,10 +204,10 @@ static void test_alg1_rigid_spin(void)
 {
     rig_t r;
     rig_init(&r, 120.0, 60.0);
-    tos_config_t c;
-    tos_config_default(&c);
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 3600.0, &st, NULL);
     TS_ASSERT_NEAR(st.first_lock_s, 600.0, 0.2); /* the first window closes at 600 s */
@@ -216,7 +216,7 @@ static void test_alg1_rigid_spin(void)
     CU_ASSERT_EQUAL(st.doubles, 0);
     CU_ASSERT(st.max_err < 1e-4);
     TS_ASSERT_NEAR(-s.sol.x[1], r.w1, 1e-9);
-    CU_ASSERT_EQUAL(st.flags_or & (TOS_F_AMBIGUOUS | TOS_F_POOR_GEOM | TOS_F_REACQ), 0u);
+    CU_ASSERT_EQUAL(st.flags_or & (TS_TOS_F_AMBIGUOUS | TS_TOS_F_POOR_GEOM | TS_TOS_F_REACQ), 0u);
 }
 
 static void test_alg1_paper_30s_and_periods(void)
@@ -227,8 +227,8 @@ static void test_alg1_paper_30s_and_periods(void)
     for (size_t k = 0; k < 3; k++) {
         rig_t r;
         rig_init(&r, periods[k], 70.0);
-        tos_config_t c;
-        tos_config_default(&c);
+        ts_tos_config_t c;
+        ts_tos_config_default(&c);
         c.sample_step_s = 30.0;
         c.eps_rad = TS_PI / 4;
         c.min_samples = 15;
@@ -236,8 +236,8 @@ static void test_alg1_paper_30s_and_periods(void)
         /* a priori bounds that the 30 s step can resolve: [eps, eps + 2 pi) / 30 s */
         c.omega_min_radps = TS_PI / 4 / 30.0 + 1e-4;
         c.omega_max_radps = (TS_PI / 4 + TS_TWO_PI) / 30.0 - 1e-4;
-        static tos_state_t s;
-        CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+        static ts_tos_state_t s;
+        CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
         run_stats_t st = {0, 0, 0.0, -1.0, 0};
         run_rig(&r, &c, &s, 0.0, 1800.0, &st, NULL);
         CU_ASSERT(s.ever_locked);
@@ -247,21 +247,21 @@ static void test_alg1_paper_30s_and_periods(void)
     }
     rig_t r;
     rig_init(&r, 120.0, 70.0);
-    tos_config_t c;
-    tos_config_default(&c);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
     c.sample_step_s = 60.0;
     c.min_samples = 10;
     c.window_s = 1200.0;
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 2400.0, &st, NULL);
-    CU_ASSERT(st.flags_or & TOS_F_AMBIGUOUS);
+    CU_ASSERT(st.flags_or & TS_TOS_F_AMBIGUOUS);
     CU_ASSERT(!s.ever_locked); /* never a mis-unwrapped (aliased) rate */
     CU_ASSERT_EQUAL(st.pulses, 0);
 }
 
-static void dropouts(double t, tos_input_t *in)
+static void dropouts(double t, ts_tos_input_t *in)
 {
     long k = lround(t * 10.0);
     if (t > 1500.0 && t < 1500.0 + 3600.0) /* 1 h shadow: no sun */
@@ -270,7 +270,7 @@ static void dropouts(double t, tos_input_t *in)
         in->mag_valid = false;
 }
 
-static void spikes(double t, tos_input_t *in)
+static void spikes(double t, ts_tos_input_t *in)
 {
     long k = lround(t * 10.0);
     if (k % 53 == 0) { /* a wrong sun vector flagged valid, in 19% of the 1 s samples */
@@ -281,7 +281,7 @@ static void spikes(double t, tos_input_t *in)
 
 /* Issue 21: the eclipse ends 76 s before a window boundary and those 76 s carry a rate error of
  * 9.3e-4 (the external stream's); the short window must stay out of the rate/phase history. */
-static void rotate_body_x(tos_input_t *in, double angle)
+static void rotate_body_x(ts_tos_input_t *in, double angle)
 {
     ts_m3_t R;
     double v[3];
@@ -292,7 +292,7 @@ static void rotate_body_x(tos_input_t *in, double angle)
     ts_v3_copy(in->b_body_nT, v);
 }
 
-static void short_after_shadow(double t, tos_input_t *in)
+static void short_after_shadow(double t, ts_tos_input_t *in)
 {
     if (t > 1500.0 && t < 2324.0)
         in->sun_valid = false;
@@ -304,14 +304,14 @@ static void test_alg1_short_window_kept_out(void)
 {
     rig_t r;
     rig_init(&r, 120.0, 60.0);
-    tos_config_t c;
-    tos_config_default(&c);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
     c.phase_floor_rad = 0.0; /* noise-free rig */
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 2400.5, &st, short_after_shadow);
-    CU_ASSERT(st.flags_or & TOS_F_SHORT);
+    CU_ASSERT(st.flags_or & TS_TOS_F_SHORT);
     CU_ASSERT_EQUAL(s.windows_short, 1u);
     run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 2400.5, 3600.0, &st2, NULL);
@@ -323,7 +323,7 @@ static void test_alg1_short_window_kept_out(void)
 }
 
 /* A window whose phase is 0.3 deg off (e.g. a field-model error) is voted out of the line. */
-static void bad_window(double t, tos_input_t *in)
+static void bad_window(double t, ts_tos_input_t *in)
 {
     if (t >= 3000.0 && t < 3600.0)
         rotate_body_x(in, 0.3 * DEG);
@@ -333,14 +333,14 @@ static void test_alg1_bad_window_voted_out(void)
 {
     rig_t r;
     rig_init(&r, 120.0, 60.0);
-    tos_config_t c;
-    tos_config_default(&c); /* default 0.02 deg floor: 0.3 deg is 15 sigma */
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c); /* default 0.02 deg floor: 0.3 deg is 15 sigma */
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 3600.5, &st, bad_window);
     CU_ASSERT(s.hist_rejects >= 1u);
-    CU_ASSERT(st.flags_or & TOS_F_HIST_REJECT);
+    CU_ASSERT(st.flags_or & TS_TOS_F_HIST_REJECT);
     run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 3600.5, 4200.0, &st2, NULL);
     CU_ASSERT(st2.pulses >= 4);
@@ -352,24 +352,24 @@ static void test_alg1_shadow_and_bad_samples(void)
 {
     rig_t r;
     rig_init(&r, 100.0, 50.0);
-    tos_config_t c;
-    tos_config_default(&c);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
     /* the rig is noise-free and nutation-free: no per-window phase floor, so the 3-sigma gate
      * (formal uncertainties only) lets the whole hour through */
     c.phase_floor_rad = 0.0;
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 1500.0 + 3600.0 + 1200.0, &st, dropouts);
     CU_ASSERT_EQUAL(st.doubles, 0);
     CU_ASSERT(st.max_err < 1e-4); /* the 1 h shadow bridged by the long-baseline rate */
-    CU_ASSERT(st.flags_or & TOS_F_EXTRAP);
+    CU_ASSERT(st.flags_or & TS_TOS_F_EXTRAP);
     /* 0..1500 s: lock at 600; pulses on from 600 to the end (shadow < shadow_extrap_s) */
     CU_ASSERT(st.pulses >= 56 && st.pulses <= 58);
     /* spikes: a wrong sun vector (1 frame in 53) that lands in a 1 s sample. Spikes whose gamma
      * falls inside the 10 deg outlier gate are accepted and bias the fit: measured 2.6e-3 rad
      * (0.15 deg) worst pulse; the bound below is the measured value rounded up, not derived */
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 3000.0, &st2, spikes);
     CU_ASSERT(st2.max_err < 5e-3);
@@ -380,30 +380,30 @@ static void test_alg1_poor_geometry(void)
 {
     rig_t r;
     rig_init(&r, 120.0, 3.0); /* Sun and field 3 deg apart: below the 10 deg gate */
-    tos_config_t c;
-    tos_config_default(&c);
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 1300.0, &st, NULL);
     CU_ASSERT(!s.ever_locked);
     CU_ASSERT(s.acc.n_geom_skipped > 500);
     /* with the gate at 2 deg the samples pass, but the window mean weight sin^2(3 deg) fails */
     c.min_sin_sv = sin(2 * DEG);
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_rig(&r, &c, &s, 0.0, 1300.0, &st, NULL);
     CU_ASSERT(!s.ever_locked);
-    CU_ASSERT(st.flags_or & TOS_F_POOR_GEOM);
+    CU_ASSERT(st.flags_or & TS_TOS_F_POOR_GEOM);
 }
 
 static void test_alg1_retarget_reacquires(void)
 {
     rig_t r;
     rig_init(&r, 120.0, 60.0);
-    tos_config_t c;
-    tos_config_default(&c);
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 1300.0, &st, NULL);
     CU_ASSERT(s.ever_locked);
@@ -417,13 +417,13 @@ static void test_alg1_retarget_reacquires(void)
     ts_quat_to_dcm(&Rq, q);
     ts_m3_mul(&A1, &r.A0, &Rq); /* body(0) rotated: new attitude law A(t) = Rx A0 Rq */
     r2.A0 = A1;
-    tos_input_t in;
-    tos_output_t out;
+    ts_tos_input_t in;
+    ts_tos_output_t out;
     in.manoeuvre = true;
     rig_input(&r2, 1300.0, &in);
     in.manoeuvre = true;
-    CU_ASSERT_EQUAL(tos_step(&s, &c, 1300000000, &in, &out), TS_OK);
-    CU_ASSERT(out.flags & TOS_F_REACQ);
+    CU_ASSERT_EQUAL(ts_tos_step(&s, &c, 1300000000, &in, &out), TS_OK);
+    CU_ASSERT(out.flags & TS_TOS_F_REACQ);
     run_stats_t st2 = {0, 0, 0.0, -1.0, 0};
     run_rig(&r2, &c, &s, 1300.1, 1300.0 + 600.0 + 0.2, &st2, NULL); /* re-lock window */
     run_stats_t st3 = {0, 0, 0.0, -1.0, 0};
@@ -502,9 +502,9 @@ static void test_alg2_euler_poinsot(void)
     ts_quat_from_axis_angle(q5, ax, 5.0 * DEG);
     ts_quat_rotate_frame(s_r, q5, l_r);
     TS_ASSERT_NEAR(ts_v3_angle(s_r, l_r), 5.0 * DEG, 1e-12);
-    tos_alg2_acc_t a;
+    ts_tos_alg2_acc_t a;
     const double w1_mean = b.w[0]; /* w_x varies at second order only */
-    tos_alg2_open(&a, 0, 5.0, w1_mean * 1.01, 0.1 * TS_TWO_PI / 600.0, c);
+    ts_tos_alg2_open(&a, 0, 5.0, w1_mean * 1.01, 0.1 * TS_TWO_PI / 600.0, c);
     double h = 0.01, wx_sum = 0;
     long nwx = 0;
     for (long k = 0; k <= 60000; k++) { /* 600 s at 0.01 s */
@@ -512,8 +512,8 @@ static void test_alg2_euler_poinsot(void)
         if (k % 500 == 0) {
             double sb[3];
             ts_quat_rotate_frame(sb, b.q, s_r);
-            CU_ASSERT_EQUAL(tos_alg2_add(&a, (int64_t)llround(t * 1e6), atan2(sb[1], sb[0]),
-                                         atan2(sb[2], sb[0]), c),
+            CU_ASSERT_EQUAL(ts_tos_alg2_add(&a, (int64_t)llround(t * 1e6), atan2(sb[1], sb[0]),
+                                            atan2(sb[2], sb[0]), c),
                             TS_OK);
         }
         wx_sum += b.w[0];
@@ -522,9 +522,9 @@ static void test_alg2_euler_poinsot(void)
             rb_rk4(&b, h);
     }
     /* a doubled sample is refused */
-    CU_ASSERT_EQUAL(tos_alg2_add(&a, 600000000, 0.01, 0.01, c), TS_ERR_DUPLICATE);
-    tos_alg2_fit_t fit;
-    CU_ASSERT_EQUAL_FATAL(tos_alg2_solve(&a, c, true, 1e12, &fit), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_alg2_add(&a, 600000000, 0.01, 0.01, c), TS_ERR_DUPLICATE);
+    ts_tos_alg2_fit_t fit;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_alg2_solve(&a, c, true, 1e12, &fit), TS_OK);
     double wx = wx_sum / (double)nwx;
     TS_ASSERT_NEAR(fit.omega1 / wx, 1.0, 2e-4); /* the parabola finds w1 from a 1% seed */
     TS_ASSERT_NEAR(fit.omega2, c * fit.omega1, 1e-15);
@@ -540,21 +540,21 @@ static void test_alg2_euler_poinsot(void)
     TS_ASSERT_NEAR(fit.B[2], fit.A[1], 0.02 * a23);
     /* L_m against the truth L in body at the end */
     double l_fit[3], l_true[3];
-    tos_alg2_l_body(&fit, 600000000, l_fit);
+    ts_tos_alg2_l_body(&fit, 600000000, l_fit);
     ts_quat_rotate_frame(l_true, b.q, l_r);
     CU_ASSERT(ts_v3_angle(l_fit, l_true) < 0.01 * DEG);
     /* Algorithm II TS: gamma from TRIAD(fitted S_m, fitted L_m; S0, L0) matches the truth pole
      * phase at the window end (both at 5 deg Sun-L separation) */
     {
         double n_r[3] = {0, -sin(23.44 * DEG), cos(23.44 * DEG)}, sm[3], nb[3], g, sn;
-        tos_alg2_s_body(&fit, 600000000, sm);
-        CU_ASSERT_EQUAL(tos_gamma(sm, l_fit, s_r, l_r, n_r, &g, &sn, NULL), TS_OK);
+        ts_tos_alg2_s_body(&fit, 600000000, sm);
+        CU_ASSERT_EQUAL(ts_tos_gamma(sm, l_fit, s_r, l_r, n_r, &g, &sn, NULL), TS_OK);
         ts_quat_rotate_frame(nb, b.q, n_r);
         TS_ASSERT_NEAR(ts_wrap_pi(g - atan2(nb[2], nb[1])), 0.0, 0.05 * DEG);
     }
     /* without the search the seed (1% off) is kept and the fit is visibly worse */
-    tos_alg2_fit_t fit0;
-    CU_ASSERT_EQUAL(tos_alg2_solve(&a, c, false, 1e12, &fit0), TS_OK);
+    ts_tos_alg2_fit_t fit0;
+    CU_ASSERT_EQUAL(ts_tos_alg2_solve(&a, c, false, 1e12, &fit0), TS_OK);
     CU_ASSERT(fit0.J > 100.0 * fit.J);
 }
 
@@ -569,49 +569,49 @@ static size_t put_f64s(uint8_t *p, const double *v, size_t n)
 
 static void test_telecommands(void)
 {
-    tos_config_t c;
-    tos_config_default(&c);
-    static tos_state_t s;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
+    static ts_tos_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     uint8_t d[32];
     double bad_l[3] = {1.0, 0.1, 0.0}, good_l[3] = {0.0, 0.6, 0.8};
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_L0, d, put_f64s(d, bad_l, 3)), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_L0, d, put_f64s(d, bad_l, 3)), TS_ERR_RANGE);
     CU_ASSERT(!s.l0_known);
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_L0, d, put_f64s(d, good_l, 3)), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_L0, d, put_f64s(d, good_l, 3)), TS_OK);
     CU_ASSERT(s.l0_known);
     TS_ASSERT_NEAR(s.l0_ref[2], 0.8, 1e-15);
     double cval = 2.5;
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_ERR_RANGE);
     cval = NAN;
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_ERR_RANGE);
     cval = 0.33;
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_C, d, put_f64s(d, &cval, 1)), TS_OK);
     TS_ASSERT_NEAR(c.c_ratio, 0.33, 0);
-    uint8_t m = TOS_MODE_COUNT;
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_MODE, &m, 1), TS_ERR_RANGE);
-    m = TOS_MODE_SUN_L;
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_MODE, &m, 1), TS_OK);
-    CU_ASSERT_EQUAL(s.mode, TOS_MODE_SUN_L);
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, 0x03ff, d, 0), TS_ERR_UNKNOWN_OPCODE);
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_TS, d, 3), TS_ERR_ARG);
+    uint8_t m = TS_TOS_MODE_COUNT;
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_MODE, &m, 1), TS_ERR_RANGE);
+    m = TS_TOS_MODE_SUN_L;
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_MODE, &m, 1), TS_OK);
+    CU_ASSERT_EQUAL(s.mode, TS_TOS_MODE_SUN_L);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, 0x03ff, d, 0), TS_ERR_UNKNOWN_OPCODE);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_TS, d, 3), TS_ERR_ARG);
     /* period 10 s is outside 30..200 s: refused */
     size_t n = ts_put_i64(d, 5000000);
     double per = 10.0;
     n += put_f64s(&d[n], &per, 1);
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_TS, d, n), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_TS, d, n), TS_ERR_RANGE);
     CU_ASSERT(!s.sol.valid);
     /* TS at 5 s, period 90 s: the pulse train is 5 + 90 k s */
     n = ts_put_i64(d, 5000000);
     per = 90.0;
     n += put_f64s(&d[n], &per, 1);
-    CU_ASSERT_EQUAL(tos_tc(&s, &c, 0, TOS_TC_SET_TS, d, n), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_TS, d, n), TS_OK);
     int64_t t;
-    CU_ASSERT_EQUAL(tos_next_ts(&s.sol, 6000000, &t), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_next_ts(&s.sol, 6000000, &t), TS_OK);
     TS_ASSERT_NEAR((double)t, 95e6, 1.0);
     /* the telemetry set has its documented size */
-    uint8_t tm[TOS_TM_PAYLOAD_BYTES];
-    CU_ASSERT_EQUAL(tos_tm_payload(&s, tm, sizeof tm), TOS_TM_PAYLOAD_BYTES);
-    CU_ASSERT_EQUAL(tos_tm_payload(&s, tm, sizeof tm - 1), 0);
+    uint8_t tm[TS_TOS_TM_PAYLOAD_BYTES];
+    CU_ASSERT_EQUAL(ts_tos_tm_payload(&s, tm, sizeof tm), TS_TOS_TM_PAYLOAD_BYTES);
+    CU_ASSERT_EQUAL(ts_tos_tm_payload(&s, tm, sizeof tm - 1), 0);
     TS_ASSERT_NEAR(ts_get_f64(&tm[8 + 80]), TS_TWO_PI / 90.0, 1e-15); /* omega1 */
 }
 
@@ -619,26 +619,26 @@ static void test_bad_input_keeps_state(void)
 {
     rig_t r;
     rig_init(&r, 120.0, 60.0);
-    tos_config_t c;
-    tos_config_default(&c);
-    static tos_state_t s, copy;
-    CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+    ts_tos_config_t c;
+    ts_tos_config_default(&c);
+    static ts_tos_state_t s, copy;
+    CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};
     run_rig(&r, &c, &s, 0.0, 700.0, &st, NULL);
     copy = s;
-    tos_input_t in;
-    tos_output_t out;
+    ts_tos_input_t in;
+    ts_tos_output_t out;
     rig_input(&r, 700.0, &in);
     in.b_body_nT[1] = NAN;
-    CU_ASSERT_EQUAL(tos_step(&s, &c, 700000000, &in, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_tos_step(&s, &c, 700000000, &in, &out), TS_ERR_INVALID_INPUT);
     CU_ASSERT(isfinite(out.gamma_rad) && isfinite(out.omega1_radps));
     CU_ASSERT(memcmp(&s.acc, &copy.acc, sizeof s.acc) == 0);
     CU_ASSERT(memcmp(&s.sol, &copy.sol, sizeof s.sol) == 0);
     CU_ASSERT(out.pulse_armed);
-    tos_config_t bad = c;
+    ts_tos_config_t bad = c;
     bad.window_s = 5000.0;
-    CU_ASSERT_EQUAL(tos_init(&s, &bad), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(tos_step(NULL, &c, 0, &in, &out), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_tos_init(&s, &bad), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_tos_step(NULL, &c, 0, &in, &out), TS_ERR_ARG);
 }
 
 /* Gravity-gradient precession of L0 against the torque itself: T = 3 mu / r^5 r x (J r) with the
@@ -654,7 +654,7 @@ static void test_l0_precess_torque(void)
         jr[i] = jt * r[i] + (js - jt) * lr * l[i];
     ts_v3_cross(trq, r, jr);
     ts_v3_copy(lnew, l);
-    CU_ASSERT_EQUAL_FATAL(tos_l0_precess(lnew, r, (js - jt) / js, w, 0.01), TS_OK);
+    CU_ASSERT_EQUAL_FATAL(ts_tos_l0_precess(lnew, r, (js - jt) / js, w, 0.01), TS_OK);
     for (int i = 0; i < 3; i++) {
         double want = 3.0 * mu / pow(rn, 5.0) * trq[i] / (js * w) * 0.01;
         TS_ASSERT_NEAR(lnew[i] - l[i], want, 1e-6 * fabs(want) + 1e-18);
@@ -664,44 +664,44 @@ static void test_l0_precess_torque(void)
     ts_v3_copy(a, l);
     ts_v3_copy(b, l);
     for (int k = 0; k < 100; k++)
-        CU_ASSERT_EQUAL(tos_l0_precess(a, r, 0.25, w, 10.0), TS_OK);
-    CU_ASSERT_EQUAL(tos_l0_precess(b, r, 0.25, w, 1000.0), TS_OK);
+        CU_ASSERT_EQUAL(ts_tos_l0_precess(a, r, 0.25, w, 10.0), TS_OK);
+    CU_ASSERT_EQUAL(ts_tos_l0_precess(b, r, 0.25, w, 1000.0), TS_OK);
     for (int i = 0; i < 3; i++)
         TS_ASSERT_NEAR(a[i], b[i], 1e-13);
     TS_ASSERT_NEAR(ts_v3_norm(a), 1.0, 1e-14);
     TS_ASSERT_NEAR(ts_v3_dot(a, r), lr, 1e-9);
     CU_ASSERT(fabs(a[0] - l[0]) > 1e-5); /* it did move: ~0.3 deg at 7,900 km in 1000 s */
     const double zero[3] = {0, 0, 0};
-    CU_ASSERT_EQUAL(tos_l0_precess(a, zero, 0.25, w, 1.0), TS_ERR_ARG);
-    CU_ASSERT_EQUAL(tos_l0_precess(a, r, 0.25, 0.0, 1.0), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_tos_l0_precess(a, zero, 0.25, w, 1.0), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_tos_l0_precess(a, r, 0.25, 0.0, 1.0), TS_ERR_ARG);
 }
 
-/* In tos_step, a known L0 follows the precession at the input position (closed form for a fixed
+/* In ts_tos_step, a known L0 follows the precession at the input position (closed form for a fixed
  * position: rotation about r by 3 mu / r^3 (k / omega1) (l.r^) t); gg_ratio = 0 holds it. */
 static void test_l0_follows_precession(void)
 {
     const double mu = 398600.4418, w = TS_TWO_PI / 120.0, r[3] = {0.0, 9000.0, 4000.0};
     for (int variant = 0; variant < 2; variant++) {
-        tos_config_t c;
-        tos_config_default(&c);
+        ts_tos_config_t c;
+        ts_tos_config_default(&c);
         c.gg_ratio = variant ? 0.0 : 0.25;
-        static tos_state_t s;
-        CU_ASSERT_EQUAL_FATAL(tos_init(&s, &c), TS_OK);
+        static ts_tos_state_t s;
+        CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
         uint8_t d[32];
         double l[3];
         unit3(l, 0.6, 0.0, 0.8);
-        CU_ASSERT_EQUAL_FATAL(tos_tc(&s, &c, 0, TOS_TC_SET_L0, d, put_f64s(d, l, 3)), TS_OK);
+        CU_ASSERT_EQUAL_FATAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_L0, d, put_f64s(d, l, 3)), TS_OK);
         size_t n = ts_put_i64(d, 0);
         double gw[2] = {0.0, w};
         n += put_f64s(&d[n], gw, 2);
-        CU_ASSERT_EQUAL_FATAL(tos_tc(&s, &c, 0, TOS_TC_SET_PHASE_RATE, d, n), TS_OK);
-        tos_input_t in;
-        tos_output_t out;
+        CU_ASSERT_EQUAL_FATAL(ts_tos_tc(&s, &c, 0, TS_TOS_TC_SET_PHASE_RATE, d, n), TS_OK);
+        ts_tos_input_t in;
+        ts_tos_output_t out;
         memset(&in, 0, sizeof in);
         in.pos_valid = true;
         ts_v3_copy(in.r_eci_km, r);
         for (int k = 0; k <= 20000; k++) /* 2000 s at 10 Hz */
-            (void)tos_step(&s, &c, (int64_t)k * 100000, &in, &out);
+            (void)ts_tos_step(&s, &c, (int64_t)k * 100000, &in, &out);
         double u[3], ul[3], want[3];
         CU_ASSERT_EQUAL_FATAL(ts_v3_unit(u, r), TS_OK);
         double rn = ts_v3_norm(r), lu = ts_v3_dot(l, u);
@@ -734,7 +734,8 @@ int main(void)
         {"telecommands validated", test_telecommands},
         {"bad input keeps the state", test_bad_input_keeps_state},
         {"L0 gravity-gradient precession = torque / |H|", test_l0_precess_torque},
-        {"L0 follows the precession in tos_step (gg_ratio 0: fixed)", test_l0_follows_precession},
+        {"L0 follows the precession in ts_tos_step (gg_ratio 0: fixed)",
+         test_l0_follows_precession},
     };
     return TS_RUN_SUITE("tos", cases);
 }

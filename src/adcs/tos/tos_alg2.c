@@ -8,8 +8,8 @@
 
 #define NP 5 /* (1, sin w1 t, cos w1 t, sin w2 t, cos w2 t) */
 
-void tos_alg2_open(tos_alg2_acc_t *a, int64_t t0_us, double dt_s, double omega_seed,
-                   double trial_step, double c_ratio)
+void ts_tos_alg2_open(ts_tos_alg2_acc_t *a, ts_time_us_t t0_us, double dt_s, double omega_seed,
+                      double trial_step, double c_ratio)
 {
     memset(a, 0, sizeof *a);
     a->open = true;
@@ -17,7 +17,7 @@ void tos_alg2_open(tos_alg2_acc_t *a, int64_t t0_us, double dt_s, double omega_s
     a->dt_s = dt_s;
     a->t_att_next_us = t0_us;
     /* trials w11 < w12 = seed < w13: the paper leaves the placement open (digest s1(d)) */
-    for (size_t k = 0; k < TOS_ALG2_NTRIAL; k++) {
+    for (size_t k = 0; k < TS_TOS_ALG2_NTRIAL; k++) {
         a->omega_trial[k] = omega_seed + ((double)k - 1.0) * trial_step;
         ts_sincos_gen_init(&a->g1[k], 0.0, a->omega_trial[k] * dt_s);
         ts_sincos_gen_init(&a->g2[k], 0.0, c_ratio * a->omega_trial[k] * dt_s);
@@ -35,7 +35,8 @@ static void accumulate(double Nm[25], double ba[5], double bb[5], const double f
     }
 }
 
-ts_status_t tos_alg2_add(tos_alg2_acc_t *a, int64_t t_us, double alpha, double beta, double c_ratio)
+ts_status_t ts_tos_alg2_add(ts_tos_alg2_acc_t *a, ts_time_us_t t_us, double alpha, double beta,
+                            double c_ratio)
 {
     (void)c_ratio;
     if (!a->open)
@@ -48,19 +49,19 @@ ts_status_t tos_alg2_add(tos_alg2_acc_t *a, int64_t t_us, double alpha, double b
     long k = lround(k_real);
     if (fabs(k_real - (double)k) * a->dt_s > 1e-3)
         return TS_ERR_TIME; /* more than 1 ms off the constant-step grid that eq (16) needs */
-    if (k >= TOS_ALG2_MAX_SAMPLES)
+    if (k >= TS_TOS_ALG2_MAX_SAMPLES)
         return TS_ERR_FULL;
     uint16_t idx = (uint16_t)k;
     if (idx < a->n_grid)
         return TS_ERR_DUPLICATE; /* doubled or out-of-order sample */
     while (a->gen_index < idx) { /* eq (16): one rotation per grid step, also over gaps */
-        for (size_t j = 0; j < TOS_ALG2_NTRIAL; j++) {
+        for (size_t j = 0; j < TS_TOS_ALG2_NTRIAL; j++) {
             ts_sincos_gen_next(&a->g1[j]);
             ts_sincos_gen_next(&a->g2[j]);
         }
         a->gen_index++;
     }
-    for (size_t j = 0; j < TOS_ALG2_NTRIAL; j++) {
+    for (size_t j = 0; j < TS_TOS_ALG2_NTRIAL; j++) {
         const double f[NP] = {1.0, a->g1[j].s, a->g1[j].c, a->g2[j].s, a->g2[j].c};
         accumulate(a->Nm[j], a->ba[j], a->bb[j], f, alpha, beta);
     }
@@ -93,7 +94,7 @@ static ts_status_t solve_pair(const double Nm[25], const double ba[5], const dou
 }
 
 /* Normal equations at an arbitrary omega1 from the stored grid samples (recursion again). */
-static void normal_at(const tos_alg2_acc_t *a, double w1, double c_ratio, double Nm[25],
+static void normal_at(const ts_tos_alg2_acc_t *a, double w1, double c_ratio, double Nm[25],
                       double ba[5], double bb[5])
 {
     ts_sincos_gen_t g1, g2;
@@ -113,7 +114,7 @@ static void normal_at(const tos_alg2_acc_t *a, double w1, double c_ratio, double
 }
 
 /* Three-point parabola of E(omega1) (eq 13); the best trial when the vertex is unusable. */
-static double search_omega(const tos_alg2_fit_t *fit, bool *clamped)
+static double search_omega(const ts_tos_alg2_fit_t *fit, bool *clamped)
 {
     const double *w = fit->omega_trial, *J = fit->J_trial;
     double wv, jv, curv;
@@ -124,20 +125,20 @@ static double search_omega(const tos_alg2_fit_t *fit, bool *clamped)
         return wv;
     *clamped = true;
     size_t best = 0;
-    for (size_t k = 1; k < TOS_ALG2_NTRIAL; k++)
+    for (size_t k = 1; k < TS_TOS_ALG2_NTRIAL; k++)
         if (J[k] < J[best])
             best = k;
     return w[best];
 }
 
-ts_status_t tos_alg2_solve(const tos_alg2_acc_t *a, double c_ratio, bool search, double cond_limit,
-                           tos_alg2_fit_t *fit)
+ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool search,
+                              double cond_limit, ts_tos_alg2_fit_t *fit)
 {
     double A[5], B[5], cond = 0.0, J = 0.0;
     memset(fit, 0, sizeof *fit);
     if (a->n < 2 * NP)
         return TS_ERR_RANK;
-    for (size_t k = 0; k < TOS_ALG2_NTRIAL; k++) {
+    for (size_t k = 0; k < TS_TOS_ALG2_NTRIAL; k++) {
         fit->omega_trial[k] = a->omega_trial[k];
         ts_status_t st = solve_pair(a->Nm[k], a->ba[k], a->bb[k], a->aa, a->bbsum, cond_limit, A, B,
                                     &fit->J_trial[k], &cond);
@@ -170,7 +171,7 @@ static void unit_from_tangents(double v[3], double tan_a, double tan_b)
     (void)ts_v3_unit(v, u); /* |u| >= 1: never singular */
 }
 
-void tos_alg2_l_body(const tos_alg2_fit_t *fit, int64_t t_us, double l_body[3])
+void ts_tos_alg2_l_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double l_body[3])
 {
     double tau = (double)(t_us - fit->t0_us) * 1e-6;
     double s2 = sin(fit->omega2 * tau), c2 = cos(fit->omega2 * tau);
@@ -179,7 +180,7 @@ void tos_alg2_l_body(const tos_alg2_fit_t *fit, int64_t t_us, double l_body[3])
     unit_from_tangents(l_body, tan(al), tan(bl));
 }
 
-void tos_alg2_s_body(const tos_alg2_fit_t *fit, int64_t t_us, double s_body[3])
+void ts_tos_alg2_s_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3])
 {
     double tau = (double)(t_us - fit->t0_us) * 1e-6;
     double s1 = sin(fit->omega1 * tau), c1 = cos(fit->omega1 * tau);

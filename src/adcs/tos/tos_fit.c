@@ -8,11 +8,11 @@
 
 /* Time unit of the regression: kiloseconds (as the PROGNOZ ground program counted), so that the
  * constant and the slope columns have similar norms over a 10-20 min window. */
-#define TOS_TAU_SCALE_S 1000.0
+#define TS_TOS_TAU_SCALE_S 1000.0
 
-ts_status_t tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
-                      const double v2_r[3], const double n_r[3], double *gamma_rad, double *sin_out,
-                      ts_m3_t *A_b_r)
+ts_status_t ts_tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                         const double v2_r[3], const double n_r[3], double *gamma_rad,
+                         double *sin_out, ts_m3_t *A_b_r)
 {
     double cr[3], n_b[3];
     ts_m3_t M;
@@ -32,7 +32,7 @@ ts_status_t tos_gamma(const double v1_b[3], const double v2_b[3], const double v
     return TS_OK;
 }
 
-double tos_unwrap_eps(double gamma_prev, double gamma_new, double eps)
+double ts_tos_unwrap_eps(double gamma_prev, double gamma_new, double eps)
 {
     /* the paper: while (g_i - g_{i+1} - eps) < 0: g_{i+1} -= 2 pi, i.e. the decrement is moved
      * into [eps, eps + 2 pi) (digest s1(c) [reading]) */
@@ -42,7 +42,8 @@ double tos_unwrap_eps(double gamma_prev, double gamma_new, double eps)
 
 static uint8_t npar_of(unsigned harm)
 {
-    return (uint8_t)(2u + ((harm & TOS_HARM_SPIN) ? 2u : 0u) + ((harm & TOS_HARM_NUT) ? 4u : 0u));
+    return (uint8_t)(2u + ((harm & TS_TOS_HARM_SPIN) ? 2u : 0u) +
+                     ((harm & TS_TOS_HARM_NUT) ? 4u : 0u));
 }
 
 /* Regressors f(tau) of the gamma model and, when df != NULL, their derivatives d/dtau (1/s). */
@@ -54,15 +55,15 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
     if (df)
         df[k] = 0.0;
     k++;
-    f[k] = tau_s / TOS_TAU_SCALE_S;
+    f[k] = tau_s / TS_TOS_TAU_SCALE_S;
     if (df)
-        df[k] = 1.0 / TOS_TAU_SCALE_S;
+        df[k] = 1.0 / TS_TOS_TAU_SCALE_S;
     k++;
     double freqs[3];
     size_t nf = 0;
-    if (harm & TOS_HARM_SPIN)
+    if (harm & TS_TOS_HARM_SPIN)
         freqs[nf++] = w;
-    if (harm & TOS_HARM_NUT) {
+    if (harm & TS_TOS_HARM_NUT) {
         freqs[nf++] = w * (1.0 + c_ratio);
         freqs[nf++] = w * (1.0 - c_ratio);
     }
@@ -78,7 +79,8 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
     }
 }
 
-void tos_accum_open(tos_accum_t *a, int64_t t0_us, unsigned harm, double w_harm, double c_ratio)
+void ts_tos_accum_open(ts_tos_accum_t *a, ts_time_us_t t0_us, unsigned harm, double w_harm,
+                       double c_ratio)
 {
     (void)c_ratio;
     bool locked = a->rate_locked;
@@ -93,9 +95,10 @@ void tos_accum_open(tos_accum_t *a, int64_t t0_us, unsigned harm, double w_harm,
     a->omega_prior = prior;
 }
 
-void tos_accum_add(tos_accum_t *a, int64_t t_us, double gamma_unwrapped, double w, double c_ratio)
+void ts_tos_accum_add(ts_tos_accum_t *a, ts_time_us_t t_us, double gamma_unwrapped, double w,
+                      double c_ratio)
 {
-    double f[TOS_NPAR_MAX] = {0};
+    double f[TS_TOS_NPAR_MAX] = {0};
     double tau = (double)(t_us - a->t0_us) * 1e-6;
     regressors(a->harm, a->w_harm, c_ratio, tau, f, NULL);
     for (size_t i = 0; i < a->npar; i++) {
@@ -117,9 +120,10 @@ void tos_accum_add(tos_accum_t *a, int64_t t_us, double gamma_unwrapped, double 
  * s0^2 N^-1 with s0^2 = r^2 sum(w) / (n - p) (weights |S x H|^2 are relative); the phase is
  * referenced where its variance is smallest (the weighted centroid of the data, with harmonics
  * the marginal one), so it is never extrapolated into an empty part of the window. */
-static void line_uncertainty(const tos_accum_t *a, const tos_config_t *c, tos_solution_t *sol)
+static void line_uncertainty(const ts_tos_accum_t *a, const ts_tos_config_t *c,
+                             ts_tos_solution_t *sol)
 {
-    double e[TOS_NPAR_MAX] = {0}, c0[TOS_NPAR_MAX] = {0}, c1[TOS_NPAR_MAX] = {0}, cond;
+    double e[TS_TOS_NPAR_MAX] = {0}, c0[TS_TOS_NPAR_MAX] = {0}, c1[TS_TOS_NPAR_MAX] = {0}, cond;
     e[0] = 1.0;
     ts_status_t s0 = ts_cholesky_solve(a->npar, a->N, e, c0, c->cond_limit * 1e4, &cond);
     e[0] = 0.0;
@@ -133,20 +137,20 @@ static void line_uncertainty(const tos_accum_t *a, const tos_config_t *c, tos_so
     double tau_last = (double)(a->t_prev_us - a->t0_us) * 1e-6;
     if ((s0 != TS_OK && s0 != TS_ERR_ILLCOND) || (s1 != TS_OK && s1 != TS_ERR_ILLCOND) ||
         !(c11 > 0.0)) {
-        u = 0.5 * (tau + tau_last) / TOS_TAU_SCALE_S;
+        u = 0.5 * (tau + tau_last) / TS_TOS_TAU_SCALE_S;
         c00 = c11 = c01 = 0.0;
     }
-    u = fmin(fmax(u * TOS_TAU_SCALE_S, tau), tau_last); /* inside the data */
-    sol->t_mid_us = a->t0_us + (int64_t)llround(u * 1e6);
-    u /= TOS_TAU_SCALE_S;
+    u = fmin(fmax(u * TS_TOS_TAU_SCALE_S, tau), tau_last); /* inside the data */
+    sol->t_mid_us = a->t0_us + (ts_time_us_t)llround(u * 1e6);
+    u /= TS_TOS_TAU_SCALE_S;
     sol->sigma_phase_rad = sqrt(fmax(v0 * (c00 + 2.0 * u * c01 + u * u * c11), 0.0));
-    sol->sigma_rate_radps = sqrt(fmax(v0 * c11, 0.0)) / TOS_TAU_SCALE_S;
+    sol->sigma_rate_radps = sqrt(fmax(v0 * c11, 0.0)) / TS_TOS_TAU_SCALE_S;
 }
 
-ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t t_end_us,
-                            tos_solution_t *sol)
+ts_status_t ts_tos_accum_solve(const ts_tos_accum_t *a, const ts_tos_config_t *c,
+                               ts_time_us_t t_end_us, ts_tos_solution_t *sol)
 {
-    double x[TOS_NPAR_MAX] = {0}, cond = 0.0;
+    double x[TS_TOS_NPAR_MAX] = {0}, cond = 0.0;
     if (a->n < a->npar + 1u || a->wsum <= 0.0)
         return TS_ERR_RANK;
     ts_status_t st = ts_cholesky_solve(a->npar, a->N, a->b, x, c->cond_limit, &cond);
@@ -165,7 +169,7 @@ ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t
     sol->c_ratio = c->c_ratio;
     for (size_t i = 0; i < a->npar; i++)
         sol->x[i] = x[i];
-    sol->x[1] = x[1] / TOS_TAU_SCALE_S; /* c2 in rad/s */
+    sol->x[1] = x[1] / TS_TOS_TAU_SCALE_S; /* c2 in rad/s */
     sol->resid_rms_rad = sqrt(fmax(r2, 0.0));
     sol->cond = cond;
     sol->n = a->n;
@@ -174,9 +178,9 @@ ts_status_t tos_accum_solve(const tos_accum_t *a, const tos_config_t *c, int64_t
     return st;
 }
 
-double tos_model_gamma(const tos_solution_t *sol, int64_t t_us, double *rate_out)
+double ts_tos_model_gamma(const ts_tos_solution_t *sol, ts_time_us_t t_us, double *rate_out)
 {
-    double f[TOS_NPAR_MAX] = {0}, df[TOS_NPAR_MAX] = {0};
+    double f[TS_TOS_NPAR_MAX] = {0}, df[TS_TOS_NPAR_MAX] = {0};
     double tau = (double)(t_us - sol->t_ref_us) * 1e-6;
     regressors(sol->harm, sol->w_harm, sol->c_ratio, tau, f, df);
     double g = sol->x[0] + sol->x[1] * tau, r = sol->x[1];
@@ -193,25 +197,26 @@ double tos_model_gamma(const tos_solution_t *sol, int64_t t_us, double *rate_out
     return g;
 }
 
-ts_status_t tos_next_ts(const tos_solution_t *sol, int64_t t_after_us, int64_t *t_ts_us)
+ts_status_t ts_tos_next_ts(const ts_tos_solution_t *sol, ts_time_us_t t_after_us,
+                           ts_time_us_t *t_ts_us)
 {
     double rate;
     if (!sol->valid || !(sol->x[1] < 0.0))
         return TS_ERR_STATE;
-    double g = tos_model_gamma(sol, t_after_us, &rate);
+    double g = ts_tos_model_gamma(sol, t_after_us, &rate);
     double target = TS_TWO_PI * floor(g / TS_TWO_PI);
     if (g - target < 1e-12)
         target -= TS_TWO_PI;
     /* eq (11) for the linear part, then Newton on the harmonics (small: a few iterations) */
     double tau = (double)(t_after_us - sol->t_ref_us) * 1e-6 + (g - target) / (-sol->x[1]);
     for (int it = 0; it < 4; it++) {
-        int64_t t = sol->t_ref_us + (int64_t)llround(tau * 1e6);
-        double gi = tos_model_gamma(sol, t, &rate);
+        ts_time_us_t t = sol->t_ref_us + (ts_time_us_t)llround(tau * 1e6);
+        double gi = ts_tos_model_gamma(sol, t, &rate);
         if (!(rate < 0.0))
             return TS_ERR_NOT_CONVERGED;
         tau -= (gi - target) / rate;
     }
-    int64_t t = sol->t_ref_us + (int64_t)llround(tau * 1e6);
+    ts_time_us_t t = sol->t_ref_us + (ts_time_us_t)llround(tau * 1e6);
     if (t <= t_after_us)
         t = t_after_us + 1;
     *t_ts_us = t;

@@ -18,24 +18,24 @@ typedef struct {
     unsigned n;
 } line_t;
 
-static double lin_gamma(const tos_solution_t *sol, int64_t t_us)
+static double lin_gamma(const ts_tos_solution_t *sol, ts_time_us_t t_us)
 {
     return sol->x[0] + sol->x[1] * (double)(t_us - sol->t_ref_us) * 1e-6;
 }
 
-static double hist_t(const tos_state_t *s, size_t i)
+static double hist_t(const ts_tos_state_t *s, size_t i)
 {
     return (double)(s->hist_t_us[i] - s->hist_t_us[0]) * 1e-6;
 }
 
-static double hist_w(const tos_state_t *s, size_t i)
+static double hist_w(const ts_tos_state_t *s, size_t i)
 {
     double sg = (double)s->hist_sigma[i];
     return 1.0 / fmax(sg * sg, 1e-18);
 }
 
 /* Weighted line through the history phases selected by mask. */
-static bool fit_line(const tos_state_t *s, unsigned mask, line_t *L)
+static bool fit_line(const ts_tos_state_t *s, unsigned mask, line_t *L)
 {
     double sw = 0.0, st = 0.0, sg = 0.0, stt = 0.0, stg = 0.0;
     unsigned n = 0;
@@ -78,7 +78,7 @@ static bool fit_line(const tos_state_t *s, unsigned mask, line_t *L)
 
 /* Leave-one-out: the phase worst predicted by the line through the others, when it is more than
  * reject_sigma off; -1 when none (needs four phases: three to vote). */
-static int worst_phase(const tos_state_t *s, const tos_config_t *c, unsigned mask)
+static int worst_phase(const ts_tos_state_t *s, const ts_tos_config_t *c, unsigned mask)
 {
     int worst = -1;
     double zmax = c->reject_sigma;
@@ -98,12 +98,12 @@ static int worst_phase(const tos_state_t *s, const tos_config_t *c, unsigned mas
     return worst;
 }
 
-static void push(tos_state_t *s, int64_t t_us, double g, double sigma)
+static void push(ts_tos_state_t *s, ts_time_us_t t_us, double g, double sigma)
 {
-    if (s->n_hist == TOS_HIST) {
-        memmove(&s->hist_t_us[0], &s->hist_t_us[1], (TOS_HIST - 1) * sizeof(int64_t));
-        memmove(&s->hist_gamma[0], &s->hist_gamma[1], (TOS_HIST - 1) * sizeof(double));
-        memmove(&s->hist_sigma[0], &s->hist_sigma[1], (TOS_HIST - 1) * sizeof(float));
+    if (s->n_hist == TS_TOS_HIST) {
+        memmove(&s->hist_t_us[0], &s->hist_t_us[1], (TS_TOS_HIST - 1) * sizeof(ts_time_us_t));
+        memmove(&s->hist_gamma[0], &s->hist_gamma[1], (TS_TOS_HIST - 1) * sizeof(double));
+        memmove(&s->hist_sigma[0], &s->hist_sigma[1], (TS_TOS_HIST - 1) * sizeof(float));
         s->n_hist--;
     }
     s->hist_t_us[s->n_hist] = t_us;
@@ -112,9 +112,9 @@ static void push(tos_state_t *s, int64_t t_us, double g, double sigma)
     s->n_hist++;
 }
 
-void tos_hist_connect(tos_state_t *s, const tos_config_t *c, tos_solution_t *sol)
+void ts_tos_hist_connect(ts_tos_state_t *s, const ts_tos_config_t *c, ts_tos_solution_t *sol)
 {
-    int64_t t_c = sol->t_mid_us;
+    ts_time_us_t t_c = sol->t_mid_us;
     double g_c = lin_gamma(sol, t_c);
     double sig =
         sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + c->phase_floor_rad * c->phase_floor_rad);
@@ -138,13 +138,13 @@ void tos_hist_connect(tos_state_t *s, const tos_config_t *c, tos_solution_t *sol
             break;
         mask &= ~(1u << (unsigned)w);
         s->hist_rejects++;
-        s->flags |= TOS_F_HIST_REJECT;
+        s->flags |= TS_TOS_F_HIST_REJECT;
     }
     line_t L;
     if (!fit_line(s, mask, &L) || !(-L.b >= c->omega_min_radps && -L.b <= c->omega_max_radps))
         return; /* one phase (or an implausible line): the window's own solution */
     double k2 = (L.n >= 3u) ? fmax(1.0, L.chi2 / (double)(L.n - 2u)) : 1.0;
-    int64_t t_ref = s->hist_t_us[0] + (int64_t)llround(L.tm_s * 1e6);
+    ts_time_us_t t_ref = s->hist_t_us[0] + (ts_time_us_t)llround(L.tm_s * 1e6);
     s->omega_long = -L.b;
     sol->x[1] = L.b;
     sol->x[0] = s->hist_gamma[0] + L.a - L.b * (double)(t_ref - sol->t_ref_us) * 1e-6;

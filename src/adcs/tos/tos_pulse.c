@@ -5,8 +5,8 @@
 #include <math.h>
 #include "topspin/tos.h"
 
-void tos_pulse_update(tos_pulse_t *p, const tos_solution_t *sol, int64_t t_us, bool usable,
-                      double jump_rad, bool *jumped)
+void ts_tos_pulse_update(ts_tos_pulse_t *p, const ts_tos_solution_t *sol, ts_time_us_t t_us,
+                         bool usable, double jump_rad, bool *jumped)
 {
     *jumped = false;
     if (p->armed && t_us >= p->next_us) { /* the platform timer fired at next_us */
@@ -20,14 +20,14 @@ void tos_pulse_update(tos_pulse_t *p, const tos_solution_t *sol, int64_t t_us, b
         return;
     }
     double w = -sol->x[1];
-    int64_t after = t_us;
+    ts_time_us_t after = t_us;
     if (p->have_last) {
-        int64_t half_us = (int64_t)(TS_PI / w * 1e6);
+        ts_time_us_t half_us = (ts_time_us_t)(TS_PI / w * 1e6);
         if (p->last_us + half_us > after)
             after = p->last_us + half_us;
     }
-    int64_t t_next;
-    if (tos_next_ts(sol, after, &t_next) != TS_OK) {
+    ts_time_us_t t_next;
+    if (ts_tos_next_ts(sol, after, &t_next) != TS_OK) {
         p->armed = false;
         return;
     }

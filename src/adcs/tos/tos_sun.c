@@ -3,8 +3,8 @@
 #include <math.h>
 #include "topspin/tos.h"
 
-void tos_sun_decode(uint16_t k1, uint16_t k2, double lsb_arcmin, double theta_arcmin,
-                    double psi_arcmin, double s_body[3])
+void ts_tos_sun_decode(uint16_t k1, uint16_t k2, double lsb_arcmin, double theta_arcmin,
+                       double psi_arcmin, double s_body[3])
 {
     const double arcmin = TS_DEG2RAD / 60.0;
     double d1 = (lsb_arcmin * ((double)k1 + 0.5 * (double)k2) + theta_arcmin) * arcmin;

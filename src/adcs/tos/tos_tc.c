@@ -7,7 +7,7 @@
 #include "topspin/tos.h"
 
 /* A linear gamma model from an uplinked phase and rate: pulses start at once. */
-static void seed_solution(tos_state_t *s, int64_t t_us, double gamma_rad, double omega)
+static void seed_solution(ts_tos_state_t *s, ts_time_us_t t_us, double gamma_rad, double omega)
 {
     memset(&s->sol, 0, sizeof s->sol);
     s->sol.valid = true;
@@ -22,7 +22,7 @@ static void seed_solution(tos_state_t *s, int64_t t_us, double gamma_rad, double
     s->omega_seed = omega;
 }
 
-static ts_status_t tc_set_l0(tos_state_t *s, const uint8_t *d, size_t len)
+static ts_status_t tc_set_l0(ts_tos_state_t *s, const uint8_t *d, size_t len)
 {
     if (len != 24)
         return TS_ERR_ARG;
@@ -36,12 +36,12 @@ static ts_status_t tc_set_l0(tos_state_t *s, const uint8_t *d, size_t len)
     return TS_OK;
 }
 
-static ts_status_t tc_set_phase_rate(tos_state_t *s, const tos_config_t *c, const uint8_t *d,
+static ts_status_t tc_set_phase_rate(ts_tos_state_t *s, const ts_tos_config_t *c, const uint8_t *d,
                                      size_t len)
 {
     if (len != 24)
         return TS_ERR_ARG;
-    int64_t t = ts_get_i64(d);
+    ts_time_us_t t = ts_get_i64(d);
     double g = ts_get_f64(d + 8), w = ts_get_f64(d + 16);
     if (!isfinite(g) || fabs(g) > 100.0 || !(w >= c->omega_min_radps && w <= c->omega_max_radps))
         return TS_ERR_RANGE;
@@ -49,11 +49,12 @@ static ts_status_t tc_set_phase_rate(tos_state_t *s, const tos_config_t *c, cons
     return TS_OK;
 }
 
-static ts_status_t tc_set_ts(tos_state_t *s, const tos_config_t *c, const uint8_t *d, size_t len)
+static ts_status_t tc_set_ts(ts_tos_state_t *s, const ts_tos_config_t *c, const uint8_t *d,
+                             size_t len)
 {
     if (len != 16)
         return TS_ERR_ARG;
-    int64_t t = ts_get_i64(d);
+    ts_time_us_t t = ts_get_i64(d);
     double p = ts_get_f64(d + 8);
     if (!isfinite(p) || !(p > 0.0))
         return TS_ERR_RANGE;
@@ -75,41 +76,41 @@ static ts_status_t tc_set_f64(double *dst, const uint8_t *d, size_t len, double 
     return TS_OK;
 }
 
-ts_status_t tos_tc(tos_state_t *s, tos_config_t *c, int64_t t_us, uint16_t opcode,
-                   const uint8_t *data, size_t len)
+ts_status_t ts_tos_tc(ts_tos_state_t *s, ts_tos_config_t *c, ts_time_us_t t_us, uint16_t opcode,
+                      const uint8_t *data, size_t len)
 {
     (void)t_us;
     if (!s || !c || (len && !data))
         return TS_ERR_ARG;
     switch (opcode) {
-    case TOS_TC_SET_L0:
+    case TS_TOS_TC_SET_L0:
         return tc_set_l0(s, data, len);
-    case TOS_TC_SET_C:
+    case TS_TOS_TC_SET_C:
         return tc_set_f64(&c->c_ratio, data, len, 0.0, 2.0);
-    case TOS_TC_SET_PHASE_RATE:
+    case TS_TOS_TC_SET_PHASE_RATE:
         return tc_set_phase_rate(s, c, data, len);
-    case TOS_TC_SET_TS:
+    case TS_TOS_TC_SET_TS:
         return tc_set_ts(s, c, data, len);
-    case TOS_TC_SET_MODE:
+    case TS_TOS_TC_SET_MODE:
         if (len != 1)
             return TS_ERR_ARG;
-        if (data[0] >= TOS_MODE_COUNT)
+        if (data[0] >= TS_TOS_MODE_COUNT)
             return TS_ERR_RANGE;
         s->mode = data[0];
         return TS_OK;
-    case TOS_TC_SET_STEP:
+    case TS_TOS_TC_SET_STEP:
         return tc_set_f64(&c->sample_step_s, data, len, 0.199999, 60.0);
     default:
         return TS_ERR_UNKNOWN_OPCODE;
     }
 }
 
-size_t tos_tm_payload(const tos_state_t *s, uint8_t *buf, size_t cap)
+size_t ts_tos_tm_payload(const ts_tos_state_t *s, uint8_t *buf, size_t cap)
 {
-    if (!s || !buf || cap < TOS_TM_PAYLOAD_BYTES)
+    if (!s || !buf || cap < TS_TOS_TM_PAYLOAD_BYTES)
         return 0;
     size_t n = 0;
-    const tos_alg2_fit_t *f = &s->fit2;
+    const ts_tos_alg2_fit_t *f = &s->fit2;
     double w1 = s->sol.valid ? -s->sol.x[1] : 0.0;
     n += ts_put_i64(&buf[n], s->sol.valid ? s->sol.t_ref_us : f->t0_us);
     for (size_t i = 0; i < 5; i++)
@@ -122,11 +123,11 @@ size_t tos_tm_payload(const tos_state_t *s, uint8_t *buf, size_t cap)
         n += ts_put_f64(&buf[n], s->l_body[i]);
     for (size_t i = 0; i < 3; i++)
         n += ts_put_f64(&buf[n], s->l0_ref[i]);
-    int64_t t = (s->sol.valid && s->pulse.armed) ? s->pulse.next_us : 0;
+    ts_time_us_t t = (s->sol.valid && s->pulse.armed) ? s->pulse.next_us : 0;
     for (size_t k = 0; k < 3; k++) { /* the next three TS instants */
-        int64_t tn = 0;
+        ts_time_us_t tn = 0;
         n += ts_put_i64(&buf[n], t);
-        t = (t != 0 && tos_next_ts(&s->sol, t, &tn) == TS_OK) ? tn : 0;
+        t = (t != 0 && ts_tos_next_ts(&s->sol, t, &tn) == TS_OK) ? tn : 0;
     }
     n += ts_put_f64(&buf[n], s->sol.x[0]);
     n += ts_put_f64(&buf[n], s->sol.x[1]);
