@@ -28,12 +28,11 @@
 #include "topspin/time.h"
 
 #define TS_TOS_NPAR_MAX 8           /* gamma model: c1, c2 + up to three sin/cos pairs */
-#define TS_TOS_ALG2_MAX_SAMPLES 256 /* Algorithm II grid samples per window (5 s x 20 min = 240)   \
-                                     */
+#define TS_TOS_ALG2_MAX_SAMPLES 256 /* Algorithm II grid samples per window (5 s x 20 min) */
 #define TS_TOS_ALG2_NTRIAL 3        /* three-point parabolic omega1 search */
 #define TS_TOS_ALG2_GAMMA_POINTS 24 /* model points per window for the Algorithm II gamma fit */
 #define TS_TOS_L0_ATT_SAMPLES 8     /* attitudes kept per window for L0 = M^T L_m */
-#define TS_TOS_HIST 6               /* phase-connected window centres for the long-baseline rate */
+#define TS_TOS_HIST 6               /* window phases kept for the long-baseline rate */
 
 /* gamma model harmonics (config.harmonics bits) */
 #define TS_TOS_HARM_SPIN 1u /* sin/cos(w1 tau): pole not orthogonal to a tilted spin axis */

@@ -1,0 +1,199 @@
+/* INTERBALL TS estimator: window management (the grid, opening, closing, acceptance checks),
+ * window results into the rate/phase history, the Algorithm II gamma points, re-acquisition. */
+#include <math.h>
+#include <string.h>
+#include "tos_int.h"
+
+static double rate_prior(const ts_tos_state_t *s)
+{
+    return s->acc.rate_locked ? s->acc.omega_prior : 0.0;
+}
+
+void ts_tos_open_windows(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us)
+{
+    double w = rate_prior(s);
+    /* the first window may be shortened, which shifts the whole grid (tos.window_offset_s) */
+    double len =
+        (t_us == s->t_first_us && c->window_offset_s > 0.0) ? c->window_offset_s : c->window_s;
+    s->t_win_end_us = t_us + (ts_time_us_t)llround(len * 1e6);
+    ts_tos_accum_open(&s->acc, t_us, c->harmonics, w, c->c_ratio);
+    double seed = (s->omega_seed > 0.0) ? s->omega_seed : w;
+    s->a2.open = false;
+    if (seed > 0.0)
+        ts_tos_alg2_open(&s->a2, t_us, c->alg2_step_s, seed,
+                         c->alg2_trial_rel * TS_TWO_PI / c->window_s, c->c_ratio);
+}
+
+void ts_tos_commit_pending(ts_tos_accum_t *a, const ts_tos_config_t *c)
+{
+    if (!a->have_pending)
+        return;
+    ts_tos_accum_add(a, a->t_pend_us, a->g_pend, a->w_pend, c->c_ratio);
+    a->have_pending = false;
+}
+
+void ts_tos_set_pending(ts_tos_accum_t *a, ts_time_us_t t_us, double g, double w)
+{
+    a->have_pending = true;
+    a->t_pend_us = t_us;
+    a->g_pend = g;
+    a->w_pend = w;
+}
+
+/* ---------------------------------------------------------------- window results ---- */
+static void lock_rate(ts_tos_state_t *s, double omega)
+{
+    s->acc.rate_locked = true;
+    s->acc.omega_prior = omega;
+    if (s->omega_seed <= 0.0 || s->active_alg != ALG_2)
+        s->omega_seed = omega;
+}
+
+static void accept_solution(ts_tos_state_t *s, const ts_tos_config_t *c,
+                            const ts_tos_solution_t *sol_in, ts_time_us_t t_us)
+{
+    ts_tos_solution_t sol_v = *sol_in;
+    ts_tos_solution_t *sol = &sol_v;
+    s->flags &= ~(uint32_t)WINDOW_FLAGS;
+    ts_tos_hist_connect(s, c, sol); /* may set TS_TOS_F_HIST_REJECT for this window */
+    s->sol = *sol;
+    s->windows_ok++;
+    if (!s->ever_locked) {
+        s->ever_locked = true;
+        s->t_lock_us = t_us;
+    }
+    lock_rate(s, -sol->x[1]);
+}
+
+/* Checks of a closed gamma window; sets the refusal flags. */
+static bool window_usable(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_tos_accum_t *a,
+                          ts_status_t st, const ts_tos_solution_t *sol)
+{
+    if (a->n < c->min_samples)
+        return false; /* no data (shadow, gap): not a quality problem */
+    uint32_t f = 0;
+    if (st == TS_OK || st == TS_ERR_ILLCOND) {
+        if (sol->span_s < c->min_span_s) { /* cut short: kept out of the rate/phase history */
+            s->flags |= TS_TOS_F_SHORT;
+            s->windows_short++;
+            return false;
+        }
+    }
+    if (a->wsum / (double)a->n < c->min_mean_weight)
+        f |= TS_TOS_F_POOR_GEOM;
+    if (st != TS_OK) /* ill-conditioned or rank deficient */
+        f |= TS_TOS_F_ILLCOND;
+    if (st == TS_OK || st == TS_ERR_ILLCOND) {
+        if (sol->resid_rms_rad > c->max_resid_rad)
+            f |= TS_TOS_F_RESIDUAL;
+        double w = -sol->x[1];
+        if (!(w >= c->omega_min_radps && w <= c->omega_max_radps))
+            f |= TS_TOS_F_RESIDUAL;
+    }
+    s->flags |= f;
+    return f == 0;
+}
+
+void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us)
+{
+    ts_tos_solution_t sol;
+    ts_tos_commit_pending(&s->acc, c);
+    if (!s->acc.open || s->acc.n == 0)
+        return;
+    ts_status_t st = ts_tos_accum_solve(&s->acc, c, t_us, &sol);
+    if (window_usable(s, c, &s->acc, st, &sol)) {
+        sol.from_alg2 = false;
+        accept_solution(s, c, &sol, t_us);
+    } else if (s->acc.n >= c->min_samples) {
+        s->windows_refused++;
+    }
+    s->window_done = true;
+}
+
+/* Algorithm II gamma points: TRIAD of the fitted S_m(t) and L_m(t) with S0, L0 (eqs 6-11). */
+static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
+                           const ts_tos_alg2_fit_t *fit, ts_time_us_t t_end_us)
+{
+    ts_tos_accum_t a;
+    ts_tos_solution_t sol;
+    memset(&a, 0, sizeof a);
+    ts_tos_accum_open(&a, fit->t0_us, 0u, 0.0, c->c_ratio);
+    /* model points where the sun samples are (first to last), never in an empty part */
+    double span_s = (double)(s->a2.n_grid - 1u) * s->a2.dt_s;
+    if (span_s < c->min_span_s) {
+        s->flags |= TS_TOS_F_SHORT;
+        s->windows_short++;
+        return;
+    }
+    for (size_t i = 0; i < TS_TOS_ALG2_GAMMA_POINTS; i++) {
+        ts_time_us_t t = fit->t0_us + (ts_time_us_t)(span_s * 1e6 * ((double)i + 0.5) /
+                                                     (double)TS_TOS_ALG2_GAMMA_POINTS);
+        double sb[3], lb[3], g, sn;
+        ts_tos_alg2_s_body(fit, t, sb);
+        ts_tos_alg2_l_body(fit, t, lb);
+        if (ts_tos_gamma(sb, lb, s->a2.s_ref, s->l0_ref, s->a2.n_ref, &g, &sn, NULL) != TS_OK)
+            continue;
+        if (a.have_prev) {
+            double dt = (double)(t - a.t_prev_us) * 1e-6;
+            g = ts_tos_unwrap_eps(a.gamma_prev, g, fit->omega1 * dt - TS_PI);
+        }
+        ts_tos_accum_add(&a, t, g, sn * sn, c->c_ratio);
+    }
+    ts_status_t st = ts_tos_accum_solve(&a, c, t_end_us, &sol);
+    if ((st == TS_OK) && a.wsum / (double)(a.n ? a.n : 1u) >= c->min_mean_weight * 0.01) {
+        sol.from_alg2 = true;
+        accept_solution(s, c, &sol, t_end_us);
+    } else {
+        s->flags |= TS_TOS_F_POOR_GEOM;
+        s->windows_refused++;
+    }
+}
+
+static void close_alg2_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
+                              const ts_tos_input_t *in, unsigned alg)
+{
+    ts_tos_alg2_fit_t fit;
+    if (!s->a2.open || s->a2.n < 2u * 5u)
+        return;
+    bool search = (alg == ALG_2) && in->alt_km >= c->search_alt_min_km;
+    ts_status_t st = ts_tos_alg2_solve(&s->a2, c->c_ratio, search, c->cond_limit, &fit);
+    if (st != TS_OK || !(fit.omega1 >= c->omega_min_radps && fit.omega1 <= c->omega_max_radps)) {
+        s->flags |= TS_TOS_F_ILLCOND;
+        return;
+    }
+    if (fit.clamped)
+        s->flags |= TS_TOS_F_OMEGA_CLAMPED;
+    s->fit2 = fit;
+    s->fit2_fresh = true;
+    ts_tos_alg2_l_body(&fit, t_us, s->l_body);
+    if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km)
+        ts_tos_update_l0(s, c, &fit, t_us, in);
+    if (alg == ALG_2) {
+        s->omega_seed = fit.omega1;
+        if (s->l0_known)
+            alg2_gamma_fit(s, c, &fit, t_us);
+        s->window_done = true;
+    }
+}
+
+void ts_tos_close_windows(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
+                          const ts_tos_input_t *in)
+{
+    unsigned alg = s->active_alg;
+    if (alg == ALG_2) {
+        close_alg2_window(s, c, t_us, in, alg);
+    } else {
+        ts_tos_close_gamma_window(s, c, t_us);
+        if (alg == ALG_1)
+            close_alg2_window(s, c, t_us, in, alg);
+    }
+}
+
+void ts_tos_reacquire(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us)
+{
+    s->flags |= TS_TOS_F_REACQ;
+    s->n_hist = 0;
+    s->reacq++;
+    s->acc.rate_locked = false;
+    ts_tos_open_windows(s, c, t_us);
+}
