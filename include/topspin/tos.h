@@ -111,6 +111,10 @@ typedef struct {
     double phase_floor_rad;
     double reject_sigma;
     double window_offset_s; /* first window ends this long after the first step (0: window_s) */
+    /* Bound of the nutation angle for the honest gate: a gravity-gradient turn dtheta of the
+     * nutation changes the mean phase rate by ~ w1 (1 + c) theta dtheta; with gg_ratio = 0 (no
+     * torque model) the term is off. Paper: ~1.5 deg after spin-up, decaying. */
+    double nut_bound_rad;
 } ts_tos_config_t;
 
 typedef struct {
@@ -227,10 +231,11 @@ typedef struct {
     ts_tos_pulse_t pulse;
     ts_time_us_t hist_t_us[TS_TOS_HIST]; /* phase-connected window centroids (oldest first) */
     double hist_gamma[TS_TOS_HIST];
-    float hist_sigma[TS_TOS_HIST]; /* 1-sigma of each phase (formal and floor) */
-    ts_time_us_t t_win_end_us;     /* the accumulating window closes here */
-    ts_tos_solution_t sol;         /* solution in use for the pulses */
-    ts_tos_alg2_fit_t fit2;        /* last Algorithm II fit */
+    float hist_sigma[TS_TOS_HIST];    /* 1-sigma of each phase (formal and floor) */
+    ts_time_us_t t_win_end_us;        /* the accumulating window closes here */
+    double gg_turn_rad, gg_drift_rad; /* torque bound since the solution: turn, phase drift */
+    ts_tos_solution_t sol;            /* solution in use for the pulses */
+    ts_tos_alg2_fit_t fit2;           /* last Algorithm II fit */
     ts_tos_accum_t acc;
     ts_tos_alg2_acc_t a2;
     uint32_t flags; /* sticky window flags (cleared when a window succeeds) */

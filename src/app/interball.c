@@ -36,6 +36,7 @@ static const ib_param_t k_params[] = {
     {"tos.phase_floor_deg", offsetof(ts_tos_config_t, phase_floor_rad), TS_DEG2RAD},
     {"tos.reject_sigma", offsetof(ts_tos_config_t, reject_sigma), 1.0},
     {"tos.window_offset_s", offsetof(ts_tos_config_t, window_offset_s), 1.0},
+    {"tos.nut_bound_deg", offsetof(ts_tos_config_t, nut_bound_rad), TS_DEG2RAD},
 };
 
 /* Initial orbit state parameters: orbit.r0_x_km .. orbit.v0_z_kmps (bit i of orbit_given). */

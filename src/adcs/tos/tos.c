@@ -37,6 +37,7 @@ void ts_tos_config_default(ts_tos_config_t *c)
     c->phase_floor_rad = 0.02 * TS_DEG2RAD;
     c->reject_sigma = 4.0;
     c->window_offset_s = 0.0;
+    c->nut_bound_rad = 1.5 * TS_DEG2RAD;
 }
 
 static bool in_range(double v, double lo, double hi)
@@ -64,7 +65,8 @@ ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
         in_range(c->alg2_trial_rel, 1e-3, 1.0) && in_range(c->pulse_jump_rad, 0.0, TS_PI) &&
         in_range(c->max_phase_unc_rad, 1e-6, TS_PI) && in_range(c->gg_ratio, -1.0, 1.0) &&
         in_range(c->min_span_s, 0.0, c->window_s) && in_range(c->phase_floor_rad, 0.0, 0.1) &&
-        in_range(c->reject_sigma, 1.0, 100.0) && in_range(c->window_offset_s, 0.0, c->window_s);
+        in_range(c->reject_sigma, 1.0, 100.0) && in_range(c->window_offset_s, 0.0, c->window_s) &&
+        in_range(c->nut_bound_rad, 0.0, 0.2);
     return ok ? TS_OK : TS_ERR_RANGE;
 }
 
@@ -165,11 +167,13 @@ static void fill_output(const ts_tos_state_t *s, const ts_tos_config_t *c, ts_ti
 }
 
 /* Predicted 1-sigma phase of the (extrapolated) solution at t. */
-static double phase_sigma(const ts_tos_solution_t *sol, ts_time_us_t t_us)
+static double phase_sigma(const ts_tos_state_t *s, ts_time_us_t t_us)
 {
+    const ts_tos_solution_t *sol = &s->sol;
     double dt = (double)(t_us - sol->t_mid_us) * 1e-6;
     double sr = sol->sigma_rate_radps * dt;
-    return sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + sr * sr);
+    return sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + sr * sr +
+                s->gg_drift_rad * s->gg_drift_rad);
 }
 
 ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
@@ -195,7 +199,7 @@ ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_
         ts_tos_propagate_l0(s, c, t_us, in);
         run_estimation(s, c, t_us, in);
     }
-    double sig = s->sol.valid ? phase_sigma(&s->sol, t_us) : 0.0;
+    double sig = s->sol.valid ? phase_sigma(s, t_us) : 0.0;
     bool usable = s->sol.valid && (double)(t_us - s->sol.t_end_us) <= c->shadow_extrap_s * 1e6 &&
                   3.0 * sig <= c->max_phase_unc_rad;
     bool jumped;

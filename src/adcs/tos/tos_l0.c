@@ -43,6 +43,14 @@ void ts_tos_propagate_l0(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
     if (s->have_t_gg && t_us >= s->t_gg_us && t_us - s->t_gg_us < TS_TOS_GG_STEP_US)
         return; /* 1 s steps: ~1e-7 rad each; exact for the position of the step */
     double k = ts_tos_gg_k(c), w = ts_tos_spin_rate(s);
+    if (s->have_t_gg && in->pos_valid && k != 0.0 && w > 0.0 && t_us > s->t_gg_us) {
+        /* honest gate: |L.r^||r^ x L| <= 1/2 bounds the turn rate of H and of the nutation */
+        double r = ts_v3_norm(in->r_eci_km), dt = (double)(t_us - s->t_gg_us) * 1e-6;
+        if (r > 0.0) {
+            s->gg_turn_rad += 1.5 * TS_TOS_MU_KM3S2 / (r * r * r) * (k / w) * dt;
+            s->gg_drift_rad += w * (1.0 + c->c_ratio) * c->nut_bound_rad * s->gg_turn_rad * dt;
+        }
+    }
     if (s->l0_known && s->have_t_gg && in->pos_valid && k != 0.0 && t_us > s->t_gg_us &&
         ts_tos_l0_precess(s->l0_ref, in->r_eci_km, k, w, (double)(t_us - s->t_gg_us) * 1e-6) ==
             TS_OK) {

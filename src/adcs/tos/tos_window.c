@@ -55,7 +55,8 @@ static void accept_solution(ts_tos_state_t *s, const ts_tos_config_t *c,
     ts_tos_solution_t sol_v = *sol_in;
     ts_tos_solution_t *sol = &sol_v;
     s->flags &= ~(uint32_t)WINDOW_FLAGS;
-    ts_tos_hist_connect(s, c, sol); /* may set TS_TOS_F_HIST_REJECT for this window */
+    s->gg_turn_rad = s->gg_drift_rad = 0.0; /* the torque bound restarts with the solution */
+    ts_tos_hist_connect(s, c, sol);         /* may set TS_TOS_F_HIST_REJECT for this window */
     s->sol = *sol;
     s->windows_ok++;
     if (!s->ever_locked) {
