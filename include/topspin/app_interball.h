@@ -43,12 +43,13 @@ typedef struct {
  * tos.max_phase_unc_deg, tos.gg_ratio (L0 gravity-gradient precession, (J_s - J_t) / J_s; < 0:
  * c / (1 + c), default; 0: L0 fixed as in the paper), tos.min_span_s, tos.phase_floor_deg,
  * tos.reject_sigma (rate/phase history, issue 21), tos.window_offset_s (first window length: shifts
- * the window grid), tos.nut_bound_deg (honest gate: nutation bound under gravity gradient); the
- * initial orbit state at t0 (J2000, all six or none): orbit.r0_x_km, orbit.r0_y_km, orbit.r0_z_km,
- * orbit.v0_x_kmps, orbit.v0_y_kmps, orbit.v0_z_kmps; orbit.step_s (propagator step, default 10 s).
- * Unknown key or bad value: refused. The position is taken from the reference block when it carries
- * one (replay, external simulator), else from the onboard orbit; without either, no reference
- * vectors and no Algorithm I. */
+ * the window grid), tos.nut_bound_deg (honest gate: nutation bound under gravity gradient),
+ * tos.field_err_deg and tos.field_err_pow (honest gate: onboard field-model error at the surface
+ * and its falloff); the initial orbit state at t0 (J2000, all six or none): orbit.r0_x_km,
+ * orbit.r0_y_km, orbit.r0_z_km, orbit.v0_x_kmps, orbit.v0_y_kmps, orbit.v0_z_kmps; orbit.step_s
+ * (propagator step, default 10 s). Unknown key or bad value: refused. The position is taken from
+ * the reference block when it carries one (replay, external simulator), else from the onboard
+ * orbit; without either, no reference vectors and no Algorithm I. */
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
                                   const ts_app_param_t *params, size_t n_params);
 ts_status_t ts_interball_app_step(ts_interball_app_t *app, ts_time_us_t t_us);

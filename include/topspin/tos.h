@@ -115,6 +115,10 @@ typedef struct {
      * nutation changes the mean phase rate by ~ w1 (1 + c) theta dtheta; with gg_ratio = 0 (no
      * torque model) the term is off. Paper: ~1.5 deg after spin-up, decaying. */
     double nut_bound_rad;
+    /* Field-model error for the honest gate: direction error field_err_rad (R_E / r)^field_err_pow
+     * (truncation of a degree-8 model: 0.3 deg at the surface), divided by sin(S, B). */
+    double field_err_rad;
+    double field_err_pow;
 } ts_tos_config_t;
 
 typedef struct {
@@ -164,6 +168,8 @@ typedef struct {
     double b[TS_TOS_NPAR_MAX];
     double yy, wsum;
     uint16_t n, n_geom_skipped, n_outliers, consecutive_outliers;
+    uint16_t n_ferr;
+    double ferr_sum; /* sum of (R_E / r)^field_err_pow over the offered samples */
     bool have_prev;
     ts_time_us_t t_first_us; /* first committed sample */
     ts_time_us_t t_prev_us;

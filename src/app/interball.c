@@ -37,6 +37,8 @@ static const ib_param_t k_params[] = {
     {"tos.reject_sigma", offsetof(ts_tos_config_t, reject_sigma), 1.0},
     {"tos.window_offset_s", offsetof(ts_tos_config_t, window_offset_s), 1.0},
     {"tos.nut_bound_deg", offsetof(ts_tos_config_t, nut_bound_rad), TS_DEG2RAD},
+    {"tos.field_err_deg", offsetof(ts_tos_config_t, field_err_rad), TS_DEG2RAD},
+    {"tos.field_err_pow", offsetof(ts_tos_config_t, field_err_pow), 1.0},
 };
 
 /* Initial orbit state parameters: orbit.r0_x_km .. orbit.v0_z_kmps (bit i of orbit_given). */

@@ -26,7 +26,10 @@ def run(scenario, *sets, duration):
 def test_auroral_alg1_and_shadow():
     # 4 h 50 min: lock, the first orbit's arcs and the forced 1 h outage at 4 h
     s = run("interball-auroral.ini", duration=17400)
-    assert s["tos.lock_time_s"] == pytest.approx(600.0, abs=1.0)
+    # issue 21 honest gate: the run starts at perigee, where the degree-8 onboard field is
+    # ~0.16 deg off (500 km); pulses start once the predicted 3 sigma is <= 0.25 deg, at the
+    # latest with the third window (the first one fully above 3,000 km); issue 6 had 600 s
+    assert 600.0 - 1.0 <= s["tos.lock_time_s"] <= 1800.0 + 1.0
     assert s["tos.pulses_scored"] > 100
     assert s["tos.phase_err_rms_deg"] <= 0.2
     assert s["tos.phase_err_max_deg"] <= 0.5
@@ -38,7 +41,7 @@ def test_auroral_alg1_and_shadow():
 @pytest.mark.parametrize("rpm", [2.0, 0.3])  # spin periods 30 s and 200 s
 def test_auroral_spin_period_range(rpm):
     s = run("interball-auroral.ini", f"spacecraft.spin_rate_rpm={rpm}", duration=3600)
-    assert s["tos.lock_time_s"] == pytest.approx(600.0, abs=1.0)
+    assert 600.0 - 1.0 <= s["tos.lock_time_s"] <= 1800.0 + 1.0  # as above
     assert s["tos.phase_err_max_deg"] <= 0.5
     assert s["tos.pulses_doubled"] == 0
 

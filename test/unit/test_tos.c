@@ -355,8 +355,9 @@ static void test_alg1_shadow_and_bad_samples(void)
     ts_tos_config_t c;
     ts_tos_config_default(&c);
     /* the rig is noise-free and nutation-free: no per-window phase floor, so the 3-sigma gate
-     * (formal uncertainties only) lets the whole hour through */
+     * (formal uncertainties only) lets the whole hour through; its field model is exact */
     c.phase_floor_rad = 0.0;
+    c.field_err_rad = 0.0;
     static ts_tos_state_t s;
     CU_ASSERT_EQUAL_FATAL(ts_tos_init(&s, &c), TS_OK);
     run_stats_t st = {0, 0, 0.0, -1.0, 0};

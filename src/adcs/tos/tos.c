@@ -38,6 +38,8 @@ void ts_tos_config_default(ts_tos_config_t *c)
     c->reject_sigma = 4.0;
     c->window_offset_s = 0.0;
     c->nut_bound_rad = 1.5 * TS_DEG2RAD;
+    c->field_err_rad = 0.3 * TS_DEG2RAD;
+    c->field_err_pow = 8.0;
 }
 
 static bool in_range(double v, double lo, double hi)
@@ -66,7 +68,8 @@ ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
         in_range(c->max_phase_unc_rad, 1e-6, TS_PI) && in_range(c->gg_ratio, -1.0, 1.0) &&
         in_range(c->min_span_s, 0.0, c->window_s) && in_range(c->phase_floor_rad, 0.0, 0.1) &&
         in_range(c->reject_sigma, 1.0, 100.0) && in_range(c->window_offset_s, 0.0, c->window_s) &&
-        in_range(c->nut_bound_rad, 0.0, 0.2);
+        in_range(c->nut_bound_rad, 0.0, 0.2) && in_range(c->field_err_rad, 0.0, 0.2) &&
+        in_range(c->field_err_pow, 0.0, 20.0);
     return ok ? TS_OK : TS_ERR_RANGE;
 }
 

@@ -13,6 +13,7 @@
 #define ALG_SUN_L 3u /* Sun + given L (L_m = +X) */
 #define ALG_FLD_L 4u /* given L (L_m = +X) + field */
 #define L0_WEIGHT_CAP 10.0
+#define TS_TOS_R_EARTH_KM 6378.137
 #define WINDOW_FLAGS                                                                               \
     (TS_TOS_F_POOR_GEOM | TS_TOS_F_AMBIGUOUS | TS_TOS_F_ILLCOND | TS_TOS_F_RESIDUAL |              \
      TS_TOS_F_OMEGA_CLAMPED | TS_TOS_F_SHORT | TS_TOS_F_HIST_REJECT)

@@ -137,6 +137,11 @@ void ts_tos_gamma_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
         (double)(t_us - t_last) < (c->sample_step_s - 0.05) * 1e6)
         return;
     take_gamma(s, c, t_us, g, sn * sn);
+    if (alg != ALG_SUN_L && c->field_err_rad > 0.0) { /* the field model is in the pair */
+        s->acc.ferr_sum +=
+            pow(TS_TOS_R_EARTH_KM / (TS_TOS_R_EARTH_KM + fmax(in->alt_km, 0.0)), c->field_err_pow);
+        s->acc.n_ferr++;
+    }
     if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km) /* where L_m is fitted (sun_sample) */
         keep_attitude(s, c, t_us, &M);
 }

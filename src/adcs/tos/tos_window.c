@@ -104,6 +104,11 @@ void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_t
     ts_status_t st = ts_tos_accum_solve(&s->acc, c, t_us, &sol);
     if (window_usable(s, c, &s->acc, st, &sol)) {
         sol.from_alg2 = false;
+        if (s->acc.n_ferr > 0) { /* field-model error of the window, through sin(S, B) */
+            double fe = c->field_err_rad * s->acc.ferr_sum / (double)s->acc.n_ferr /
+                        sqrt(fmax(s->acc.wsum / (double)s->acc.n, 1e-6));
+            sol.sigma_phase_rad = sqrt(sol.sigma_phase_rad * sol.sigma_phase_rad + fe * fe);
+        }
         accept_solution(s, c, &sol, t_us);
     } else if (s->acc.n >= c->min_samples) {
         s->windows_refused++;
