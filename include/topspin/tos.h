@@ -36,7 +36,7 @@
 
 /* gamma model harmonics (config.harmonics bits) */
 #define TS_TOS_HARM_SPIN 1u /* sin/cos(w1 tau): pole not orthogonal to a tilted spin axis */
-#define TS_TOS_HARM_NUT 2u  /* sin/cos(w1 (1 +/- c) tau): nutation seen through the spin */
+#define TS_TOS_HARM_NUT 2u  /* sin/cos(w1 (1 + c) tau), sin/cos(c w1 tau): the nutation */
 
 typedef enum {
     TS_TOS_MODE_AUTO = 0, /* altitude gates choose Algorithm I or II */

@@ -64,8 +64,10 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
     if (harm & TS_TOS_HARM_SPIN)
         freqs[nf++] = w;
     if (harm & TS_TOS_HARM_NUT) {
+        /* issue 21: the truth pole phase carries the nutation at w2 = c w1 (eq 3) and at
+         * w1 + w2 (measured spectrum, docs/tos.md); w1 (1 - c) of the first version is absent */
         freqs[nf++] = w * (1.0 + c_ratio);
-        freqs[nf++] = w * (1.0 - c_ratio);
+        freqs[nf++] = w * c_ratio;
     }
     for (size_t i = 0; i < nf; i++) {
         double s = sin(freqs[i] * tau_s), co = cos(freqs[i] * tau_s);
