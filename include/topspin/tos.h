@@ -167,17 +167,17 @@ typedef struct {
     double N[TS_TOS_NPAR_MAX * TS_TOS_NPAR_MAX]; /* lower triangle used */
     double b[TS_TOS_NPAR_MAX];
     double yy, wsum;
+    double ferr_sum; /* sum of (R_E / r)^field_err_pow over the offered samples */
     uint16_t n, n_geom_skipped, n_outliers, consecutive_outliers;
     uint16_t n_ferr;
-    double ferr_sum; /* sum of (R_E / r)^field_err_pow over the offered samples */
     bool have_prev;
+    bool have_pending;       /* newest sample, committed once the next one confirms it */
+    bool rate_locked;        /* rate prior from a solution (else config bounds) */
     ts_time_us_t t_first_us; /* first committed sample */
     ts_time_us_t t_prev_us;
     double gamma_prev; /* last accepted unwrapped gamma */
-    bool have_pending; /* newest sample, committed once the next one confirms it */
     ts_time_us_t t_pend_us;
     double g_pend, w_pend;
-    bool rate_locked; /* rate prior from a solution (else config bounds) */
     double omega_prior;
 } ts_tos_accum_t;
 
