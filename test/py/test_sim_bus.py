@@ -72,8 +72,9 @@ def test_loop_equals_in_process_scd(tmp_path):
 
 def test_loop_interball_differs_only_by_codec_rounding(tmp_path):
     a, b = tmp_path / "in", tmp_path / "loop"
-    assert sim("interball-auroral.ini", a, duration=1200).returncode == 0
-    assert sim("interball-auroral.ini", b, "--bus", "loop", duration=1200).returncode == 0
+    # 2400 s: the TS lock gate opens at 1800 s on this perigee start (issue 21, docs/tos.md)
+    assert sim("interball-auroral.ini", a, duration=2400).returncode == 0
+    assert sim("interball-auroral.ini", b, "--bus", "loop", duration=2400).returncode == 0
     # the plant does not see the estimator: the same physical truth (the scoring columns of the
     # INTERBALL model, tos.*, follow the pulses and differ)
     ta, tb = rows(a / "truth.csv"), rows(b / "truth.csv")
