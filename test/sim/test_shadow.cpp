@@ -315,12 +315,13 @@ TEST(shadow_dss_crossing_suppressed_and_counted)
 
 TEST(shadow_interball_boom_fraction_and_estimator)
 {
-    // closed loop, 1 h (30 spins): every sun-sensor sample (0.2 s) against the truth geometry,
+    // closed loop, 80 min (40 spins): every sun-sensor sample (0.2 s) against the truth geometry,
     // the shadowed fraction against the analytic one, and the TS estimator's targets
     const std::string out = "/tmp/tsim_shadow_ib";
     Simulation sim;
     sim.scenario().load_file("sim/scenarios/interball-shadow.ini");
     sim.scenario().set("sim.output_interval_s=0.2");
+    sim.scenario().set("sim.duration_s=4800"); // the TS gate opens at 1800 s (issue 21)
     sim.configure();
     sim.run(out, false);
     const Summary &sm = sim.summary();
@@ -358,7 +359,10 @@ TEST(shadow_interball_boom_fraction_and_estimator)
     CHECK(f_ana > 0.1);
     // the estimator treats the shadowed samples as missing data: the issue's targets
     // (test/py/test_tos_sim.py) hold
-    CHECK_NEAR(summary_value(sm, "tos.lock_time_s"), 600.0, 1.0);
+    // issue 21 honest gate: pulses once the predicted 3 sigma is <= 0.25 deg, by the third window
+    // of this perigee start (degree-8 field 0.16 deg off at 500 km; docs/tos.md)
+    CHECK(summary_value(sm, "tos.lock_time_s") >= 599.0);
+    CHECK(summary_value(sm, "tos.lock_time_s") <= 1801.0);
     CHECK(summary_value(sm, "tos.pulses_scored") >= 20);
     CHECK(summary_value(sm, "tos.phase_err_rms_deg") <= 0.2);
     CHECK(summary_value(sm, "tos.phase_err_max_deg") <= 0.5);
@@ -384,7 +388,8 @@ TEST(shadow_interball_auroral_with_boom_meets_targets)
                 sh, summary_value(sm, "tos.phase_err_rms_deg"),
                 summary_value(sm, "tos.phase_err_max_deg"));
     CHECK(sh > 0.05 * 36000);
-    CHECK_NEAR(summary_value(sm, "tos.lock_time_s"), 600.0, 1.0);
+    CHECK(summary_value(sm, "tos.lock_time_s") >= 599.0); // as above (issue 21)
+    CHECK(summary_value(sm, "tos.lock_time_s") <= 1801.0);
     CHECK(summary_value(sm, "tos.phase_err_rms_deg") <= 0.2);
     CHECK(summary_value(sm, "tos.phase_err_max_deg") <= 0.5);
     CHECK(summary_value(sm, "tos.omega_rel_err") < 1e-4);
