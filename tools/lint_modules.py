@@ -165,7 +165,6 @@ def prefix_ok(sym, header):
 
 # prefixes being renamed by work in flight (printed, not failed): remove an entry when it lands
 PENDING_RENAMES = {
-    "tos_": "tos -> ts_tos_ (issue 20, tos part)",
     "sc_": "spincoil sc_ -> ts_<module>_ (issue 20, spincoil part)",
 }
 

@@ -20,9 +20,9 @@ typedef struct {
     ts_exec_t exec;
     ts_sensors_t sensors;
     ts_actuators_t actuators;
-    tos_config_t cfg;
-    tos_state_t tos;
-    tos_output_t out;
+    ts_tos_config_t cfg;
+    ts_tos_state_t tos;
+    ts_tos_output_t out;
     ts_orbit_app_t orbit;    /* onboard orbit: the position for the reference vectors */
     double orbit_r0_km[3];   /* initial state at t0 from the parameters (ground orbit */
     double orbit_v0_kmps[3]; /* determination), installed at init */
@@ -39,15 +39,19 @@ typedef struct {
  * tos.shadow_extrap_s, tos.eps_deg, tos.period_min_s, tos.period_max_s, tos.c_ratio,
  * tos.harmonics (bits: 1 spin, 2 nutation), tos.min_sun_field_deg, tos.max_resid_deg,
  * tos.outlier_deg, tos.alg1_alt_max_km, tos.l0_alt_min_km, tos.search_alt_min_km,
- * tos.alg2_step_s, tos.mode (tos_mode_t), tos.use_codes, tos.sun_lsb_arcmin,
+ * tos.alg2_step_s, tos.mode (ts_tos_mode_t), tos.use_codes, tos.sun_lsb_arcmin,
  * tos.sun_theta_arcmin, tos.sun_psi_arcmin, tos.field_degree (1..13, default 8),
  * tos.max_phase_unc_deg, tos.gg_ratio (L0 gravity-gradient precession, (J_s - J_t) / J_s; < 0:
- * c / (1 + c), default; 0: L0 fixed as in the paper); the initial orbit state at t0 (J2000, all
- * six or none): orbit.r0_x_km, orbit.r0_y_km, orbit.r0_z_km, orbit.v0_x_kmps, orbit.v0_y_kmps,
- * orbit.v0_z_kmps; orbit.step_s (propagator step, default 10 s); refs.pole_of_date (0: J2000
- * ecliptic pole, default; 1: of date). Unknown key or bad value: refused.
- * The position is taken from the reference block when it carries one (replay, external simulator),
- * else from the onboard orbit; without either, no reference vectors and no Algorithm I. */
+ * c / (1 + c), default; 0: L0 fixed as in the paper), tos.min_span_s, tos.phase_floor_deg,
+ * tos.reject_sigma (rate/phase history, issue 21), tos.window_offset_s (first window length: shifts
+ * the window grid), tos.nut_bound_deg (honest gate: nutation bound under gravity gradient),
+ * tos.field_err_deg and tos.field_err_pow (honest gate: onboard field-model error at the surface
+ * and its falloff); the initial orbit state at t0 (J2000, all six or none): orbit.r0_x_km,
+ * orbit.r0_y_km, orbit.r0_z_km, orbit.v0_x_kmps, orbit.v0_y_kmps, orbit.v0_z_kmps; orbit.step_s
+ * (propagator step, default 10 s); refs.pole_of_date (0: J2000 ecliptic pole, default; 1: of
+ * date). Unknown key or bad value: refused. The position is taken from
+ * the reference block when it carries one (replay, external simulator), else from the onboard
+ * orbit; without either, no reference vectors and no Algorithm I. */
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
                                   const ts_app_param_t *params, size_t n_params);
 ts_status_t ts_interball_app_step(ts_interball_app_t *app, ts_time_us_t t_us);
