@@ -2,13 +2,13 @@
  * magnetometer (SCD1/SCD2 heritage; Lopes et al., "Attitude Determination of the Brazilian
  * Satellite SCD1", seed002 digest s6).
  *
- * Three estimators share one core, the gated pulse-train estimator (sc_pulse_*):
+ * Two estimators share one core, the gated pulse-train estimator (sc_pulse_*):
  * - DSS meridian crossings: one event per revolution;
  * - the SCD1 DSS extra bit that toggles every 16th crossing (Lopes eqs 1-2): one event per
- *   toggle = 16 revolutions;
- * - the "magnetometer gyro" (Lopes PROBLEM 8): rising zero crossings of each spin-plane
- *   magnetometer axis, interpolated between the two samples of opposite sign: one event per
- *   apparent revolution, unfolded with a coarse reference rate and refused near aliasing.
+ *   toggle = 16 revolutions.
+ * The "magnetometer gyro" (Lopes PROBLEM 8) uses the zero crossings of both spin-plane
+ * magnetometer axes (both signs) in a window of its own (below), unfolded with a coarse
+ * reference rate and refused near aliasing.
  *
  * Pulse-train estimator (Lopes eq 2): an event is accepted only when dt_min <= t_i - t_ref <=
  * dt_max, t_ref being the last accepted event. Early events are spurious and rejected (t_ref
@@ -109,26 +109,81 @@ void sc_toggle_reset(sc_toggle_state_t *s);
 ts_status_t sc_toggle_step(sc_toggle_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_us,
                            const sc_toggle_input_t *in, sc_pulse_output_t *out);
 
-/* ---- magnetometer gyro with aliasing detection ---- */
+/* ---- magnetometer gyro with aliasing detection and sub-harmonic refusal (issue 19) ----
+ * Every crossing of the measured spin-plane field through a quarter angle (x = 0 or y = 0, both
+ * signs: four per apparent revolution) enters a window of crossings. A window is cleared (a
+ * "break") by a sample below b_min, a sample gap, a phase step near pi per sample, a reversal
+ * of the apparent rotation or a crossing overdue by more than three quarter turns; a rate is
+ * reported only from a full window (re-acquisition waits for a full clean window) when
+ * - of the hypotheses "true period = P0 / k", k = 1, 2, 3 (P0: median interval between
+ *   crossings of the same quarter), exactly one explains every crossing of the window as the
+ *   next quarter turn (no unexplained crossing, no unexplained gap);
+ * - the crossing phases fit one uniform rotation (residual <= resid_tol quarter turns), the two
+ *   axes agree in rate (axis_rate_tol) and are 90 deg apart in phase (axis_phase_tol_rad);
+ * - the rate differs from the last valid estimate, and from the last reference rate (held
+ *   through eclipse), by at most max_accel * elapsed + step_margin (coil torque / I_z with a
+ *   margin: a configured constant);
+ * - it unfolds outside the aliasing bands (and agrees with a current reference within ref_tol).
+ * Otherwise the output is "no rate" (valid false, rate 0) with the reason. */
+#define SC_MAGGYRO_MAX_CROSS 64 /* crossings held in the window */
+
+typedef enum {
+    SC_MAG_OK = 0,
+    SC_MAG_NO_DATA,      /* no usable sample pair yet, a sample gap, or an invalid sample */
+    SC_MAG_LOW_FIELD,    /* spin-plane field below b_min: window cleared */
+    SC_MAG_FILLING,      /* window not full since the last break */
+    SC_MAG_AMBIGUOUS,    /* none, or more than one, of the k = 1, 2, 3 hypotheses explains it */
+    SC_MAG_NONUNIFORM,   /* crossing phases do not fit one uniform rotation */
+    SC_MAG_AXES,         /* the two axes disagree in rate or are not 90 deg apart */
+    SC_MAG_RATE_STEP,    /* rate change since the last valid estimate beyond the physics bound */
+    SC_MAG_REF_BOUND,    /* outside the bound around the held sun-sensor / toggle-bit rate */
+    SC_MAG_REF_MISMATCH, /* unfolded rate disagrees with the current reference (ref_tol) */
+    SC_MAG_ALIASING,     /* spin near a multiple of half the sampling rate */
+    SC_MAG_NO_REF,       /* require_ref and no current reference */
+    SC_MAG_REASON_COUNT
+} sc_maggyro_reason_t;
+
 typedef struct {
-    sc_pulse_config_t pulse; /* gates on APPARENT intervals; revs_per_event = 1 */
-    ts_time_us_t sample_us;  /* nominal magnetometer sample period (> 0) */
-    ts_time_us_t max_gap_us; /* two samples further apart are not interpolated (> 0) */
-    double b_min_nT;         /* smallest spin-plane field for a usable crossing (>= 0) */
-    double alias_margin_rad; /* refuse when the spin phase per sample is within this of
-                                0 or pi (mod 2 pi), (0, pi/2) */
-    double ref_tol;          /* unfolded rate must be within this fraction of the reference */
-    bool require_ref;        /* true: no rate without a reference; false: assume the spin is
-                                below the Nyquist rate pi / sample when no reference */
-    uint8_t axis_x, axis_y;  /* the two spin-plane magnetometer axes (0..2, distinct) */
+    ts_time_us_t sample_us;    /* nominal magnetometer sample period (> 0) */
+    ts_time_us_t max_gap_us;   /* two samples further apart break the window (> 0) */
+    double b_min_nT;           /* smallest spin-plane field for a usable sample pair (>= 0) */
+    double alias_margin_rad;   /* refuse when the spin phase per sample is within this of
+                                  0 or pi (mod 2 pi), (0, pi/2) */
+    double ref_tol;            /* unfolded rate within this fraction of a current reference (> 0) */
+    bool require_ref;          /* true: no rate without a current reference; false: assume the
+                                  spin is below the Nyquist rate pi / sample */
+    uint8_t axis_x, axis_y;    /* the two spin-plane magnetometer axes (0..2, distinct) */
+    uint8_t window;            /* crossings of a full window, 8..SC_MAGGYRO_MAX_CROSS */
+    double slot_tol;           /* hypothesis test: advance within this of a whole number of
+                                  quarter turns, (0, 0.5) */
+    double resid_tol;          /* uniform-rotation fit: largest residual, quarter turns, (0, 0.5) */
+    double axis_rate_tol;      /* x and y rates agree within this fraction, > 0 */
+    double axis_phase_tol_rad; /* x and y phases 90 deg apart within this, (0, pi/4) */
+    double max_accel_radps2;   /* physics bound on the spin acceleration (>= 0) */
+    double step_margin_radps;  /* measurement margin of the rate bounds (> 0) */
 } sc_maggyro_config_t;
 
 typedef struct {
-    sc_pulse_state_t px, py; /* rising zero crossings of each axis */
+    ts_time_us_t t_us[SC_MAGGYRO_MAX_CROSS]; /* ring of crossing times */
+    uint8_t quarter[SC_MAGGYRO_MAX_CROSS];   /* their quarter angle along the apparent rotation */
+    uint8_t head, n;
+    int8_t dir; /* apparent rotation sense of the window (+1/-1) */
     double prev_b_nT[3];
     ts_time_us_t prev_us;
     bool have_prev;
-    double rate_radps; /* last reported rate (held while not valid) */
+    bool window_ok;          /* the full window passed every check at its last crossing */
+    uint8_t reason;          /* sc_maggyro_reason_t of the last evaluation */
+    uint8_t hypotheses;      /* hypotheses that explained the last full window */
+    double window_radps;     /* unfolded rate of the last passed window */
+    double apparent_radps;   /* apparent rate of the last fitted window */
+    ts_time_us_t overdue_us; /* the window breaks when no crossing comes by this time */
+    bool have_last;          /* last valid estimate (rate-step bound) */
+    double last_radps;
+    ts_time_us_t last_us;
+    bool have_held_ref; /* last reference rate, held through eclipse */
+    double held_ref_radps;
+    ts_time_us_t held_ref_us;
+    uint32_t breaks, refused[SC_MAG_REASON_COUNT];
 } sc_maggyro_state_t;
 
 typedef struct {
@@ -139,19 +194,43 @@ typedef struct {
     double ref_rate_radps;
 } sc_maggyro_input_t;
 
+/* Crossings of one step, for the crossing level of the gyro (sc_maggyro_cross_step). */
+typedef struct {
+    bool field_ok;  /* the step's sample pair was usable (else: break, with reason) */
+    uint8_t reason; /* sc_maggyro_reason_t of the break when !field_ok */
+    int8_t dir;     /* apparent rotation sense of the field, +1 / -1 */
+    uint8_t n;      /* crossings in this step, 0..2, in time order */
+    ts_time_us_t t_cross_us[2];
+    uint8_t angle_quarter[2]; /* field angle at the crossing / (pi/2): 0 (y = 0, x > 0),
+                                 1 (x = 0, y > 0), 2 (y = 0, x < 0), 3 (x = 0, y < 0) */
+    bool ref_valid;
+    double ref_rate_radps;
+} sc_maggyro_cross_input_t;
+
 typedef struct {
     bool valid;            /* a rate is reported */
     bool aliasing;         /* spin near a multiple of half the sampling rate: no rate reported */
-    bool apparent_valid;   /* apparent (folded) rate available */
+    bool apparent_valid;   /* apparent (folded) rate of a fitted full window available */
     double apparent_radps; /* folded rate seen through the sampling, [0, pi/sample] */
-    double rate_radps;     /* unfolded spin rate (held when not valid) */
+    double rate_radps;     /* unfolded spin rate; 0 when not valid (never an old one) */
+    uint8_t reason;        /* sc_maggyro_reason_t: SC_MAG_OK when valid */
+    uint8_t hypotheses;    /* of k = 1, 2, 3, how many explained the last full window */
+    uint8_t n_cross;       /* crossings in the window */
     ts_status_t status;
 } sc_maggyro_output_t;
 
 ts_status_t sc_maggyro_init(sc_maggyro_state_t *s, const sc_maggyro_config_t *c);
 void sc_maggyro_reset(sc_maggyro_state_t *s);
+/* One magnetometer sample: detect the quarter-angle crossings since the previous sample and run
+ * the crossing level. */
 ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
                             const sc_maggyro_input_t *in, sc_maggyro_output_t *out);
+/* The crossing level alone (tests build crossing sequences with it; the sample level calls it).
+ * TS_ERR_INVALID_INPUT (and a break) for a crossing that does not advance in time or a bad
+ * quarter/direction. */
+ts_status_t sc_maggyro_cross_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
+                                  ts_time_us_t t_us, const sc_maggyro_cross_input_t *in,
+                                  sc_maggyro_output_t *out);
 /* Aliasing test used by the gyro: spin phase per sample, wrapped to [0, pi], within margin of 0
  * or pi. Exposed for tests and the ground tools. */
 bool sc_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad);

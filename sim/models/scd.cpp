@@ -1,8 +1,8 @@
 // SCD metrics against simulator truth (issue 7, docs/spincoil.md s6): SCD2 spin-up time and mean
 // spin-plane coil torque against Carrara & Guedes eqs 10-12 along the same trajectory, spin-rate
-// measurement errors and aliasing reports, spin-axis manoeuvre pointing error, SCD1 spin decay.
-// Truth physics (eddy current, coils, residual moment, sun sensor, magnetometer) is the
-// simulator's built-in models; this model only observes.
+// measurement errors (by spin-plane field, false valid frames: issue 19) and aliasing reports,
+// spin-axis manoeuvre pointing error, SCD1 spin decay. Truth physics (eddy current, coils, residual
+// moment, sun sensor, magnetometer) is the simulator's built-in models; this model only observes.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -63,6 +63,9 @@ class ScdMetrics : public tsim::SimModel
                    "alias band half width in spin phase per sample (flight: 0.35 rad)");
         sc.declare("scd.cone_deg", KeyType::Num, "1", "precession target cone");
         sc.declare("scd.decay_ref_rpm", KeyType::Num, "69", "flown spin after one year (SCD1)");
+        sc.declare("scd.false_valid_rpm", KeyType::Num, "0.5",
+                   "a valid magnetometer rate further than this from truth is a false valid "
+                   "(counted in every frame, settling included)");
     }
     bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
     {
@@ -79,6 +82,9 @@ class ScdMetrics : public tsim::SimModel
         alias_ = sc.num("scd.alias_margin_deg") * tsim::kDeg;
         cone_ = sc.num("scd.cone_deg");
         ref69_ = sc.num("scd.decay_ref_rpm");
+        false_valid_rpm_ = sc.num("scd.false_valid_rpm");
+        if (!(false_valid_rpm_ > 0))
+            throw tsim::ConfigError("scd.false_valid_rpm: need > 0 rpm");
         iz_ = craft.inertia_body(2, 2);
         if (!(boff_ > 0 && bon_ > boff_ && ms_ > 0 && to_ > from_))
             throw tsim::ConfigError("scd: need 0 < b_off < b_on, m_s > 0, spinup_to > from");
@@ -100,7 +106,7 @@ class ScdMetrics : public tsim::SimModel
         t_last_ = t;
         bperp2_ += (b.x() * b.x() + b.y() * b.y()) * 1e-18;
         spinup(c, t, rpm, b);
-        rates(c, t, rpm);
+        rates(c, t, rpm, b);
         pointing(c, t, h_eci);
     }
     void summary(tsim::Summary &o) const override
@@ -117,9 +123,22 @@ class ScdMetrics : public tsim::SimModel
         o.num("spincoil.rate_dss_err_rms_rpm", e_dss_.rms());
         o.num("spincoil.rate_dss_samples", static_cast<double>(e_dss_.n));
         o.num("spincoil.rate_toggle_err_max_rpm", e_tog_.max);
-        o.num("spincoil.rate_mag_err_max_rpm", e_mag_.max);
-        o.num("spincoil.rate_mag_err_rms_rpm", e_mag_.rms());
+        if (e_mag_.n > 0) { // no valid magnetometer rate: the error is absent, its count 0
+            o.num("spincoil.rate_mag_err_max_rpm", e_mag_.max);
+            o.num("spincoil.rate_mag_err_rms_rpm", e_mag_.rms());
+        }
         o.num("spincoil.rate_mag_samples", static_cast<double>(e_mag_.n));
+        o.num("spincoil.rate_mag_false_valid_frames", static_cast<double>(false_valid_));
+        o.num("spincoil.rate_mag_valid_frames", static_cast<double>(mag_valid_));
+        o.num("spincoil.frames", static_cast<double>(n_));
+        for (int i = 0; i < kBins; i++) { // error against the truth spin-plane field
+            const std::string tag = "spincoil.rate_mag_bperp_" + std::to_string(kBinLo[i]) + "_" +
+                                    (i + 1 < kBins ? std::to_string(kBinLo[i + 1]) : "inf") + "mG";
+            if (e_bin_[i].n > 0)
+                o.num(tag + ".err_max_rpm", e_bin_[i].max);
+            o.num(tag + ".samples", static_cast<double>(e_bin_[i].n));
+            o.num(tag + ".frames", static_cast<double>(n_bin_[i]));
+        }
         o.num("spincoil.alias_frames", static_cast<double>(alias_frames_));
         o.num("spincoil.alias_reports", static_cast<double>(alias_reports_));
         o.num("precession.initial_err_deg", err0_);
@@ -164,7 +183,7 @@ class ScdMetrics : public tsim::SimModel
         n_on_++;
     }
     // rate errors of the three flight estimators, aliasing reports
-    void rates(const tsim::ObserveCtx &c, double t, double rpm)
+    void rates(const tsim::ObserveCtx &c, double t, double rpm, const Vec3 &b)
     {
         if (n_ == 2)
             dt_ = t - t_prev_;
@@ -174,8 +193,19 @@ class ScdMetrics : public tsim::SimModel
         const double *mv = c.fsw_value("scd.rate_mag_valid"), *m = c.fsw_value("scd.rate_mag_rpm");
         if (alias && mv && *mv != 0.0)
             alias_reports_++;
+        const double bperp_mG = std::hypot(b.x(), b.y()) / 100.0;
+        int bin = 0;
+        while (bin + 1 < kBins && bperp_mG >= kBinLo[bin + 1])
+            bin++;
+        n_bin_[bin]++;
+        if (mv && m && *mv != 0.0) {
+            mag_valid_++;
+            false_valid_ += std::fabs(*m - rpm) > false_valid_rpm_;
+        }
         if (t - t0_ < settle_)
             return;
+        if (mv && m && *mv != 0.0)
+            e_bin_[bin].add(*m - rpm);
         auto err = [&](const char *vk, const char *rk, ErrStat &e) {
             const double *v = c.fsw_value(vk), *r = c.fsw_value(rk);
             if (v && r && *v != 0.0)
@@ -219,6 +249,11 @@ class ScdMetrics : public tsim::SimModel
             o.num("decay.inertia_for_ref_kgm2", p_ * b2 * year / std::log(rpm0_ / ref69_));
     }
 
+    static constexpr int kBins = 5;
+    static constexpr int kBinLo[kBins] = {0, 70, 90, 120, 200}; // mG
+    ErrStat e_bin_[kBins];
+    long long n_bin_[kBins] = {0, 0, 0, 0, 0}, false_valid_ = 0, mag_valid_ = 0;
+    double false_valid_rpm_ = 0.5;
     double ms_ = 4, bon_ = 12000, boff_ = 6000, from_ = 28, to_ = 32, settle_ = 120;
     double alias_ = 0.35, cone_ = 1, ref69_ = 69, p_ = 0, iz_ = 1;
     ts_time_us_t mag_us_ = 100000;

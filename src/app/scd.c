@@ -9,6 +9,9 @@ enum { SCD_MODE_SAFE, SCD_MODE_NOMINAL, SCD_MODE_COUNT };
 
 static const double RPM = TS_TWO_PI / 60.0;
 #define SCD_S(x) ((ts_time_us_t)((x)*1e6))
+/* Physics bound of the magnetometer gyro's rate checks: the SCD2 spin-plane coil (4 A m^2) in
+ * the strongest LEO field (60 uT) on I_z = 13.4 kg m^2 gives 1.8e-5 rad/s^2; twice that. */
+#define SCD_MAG_MAX_ACCEL_RADPS2 3.6e-5
 
 /* ---- default configuration ---- */
 static void defaults(ts_scd_app_t *a)
@@ -20,7 +23,6 @@ static void defaults(ts_scd_app_t *a)
     a->dss_cfg = dss;
     a->toggle_cfg = tog;
     sc_maggyro_config_t g = {
-        {1.0, SCD_S(0.05), SCD_S(60.0), 0.25, 32, 8, 3, SCD_S(120)},
         SCD_S(0.1),
         SCD_S(0.35),
         8000.0, /* 80 mG: below it the in-plane field direction can swing fast */
@@ -29,6 +31,13 @@ static void defaults(ts_scd_app_t *a)
         true,
         0,
         1,
+        48,   /* crossings: 12 apparent revolutions (24 s at 30 rpm) */
+        0.4,  /* quarter turns: the hypothesis test */
+        0.15, /* quarter turns: uniform-rotation residual */
+        0.01, /* x/y rate agreement */
+        0.2,  /* rad: x/y 90 deg phase */
+        SCD_MAG_MAX_ACCEL_RADPS2,
+        0.2 * RPM,
     };
     a->gyro_cfg = g;
     const sc_switch_config_t sw = {
@@ -430,6 +439,7 @@ static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"scd.rate_toggle_valid", a->toggle_out.valid ? 1.0 : 0.0},
         {"scd.rate_mag_rpm", a->gyro_out.rate_radps / RPM},
         {"scd.rate_mag_valid", a->gyro_out.valid ? 1.0 : 0.0},
+        {"scd.rate_mag_reason", (double)a->gyro_out.reason},
         {"scd.aliasing", a->gyro_out.aliasing ? 1.0 : 0.0},
         {"scd.sun_aspect_deg", a->sun_aspect_rad * TS_RAD2DEG},
         {"scd.auto_mode", (double)a->autonomy.mode},

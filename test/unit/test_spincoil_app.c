@@ -78,6 +78,34 @@ static ts_tc_t segment_tc(ts_time_us_t t, uint16_t id, int8_t u, uint32_t dur_s)
     return tc;
 }
 
+/* Issue 19: in eclipse the magnetometer gyro still measures the spin (10 Hz, no reference
+ * needed), but the autonomy acts only on the sun-sensor rate (meridian crossings, else toggle
+ * bit): with that rate missing the electronics are inhibited, whatever the magnetometer says. */
+static void test_autonomy_ignores_mag_rate(void)
+{
+    static ts_scd_app_t a;
+    const ts_app_param_t p[] = {{"spincoil.mag_rate_hz", 10}};
+    CU_ASSERT_EQUAL_FATAL(ts_scd_app_init(&a, T0, p, 1), TS_OK);
+    double last = -1, rate;
+    int k = 1;
+    for (; k <= 1200; k++) {
+        sensors_at(&a, 0.1 * k, 27.0, &last);
+        (void)ts_scd_app_step(&a, T0 + k * 100000);
+    }
+    CU_ASSERT(a.auto_out.enable);
+    for (; k <= 7000; k++) { /* eclipse: 580 s, beyond the toggle-bit timeout */
+        sensors_at(&a, 0.1 * k, 27.0, &last);
+        a.sensors.dss.valid = false;
+        (void)ts_scd_app_step(&a, T0 + k * 100000);
+    }
+    CU_ASSERT(!ts_scd_sun_rate(&a, &rate));
+    CU_ASSERT(a.gyro_out.valid); /* the magnetometer rate is there (27 rpm < 28) ... */
+    TS_ASSERT_NEAR(a.gyro_out.rate_radps / RPM, 27.0, 0.05);
+    CU_ASSERT(!a.auto_out.enable); /* ... but the autonomy is inhibited */
+    CU_ASSERT(a.auto_out.inhibited);
+    CU_ASSERT(!a.actuators.coil_on[1]);
+}
+
 static void test_timetagged_manoeuvre_and_abort(void)
 {
     static ts_scd_app_t a;
@@ -175,6 +203,8 @@ int main(void)
     static const ts_test_case_t cases[] = {
         {"autonomy and coil torque in the executive", test_autonomy_closed_frames},
         {"time-tagged manoeuvre segments and abort", test_timetagged_manoeuvre_and_abort},
+        {"eclipse: the autonomy does not act on the magnetometer rate",
+         test_autonomy_ignores_mag_rate},
         {"parameters and registry", test_params},
     };
     return TS_RUN_SUITE("spincoil_app", cases);

@@ -186,7 +186,7 @@ static sc_maggyro_config_t gyro_cfg(double rate_hz)
     ts_time_us_t dt = (ts_time_us_t)llround(1e6 / rate_hz);
     /* apparent rates above 1 rpm: intervals up to 60 s */
     sc_maggyro_config_t c = {
-        {1.0, S(0.05), S(60.0), 0.25, 32, 8, 3, S(120)}, dt, 3 * dt, 3000.0, 0.35, 0.05, true, 0, 1,
+        dt, 3 * dt, 3000.0, 0.35, 0.05, true, 0, 1, 48, 0.4, 0.15, 0.01, 0.2, 3.6e-5, 0.2 * RPM,
     };
     return c;
 }
@@ -277,6 +277,8 @@ static void test_maggyro_aliasing_sweep(void)
             CU_ASSERT_EQUAL(nv, 0);
             CU_ASSERT(o.aliasing);
         } else if (d60 > 2 * margin_rpm && d120 > 2 * margin_rpm) {
+            if (nv == 0)
+                fprintf(stderr, "  %.1f rpm: no rate, reason %u\n", rpm, o.reason);
             CU_ASSERT(nv > 0);
             /* 0.1 rpm holds near 30 rpm (test above); with the SCD1 axis biases uncorrected
              * and up to 2.8 rad per sample the interpolation error reaches 0.25 rpm here
@@ -294,6 +296,222 @@ static void test_maggyro_aliasing_sweep(void)
     /* unfolding: 100 rpm at 2 Hz appears as 20 rpm */
     TS_ASSERT_NEAR(sc_unfold_rate(20 * RPM, 101 * RPM, S(0.5)) / RPM, 100.0, 1e-9);
     TS_ASSERT_NEAR(sc_unfold_rate(20 * RPM, 139 * RPM, S(0.5)) / RPM, 140.0, 1e-9);
+}
+
+/* ---- issue 19: crossing sequences built directly (sc_maggyro_cross_step) ----
+ * A spinner at rpm about +z: the spin-plane field turns at -w, so its angle passes the quarter
+ * angles 3, 2, 1, 0, 3, ... (dir -1), one every quarter of a period. keep(j) says whether the
+ * j-th crossing (at t0 + j quarter periods, j0 <= j < j0 + n) is seen; the others are missed with
+ * the field above b_min (no break). Every output must be the true rate or "no rate". Returns the
+ * number of valid outputs. */
+typedef bool (*keep_fn)(long j);
+
+static int run_crossings(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, double rpm,
+                         double t0_s, long j0, long n_cross, keep_fn keep, bool ref,
+                         double true_rpm, sc_maggyro_output_t *last)
+{
+    const double quarter_s = 60.0 / rpm / 4.0;
+    int n_valid = 0;
+    for (long j = j0; j < j0 + n_cross; j++) {
+        sc_maggyro_cross_input_t in = {true, SC_MAG_OK, -1, 0, {0, 0}, {0, 0}, ref, true_rpm * RPM};
+        if (!keep || keep(j)) {
+            in.n = 1;
+            in.t_cross_us[0] = S(t0_s + (double)j * quarter_s);
+            in.angle_quarter[0] = (uint8_t)((4 - (j % 4)) % 4);
+        }
+        CU_ASSERT_EQUAL(sc_maggyro_cross_step(s, c, S(t0_s + (double)j * quarter_s), &in, last),
+                        TS_OK);
+        if (last->valid) {
+            n_valid++;
+            TS_ASSERT_NEAR(last->rate_radps / RPM, true_rpm, 1e-3);
+        } else {
+            CU_ASSERT_EQUAL(last->rate_radps, 0.0); /* "no rate", never an old or guessed one */
+            CU_ASSERT(last->reason != SC_MAG_OK);
+        }
+    }
+    return n_valid;
+}
+
+static sc_maggyro_config_t eclipse_cfg(void)
+{
+    sc_maggyro_config_t c = gyro_cfg(10.0);
+    c.require_ref = false; /* 10 Hz: no reference needed below 300 rpm */
+    return c;
+}
+
+static bool every_2nd_crossing(long j)
+{
+    return j % 2 == 0;
+} /* one axis only */
+static bool every_3rd_crossing(long j)
+{
+    return j % 3 == 0;
+}
+static bool one_in_2_revs(long j)
+{
+    return (j / 4) % 2 == 0;
+} /* all four, 1 rev in 2 */
+static bool one_in_3_revs(long j)
+{
+    return (j / 4) % 3 == 0;
+}
+static bool x_rising_1_in_2(long j)
+{
+    return !(j % 8 == 1);
+} /* the flown failure */
+static bool x_rising_1_in_3(long j)
+{
+    return !(j % 12 == 1 || j % 12 == 5);
+}
+
+static void test_maggyro_cross_clean(void)
+{
+    sc_maggyro_config_t c = eclipse_cfg();
+    sc_maggyro_state_t s;
+    sc_maggyro_output_t o;
+    CU_ASSERT_EQUAL_FATAL(sc_maggyro_init(&s, &c), TS_OK);
+    /* a full window is needed: no rate before the 48th crossing */
+    CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 10.0, 0, c.window - 1, NULL, false, 30.0, &o), 0);
+    CU_ASSERT_EQUAL(o.reason, SC_MAG_FILLING);
+    CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 10.0, c.window - 1, 200, NULL, false, 30.0, &o),
+                    200);
+    CU_ASSERT_EQUAL(o.hypotheses, 1);
+    /* overdue: the crossings stop with the field above b_min, the window breaks */
+    sc_maggyro_cross_input_t none = {true, SC_MAG_OK, -1, 0, {0, 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(10.0 + 0.5 * 247 + 2.0), &none, &o), TS_OK);
+    CU_ASSERT(!o.valid);
+    CU_ASSERT_EQUAL(o.rate_radps, 0.0);
+}
+
+static void test_maggyro_cross_missed(void)
+{
+    /* 1 in 2 and 1 in 3 crossings missed in the patterns that look like a half or a third of
+     * the spin: never a valid rate (30 rpm true; the old gyro reported 15 and 10 rpm) */
+    const keep_fn pattern[] = {every_2nd_crossing, every_3rd_crossing, one_in_2_revs,
+                               one_in_3_revs,      x_rising_1_in_2,    x_rising_1_in_3};
+    const sc_maggyro_config_t c = eclipse_cfg();
+    for (size_t p = 0; p < sizeof pattern / sizeof pattern[0]; p++) {
+        sc_maggyro_state_t s;
+        sc_maggyro_output_t o;
+        (void)sc_maggyro_init(&s, &c);
+        int nv = run_crossings(&s, &c, 30.0, 5.0, 0, 2000, pattern[p], false, 30.0, &o);
+        if (nv != 0)
+            fprintf(stderr, "  pattern %zu: %d valid\n", p, nv);
+        CU_ASSERT_EQUAL(nv, 0);
+    }
+}
+
+static void test_maggyro_cross_reinit(void)
+{
+    /* valid at 30 rpm, a low-field break (re-initialisation), then missed crossings: never a
+     * rate; then a clean window: the true rate again, only after a full window */
+    const sc_maggyro_config_t c = eclipse_cfg();
+    sc_maggyro_state_t s;
+    sc_maggyro_output_t o;
+    (void)sc_maggyro_init(&s, &c);
+    CU_ASSERT(run_crossings(&s, &c, 30.0, 0.0, 0, 120, NULL, false, 30.0, &o) > 0);
+    sc_maggyro_cross_input_t low = {false, SC_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(61.0), &low, &o), TS_OK);
+    CU_ASSERT(!o.valid);
+    CU_ASSERT_EQUAL(o.reason, SC_MAG_LOW_FIELD);
+    CU_ASSERT_EQUAL(o.n_cross, 0);
+    CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 62.0, 0, 400, x_rising_1_in_2, false, 30.0, &o), 0);
+    CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 62.0, 400, 400, one_in_3_revs, false, 30.0, &o), 0);
+    (void)sc_maggyro_cross_step(&s, &c, S(462.0), &low, &o);
+    int nv = run_crossings(&s, &c, 30.0, 463.0, 0, c.window - 1, NULL, false, 30.0, &o);
+    CU_ASSERT_EQUAL(nv, 0); /* re-acquisition waits for the full clean window */
+    CU_ASSERT(run_crossings(&s, &c, 30.0, 463.0, c.window - 1, 10, NULL, false, 30.0, &o) == 10);
+}
+
+static void test_maggyro_cross_subharmonic_bounds(void)
+{
+    /* a perfectly clean crossing train at 15 rpm after a valid 30 rpm (what a gyro that lost
+     * every second revolution would see): refused by the physics bound on the rate change */
+    const sc_maggyro_config_t c = eclipse_cfg();
+    sc_maggyro_state_t s;
+    sc_maggyro_output_t o;
+    (void)sc_maggyro_init(&s, &c);
+    CU_ASSERT(run_crossings(&s, &c, 30.0, 0.0, 0, 100, NULL, false, 30.0, &o) > 0);
+    sc_maggyro_cross_input_t low = {false, SC_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
+    (void)sc_maggyro_cross_step(&s, &c, S(51.0), &low, &o);
+    CU_ASSERT_EQUAL(run_crossings(&s, &c, 15.0, 52.0, 0, 200, NULL, false, 15.0, &o), 0);
+    CU_ASSERT_EQUAL(o.reason, SC_MAG_RATE_STEP);
+    CU_ASSERT(s.refused[SC_MAG_RATE_STEP] > 0);
+    /* a fresh gyro in eclipse: the last sun-sensor rate (30 rpm), held, bounds it */
+    (void)sc_maggyro_init(&s, &c);
+    sc_maggyro_cross_input_t sun = {true, SC_MAG_OK, -1, 0, {0, 0}, {0, 0}, true, 30.0 * RPM};
+    (void)sc_maggyro_cross_step(&s, &c, S(1.0), &sun, &o);
+    CU_ASSERT_EQUAL(run_crossings(&s, &c, 15.0, 2.0, 0, 200, NULL, false, 15.0, &o), 0);
+    CU_ASSERT_EQUAL(o.reason, SC_MAG_REF_BOUND);
+    /* and the true rate passes the same bound */
+    (void)sc_maggyro_init(&s, &c);
+    (void)sc_maggyro_cross_step(&s, &c, S(1.0), &sun, &o);
+    CU_ASSERT(run_crossings(&s, &c, 30.02, 2.0, 0, 200, NULL, false, 30.02, &o) > 100);
+}
+
+static void test_maggyro_cross_axes(void)
+{
+    const sc_maggyro_config_t c = eclipse_cfg();
+    sc_maggyro_state_t s;
+    sc_maggyro_output_t o;
+    /* x crossings 20 deg late against y: the axes are not 90 deg apart */
+    (void)sc_maggyro_init(&s, &c);
+    int nv = 0;
+    for (long j = 0; j < 200; j++) {
+        uint8_t q = (uint8_t)((4 - (j % 4)) % 4);
+        double t = 0.5 * (double)j + ((q % 2) ? 0.5 * 20.0 / 90.0 : 0.0);
+        sc_maggyro_cross_input_t in = {true, SC_MAG_OK, -1, 1, {S(t), 0}, {q, 0}, false, 0};
+        (void)sc_maggyro_cross_step(&s, &c, S(t), &in, &o);
+        nv += o.valid;
+    }
+    CU_ASSERT_EQUAL(nv, 0);
+    CU_ASSERT_EQUAL(o.reason, SC_MAG_AXES);
+    /* a time going backwards, a bad quarter: refused, with a break */
+    sc_maggyro_cross_input_t back = {true, SC_MAG_OK, -1, 1, {S(1.0), 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(200.0), &back, &o), TS_ERR_INVALID_INPUT);
+    sc_maggyro_cross_input_t badq = {true, SC_MAG_OK, -1, 1, {S(201.0), 0}, {4, 0}, false, 0};
+    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(201.0), &badq, &o), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(o.n_cross, 0);
+}
+
+/* Sample level, no reference (eclipse), 10 Hz: 30 rpm with the spin-plane field hovering at
+ * 70-90 mG around the 80 mG threshold, 100 nT noise, and spikes; true rate or no rate. */
+static void test_maggyro_low_field_spikes(void)
+{
+    srand(19);
+    sc_maggyro_config_t c = eclipse_cfg();
+    c.b_min_nT = 8000.0;
+    sc_maggyro_state_t s;
+    sc_maggyro_output_t o;
+    (void)sc_maggyro_init(&s, &c);
+    const double w = 30.0 * RPM;
+    int nv = 0, low = 0, spikes = 0;
+    double worst = 0.0;
+    for (int i = 0; i < 36000; i++) { /* 1 h */
+        double t = 0.1 * i;
+        double amp = 8000.0 + 1000.0 * sin(TS_TWO_PI * t / 700.0) + 300.0 * sin(t / 13.0);
+        double ang = -w * t + 0.4 + 0.3 * sin(TS_TWO_PI * t / 6000.0);
+        sc_maggyro_input_t in = {true, S(t), {0, 0, 20000}, false, 0};
+        in.b_body_nT[0] = amp * cos(ang) + 100.0 * gauss();
+        in.b_body_nT[1] = amp * sin(ang) + 100.0 * gauss();
+        if (i % 97 == 50) { /* a spike on one axis every 9.7 s */
+            in.b_body_nT[(i / 97) % 2] += (i % 3 ? 1.0 : -1.0) * 30000.0;
+            spikes++;
+        }
+        (void)sc_maggyro_step(&s, &c, S(t), &in, &o);
+        low += o.reason == SC_MAG_LOW_FIELD;
+        if (o.valid) {
+            nv++;
+            worst = fmax(worst, fabs(o.rate_radps - w) / RPM);
+        } else {
+            CU_ASSERT_EQUAL(o.rate_radps, 0.0);
+        }
+    }
+    fprintf(stderr, "  70-90 mG + spikes: %d valid of 36000, %d low field, worst %.4f rpm\n", nv,
+            low, worst);
+    CU_ASSERT(spikes > 300);
+    CU_ASSERT(low > 1000);
+    CU_ASSERT(worst <= 0.1);
 }
 
 static void test_maggyro_bad_input(void)
@@ -327,6 +545,13 @@ int main(void)
         {"magnetometer gyro with a fading field", test_maggyro_field_fades},
         {"magnetometer gyro aliasing sweep (2 Hz)", test_maggyro_aliasing_sweep},
         {"magnetometer gyro bad input", test_maggyro_bad_input},
+        {"issue 19: clean crossings, full window, overdue", test_maggyro_cross_clean},
+        {"issue 19: 1 in 2 / 1 in 3 crossings missed", test_maggyro_cross_missed},
+        {"issue 19: missed crossings at re-initialisation", test_maggyro_cross_reinit},
+        {"issue 19: sub-harmonic refused by the rate bounds",
+         test_maggyro_cross_subharmonic_bounds},
+        {"issue 19: axes not 90 deg apart, bad crossings", test_maggyro_cross_axes},
+        {"issue 19: field at 70-90 mG with spikes, no reference", test_maggyro_low_field_spikes},
     };
     return TS_RUN_SUITE("spincoil_rate", cases);
 }
