@@ -147,6 +147,9 @@ typedef struct {
     ts_time_us_t sample_us;    /* nominal magnetometer sample period (> 0) */
     ts_time_us_t max_gap_us;   /* two samples further apart break the window (> 0) */
     double b_min_nT;           /* smallest spin-plane field for a usable sample pair (>= 0) */
+    double min_perp_ratio;     /* and smallest spin-plane / total field, [0, 1): the gyro sees
+                                  the spin against the in-plane field direction, whose azimuth
+                                  turns at up to ~2 w_orbit |B| / |B_perp| */
     double alias_margin_rad;   /* refuse when the spin phase per sample is within this of
                                   0 or pi (mod 2 pi), (0, pi/2) */
     double ref_tol;            /* unfolded rate within this fraction of a current reference (> 0) */

@@ -12,6 +12,9 @@ static const double RPM = TS_TWO_PI / 60.0;
 /* Physics bound of the magnetometer gyro's rate checks: the SCD2 spin-plane coil (4 A m^2) in
  * the strongest LEO field (60 uT) on I_z = 13.4 kg m^2 gives 1.8e-5 rad/s^2; twice that. */
 #define SCD_MAG_MAX_ACCEL_RADPS2 3.6e-5
+/* Spin-plane / total field below which the magnetometer gyro takes no crossing (issue 19 sweep,
+ * docs/spincoil.md s2). */
+#define SCD_MAG_MIN_PERP_RATIO 0.35
 
 /* ---- default configuration ---- */
 static void defaults(ts_scd_app_t *a)
@@ -26,6 +29,7 @@ static void defaults(ts_scd_app_t *a)
         SCD_S(0.1),
         SCD_S(0.35),
         8000.0, /* 80 mG: below it the in-plane field direction can swing fast */
+        SCD_MAG_MIN_PERP_RATIO,
         0.35,
         0.05,
         true,
@@ -159,7 +163,9 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->gyro_cfg.require_ref = v < 10.0; /* below 10 Hz, 120 rpm is above Nyquist */
         a->sw_cfg.sample_us = dt;
         a->bias_cfg.sample_us = dt;
-    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0)
+    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0 && v < 1)
+        a->gyro_cfg.min_perp_ratio = v;
+    else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0)
         a->bias_tau_s = v; /* 0: no bias correction */
     else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
         a->sw_cfg.spin_axis_body[2] = v;

@@ -186,7 +186,8 @@ static sc_maggyro_config_t gyro_cfg(double rate_hz)
     ts_time_us_t dt = (ts_time_us_t)llround(1e6 / rate_hz);
     /* apparent rates above 1 rpm: intervals up to 60 s */
     sc_maggyro_config_t c = {
-        dt, 3 * dt, 3000.0, 0.35, 0.05, true, 0, 1, 48, 0.4, 0.15, 0.01, 0.2, 3.6e-5, 0.2 * RPM,
+        dt, 3 * dt, 3000.0, 0.0,  0.35, 0.05, true,   0,
+        1,  48,     0.4,    0.15, 0.01, 0.2,  3.6e-5, 0.2 * RPM,
     };
     return c;
 }

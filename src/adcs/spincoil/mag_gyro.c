@@ -44,8 +44,9 @@ double sc_unfold_rate(double apparent_radps, double ref_radps, ts_time_us_t samp
 static bool config_ok(const sc_maggyro_config_t *c)
 {
     return c && c->sample_us > 0 && c->max_gap_us > 0 && c->b_min_nT >= 0.0 &&
-           c->alias_margin_rad > 0.0 && c->alias_margin_rad < TS_PI / 2 && c->ref_tol > 0.0 &&
-           c->axis_x <= 2 && c->axis_y <= 2 && c->axis_x != c->axis_y && c->window >= 8 &&
+           c->min_perp_ratio >= 0.0 && c->min_perp_ratio < 1.0 && c->alias_margin_rad > 0.0 &&
+           c->alias_margin_rad < TS_PI / 2 && c->ref_tol > 0.0 && c->axis_x <= 2 &&
+           c->axis_y <= 2 && c->axis_x != c->axis_y && c->window >= 8 &&
            c->window <= SC_MAGGYRO_MAX_CROSS && c->slot_tol > 0.0 && c->slot_tol < 0.5 &&
            c->resid_tol > 0.0 && c->resid_tol < 0.5 && c->axis_rate_tol > 0.0 &&
            c->axis_phase_tol_rad > 0.0 && c->axis_phase_tol_rad < TS_PI / 4 &&
@@ -353,7 +354,9 @@ static void detect(const sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
         ci->reason = SC_MAG_NO_DATA;
         return;
     }
-    if (hypot(x0, y0) < c->b_min_nT || hypot(x1, y1) < c->b_min_nT) {
+    double lim0 = fmax(c->b_min_nT, c->min_perp_ratio * ts_v3_norm(b0));
+    double lim1 = fmax(c->b_min_nT, c->min_perp_ratio * ts_v3_norm(b1));
+    if (hypot(x0, y0) < lim0 || hypot(x1, y1) < lim1) {
         ci->reason = SC_MAG_LOW_FIELD;
         return;
     }
