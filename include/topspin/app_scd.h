@@ -21,7 +21,6 @@
 #include "topspin/app.h"
 #include "topspin/exec.h"
 #include "topspin/spincoil.h"
-#include "topspin/spinrate.h"
 
 enum { SCD_COIL_AXIAL = 0, SCD_COIL_PLANE_MAIN = 1, SCD_COIL_PLANE_BACKUP = 2 };
 #define SCD_PLAN_MAX 160 /* segments of a parameter table (queued as blocks of 10) */

@@ -10,7 +10,7 @@
 #include "core.hpp"
 
 extern "C" {
-#include "topspin/spinrate.h"
+#include "topspin/spincoil.h"
 }
 
 namespace

@@ -2,7 +2,7 @@
  * spikes and spurious toggles, and the magnetometer gyro with aliasing detection (PROBLEM 9). */
 #include <stdlib.h>
 #include "topspin/math.h"
-#include "topspin/spinrate.h"
+#include "topspin/spincoil.h"
 #include "ts_test.h"
 
 static const double RPM = TS_TWO_PI / 60.0;

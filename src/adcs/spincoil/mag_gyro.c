@@ -2,7 +2,7 @@
  * spin-plane magnetometer axes, both signs, each crossing time interpolated on the in-plane field
  * angle between the two consecutive samples. An axis bias makes the two half periods of an axis
  * unequal: the window fit gives each of the four quarter angles its own phase offset, so it does
- * not bias the rate. Checks against a wrong (sub-harmonic) rate: include/topspin/spinrate.h and
+ * not bias the rate. Checks against a wrong (sub-harmonic) rate: include/topspin/spincoil.h and
  * docs/spincoil.md s2 (issue 19).
  *
  * Sampling at period dt folds the spin rate w into the apparent rate seen by the crossings,
@@ -12,7 +12,7 @@
 #include <math.h>
 #include <string.h>
 #include "topspin/math.h"
-#include "topspin/spinrate.h"
+#include "topspin/spincoil.h"
 
 bool sc_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad)
 {

@@ -1,7 +1,7 @@
 /* Gated pulse-train rate estimator (Lopes et al. eq 2, with the dt_min/dt_max gate and
  * re-initialisation of PROBLEM 3) and the SCD1 toggle-bit estimator built on it (eq 1). */
 #include <string.h>
-#include "topspin/spinrate.h"
+#include "topspin/spincoil.h"
 
 static bool config_ok(const sc_pulse_config_t *c)
 {
