@@ -29,28 +29,28 @@ typedef struct {
     ts_exec_t exec;
     ts_sensors_t sensors;
     ts_actuators_t actuators;
-    sc_pulse_config_t dss_cfg, toggle_cfg;
-    sc_maggyro_config_t gyro_cfg;
-    sc_switch_config_t sw_cfg;
-    sc_auto_config_t auto_cfg;
-    sc_mnv_config_t mnv_cfg;
-    sc_bias_config_t bias_cfg;
+    ts_spincoil_pulse_config_t dss_cfg, toggle_cfg;
+    ts_spincoil_maggyro_config_t gyro_cfg;
+    ts_spincoil_switch_config_t sw_cfg;
+    ts_spincoil_auto_config_t auto_cfg;
+    ts_spincoil_mnv_config_t mnv_cfg;
+    ts_spincoil_bias_config_t bias_cfg;
     double bias_tau_s; /* 0: no spin-plane bias correction */
-    sc_bias_state_t bias;
+    ts_spincoil_bias_state_t bias;
     double b_corr_nT[3]; /* last magnetometer sample, bias corrected */
     ts_time_us_t mag_last_us;
     bool mag_seen, mag_new;
-    sc_pulse_state_t dss;
-    sc_toggle_state_t toggle;
-    sc_maggyro_state_t gyro;
-    sc_switch_state_t sw;
-    sc_auto_state_t autonomy;
-    sc_mnv_state_t mnv;
-    sc_pulse_output_t dss_out, toggle_out;
-    sc_maggyro_output_t gyro_out;
-    sc_switch_output_t sw_out;
-    sc_auto_output_t auto_out;
-    sc_mnv_output_t mnv_out;
+    ts_spincoil_pulse_state_t dss;
+    ts_spincoil_toggle_state_t toggle;
+    ts_spincoil_maggyro_state_t gyro;
+    ts_spincoil_switch_state_t sw;
+    ts_spincoil_auto_state_t autonomy;
+    ts_spincoil_mnv_state_t mnv;
+    ts_spincoil_pulse_output_t dss_out, toggle_out;
+    ts_spincoil_maggyro_output_t gyro_out;
+    ts_spincoil_switch_output_t sw_out;
+    ts_spincoil_auto_output_t auto_out;
+    ts_spincoil_mnv_output_t mnv_out;
     /* manoeuvre table given as parameters (spincoil.plan_id, spincoil.plan_n,
      * spincoil.seg<i>_t_s / _dur_s / _u): queued as time-tagged segments at init, as a ground
      * upload would (topspin-plan-precession --ini writes them) */

@@ -2,7 +2,7 @@
  * "spin-rate measurement"), SCD2 spin-rate control and SCD spin-axis coil manoeuvres (Carrara &
  * Guedes, "Attitude Control Aspects for SCD1 and SCD2", seed002 digest s3).
  *
- * 1. Spin-plane coil switching (sc_switch_*): the software version of the SCD2 switching
+ * 1. Spin-plane coil switching (ts_spincoil_switch_*): the software version of the SCD2 switching
  *    electronics. Each spin-plane coil (main, backup: selected by telecommand) with unit axis c
  *    in the spin plane is driven by the magnetometer component b = B . (s x c) along the axis
  *    orthogonal to the coil axis and to the spin axis s (the direction of the spin angular
@@ -17,15 +17,15 @@
  *    else b extrapolated linearly from the previous sample (overshoots near a peak). A sign flip of
  * b while on (possible when w dt is large) is treated as the passage through zero that the
  *    continuous electronics would have seen.
- * 2. Spin-rate autonomy (sc_auto_*): enable the electronics (spin up) below 28 rpm, disable at
- *    32 rpm (thresholds by telecommand), from the sun-sensor rate; while the rate is invalid the
- *    electronics are inhibited (the hysteresis memory is kept).
- * 3. Spin-axis manoeuvre executor (sc_mnv_*): a segment (manoeuvre id, polarity u in {-1,0,1},
- *    duration) drives the axial coil with dipole u m_c along s (eq 2: T = (m_r + u m_c) s x B)
- *    from its execution time for its duration. Segments arrive as time-tagged telecommands
- *    through the executive's TTQ, singly or as blocks of up to 10 contiguous segments (a
- *    18 h manoeuvre switches ~45 times, more than the 32 TTQ slots hold as single commands);
- *    an abort telecommand removes the queued ones and releases the coil.
+ * 2. Spin-rate autonomy (ts_spincoil_auto_*): enable the electronics (spin up) below 28 rpm,
+ * disable at 32 rpm (thresholds by telecommand), from the sun-sensor rate; while the rate is
+ * invalid the electronics are inhibited (the hysteresis memory is kept).
+ * 3. Spin-axis manoeuvre executor (ts_spincoil_mnv_*): a segment (manoeuvre id, polarity u in
+ * {-1,0,1}, duration) drives the axial coil with dipole u m_c along s (eq 2: T = (m_r + u m_c) s x
+ * B) from its execution time for its duration. Segments arrive as time-tagged telecommands through
+ * the executive's TTQ, singly or as blocks of up to 10 contiguous segments (a 18 h manoeuvre
+ * switches ~45 times, more than the 32 TTQ slots hold as single commands); an abort telecommand
+ * removes the queued ones and releases the coil.
  */
 #ifndef TOPSPIN_SPINCOIL_H
 #define TOPSPIN_SPINCOIL_H
@@ -41,7 +41,7 @@
  * magnetometer (SCD1/SCD2 heritage; Lopes et al., "Attitude Determination of the Brazilian
  * Satellite SCD1", seed002 digest s6).
  *
- * Two estimators share one core, the gated pulse-train estimator (sc_pulse_*):
+ * Two estimators share one core, the gated pulse-train estimator (ts_spincoil_pulse_*):
  * - DSS meridian crossings: one event per revolution;
  * - the SCD1 DSS extra bit that toggles every 16th crossing (Lopes eqs 1-2): one event per
  *   toggle = 16 revolutions.
@@ -62,8 +62,8 @@
  *
  * Units: time in onboard microseconds (int64), rates in rad/s (rpm only in telemetry/CLI).
  */
-#define SC_PULSE_WINDOW 32 /* maximum number of intervals in the averaging window */
-#define SC_RPM_TO_RADPS (6.28318530717958647692 / 60.0)
+#define TS_SPINCOIL_PULSE_WINDOW 32 /* maximum number of intervals in the averaging window */
+#define TS_SPINCOIL_RPM_TO_RADPS (6.28318530717958647692 / 60.0)
 
 /* ---- gated pulse-train estimator (Lopes eq 2) ---- */
 typedef struct {
@@ -71,14 +71,14 @@ typedef struct {
     ts_time_us_t dt_min_us;  /* fixed gate: shortest accepted interval (> 0) */
     ts_time_us_t dt_max_us;  /* fixed gate: longest accepted interval (> dt_min_us) */
     double adapt_tol;        /* 0: fixed gates; else gates (1 -/+ tol) * mean interval, [0, 0.5] */
-    uint8_t window;          /* intervals averaged, 1..SC_PULSE_WINDOW */
+    uint8_t window;          /* intervals averaged, 1..TS_SPINCOIL_PULSE_WINDOW */
     uint8_t min_intervals;   /* intervals needed before a rate is reported, 1..window */
     uint8_t max_rejects;     /* consecutive rejected events before re-initialisation, >= 1 */
     ts_time_us_t timeout_us; /* rate invalid when no event was accepted for this long (> 0) */
-} sc_pulse_config_t;
+} ts_spincoil_pulse_config_t;
 
 typedef struct {
-    ts_time_us_t intervals_us[SC_PULSE_WINDOW]; /* ring of accepted intervals */
+    ts_time_us_t intervals_us[TS_SPINCOIL_PULSE_WINDOW]; /* ring of accepted intervals */
     uint8_t head, n;
     int64_t sum_us;      /* sum of the n intervals held */
     ts_time_us_t ref_us; /* last accepted event (segment reference) */
@@ -88,57 +88,63 @@ typedef struct {
     double rate_radps; /* last reported rate (held while not valid) */
     uint8_t consecutive_rejects;
     uint32_t accepted, rejected_early, restarted_late, reinits;
-} sc_pulse_state_t;
+} ts_spincoil_pulse_state_t;
 
 typedef struct {
     bool event;              /* an event happened */
     ts_time_us_t t_event_us; /* its time */
-} sc_pulse_input_t;
+} ts_spincoil_pulse_input_t;
 
 typedef enum {
-    SC_EVENT_NONE = 0,
-    SC_EVENT_FIRST,    /* first event: segment reference only */
-    SC_EVENT_ACCEPTED, /* inside the gate: interval added */
-    SC_EVENT_EARLY,    /* before dt_min: rejected as spurious */
-    SC_EVENT_LATE,     /* after dt_max: new segment */
-    SC_EVENT_REINIT    /* too many rejects: window cleared, this event is the new reference */
-} sc_event_class_t;
+    TS_SPINCOIL_EVENT_NONE = 0,
+    TS_SPINCOIL_EVENT_FIRST,    /* first event: segment reference only */
+    TS_SPINCOIL_EVENT_ACCEPTED, /* inside the gate: interval added */
+    TS_SPINCOIL_EVENT_EARLY,    /* before dt_min: rejected as spurious */
+    TS_SPINCOIL_EVENT_LATE,     /* after dt_max: new segment */
+    TS_SPINCOIL_EVENT_REINIT /* too many rejects: window cleared, this event is the new reference */
+} ts_spincoil_event_class_t;
 
 typedef struct {
     bool valid;          /* a rate is reported */
     double rate_radps;   /* K * 2 pi * n / sum (held at the last value when not valid) */
     uint8_t n_intervals; /* intervals in the window */
-    sc_event_class_t last_event;
+    ts_spincoil_event_class_t last_event;
     ts_status_t status;
-} sc_pulse_output_t;
+} ts_spincoil_pulse_output_t;
 
-ts_status_t sc_pulse_init(sc_pulse_state_t *s, const sc_pulse_config_t *c);
-void sc_pulse_reset(sc_pulse_state_t *s);
+ts_status_t ts_spincoil_pulse_init(ts_spincoil_pulse_state_t *s,
+                                   const ts_spincoil_pulse_config_t *c);
+void ts_spincoil_pulse_reset(ts_spincoil_pulse_state_t *s);
 /* One step: feed an event (if any) and evaluate validity at t_us. An event time that does not
  * advance (t_event <= t_ref) is refused with TS_ERR_INVALID_INPUT and changes nothing. */
-ts_status_t sc_pulse_step(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_us,
-                          const sc_pulse_input_t *in, sc_pulse_output_t *out);
+ts_status_t ts_spincoil_pulse_step(ts_spincoil_pulse_state_t *s,
+                                   const ts_spincoil_pulse_config_t *c, ts_time_us_t t_us,
+                                   const ts_spincoil_pulse_input_t *in,
+                                   ts_spincoil_pulse_output_t *out);
 /* Gate [lo, hi] in force for the next event (fixed or adapted). */
-void sc_pulse_gate(const sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t *lo_us,
-                   ts_time_us_t *hi_us);
+void ts_spincoil_pulse_gate(const ts_spincoil_pulse_state_t *s, const ts_spincoil_pulse_config_t *c,
+                            ts_time_us_t *lo_us, ts_time_us_t *hi_us);
 
 /* ---- DSS toggle-bit estimator (SCD1 extra bit, Lopes eqs 1-2) ---- */
 typedef struct {
-    sc_pulse_state_t pulse; /* K = 16 */
+    ts_spincoil_pulse_state_t pulse; /* K = 16 */
     uint8_t prev_bit;
     bool have_bit;
-} sc_toggle_state_t;
+} ts_spincoil_toggle_state_t;
 
 typedef struct {
     bool valid;        /* a DSS sample with a bit reading exists */
     uint8_t bit;       /* the extra bit (0/1) */
     ts_time_us_t t_us; /* time of the sample (or of the crossing that carried it) */
-} sc_toggle_input_t;
+} ts_spincoil_toggle_input_t;
 
-ts_status_t sc_toggle_init(sc_toggle_state_t *s, const sc_pulse_config_t *c);
-void sc_toggle_reset(sc_toggle_state_t *s);
-ts_status_t sc_toggle_step(sc_toggle_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_us,
-                           const sc_toggle_input_t *in, sc_pulse_output_t *out);
+ts_status_t ts_spincoil_toggle_init(ts_spincoil_toggle_state_t *s,
+                                    const ts_spincoil_pulse_config_t *c);
+void ts_spincoil_toggle_reset(ts_spincoil_toggle_state_t *s);
+ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
+                                    const ts_spincoil_pulse_config_t *c, ts_time_us_t t_us,
+                                    const ts_spincoil_toggle_input_t *in,
+                                    ts_spincoil_pulse_output_t *out);
 
 /* ---- magnetometer gyro with aliasing detection and sub-harmonic refusal (issue 19) ----
  * Every crossing of the measured spin-plane field through a quarter angle (x = 0 or y = 0, both
@@ -156,23 +162,25 @@ ts_status_t sc_toggle_step(sc_toggle_state_t *s, const sc_pulse_config_t *c, ts_
  *   margin: a configured constant);
  * - it unfolds outside the aliasing bands (and agrees with a current reference within ref_tol).
  * Otherwise the output is "no rate" (valid false, rate 0) with the reason. */
-#define SC_MAGGYRO_MAX_CROSS 64 /* crossings held in the window */
+#define TS_SPINCOIL_MAGGYRO_MAX_CROSS 64 /* crossings held in the window */
 
 typedef enum {
-    SC_MAG_OK = 0,
-    SC_MAG_NO_DATA,      /* no usable sample pair yet, a sample gap, or an invalid sample */
-    SC_MAG_LOW_FIELD,    /* spin-plane field below b_min: window cleared */
-    SC_MAG_FILLING,      /* window not full since the last break */
-    SC_MAG_AMBIGUOUS,    /* none, or more than one, of the k = 1, 2, 3 hypotheses explains it */
-    SC_MAG_NONUNIFORM,   /* crossing phases do not fit one uniform rotation */
-    SC_MAG_AXES,         /* the two axes disagree in rate or are not 90 deg apart */
-    SC_MAG_RATE_STEP,    /* rate change since the last valid estimate beyond the physics bound */
-    SC_MAG_REF_BOUND,    /* outside the bound around the held sun-sensor / toggle-bit rate */
-    SC_MAG_REF_MISMATCH, /* unfolded rate disagrees with the current reference (ref_tol) */
-    SC_MAG_ALIASING,     /* spin near a multiple of half the sampling rate */
-    SC_MAG_NO_REF,       /* require_ref and no current reference */
-    SC_MAG_REASON_COUNT
-} sc_maggyro_reason_t;
+    TS_SPINCOIL_MAG_OK = 0,
+    TS_SPINCOIL_MAG_NO_DATA,    /* no usable sample pair yet, a sample gap, or an invalid sample */
+    TS_SPINCOIL_MAG_LOW_FIELD,  /* spin-plane field below b_min: window cleared */
+    TS_SPINCOIL_MAG_FILLING,    /* window not full since the last break */
+    TS_SPINCOIL_MAG_AMBIGUOUS,  /* none, or more than one, of the k = 1, 2, 3 hypotheses explains it
+                                 */
+    TS_SPINCOIL_MAG_NONUNIFORM, /* crossing phases do not fit one uniform rotation */
+    TS_SPINCOIL_MAG_AXES,       /* the two axes disagree in rate or are not 90 deg apart */
+    TS_SPINCOIL_MAG_RATE_STEP, /* rate change since the last valid estimate beyond the physics bound
+                                */
+    TS_SPINCOIL_MAG_REF_BOUND, /* outside the bound around the held sun-sensor / toggle-bit rate */
+    TS_SPINCOIL_MAG_REF_MISMATCH, /* unfolded rate disagrees with the current reference (ref_tol) */
+    TS_SPINCOIL_MAG_ALIASING,     /* spin near a multiple of half the sampling rate */
+    TS_SPINCOIL_MAG_NO_REF,       /* require_ref and no current reference */
+    TS_SPINCOIL_MAG_REASON_COUNT
+} ts_spincoil_maggyro_reason_t;
 
 typedef struct {
     ts_time_us_t sample_us;    /* nominal magnetometer sample period (> 0) */
@@ -187,7 +195,7 @@ typedef struct {
     bool require_ref;          /* true: no rate without a current reference; false: assume the
                                   spin is below the Nyquist rate pi / sample */
     uint8_t axis_x, axis_y;    /* the two spin-plane magnetometer axes (0..2, distinct) */
-    uint8_t window;            /* crossings of a full window, 8..SC_MAGGYRO_MAX_CROSS */
+    uint8_t window;            /* crossings of a full window, 8..TS_SPINCOIL_MAGGYRO_MAX_CROSS */
     double slot_tol;           /* hypothesis test: advance within this of a whole number of
                                   quarter turns, (0, 0.5) */
     double resid_tol;          /* uniform-rotation fit: largest residual, quarter turns, (0, 0.5) */
@@ -195,18 +203,19 @@ typedef struct {
     double axis_phase_tol_rad; /* x and y phases 90 deg apart within this, (0, pi/4) */
     double max_accel_radps2;   /* physics bound on the spin acceleration (>= 0) */
     double step_margin_radps;  /* measurement margin of the rate bounds (> 0) */
-} sc_maggyro_config_t;
+} ts_spincoil_maggyro_config_t;
 
 typedef struct {
-    ts_time_us_t t_us[SC_MAGGYRO_MAX_CROSS]; /* ring of crossing times */
-    uint8_t quarter[SC_MAGGYRO_MAX_CROSS];   /* their quarter angle along the apparent rotation */
+    ts_time_us_t t_us[TS_SPINCOIL_MAGGYRO_MAX_CROSS]; /* ring of crossing times */
+    uint8_t quarter[TS_SPINCOIL_MAGGYRO_MAX_CROSS];   /* their quarter angle along the apparent
+                                                         rotation */
     uint8_t head, n;
     int8_t dir; /* apparent rotation sense of the window (+1/-1) */
     double prev_b_nT[3];
     ts_time_us_t prev_us;
     bool have_prev;
     bool window_ok;          /* the full window passed every check at its last crossing */
-    uint8_t reason;          /* sc_maggyro_reason_t of the last evaluation */
+    uint8_t reason;          /* ts_spincoil_maggyro_reason_t of the last evaluation */
     uint8_t hypotheses;      /* hypotheses that explained the last full window */
     double window_radps;     /* unfolded rate of the last passed window */
     double apparent_radps;   /* apparent rate of the last fitted window */
@@ -217,8 +226,8 @@ typedef struct {
     bool have_held_ref; /* last reference rate, held through eclipse */
     double held_ref_radps;
     ts_time_us_t held_ref_us;
-    uint32_t breaks, refused[SC_MAG_REASON_COUNT];
-} sc_maggyro_state_t;
+    uint32_t breaks, refused[TS_SPINCOIL_MAG_REASON_COUNT];
+} ts_spincoil_maggyro_state_t;
 
 typedef struct {
     bool valid;
@@ -226,12 +235,12 @@ typedef struct {
     double b_body_nT[3];
     bool ref_valid; /* a coarse reference rate (DSS) is available */
     double ref_rate_radps;
-} sc_maggyro_input_t;
+} ts_spincoil_maggyro_input_t;
 
-/* Crossings of one step, for the crossing level of the gyro (sc_maggyro_cross_step). */
+/* Crossings of one step, for the crossing level of the gyro (ts_spincoil_maggyro_cross_step). */
 typedef struct {
     bool field_ok;  /* the step's sample pair was usable (else: break, with reason) */
-    uint8_t reason; /* sc_maggyro_reason_t of the break when !field_ok */
+    uint8_t reason; /* ts_spincoil_maggyro_reason_t of the break when !field_ok */
     int8_t dir;     /* apparent rotation sense of the field, +1 / -1 */
     uint8_t n;      /* crossings in this step, 0..2, in time order */
     ts_time_us_t t_cross_us[2];
@@ -239,7 +248,7 @@ typedef struct {
                                  1 (x = 0, y > 0), 2 (y = 0, x < 0), 3 (x = 0, y < 0) */
     bool ref_valid;
     double ref_rate_radps;
-} sc_maggyro_cross_input_t;
+} ts_spincoil_maggyro_cross_input_t;
 
 typedef struct {
     bool valid;            /* a rate is reported */
@@ -247,55 +256,59 @@ typedef struct {
     bool apparent_valid;   /* apparent (folded) rate of a fitted full window available */
     double apparent_radps; /* folded rate seen through the sampling, [0, pi/sample] */
     double rate_radps;     /* unfolded spin rate; 0 when not valid (never an old one) */
-    uint8_t reason;        /* sc_maggyro_reason_t: SC_MAG_OK when valid */
+    uint8_t reason;        /* ts_spincoil_maggyro_reason_t: TS_SPINCOIL_MAG_OK when valid */
     uint8_t hypotheses;    /* of k = 1, 2, 3, how many explained the last full window */
     uint8_t n_cross;       /* crossings in the window */
     ts_status_t status;
-} sc_maggyro_output_t;
+} ts_spincoil_maggyro_output_t;
 
-ts_status_t sc_maggyro_init(sc_maggyro_state_t *s, const sc_maggyro_config_t *c);
-void sc_maggyro_reset(sc_maggyro_state_t *s);
+ts_status_t ts_spincoil_maggyro_init(ts_spincoil_maggyro_state_t *s,
+                                     const ts_spincoil_maggyro_config_t *c);
+void ts_spincoil_maggyro_reset(ts_spincoil_maggyro_state_t *s);
 /* One magnetometer sample: detect the quarter-angle crossings since the previous sample and run
  * the crossing level. */
-ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
-                            const sc_maggyro_input_t *in, sc_maggyro_output_t *out);
+ts_status_t ts_spincoil_maggyro_step(ts_spincoil_maggyro_state_t *s,
+                                     const ts_spincoil_maggyro_config_t *c, ts_time_us_t t_us,
+                                     const ts_spincoil_maggyro_input_t *in,
+                                     ts_spincoil_maggyro_output_t *out);
 /* The crossing level alone (tests build crossing sequences with it; the sample level calls it).
  * TS_ERR_INVALID_INPUT (and a break) for a crossing that does not advance in time or a bad
  * quarter/direction. */
-ts_status_t sc_maggyro_cross_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
-                                  ts_time_us_t t_us, const sc_maggyro_cross_input_t *in,
-                                  sc_maggyro_output_t *out);
+ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
+                                           const ts_spincoil_maggyro_config_t *c, ts_time_us_t t_us,
+                                           const ts_spincoil_maggyro_cross_input_t *in,
+                                           ts_spincoil_maggyro_output_t *out);
 /* Aliasing test used by the gyro: spin phase per sample, wrapped to [0, pi], within margin of 0
  * or pi. Exposed for tests and the ground tools. */
-bool sc_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad);
+bool ts_spincoil_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad);
 /* Unfold an apparent rate in [0, pi/sample] with a reference: the candidate n*ws +/- apparent
  * nearest to the reference (ws = 2 pi / sample). */
-double sc_unfold_rate(double apparent_radps, double ref_radps, ts_time_us_t sample_us);
+double ts_spincoil_unfold_rate(double apparent_radps, double ref_radps, ts_time_us_t sample_us);
 
 /* ==== spin-plane coil, bias, autonomy, manoeuvres ==== */
-#define SC_NANOTESLA_PER_MILLIGAUSS 100.0 /* 1 mG = 1e-7 T = 100 nT */
+#define TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS 100.0 /* 1 mG = 1e-7 T = 100 nT */
 
 /* ---- spin-plane coil switching electronics ---- */
-enum { SC_COIL_MAIN = 0, SC_COIL_BACKUP = 1, SC_N_PLANE_COILS = 2 };
+enum { TS_SPINCOIL_COIL_MAIN = 0, TS_SPINCOIL_COIL_BACKUP = 1, TS_SPINCOIL_N_PLANE_COILS = 2 };
 
 typedef struct {
-    double spin_axis_body[3];                   /* unit direction of the spin angular velocity */
-    double coil_axis_body[SC_N_PLANE_COILS][3]; /* unit coil axes, in the spin plane */
-    double m_s_Am2;                             /* coil moment (SCD2: 4 A m^2), > 0 */
-    double b_on_nT;                             /* activation threshold (120 mG = 12000 nT) */
-    double b_off_nT;                            /* release threshold (60 mG = 6000 nT), < b_on */
-    bool lead;                                  /* half-sample lead compensation */
-    ts_time_us_t sample_us;                     /* decision period (> 0) */
-} sc_switch_config_t;
+    double spin_axis_body[3]; /* unit direction of the spin angular velocity */
+    double coil_axis_body[TS_SPINCOIL_N_PLANE_COILS][3]; /* unit coil axes, in the spin plane */
+    double m_s_Am2;                                      /* coil moment (SCD2: 4 A m^2), > 0 */
+    double b_on_nT;         /* activation threshold (120 mG = 12000 nT) */
+    double b_off_nT;        /* release threshold (60 mG = 6000 nT), < b_on */
+    bool lead;              /* half-sample lead compensation */
+    ts_time_us_t sample_us; /* decision period (> 0) */
+} ts_spincoil_switch_config_t;
 
 typedef struct {
-    uint8_t coil;     /* selected coil (SC_COIL_MAIN / SC_COIL_BACKUP) */
+    uint8_t coil;     /* selected coil (TS_SPINCOIL_COIL_MAIN / TS_SPINCOIL_COIL_BACKUP) */
     bool on;          /* gate open */
     int8_t polarity;  /* nu of the open gate, 0 when closed */
     double prev_b_nT; /* previous control-axis sample (lead) */
     bool have_prev;
     uint32_t activations;
-} sc_switch_state_t;
+} ts_spincoil_switch_state_t;
 
 typedef struct {
     bool valid;          /* magnetometer sample valid */
@@ -304,22 +317,25 @@ typedef struct {
     int8_t direction;    /* +1 spin up, -1 spin down */
     bool rate_valid;     /* spin rate known (for the rotation lead) */
     double rate_radps;   /* spin rate about spin_axis_body */
-} sc_switch_input_t;
+} ts_spincoil_switch_input_t;
 
 typedef struct {
-    double dipole_Am2[SC_N_PLANE_COILS]; /* signed moment along each coil axis */
-    int8_t polarity;                     /* nu */
-    double b_ctrl_nT;                    /* control-axis field of the selected coil */
+    double dipole_Am2[TS_SPINCOIL_N_PLANE_COILS]; /* signed moment along each coil axis */
+    int8_t polarity;                              /* nu */
+    double b_ctrl_nT;                             /* control-axis field of the selected coil */
     ts_status_t status;
-} sc_switch_output_t;
+} ts_spincoil_switch_output_t;
 
-ts_status_t sc_switch_init(sc_switch_state_t *s, const sc_switch_config_t *c);
-void sc_switch_reset(sc_switch_state_t *s);
+ts_status_t ts_spincoil_switch_init(ts_spincoil_switch_state_t *s,
+                                    const ts_spincoil_switch_config_t *c);
+void ts_spincoil_switch_reset(ts_spincoil_switch_state_t *s);
 /* Select the main or the backup coil (gate closed, the other coil off). */
-ts_status_t sc_switch_select(sc_switch_state_t *s, uint8_t coil);
+ts_status_t ts_spincoil_switch_select(ts_spincoil_switch_state_t *s, uint8_t coil);
 /* Invalid field, or disabled: both coils off, gate closed, TS_ERR_INVALID_INPUT for bad input. */
-ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
-                           const sc_switch_input_t *in, sc_switch_output_t *out);
+ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
+                                    const ts_spincoil_switch_config_t *c,
+                                    const ts_spincoil_switch_input_t *in,
+                                    ts_spincoil_switch_output_t *out);
 
 /* ---- spin-plane magnetometer bias (for the switch and the magnetometer gyro) ----
  * While the body spins, the spin-plane components of the field in body axes turn at -w and
@@ -332,140 +348,147 @@ typedef struct {
     ts_time_us_t sample_us; /* update period, > 0 */
     double min_rate_radps;  /* no update below this spin rate, > 0 */
     double spin_axis_body[3];
-} sc_bias_config_t;
+} ts_spincoil_bias_config_t;
 
 typedef struct {
     double bias_nT[3]; /* spin-plane bias estimate (no component along the spin axis) */
     double age_s;      /* time integrated so far */
-} sc_bias_state_t;
+} ts_spincoil_bias_state_t;
 
 typedef struct {
     bool valid;
     double b_body_nT[3];
     bool rate_valid;
     double rate_radps;
-} sc_bias_input_t;
+} ts_spincoil_bias_input_t;
 
 typedef struct {
     bool converged;      /* age >= 3 tau: the estimate is applied */
     double bias_nT[3];   /* applied correction (zero until converged) */
     double b_corr_nT[3]; /* corrected sample */
-} sc_bias_output_t;
+} ts_spincoil_bias_output_t;
 
-ts_status_t sc_bias_init(sc_bias_state_t *s, const sc_bias_config_t *c);
-void sc_bias_reset(sc_bias_state_t *s);
-ts_status_t sc_bias_step(sc_bias_state_t *s, const sc_bias_config_t *c, const sc_bias_input_t *in,
-                         sc_bias_output_t *out);
+ts_status_t ts_spincoil_bias_init(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c);
+void ts_spincoil_bias_reset(ts_spincoil_bias_state_t *s);
+ts_status_t ts_spincoil_bias_step(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c,
+                                  const ts_spincoil_bias_input_t *in,
+                                  ts_spincoil_bias_output_t *out);
 
 /* ---- spin-rate autonomy ---- */
 typedef enum {
-    SC_AUTO_OFF = 0,  /* electronics disabled */
-    SC_AUTO_AUTO = 1, /* 28/32 rpm autonomy */
-    SC_AUTO_UP = 2,   /* spin up by telecommand (no rate condition) */
-    SC_AUTO_DOWN = 3, /* spin down by telecommand (no rate condition) */
-    SC_AUTO_MODE_COUNT
-} sc_auto_mode_t;
+    TS_SPINCOIL_AUTO_OFF = 0,  /* electronics disabled */
+    TS_SPINCOIL_AUTO_AUTO = 1, /* 28/32 rpm autonomy */
+    TS_SPINCOIL_AUTO_UP = 2,   /* spin up by telecommand (no rate condition) */
+    TS_SPINCOIL_AUTO_DOWN = 3, /* spin down by telecommand (no rate condition) */
+    TS_SPINCOIL_AUTO_MODE_COUNT
+} ts_spincoil_auto_mode_t;
 
 typedef struct {
     double on_below_radps;  /* enable below this rate (28 rpm) */
     double off_above_radps; /* disable at or above this rate (32 rpm), > on_below */
-} sc_auto_config_t;
+} ts_spincoil_auto_config_t;
 
 typedef struct {
-    uint8_t mode; /* sc_auto_mode_t */
+    uint8_t mode; /* ts_spincoil_auto_mode_t */
     bool active;  /* hysteresis memory of the AUTO mode */
     uint32_t enables, disables;
-} sc_auto_state_t;
+} ts_spincoil_auto_state_t;
 
 typedef struct {
     bool rate_valid;
     double rate_radps;
-} sc_auto_input_t;
+} ts_spincoil_auto_input_t;
 
 typedef struct {
     bool enable;
     int8_t direction; /* +1 up, -1 down */
     bool inhibited;   /* AUTO active but the rate is invalid */
-} sc_auto_output_t;
+} ts_spincoil_auto_output_t;
 
-ts_status_t sc_auto_init(sc_auto_state_t *s, const sc_auto_config_t *c);
-void sc_auto_reset(sc_auto_state_t *s);
-ts_status_t sc_auto_step(sc_auto_state_t *s, const sc_auto_config_t *c, const sc_auto_input_t *in,
-                         sc_auto_output_t *out);
+ts_status_t ts_spincoil_auto_init(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c);
+void ts_spincoil_auto_reset(ts_spincoil_auto_state_t *s);
+ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c,
+                                  const ts_spincoil_auto_input_t *in,
+                                  ts_spincoil_auto_output_t *out);
 /* Range check used by the telecommand: 0 < on < off <= 600 rpm. */
-ts_status_t sc_auto_config_check(const sc_auto_config_t *c);
+ts_status_t ts_spincoil_auto_config_check(const ts_spincoil_auto_config_t *c);
 
 /* ---- spin-axis manoeuvre executor ---- */
-#define SC_MNV_BLOCK_MAX 10 /* contiguous segments carried by one block telecommand */
+#define TS_SPINCOIL_MNV_BLOCK_MAX 10 /* contiguous segments carried by one block telecommand */
 
 typedef struct {
     double m_c_Am2;              /* axial coil moment (SCD1 6, SCD2 12 A m^2), > 0 */
     ts_time_us_t max_segment_us; /* longest accepted segment (> 0) */
-} sc_mnv_config_t;
+} ts_spincoil_mnv_config_t;
 
 typedef struct {
     int8_t polarity;     /* u: -1, 0 (coil off: a gap), +1 */
     uint32_t duration_s; /* > 0 */
-} sc_mnv_entry_t;
+} ts_spincoil_mnv_entry_t;
 
 typedef struct {
     bool active;     /* a segment is driving (or, with u = 0, holding off) the coil */
     uint16_t id;     /* manoeuvre id of the last block */
     int8_t polarity; /* u of the active segment */
     ts_time_us_t t_end_us;
-    sc_mnv_entry_t block[SC_MNV_BLOCK_MAX]; /* the current block */
-    uint8_t n, next;                        /* its entries; the next one to start */
+    ts_spincoil_mnv_entry_t block[TS_SPINCOIL_MNV_BLOCK_MAX]; /* the current block */
+    uint8_t n, next; /* its entries; the next one to start */
     uint32_t segments_done, segments_started, aborts;
-} sc_mnv_state_t;
+} ts_spincoil_mnv_state_t;
 
 typedef struct {
     double dipole_Am2; /* signed moment along the spin axis */
     int8_t polarity;
     bool active;
-} sc_mnv_output_t;
+} ts_spincoil_mnv_output_t;
 
-ts_status_t sc_mnv_init(sc_mnv_state_t *s, const sc_mnv_config_t *c);
-void sc_mnv_reset(sc_mnv_state_t *s);
-/* Start a block of n (1..SC_MNV_BLOCK_MAX) contiguous segments at t_us: entry 0 now, each next
- * one when its predecessor ends. Every entry is checked first (polarity -1/0/+1, duration in
+ts_status_t ts_spincoil_mnv_init(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c);
+void ts_spincoil_mnv_reset(ts_spincoil_mnv_state_t *s);
+/* Start a block of n (1..TS_SPINCOIL_MNV_BLOCK_MAX) contiguous segments at t_us: entry 0 now, each
+ * next one when its predecessor ends. Every entry is checked first (polarity -1/0/+1, duration in
  * (0, max_segment_us]); a refused block changes nothing. A new block replaces the active one. */
-ts_status_t sc_mnv_block(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                         uint16_t id, const sc_mnv_entry_t *entries, uint8_t n);
+ts_status_t ts_spincoil_mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                                  ts_time_us_t t_us, uint16_t id,
+                                  const ts_spincoil_mnv_entry_t *entries, uint8_t n);
 /* One segment: a block of one entry. */
-ts_status_t sc_mnv_segment(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                           uint16_t id, int8_t polarity, uint32_t duration_s);
+ts_status_t ts_spincoil_mnv_segment(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                                    ts_time_us_t t_us, uint16_t id, int8_t polarity,
+                                    uint32_t duration_s);
 /* Release the coil now and drop the rest of the block. */
-void sc_mnv_abort(sc_mnv_state_t *s);
-ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                        sc_mnv_output_t *out);
+void ts_spincoil_mnv_abort(ts_spincoil_mnv_state_t *s);
+ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                                 ts_time_us_t t_us, ts_spincoil_mnv_output_t *out);
 /* Entries of the current block not started yet. */
-uint8_t sc_mnv_remaining(const sc_mnv_state_t *s);
+uint8_t ts_spincoil_mnv_remaining(const ts_spincoil_mnv_state_t *s);
 
 /* ---- telecommands (0x04xx) ---- */
 enum {
-    SC_TC_SET_MODE = 0x0401,        /* u8 sc_auto_mode_t */
-    SC_TC_SELECT_COIL = 0x0402,     /* u8 0 main, 1 backup */
-    SC_TC_SET_RATE_LIMITS = 0x0403, /* f32 on_below_rpm, f32 off_above_rpm */
-    SC_TC_SET_GATE = 0x0404,        /* f32 b_on_mG, f32 b_off_mG */
-    SC_TC_MNV_SEGMENT = 0x0410,     /* u16 id, i8 polarity, u32 duration_s  (time-tagged) */
-    SC_TC_MNV_ABORT = 0x0411,       /* no data: remove queued segments, release the coil */
-    SC_TC_MNV_BLOCK = 0x0412        /* u16 id, u8 n, n x (i8 polarity, u32 duration_s) */
+    TS_SPINCOIL_TC_SET_MODE = 0x0401,        /* u8 ts_spincoil_auto_mode_t */
+    TS_SPINCOIL_TC_SELECT_COIL = 0x0402,     /* u8 0 main, 1 backup */
+    TS_SPINCOIL_TC_SET_RATE_LIMITS = 0x0403, /* f32 on_below_rpm, f32 off_above_rpm */
+    TS_SPINCOIL_TC_SET_GATE = 0x0404,        /* f32 b_on_mG, f32 b_off_mG */
+    TS_SPINCOIL_TC_MNV_SEGMENT = 0x0410, /* u16 id, i8 polarity, u32 duration_s  (time-tagged) */
+    TS_SPINCOIL_TC_MNV_ABORT = 0x0411,   /* no data: remove queued segments, release the coil */
+    TS_SPINCOIL_TC_MNV_BLOCK = 0x0412    /* u16 id, u8 n, n x (i8 polarity, u32 duration_s) */
 };
-#define SC_TC_MNV_SEGMENT_LEN 7
-#define SC_TC_MNV_BLOCK_LEN(n) (3u + 5u * (unsigned)(n))
+#define TS_SPINCOIL_TC_MNV_SEGMENT_LEN 7
+#define TS_SPINCOIL_TC_MNV_BLOCK_LEN(n) (3u + 5u * (unsigned)(n))
 
 /* Encode/decode the manoeuvre segment telecommand data (big-endian). */
-void sc_tc_mnv_segment_encode(uint8_t data[SC_TC_MNV_SEGMENT_LEN], uint16_t id, int8_t polarity,
-                              uint32_t duration_s);
-ts_status_t sc_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
-                                     int8_t *polarity, uint32_t *duration_s);
-/* Block data: returns the length written, SC_TC_MNV_BLOCK_LEN(n) (<= TS_TC_MAX_DATA), or 0 when
- * n is not 1..SC_MNV_BLOCK_MAX. */
-size_t sc_tc_mnv_block_encode(uint8_t *data, uint16_t id, const sc_mnv_entry_t *entries, uint8_t n);
-ts_status_t sc_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
-                                   sc_mnv_entry_t entries[SC_MNV_BLOCK_MAX], uint8_t *n);
+void ts_spincoil_tc_mnv_segment_encode(uint8_t data[TS_SPINCOIL_TC_MNV_SEGMENT_LEN], uint16_t id,
+                                       int8_t polarity, uint32_t duration_s);
+ts_status_t ts_spincoil_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                              int8_t *polarity, uint32_t *duration_s);
+/* Block data: returns the length written, TS_SPINCOIL_TC_MNV_BLOCK_LEN(n) (<= TS_TC_MAX_DATA), or 0
+ * when n is not 1..TS_SPINCOIL_MNV_BLOCK_MAX. */
+size_t ts_spincoil_tc_mnv_block_encode(uint8_t *data, uint16_t id,
+                                       const ts_spincoil_mnv_entry_t *entries, uint8_t n);
+ts_status_t
+ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                ts_spincoil_mnv_entry_t entries[TS_SPINCOIL_MNV_BLOCK_MAX],
+                                uint8_t *n);
 /* Queued segment and block telecommands in the TTQ (a manoeuvre is in progress when this, the
  * active flag or the remaining entries are not zero). */
-uint16_t sc_mnv_pending(const ts_ttq_t *q);
+uint16_t ts_spincoil_mnv_pending(const ts_ttq_t *q);
 
 #endif

@@ -188,7 +188,7 @@ class ScdMetrics : public tsim::SimModel
         if (n_ == 2)
             dt_ = t - t_prev_;
         t_prev_ = t;
-        const bool alias = sc_alias_risk(rpm * kRpm, mag_us_, alias_);
+        const bool alias = ts_spincoil_alias_risk(rpm * kRpm, mag_us_, alias_);
         alias_frames_ += alias;
         const double *mv = c.fsw_value("scd.rate_mag_valid"), *m = c.fsw_value("scd.rate_mag_rpm");
         if (alias && mv && *mv != 0.0)

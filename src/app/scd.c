@@ -20,12 +20,13 @@ static const double RPM = TS_TWO_PI / 60.0;
 static void defaults(ts_scd_app_t *a)
 {
     /* meridian crossings: 5..200 rpm, adaptive +/- 20 %, 16 revolutions averaged */
-    const sc_pulse_config_t dss = {1.0, SCD_S(0.3), SCD_S(12.0), 0.2, 16, 4, 3, SCD_S(30)};
+    const ts_spincoil_pulse_config_t dss = {1.0, SCD_S(0.3), SCD_S(12.0), 0.2, 16, 4, 3, SCD_S(30)};
     /* toggle bit: 16 revolutions per toggle, 5..200 rpm */
-    const sc_pulse_config_t tog = {16.0, SCD_S(4.8), SCD_S(192.0), 0.15, 16, 2, 4, SCD_S(400)};
+    const ts_spincoil_pulse_config_t tog = {16.0, SCD_S(4.8), SCD_S(192.0), 0.15, 16,
+                                            2,    4,          SCD_S(400)};
     a->dss_cfg = dss;
     a->toggle_cfg = tog;
-    sc_maggyro_config_t g = {
+    ts_spincoil_maggyro_config_t g = {
         SCD_S(0.1),
         SCD_S(0.35),
         8000.0, /* 80 mG: below it the in-plane field direction can swing fast */
@@ -44,17 +45,17 @@ static void defaults(ts_scd_app_t *a)
         0.2 * RPM,
     };
     a->gyro_cfg = g;
-    const sc_switch_config_t sw = {
+    const ts_spincoil_switch_config_t sw = {
         {0, 0, 1},
         {{1, 0, 0}, {0, 1, 0}},
         4.0,
-        120 * SC_NANOTESLA_PER_MILLIGAUSS,
-        60 * SC_NANOTESLA_PER_MILLIGAUSS,
+        120 * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS,
+        60 * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS,
         true,
         SCD_S(0.1),
     };
     a->sw_cfg = sw;
-    const sc_bias_config_t bias = {120.0, SCD_S(0.1), 5 * RPM, {0, 0, 1}};
+    const ts_spincoil_bias_config_t bias = {120.0, SCD_S(0.1), 5 * RPM, {0, 0, 1}};
     a->bias_cfg = bias;
     a->auto_cfg.on_below_radps = 28 * RPM;
     a->auto_cfg.off_above_radps = 32 * RPM;
@@ -92,13 +93,14 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
 /* Queue entries [i0, i0 + n) of the parameter table as one block telecommand. */
 static ts_status_t plan_block(ts_scd_app_t *a, ts_time_us_t t0_us, int i0, uint8_t n)
 {
-    sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
+    ts_spincoil_mnv_entry_t e[TS_SPINCOIL_MNV_BLOCK_MAX];
     for (uint8_t j = 0; j < n; j++) {
         e[j].polarity = a->plan[i0 + j].u;
         e[j].duration_s = (uint32_t)a->plan[i0 + j].dur_s;
     }
-    ts_tc_t tc = {t0_us + (ts_time_us_t)a->plan[i0].t_s * TS_US_PER_S, SC_TC_MNV_BLOCK, 0, {0}};
-    tc.len = (uint8_t)sc_tc_mnv_block_encode(tc.data, (uint16_t)a->plan_id, e, n);
+    ts_tc_t tc = {
+        t0_us + (ts_time_us_t)a->plan[i0].t_s * TS_US_PER_S, TS_SPINCOIL_TC_MNV_BLOCK, 0, {0}};
+    tc.len = (uint8_t)ts_spincoil_tc_mnv_block_encode(tc.data, (uint16_t)a->plan_id, e, n);
     return ts_exec_tc_timetag(&a->exec, &tc);
 }
 
@@ -113,7 +115,7 @@ static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
             return TS_ERR_ARG;
     for (int i = 0; i < n;) {
         uint8_t len = 1;
-        while (i + len < n && len < SC_MNV_BLOCK_MAX &&
+        while (i + len < n && len < TS_SPINCOIL_MNV_BLOCK_MAX &&
                a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s)
             len++;
         ts_status_t st = plan_block(a, t0_us, i, len);
@@ -142,7 +144,7 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->auto_cfg.on_below_radps = v * RPM;
     else if (strcmp(k, "spincoil.off_rpm") == 0)
         a->auto_cfg.off_above_radps = v * RPM;
-    else if (strcmp(k, "spincoil.mode") == 0 && v >= 0 && v < SC_AUTO_MODE_COUNT)
+    else if (strcmp(k, "spincoil.mode") == 0 && v >= 0 && v < TS_SPINCOIL_AUTO_MODE_COUNT)
         *mode = (uint8_t)v;
     else if (strcmp(k, "spincoil.coil") == 0 && (v == 0 || v == 1))
         *coil = (uint8_t)v;
@@ -151,9 +153,9 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     else if (strcmp(k, "spincoil.m_s_Am2") == 0)
         a->sw_cfg.m_s_Am2 = v;
     else if (strcmp(k, "spincoil.b_on_mG") == 0)
-        a->sw_cfg.b_on_nT = v * SC_NANOTESLA_PER_MILLIGAUSS;
+        a->sw_cfg.b_on_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
     else if (strcmp(k, "spincoil.b_off_mG") == 0)
-        a->sw_cfg.b_off_nT = v * SC_NANOTESLA_PER_MILLIGAUSS;
+        a->sw_cfg.b_off_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
     else if (strcmp(k, "spincoil.m_c_Am2") == 0)
         a->mnv_cfg.m_c_Am2 = v;
     else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 && fmod(10.0, v) == 0.0) {
@@ -181,11 +183,12 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     ts_scd_app_t *a = (ts_scd_app_t *)ctx;
     (void)ex;
     const ts_sensors_t *sn = &a->sensors;
-    sc_pulse_input_t cross = {sn->dss.valid && sn->dss.crossing, sn->dss.t_crossing_us};
-    ts_status_t st = sc_pulse_step(&a->dss, &a->dss_cfg, t_us, &cross, &a->dss_out);
-    sc_toggle_input_t tog = {sn->dss.valid && sn->dss.crossing, sn->dss.toggle_bit,
-                             sn->dss.t_crossing_us};
-    ts_status_t st2 = sc_toggle_step(&a->toggle, &a->toggle_cfg, t_us, &tog, &a->toggle_out);
+    ts_spincoil_pulse_input_t cross = {sn->dss.valid && sn->dss.crossing, sn->dss.t_crossing_us};
+    ts_status_t st = ts_spincoil_pulse_step(&a->dss, &a->dss_cfg, t_us, &cross, &a->dss_out);
+    ts_spincoil_toggle_input_t tog = {sn->dss.valid && sn->dss.crossing, sn->dss.toggle_bit,
+                                      sn->dss.t_crossing_us};
+    ts_status_t st2 =
+        ts_spincoil_toggle_step(&a->toggle, &a->toggle_cfg, t_us, &tog, &a->toggle_out);
     if (sn->dss.valid && sn->dss.crossing) {
         a->sun_aspect_rad = (double)sn->dss.aspect_code * TS_DEG2RAD;
         a->sun_aspect_valid = true;
@@ -194,16 +197,17 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     if (a->mag_new) {
         double ref = 0.0;
         bool ref_ok = ts_scd_sun_rate(a, &ref);
-        sc_bias_input_t bi = {true, {0}, ref_ok, ref};
+        ts_spincoil_bias_input_t bi = {true, {0}, ref_ok, ref};
         memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
-        sc_bias_output_t bo;
-        if (a->bias_tau_s > 0.0 && sc_bias_step(&a->bias, &a->bias_cfg, &bi, &bo) == TS_OK)
+        ts_spincoil_bias_output_t bo;
+        if (a->bias_tau_s > 0.0 && ts_spincoil_bias_step(&a->bias, &a->bias_cfg, &bi, &bo) == TS_OK)
             memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
         else
             memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
-        sc_maggyro_input_t m = {ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
+        ts_spincoil_maggyro_input_t m = {
+            ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
         memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
-        (void)sc_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
+        (void)ts_spincoil_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
         a->mag_last_us = sn->mag.t_us;
         a->mag_seen = true;
     }
@@ -212,31 +216,32 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 
 /* The switch decides at each new magnetometer sample and holds in between; without a sample for
  * 2.5 periods (or when disabled) it releases the coils. */
-static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us, const sc_auto_input_t *rate)
+static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us,
+                                 const ts_spincoil_auto_input_t *rate)
 {
     bool stale = !a->mag_seen || t_us - a->mag_last_us > a->sw_cfg.sample_us * 5 / 2;
     if (!a->mag_new && !stale && a->auto_out.enable)
         return TS_OK; /* hold the decision of the last sample */
-    sc_switch_input_t si = {a->mag_new && !stale, {0},
-                            a->auto_out.enable,   a->auto_out.direction,
-                            rate->rate_valid,     rate->rate_radps};
+    ts_spincoil_switch_input_t si = {a->mag_new && !stale, {0},
+                                     a->auto_out.enable,   a->auto_out.direction,
+                                     rate->rate_valid,     rate->rate_radps};
     memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
-    return sc_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
+    return ts_spincoil_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
 }
 
 static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_scd_app_t *a = (ts_scd_app_t *)ctx;
     (void)ex;
-    sc_auto_input_t ai = {false, 0.0};
+    ts_spincoil_auto_input_t ai = {false, 0.0};
     ai.rate_valid = ts_scd_sun_rate(a, &ai.rate_radps);
-    ts_status_t st = sc_auto_step(&a->autonomy, &a->auto_cfg, &ai, &a->auto_out);
+    ts_status_t st = ts_spincoil_auto_step(&a->autonomy, &a->auto_cfg, &ai, &a->auto_out);
     ts_status_t st2 = switch_update(a, t_us, &ai);
-    (void)sc_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
+    (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
     ts_actuators_t *act = &a->actuators;
     act->coil_dipole_Am2[SCD_COIL_AXIAL] = a->mnv_out.dipole_Am2 * a->sw_cfg.spin_axis_body[2];
     act->coil_on[SCD_COIL_AXIAL] = a->mnv_out.polarity != 0;
-    for (int i = 0; i < SC_N_PLANE_COILS; i++) {
+    for (int i = 0; i < TS_SPINCOIL_N_PLANE_COILS; i++) {
         act->coil_dipole_Am2[SCD_COIL_PLANE_MAIN + i] = a->sw_out.dipole_Am2[i];
         act->coil_on[SCD_COIL_PLANE_MAIN + i] = a->sw_out.dipole_Am2[i] != 0.0;
     }
@@ -251,7 +256,7 @@ static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     n += ts_put_f32(&p[n], (float)(a->dss_out.rate_radps / RPM));
     n += ts_put_f32(&p[n], (float)(a->toggle_out.rate_radps / RPM));
     n += ts_put_f32(&p[n], (float)(a->gyro_out.rate_radps / RPM));
-    n += ts_put_f32(&p[n], (float)(a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS));
+    n += ts_put_f32(&p[n], (float)(a->sw_out.b_ctrl_nT / TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS));
     n += ts_put_f32(&p[n], (float)(a->sun_aspect_rad * TS_RAD2DEG));
     p[n++] = (uint8_t)((a->dss_out.valid ? 1u : 0u) | (a->toggle_out.valid ? 2u : 0u) |
                        (a->gyro_out.valid ? 4u : 0u) | (a->gyro_out.aliasing ? 8u : 0u) |
@@ -262,7 +267,7 @@ static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     p[n++] = (uint8_t)a->sw_out.polarity;
     p[n++] = (uint8_t)a->mnv_out.polarity;
     n += ts_put_u16(&p[n], a->mnv.id);
-    p[n++] = (uint8_t)(sc_mnv_pending(&ex->ttq) + sc_mnv_remaining(&a->mnv));
+    p[n++] = (uint8_t)(ts_spincoil_mnv_pending(&ex->ttq) + ts_spincoil_mnv_remaining(&a->mnv));
     n += ts_put_u32(&p[n], a->mnv.segments_done);
     n += ts_put_u32(&p[n], a->sw.activations);
     return ts_tm_push(&ex->tm, TS_TM_SPINCOIL, 1, t_us, p, n);
@@ -275,17 +280,17 @@ static ts_status_t tc_limits(ts_scd_app_t *a, const uint8_t *d, size_t len, bool
         return TS_ERR_ARG;
     double x = (double)ts_get_f32(d), y = (double)ts_get_f32(&d[4]);
     if (gate) {
-        sc_switch_config_t c = a->sw_cfg;
-        c.b_on_nT = x * SC_NANOTESLA_PER_MILLIGAUSS;
-        c.b_off_nT = y * SC_NANOTESLA_PER_MILLIGAUSS;
-        sc_switch_state_t probe;
-        if (!(x <= 1000.0) || sc_switch_init(&probe, &c) != TS_OK)
+        ts_spincoil_switch_config_t c = a->sw_cfg;
+        c.b_on_nT = x * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+        c.b_off_nT = y * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+        ts_spincoil_switch_state_t probe;
+        if (!(x <= 1000.0) || ts_spincoil_switch_init(&probe, &c) != TS_OK)
             return TS_ERR_RANGE;
         a->sw_cfg = c;
         return TS_OK;
     }
-    sc_auto_config_t c = {x * RPM, y * RPM};
-    if (sc_auto_config_check(&c) != TS_OK)
+    ts_spincoil_auto_config_t c = {x * RPM, y * RPM};
+    if (ts_spincoil_auto_config_check(&c) != TS_OK)
         return TS_ERR_RANGE;
     a->auto_cfg = c;
     return TS_OK;
@@ -296,21 +301,21 @@ static ts_status_t tc_segment(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t 
     uint16_t id;
     int8_t u;
     uint32_t dur_s;
-    ts_status_t st = sc_tc_mnv_segment_decode(d, len, &id, &u, &dur_s);
+    ts_status_t st = ts_spincoil_tc_mnv_segment_decode(d, len, &id, &u, &dur_s);
     if (st != TS_OK)
         return st;
-    return sc_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, dur_s);
+    return ts_spincoil_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, dur_s);
 }
 
 static ts_status_t tc_block(ts_scd_app_t *a, ts_time_us_t t_us, const uint8_t *d, size_t len)
 {
     uint16_t id;
     uint8_t n;
-    sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
-    ts_status_t st = sc_tc_mnv_block_decode(d, len, &id, e, &n);
+    ts_spincoil_mnv_entry_t e[TS_SPINCOIL_MNV_BLOCK_MAX];
+    ts_status_t st = ts_spincoil_tc_mnv_block_decode(d, len, &id, e, &n);
     if (st != TS_OK)
         return st;
-    return sc_mnv_block(&a->mnv, &a->mnv_cfg, t_us, id, e, n);
+    return ts_spincoil_mnv_block(&a->mnv, &a->mnv_cfg, t_us, id, e, n);
 }
 
 static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
@@ -318,28 +323,29 @@ static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t 
 {
     ts_scd_app_t *a = (ts_scd_app_t *)ctx;
     switch (opcode) {
-    case SC_TC_SET_MODE:
-        if (len != 1 || d[0] >= SC_AUTO_MODE_COUNT)
+    case TS_SPINCOIL_TC_SET_MODE:
+        if (len != 1 || d[0] >= TS_SPINCOIL_AUTO_MODE_COUNT)
             return len != 1 ? TS_ERR_ARG : TS_ERR_RANGE;
         a->autonomy.mode = d[0];
         a->autonomy.active = false;
         return TS_OK;
-    case SC_TC_SELECT_COIL:
-        return len == 1 ? sc_switch_select(&a->sw, d[0]) : TS_ERR_ARG;
-    case SC_TC_SET_RATE_LIMITS:
+    case TS_SPINCOIL_TC_SELECT_COIL:
+        return len == 1 ? ts_spincoil_switch_select(&a->sw, d[0]) : TS_ERR_ARG;
+    case TS_SPINCOIL_TC_SET_RATE_LIMITS:
         return tc_limits(a, d, len, false);
-    case SC_TC_SET_GATE:
+    case TS_SPINCOIL_TC_SET_GATE:
         return tc_limits(a, d, len, true);
-    case SC_TC_MNV_SEGMENT:
+    case TS_SPINCOIL_TC_MNV_SEGMENT:
         return tc_segment(a, t_us, d, len);
-    case SC_TC_MNV_BLOCK:
+    case TS_SPINCOIL_TC_MNV_BLOCK:
         return tc_block(a, t_us, d, len);
-    case SC_TC_MNV_ABORT:
+    case TS_SPINCOIL_TC_MNV_ABORT:
         if (len != 0)
             return TS_ERR_ARG;
-        (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_SEGMENT, SC_TC_MNV_SEGMENT);
-        (void)ts_ttq_remove_opcodes(&ex->ttq, SC_TC_MNV_BLOCK, SC_TC_MNV_BLOCK);
-        sc_mnv_abort(&a->mnv);
+        (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_SEGMENT,
+                                    TS_SPINCOIL_TC_MNV_SEGMENT);
+        (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK);
+        ts_spincoil_mnv_abort(&a->mnv);
         a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
         a->actuators.coil_on[SCD_COIL_AXIAL] = false;
         return TS_OK;
@@ -364,17 +370,17 @@ bool ts_scd_sun_rate(const ts_scd_app_t *app, double *rate_radps)
 
 static ts_status_t init_modules(ts_scd_app_t *a, uint8_t mode, uint8_t coil)
 {
-    bool ok = sc_pulse_init(&a->dss, &a->dss_cfg) == TS_OK &&
-              sc_toggle_init(&a->toggle, &a->toggle_cfg) == TS_OK &&
-              sc_maggyro_init(&a->gyro, &a->gyro_cfg) == TS_OK &&
-              sc_switch_init(&a->sw, &a->sw_cfg) == TS_OK &&
-              sc_bias_init(&a->bias, &a->bias_cfg) == TS_OK &&
-              sc_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
-              sc_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
+    bool ok = ts_spincoil_pulse_init(&a->dss, &a->dss_cfg) == TS_OK &&
+              ts_spincoil_toggle_init(&a->toggle, &a->toggle_cfg) == TS_OK &&
+              ts_spincoil_maggyro_init(&a->gyro, &a->gyro_cfg) == TS_OK &&
+              ts_spincoil_switch_init(&a->sw, &a->sw_cfg) == TS_OK &&
+              ts_spincoil_bias_init(&a->bias, &a->bias_cfg) == TS_OK &&
+              ts_spincoil_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
+              ts_spincoil_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
     if (!ok)
         return TS_ERR_ARG;
     a->autonomy.mode = mode;
-    return sc_switch_select(&a->sw, coil);
+    return ts_spincoil_switch_select(&a->sw, coil);
 }
 
 ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
@@ -385,7 +391,7 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
     memset(app, 0, sizeof *app);
     defaults(app);
     app->bias_tau_s = app->bias_cfg.tau_s;
-    uint8_t mode = SC_AUTO_AUTO, coil = SC_COIL_MAIN;
+    uint8_t mode = TS_SPINCOIL_AUTO_AUTO, coil = TS_SPINCOIL_COIL_MAIN;
     for (size_t i = 0; i < n_params; i++)
         if (apply_param(app, &params[i], &mode, &coil) != TS_OK)
             return TS_ERR_ARG;
@@ -453,12 +459,13 @@ static size_t scd_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"scd.coil_inhibited", a->auto_out.inhibited ? 1.0 : 0.0},
         {"scd.coil_select", (double)a->sw.coil},
         {"scd.plane_polarity", (double)a->sw_out.polarity},
-        {"scd.b_ctrl_mG", a->sw_out.b_ctrl_nT / SC_NANOTESLA_PER_MILLIGAUSS},
-        {"scd.bias_x_mG", a->bias.bias_nT[0] / SC_NANOTESLA_PER_MILLIGAUSS},
-        {"scd.bias_y_mG", a->bias.bias_nT[1] / SC_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.b_ctrl_mG", a->sw_out.b_ctrl_nT / TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.bias_x_mG", a->bias.bias_nT[0] / TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS},
+        {"scd.bias_y_mG", a->bias.bias_nT[1] / TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS},
         {"scd.axial_polarity", (double)a->mnv_out.polarity},
         {"scd.mnv_active", a->mnv_out.active ? 1.0 : 0.0},
-        {"scd.mnv_pending", (double)(sc_mnv_pending(&a->exec.ttq) + sc_mnv_remaining(&a->mnv))},
+        {"scd.mnv_pending",
+         (double)(ts_spincoil_mnv_pending(&a->exec.ttq) + ts_spincoil_mnv_remaining(&a->mnv))},
         {"scd.mnv_id", (double)a->mnv.id},
     };
     return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);

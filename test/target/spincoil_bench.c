@@ -60,26 +60,26 @@ int main(void)
         (void)ts_scd_app_step(&g_app, t);
         add(&frame, tsp_icount_read() - i0);
         /* single module calls on copies (state of the running application untouched) */
-        sc_switch_state_t ss = g_app.sw;
-        sc_switch_output_t so;
-        sc_switch_input_t si = {true, {0}, true, 1, true, w};
+        ts_spincoil_switch_state_t ss = g_app.sw;
+        ts_spincoil_switch_output_t so;
+        ts_spincoil_switch_input_t si = {true, {0}, true, 1, true, w};
         ts_v3_copy(si.b_body_nT, s->mag.b_body_nT);
         i0 = tsp_icount_read();
-        (void)sc_switch_step(&ss, &g_app.sw_cfg, &si, &so);
+        (void)ts_spincoil_switch_step(&ss, &g_app.sw_cfg, &si, &so);
         add(&sw, tsp_icount_read() - i0);
-        sc_maggyro_state_t gs = g_app.gyro;
-        sc_maggyro_output_t go;
-        sc_maggyro_input_t gi = {true, t + 1, {0}, true, w};
+        ts_spincoil_maggyro_state_t gs = g_app.gyro;
+        ts_spincoil_maggyro_output_t go;
+        ts_spincoil_maggyro_input_t gi = {true, t + 1, {0}, true, w};
         ts_v3_copy(gi.b_body_nT, s->mag.b_body_nT);
         i0 = tsp_icount_read();
-        (void)sc_maggyro_step(&gs, &g_app.gyro_cfg, t + 1, &gi, &go);
+        (void)ts_spincoil_maggyro_step(&gs, &g_app.gyro_cfg, t + 1, &gi, &go);
         add(&gyro, tsp_icount_read() - i0);
         if (s->dss.crossing) {
-            sc_pulse_state_t ps = g_app.dss;
-            sc_pulse_output_t po;
-            sc_pulse_input_t pi = {true, s->dss.t_crossing_us + 1};
+            ts_spincoil_pulse_state_t ps = g_app.dss;
+            ts_spincoil_pulse_output_t po;
+            ts_spincoil_pulse_input_t pi = {true, s->dss.t_crossing_us + 1};
             i0 = tsp_icount_read();
-            (void)sc_pulse_step(&ps, &g_app.dss_cfg, t + 1, &pi, &po);
+            (void)ts_spincoil_pulse_step(&ps, &g_app.dss_cfg, t + 1, &pi, &po);
             add(&pulse, tsp_icount_read() - i0);
         }
     }

@@ -73,8 +73,8 @@ static void test_autonomy_closed_frames(void)
 
 static ts_tc_t segment_tc(ts_time_us_t t, uint16_t id, int8_t u, uint32_t dur_s)
 {
-    ts_tc_t tc = {t, SC_TC_MNV_SEGMENT, SC_TC_MNV_SEGMENT_LEN, {0}};
-    sc_tc_mnv_segment_encode(tc.data, id, u, dur_s);
+    ts_tc_t tc = {t, TS_SPINCOIL_TC_MNV_SEGMENT, TS_SPINCOIL_TC_MNV_SEGMENT_LEN, {0}};
+    ts_spincoil_tc_mnv_segment_encode(tc.data, id, u, dur_s);
     return tc;
 }
 
@@ -118,7 +118,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s1), TS_OK);
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s2), TS_OK);
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s3), TS_OK);
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 3);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 3);
     int8_t seen[80] = {0};
     for (int k = 1; k <= 550; k++) {
         t = T0 + k * 100000;
@@ -132,7 +132,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     CU_ASSERT_EQUAL(seen[15], 1);
     CU_ASSERT_EQUAL(seen[35], -1);
     TS_ASSERT_NEAR(a.actuators.coil_dipole_Am2[0], 0, 0); /* 55 s: between s2 and s3 */
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 1);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 1);
     CU_ASSERT_EQUAL(a.mnv.segments_done, 2);
     /* abort while s3 is still queued and after it started */
     for (int k = 551; k <= 650; k++)
@@ -141,9 +141,9 @@ static void test_timetagged_manoeuvre_and_abort(void)
     TS_ASSERT_NEAR(a.actuators.coil_dipole_Am2[0], 6.0, 0);
     ts_tc_t s4 = segment_tc(T0 + 200 * TS_US_PER_S, 4, -1, 20);
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s4), TS_OK);
-    ts_tc_t abort_tc = {0, SC_TC_MNV_ABORT, 0, {0}};
+    ts_tc_t abort_tc = {0, TS_SPINCOIL_TC_MNV_ABORT, 0, {0}};
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &abort_tc), TS_OK);
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 0);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 0);
     TS_ASSERT_NEAR(a.actuators.coil_dipole_Am2[0], 0, 0);
     for (int k = 651; k <= 2200; k++)
         (void)ts_scd_app_step(&a, T0 + k * 100000);
@@ -152,7 +152,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     /* bad telecommands are refused and change nothing */
     ts_tc_t bad = segment_tc(0, 1, 1, 0);
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &bad), TS_ERR_RANGE);
-    ts_tc_t lim = {0, SC_TC_SET_RATE_LIMITS, 8, {0}};
+    ts_tc_t lim = {0, TS_SPINCOIL_TC_SET_RATE_LIMITS, 8, {0}};
     (void)ts_put_f32(lim.data, 33.0f);
     (void)ts_put_f32(&lim.data[4], 29.0f);
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &lim), TS_ERR_RANGE);
@@ -160,7 +160,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     (void)ts_put_f32(lim.data, 25.0f);
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &lim), TS_OK);
     TS_ASSERT_NEAR(a.auto_cfg.on_below_radps / RPM, 25.0, 1e-6);
-    ts_tc_t sel = {0, SC_TC_SELECT_COIL, 1, {1}};
+    ts_tc_t sel = {0, TS_SPINCOIL_TC_SELECT_COIL, 1, {1}};
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &sel), TS_OK);
     CU_ASSERT_EQUAL(a.sw.coil, 1);
 }
@@ -184,8 +184,8 @@ static void test_params(void)
     };
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 8), TS_OK);
     /* contiguous (150 = 100 + 50): one block of two segments */
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 1);
-    CU_ASSERT_EQUAL(a.exec.ttq.items[0].opcode, SC_TC_MNV_BLOCK);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 1);
+    CU_ASSERT_EQUAL(a.exec.ttq.items[0].opcode, TS_SPINCOIL_TC_MNV_BLOCK);
     CU_ASSERT_EQUAL(a.exec.ttq.items[0].t_us, T0 + 100 * TS_US_PER_S);
     CU_ASSERT_EQUAL(a.exec.ttq.items[0].data[2], 2);
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 7), TS_ERR_ARG); /* seg1_u missing */

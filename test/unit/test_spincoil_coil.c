@@ -7,12 +7,12 @@
 #include "topspin/spincoil.h"
 #include "ts_test.h"
 
-static const double MG = SC_NANOTESLA_PER_MILLIGAUSS;
+static const double MG = TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
 static const double RPM = TS_TWO_PI / 60.0;
 
-static sc_switch_config_t scd2_switch(bool lead)
+static ts_spincoil_switch_config_t scd2_switch(bool lead)
 {
-    sc_switch_config_t c = {
+    ts_spincoil_switch_config_t c = {
         {0, 0, 1}, {{1, 0, 0}, {0, 1, 0}}, 4.0, 120 * MG, 60 * MG, lead, 100000,
     };
     return c;
@@ -44,17 +44,17 @@ static void test_table1_polarity(void)
     const double bx = 300 * MG, bz = 200 * MG;
     const double th_on = asin(120.0 / 300.0), th_off = asin(60.0 / 300.0); /* eqs 9a, 9b */
     for (int dir = -1; dir <= 1; dir += 2) {
-        sc_switch_config_t c = scd2_switch(false);
-        sc_switch_state_t s;
-        CU_ASSERT_EQUAL_FATAL(sc_switch_init(&s, &c), TS_OK);
+        ts_spincoil_switch_config_t c = scd2_switch(false);
+        ts_spincoil_switch_state_t s;
+        CU_ASSERT_EQUAL_FATAL(ts_spincoil_switch_init(&s, &c), TS_OK);
         int mismatches = 0, checked = 0;
         for (int rev = 0; rev < 2; rev++) {
             for (int k = 0; k < 7200; k++) {
                 double th = (k + 0.5) * TS_TWO_PI / 7200.0; /* never exactly on a boundary */
-                sc_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
+                ts_spincoil_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
                 field_at(in.b_body_nT, th, bx, bz);
-                sc_switch_output_t out;
-                CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_OK);
+                ts_spincoil_switch_output_t out;
+                CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
                 int want = dir * table1_spin_up(th, th_on, th_off);
                 /* samples within one step of a switching angle may differ by one sample */
                 double step = TS_TWO_PI / 7200.0;
@@ -64,8 +64,8 @@ static void test_table1_polarity(void)
                 if (!near) {
                     checked++;
                     mismatches += out.polarity != want;
-                    TS_ASSERT_NEAR(out.dipole_Am2[SC_COIL_MAIN], 4.0 * want, 0);
-                    TS_ASSERT_NEAR(out.dipole_Am2[SC_COIL_BACKUP], 0, 0);
+                    TS_ASSERT_NEAR(out.dipole_Am2[TS_SPINCOIL_COIL_MAIN], 4.0 * want, 0);
+                    TS_ASSERT_NEAR(out.dipole_Am2[TS_SPINCOIL_COIL_BACKUP], 0, 0);
                 }
             }
         }
@@ -76,26 +76,26 @@ static void test_table1_polarity(void)
 
 /* Mean torque over one revolution, brute force (torque integrated over each hold interval with
  * the exact integrals of sin and cos), for a switch sampled n times per revolution. */
-static void mean_torque(sc_switch_config_t *c, double bx, double bz, int n, double phase0,
+static void mean_torque(ts_spincoil_switch_config_t *c, double bx, double bz, int n, double phase0,
                         bool rot_lead, double t_mean[3])
 {
     const double w = TS_TWO_PI / (n * (double)c->sample_us * 1e-6); /* n samples per turn */
-    sc_switch_state_t s;
-    (void)sc_switch_init(&s, c);
+    ts_spincoil_switch_state_t s;
+    (void)ts_spincoil_switch_init(&s, c);
     double acc[3] = {0, 0, 0};
     const double dth = TS_TWO_PI / n;
     for (int rev = 0; rev < 3; rev++) {
         for (int k = 0; k < n; k++) {
             double th = phase0 + k * dth;
-            sc_switch_input_t in = {true, {0}, true, 1, rot_lead, w};
+            ts_spincoil_switch_input_t in = {true, {0}, true, 1, rot_lead, w};
             field_at(in.b_body_nT, th, bx, bz);
-            sc_switch_output_t out;
-            (void)sc_switch_step(&s, c, &in, &out);
+            ts_spincoil_switch_output_t out;
+            (void)ts_spincoil_switch_step(&s, c, &in, &out);
             if (rev < 2)
                 continue; /* settle the hysteresis memory first */
             /* in the paper's frame, m = nu m_s (cos th, sin th, 0), B = (bx, 0, bz) in tesla:
              * T = m x B = nu m_s (sin th bz, -cos th bz, -sin th bx); integrate over [th, th+d] */
-            double nu_ms = out.dipole_Am2[SC_COIL_MAIN];
+            double nu_ms = out.dipole_Am2[TS_SPINCOIL_COIL_MAIN];
             double ic = sin(th + dth) - sin(th), is = cos(th) - cos(th + dth);
             acc[0] += nu_ms * is * bz * 1e-9;
             acc[1] += -nu_ms * ic * bz * 1e-9;
@@ -110,7 +110,7 @@ static void test_mean_torque_eqs_10_12(void)
 {
     /* digest s3(e) test vector: Bx 300 mG, Bz 200 mG -> (-4.8289e-5, -5.0930e-6, +7.2434e-5) N m
      * with Table 1 "spin up", found there by an independent brute-force integration */
-    sc_switch_config_t c = scd2_switch(false);
+    ts_spincoil_switch_config_t c = scd2_switch(false);
     double t[3];
     mean_torque(&c, 300 * MG, 200 * MG, 200000, 1e-7, false, t);
     const double th_on = asin(0.4), th_off = asin(0.2), ms = 4.0, bx = 3e-5, bz = 2e-5;
@@ -130,7 +130,7 @@ static void test_mean_torque_eqs_10_12(void)
 /* Sampled switching: torque lost against eq 12, averaged over the sampling phase. */
 static double sampled_loss(int lead, double rpm, double rate_hz)
 {
-    sc_switch_config_t c = scd2_switch(lead != 0);
+    ts_spincoil_switch_config_t c = scd2_switch(lead != 0);
     c.sample_us = (ts_time_us_t)llround(1e6 / rate_hz);
     int n = (int)lround(60.0 / rpm * rate_hz); /* samples per revolution (integer: phase scan) */
     double tz_ideal = 4.0 * 3e-5 * (cos(asin(0.4)) + cos(asin(0.2))) / TS_PI;
@@ -167,7 +167,7 @@ static void test_sampling_loss_and_lead(void)
 static void test_lead_near_threshold(void)
 {
     for (int lead = 1; lead <= 2; lead++) {
-        sc_switch_config_t c = scd2_switch(true);
+        ts_spincoil_switch_config_t c = scd2_switch(true);
         double t[3];
         mean_torque(&c, 118 * MG, 200 * MG, 20, 0.37, lead == 2, t);
         if (lead == 1) {
@@ -180,16 +180,16 @@ static void test_lead_near_threshold(void)
 
 static void test_hysteresis_sequence(void)
 {
-    sc_switch_config_t c = scd2_switch(false);
-    sc_switch_state_t s;
-    CU_ASSERT_EQUAL_FATAL(sc_switch_init(&s, &c), TS_OK);
+    ts_spincoil_switch_config_t c = scd2_switch(false);
+    ts_spincoil_switch_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_switch_init(&s, &c), TS_OK);
     /* b along the control axis of the main coil (z x x = +y) */
     const double seq_mG[] = {0, 119.9, 120.0, 61, 60.0, 59.9, 100, -119, -125, -70, 30, 130};
     const int want[] = {0, 0, 1, 1, 1, 0, 0, 0, -1, -1, 0, 1};
     for (size_t i = 0; i < sizeof seq_mG / sizeof seq_mG[0]; i++) {
-        sc_switch_input_t in = {true, {0, seq_mG[i] * MG, 5000}, true, 1, false, 0};
-        sc_switch_output_t out;
-        CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_OK);
+        ts_spincoil_switch_input_t in = {true, {0, seq_mG[i] * MG, 5000}, true, 1, false, 0};
+        ts_spincoil_switch_output_t out;
+        CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
         if (out.polarity != want[i])
             fprintf(stderr, "  step %zu: b %.1f mG polarity %d, want %d\n", i, seq_mG[i],
                     out.polarity, want[i]);
@@ -197,44 +197,44 @@ static void test_hysteresis_sequence(void)
     }
     CU_ASSERT_EQUAL(s.activations, 3);
     /* a jump through zero between two samples (coarse sampling) re-arms with the new sign */
-    sc_switch_input_t in = {true, {0, -200 * MG, 0}, true, 1, false, 0};
-    sc_switch_output_t out;
-    (void)sc_switch_step(&s, &c, &in, &out);
+    ts_spincoil_switch_input_t in = {true, {0, -200 * MG, 0}, true, 1, false, 0};
+    ts_spincoil_switch_output_t out;
+    (void)ts_spincoil_switch_step(&s, &c, &in, &out);
     CU_ASSERT_EQUAL(out.polarity, -1);
 }
 
 static void test_invalid_and_disabled(void)
 {
-    sc_switch_config_t c = scd2_switch(true);
-    sc_switch_state_t s;
-    CU_ASSERT_EQUAL_FATAL(sc_switch_init(&s, &c), TS_OK);
-    sc_switch_input_t in = {true, {0, 200 * MG, 0}, true, 1, false, 0};
-    sc_switch_output_t out;
-    (void)sc_switch_step(&s, &c, &in, &out);
+    ts_spincoil_switch_config_t c = scd2_switch(true);
+    ts_spincoil_switch_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_switch_init(&s, &c), TS_OK);
+    ts_spincoil_switch_input_t in = {true, {0, 200 * MG, 0}, true, 1, false, 0};
+    ts_spincoil_switch_output_t out;
+    (void)ts_spincoil_switch_step(&s, &c, &in, &out);
     CU_ASSERT_EQUAL(out.polarity, 1);
     in.b_body_nT[1] = NAN;
-    CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_ERR_INVALID_INPUT);
     CU_ASSERT_EQUAL(out.polarity, 0);
     TS_ASSERT_NEAR(out.dipole_Am2[0], 0, 0);
     in.b_body_nT[1] = 200 * MG;
     in.valid = false;
-    CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(out.polarity, 0);
     in.valid = true;
     in.direction = 0;
-    CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_ERR_INVALID_INPUT);
     in.direction = 1;
     in.enable = false;
-    CU_ASSERT_EQUAL(sc_switch_step(&s, &c, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(out.polarity, 0);
     /* bad configurations */
-    sc_switch_config_t bad = c;
+    ts_spincoil_switch_config_t bad = c;
     bad.b_off_nT = bad.b_on_nT;
-    CU_ASSERT_EQUAL(sc_switch_init(&s, &bad), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_init(&s, &bad), TS_ERR_ARG);
     bad = c;
     ts_v3_set(bad.coil_axis_body[1], 0, 0, 1); /* along the spin axis: no spin torque */
-    CU_ASSERT_EQUAL(sc_switch_init(&s, &bad), TS_ERR_ARG);
-    CU_ASSERT_EQUAL(sc_switch_select(&s, 2), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_init(&s, &bad), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_select(&s, 2), TS_ERR_RANGE);
 }
 
 /* Physics check, independent of Table 1: the commanded dipole always torques the spin the
@@ -243,20 +243,20 @@ static void test_torque_sign_all_coils(void)
 {
     srand(7);
     for (int spin = -1; spin <= 1; spin += 2) {
-        sc_switch_config_t c = scd2_switch(false);
+        ts_spincoil_switch_config_t c = scd2_switch(false);
         ts_v3_set(c.spin_axis_body, 0, 0, spin);
         for (uint8_t coil = 0; coil < 2; coil++) {
             for (int dir = -1; dir <= 1; dir += 2) {
                 int on_count = 0;
                 for (int k = 0; k < 500; k++) {
-                    sc_switch_state_t s;
-                    (void)sc_switch_init(&s, &c);
-                    (void)sc_switch_select(&s, coil);
-                    sc_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
+                    ts_spincoil_switch_state_t s;
+                    (void)ts_spincoil_switch_init(&s, &c);
+                    (void)ts_spincoil_switch_select(&s, coil);
+                    ts_spincoil_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
                     for (int i = 0; i < 3; i++)
                         in.b_body_nT[i] = 40000.0 * (2.0 * rand() / RAND_MAX - 1.0);
-                    sc_switch_output_t out;
-                    (void)sc_switch_step(&s, &c, &in, &out);
+                    ts_spincoil_switch_output_t out;
+                    (void)ts_spincoil_switch_step(&s, &c, &in, &out);
                     double m[3], t[3];
                     ts_v3_scale(m, out.dipole_Am2[coil], c.coil_axis_body[coil]);
                     TS_ASSERT_NEAR(out.dipole_Am2[1 - coil], 0, 0);
@@ -275,108 +275,108 @@ static void test_torque_sign_all_coils(void)
 
 static void test_autonomy(void)
 {
-    sc_auto_config_t c = {28 * RPM, 32 * RPM};
-    sc_auto_state_t s;
-    CU_ASSERT_EQUAL_FATAL(sc_auto_init(&s, &c), TS_OK);
+    ts_spincoil_auto_config_t c = {28 * RPM, 32 * RPM};
+    ts_spincoil_auto_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_auto_init(&s, &c), TS_OK);
     const double rpm[] = {30, 28.01, 27.99, 29, 31.99, 32.0, 31, 27.5};
     const bool want[] = {false, false, true, true, true, false, false, true};
     for (size_t i = 0; i < sizeof rpm / sizeof rpm[0]; i++) {
-        sc_auto_input_t in = {true, rpm[i] * RPM};
-        sc_auto_output_t out;
-        CU_ASSERT_EQUAL(sc_auto_step(&s, &c, &in, &out), TS_OK);
+        ts_spincoil_auto_input_t in = {true, rpm[i] * RPM};
+        ts_spincoil_auto_output_t out;
+        CU_ASSERT_EQUAL(ts_spincoil_auto_step(&s, &c, &in, &out), TS_OK);
         CU_ASSERT_EQUAL(out.enable, want[i]);
         CU_ASSERT_EQUAL(out.direction, 1);
     }
     /* invalid rate: inhibited, memory kept; valid again at 30 rpm: still spinning up */
-    sc_auto_input_t bad = {false, 0};
-    sc_auto_output_t out;
-    (void)sc_auto_step(&s, &c, &bad, &out);
+    ts_spincoil_auto_input_t bad = {false, 0};
+    ts_spincoil_auto_output_t out;
+    (void)ts_spincoil_auto_step(&s, &c, &bad, &out);
     CU_ASSERT(!out.enable);
     CU_ASSERT(out.inhibited);
     bad.rate_valid = true;
     bad.rate_radps = NAN;
-    CU_ASSERT_EQUAL(sc_auto_step(&s, &c, &bad, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_spincoil_auto_step(&s, &c, &bad, &out), TS_ERR_INVALID_INPUT);
     CU_ASSERT(!out.enable);
-    sc_auto_input_t ok = {true, 30 * RPM};
-    (void)sc_auto_step(&s, &c, &ok, &out);
+    ts_spincoil_auto_input_t ok = {true, 30 * RPM};
+    (void)ts_spincoil_auto_step(&s, &c, &ok, &out);
     CU_ASSERT(out.enable);
     /* modes by telecommand */
-    s.mode = SC_AUTO_DOWN;
-    (void)sc_auto_step(&s, &c, &bad, &out);
+    s.mode = TS_SPINCOIL_AUTO_DOWN;
+    (void)ts_spincoil_auto_step(&s, &c, &bad, &out);
     CU_ASSERT(out.enable);
     CU_ASSERT_EQUAL(out.direction, -1);
-    s.mode = SC_AUTO_OFF;
-    (void)sc_auto_step(&s, &c, &ok, &out);
+    s.mode = TS_SPINCOIL_AUTO_OFF;
+    (void)ts_spincoil_auto_step(&s, &c, &ok, &out);
     CU_ASSERT(!out.enable);
-    sc_auto_config_t inv = {32 * RPM, 28 * RPM};
-    CU_ASSERT_EQUAL(sc_auto_config_check(&inv), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(sc_auto_init(&s, &inv), TS_ERR_ARG);
+    ts_spincoil_auto_config_t inv = {32 * RPM, 28 * RPM};
+    CU_ASSERT_EQUAL(ts_spincoil_auto_config_check(&inv), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_spincoil_auto_init(&s, &inv), TS_ERR_ARG);
 }
 
 static void test_maneuver_segments(void)
 {
-    sc_mnv_config_t c = {12.0, 24 * 3600 * TS_US_PER_S};
-    sc_mnv_state_t s;
-    CU_ASSERT_EQUAL_FATAL(sc_mnv_init(&s, &c), TS_OK);
-    sc_mnv_output_t out;
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 1000, 7, -1, 600), TS_OK);
-    (void)sc_mnv_step(&s, &c, 1000 + 599 * TS_US_PER_S, &out);
+    ts_spincoil_mnv_config_t c = {12.0, 24 * 3600 * TS_US_PER_S};
+    ts_spincoil_mnv_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_mnv_init(&s, &c), TS_OK);
+    ts_spincoil_mnv_output_t out;
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 1000, 7, -1, 600), TS_OK);
+    (void)ts_spincoil_mnv_step(&s, &c, 1000 + 599 * TS_US_PER_S, &out);
     CU_ASSERT(out.active);
     TS_ASSERT_NEAR(out.dipole_Am2, -12.0, 0);
-    (void)sc_mnv_step(&s, &c, 1000 + 600 * TS_US_PER_S, &out);
+    (void)ts_spincoil_mnv_step(&s, &c, 1000 + 600 * TS_US_PER_S, &out);
     CU_ASSERT(!out.active);
     TS_ASSERT_NEAR(out.dipole_Am2, 0, 0);
     CU_ASSERT_EQUAL(s.segments_done, 1);
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 2, 10), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 1, 0), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 7, 1, 24 * 3600 + 1), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(sc_mnv_segment(&s, &c, 0, 8, 1, 100), TS_OK);
-    sc_mnv_abort(&s);
-    (void)sc_mnv_step(&s, &c, 1, &out);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 7, 2, 10), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 7, 1, 0), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 7, 1, 24 * 3600 + 1), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 8, 1, 100), TS_OK);
+    ts_spincoil_mnv_abort(&s);
+    (void)ts_spincoil_mnv_step(&s, &c, 1, &out);
     CU_ASSERT(!out.active);
     CU_ASSERT_EQUAL(s.aborts, 1);
     /* telecommand data */
-    uint8_t d[SC_TC_MNV_SEGMENT_LEN];
-    sc_tc_mnv_segment_encode(d, 0x1234, -1, 3600);
+    uint8_t d[TS_SPINCOIL_TC_MNV_SEGMENT_LEN];
+    ts_spincoil_tc_mnv_segment_encode(d, 0x1234, -1, 3600);
     CU_ASSERT_EQUAL(d[0], 0x12);
     CU_ASSERT_EQUAL(d[2], 0xFF);
     CU_ASSERT_EQUAL(d[6], 0x10); /* 3600 = 0x00000E10 */
     uint16_t id;
     int8_t u;
     uint32_t dur;
-    CU_ASSERT_EQUAL(sc_tc_mnv_segment_decode(d, sizeof d, &id, &u, &dur), TS_OK);
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_segment_decode(d, sizeof d, &id, &u, &dur), TS_OK);
     CU_ASSERT_EQUAL(id, 0x1234);
     CU_ASSERT_EQUAL(u, -1);
     CU_ASSERT_EQUAL(dur, 3600);
     d[2] = 5;
-    CU_ASSERT_EQUAL(sc_tc_mnv_segment_decode(d, sizeof d, &id, &u, &dur), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(sc_tc_mnv_segment_decode(d, 6, &id, &u, &dur), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_segment_decode(d, sizeof d, &id, &u, &dur), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_segment_decode(d, 6, &id, &u, &dur), TS_ERR_ARG);
 }
 
 static void test_maneuver_blocks(void)
 {
-    sc_mnv_config_t c = {12.0, 24 * 3600 * TS_US_PER_S};
-    sc_mnv_state_t s;
-    (void)sc_mnv_init(&s, &c);
-    const sc_mnv_entry_t e[3] = {{1, 100}, {0, 50}, {-1, 200}};
+    ts_spincoil_mnv_config_t c = {12.0, 24 * 3600 * TS_US_PER_S};
+    ts_spincoil_mnv_state_t s;
+    (void)ts_spincoil_mnv_init(&s, &c);
+    const ts_spincoil_mnv_entry_t e[3] = {{1, 100}, {0, 50}, {-1, 200}};
     uint8_t d[TS_TC_MAX_DATA];
-    size_t len = sc_tc_mnv_block_encode(d, 5, e, 3);
+    size_t len = ts_spincoil_tc_mnv_block_encode(d, 5, e, 3);
     CU_ASSERT_EQUAL(len, 18); /* 3 + 5 * 3 */
     CU_ASSERT_EQUAL(d[2], 3);
     CU_ASSERT_EQUAL(d[8], 0x00);  /* entry 1 polarity */
     CU_ASSERT_EQUAL(d[13], 0xFF); /* entry 2 polarity */
     uint16_t id;
     uint8_t n;
-    sc_mnv_entry_t back[SC_MNV_BLOCK_MAX];
-    CU_ASSERT_EQUAL(sc_tc_mnv_block_decode(d, len, &id, back, &n), TS_OK);
+    ts_spincoil_mnv_entry_t back[TS_SPINCOIL_MNV_BLOCK_MAX];
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_block_decode(d, len, &id, back, &n), TS_OK);
     CU_ASSERT_EQUAL(n, 3);
     CU_ASSERT_EQUAL(back[2].duration_s, 200);
-    CU_ASSERT_EQUAL(sc_tc_mnv_block_decode(d, len - 1, &id, back, &n), TS_ERR_ARG);
-    CU_ASSERT_EQUAL(sc_tc_mnv_block_encode(d, 5, e, 0), 0);
-    CU_ASSERT_EQUAL(sc_tc_mnv_block_encode(d, 5, e, SC_MNV_BLOCK_MAX + 1), 0);
-    CU_ASSERT(SC_TC_MNV_BLOCK_LEN(SC_MNV_BLOCK_MAX) <= TS_TC_MAX_DATA);
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_block_decode(d, len - 1, &id, back, &n), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_block_encode(d, 5, e, 0), 0);
+    CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_block_encode(d, 5, e, TS_SPINCOIL_MNV_BLOCK_MAX + 1), 0);
+    CU_ASSERT(TS_SPINCOIL_TC_MNV_BLOCK_LEN(TS_SPINCOIL_MNV_BLOCK_MAX) <= TS_TC_MAX_DATA);
     /* execution: +1 for 100 s, off 50 s, -1 for 200 s, contiguous from t = 0 */
-    CU_ASSERT_EQUAL(sc_mnv_block(&s, &c, 0, 5, e, 3), TS_OK);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_block(&s, &c, 0, 5, e, 3), TS_OK);
     const struct {
         double t_s;
         int u;
@@ -385,16 +385,16 @@ static void test_maneuver_blocks(void)
     } want[] = {{0, 1, true, 2},    {99.9, 1, true, 2},   {100, 0, true, 1}, {149.9, 0, true, 1},
                 {150, -1, true, 0}, {349.9, -1, true, 0}, {350, 0, false, 0}};
     for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
-        sc_mnv_output_t out;
-        (void)sc_mnv_step(&s, &c, (ts_time_us_t)llround(want[i].t_s * 1e6), &out);
+        ts_spincoil_mnv_output_t out;
+        (void)ts_spincoil_mnv_step(&s, &c, (ts_time_us_t)llround(want[i].t_s * 1e6), &out);
         CU_ASSERT_EQUAL(out.polarity, want[i].u);
         CU_ASSERT_EQUAL(out.active, want[i].active);
-        CU_ASSERT_EQUAL(sc_mnv_remaining(&s), want[i].remaining);
+        CU_ASSERT_EQUAL(ts_spincoil_mnv_remaining(&s), want[i].remaining);
     }
     CU_ASSERT_EQUAL(s.segments_done, 3);
     /* a block with one bad entry is refused whole */
-    const sc_mnv_entry_t bad[2] = {{1, 100}, {2, 100}};
-    CU_ASSERT_EQUAL(sc_mnv_block(&s, &c, 0, 6, bad, 2), TS_ERR_RANGE);
+    const ts_spincoil_mnv_entry_t bad[2] = {{1, 100}, {2, 100}};
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_block(&s, &c, 0, 6, bad, 2), TS_ERR_RANGE);
     CU_ASSERT_EQUAL(s.id, 5);
 }
 

@@ -8,29 +8,30 @@
 static const double RPM = TS_TWO_PI / 60.0;
 #define S(x) ((ts_time_us_t)((x)*1e6))
 
-static sc_pulse_config_t meridian_cfg(void)
+static ts_spincoil_pulse_config_t meridian_cfg(void)
 {
     /* gates for 10..60 rpm: 1 .. 6 s per revolution; adaptive +/- 20 % */
-    sc_pulse_config_t c = {1.0, S(1.0), S(6.0), 0.2, 8, 2, 3, S(20)};
+    ts_spincoil_pulse_config_t c = {1.0, S(1.0), S(6.0), 0.2, 8, 2, 3, S(20)};
     return c;
 }
 
-static sc_pulse_output_t feed(sc_pulse_state_t *s, const sc_pulse_config_t *c, double t_s)
+static ts_spincoil_pulse_output_t feed(ts_spincoil_pulse_state_t *s,
+                                       const ts_spincoil_pulse_config_t *c, double t_s)
 {
-    sc_pulse_input_t in = {true, S(t_s)};
-    sc_pulse_output_t out;
-    (void)sc_pulse_step(s, c, S(t_s), &in, &out);
+    ts_spincoil_pulse_input_t in = {true, S(t_s)};
+    ts_spincoil_pulse_output_t out;
+    (void)ts_spincoil_pulse_step(s, c, S(t_s), &in, &out);
     return out;
 }
 
 static void test_meridian_exact(void)
 {
-    sc_pulse_config_t c = meridian_cfg();
-    sc_pulse_state_t s;
-    CU_ASSERT_EQUAL_FATAL(sc_pulse_init(&s, &c), TS_OK);
-    sc_pulse_output_t o = feed(&s, &c, 10.0);
+    ts_spincoil_pulse_config_t c = meridian_cfg();
+    ts_spincoil_pulse_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_pulse_init(&s, &c), TS_OK);
+    ts_spincoil_pulse_output_t o = feed(&s, &c, 10.0);
     CU_ASSERT(!o.valid);
-    CU_ASSERT_EQUAL(o.last_event, SC_EVENT_FIRST);
+    CU_ASSERT_EQUAL(o.last_event, TS_SPINCOIL_EVENT_FIRST);
     o = feed(&s, &c, 12.0);
     CU_ASSERT(!o.valid); /* min_intervals = 2 */
     for (int k = 2; k < 20; k++)
@@ -39,35 +40,35 @@ static void test_meridian_exact(void)
     TS_ASSERT_NEAR(o.rate_radps / RPM, 30.0, 1e-9); /* 2 s per revolution */
     CU_ASSERT_EQUAL(o.n_intervals, 8);
     /* time does not advance: refused, state unchanged */
-    sc_pulse_input_t back = {true, S(20.0)};
-    CU_ASSERT_EQUAL(sc_pulse_step(&s, &c, S(48.1), &back, &o), TS_ERR_INVALID_INPUT);
+    ts_spincoil_pulse_input_t back = {true, S(20.0)};
+    CU_ASSERT_EQUAL(ts_spincoil_pulse_step(&s, &c, S(48.1), &back, &o), TS_ERR_INVALID_INPUT);
     CU_ASSERT(o.valid);
     TS_ASSERT_NEAR(o.rate_radps / RPM, 30.0, 1e-9);
     /* timeout: no crossing for 20 s */
-    sc_pulse_input_t none = {false, 0};
-    CU_ASSERT_EQUAL(sc_pulse_step(&s, &c, S(48.0 + 20.5), &none, &o), TS_OK);
+    ts_spincoil_pulse_input_t none = {false, 0};
+    CU_ASSERT_EQUAL(ts_spincoil_pulse_step(&s, &c, S(48.0 + 20.5), &none, &o), TS_OK);
     CU_ASSERT(!o.valid);
     TS_ASSERT_NEAR(o.rate_radps / RPM, 30.0, 1e-9); /* last value held, flagged invalid */
-    sc_pulse_config_t bad = c;
+    ts_spincoil_pulse_config_t bad = c;
     bad.min_intervals = 9;
-    CU_ASSERT_EQUAL(sc_pulse_init(&s, &bad), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_pulse_init(&s, &bad), TS_ERR_ARG);
 }
 
 static void test_meridian_spikes_gaps(void)
 {
-    sc_pulse_config_t c = meridian_cfg();
-    sc_pulse_state_t s;
-    (void)sc_pulse_init(&s, &c);
-    sc_pulse_output_t o;
+    ts_spincoil_pulse_config_t c = meridian_cfg();
+    ts_spincoil_pulse_state_t s;
+    (void)ts_spincoil_pulse_init(&s, &c);
+    ts_spincoil_pulse_output_t o;
     double t = 0.0, period = 60.0 / 29.0; /* 29 rpm */
     for (int k = 0; k < 12; k++, t += period)
         o = feed(&s, &c, t);
     /* a spurious crossing 0.3 s after a real one: early, rejected */
     o = feed(&s, &c, t - period + 0.3);
-    CU_ASSERT_EQUAL(o.last_event, SC_EVENT_EARLY);
+    CU_ASSERT_EQUAL(o.last_event, TS_SPINCOIL_EVENT_EARLY);
     /* a jittered crossing (+0.15 s) and the next on time: both accepted, the sum telescopes */
     o = feed(&s, &c, t + 0.15);
-    CU_ASSERT_EQUAL(o.last_event, SC_EVENT_ACCEPTED);
+    CU_ASSERT_EQUAL(o.last_event, TS_SPINCOIL_EVENT_ACCEPTED);
     t += period;
     for (int k = 0; k < 4; k++, t += period)
         o = feed(&s, &c, t);
@@ -78,10 +79,10 @@ static void test_meridian_spikes_gaps(void)
     /* a gap of five missed crossings: late, new segment, no bias */
     t += 5 * period;
     o = feed(&s, &c, t);
-    CU_ASSERT_EQUAL(o.last_event, SC_EVENT_LATE);
+    CU_ASSERT_EQUAL(o.last_event, TS_SPINCOIL_EVENT_LATE);
     t += period;
     o = feed(&s, &c, t);
-    CU_ASSERT_EQUAL(o.last_event, SC_EVENT_ACCEPTED);
+    CU_ASSERT_EQUAL(o.last_event, TS_SPINCOIL_EVENT_ACCEPTED);
     TS_ASSERT_NEAR(o.rate_radps / RPM, 29.0, 1e-5);
     CU_ASSERT_EQUAL(s.rejected_early, 1);
     CU_ASSERT_EQUAL(s.restarted_late, 1);
@@ -89,10 +90,10 @@ static void test_meridian_spikes_gaps(void)
 
 static void test_reinit_after_rate_step(void)
 {
-    sc_pulse_config_t c = meridian_cfg();
-    sc_pulse_state_t s;
-    (void)sc_pulse_init(&s, &c);
-    sc_pulse_output_t o;
+    ts_spincoil_pulse_config_t c = meridian_cfg();
+    ts_spincoil_pulse_state_t s;
+    (void)ts_spincoil_pulse_init(&s, &c);
+    ts_spincoil_pulse_output_t o;
     double t = 0.0;
     for (int k = 0; k < 10; k++, t += 2.0)
         o = feed(&s, &c, t); /* 30 rpm */
@@ -101,14 +102,14 @@ static void test_reinit_after_rate_step(void)
     int reinit_seen = 0;
     for (int k = 0; k < 20; k++, t += 1.5) {
         o = feed(&s, &c, t);
-        reinit_seen += o.last_event == SC_EVENT_REINIT;
+        reinit_seen += o.last_event == TS_SPINCOIL_EVENT_REINIT;
     }
     CU_ASSERT(reinit_seen >= 1);
     CU_ASSERT(o.valid);
     TS_ASSERT_NEAR(o.rate_radps / RPM, 40.0, 1e-6);
     /* after a re-initialisation the fixed gates let a double interval (a missed crossing) in:
      * the window is not reported until it has left */
-    (void)sc_pulse_init(&s, &c);
+    (void)ts_spincoil_pulse_init(&s, &c);
     t = 0.0;
     const double step[] = {2, 4, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2};
     for (size_t k = 0; k < sizeof step / sizeof step[0]; k++, t += step[k - 1]) {
@@ -123,12 +124,12 @@ static void test_reinit_after_rate_step(void)
 static double run_toggle(double rpm, double pass_s, double glitch_every_s, bool gated, int *n_valid)
 {
     /* gated: the paper's robust version (eq 2); ungated: gates wide open (plain eq 1) */
-    sc_pulse_config_t c = {16.0, S(5.0), S(200.0), gated ? 0.15 : 0.0, 16, 2, 4, S(400)};
+    ts_spincoil_pulse_config_t c = {16.0, S(5.0), S(200.0), gated ? 0.15 : 0.0, 16, 2, 4, S(400)};
     if (!gated)
         c.dt_min_us = 1;
-    sc_toggle_state_t s;
-    CU_ASSERT_EQUAL_FATAL(sc_toggle_init(&s, &c), TS_OK);
-    sc_pulse_output_t o = {0};
+    ts_spincoil_toggle_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_toggle_init(&s, &c), TS_OK);
+    ts_spincoil_pulse_output_t o = {0};
     double phase0 = 0.37; /* revolutions at t = 0 */
     *n_valid = 0;
     int n = (int)(pass_s * 2.0);
@@ -138,8 +139,8 @@ static double run_toggle(double rpm, double pass_s, double glitch_every_s, bool 
         uint8_t bit = (uint8_t)((long)floor(rev / 16.0) & 1);
         if (glitch_every_s > 0 && fmod(t, glitch_every_s) < 0.25 && t > 1)
             bit ^= 1; /* single-sample TM noise */
-        sc_toggle_input_t in = {true, bit, S(t)};
-        (void)sc_toggle_step(&s, &c, S(t), &in, &o);
+        ts_spincoil_toggle_input_t in = {true, bit, S(t)};
+        (void)ts_spincoil_toggle_step(&s, &c, S(t), &in, &o);
         *n_valid += o.valid;
     }
     return o.valid ? o.rate_radps / RPM : NAN;
@@ -181,11 +182,11 @@ static double gauss(void)
     return sqrt(-2 * log(u1)) * cos(TS_TWO_PI * u2);
 }
 
-static sc_maggyro_config_t gyro_cfg(double rate_hz)
+static ts_spincoil_maggyro_config_t gyro_cfg(double rate_hz)
 {
     ts_time_us_t dt = (ts_time_us_t)llround(1e6 / rate_hz);
     /* apparent rates above 1 rpm: intervals up to 60 s */
-    sc_maggyro_config_t c = {
+    ts_spincoil_maggyro_config_t c = {
         dt, 3 * dt, 3000.0, 0.0,  0.35, 0.05, true,   0,
         1,  48,     0.4,    0.15, 0.01, 0.2,  3.6e-5, 0.2 * RPM,
     };
@@ -194,13 +195,13 @@ static sc_maggyro_config_t gyro_cfg(double rate_hz)
 
 /* Run the gyro for duration_s; returns the last output, counts valid outputs and their worst
  * error against the true rate. */
-static sc_maggyro_output_t run_gyro(const mag_case_t *m, double rate_hz, double duration_s,
-                                    double ref_err, int *n_valid, double *worst_err_rpm)
+static ts_spincoil_maggyro_output_t run_gyro(const mag_case_t *m, double rate_hz, double duration_s,
+                                             double ref_err, int *n_valid, double *worst_err_rpm)
 {
-    sc_maggyro_config_t c = gyro_cfg(rate_hz);
-    sc_maggyro_state_t s;
-    CU_ASSERT_FATAL(sc_maggyro_init(&s, &c) == TS_OK);
-    sc_maggyro_output_t o = {0};
+    ts_spincoil_maggyro_config_t c = gyro_cfg(rate_hz);
+    ts_spincoil_maggyro_state_t s;
+    CU_ASSERT_FATAL(ts_spincoil_maggyro_init(&s, &c) == TS_OK);
+    ts_spincoil_maggyro_output_t o = {0};
     *n_valid = 0;
     *worst_err_rpm = 0;
     double w = m->rpm * RPM, orbit = TS_TWO_PI / 6000.0;
@@ -212,11 +213,11 @@ static sc_maggyro_output_t run_gyro(const mag_case_t *m, double rate_hz, double 
         double amp = m->b_perp_nT;
         if (m->fade_period_s > 0)
             amp *= fabs(cos(TS_PI * t / m->fade_period_s));
-        sc_maggyro_input_t in = {true, S(t), {0}, true, w * (1.0 + ref_err)};
+        ts_spincoil_maggyro_input_t in = {true, S(t), {0}, true, w * (1.0 + ref_err)};
         in.b_body_nT[0] = amp * cos(ang) + m->bias_x_nT + m->noise_nT * gauss();
         in.b_body_nT[1] = amp * sin(ang) + m->bias_y_nT + m->noise_nT * gauss();
         in.b_body_nT[2] = m->b_z_nT;
-        (void)sc_maggyro_step(&s, &c, S(t), &in, &o);
+        (void)ts_spincoil_maggyro_step(&s, &c, S(t), &in, &o);
         if (o.valid) {
             (*n_valid)++;
             double e = fabs(o.rate_radps - w) / RPM;
@@ -233,7 +234,7 @@ static void test_maggyro_30rpm(void)
     mag_case_t m = {30.0, 25000, 15000, -1600, 5500, 50, 0};
     int nv;
     double worst;
-    sc_maggyro_output_t o = run_gyro(&m, 10.0, 300.0, 0.03, &nv, &worst);
+    ts_spincoil_maggyro_output_t o = run_gyro(&m, 10.0, 300.0, 0.03, &nv, &worst);
     CU_ASSERT(o.valid);
     CU_ASSERT(nv > 2000);
     CU_ASSERT(worst <= 0.1);
@@ -268,7 +269,7 @@ static void test_maggyro_aliasing_sweep(void)
         mag_case_t m = {rpm, 25000, 15000, -1600, 5500, 50, 0};
         int nv;
         double worst;
-        sc_maggyro_output_t o = run_gyro(&m, 2.0, 200.0, 0.01, &nv, &worst);
+        ts_spincoil_maggyro_output_t o = run_gyro(&m, 2.0, 200.0, 0.01, &nv, &worst);
         double d60 = fabs(rpm - 60.0), d120 = fabs(rpm - 120.0);
         /* the reference is 1 % high: use it to decide the band, as the gyro does */
         double ref = rpm * 1.01;
@@ -292,14 +293,14 @@ static void test_maggyro_aliasing_sweep(void)
     }
     CU_ASSERT(bands_hit >= 4);
     /* SCD1 orbit 2: 119.2 rpm at 2 Hz is flagged */
-    CU_ASSERT(sc_alias_risk(119.2 * RPM, S(0.5), 0.35));
-    CU_ASSERT(!sc_alias_risk(100.0 * RPM, S(0.5), 0.35));
+    CU_ASSERT(ts_spincoil_alias_risk(119.2 * RPM, S(0.5), 0.35));
+    CU_ASSERT(!ts_spincoil_alias_risk(100.0 * RPM, S(0.5), 0.35));
     /* unfolding: 100 rpm at 2 Hz appears as 20 rpm */
-    TS_ASSERT_NEAR(sc_unfold_rate(20 * RPM, 101 * RPM, S(0.5)) / RPM, 100.0, 1e-9);
-    TS_ASSERT_NEAR(sc_unfold_rate(20 * RPM, 139 * RPM, S(0.5)) / RPM, 140.0, 1e-9);
+    TS_ASSERT_NEAR(ts_spincoil_unfold_rate(20 * RPM, 101 * RPM, S(0.5)) / RPM, 100.0, 1e-9);
+    TS_ASSERT_NEAR(ts_spincoil_unfold_rate(20 * RPM, 139 * RPM, S(0.5)) / RPM, 140.0, 1e-9);
 }
 
-/* ---- issue 19: crossing sequences built directly (sc_maggyro_cross_step) ----
+/* ---- issue 19: crossing sequences built directly (ts_spincoil_maggyro_cross_step) ----
  * A spinner at rpm about +z: the spin-plane field turns at -w, so its angle passes the quarter
  * angles 3, 2, 1, 0, 3, ... (dir -1), one every quarter of a period. keep(j) says whether the
  * j-th crossing (at t0 + j quarter periods, j0 <= j < j0 + n) is seen; the others are missed with
@@ -307,35 +308,37 @@ static void test_maggyro_aliasing_sweep(void)
  * number of valid outputs. */
 typedef bool (*keep_fn)(long j);
 
-static int run_crossings(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, double rpm,
-                         double t0_s, long j0, long n_cross, keep_fn keep, bool ref,
-                         double true_rpm, sc_maggyro_output_t *last)
+static int run_crossings(ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
+                         double rpm, double t0_s, long j0, long n_cross, keep_fn keep, bool ref,
+                         double true_rpm, ts_spincoil_maggyro_output_t *last)
 {
     const double quarter_s = 60.0 / rpm / 4.0;
     int n_valid = 0;
     for (long j = j0; j < j0 + n_cross; j++) {
-        sc_maggyro_cross_input_t in = {true, SC_MAG_OK, -1, 0, {0, 0}, {0, 0}, ref, true_rpm * RPM};
+        ts_spincoil_maggyro_cross_input_t in = {true, TS_SPINCOIL_MAG_OK, -1, 0, {0, 0}, {0, 0},
+                                                ref,  true_rpm * RPM};
         if (!keep || keep(j)) {
             in.n = 1;
             in.t_cross_us[0] = S(t0_s + (double)j * quarter_s);
             in.angle_quarter[0] = (uint8_t)((4 - (j % 4)) % 4);
         }
-        CU_ASSERT_EQUAL(sc_maggyro_cross_step(s, c, S(t0_s + (double)j * quarter_s), &in, last),
-                        TS_OK);
+        CU_ASSERT_EQUAL(
+            ts_spincoil_maggyro_cross_step(s, c, S(t0_s + (double)j * quarter_s), &in, last),
+            TS_OK);
         if (last->valid) {
             n_valid++;
             TS_ASSERT_NEAR(last->rate_radps / RPM, true_rpm, 1e-3);
         } else {
             CU_ASSERT_EQUAL(last->rate_radps, 0.0); /* "no rate", never an old or guessed one */
-            CU_ASSERT(last->reason != SC_MAG_OK);
+            CU_ASSERT(last->reason != TS_SPINCOIL_MAG_OK);
         }
     }
     return n_valid;
 }
 
-static sc_maggyro_config_t eclipse_cfg(void)
+static ts_spincoil_maggyro_config_t eclipse_cfg(void)
 {
-    sc_maggyro_config_t c = gyro_cfg(10.0);
+    ts_spincoil_maggyro_config_t c = gyro_cfg(10.0);
     c.require_ref = false; /* 10 Hz: no reference needed below 300 rpm */
     return c;
 }
@@ -367,19 +370,21 @@ static bool x_rising_1_in_3(long j)
 
 static void test_maggyro_cross_clean(void)
 {
-    sc_maggyro_config_t c = eclipse_cfg();
-    sc_maggyro_state_t s;
-    sc_maggyro_output_t o;
-    CU_ASSERT_EQUAL_FATAL(sc_maggyro_init(&s, &c), TS_OK);
+    ts_spincoil_maggyro_config_t c = eclipse_cfg();
+    ts_spincoil_maggyro_state_t s;
+    ts_spincoil_maggyro_output_t o;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_maggyro_init(&s, &c), TS_OK);
     /* a full window is needed: no rate before the 48th crossing */
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 10.0, 0, c.window - 1, NULL, false, 30.0, &o), 0);
-    CU_ASSERT_EQUAL(o.reason, SC_MAG_FILLING);
+    CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_FILLING);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 10.0, c.window - 1, 200, NULL, false, 30.0, &o),
                     200);
     CU_ASSERT_EQUAL(o.hypotheses, 1);
     /* overdue: the crossings stop with the field above b_min, the window breaks */
-    sc_maggyro_cross_input_t none = {true, SC_MAG_OK, -1, 0, {0, 0}, {0, 0}, false, 0};
-    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(10.0 + 0.5 * 247 + 2.0), &none, &o), TS_OK);
+    ts_spincoil_maggyro_cross_input_t none = {
+        true, TS_SPINCOIL_MAG_OK, -1, 0, {0, 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_cross_step(&s, &c, S(10.0 + 0.5 * 247 + 2.0), &none, &o),
+                    TS_OK);
     CU_ASSERT(!o.valid);
     CU_ASSERT_EQUAL(o.rate_radps, 0.0);
 }
@@ -390,11 +395,11 @@ static void test_maggyro_cross_missed(void)
      * the spin: never a valid rate (30 rpm true; the old gyro reported 15 and 10 rpm) */
     const keep_fn pattern[] = {every_2nd_crossing, every_3rd_crossing, one_in_2_revs,
                                one_in_3_revs,      x_rising_1_in_2,    x_rising_1_in_3};
-    const sc_maggyro_config_t c = eclipse_cfg();
+    const ts_spincoil_maggyro_config_t c = eclipse_cfg();
     for (size_t p = 0; p < sizeof pattern / sizeof pattern[0]; p++) {
-        sc_maggyro_state_t s;
-        sc_maggyro_output_t o;
-        (void)sc_maggyro_init(&s, &c);
+        ts_spincoil_maggyro_state_t s;
+        ts_spincoil_maggyro_output_t o;
+        (void)ts_spincoil_maggyro_init(&s, &c);
         int nv = run_crossings(&s, &c, 30.0, 5.0, 0, 2000, pattern[p], false, 30.0, &o);
         if (nv != 0)
             fprintf(stderr, "  pattern %zu: %d valid\n", p, nv);
@@ -406,19 +411,20 @@ static void test_maggyro_cross_reinit(void)
 {
     /* valid at 30 rpm, a low-field break (re-initialisation), then missed crossings: never a
      * rate; then a clean window: the true rate again, only after a full window */
-    const sc_maggyro_config_t c = eclipse_cfg();
-    sc_maggyro_state_t s;
-    sc_maggyro_output_t o;
-    (void)sc_maggyro_init(&s, &c);
+    const ts_spincoil_maggyro_config_t c = eclipse_cfg();
+    ts_spincoil_maggyro_state_t s;
+    ts_spincoil_maggyro_output_t o;
+    (void)ts_spincoil_maggyro_init(&s, &c);
     CU_ASSERT(run_crossings(&s, &c, 30.0, 0.0, 0, 120, NULL, false, 30.0, &o) > 0);
-    sc_maggyro_cross_input_t low = {false, SC_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
-    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(61.0), &low, &o), TS_OK);
+    ts_spincoil_maggyro_cross_input_t low = {
+        false, TS_SPINCOIL_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_cross_step(&s, &c, S(61.0), &low, &o), TS_OK);
     CU_ASSERT(!o.valid);
-    CU_ASSERT_EQUAL(o.reason, SC_MAG_LOW_FIELD);
+    CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_LOW_FIELD);
     CU_ASSERT_EQUAL(o.n_cross, 0);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 62.0, 0, 400, x_rising_1_in_2, false, 30.0, &o), 0);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 62.0, 400, 400, one_in_3_revs, false, 30.0, &o), 0);
-    (void)sc_maggyro_cross_step(&s, &c, S(462.0), &low, &o);
+    (void)ts_spincoil_maggyro_cross_step(&s, &c, S(462.0), &low, &o);
     int nv = run_crossings(&s, &c, 30.0, 463.0, 0, c.window - 1, NULL, false, 30.0, &o);
     CU_ASSERT_EQUAL(nv, 0); /* re-acquisition waits for the full clean window */
     CU_ASSERT(run_crossings(&s, &c, 30.0, 463.0, c.window - 1, 10, NULL, false, 30.0, &o) == 10);
@@ -428,50 +434,57 @@ static void test_maggyro_cross_subharmonic_bounds(void)
 {
     /* a perfectly clean crossing train at 15 rpm after a valid 30 rpm (what a gyro that lost
      * every second revolution would see): refused by the physics bound on the rate change */
-    const sc_maggyro_config_t c = eclipse_cfg();
-    sc_maggyro_state_t s;
-    sc_maggyro_output_t o;
-    (void)sc_maggyro_init(&s, &c);
+    const ts_spincoil_maggyro_config_t c = eclipse_cfg();
+    ts_spincoil_maggyro_state_t s;
+    ts_spincoil_maggyro_output_t o;
+    (void)ts_spincoil_maggyro_init(&s, &c);
     CU_ASSERT(run_crossings(&s, &c, 30.0, 0.0, 0, 100, NULL, false, 30.0, &o) > 0);
-    sc_maggyro_cross_input_t low = {false, SC_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
-    (void)sc_maggyro_cross_step(&s, &c, S(51.0), &low, &o);
+    ts_spincoil_maggyro_cross_input_t low = {
+        false, TS_SPINCOIL_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
+    (void)ts_spincoil_maggyro_cross_step(&s, &c, S(51.0), &low, &o);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 15.0, 52.0, 0, 200, NULL, false, 15.0, &o), 0);
-    CU_ASSERT_EQUAL(o.reason, SC_MAG_RATE_STEP);
-    CU_ASSERT(s.refused[SC_MAG_RATE_STEP] > 0);
+    CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_RATE_STEP);
+    CU_ASSERT(s.refused[TS_SPINCOIL_MAG_RATE_STEP] > 0);
     /* a fresh gyro in eclipse: the last sun-sensor rate (30 rpm), held, bounds it */
-    (void)sc_maggyro_init(&s, &c);
-    sc_maggyro_cross_input_t sun = {true, SC_MAG_OK, -1, 0, {0, 0}, {0, 0}, true, 30.0 * RPM};
-    (void)sc_maggyro_cross_step(&s, &c, S(1.0), &sun, &o);
+    (void)ts_spincoil_maggyro_init(&s, &c);
+    ts_spincoil_maggyro_cross_input_t sun = {true, TS_SPINCOIL_MAG_OK, -1, 0, {0, 0}, {0, 0},
+                                             true, 30.0 * RPM};
+    (void)ts_spincoil_maggyro_cross_step(&s, &c, S(1.0), &sun, &o);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 15.0, 2.0, 0, 200, NULL, false, 15.0, &o), 0);
-    CU_ASSERT_EQUAL(o.reason, SC_MAG_REF_BOUND);
+    CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_REF_BOUND);
     /* and the true rate passes the same bound */
-    (void)sc_maggyro_init(&s, &c);
-    (void)sc_maggyro_cross_step(&s, &c, S(1.0), &sun, &o);
+    (void)ts_spincoil_maggyro_init(&s, &c);
+    (void)ts_spincoil_maggyro_cross_step(&s, &c, S(1.0), &sun, &o);
     CU_ASSERT(run_crossings(&s, &c, 30.02, 2.0, 0, 200, NULL, false, 30.02, &o) > 100);
 }
 
 static void test_maggyro_cross_axes(void)
 {
-    const sc_maggyro_config_t c = eclipse_cfg();
-    sc_maggyro_state_t s;
-    sc_maggyro_output_t o;
+    const ts_spincoil_maggyro_config_t c = eclipse_cfg();
+    ts_spincoil_maggyro_state_t s;
+    ts_spincoil_maggyro_output_t o;
     /* x crossings 20 deg late against y: the axes are not 90 deg apart */
-    (void)sc_maggyro_init(&s, &c);
+    (void)ts_spincoil_maggyro_init(&s, &c);
     int nv = 0;
     for (long j = 0; j < 200; j++) {
         uint8_t q = (uint8_t)((4 - (j % 4)) % 4);
         double t = 0.5 * (double)j + ((q % 2) ? 0.5 * 20.0 / 90.0 : 0.0);
-        sc_maggyro_cross_input_t in = {true, SC_MAG_OK, -1, 1, {S(t), 0}, {q, 0}, false, 0};
-        (void)sc_maggyro_cross_step(&s, &c, S(t), &in, &o);
+        ts_spincoil_maggyro_cross_input_t in = {
+            true, TS_SPINCOIL_MAG_OK, -1, 1, {S(t), 0}, {q, 0}, false, 0};
+        (void)ts_spincoil_maggyro_cross_step(&s, &c, S(t), &in, &o);
         nv += o.valid;
     }
     CU_ASSERT_EQUAL(nv, 0);
-    CU_ASSERT_EQUAL(o.reason, SC_MAG_AXES);
+    CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_AXES);
     /* a time going backwards, a bad quarter: refused, with a break */
-    sc_maggyro_cross_input_t back = {true, SC_MAG_OK, -1, 1, {S(1.0), 0}, {0, 0}, false, 0};
-    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(200.0), &back, &o), TS_ERR_INVALID_INPUT);
-    sc_maggyro_cross_input_t badq = {true, SC_MAG_OK, -1, 1, {S(201.0), 0}, {4, 0}, false, 0};
-    CU_ASSERT_EQUAL(sc_maggyro_cross_step(&s, &c, S(201.0), &badq, &o), TS_ERR_INVALID_INPUT);
+    ts_spincoil_maggyro_cross_input_t back = {
+        true, TS_SPINCOIL_MAG_OK, -1, 1, {S(1.0), 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_cross_step(&s, &c, S(200.0), &back, &o),
+                    TS_ERR_INVALID_INPUT);
+    ts_spincoil_maggyro_cross_input_t badq = {
+        true, TS_SPINCOIL_MAG_OK, -1, 1, {S(201.0), 0}, {4, 0}, false, 0};
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_cross_step(&s, &c, S(201.0), &badq, &o),
+                    TS_ERR_INVALID_INPUT);
     CU_ASSERT_EQUAL(o.n_cross, 0);
 }
 
@@ -480,11 +493,11 @@ static void test_maggyro_cross_axes(void)
 static void test_maggyro_low_field_spikes(void)
 {
     srand(19);
-    sc_maggyro_config_t c = eclipse_cfg();
+    ts_spincoil_maggyro_config_t c = eclipse_cfg();
     c.b_min_nT = 8000.0;
-    sc_maggyro_state_t s;
-    sc_maggyro_output_t o;
-    (void)sc_maggyro_init(&s, &c);
+    ts_spincoil_maggyro_state_t s;
+    ts_spincoil_maggyro_output_t o;
+    (void)ts_spincoil_maggyro_init(&s, &c);
     const double w = 30.0 * RPM;
     int nv = 0, low = 0, spikes = 0;
     double worst = 0.0;
@@ -492,15 +505,15 @@ static void test_maggyro_low_field_spikes(void)
         double t = 0.1 * i;
         double amp = 8000.0 + 1000.0 * sin(TS_TWO_PI * t / 700.0) + 300.0 * sin(t / 13.0);
         double ang = -w * t + 0.4 + 0.3 * sin(TS_TWO_PI * t / 6000.0);
-        sc_maggyro_input_t in = {true, S(t), {0, 0, 20000}, false, 0};
+        ts_spincoil_maggyro_input_t in = {true, S(t), {0, 0, 20000}, false, 0};
         in.b_body_nT[0] = amp * cos(ang) + 100.0 * gauss();
         in.b_body_nT[1] = amp * sin(ang) + 100.0 * gauss();
         if (i % 97 == 50) { /* a spike on one axis every 9.7 s */
             in.b_body_nT[(i / 97) % 2] += (i % 3 ? 1.0 : -1.0) * 30000.0;
             spikes++;
         }
-        (void)sc_maggyro_step(&s, &c, S(t), &in, &o);
-        low += o.reason == SC_MAG_LOW_FIELD;
+        (void)ts_spincoil_maggyro_step(&s, &c, S(t), &in, &o);
+        low += o.reason == TS_SPINCOIL_MAG_LOW_FIELD;
         if (o.valid) {
             nv++;
             worst = fmax(worst, fabs(o.rate_radps - w) / RPM);
@@ -517,21 +530,21 @@ static void test_maggyro_low_field_spikes(void)
 
 static void test_maggyro_bad_input(void)
 {
-    sc_maggyro_config_t c = gyro_cfg(10.0);
-    sc_maggyro_state_t s;
-    (void)sc_maggyro_init(&s, &c);
-    sc_maggyro_input_t in = {true, S(1), {NAN, 0, 0}, false, 0};
-    sc_maggyro_output_t o;
-    CU_ASSERT_EQUAL(sc_maggyro_step(&s, &c, S(1), &in, &o), TS_ERR_INVALID_INPUT);
+    ts_spincoil_maggyro_config_t c = gyro_cfg(10.0);
+    ts_spincoil_maggyro_state_t s;
+    (void)ts_spincoil_maggyro_init(&s, &c);
+    ts_spincoil_maggyro_input_t in = {true, S(1), {NAN, 0, 0}, false, 0};
+    ts_spincoil_maggyro_output_t o;
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_step(&s, &c, S(1), &in, &o), TS_ERR_INVALID_INPUT);
     CU_ASSERT(!o.valid);
     CU_ASSERT(!s.have_prev);
     /* no reference and require_ref: never a rate */
-    sc_maggyro_config_t bad = c;
+    ts_spincoil_maggyro_config_t bad = c;
     bad.axis_y = bad.axis_x;
-    CU_ASSERT_EQUAL(sc_maggyro_init(&s, &bad), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_init(&s, &bad), TS_ERR_ARG);
     bad = c;
     bad.alias_margin_rad = 2.0;
-    CU_ASSERT_EQUAL(sc_maggyro_init(&s, &bad), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_init(&s, &bad), TS_ERR_ARG);
 }
 
 int main(void)

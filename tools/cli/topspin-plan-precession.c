@@ -243,22 +243,23 @@ static int plan_run(const opts_t *o, ts_time_us_t t0, plan_t *p, FILE *log)
     return 0;
 }
 
-/* Telecommand frames: runs of up to SC_MNV_BLOCK_MAX contiguous segments per block. */
+/* Telecommand frames: runs of up to TS_SPINCOIL_MNV_BLOCK_MAX contiguous segments per block. */
 static void write_blocks(FILE *tc, const opts_t *o, ts_time_us_t t0, const plan_t *p)
 {
     for (int i = 0; i < p->n;) {
-        sc_mnv_entry_t e[SC_MNV_BLOCK_MAX];
+        ts_spincoil_mnv_entry_t e[TS_SPINCOIL_MNV_BLOCK_MAX];
         uint8_t n = 0;
         do {
             e[n].polarity = (int8_t)p->seg[i + n].u;
             e[n].duration_s = (uint32_t)lround(p->seg[i + n].dur_s);
             n++;
-        } while (i + n < p->n && n < SC_MNV_BLOCK_MAX &&
+        } while (i + n < p->n && n < TS_SPINCOIL_MNV_BLOCK_MAX &&
                  fabs(p->seg[i + n].t_s - (p->seg[i + n - 1].t_s + p->seg[i + n - 1].dur_s)) < 0.5);
         uint8_t d[TS_TC_MAX_DATA];
-        size_t len = sc_tc_mnv_block_encode(d, (uint16_t)o->id, e, n);
+        size_t len = ts_spincoil_tc_mnv_block_encode(d, (uint16_t)o->id, e, n);
         fprintf(tc, "%lld %04x %02zx ",
-                (long long)(t0 + (ts_time_us_t)llround(p->seg[i].t_s * 1e6)), SC_TC_MNV_BLOCK, len);
+                (long long)(t0 + (ts_time_us_t)llround(p->seg[i].t_s * 1e6)),
+                TS_SPINCOIL_TC_MNV_BLOCK, len);
         for (size_t j = 0; j < len; j++)
             fprintf(tc, "%02x", d[j]);
         fprintf(tc, "\n");
@@ -273,7 +274,7 @@ static void write_outputs(const opts_t *o, ts_time_us_t t0, const plan_t *p)
     if (csv)
         fprintf(csv, "segment,id,t_start_utc,t_start_us,t_end_us,duration_s,polarity\n");
     if (tc)
-        fprintf(tc, "# time_tag_us opcode len data (hex): SC_TC_MNV_BLOCK frames\n");
+        fprintf(tc, "# time_tag_us opcode len data (hex): TS_SPINCOIL_TC_MNV_BLOCK frames\n");
     if (ini)
         fprintf(ini, "spincoil.plan_id = %d\nspincoil.plan_n = %d\n", o->id, p->n);
     for (int i = 0; i < p->n; i++) {

@@ -5,8 +5,8 @@
  * topspin-spincoil-sampling [--bx-mG 300] [--bz-mG 200] [--rpm LIST] [--rate-hz LIST]
  *                           [--phases N] [--csv]
  * LIST is comma separated (defaults: rpm 28,30,32; rate-hz 1,2,5,10,20,50). For each pair the
- * flight switch (sc_switch_step) runs on a coil turning in the field (Bx, 0, Bz) of eq 8, the
- * spin torque is integrated in the time domain with 64 sub-steps per sample (independent of the
+ * flight switch (ts_spincoil_switch_step) runs on a coil turning in the field (Bx, 0, Bz) of eq 8,
+ * the spin torque is integrated in the time domain with 64 sub-steps per sample (independent of the
  * closed-form integrals used in the unit test) and averaged over N sampling phases. Prints the
  * relative loss 1 - Tz/Tz_ideal (eq 12) and the transverse error |dTx|/Tz_ideal. */
 #include <math.h>
@@ -43,25 +43,25 @@ static int parse_list(const char *s, double *v, int *n)
  * lead: 0 none, 1 linear extrapolation, 2 rotation of the field by -w dt / 2 (rate known). */
 static torque_t run(double bx_nT, double bz_nT, double rpm, double rate_hz, double phase, int lead)
 {
-    sc_switch_config_t c = {{0, 0, 1},
-                            {{1, 0, 0}, {0, 1, 0}},
-                            4.0,
-                            120 * SC_NANOTESLA_PER_MILLIGAUSS,
-                            60 * SC_NANOTESLA_PER_MILLIGAUSS,
-                            lead != 0,
-                            (ts_time_us_t)llround(1e6 / rate_hz)};
-    sc_switch_state_t s;
-    (void)sc_switch_init(&s, &c);
+    ts_spincoil_switch_config_t c = {{0, 0, 1},
+                                     {{1, 0, 0}, {0, 1, 0}},
+                                     4.0,
+                                     120 * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS,
+                                     60 * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS,
+                                     lead != 0,
+                                     (ts_time_us_t)llround(1e6 / rate_hz)};
+    ts_spincoil_switch_state_t s;
+    (void)ts_spincoil_switch_init(&s, &c);
     const double w = rpm * TS_TWO_PI / 60.0, dt = 1.0 / rate_hz;
     const int sub = 64, settle = (int)ceil(2.0 * TS_TWO_PI / (w * dt));
     const int n = (int)ceil(40.0 * TS_TWO_PI / (w * dt)); /* about 40 revolutions */
     torque_t acc = {0, 0};
     for (int k = 0; k < settle + n; k++) {
         double th = phase + w * dt * k;
-        sc_switch_input_t in = {
+        ts_spincoil_switch_input_t in = {
             true, {bx_nT * cos(th), -bx_nT * sin(th), bz_nT}, true, 1, lead == 2, w};
-        sc_switch_output_t out;
-        (void)sc_switch_step(&s, &c, &in, &out);
+        ts_spincoil_switch_output_t out;
+        (void)ts_spincoil_switch_step(&s, &c, &in, &out);
         if (k < settle)
             continue;
         for (int j = 0; j < sub; j++) { /* midpoint rule over the hold interval */

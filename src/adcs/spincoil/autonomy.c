@@ -5,7 +5,7 @@
 #include <string.h>
 #include "topspin/spincoil.h"
 
-ts_status_t sc_auto_config_check(const sc_auto_config_t *c)
+ts_status_t ts_spincoil_auto_config_check(const ts_spincoil_auto_config_t *c)
 {
     const double max_radps = 600.0 * 6.28318530717958647692 / 60.0;
     if (!c)
@@ -16,21 +16,22 @@ ts_status_t sc_auto_config_check(const sc_auto_config_t *c)
     return TS_OK;
 }
 
-void sc_auto_reset(sc_auto_state_t *s)
+void ts_spincoil_auto_reset(ts_spincoil_auto_state_t *s)
 {
     memset(s, 0, sizeof *s);
-    s->mode = SC_AUTO_AUTO;
+    s->mode = TS_SPINCOIL_AUTO_AUTO;
 }
 
-ts_status_t sc_auto_init(sc_auto_state_t *s, const sc_auto_config_t *c)
+ts_status_t ts_spincoil_auto_init(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c)
 {
-    if (!s || sc_auto_config_check(c) != TS_OK)
+    if (!s || ts_spincoil_auto_config_check(c) != TS_OK)
         return TS_ERR_ARG;
-    sc_auto_reset(s);
+    ts_spincoil_auto_reset(s);
     return TS_OK;
 }
 
-static void auto_hysteresis(sc_auto_state_t *s, const sc_auto_config_t *c, double w)
+static void auto_hysteresis(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c,
+                            double w)
 {
     if (!s->active && w < c->on_below_radps) {
         s->active = true;
@@ -41,8 +42,9 @@ static void auto_hysteresis(sc_auto_state_t *s, const sc_auto_config_t *c, doubl
     }
 }
 
-ts_status_t sc_auto_step(sc_auto_state_t *s, const sc_auto_config_t *c, const sc_auto_input_t *in,
-                         sc_auto_output_t *out)
+ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c,
+                                  const ts_spincoil_auto_input_t *in,
+                                  ts_spincoil_auto_output_t *out)
 {
     if (!s || !c || !in || !out)
         return TS_ERR_ARG;
@@ -51,21 +53,21 @@ ts_status_t sc_auto_step(sc_auto_state_t *s, const sc_auto_config_t *c, const sc
     bool rate_ok = in->rate_valid && isfinite(in->rate_radps) && in->rate_radps >= 0.0;
     ts_status_t st = (in->rate_valid && !rate_ok) ? TS_ERR_INVALID_INPUT : TS_OK;
     switch (s->mode) {
-    case SC_AUTO_AUTO:
+    case TS_SPINCOIL_AUTO_AUTO:
         if (rate_ok)
             auto_hysteresis(s, c, in->rate_radps);
         out->enable = s->active && rate_ok;
         out->inhibited = s->active && !rate_ok;
         break;
-    case SC_AUTO_UP:
+    case TS_SPINCOIL_AUTO_UP:
         out->enable = true;
         break;
-    case SC_AUTO_DOWN:
+    case TS_SPINCOIL_AUTO_DOWN:
         out->enable = true;
         out->direction = -1;
         break;
     default:
-        break; /* SC_AUTO_OFF */
+        break; /* TS_SPINCOIL_AUTO_OFF */
     }
     return st;
 }

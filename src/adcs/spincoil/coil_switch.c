@@ -20,12 +20,12 @@ static void rotate_about(double out[3], const double v[3], const double k[3], do
         out[i] = v[i] * cs + kxv[i] * sn + k[i] * kv * (1.0 - cs);
 }
 
-static bool config_ok(const sc_switch_config_t *c)
+static bool config_ok(const ts_spincoil_switch_config_t *c)
 {
     if (!c || !unit_ok(c->spin_axis_body) || !(c->m_s_Am2 > 0.0) || !(c->b_off_nT > 0.0) ||
         !(c->b_on_nT > c->b_off_nT) || !isfinite(c->b_on_nT) || c->sample_us <= 0)
         return false;
-    for (int i = 0; i < SC_N_PLANE_COILS; i++) {
+    for (int i = 0; i < TS_SPINCOIL_N_PLANE_COILS; i++) {
         /* a coil must lie in the spin plane, or it cannot produce spin torque */
         if (!unit_ok(c->coil_axis_body[i]) ||
             fabs(ts_v3_dot(c->coil_axis_body[i], c->spin_axis_body)) > 1e-3)
@@ -34,7 +34,7 @@ static bool config_ok(const sc_switch_config_t *c)
     return true;
 }
 
-void sc_switch_reset(sc_switch_state_t *s)
+void ts_spincoil_switch_reset(ts_spincoil_switch_state_t *s)
 {
     uint8_t coil = s->coil;
     uint32_t n = s->activations;
@@ -43,28 +43,30 @@ void sc_switch_reset(sc_switch_state_t *s)
     s->activations = n;
 }
 
-ts_status_t sc_switch_init(sc_switch_state_t *s, const sc_switch_config_t *c)
+ts_status_t ts_spincoil_switch_init(ts_spincoil_switch_state_t *s,
+                                    const ts_spincoil_switch_config_t *c)
 {
     if (!s || !config_ok(c))
         return TS_ERR_ARG;
     memset(s, 0, sizeof *s);
-    s->coil = SC_COIL_MAIN;
+    s->coil = TS_SPINCOIL_COIL_MAIN;
     return TS_OK;
 }
 
-ts_status_t sc_switch_select(sc_switch_state_t *s, uint8_t coil)
+ts_status_t ts_spincoil_switch_select(ts_spincoil_switch_state_t *s, uint8_t coil)
 {
     if (!s)
         return TS_ERR_ARG;
-    if (coil >= SC_N_PLANE_COILS)
+    if (coil >= TS_SPINCOIL_N_PLANE_COILS)
         return TS_ERR_RANGE;
     s->coil = coil;
-    sc_switch_reset(s);
+    ts_spincoil_switch_reset(s);
     return TS_OK;
 }
 
 /* Hysteresis gate on the (lead-compensated) control-axis field. */
-static void gate(sc_switch_state_t *s, const sc_switch_config_t *c, double b, int8_t dir)
+static void gate(ts_spincoil_switch_state_t *s, const ts_spincoil_switch_config_t *c, double b,
+                 int8_t dir)
 {
     int8_t want = (int8_t)(b >= 0.0 ? dir : -dir); /* Table 1: nu = dir * sign(b) */
     if (s->on && (fabs(b) < c->b_off_nT || want != s->polarity)) {
@@ -78,8 +80,10 @@ static void gate(sc_switch_state_t *s, const sc_switch_config_t *c, double b, in
     }
 }
 
-ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
-                           const sc_switch_input_t *in, sc_switch_output_t *out)
+ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
+                                    const ts_spincoil_switch_config_t *c,
+                                    const ts_spincoil_switch_input_t *in,
+                                    ts_spincoil_switch_output_t *out)
 {
     if (!s || !config_ok(c) || !in || !out)
         return TS_ERR_ARG;
@@ -87,7 +91,7 @@ ts_status_t sc_switch_step(sc_switch_state_t *s, const sc_switch_config_t *c,
     bool good = in->valid && ts_v3_is_finite(in->b_body_nT);
     bool dir_ok = in->direction == 1 || in->direction == -1;
     if (!good || !in->enable || !dir_ok) {
-        sc_switch_reset(s); /* released: the coil must not stay on blind */
+        ts_spincoil_switch_reset(s); /* released: the coil must not stay on blind */
         bool bad = (in->valid && !good) || (in->enable && !dir_ok);
         out->status = bad ? TS_ERR_INVALID_INPUT : TS_OK;
         return out->status;

@@ -14,7 +14,7 @@
 #include "topspin/math.h"
 #include "topspin/spincoil.h"
 
-bool sc_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad)
+bool ts_spincoil_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad)
 {
     double per_sample = fabs(rate_radps) * (double)sample_us * 1e-6;
     if (per_sample < TS_PI - margin_rad)
@@ -23,7 +23,7 @@ bool sc_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad)
     return phase < margin_rad || phase > TS_PI - margin_rad;
 }
 
-double sc_unfold_rate(double apparent_radps, double ref_radps, ts_time_us_t sample_us)
+double ts_spincoil_unfold_rate(double apparent_radps, double ref_radps, ts_time_us_t sample_us)
 {
     double ws = TS_TWO_PI / ((double)sample_us * 1e-6);
     double n = floor(ref_radps / ws + 0.5);
@@ -41,29 +41,30 @@ double sc_unfold_rate(double apparent_radps, double ref_radps, ts_time_us_t samp
     return best;
 }
 
-static bool config_ok(const sc_maggyro_config_t *c)
+static bool config_ok(const ts_spincoil_maggyro_config_t *c)
 {
     return c && c->sample_us > 0 && c->max_gap_us > 0 && c->b_min_nT >= 0.0 &&
            c->min_perp_ratio >= 0.0 && c->min_perp_ratio < 1.0 && c->alias_margin_rad > 0.0 &&
            c->alias_margin_rad < TS_PI / 2 && c->ref_tol > 0.0 && c->axis_x <= 2 &&
            c->axis_y <= 2 && c->axis_x != c->axis_y && c->window >= 8 &&
-           c->window <= SC_MAGGYRO_MAX_CROSS && c->slot_tol > 0.0 && c->slot_tol < 0.5 &&
+           c->window <= TS_SPINCOIL_MAGGYRO_MAX_CROSS && c->slot_tol > 0.0 && c->slot_tol < 0.5 &&
            c->resid_tol > 0.0 && c->resid_tol < 0.5 && c->axis_rate_tol > 0.0 &&
            c->axis_phase_tol_rad > 0.0 && c->axis_phase_tol_rad < TS_PI / 4 &&
            c->max_accel_radps2 >= 0.0 && c->step_margin_radps > 0.0;
 }
 
-void sc_maggyro_reset(sc_maggyro_state_t *s)
+void ts_spincoil_maggyro_reset(ts_spincoil_maggyro_state_t *s)
 {
     memset(s, 0, sizeof *s);
-    s->reason = SC_MAG_NO_DATA;
+    s->reason = TS_SPINCOIL_MAG_NO_DATA;
 }
 
-ts_status_t sc_maggyro_init(sc_maggyro_state_t *s, const sc_maggyro_config_t *c)
+ts_status_t ts_spincoil_maggyro_init(ts_spincoil_maggyro_state_t *s,
+                                     const ts_spincoil_maggyro_config_t *c)
 {
     if (!s || !config_ok(c))
         return TS_ERR_ARG;
-    sc_maggyro_reset(s);
+    ts_spincoil_maggyro_reset(s);
     return TS_OK;
 }
 
@@ -79,12 +80,13 @@ static double angle_fraction(double phi0, double dphi, double target)
 }
 
 /* ---- crossing window ---- */
-static uint8_t idx(const sc_maggyro_state_t *s, uint8_t i) /* i-th oldest crossing */
+static uint8_t idx(const ts_spincoil_maggyro_state_t *s, uint8_t i) /* i-th oldest crossing */
 {
-    return (uint8_t)((s->head + SC_MAGGYRO_MAX_CROSS - s->n + i) % SC_MAGGYRO_MAX_CROSS);
+    return (uint8_t)((s->head + TS_SPINCOIL_MAGGYRO_MAX_CROSS - s->n + i) %
+                     TS_SPINCOIL_MAGGYRO_MAX_CROSS);
 }
 
-static void window_break(sc_maggyro_state_t *s, uint8_t reason)
+static void window_break(ts_spincoil_maggyro_state_t *s, uint8_t reason)
 {
     if (s->n > 0 || s->window_ok)
         s->breaks++;
@@ -95,21 +97,21 @@ static void window_break(sc_maggyro_state_t *s, uint8_t reason)
     s->reason = reason;
 }
 
-static void push_crossing(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t,
-                          uint8_t quarter)
+static void push_crossing(ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
+                          ts_time_us_t t, uint8_t quarter)
 {
     if (s->n == c->window)
         s->n--; /* the oldest leaves */
     s->t_us[s->head] = t;
     s->quarter[s->head] = quarter;
-    s->head = (uint8_t)((s->head + 1u) % SC_MAGGYRO_MAX_CROSS);
+    s->head = (uint8_t)((s->head + 1u) % TS_SPINCOIL_MAGGYRO_MAX_CROSS);
     s->n++;
 }
 
 /* P0: median interval between crossings of the same quarter angle (s). */
-static double base_period_s(const sc_maggyro_state_t *s)
+static double base_period_s(const ts_spincoil_maggyro_state_t *s)
 {
-    double d[SC_MAGGYRO_MAX_CROSS];
+    double d[TS_SPINCOIL_MAGGYRO_MAX_CROSS];
     uint8_t m = 0;
     for (uint8_t i = 1; i < s->n; i++) {
         uint8_t a = idx(s, i);
@@ -131,8 +133,8 @@ static double base_period_s(const sc_maggyro_state_t *s)
 }
 
 /* Does "period = p0 / k" explain every crossing as the next quarter turn? */
-static bool hypothesis_explains(const sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
-                                double period_s)
+static bool hypothesis_explains(const ts_spincoil_maggyro_state_t *s,
+                                const ts_spincoil_maggyro_config_t *c, double period_s)
 {
     for (uint8_t i = 1; i < s->n; i++) {
         uint8_t a = idx(s, i), b = idx(s, (uint8_t)(i - 1u));
@@ -152,7 +154,7 @@ typedef struct {
     bool ok;
 } fit_t;
 
-static fit_t fit_quarters(const sc_maggyro_state_t *s, unsigned mask)
+static fit_t fit_quarters(const ts_spincoil_maggyro_state_t *s, unsigned mask)
 {
     fit_t f = {0.0, 0.0, {0, 0, 0, 0}, false};
     double mt[4] = {0}, mn[4] = {0}, cnt[4] = {0};
@@ -200,30 +202,31 @@ static fit_t fit_quarters(const sc_maggyro_state_t *s, unsigned mask)
 
 /* Sub-harmonic hypotheses, uniform rotation, two-axis agreement: the apparent rate (rad/s) of a
  * full window, or the reason it has none. */
-static uint8_t window_apparent(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, double *w_app)
+static uint8_t window_apparent(ts_spincoil_maggyro_state_t *s,
+                               const ts_spincoil_maggyro_config_t *c, double *w_app)
 {
     double p0 = base_period_s(s);
     if (!(p0 > 0.0))
-        return SC_MAG_AMBIGUOUS;
+        return TS_SPINCOIL_MAG_AMBIGUOUS;
     s->hypotheses = 0;
     for (int k = 1; k <= 3; k++)
         s->hypotheses = (uint8_t)(s->hypotheses + (hypothesis_explains(s, c, p0 / k) ? 1u : 0u));
     if (s->hypotheses != 1)
-        return SC_MAG_AMBIGUOUS;
+        return TS_SPINCOIL_MAG_AMBIGUOUS;
     fit_t all = fit_quarters(s, 0xFu);
     if (!all.ok || all.resid_max > c->resid_tol)
-        return SC_MAG_NONUNIFORM;
+        return TS_SPINCOIL_MAG_NONUNIFORM;
     /* x = 0 at quarters 1, 3; y = 0 at 0, 2 (apparent-rotation quarters: the same split) */
     fit_t fx = fit_quarters(s, 0xAu), fy = fit_quarters(s, 0x5u);
     if (!fx.ok || !fy.ok || fabs(fx.slope - fy.slope) > c->axis_rate_tol * all.slope)
-        return SC_MAG_AXES;
+        return TS_SPINCOIL_MAG_AXES;
     double phase_x = 0.5 * (all.offset[1] + all.offset[3]);
     double phase_y = 0.5 * (all.offset[0] + all.offset[2]);
     if (fabs(phase_x - phase_y) * (TS_PI / 2) > c->axis_phase_tol_rad)
-        return SC_MAG_AXES;
+        return TS_SPINCOIL_MAG_AXES;
     *w_app = all.slope * (TS_PI / 2);
     s->overdue_us = s->t_us[idx(s, (uint8_t)(s->n - 1u))] + (ts_time_us_t)(3.0e6 / all.slope);
-    return SC_MAG_OK;
+    return TS_SPINCOIL_MAG_OK;
 }
 
 static bool ref_ok(bool valid, double w)
@@ -232,54 +235,55 @@ static bool ref_ok(bool valid, double w)
 }
 
 /* Unfold, aliasing, reference and physics bounds: the rate of a fitted window, or why not. */
-static uint8_t window_rate(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
-                           const sc_maggyro_cross_input_t *in, double w_app, double *w)
+static uint8_t window_rate(ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
+                           ts_time_us_t t_us, const ts_spincoil_maggyro_cross_input_t *in,
+                           double w_app, double *w)
 {
     const double nyquist = TS_PI / ((double)c->sample_us * 1e-6);
     if (ref_ok(in->ref_valid, in->ref_rate_radps)) {
-        if (sc_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad))
-            return SC_MAG_ALIASING;
-        *w = sc_unfold_rate(w_app, in->ref_rate_radps, c->sample_us);
+        if (ts_spincoil_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad))
+            return TS_SPINCOIL_MAG_ALIASING;
+        *w = ts_spincoil_unfold_rate(w_app, in->ref_rate_radps, c->sample_us);
         if (fabs(*w - in->ref_rate_radps) > c->ref_tol * in->ref_rate_radps)
-            return SC_MAG_REF_MISMATCH;
+            return TS_SPINCOIL_MAG_REF_MISMATCH;
     } else {
         if (c->require_ref)
-            return SC_MAG_NO_REF;
-        if (sc_alias_risk(w_app, c->sample_us, c->alias_margin_rad) || !(w_app < nyquist))
-            return SC_MAG_ALIASING;
+            return TS_SPINCOIL_MAG_NO_REF;
+        if (ts_spincoil_alias_risk(w_app, c->sample_us, c->alias_margin_rad) || !(w_app < nyquist))
+            return TS_SPINCOIL_MAG_ALIASING;
         *w = w_app;
     }
     if (!ref_ok(in->ref_valid, in->ref_rate_radps) && s->have_held_ref) {
         /* eclipse: the last reference rate, held, bounds the rate */
         double age_s = (double)(t_us - s->held_ref_us) * 1e-6;
         if (fabs(*w - s->held_ref_radps) > c->max_accel_radps2 * age_s + c->step_margin_radps)
-            return SC_MAG_REF_BOUND;
+            return TS_SPINCOIL_MAG_REF_BOUND;
     }
     if (s->have_last) {
         double age_s = (double)(t_us - s->last_us) * 1e-6;
         if (fabs(*w - s->last_radps) > c->max_accel_radps2 * age_s + c->step_margin_radps)
-            return SC_MAG_RATE_STEP;
+            return TS_SPINCOIL_MAG_RATE_STEP;
     }
-    return SC_MAG_OK;
+    return TS_SPINCOIL_MAG_OK;
 }
 
-static void evaluate(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
-                     const sc_maggyro_cross_input_t *in)
+static void evaluate(ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
+                     ts_time_us_t t_us, const ts_spincoil_maggyro_cross_input_t *in)
 {
     s->window_ok = false;
     s->apparent_radps = 0.0;
     if (s->n < c->window) {
-        s->reason = SC_MAG_FILLING;
+        s->reason = TS_SPINCOIL_MAG_FILLING;
         return;
     }
     double w_app = 0.0, w = 0.0;
     uint8_t r = window_apparent(s, c, &w_app);
-    if (r == SC_MAG_OK) {
+    if (r == TS_SPINCOIL_MAG_OK) {
         s->apparent_radps = w_app;
         r = window_rate(s, c, t_us, in, w_app, &w);
     }
     s->reason = r;
-    if (r != SC_MAG_OK) {
+    if (r != TS_SPINCOIL_MAG_OK) {
         s->refused[r]++;
         return;
     }
@@ -290,9 +294,10 @@ static void evaluate(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_tim
     s->last_us = t_us;
 }
 
-ts_status_t sc_maggyro_cross_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
-                                  ts_time_us_t t_us, const sc_maggyro_cross_input_t *in,
-                                  sc_maggyro_output_t *out)
+ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
+                                           const ts_spincoil_maggyro_config_t *c, ts_time_us_t t_us,
+                                           const ts_spincoil_maggyro_cross_input_t *in,
+                                           ts_spincoil_maggyro_output_t *out)
 {
     if (!s || !config_ok(c) || !in || !out)
         return TS_ERR_ARG;
@@ -310,14 +315,15 @@ ts_status_t sc_maggyro_cross_step(sc_maggyro_state_t *s, const sc_maggyro_config
     }
     if (bad) {
         st = TS_ERR_INVALID_INPUT;
-        window_break(s, SC_MAG_NO_DATA);
+        window_break(s, TS_SPINCOIL_MAG_NO_DATA);
     } else if (!in->field_ok) {
-        window_break(s, in->reason != SC_MAG_OK ? in->reason : SC_MAG_LOW_FIELD);
+        window_break(s, in->reason != TS_SPINCOIL_MAG_OK ? in->reason : TS_SPINCOIL_MAG_LOW_FIELD);
     } else {
         if (in->n > 0 && s->n > 0 && in->dir != s->dir)
-            window_break(s, SC_MAG_FILLING); /* the apparent rotation reversed */
+            window_break(s, TS_SPINCOIL_MAG_FILLING); /* the apparent rotation reversed */
         if (s->n > 0 && s->n >= c->window && s->window_ok && in->n == 0 && t_us > s->overdue_us)
-            window_break(s, SC_MAG_FILLING); /* a crossing is overdue: an unexplained gap */
+            window_break(s,
+                         TS_SPINCOIL_MAG_FILLING); /* a crossing is overdue: an unexplained gap */
         for (uint8_t i = 0; i < in->n; i++) {
             s->dir = in->dir;
             uint8_t q =
@@ -326,14 +332,15 @@ ts_status_t sc_maggyro_cross_step(sc_maggyro_state_t *s, const sc_maggyro_config
             evaluate(s, c, in->t_cross_us[i], in);
         }
         if (in->n == 0 && s->n < c->window)
-            s->reason = SC_MAG_FILLING;
+            s->reason = TS_SPINCOIL_MAG_FILLING;
     }
     memset(out, 0, sizeof *out);
     out->valid = s->window_ok;
-    out->reason = s->window_ok ? (uint8_t)SC_MAG_OK : s->reason;
-    out->aliasing = out->reason == SC_MAG_ALIASING;
+    out->reason = s->window_ok ? (uint8_t)TS_SPINCOIL_MAG_OK : s->reason;
+    out->aliasing = out->reason == TS_SPINCOIL_MAG_ALIASING;
     if (!s->window_ok && ref_ok(in->ref_valid, in->ref_rate_radps))
-        out->aliasing = sc_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad);
+        out->aliasing =
+            ts_spincoil_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad);
     out->apparent_valid = s->apparent_radps > 0.0 && s->n >= c->window;
     out->apparent_radps = out->apparent_valid ? s->apparent_radps : 0.0;
     out->rate_radps = s->window_ok ? s->window_radps : 0.0;
@@ -344,20 +351,20 @@ ts_status_t sc_maggyro_cross_step(sc_maggyro_state_t *s, const sc_maggyro_config
 }
 
 /* Crossings of the quarter angles between the previous sample and this one. */
-static void detect(const sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
-                   const sc_maggyro_input_t *in, sc_maggyro_cross_input_t *ci)
+static void detect(const ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
+                   const ts_spincoil_maggyro_input_t *in, ts_spincoil_maggyro_cross_input_t *ci)
 {
     const double *b0 = s->prev_b_nT, *b1 = in->b_body_nT;
     double x0 = b0[c->axis_x], y0 = b0[c->axis_y], x1 = b1[c->axis_x], y1 = b1[c->axis_y];
     ci->field_ok = false;
     if (!s->have_prev || in->t_us - s->prev_us > c->max_gap_us) {
-        ci->reason = SC_MAG_NO_DATA;
+        ci->reason = TS_SPINCOIL_MAG_NO_DATA;
         return;
     }
     double lim0 = fmax(c->b_min_nT, c->min_perp_ratio * ts_v3_norm(b0));
     double lim1 = fmax(c->b_min_nT, c->min_perp_ratio * ts_v3_norm(b1));
     if (hypot(x0, y0) < lim0 || hypot(x1, y1) < lim1) {
-        ci->reason = SC_MAG_LOW_FIELD;
+        ci->reason = TS_SPINCOIL_MAG_LOW_FIELD;
         return;
     }
     double phi0 = atan2(y0, x0), dphi = ts_wrap_pi(atan2(y1, x1) - phi0);
@@ -365,7 +372,7 @@ static void detect(const sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
     if (fabs(dphi) >= TS_PI - c->alias_margin_rad && dir != s->dir) {
         /* near pi per sample the sense of the step is lost: only a step in the sense of the
          * window is taken (the window's fit checks it) */
-        ci->reason = SC_MAG_ALIASING;
+        ci->reason = TS_SPINCOIL_MAG_ALIASING;
         return;
     }
     ci->field_ok = true;
@@ -393,12 +400,14 @@ static void detect(const sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
         ci->t_cross_us[1] = ci->t_cross_us[0] + 1;
 }
 
-ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c, ts_time_us_t t_us,
-                            const sc_maggyro_input_t *in, sc_maggyro_output_t *out)
+ts_status_t ts_spincoil_maggyro_step(ts_spincoil_maggyro_state_t *s,
+                                     const ts_spincoil_maggyro_config_t *c, ts_time_us_t t_us,
+                                     const ts_spincoil_maggyro_input_t *in,
+                                     ts_spincoil_maggyro_output_t *out)
 {
     if (!s || !config_ok(c) || !in || !out)
         return TS_ERR_ARG;
-    sc_maggyro_cross_input_t ci;
+    ts_spincoil_maggyro_cross_input_t ci;
     memset(&ci, 0, sizeof ci);
     ci.ref_valid = in->ref_valid;
     ci.ref_rate_radps = in->ref_rate_radps;
@@ -410,9 +419,9 @@ ts_status_t sc_maggyro_step(sc_maggyro_state_t *s, const sc_maggyro_config_t *c,
         s->prev_us = in->t_us;
         s->have_prev = true;
     } else {
-        ci.reason = SC_MAG_NO_DATA;
+        ci.reason = TS_SPINCOIL_MAG_NO_DATA;
     }
-    ts_status_t st = sc_maggyro_cross_step(s, c, t_us, &ci, out);
+    ts_status_t st = ts_spincoil_maggyro_cross_step(s, c, t_us, &ci, out);
     if (!good && in->valid) {
         st = TS_ERR_INVALID_INPUT;
         out->status = st;

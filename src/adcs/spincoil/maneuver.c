@@ -3,41 +3,42 @@
 #include <string.h>
 #include "topspin/spincoil.h"
 
-void sc_mnv_reset(sc_mnv_state_t *s)
+void ts_spincoil_mnv_reset(ts_spincoil_mnv_state_t *s)
 {
     memset(s, 0, sizeof *s);
 }
 
-ts_status_t sc_mnv_init(sc_mnv_state_t *s, const sc_mnv_config_t *c)
+ts_status_t ts_spincoil_mnv_init(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c)
 {
     if (!s || !c || !(c->m_c_Am2 > 0.0) || c->max_segment_us <= 0)
         return TS_ERR_ARG;
-    sc_mnv_reset(s);
+    ts_spincoil_mnv_reset(s);
     return TS_OK;
 }
 
-static bool entry_ok(const sc_mnv_config_t *c, const sc_mnv_entry_t *e)
+static bool entry_ok(const ts_spincoil_mnv_config_t *c, const ts_spincoil_mnv_entry_t *e)
 {
     return e->polarity >= -1 && e->polarity <= 1 && e->duration_s > 0 &&
            (ts_time_us_t)e->duration_s * TS_US_PER_S <= c->max_segment_us;
 }
 
 /* Begin entry s->next at t_us. */
-static void start_entry(sc_mnv_state_t *s, ts_time_us_t t_us)
+static void start_entry(ts_spincoil_mnv_state_t *s, ts_time_us_t t_us)
 {
-    const sc_mnv_entry_t *e = &s->block[s->next++];
+    const ts_spincoil_mnv_entry_t *e = &s->block[s->next++];
     s->active = true;
     s->polarity = e->polarity;
     s->t_end_us = t_us + (ts_time_us_t)e->duration_s * TS_US_PER_S;
     s->segments_started++;
 }
 
-ts_status_t sc_mnv_block(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                         uint16_t id, const sc_mnv_entry_t *entries, uint8_t n)
+ts_status_t ts_spincoil_mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                                  ts_time_us_t t_us, uint16_t id,
+                                  const ts_spincoil_mnv_entry_t *entries, uint8_t n)
 {
     if (!s || !c || !entries)
         return TS_ERR_ARG;
-    if (n == 0 || n > SC_MNV_BLOCK_MAX)
+    if (n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX)
         return TS_ERR_RANGE;
     for (uint8_t i = 0; i < n; i++)
         if (!entry_ok(c, &entries[i]))
@@ -52,14 +53,15 @@ ts_status_t sc_mnv_block(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us
     return TS_OK;
 }
 
-ts_status_t sc_mnv_segment(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                           uint16_t id, int8_t polarity, uint32_t duration_s)
+ts_status_t ts_spincoil_mnv_segment(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                                    ts_time_us_t t_us, uint16_t id, int8_t polarity,
+                                    uint32_t duration_s)
 {
-    const sc_mnv_entry_t e = {polarity, duration_s};
-    return sc_mnv_block(s, c, t_us, id, &e, 1);
+    const ts_spincoil_mnv_entry_t e = {polarity, duration_s};
+    return ts_spincoil_mnv_block(s, c, t_us, id, &e, 1);
 }
 
-void sc_mnv_abort(sc_mnv_state_t *s)
+void ts_spincoil_mnv_abort(ts_spincoil_mnv_state_t *s)
 {
     if (!s)
         return;
@@ -70,13 +72,13 @@ void sc_mnv_abort(sc_mnv_state_t *s)
     s->aborts++;
 }
 
-uint8_t sc_mnv_remaining(const sc_mnv_state_t *s)
+uint8_t ts_spincoil_mnv_remaining(const ts_spincoil_mnv_state_t *s)
 {
     return s->n > s->next ? (uint8_t)(s->n - s->next) : 0;
 }
 
-ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_t t_us,
-                        sc_mnv_output_t *out)
+ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                                 ts_time_us_t t_us, ts_spincoil_mnv_output_t *out)
 {
     if (!s || !c || !out)
         return TS_ERR_ARG;
@@ -97,20 +99,20 @@ ts_status_t sc_mnv_step(sc_mnv_state_t *s, const sc_mnv_config_t *c, ts_time_us_
     return TS_OK;
 }
 
-void sc_tc_mnv_segment_encode(uint8_t data[SC_TC_MNV_SEGMENT_LEN], uint16_t id, int8_t polarity,
-                              uint32_t duration_s)
+void ts_spincoil_tc_mnv_segment_encode(uint8_t data[TS_SPINCOIL_TC_MNV_SEGMENT_LEN], uint16_t id,
+                                       int8_t polarity, uint32_t duration_s)
 {
     size_t n = ts_put_u16(data, id);
     data[n++] = (uint8_t)polarity;
     (void)ts_put_u32(&data[n], duration_s);
 }
 
-ts_status_t sc_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
-                                     int8_t *polarity, uint32_t *duration_s)
+ts_status_t ts_spincoil_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                              int8_t *polarity, uint32_t *duration_s)
 {
     if (!data || !id || !polarity || !duration_s)
         return TS_ERR_ARG;
-    if (len != SC_TC_MNV_SEGMENT_LEN)
+    if (len != TS_SPINCOIL_TC_MNV_SEGMENT_LEN)
         return TS_ERR_ARG;
     int8_t u = (int8_t)data[2];
     if (u < -1 || u > 1)
@@ -121,9 +123,10 @@ ts_status_t sc_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *
     return TS_OK;
 }
 
-size_t sc_tc_mnv_block_encode(uint8_t *data, uint16_t id, const sc_mnv_entry_t *entries, uint8_t n)
+size_t ts_spincoil_tc_mnv_block_encode(uint8_t *data, uint16_t id,
+                                       const ts_spincoil_mnv_entry_t *entries, uint8_t n)
 {
-    if (!data || !entries || n == 0 || n > SC_MNV_BLOCK_MAX)
+    if (!data || !entries || n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX)
         return 0;
     size_t k = ts_put_u16(data, id);
     data[k++] = n;
@@ -134,13 +137,16 @@ size_t sc_tc_mnv_block_encode(uint8_t *data, uint16_t id, const sc_mnv_entry_t *
     return k;
 }
 
-ts_status_t sc_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
-                                   sc_mnv_entry_t entries[SC_MNV_BLOCK_MAX], uint8_t *n)
+ts_status_t
+ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
+                                ts_spincoil_mnv_entry_t entries[TS_SPINCOIL_MNV_BLOCK_MAX],
+                                uint8_t *n)
 {
     if (!data || !id || !entries || !n || len < 3)
         return TS_ERR_ARG;
     uint8_t count = data[2];
-    if (count == 0 || count > SC_MNV_BLOCK_MAX || len != SC_TC_MNV_BLOCK_LEN(count))
+    if (count == 0 || count > TS_SPINCOIL_MNV_BLOCK_MAX ||
+        len != TS_SPINCOIL_TC_MNV_BLOCK_LEN(count))
         return TS_ERR_ARG;
     for (uint8_t i = 0; i < count; i++) {
         int8_t u = (int8_t)data[3 + 5 * i];
@@ -154,11 +160,12 @@ ts_status_t sc_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id
     return TS_OK;
 }
 
-uint16_t sc_mnv_pending(const ts_ttq_t *q)
+uint16_t ts_spincoil_mnv_pending(const ts_ttq_t *q)
 {
     uint16_t n = 0;
     for (uint16_t i = 0; q && i < q->count; i++)
-        if (q->items[i].opcode == SC_TC_MNV_SEGMENT || q->items[i].opcode == SC_TC_MNV_BLOCK)
+        if (q->items[i].opcode == TS_SPINCOIL_TC_MNV_SEGMENT ||
+            q->items[i].opcode == TS_SPINCOIL_TC_MNV_BLOCK)
             n++;
     return n;
 }

@@ -5,22 +5,23 @@
 #include "topspin/math.h"
 #include "topspin/spincoil.h"
 
-void sc_bias_reset(sc_bias_state_t *s)
+void ts_spincoil_bias_reset(ts_spincoil_bias_state_t *s)
 {
     memset(s, 0, sizeof *s);
 }
 
-ts_status_t sc_bias_init(sc_bias_state_t *s, const sc_bias_config_t *c)
+ts_status_t ts_spincoil_bias_init(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c)
 {
     if (!s || !c || !(c->tau_s > 0.0) || c->sample_us <= 0 || !(c->min_rate_radps > 0.0) ||
         !ts_v3_is_finite(c->spin_axis_body) || fabs(ts_v3_norm(c->spin_axis_body) - 1.0) > 1e-6)
         return TS_ERR_ARG;
-    sc_bias_reset(s);
+    ts_spincoil_bias_reset(s);
     return TS_OK;
 }
 
-ts_status_t sc_bias_step(sc_bias_state_t *s, const sc_bias_config_t *c, const sc_bias_input_t *in,
-                         sc_bias_output_t *out)
+ts_status_t ts_spincoil_bias_step(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c,
+                                  const ts_spincoil_bias_input_t *in,
+                                  ts_spincoil_bias_output_t *out)
 {
     if (!s || !c || !in || !out)
         return TS_ERR_ARG;

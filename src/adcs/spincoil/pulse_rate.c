@@ -3,29 +3,30 @@
 #include <string.h>
 #include "topspin/spincoil.h"
 
-static bool config_ok(const sc_pulse_config_t *c)
+static bool config_ok(const ts_spincoil_pulse_config_t *c)
 {
     return c && c->revs_per_event > 0.0 && c->dt_min_us > 0 && c->dt_max_us > c->dt_min_us &&
            c->adapt_tol >= 0.0 && c->adapt_tol <= 0.5 && c->window >= 1 &&
-           c->window <= SC_PULSE_WINDOW && c->min_intervals >= 1 && c->min_intervals <= c->window &&
-           c->max_rejects >= 1 && c->timeout_us > 0;
+           c->window <= TS_SPINCOIL_PULSE_WINDOW && c->min_intervals >= 1 &&
+           c->min_intervals <= c->window && c->max_rejects >= 1 && c->timeout_us > 0;
 }
 
-void sc_pulse_reset(sc_pulse_state_t *s)
+void ts_spincoil_pulse_reset(ts_spincoil_pulse_state_t *s)
 {
     memset(s, 0, sizeof *s);
 }
 
-ts_status_t sc_pulse_init(sc_pulse_state_t *s, const sc_pulse_config_t *c)
+ts_status_t ts_spincoil_pulse_init(ts_spincoil_pulse_state_t *s,
+                                   const ts_spincoil_pulse_config_t *c)
 {
     if (!s || !config_ok(c))
         return TS_ERR_ARG;
-    sc_pulse_reset(s);
+    ts_spincoil_pulse_reset(s);
     return TS_OK;
 }
 
 /* Clear the window but keep the counters (re-initialisation, Lopes PROBLEM 3). */
-static void clear_window(sc_pulse_state_t *s)
+static void clear_window(ts_spincoil_pulse_state_t *s)
 {
     s->head = 0;
     s->n = 0;
@@ -34,8 +35,8 @@ static void clear_window(sc_pulse_state_t *s)
     s->ever_accepted = false;
 }
 
-void sc_pulse_gate(const sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t *lo_us,
-                   ts_time_us_t *hi_us)
+void ts_spincoil_pulse_gate(const ts_spincoil_pulse_state_t *s, const ts_spincoil_pulse_config_t *c,
+                            ts_time_us_t *lo_us, ts_time_us_t *hi_us)
 {
     ts_time_us_t lo = c->dt_min_us, hi = c->dt_max_us;
     if (c->adapt_tol > 0.0 && s->n >= c->min_intervals) {
@@ -52,81 +53,89 @@ void sc_pulse_gate(const sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_tim
 /* With adaptive gates, a window is trusted only when every interval in it lies within
  * (1 -/+ tol) of the mean: after a re-initialisation the window refills through the wide fixed
  * gates, and a missed event (a double interval) must not be averaged in. */
-static bool window_consistent(const sc_pulse_state_t *s, const sc_pulse_config_t *c)
+static bool window_consistent(const ts_spincoil_pulse_state_t *s,
+                              const ts_spincoil_pulse_config_t *c)
 {
     if (c->adapt_tol <= 0.0 || s->n == 0)
         return true;
     double mean = (double)s->sum_us / (double)s->n;
     for (uint8_t i = 0; i < s->n; i++) {
-        double d = (double)s->intervals_us[(s->head + SC_PULSE_WINDOW - 1u - i) % SC_PULSE_WINDOW];
+        double d = (double)s->intervals_us[(s->head + TS_SPINCOIL_PULSE_WINDOW - 1u - i) %
+                                           TS_SPINCOIL_PULSE_WINDOW];
         if (d < mean * (1.0 - c->adapt_tol) || d > mean * (1.0 + c->adapt_tol))
             return false;
     }
     return true;
 }
 
-static void push_interval(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t dt)
+static void push_interval(ts_spincoil_pulse_state_t *s, const ts_spincoil_pulse_config_t *c,
+                          ts_time_us_t dt)
 {
     if (s->n == c->window) {
-        uint8_t oldest = (uint8_t)((s->head + SC_PULSE_WINDOW - s->n) % SC_PULSE_WINDOW);
+        uint8_t oldest =
+            (uint8_t)((s->head + TS_SPINCOIL_PULSE_WINDOW - s->n) % TS_SPINCOIL_PULSE_WINDOW);
         s->sum_us -= s->intervals_us[oldest];
         s->n--;
     }
     s->intervals_us[s->head] = dt;
-    s->head = (uint8_t)((s->head + 1) % SC_PULSE_WINDOW);
+    s->head = (uint8_t)((s->head + 1) % TS_SPINCOIL_PULSE_WINDOW);
     s->n++;
     s->sum_us += dt;
 }
 
 /* A rejected event: count it and re-initialise after max_rejects in a row. */
-static sc_event_class_t reject(sc_pulse_state_t *s, const sc_pulse_config_t *c,
-                               sc_event_class_t cls, ts_time_us_t t_ev)
+static ts_spincoil_event_class_t reject(ts_spincoil_pulse_state_t *s,
+                                        const ts_spincoil_pulse_config_t *c,
+                                        ts_spincoil_event_class_t cls, ts_time_us_t t_ev)
 {
-    if (cls == SC_EVENT_EARLY)
+    if (cls == TS_SPINCOIL_EVENT_EARLY)
         s->rejected_early++;
     else
         s->restarted_late++;
     s->consecutive_rejects++;
-    if (cls == SC_EVENT_LATE)
+    if (cls == TS_SPINCOIL_EVENT_LATE)
         s->ref_us = t_ev; /* a late event starts a new segment */
     if (s->consecutive_rejects >= c->max_rejects) {
         clear_window(s);
         s->ref_us = t_ev;
         s->reinits++;
-        return SC_EVENT_REINIT;
+        return TS_SPINCOIL_EVENT_REINIT;
     }
     return cls;
 }
 
-static sc_event_class_t classify(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_ev)
+static ts_spincoil_event_class_t classify(ts_spincoil_pulse_state_t *s,
+                                          const ts_spincoil_pulse_config_t *c, ts_time_us_t t_ev)
 {
     if (!s->have_ref) {
         s->have_ref = true;
         s->ref_us = t_ev;
-        return SC_EVENT_FIRST;
+        return TS_SPINCOIL_EVENT_FIRST;
     }
     ts_time_us_t lo, hi, dt = t_ev - s->ref_us;
-    sc_pulse_gate(s, c, &lo, &hi);
+    ts_spincoil_pulse_gate(s, c, &lo, &hi);
     if (dt < lo)
-        return reject(s, c, SC_EVENT_EARLY, t_ev);
+        return reject(s, c, TS_SPINCOIL_EVENT_EARLY, t_ev);
     if (dt > hi)
-        return reject(s, c, SC_EVENT_LATE, t_ev);
+        return reject(s, c, TS_SPINCOIL_EVENT_LATE, t_ev);
     push_interval(s, c, dt);
     s->ref_us = t_ev;
     s->last_accept_us = t_ev;
     s->ever_accepted = true;
     s->consecutive_rejects = 0;
     s->accepted++;
-    return SC_EVENT_ACCEPTED;
+    return TS_SPINCOIL_EVENT_ACCEPTED;
 }
 
-ts_status_t sc_pulse_step(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_us,
-                          const sc_pulse_input_t *in, sc_pulse_output_t *out)
+ts_status_t ts_spincoil_pulse_step(ts_spincoil_pulse_state_t *s,
+                                   const ts_spincoil_pulse_config_t *c, ts_time_us_t t_us,
+                                   const ts_spincoil_pulse_input_t *in,
+                                   ts_spincoil_pulse_output_t *out)
 {
     if (!s || !config_ok(c) || !in || !out)
         return TS_ERR_ARG;
     ts_status_t st = TS_OK;
-    out->last_event = SC_EVENT_NONE;
+    out->last_event = TS_SPINCOIL_EVENT_NONE;
     if (in->event) {
         if (s->have_ref && in->t_event_us <= s->ref_us)
             st = TS_ERR_INVALID_INPUT; /* time does not advance: ignore the event */
@@ -145,25 +154,28 @@ ts_status_t sc_pulse_step(sc_pulse_state_t *s, const sc_pulse_config_t *c, ts_ti
 }
 
 /* ---- toggle bit ---- */
-void sc_toggle_reset(sc_toggle_state_t *s)
+void ts_spincoil_toggle_reset(ts_spincoil_toggle_state_t *s)
 {
     memset(s, 0, sizeof *s);
 }
 
-ts_status_t sc_toggle_init(sc_toggle_state_t *s, const sc_pulse_config_t *c)
+ts_status_t ts_spincoil_toggle_init(ts_spincoil_toggle_state_t *s,
+                                    const ts_spincoil_pulse_config_t *c)
 {
     if (!s)
         return TS_ERR_ARG;
-    sc_toggle_reset(s);
-    return sc_pulse_init(&s->pulse, c);
+    ts_spincoil_toggle_reset(s);
+    return ts_spincoil_pulse_init(&s->pulse, c);
 }
 
-ts_status_t sc_toggle_step(sc_toggle_state_t *s, const sc_pulse_config_t *c, ts_time_us_t t_us,
-                           const sc_toggle_input_t *in, sc_pulse_output_t *out)
+ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
+                                    const ts_spincoil_pulse_config_t *c, ts_time_us_t t_us,
+                                    const ts_spincoil_toggle_input_t *in,
+                                    ts_spincoil_pulse_output_t *out)
 {
     if (!s || !in || !out)
         return TS_ERR_ARG;
-    sc_pulse_input_t ev = {false, in->t_us};
+    ts_spincoil_pulse_input_t ev = {false, in->t_us};
     ts_status_t st = TS_OK;
     if (in->valid && in->bit <= 1) {
         /* every change of the bit marks 16 revolutions (the first reading only sets the level) */
@@ -173,7 +185,7 @@ ts_status_t sc_toggle_step(sc_toggle_state_t *s, const sc_pulse_config_t *c, ts_
     } else if (in->valid) {
         st = TS_ERR_INVALID_INPUT; /* a bit is 0 or 1 */
     }
-    ts_status_t st2 = sc_pulse_step(&s->pulse, c, t_us, &ev, out);
+    ts_status_t st2 = ts_spincoil_pulse_step(&s->pulse, c, t_us, &ev, out);
     if (st == TS_OK)
         st = st2;
     out->status = st;
