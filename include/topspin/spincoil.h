@@ -308,6 +308,7 @@ typedef struct {
     double prev_b_nT; /* previous control-axis sample (lead) */
     bool have_prev;
     uint32_t activations;
+    ts_time_us_t t_last_us; /* time of the last step */
 } ts_spincoil_switch_state_t;
 
 typedef struct {
@@ -333,7 +334,7 @@ void ts_spincoil_switch_reset(ts_spincoil_switch_state_t *s);
 ts_status_t ts_spincoil_switch_select(ts_spincoil_switch_state_t *s, uint8_t coil);
 /* Invalid field, or disabled: both coils off, gate closed, TS_ERR_INVALID_INPUT for bad input. */
 ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
-                                    const ts_spincoil_switch_config_t *c,
+                                    const ts_spincoil_switch_config_t *c, ts_time_us_t t_us,
                                     const ts_spincoil_switch_input_t *in,
                                     ts_spincoil_switch_output_t *out);
 
@@ -351,8 +352,9 @@ typedef struct {
 } ts_spincoil_bias_config_t;
 
 typedef struct {
-    double bias_nT[3]; /* spin-plane bias estimate (no component along the spin axis) */
-    double age_s;      /* time integrated so far */
+    double bias_nT[3];      /* spin-plane bias estimate (no component along the spin axis) */
+    double age_s;           /* time integrated so far */
+    ts_time_us_t t_last_us; /* time of the last step */
 } ts_spincoil_bias_state_t;
 
 typedef struct {
@@ -371,7 +373,7 @@ typedef struct {
 ts_status_t ts_spincoil_bias_init(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c);
 void ts_spincoil_bias_reset(ts_spincoil_bias_state_t *s);
 ts_status_t ts_spincoil_bias_step(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c,
-                                  const ts_spincoil_bias_input_t *in,
+                                  ts_time_us_t t_us, const ts_spincoil_bias_input_t *in,
                                   ts_spincoil_bias_output_t *out);
 
 /* ---- spin-rate autonomy ---- */
@@ -392,6 +394,7 @@ typedef struct {
     uint8_t mode; /* ts_spincoil_auto_mode_t */
     bool active;  /* hysteresis memory of the AUTO mode */
     uint32_t enables, disables;
+    ts_time_us_t t_last_us; /* time of the last step */
 } ts_spincoil_auto_state_t;
 
 typedef struct {
@@ -408,7 +411,7 @@ typedef struct {
 ts_status_t ts_spincoil_auto_init(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c);
 void ts_spincoil_auto_reset(ts_spincoil_auto_state_t *s);
 ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c,
-                                  const ts_spincoil_auto_input_t *in,
+                                  ts_time_us_t t_us, const ts_spincoil_auto_input_t *in,
                                   ts_spincoil_auto_output_t *out);
 /* Range check used by the telecommand: 0 < on < off <= 600 rpm. */
 ts_status_t ts_spincoil_auto_config_check(const ts_spincoil_auto_config_t *c);

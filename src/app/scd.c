@@ -200,7 +200,8 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         ts_spincoil_bias_input_t bi = {true, {0}, ref_ok, ref};
         memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
         ts_spincoil_bias_output_t bo;
-        if (a->bias_tau_s > 0.0 && ts_spincoil_bias_step(&a->bias, &a->bias_cfg, &bi, &bo) == TS_OK)
+        if (a->bias_tau_s > 0.0 &&
+            ts_spincoil_bias_step(&a->bias, &a->bias_cfg, t_us, &bi, &bo) == TS_OK)
             memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
         else
             memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
@@ -226,7 +227,7 @@ static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us,
                                      a->auto_out.enable,   a->auto_out.direction,
                                      rate->rate_valid,     rate->rate_radps};
     memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
-    return ts_spincoil_switch_step(&a->sw, &a->sw_cfg, &si, &a->sw_out);
+    return ts_spincoil_switch_step(&a->sw, &a->sw_cfg, t_us, &si, &a->sw_out);
 }
 
 static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
@@ -235,7 +236,7 @@ static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     (void)ex;
     ts_spincoil_auto_input_t ai = {false, 0.0};
     ai.rate_valid = ts_scd_sun_rate(a, &ai.rate_radps);
-    ts_status_t st = ts_spincoil_auto_step(&a->autonomy, &a->auto_cfg, &ai, &a->auto_out);
+    ts_status_t st = ts_spincoil_auto_step(&a->autonomy, &a->auto_cfg, t_us, &ai, &a->auto_out);
     ts_status_t st2 = switch_update(a, t_us, &ai);
     (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
     ts_actuators_t *act = &a->actuators;

@@ -65,7 +65,7 @@ int main(void)
         ts_spincoil_switch_input_t si = {true, {0}, true, 1, true, w};
         ts_v3_copy(si.b_body_nT, s->mag.b_body_nT);
         i0 = tsp_icount_read();
-        (void)ts_spincoil_switch_step(&ss, &g_app.sw_cfg, &si, &so);
+        (void)ts_spincoil_switch_step(&ss, &g_app.sw_cfg, 0, &si, &so);
         add(&sw, tsp_icount_read() - i0);
         ts_spincoil_maggyro_state_t gs = g_app.gyro;
         ts_spincoil_maggyro_output_t go;

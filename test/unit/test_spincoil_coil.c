@@ -54,7 +54,7 @@ static void test_table1_polarity(void)
                 ts_spincoil_switch_input_t in = {true, {0}, true, (int8_t)dir, false, 0};
                 field_at(in.b_body_nT, th, bx, bz);
                 ts_spincoil_switch_output_t out;
-                CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
+                CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, 0, &in, &out), TS_OK);
                 int want = dir * table1_spin_up(th, th_on, th_off);
                 /* samples within one step of a switching angle may differ by one sample */
                 double step = TS_TWO_PI / 7200.0;
@@ -90,7 +90,7 @@ static void mean_torque(ts_spincoil_switch_config_t *c, double bx, double bz, in
             ts_spincoil_switch_input_t in = {true, {0}, true, 1, rot_lead, w};
             field_at(in.b_body_nT, th, bx, bz);
             ts_spincoil_switch_output_t out;
-            (void)ts_spincoil_switch_step(&s, c, &in, &out);
+            (void)ts_spincoil_switch_step(&s, c, 0, &in, &out);
             if (rev < 2)
                 continue; /* settle the hysteresis memory first */
             /* in the paper's frame, m = nu m_s (cos th, sin th, 0), B = (bx, 0, bz) in tesla:
@@ -189,7 +189,7 @@ static void test_hysteresis_sequence(void)
     for (size_t i = 0; i < sizeof seq_mG / sizeof seq_mG[0]; i++) {
         ts_spincoil_switch_input_t in = {true, {0, seq_mG[i] * MG, 5000}, true, 1, false, 0};
         ts_spincoil_switch_output_t out;
-        CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
+        CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, 0, &in, &out), TS_OK);
         if (out.polarity != want[i])
             fprintf(stderr, "  step %zu: b %.1f mG polarity %d, want %d\n", i, seq_mG[i],
                     out.polarity, want[i]);
@@ -199,7 +199,7 @@ static void test_hysteresis_sequence(void)
     /* a jump through zero between two samples (coarse sampling) re-arms with the new sign */
     ts_spincoil_switch_input_t in = {true, {0, -200 * MG, 0}, true, 1, false, 0};
     ts_spincoil_switch_output_t out;
-    (void)ts_spincoil_switch_step(&s, &c, &in, &out);
+    (void)ts_spincoil_switch_step(&s, &c, 0, &in, &out);
     CU_ASSERT_EQUAL(out.polarity, -1);
 }
 
@@ -210,22 +210,22 @@ static void test_invalid_and_disabled(void)
     CU_ASSERT_EQUAL_FATAL(ts_spincoil_switch_init(&s, &c), TS_OK);
     ts_spincoil_switch_input_t in = {true, {0, 200 * MG, 0}, true, 1, false, 0};
     ts_spincoil_switch_output_t out;
-    (void)ts_spincoil_switch_step(&s, &c, &in, &out);
+    (void)ts_spincoil_switch_step(&s, &c, 0, &in, &out);
     CU_ASSERT_EQUAL(out.polarity, 1);
     in.b_body_nT[1] = NAN;
-    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, 0, &in, &out), TS_ERR_INVALID_INPUT);
     CU_ASSERT_EQUAL(out.polarity, 0);
     TS_ASSERT_NEAR(out.dipole_Am2[0], 0, 0);
     in.b_body_nT[1] = 200 * MG;
     in.valid = false;
-    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, 0, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(out.polarity, 0);
     in.valid = true;
     in.direction = 0;
-    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, 0, &in, &out), TS_ERR_INVALID_INPUT);
     in.direction = 1;
     in.enable = false;
-    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_step(&s, &c, 0, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(out.polarity, 0);
     /* bad configurations */
     ts_spincoil_switch_config_t bad = c;
@@ -256,7 +256,7 @@ static void test_torque_sign_all_coils(void)
                     for (int i = 0; i < 3; i++)
                         in.b_body_nT[i] = 40000.0 * (2.0 * rand() / RAND_MAX - 1.0);
                     ts_spincoil_switch_output_t out;
-                    (void)ts_spincoil_switch_step(&s, &c, &in, &out);
+                    (void)ts_spincoil_switch_step(&s, &c, 0, &in, &out);
                     double m[3], t[3];
                     ts_v3_scale(m, out.dipole_Am2[coil], c.coil_axis_body[coil]);
                     TS_ASSERT_NEAR(out.dipole_Am2[1 - coil], 0, 0);
@@ -283,30 +283,30 @@ static void test_autonomy(void)
     for (size_t i = 0; i < sizeof rpm / sizeof rpm[0]; i++) {
         ts_spincoil_auto_input_t in = {true, rpm[i] * RPM};
         ts_spincoil_auto_output_t out;
-        CU_ASSERT_EQUAL(ts_spincoil_auto_step(&s, &c, &in, &out), TS_OK);
+        CU_ASSERT_EQUAL(ts_spincoil_auto_step(&s, &c, 0, &in, &out), TS_OK);
         CU_ASSERT_EQUAL(out.enable, want[i]);
         CU_ASSERT_EQUAL(out.direction, 1);
     }
     /* invalid rate: inhibited, memory kept; valid again at 30 rpm: still spinning up */
     ts_spincoil_auto_input_t bad = {false, 0};
     ts_spincoil_auto_output_t out;
-    (void)ts_spincoil_auto_step(&s, &c, &bad, &out);
+    (void)ts_spincoil_auto_step(&s, &c, 0, &bad, &out);
     CU_ASSERT(!out.enable);
     CU_ASSERT(out.inhibited);
     bad.rate_valid = true;
     bad.rate_radps = NAN;
-    CU_ASSERT_EQUAL(ts_spincoil_auto_step(&s, &c, &bad, &out), TS_ERR_INVALID_INPUT);
+    CU_ASSERT_EQUAL(ts_spincoil_auto_step(&s, &c, 0, &bad, &out), TS_ERR_INVALID_INPUT);
     CU_ASSERT(!out.enable);
     ts_spincoil_auto_input_t ok = {true, 30 * RPM};
-    (void)ts_spincoil_auto_step(&s, &c, &ok, &out);
+    (void)ts_spincoil_auto_step(&s, &c, 0, &ok, &out);
     CU_ASSERT(out.enable);
     /* modes by telecommand */
     s.mode = TS_SPINCOIL_AUTO_DOWN;
-    (void)ts_spincoil_auto_step(&s, &c, &bad, &out);
+    (void)ts_spincoil_auto_step(&s, &c, 0, &bad, &out);
     CU_ASSERT(out.enable);
     CU_ASSERT_EQUAL(out.direction, -1);
     s.mode = TS_SPINCOIL_AUTO_OFF;
-    (void)ts_spincoil_auto_step(&s, &c, &ok, &out);
+    (void)ts_spincoil_auto_step(&s, &c, 0, &ok, &out);
     CU_ASSERT(!out.enable);
     ts_spincoil_auto_config_t inv = {32 * RPM, 28 * RPM};
     CU_ASSERT_EQUAL(ts_spincoil_auto_config_check(&inv), TS_ERR_RANGE);

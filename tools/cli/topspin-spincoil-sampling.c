@@ -61,7 +61,7 @@ static torque_t run(double bx_nT, double bz_nT, double rpm, double rate_hz, doub
         ts_spincoil_switch_input_t in = {
             true, {bx_nT * cos(th), -bx_nT * sin(th), bz_nT}, true, 1, lead == 2, w};
         ts_spincoil_switch_output_t out;
-        (void)ts_spincoil_switch_step(&s, &c, &in, &out);
+        (void)ts_spincoil_switch_step(&s, &c, 0, &in, &out);
         if (k < settle)
             continue;
         for (int j = 0; j < sub; j++) { /* midpoint rule over the hold interval */

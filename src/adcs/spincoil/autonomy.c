@@ -43,11 +43,12 @@ static void auto_hysteresis(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_
 }
 
 ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c,
-                                  const ts_spincoil_auto_input_t *in,
+                                  ts_time_us_t t_us, const ts_spincoil_auto_input_t *in,
                                   ts_spincoil_auto_output_t *out)
 {
     if (!s || !c || !in || !out)
         return TS_ERR_ARG;
+    s->t_last_us = t_us;
     memset(out, 0, sizeof *out);
     out->direction = 1;
     bool rate_ok = in->rate_valid && isfinite(in->rate_radps) && in->rate_radps >= 0.0;

@@ -81,12 +81,13 @@ static void gate(ts_spincoil_switch_state_t *s, const ts_spincoil_switch_config_
 }
 
 ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
-                                    const ts_spincoil_switch_config_t *c,
+                                    const ts_spincoil_switch_config_t *c, ts_time_us_t t_us,
                                     const ts_spincoil_switch_input_t *in,
                                     ts_spincoil_switch_output_t *out)
 {
     if (!s || !config_ok(c) || !in || !out)
         return TS_ERR_ARG;
+    s->t_last_us = t_us;
     memset(out, 0, sizeof *out);
     bool good = in->valid && ts_v3_is_finite(in->b_body_nT);
     bool dir_ok = in->direction == 1 || in->direction == -1;

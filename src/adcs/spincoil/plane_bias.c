@@ -20,11 +20,12 @@ ts_status_t ts_spincoil_bias_init(ts_spincoil_bias_state_t *s, const ts_spincoil
 }
 
 ts_status_t ts_spincoil_bias_step(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c,
-                                  const ts_spincoil_bias_input_t *in,
+                                  ts_time_us_t t_us, const ts_spincoil_bias_input_t *in,
                                   ts_spincoil_bias_output_t *out)
 {
     if (!s || !c || !in || !out)
         return TS_ERR_ARG;
+    s->t_last_us = t_us;
     ts_status_t st = TS_OK;
     bool good = in->valid && ts_v3_is_finite(in->b_body_nT);
     if (in->valid && !good)
