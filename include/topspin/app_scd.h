@@ -29,7 +29,8 @@ typedef struct {
     ts_exec_t exec;
     ts_sensors_t sensors;
     ts_actuators_t actuators;
-    ts_spincoil_pulse_config_t dss_cfg, toggle_cfg;
+    ts_spincoil_pulse_config_t dss_cfg;
+    ts_spincoil_toggle_config_t toggle_cfg;
     ts_spincoil_maggyro_config_t gyro_cfg;
     ts_spincoil_switch_config_t sw_cfg;
     ts_spincoil_auto_config_t auto_cfg;
@@ -46,7 +47,8 @@ typedef struct {
     ts_spincoil_switch_state_t sw;
     ts_spincoil_auto_state_t autonomy;
     ts_spincoil_mnv_state_t mnv;
-    ts_spincoil_pulse_output_t dss_out, toggle_out;
+    ts_spincoil_pulse_output_t dss_out;
+    ts_spincoil_toggle_output_t toggle_out;
     ts_spincoil_maggyro_output_t gyro_out;
     ts_spincoil_switch_output_t sw_out;
     ts_spincoil_auto_output_t auto_out;

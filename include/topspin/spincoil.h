@@ -138,13 +138,27 @@ typedef struct {
     ts_time_us_t t_us; /* time of the sample (or of the crossing that carried it) */
 } ts_spincoil_toggle_input_t;
 
+/* The toggle estimator's own config and output (issue 20): the pulse-train gates on toggle
+ * intervals (revs_per_event 16 for the SCD1 bit). */
+typedef struct {
+    ts_spincoil_pulse_config_t pulse;
+} ts_spincoil_toggle_config_t;
+
+typedef struct {
+    bool valid;          /* a rate is reported */
+    double rate_radps;   /* held at the last value when not valid (as the pulse estimator) */
+    uint8_t n_intervals; /* toggle intervals in the window */
+    bool toggled;        /* the bit changed at this step */
+    ts_status_t status;
+} ts_spincoil_toggle_output_t;
+
 ts_status_t ts_spincoil_toggle_init(ts_spincoil_toggle_state_t *s,
-                                    const ts_spincoil_pulse_config_t *c);
+                                    const ts_spincoil_toggle_config_t *c);
 void ts_spincoil_toggle_reset(ts_spincoil_toggle_state_t *s);
 ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
-                                    const ts_spincoil_pulse_config_t *c, ts_time_us_t t_us,
+                                    const ts_spincoil_toggle_config_t *c, ts_time_us_t t_us,
                                     const ts_spincoil_toggle_input_t *in,
-                                    ts_spincoil_pulse_output_t *out);
+                                    ts_spincoil_toggle_output_t *out);
 
 /* ---- magnetometer gyro with aliasing detection and sub-harmonic refusal (issue 19) ----
  * Every crossing of the measured spin-plane field through a quarter angle (x = 0 or y = 0, both

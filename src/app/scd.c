@@ -22,8 +22,8 @@ static void defaults(ts_scd_app_t *a)
     /* meridian crossings: 5..200 rpm, adaptive +/- 20 %, 16 revolutions averaged */
     const ts_spincoil_pulse_config_t dss = {1.0, SCD_S(0.3), SCD_S(12.0), 0.2, 16, 4, 3, SCD_S(30)};
     /* toggle bit: 16 revolutions per toggle, 5..200 rpm */
-    const ts_spincoil_pulse_config_t tog = {16.0, SCD_S(4.8), SCD_S(192.0), 0.15, 16,
-                                            2,    4,          SCD_S(400)};
+    const ts_spincoil_toggle_config_t tog = {
+        {16.0, SCD_S(4.8), SCD_S(192.0), 0.15, 16, 2, 4, SCD_S(400)}};
     a->dss_cfg = dss;
     a->toggle_cfg = tog;
     ts_spincoil_maggyro_config_t g = {

@@ -124,12 +124,13 @@ static void test_reinit_after_rate_step(void)
 static double run_toggle(double rpm, double pass_s, double glitch_every_s, bool gated, int *n_valid)
 {
     /* gated: the paper's robust version (eq 2); ungated: gates wide open (plain eq 1) */
-    ts_spincoil_pulse_config_t c = {16.0, S(5.0), S(200.0), gated ? 0.15 : 0.0, 16, 2, 4, S(400)};
+    ts_spincoil_toggle_config_t c = {
+        {16.0, S(5.0), S(200.0), gated ? 0.15 : 0.0, 16, 2, 4, S(400)}};
     if (!gated)
-        c.dt_min_us = 1;
+        c.pulse.dt_min_us = 1;
     ts_spincoil_toggle_state_t s;
     CU_ASSERT_EQUAL_FATAL(ts_spincoil_toggle_init(&s, &c), TS_OK);
-    ts_spincoil_pulse_output_t o = {0};
+    ts_spincoil_toggle_output_t o = {0};
     double phase0 = 0.37; /* revolutions at t = 0 */
     *n_valid = 0;
     int n = (int)(pass_s * 2.0);

@@ -160,20 +160,20 @@ void ts_spincoil_toggle_reset(ts_spincoil_toggle_state_t *s)
 }
 
 ts_status_t ts_spincoil_toggle_init(ts_spincoil_toggle_state_t *s,
-                                    const ts_spincoil_pulse_config_t *c)
+                                    const ts_spincoil_toggle_config_t *c)
 {
-    if (!s)
+    if (!s || !c)
         return TS_ERR_ARG;
     ts_spincoil_toggle_reset(s);
-    return ts_spincoil_pulse_init(&s->pulse, c);
+    return ts_spincoil_pulse_init(&s->pulse, &c->pulse);
 }
 
 ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
-                                    const ts_spincoil_pulse_config_t *c, ts_time_us_t t_us,
+                                    const ts_spincoil_toggle_config_t *c, ts_time_us_t t_us,
                                     const ts_spincoil_toggle_input_t *in,
-                                    ts_spincoil_pulse_output_t *out)
+                                    ts_spincoil_toggle_output_t *out)
 {
-    if (!s || !in || !out)
+    if (!s || !c || !in || !out)
         return TS_ERR_ARG;
     ts_spincoil_pulse_input_t ev = {false, in->t_us};
     ts_status_t st = TS_OK;
@@ -185,9 +185,14 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
     } else if (in->valid) {
         st = TS_ERR_INVALID_INPUT; /* a bit is 0 or 1 */
     }
-    ts_status_t st2 = ts_spincoil_pulse_step(&s->pulse, c, t_us, &ev, out);
+    ts_spincoil_pulse_output_t po;
+    ts_status_t st2 = ts_spincoil_pulse_step(&s->pulse, &c->pulse, t_us, &ev, &po);
     if (st == TS_OK)
         st = st2;
+    out->valid = po.valid;
+    out->rate_radps = po.rate_radps;
+    out->n_intervals = po.n_intervals;
+    out->toggled = ev.event;
     out->status = st;
     return st;
 }
