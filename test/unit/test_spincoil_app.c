@@ -163,6 +163,27 @@ static void test_timetagged_manoeuvre_and_abort(void)
     ts_tc_t sel = {0, TS_SPINCOIL_TC_SELECT_COIL, 1, {1}};
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &sel), TS_OK);
     CU_ASSERT_EQUAL(a.sw.coil, 1);
+    /* the opcode table checks length (TS_ERR_ARG) then range (TS_ERR_RANGE) before dispatch */
+    ts_tc_t mode = {0, TS_SPINCOIL_TC_SET_MODE, 2, {2, 0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &mode), TS_ERR_ARG);
+    mode.len = 1;
+    mode.data[0] = TS_SPINCOIL_AUTO_MODE_COUNT;
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &mode), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(a.autonomy.mode, TS_SPINCOIL_AUTO_OFF); /* unchanged (mode 0 at init) */
+    sel.data[0] = 2;
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &sel), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(a.sw.coil, 1);
+    ts_tc_t gate = {0, TS_SPINCOIL_TC_SET_GATE, 7, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &gate), TS_ERR_ARG);
+    gate.len = 8;
+    (void)ts_put_f32(gate.data, 50.0f); /* on below off: refused */
+    (void)ts_put_f32(&gate.data[4], 60.0f);
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &gate), TS_ERR_RANGE);
+    TS_ASSERT_NEAR(a.sw_cfg.b_on_nT, 12000.0, 1e-9);
+    ts_tc_t abort_len = {0, TS_SPINCOIL_TC_MNV_ABORT, 1, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &abort_len), TS_ERR_ARG);
+    ts_tc_t unknown = {0, 0x04EE, 0, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &unknown), TS_ERR_UNKNOWN_OPCODE);
 }
 
 static void test_params(void)
