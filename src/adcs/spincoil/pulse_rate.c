@@ -186,6 +186,7 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
         st = TS_ERR_INVALID_INPUT; /* a bit is 0 or 1 */
     }
     ts_spincoil_pulse_output_t po;
+    memset(&po, 0, sizeof po);
     ts_status_t st2 = ts_spincoil_pulse_step(&s->pulse, &c->pulse, t_us, &ev, &po);
     if (st == TS_OK)
         st = st2;
