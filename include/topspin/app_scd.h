@@ -11,10 +11,11 @@
  *   spincoil.coil (0 main, 1 backup), spincoil.lead (1), spincoil.m_s_Am2 (4),
  *   spincoil.b_on_mG (120), spincoil.b_off_mG (60), spincoil.m_c_Am2 (12),
  *   spincoil.mag_rate_hz (10: magnetometer sample rate, 1..10; the switch decides at each
- *   sample), spincoil.bias_tau_s (120: spin-plane bias low-pass; 0 = off), spincoil.spin_sign (+1:
- * spin about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id, spincoil.plan_n (<= 160;
- * contiguous segments are queued as block telecommands of up to 10), spincoil.seg<i>_t_s (start, s
- * after t0), spincoil.seg<i>_dur_s, spincoil.seg<i>_u (-1/0/1). */
+ *   sample), spincoil.bias_tau_s (120: spin-plane bias low-pass; 0 = off),
+ * spincoil.mag_min_perp_ratio (0.35: magnetometer gyro, smallest spin-plane / total field),
+ * spincoil.spin_sign (+1: spin about +z, -1: about -z), and a manoeuvre table: spincoil.plan_id,
+ * spincoil.plan_n (<= 160; contiguous segments are queued as block telecommands of up to 10),
+ * spincoil.seg<i>_t_s (start, s after t0), spincoil.seg<i>_dur_s, spincoil.seg<i>_u (-1/0/1). */
 #ifndef TOPSPIN_APP_SCD_H
 #define TOPSPIN_APP_SCD_H
 
