@@ -408,6 +408,20 @@ static void test_maggyro_cross_missed(void)
     }
 }
 
+/* A gyro valid at 30 rpm (n crossings from t = 0), then a low-field break at t_break_s. */
+static void valid_then_break(ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
+                             long n, double t_break_s, ts_spincoil_maggyro_output_t *o)
+{
+    (void)ts_spincoil_maggyro_init(s, c);
+    CU_ASSERT(run_crossings(s, c, 30.0, 0.0, 0, n, NULL, false, 30.0, o) > 0);
+    ts_spincoil_maggyro_cross_input_t low = {
+        false, TS_SPINCOIL_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
+    CU_ASSERT_EQUAL(ts_spincoil_maggyro_cross_step(s, c, S(t_break_s), &low, o), TS_OK);
+    CU_ASSERT(!o->valid);
+    CU_ASSERT_EQUAL(o->reason, TS_SPINCOIL_MAG_LOW_FIELD);
+    CU_ASSERT_EQUAL(o->n_cross, 0);
+}
+
 static void test_maggyro_cross_reinit(void)
 {
     /* valid at 30 rpm, a low-field break (re-initialisation), then missed crossings: never a
@@ -415,14 +429,9 @@ static void test_maggyro_cross_reinit(void)
     const ts_spincoil_maggyro_config_t c = eclipse_cfg();
     ts_spincoil_maggyro_state_t s;
     ts_spincoil_maggyro_output_t o;
-    (void)ts_spincoil_maggyro_init(&s, &c);
-    CU_ASSERT(run_crossings(&s, &c, 30.0, 0.0, 0, 120, NULL, false, 30.0, &o) > 0);
+    valid_then_break(&s, &c, 120, 61.0, &o);
     ts_spincoil_maggyro_cross_input_t low = {
         false, TS_SPINCOIL_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
-    CU_ASSERT_EQUAL(ts_spincoil_maggyro_cross_step(&s, &c, S(61.0), &low, &o), TS_OK);
-    CU_ASSERT(!o.valid);
-    CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_LOW_FIELD);
-    CU_ASSERT_EQUAL(o.n_cross, 0);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 62.0, 0, 400, x_rising_1_in_2, false, 30.0, &o), 0);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 30.0, 62.0, 400, 400, one_in_3_revs, false, 30.0, &o), 0);
     (void)ts_spincoil_maggyro_cross_step(&s, &c, S(462.0), &low, &o);
@@ -438,11 +447,7 @@ static void test_maggyro_cross_subharmonic_bounds(void)
     const ts_spincoil_maggyro_config_t c = eclipse_cfg();
     ts_spincoil_maggyro_state_t s;
     ts_spincoil_maggyro_output_t o;
-    (void)ts_spincoil_maggyro_init(&s, &c);
-    CU_ASSERT(run_crossings(&s, &c, 30.0, 0.0, 0, 100, NULL, false, 30.0, &o) > 0);
-    ts_spincoil_maggyro_cross_input_t low = {
-        false, TS_SPINCOIL_MAG_LOW_FIELD, -1, 0, {0, 0}, {0, 0}, false, 0};
-    (void)ts_spincoil_maggyro_cross_step(&s, &c, S(51.0), &low, &o);
+    valid_then_break(&s, &c, 100, 51.0, &o);
     CU_ASSERT_EQUAL(run_crossings(&s, &c, 15.0, 52.0, 0, 200, NULL, false, 15.0, &o), 0);
     CU_ASSERT_EQUAL(o.reason, TS_SPINCOIL_MAG_RATE_STEP);
     CU_ASSERT(s.refused[TS_SPINCOIL_MAG_RATE_STEP] > 0);
