@@ -461,20 +461,28 @@ typedef struct {
 
 ts_status_t ts_spincoil_mnv_init(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c);
 void ts_spincoil_mnv_reset(ts_spincoil_mnv_state_t *s);
-/* Start a block of n (1..TS_SPINCOIL_MNV_BLOCK_MAX) contiguous segments at t_us: entry 0 now, each
- * next one when its predecessor ends. Every entry is checked first (polarity -1/0/+1, duration in
- * (0, max_segment_us]); a refused block changes nothing. A new block replaces the active one. */
-ts_status_t ts_spincoil_mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
-                                  ts_time_us_t t_us, uint16_t id,
-                                  const ts_spincoil_mnv_entry_t *entries, uint8_t n);
-/* One segment: a block of one entry. */
-ts_status_t ts_spincoil_mnv_segment(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
-                                    ts_time_us_t t_us, uint16_t id, int8_t polarity,
-                                    uint32_t duration_s);
-/* Release the coil now and drop the rest of the block. */
-void ts_spincoil_mnv_abort(ts_spincoil_mnv_state_t *s);
+/* Commands reach the executor through its input (issue 20), applied at t_us before the step:
+ * BLOCK starts a block of n (1..TS_SPINCOIL_MNV_BLOCK_MAX) contiguous segments (entry 0 now, each
+ * next one when its predecessor ends; a single segment is a block of one). Every entry is checked
+ * first (polarity -1/0/+1, duration in (0, max_segment_us]); a refused block changes nothing
+ * (TS_ERR_RANGE). A new block replaces the active one. ABORT releases the coil now and drops the
+ * rest of the block. */
+typedef enum {
+    TS_SPINCOIL_MNV_CMD_NONE = 0,
+    TS_SPINCOIL_MNV_CMD_BLOCK = 1,
+    TS_SPINCOIL_MNV_CMD_ABORT = 2
+} ts_spincoil_mnv_cmd_t;
+
+typedef struct {
+    uint8_t cmd; /* ts_spincoil_mnv_cmd_t */
+    uint16_t id; /* manoeuvre id (BLOCK) */
+    uint8_t n;   /* entries (BLOCK) */
+    ts_spincoil_mnv_entry_t entries[TS_SPINCOIL_MNV_BLOCK_MAX];
+} ts_spincoil_mnv_input_t;
+
 ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
-                                 ts_time_us_t t_us, ts_spincoil_mnv_output_t *out);
+                                 ts_time_us_t t_us, const ts_spincoil_mnv_input_t *in,
+                                 ts_spincoil_mnv_output_t *out);
 /* Entries of the current block not started yet. */
 uint8_t ts_spincoil_mnv_remaining(const ts_spincoil_mnv_state_t *s);
 

@@ -238,7 +238,8 @@ static ts_status_t control_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     ai.rate_valid = ts_scd_sun_rate(a, &ai.rate_radps);
     ts_status_t st = ts_spincoil_auto_step(&a->autonomy, &a->auto_cfg, t_us, &ai, &a->auto_out);
     ts_status_t st2 = switch_update(a, t_us, &ai);
-    (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &a->mnv_out);
+    const ts_spincoil_mnv_input_t no_cmd = {TS_SPINCOIL_MNV_CMD_NONE, 0, 0, {{0, 0}}};
+    (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &no_cmd, &a->mnv_out);
     ts_actuators_t *act = &a->actuators;
     act->coil_dipole_Am2[SCD_COIL_AXIAL] = a->mnv_out.dipole_Am2 * a->sw_cfg.spin_axis_body[2];
     act->coil_on[SCD_COIL_AXIAL] = a->mnv_out.polarity != 0;
@@ -378,37 +379,43 @@ static ts_status_t tc_segment(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us,
                               size_t len)
 {
     (void)ex;
-    uint16_t id;
-    int8_t u;
+    ts_spincoil_mnv_input_t in;
+    memset(&in, 0, sizeof in);
+    in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
+    in.n = 1;
     uint32_t dur_s;
-    ts_status_t st = ts_spincoil_tc_mnv_segment_decode(d, len, &id, &u, &dur_s);
+    ts_status_t st =
+        ts_spincoil_tc_mnv_segment_decode(d, len, &in.id, &in.entries[0].polarity, &dur_s);
     if (st != TS_OK)
         return st;
-    return ts_spincoil_mnv_segment(&a->mnv, &a->mnv_cfg, t_us, id, u, dur_s);
+    in.entries[0].duration_s = dur_s;
+    return ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
 }
 
 static ts_status_t tc_block(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
                             size_t len)
 {
     (void)ex;
-    uint16_t id;
-    uint8_t n;
-    ts_spincoil_mnv_entry_t e[TS_SPINCOIL_MNV_BLOCK_MAX];
-    ts_status_t st = ts_spincoil_tc_mnv_block_decode(d, len, &id, e, &n);
+    ts_spincoil_mnv_input_t in;
+    memset(&in, 0, sizeof in);
+    in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
+    ts_status_t st = ts_spincoil_tc_mnv_block_decode(d, len, &in.id, in.entries, &in.n);
     if (st != TS_OK)
         return st;
-    return ts_spincoil_mnv_block(&a->mnv, &a->mnv_cfg, t_us, id, e, n);
+    return ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
 }
 
 static ts_status_t tc_abort(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
                             size_t len)
 {
-    (void)t_us;
     (void)d;
     (void)len;
     (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_SEGMENT, TS_SPINCOIL_TC_MNV_SEGMENT);
     (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK);
-    ts_spincoil_mnv_abort(&a->mnv);
+    ts_spincoil_mnv_input_t in;
+    memset(&in, 0, sizeof in);
+    in.cmd = TS_SPINCOIL_MNV_CMD_ABORT;
+    (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
     a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
     a->actuators.coil_on[SCD_COIL_AXIAL] = false;
     return TS_OK;

@@ -313,26 +313,57 @@ static void test_autonomy(void)
     CU_ASSERT_EQUAL(ts_spincoil_auto_init(&s, &inv), TS_ERR_ARG);
 }
 
+/* The manoeuvre executor takes its commands through its input (issue 20). */
+static ts_status_t mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                             ts_time_us_t t, uint16_t id, const ts_spincoil_mnv_entry_t *e,
+                             uint8_t n)
+{
+    ts_spincoil_mnv_input_t in;
+    memset(&in, 0, sizeof in);
+    in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
+    in.id = id;
+    in.n = n;
+    if (n <= TS_SPINCOIL_MNV_BLOCK_MAX)
+        memcpy(in.entries, e, n * sizeof e[0]);
+    ts_spincoil_mnv_output_t out;
+    return ts_spincoil_mnv_step(s, c, t, &in, &out);
+}
+
+static ts_status_t mnv_segment(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                               ts_time_us_t t, uint16_t id, int8_t u, uint32_t dur_s)
+{
+    const ts_spincoil_mnv_entry_t e = {u, dur_s};
+    return mnv_block(s, c, t, id, &e, 1);
+}
+
+static ts_status_t mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                            ts_time_us_t t, uint8_t cmd, ts_spincoil_mnv_output_t *out)
+{
+    ts_spincoil_mnv_input_t in;
+    memset(&in, 0, sizeof in);
+    in.cmd = cmd;
+    return ts_spincoil_mnv_step(s, c, t, &in, out);
+}
+
 static void test_maneuver_segments(void)
 {
     ts_spincoil_mnv_config_t c = {12.0, 24 * 3600 * TS_US_PER_S};
     ts_spincoil_mnv_state_t s;
     CU_ASSERT_EQUAL_FATAL(ts_spincoil_mnv_init(&s, &c), TS_OK);
     ts_spincoil_mnv_output_t out;
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 1000, 7, -1, 600), TS_OK);
-    (void)ts_spincoil_mnv_step(&s, &c, 1000 + 599 * TS_US_PER_S, &out);
+    CU_ASSERT_EQUAL(mnv_segment(&s, &c, 1000, 7, -1, 600), TS_OK);
+    (void)mnv_step(&s, &c, 1000 + 599 * TS_US_PER_S, TS_SPINCOIL_MNV_CMD_NONE, &out);
     CU_ASSERT(out.active);
     TS_ASSERT_NEAR(out.dipole_Am2, -12.0, 0);
-    (void)ts_spincoil_mnv_step(&s, &c, 1000 + 600 * TS_US_PER_S, &out);
+    (void)mnv_step(&s, &c, 1000 + 600 * TS_US_PER_S, TS_SPINCOIL_MNV_CMD_NONE, &out);
     CU_ASSERT(!out.active);
     TS_ASSERT_NEAR(out.dipole_Am2, 0, 0);
     CU_ASSERT_EQUAL(s.segments_done, 1);
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 7, 2, 10), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 7, 1, 0), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 7, 1, 24 * 3600 + 1), TS_ERR_RANGE);
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_segment(&s, &c, 0, 8, 1, 100), TS_OK);
-    ts_spincoil_mnv_abort(&s);
-    (void)ts_spincoil_mnv_step(&s, &c, 1, &out);
+    CU_ASSERT_EQUAL(mnv_segment(&s, &c, 0, 7, 2, 10), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(mnv_segment(&s, &c, 0, 7, 1, 0), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(mnv_segment(&s, &c, 0, 7, 1, 24 * 3600 + 1), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(mnv_segment(&s, &c, 0, 8, 1, 100), TS_OK);
+    (void)mnv_step(&s, &c, 1, TS_SPINCOIL_MNV_CMD_ABORT, &out);
     CU_ASSERT(!out.active);
     CU_ASSERT_EQUAL(s.aborts, 1);
     /* telecommand data */
@@ -376,7 +407,7 @@ static void test_maneuver_blocks(void)
     CU_ASSERT_EQUAL(ts_spincoil_tc_mnv_block_encode(d, 5, e, TS_SPINCOIL_MNV_BLOCK_MAX + 1), 0);
     CU_ASSERT(TS_SPINCOIL_TC_MNV_BLOCK_LEN(TS_SPINCOIL_MNV_BLOCK_MAX) <= TS_TC_MAX_DATA);
     /* execution: +1 for 100 s, off 50 s, -1 for 200 s, contiguous from t = 0 */
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_block(&s, &c, 0, 5, e, 3), TS_OK);
+    CU_ASSERT_EQUAL(mnv_block(&s, &c, 0, 5, e, 3), TS_OK);
     const struct {
         double t_s;
         int u;
@@ -386,7 +417,8 @@ static void test_maneuver_blocks(void)
                 {150, -1, true, 0}, {349.9, -1, true, 0}, {350, 0, false, 0}};
     for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
         ts_spincoil_mnv_output_t out;
-        (void)ts_spincoil_mnv_step(&s, &c, (ts_time_us_t)llround(want[i].t_s * 1e6), &out);
+        (void)mnv_step(&s, &c, (ts_time_us_t)llround(want[i].t_s * 1e6), TS_SPINCOIL_MNV_CMD_NONE,
+                       &out);
         CU_ASSERT_EQUAL(out.polarity, want[i].u);
         CU_ASSERT_EQUAL(out.active, want[i].active);
         CU_ASSERT_EQUAL(ts_spincoil_mnv_remaining(&s), want[i].remaining);
@@ -394,7 +426,7 @@ static void test_maneuver_blocks(void)
     CU_ASSERT_EQUAL(s.segments_done, 3);
     /* a block with one bad entry is refused whole */
     const ts_spincoil_mnv_entry_t bad[2] = {{1, 100}, {2, 100}};
-    CU_ASSERT_EQUAL(ts_spincoil_mnv_block(&s, &c, 0, 6, bad, 2), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(mnv_block(&s, &c, 0, 6, bad, 2), TS_ERR_RANGE);
     CU_ASSERT_EQUAL(s.id, 5);
 }
 

@@ -32,12 +32,10 @@ static void start_entry(ts_spincoil_mnv_state_t *s, ts_time_us_t t_us)
     s->segments_started++;
 }
 
-ts_status_t ts_spincoil_mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
-                                  ts_time_us_t t_us, uint16_t id,
-                                  const ts_spincoil_mnv_entry_t *entries, uint8_t n)
+static ts_status_t mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                             ts_time_us_t t_us, uint16_t id, const ts_spincoil_mnv_entry_t *entries,
+                             uint8_t n)
 {
-    if (!s || !c || !entries)
-        return TS_ERR_ARG;
     if (n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX)
         return TS_ERR_RANGE;
     for (uint8_t i = 0; i < n; i++)
@@ -53,18 +51,8 @@ ts_status_t ts_spincoil_mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_
     return TS_OK;
 }
 
-ts_status_t ts_spincoil_mnv_segment(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
-                                    ts_time_us_t t_us, uint16_t id, int8_t polarity,
-                                    uint32_t duration_s)
+static void mnv_abort(ts_spincoil_mnv_state_t *s)
 {
-    const ts_spincoil_mnv_entry_t e = {polarity, duration_s};
-    return ts_spincoil_mnv_block(s, c, t_us, id, &e, 1);
-}
-
-void ts_spincoil_mnv_abort(ts_spincoil_mnv_state_t *s)
-{
-    if (!s)
-        return;
     s->active = false;
     s->polarity = 0;
     s->n = 0;
@@ -78,10 +66,18 @@ uint8_t ts_spincoil_mnv_remaining(const ts_spincoil_mnv_state_t *s)
 }
 
 ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
-                                 ts_time_us_t t_us, ts_spincoil_mnv_output_t *out)
+                                 ts_time_us_t t_us, const ts_spincoil_mnv_input_t *in,
+                                 ts_spincoil_mnv_output_t *out)
 {
-    if (!s || !c || !out)
+    if (!s || !c || !in || !out)
         return TS_ERR_ARG;
+    ts_status_t st = TS_OK;
+    if (in->cmd == TS_SPINCOIL_MNV_CMD_BLOCK)
+        st = mnv_block(s, c, t_us, in->id, in->entries, in->n);
+    else if (in->cmd == TS_SPINCOIL_MNV_CMD_ABORT)
+        mnv_abort(s);
+    else if (in->cmd != TS_SPINCOIL_MNV_CMD_NONE)
+        st = TS_ERR_INVALID_INPUT;
     while (s->active && t_us >= s->t_end_us) {
         s->segments_done++;
         if (s->next < s->n) {
@@ -96,7 +92,7 @@ ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_m
     if (s->active)
         out->polarity = s->polarity;
     out->dipole_Am2 = (double)out->polarity * c->m_c_Am2;
-    return TS_OK;
+    return st;
 }
 
 void ts_spincoil_tc_mnv_segment_encode(uint8_t data[TS_SPINCOIL_TC_MNV_SEGMENT_LEN], uint16_t id,
