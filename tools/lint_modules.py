@@ -118,7 +118,7 @@ def has_suite(name):
     return False
 
 
-PENDING_HEADERS = {"spinrate": "merged into the spincoil module's header (issue 20, spincoil part)"}
+PENDING_HEADERS = {}  # header: why its rule is waived for now
 
 
 def check_headers(findings):
@@ -165,7 +165,6 @@ def prefix_ok(sym, header):
 
 # prefixes being renamed by work in flight (printed, not failed): remove an entry when it lands
 PENDING_RENAMES = {
-    "sc_": "spincoil sc_ -> ts_<module>_ (issue 20, spincoil part)",
 }
 
 
