@@ -32,7 +32,7 @@
 
 #include <stdbool.h>
 #include <stdint.h>
-#include "topspin/exec.h" /* ts_ttq_t: layering exception, see tools/lint_layers.py */
+#include "topspin/exec.h" /* ts_ttq_t: layering exception, see tools/lint_modules.py */
 #include "topspin/status.h"
 #include "topspin/time.h"
 
