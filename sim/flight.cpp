@@ -5,6 +5,7 @@
 #include "flight.hpp"
 
 extern "C" {
+#include "topspin/app_param.h"
 #include "topspin/bus.h"
 #include "topspin/bus_host.h"
 #include "topspin/crc.h"
@@ -18,6 +19,16 @@ namespace
 
 constexpr size_t kMaxFields = 256;
 
+// "parameter [fsw] KEY = VALUE" of params[i], or "" when i is not one of them.
+std::string refused_param_text(const std::vector<ts_app_param_t> &params, size_t i)
+{
+    if (i >= params.size() || !params[i].key)
+        return "";
+    char v[32];
+    std::snprintf(v, sizeof v, "%.17g", params[i].value);
+    return std::string(" parameter [fsw] ") + params[i].key + " = " + v;
+}
+
 // The application called directly: step, drain telemetry, read the fields every frame.
 class InProcessFlight : public Flight
 {
@@ -28,9 +39,15 @@ class InProcessFlight : public Flight
     {
         const ts_status_t st =
             app_->init(mem(), t0_us, params.empty() ? nullptr : params.data(), params.size());
-        if (st != TS_OK)
-            throw ConfigError(std::string("fsw: application '") + app_->name +
-                              "' refused its parameters: " + ts_status_name(st));
+        if (st != TS_OK) {
+            const size_t k = params.empty() ? 0u
+                                            : ts_app_param_refused(app_, mem(), t0_us,
+                                                                   params.data(), params.size());
+            const std::string what = refused_param_text(params, k);
+            throw ConfigError(std::string("fsw: application '") + app_->name + "' refused" +
+                              (what.empty() ? std::string(" its parameters") : what) + ": " +
+                              ts_status_name(st));
+        }
         ex_ = app_->exec(mem());
     }
     ts_sensors_t &sensors() override
@@ -114,7 +131,7 @@ class BusFlight : public Flight
   public:
     BusFlight(const FlightOptions &opt, const ts_app_ops_t *app, ts_time_us_t frame_us,
               const std::vector<ts_app_param_t> &params)
-        : opt_(opt), frame_us_(frame_us)
+        : opt_(opt), frame_us_(frame_us), params_(params)
     {
         std::memset(&sens_, 0, sizeof sens_);
         std::memset(&link_, 0, sizeof link_);
@@ -122,9 +139,9 @@ class BusFlight : public Flight
         open_transport(app);
         cfg_ = ts_bus_sim_config_t{tp_, opt.timeout_ms * 1000, nullptr, nullptr,
                                    static_cast<uint8_t>(TS_BUS_FIELDS_SEND)};
-        const ts_status_t st = ts_bus_sim_send_params(
-            &bus_, &cfg_, app->name, opt.send_params ? params.data() : nullptr,
-            opt.send_params ? params.size() : 0u);
+        const ts_status_t st = ts_bus_sim_send_params(&bus_, &cfg_, app->name,
+                                                      opt.send_params ? params.data() : nullptr,
+                                                      opt.send_params ? params.size() : 0u);
         if (st != TS_OK)
             throw ConfigError("--bus: the " + std::to_string(params.size()) +
                               " [fsw] parameters do not fit the PARAMS message (at most " +
@@ -165,11 +182,17 @@ class BusFlight : public Flight
                            " ms: the flight side is silent (not started, hung or crashed)");
         if (bus_.done_idle) {
             const ts_status_t why = bus_.done_status;
+            const uint32_t k = bus_.done_refused_param; // 1 + index of the PARAMS entry, 0: none
             (void)ts_bus_sim_send_end(&bus_, &cfg_, 1); // let the flight process exit
+            if (k > 0u && opt_.send_params && k <= params_.size())
+                throw RunError("bus " + opt_.bus + ": the flight side refused" +
+                               refused_param_text(params_, k - 1u) + " (" + status_text(why) +
+                               "): it is not running the application");
             throw RunError("bus " + opt_.bus + ": the flight side is not running the application " +
                            "(" + status_text(why) +
                            "): it refused the configuration (another fsw.app, or a parameter "
-                           "it does not know)");
+                           "it does not know)" +
+                           (k > 0u ? " (its own parameter #" + std::to_string(k - 1u) + ")" : ""));
         }
         std::fprintf(csv_, "%u,%lld,%d,%u\n", frame, static_cast<long long>(t_us),
                      static_cast<int>(bus_.done_status), bus_.done_instr);
@@ -236,20 +259,19 @@ class BusFlight : public Flight
             node_->mem.assign(app->mem_bytes / sizeof(double) + 1, 0.0);
             ts_loop_init(&node_->loop);
             tp_ = ts_loop_transport(&node_->loop, 0);
-            node_->cfg = ts_bus_fsw_config_t{app,     node_->mem.data(),
-                                             ts_loop_transport(&node_->loop, 1),
-                                             0,       nullptr,
-                                             nullptr, 0};
+            node_->cfg = ts_bus_fsw_config_t{
+                app, node_->mem.data(), ts_loop_transport(&node_->loop, 1), 0, nullptr, nullptr, 0};
             node_->loop.pump = pump_loop_node;
             node_->loop.pump_ctx = node_.get();
             if (ts_bus_fsw_init(&node_->fsw, &node_->cfg) != TS_OK)
                 throw ConfigError("--bus loop: cannot start the flight node");
             return;
         }
-        ts_host_link_args_t a{nullptr, nullptr, opt_.log_path.empty() ? nullptr : opt_.log_path.c_str()};
+        ts_host_link_args_t a{nullptr, nullptr,
+                              opt_.log_path.empty() ? nullptr : opt_.log_path.c_str()};
         const auto colon = opt_.bus.find(':');
-        const std::string kind = opt_.bus.substr(0, colon), where =
-            colon == std::string::npos ? "" : opt_.bus.substr(colon + 1);
+        const std::string kind = opt_.bus.substr(0, colon),
+                          where = colon == std::string::npos ? "" : opt_.bus.substr(colon + 1);
         if (kind == "can" && !where.empty())
             a.can_iface = where.c_str();
         else if (kind == "slcan" && !where.empty())
@@ -281,6 +303,7 @@ class BusFlight : public Flight
 
     FlightOptions opt_;
     ts_time_us_t frame_us_;
+    std::vector<ts_app_param_t> params_; // as sent in PARAMS (keys owned by the scenario)
     std::unique_ptr<LoopNode> node_;
     ts_host_link_t link_;
     bool have_link_ = false;

@@ -171,8 +171,23 @@ typedef struct {
     ts_time_us_t timeout_us; /* incomplete message older than this is dropped */
 } ts_seg_rx_config_t;
 
+/* The last completed message per identifier: a late duplicate of one of its segments is counted
+ * as a duplicate instead of opening a slot (which would deliver a 1-segment message twice and
+ * leave a slot that never completes). Forgotten after the timeout, or when a message with another
+ * sequence number completes on that identifier: consecutive messages of one identifier must carry
+ * different sequence numbers (every sender counts them up). */
+#define TS_SEG_DONE_IDS 4
+
+typedef struct {
+    bool used;
+    uint8_t seq;
+    uint32_t id;
+    ts_time_us_t t_us;
+} ts_seg_done_t;
+
 typedef struct {
     ts_seg_slot_t slots[TS_SEG_SLOTS];
+    ts_seg_done_t done[TS_SEG_DONE_IDS];
     uint32_t delivered, dropped_incomplete, crc_errors, duplicates, bad_segments;
 } ts_seg_rx_t;
 
@@ -184,6 +199,9 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
                            const ts_can_frame_t *f, uint8_t *out, size_t cap, size_t *len);
 /* Drop (and count) incomplete messages older than the timeout. Returns how many. */
 uint32_t ts_seg_rx_expire(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_us_t t_us);
+/* Drop (and count) incomplete messages whose first segment came before t_us (a receiver without
+ * a timeout: the simulator drops at each DONE what began before that frame). Returns how many. */
+uint32_t ts_seg_rx_drop_before(ts_seg_rx_t *rx, ts_time_us_t t_us);
 
 /* ---- SLCAN (Lawicel ASCII) line codec ---- */
 /* Value of one hexadecimal digit (either case), -1 for any other character (SLCAN, candump). */
@@ -295,6 +313,7 @@ typedef struct {
     /* run configuration from a PARAMS message (replaces the config's params at init) */
     bool have_rx_params;
     ts_status_t config_status; /* TS_OK, or why the configuration / init was refused */
+    uint32_t refused_param;    /* 1 + index of the parameter init refused (0: none), sent in DONE */
     uint32_t params_rejected;
     size_t n_rx_params;
     ts_app_param_t rx_params[TS_BUS_MAX_PARAMS];
@@ -335,6 +354,9 @@ typedef struct {
     uint32_t done_frame, done_instr;
     ts_status_t done_status;
     bool done_idle; /* the flight application is not running (done_status says why) */
+    /* while done_idle: 1 + index of the PARAMS entry the node's init refused (0: none, or the
+     * node's own parameters were used) */
+    uint32_t done_refused_param;
     uint32_t tm_packets, tm_bad, frames_sent, unknown_ids, decode_errors, timeouts;
     uint32_t tm_crc32; /* running CRC-32 over all TM packets received */
 } ts_bus_sim_t;
@@ -364,9 +386,10 @@ ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, co
  * characters, <= TS_BUS_PARAMS_TEXT bytes of keys with their NULs); params NULL: the node keeps
  * its own parameters (ts_bus_fsw_config_t). The node initialises its application at the first
  * TIME; when its application has another name, or init refuses the parameters, every DONE comes
- * back with Idle set and the reason in the status. TS_ERR_RANGE when they do not fit (nothing
- * sent). Message: u8 n, app name, u8 flags (bit 0: parameters follow), u8 count,
- * count x (u8 n, key, f64 big-endian). */
+ * back with Idle set, the reason in the status and, in place of the instruction count, 1 + the
+ * index of the refused parameter (0: none; done_refused_param). TS_ERR_RANGE when they do not fit
+ * (nothing sent). Message: u8 n, app name, u8 flags (bit 0: parameters follow), u8 count, count x
+ * (u8 n, key, f64 big-endian). */
 ts_status_t ts_bus_sim_send_params(ts_bus_sim_t *s, const ts_bus_sim_config_t *c,
                                    const char *app_name, const ts_app_param_t *params, size_t n);
 /* Tell the flight side that the run is over; waits for its acknowledgement (a DONE of the next

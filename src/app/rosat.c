@@ -2,6 +2,7 @@
  * (include/topspin/rosat_app.h; Bollner et al. 1994, seed 002 L3198). */
 #include <math.h>
 #include <string.h>
+#include "topspin/app_param.h"
 #include "topspin/ephem.h"
 #include "topspin/igrf.h"
 #include "topspin/math.h"
@@ -84,26 +85,32 @@ static bool set_param(ts_rosat_app_t *app, const char *key, double v, double q0[
         }
     }
     ts_rosat_ctrl_config_t *c = &app->ctrl_cfg;
+    /* integers and times are converted checked: out of range is refused, never wrapped */
+    const double day_s = 86400.0;
     if (strcmp(key, "mode") == 0)
-        *mode = (uint8_t)v;
-    else if (strcmp(key, "gyro_mask") == 0)
-        app->rs_cfg.gyro_enable_mask = (uint8_t)v;
-    else if (strcmp(key, "mag_period_s") == 0)
-        app->mag_cfg.period_us = (ts_time_us_t)llround(v * 1e6);
-    else if (strcmp(key, "unload_period_s") == 0)
-        c->period_us = (ts_time_us_t)llround(v * 1e6);
-    else if (strcmp(key, "blank_s") == 0)
-        c->blank_us = (ts_time_us_t)llround(v * 1e6);
-    else if (strcmp(key, "settle_s") == 0)
-        app->mag_cfg.settle_us = (ts_time_us_t)llround(v * 1e6);
-    else if (strcmp(key, "unload_inhibit_shadow") == 0)
+        return ts_app_param_u8(v, 0, (uint8_t)(TS_ROSAT_MODE_COUNT - 1), mode);
+    if (strcmp(key, "gyro_mask") == 0)
+        return ts_app_param_u8(v, 0, (uint8_t)((1u << TS_MAX_GYROS) - 1u),
+                               &app->rs_cfg.gyro_enable_mask);
+    if (strcmp(key, "mag_period_s") == 0)
+        return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.period_us);
+    if (strcmp(key, "unload_period_s") == 0)
+        return ts_app_param_us(v, 0.0, day_s, &c->period_us);
+    if (strcmp(key, "blank_s") == 0)
+        return ts_app_param_us(v, 0.0, day_s, &c->blank_us);
+    if (strcmp(key, "settle_s") == 0)
+        return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us);
+    if (strcmp(key, "field_degree") == 0) {
+        uint8_t deg;
+        if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg))
+            return false;
+        app->cfg.field_degree = deg;
+    } else if (strcmp(key, "unload_inhibit_shadow") == 0)
         c->inhibit_in_shadow = v != 0.0;
     else if (strcmp(key, "update_limit_deg") == 0)
         app->att_cfg.update_limit_rad = v * TS_DEG2RAD;
     else if (strcmp(key, "unobs_angle_deg") == 0)
         app->mag_cfg.unobs_angle_rad = v * TS_DEG2RAD;
-    else if (strcmp(key, "field_degree") == 0 && v >= 0.0 && v <= TS_IGRF_NMAX)
-        app->cfg.field_degree = (unsigned)v;
     else if (strcmp(key, "euler_coil_torque") == 0)
         app->cfg.euler_coil_torque = v != 0.0;
     else if (strcmp(key, "kp") == 0)

@@ -199,7 +199,8 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
  * 2.5 periods (or when disabled) it releases the coils. */
 static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us, const sc_auto_input_t *rate)
 {
-    bool stale = !a->mag_seen || t_us - a->mag_last_us > a->sw_cfg.sample_us * 5 / 2;
+    bool stale =
+        !a->mag_seen || ts_time_diff_us(t_us, a->mag_last_us) > a->sw_cfg.sample_us * 5 / 2;
     if (!a->mag_new && !stale && a->auto_out.enable)
         return TS_OK; /* hold the decision of the last sample */
     sc_switch_input_t si = {a->mag_new && !stale, {0},

@@ -3,6 +3,7 @@
  * ts_bus_fsw_step() call (real time), and transmits actuators, telemetry and the DONE
  * handshake. */
 #include <string.h>
+#include "topspin/app_param.h"
 #include "topspin/bus.h"
 
 static const ts_seg_rx_config_t TC_RX = {TS_BUS_TC_SLOTS_TIMEOUT_US};
@@ -147,11 +148,15 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
 {
     if (s->started || s->config_status != TS_OK)
         return s->config_status;
-    ts_status_t st = s->have_rx_params
-                         ? c->app->init(c->app_mem, t_us, s->rx_params, s->n_rx_params)
-                         : c->app->init(c->app_mem, t_us, c->params, c->n_params);
+    const ts_app_param_t *p = s->have_rx_params ? s->rx_params : c->params;
+    const size_t n = s->have_rx_params ? s->n_rx_params : c->n_params;
+    ts_status_t st = c->app->init(c->app_mem, t_us, p, n);
     s->started = st == TS_OK;
     s->config_status = st;
+    if (st != TS_OK && p) { /* name the refused parameter (DONE Instr while Idle) */
+        size_t k = ts_app_param_refused(c->app, c->app_mem, t_us, p, n);
+        s->refused_param = k < n && k < 0x7FFFFEu ? (uint32_t)(k + 1u) : 0u;
+    }
     return st;
 }
 
@@ -214,6 +219,16 @@ static void on_params_segment(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
         s->params_rejected++;
 }
 
+/* DONE: Instr is the instruction count while the application runs; while it is not running
+ * (Idle) the same field holds 1 + the index of the PARAMS entry its init refused (0: none). */
+static ts_status_t send_done(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_status_t st)
+{
+    const int64_t instr = s->last_instr > 0x7FFFFFu ? 0x7FFFFF : (int64_t)s->last_instr;
+    const int64_t done[4] = {s->frame, (int64_t)st, s->started ? instr : s->refused_param,
+                             s->started ? 0 : 1};
+    return send_msg(s, c, TS_CAN_ID_DONE, done);
+}
+
 static bool fields_wanted(const ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
 {
     if (s->fields_request == TS_BUS_FIELDS_SEND)
@@ -244,10 +259,7 @@ ts_status_t ts_bus_fsw_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_ti
     if (st != TS_OK)
         s->step_errors++;
     s->last_step = st;
-    const int64_t done[] = {s->frame, (int64_t)st,
-                            s->last_instr > 0x7FFFFFu ? 0x7FFFFF : (int64_t)s->last_instr,
-                            s->started ? 0 : 1};
-    (void)send_msg(s, c, TS_CAN_ID_DONE, done);
+    (void)send_done(s, c, st);
     s->frame++;
     s->have_time = false;
     s->fields_request = TS_BUS_FIELDS_DEFAULT;
@@ -301,10 +313,9 @@ ts_status_t ts_bus_fsw_on_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
         return on_step(s, c, f);
     case TS_CAN_ID_END: {
         /* acknowledged with a DONE of the next frame number, so the simulator knows it arrived */
-        const int64_t done[] = {s->frame, (int64_t)TS_OK, 0};
         s->end = true;
         s->end_code = f->dlc >= 1u ? f->data[0] : 0u;
-        return send_msg(s, c, TS_CAN_ID_DONE, done);
+        return send_done(s, c, TS_OK);
     }
     case TS_CAN_ID_TC:
         on_tc_frame(s, c, f);

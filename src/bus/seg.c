@@ -63,13 +63,21 @@ void ts_seg_rx_init(ts_seg_rx_t *rx)
         memset(rx, 0, sizeof *rx);
 }
 
-static ts_seg_slot_t *slot_find(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_time_us_t t_us)
+static ts_seg_slot_t *slot_lookup(ts_seg_rx_t *rx, uint32_t id, uint8_t seq)
 {
-    ts_seg_slot_t *fr = NULL, *oldest = NULL;
     for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
         ts_seg_slot_t *sl = &rx->slots[i];
         if (sl->used && sl->id == id && sl->seq == seq)
             return sl;
+    }
+    return NULL;
+}
+
+static ts_seg_slot_t *slot_open(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_time_us_t t_us)
+{
+    ts_seg_slot_t *fr = NULL, *oldest = NULL;
+    for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
+        ts_seg_slot_t *sl = &rx->slots[i];
         if (!sl->used && !fr)
             fr = sl;
         if (sl->used && (!oldest || sl->t_first_us < oldest->t_first_us))
@@ -138,6 +146,39 @@ static void slot_free(ts_seg_slot_t *sl)
     sl->used = false;
 }
 
+/* Has message (id, seq) completed within the timeout (any time without one)? */
+static bool done_recently(const ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, uint32_t id,
+                          uint8_t seq, ts_time_us_t t_us)
+{
+    for (unsigned i = 0; i < TS_SEG_DONE_IDS; i++) {
+        const ts_seg_done_t *d = &rx->done[i];
+        if (d->used && d->id == id && d->seq == seq)
+            return c->timeout_us <= 0 || ts_time_diff_us(t_us, d->t_us) <= c->timeout_us;
+    }
+    return false;
+}
+
+/* Remember the completed message (id, seq): in the entry of its identifier, else a free one,
+ * else the oldest. */
+static void done_record(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_time_us_t t_us)
+{
+    ts_seg_done_t *same = NULL, *fr = NULL, *oldest = &rx->done[0];
+    for (unsigned i = 0; i < TS_SEG_DONE_IDS; i++) {
+        ts_seg_done_t *d = &rx->done[i];
+        if (d->used && d->id == id && !same)
+            same = d;
+        if (!d->used && !fr)
+            fr = d;
+        if (d->used && d->t_us < oldest->t_us)
+            oldest = d;
+    }
+    ts_seg_done_t *e = same ? same : (fr ? fr : oldest);
+    e->used = true;
+    e->id = id;
+    e->seq = seq;
+    e->t_us = t_us;
+}
+
 ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_us_t t_us,
                            const ts_can_frame_t *f, uint8_t *out, size_t cap, size_t *len)
 {
@@ -150,7 +191,13 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
         rx->bad_segments++;
         return TS_ERR_RANGE;
     }
-    ts_seg_slot_t *sl = slot_find(rx, f->id, f->data[0], t_us);
+    ts_seg_slot_t *sl = slot_lookup(rx, f->id, f->data[0]);
+    if (!sl && done_recently(rx, c, f->id, f->data[0], t_us)) {
+        rx->duplicates++; /* a late copy of a segment of a message already handed out */
+        return TS_OK;
+    }
+    if (!sl)
+        sl = slot_open(rx, f->id, f->data[0], t_us);
     if (bit_get(sl->got, idx)) {
         rx->duplicates++;
         return TS_OK;
@@ -170,6 +217,7 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
         return TS_OK;
     /* complete: check the CRC, then hand it out */
     slot_free(sl);
+    done_record(rx, sl->id, sl->seq, t_us);
     if (ts_crc16_ccitt(0xFFFFu, sl->buf, sl->len) != sl->crc) {
         rx->crc_errors++;
         return TS_ERR_CRC;
@@ -191,7 +239,23 @@ uint32_t ts_seg_rx_expire(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_
     uint32_t n = 0;
     for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
         ts_seg_slot_t *sl = &rx->slots[i];
-        if (sl->used && t_us - sl->t_first_us > c->timeout_us) {
+        if (sl->used && ts_time_diff_us(t_us, sl->t_first_us) > c->timeout_us) {
+            slot_free(sl);
+            n++;
+        }
+    }
+    rx->dropped_incomplete += n;
+    return n;
+}
+
+uint32_t ts_seg_rx_drop_before(ts_seg_rx_t *rx, ts_time_us_t t_us)
+{
+    if (!rx)
+        return 0;
+    uint32_t n = 0;
+    for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
+        ts_seg_slot_t *sl = &rx->slots[i];
+        if (sl->used && sl->t_first_us < t_us) {
             slot_free(sl);
             n++;
         }

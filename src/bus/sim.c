@@ -99,8 +99,9 @@ static bool on_frame(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, ts_time_us_t
         }
         s->done_frame = (uint32_t)raw[0];
         s->done_status = (ts_status_t)raw[1];
-        s->done_instr = (uint32_t)raw[2];
         s->done_idle = raw[3] != 0;
+        s->done_refused_param = s->done_idle ? (uint32_t)raw[2] : 0u;
+        s->done_instr = s->done_idle ? 0u : (uint32_t)raw[2];
         return s->done_frame == s->frame;
     }
     if (f->id >= TS_CAN_ID_SEG_TM && f->id <= TS_CAN_ID_SEG_NAMES)
@@ -133,6 +134,10 @@ ts_status_t ts_bus_sim_exchange_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c
         if (on_frame(s, c, t_us, &f))
             break;
     }
+    /* lockstep: a message begun in an earlier frame that is still incomplete never completes
+     * (its segments were lost); drop it rather than let it occupy a slot until its sequence
+     * number comes round again (this frame's, possibly overtaken by DONE, get one more frame) */
+    (void)ts_seg_rx_drop_before(&s->rx, t_us);
     s->frame++;
     return TS_OK;
 }

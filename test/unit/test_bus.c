@@ -145,8 +145,11 @@ static void test_seg_reorder_and_duplicates(void)
     }
     CU_ASSERT_EQUAL(done, 1);
     CU_ASSERT_EQUAL(rx.delivered, 1u);
-    /* the duplicate of segment 0 comes after completion: it opens a slot that never completes */
-    CU_ASSERT_EQUAL(rx.duplicates, (uint32_t)(n - 1u));
+    /* the duplicate of segment 0 comes after completion: a duplicate too, no slot reopened
+     * (issue 15: it opened one that never completed) */
+    CU_ASSERT_EQUAL(rx.duplicates, (uint32_t)n);
+    for (unsigned i = 0; i < TS_SEG_SLOTS; i++)
+        CU_ASSERT_FALSE(rx.slots[i].used);
 }
 
 static void test_seg_loss_is_dropped_and_counted(void)
@@ -174,8 +177,9 @@ static void test_seg_loss_is_dropped_and_counted(void)
     CU_ASSERT_EQUAL(last, TS_ERR_CRC);
     CU_ASSERT_EQUAL(len, 0u);
     CU_ASSERT_EQUAL(rx.crc_errors, 1u);
-    /* a segment beyond the announced length is refused */
+    /* a segment beyond the announced length is refused (a new message: sequence 2) */
     f[7].data[4] ^= 0x10u;
+    (void)ts_seg_split(TS_CAN_ID_SEG_TM, 2, msg, MSG_LEN, f, 32);
     ts_can_frame_t bad = f[3];
     bad.data[1] = 40;
     (void)ts_seg_rx_feed(&rx, &RX_CFG, 3000000, &f[0], out, sizeof out, &len);
@@ -211,6 +215,61 @@ static void test_seg_interleaved_and_slot_eviction(void)
         (void)ts_seg_rx_feed(&rx, &RX_CFG, seq, &f[0], out, sizeof out, &len);
     }
     CU_ASSERT_EQUAL(rx.dropped_incomplete, 1u);
+}
+
+/* issue 15: a duplicate of the last segment after completion reopened a slot: a 1-segment
+ * message was delivered twice; without a timeout (simulator) the stale slot survived and the next
+ * message with that sequence number failed its CRC. */
+static void test_seg_duplicate_after_completion(void)
+{
+    uint8_t m1[2] = {0xA5, 0x5A}, out[TS_SEG_MAX_BYTES];
+    ts_can_frame_t f[32];
+    CU_ASSERT_EQUAL_FATAL(ts_seg_split(TS_CAN_ID_SEG_TM, 4, m1, 2, f, 32), 1u);
+    static const ts_seg_rx_config_t no_timeout = {0};
+    ts_seg_rx_t rx;
+    ts_seg_rx_init(&rx);
+    size_t len = 0;
+    CU_ASSERT_EQUAL(ts_seg_rx_feed(&rx, &no_timeout, 0, &f[0], out, sizeof out, &len), TS_OK);
+    CU_ASSERT_EQUAL(len, 2u);
+    CU_ASSERT_EQUAL(ts_seg_rx_feed(&rx, &no_timeout, 0, &f[0], out, sizeof out, &len), TS_OK);
+    CU_ASSERT_EQUAL(len, 0u); /* not delivered a second time */
+    CU_ASSERT_EQUAL(rx.delivered, 1u);
+    CU_ASSERT_EQUAL(rx.duplicates, 1u);
+    /* 100-byte message with sequence 5, its last frame repeated after completion */
+    uint8_t a[MSG_LEN], b[MSG_LEN];
+    make_msg(a, MSG_LEN, 11);
+    make_msg(b, MSG_LEN, 99);
+    size_t n = ts_seg_split(TS_CAN_ID_SEG_TM, 5, a, MSG_LEN, f, 32);
+    for (size_t k = 0; k < n; k++)
+        (void)ts_seg_rx_feed(&rx, &no_timeout, 0, &f[k], out, sizeof out, &len);
+    CU_ASSERT_EQUAL(len, MSG_LEN);
+    CU_ASSERT_EQUAL(ts_seg_rx_feed(&rx, &no_timeout, 0, &f[n - 1u], out, sizeof out, &len), TS_OK);
+    CU_ASSERT_EQUAL(len, 0u);
+    for (unsigned i = 0; i < TS_SEG_SLOTS; i++)
+        CU_ASSERT_FALSE(rx.slots[i].used);
+    /* 255 further messages, then sequence 5 again with other content: delivered intact */
+    int good = 0;
+    for (unsigned k = 1; k < 256u; k++) {
+        size_t nk = ts_seg_split(TS_CAN_ID_SEG_TM, (uint8_t)(5u + k), a, MSG_LEN, f, 32);
+        for (size_t j = 0; j < nk; j++)
+            (void)ts_seg_rx_feed(&rx, &no_timeout, 0, &f[j], out, sizeof out, &len);
+        good += len == MSG_LEN;
+    }
+    CU_ASSERT_EQUAL(good, 255);
+    n = ts_seg_split(TS_CAN_ID_SEG_TM, 5, b, MSG_LEN, f, 32);
+    ts_status_t st = TS_OK;
+    for (size_t k = 0; k < n; k++)
+        st = ts_seg_rx_feed(&rx, &no_timeout, 0, &f[k], out, sizeof out, &len);
+    CU_ASSERT_EQUAL(st, TS_OK);
+    CU_ASSERT_EQUAL(len, MSG_LEN);
+    CU_ASSERT_EQUAL(memcmp(out, b, MSG_LEN), 0);
+    CU_ASSERT_EQUAL(rx.crc_errors, 0u);
+    /* with a timeout the memory of a completed message ends with it */
+    ts_seg_rx_init(&rx);
+    n = ts_seg_split(TS_CAN_ID_SEG_TM, 6, m1, 2, f, 32);
+    (void)ts_seg_rx_feed(&rx, &RX_CFG, 0, &f[0], out, sizeof out, &len);
+    CU_ASSERT_EQUAL(ts_seg_rx_feed(&rx, &RX_CFG, 2000000, &f[0], out, sizeof out, &len), TS_OK);
+    CU_ASSERT_EQUAL(len, 2u); /* 2 s later, beyond the 1 s timeout: a new message */
 }
 
 /* ---- flight node over the loopback, driven frame by frame ---- */
@@ -371,6 +430,91 @@ static void test_params_for_another_app_refuse_the_run(void)
     CU_ASSERT_EQUAL(g_fsw.steps, 0u);
 }
 
+/* issue 15: END to a fresh node built DONE from 3 values (4 signals: stack over-read) */
+static void test_end_before_and_after_init(void)
+{
+    node_setup();
+    static ts_bus_sim_t sim;
+    ts_bus_sim_init(&sim);
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
+    sim.done_idle = false;
+    sim.done_instr = 77;
+    CU_ASSERT_EQUAL(ts_bus_sim_send_end(&sim, &c, 3), TS_OK);
+    CU_ASSERT_TRUE(g_fsw.end);
+    CU_ASSERT_EQUAL(g_fsw.end_code, 3);
+    CU_ASSERT_EQUAL(sim.done_frame, 0u);
+    CU_ASSERT_TRUE(sim.done_idle); /* the application never started */
+    CU_ASSERT_EQUAL(sim.done_status, TS_OK);
+    CU_ASSERT_EQUAL(sim.done_refused_param, 0u);
+    /* STEP before any TIME: refused as out of sequence, no application frame */
+    const int64_t step[] = {0, 0, 0};
+    ts_can_frame_t f;
+    CU_ASSERT_EQUAL(ts_can_pack_raw(ts_can_msg_find(TS_CAN_ID_STEP), step, &f), TS_OK);
+    CU_ASSERT_EQUAL(ts_bus_fsw_on_frame(&g_fsw, &g_cfg, &f), TS_ERR_STATE);
+    CU_ASSERT_EQUAL(g_fsw.steps, 0u);
+    /* a running node acknowledges END with Idle clear */
+    node_setup();
+    ts_bus_sim_init(&sim);
+    CU_ASSERT_EQUAL(exchange(&sim, INT64_C(820497600000000), 1000.0, true), TS_OK);
+    CU_ASSERT_EQUAL(ts_bus_sim_send_end(&sim, &c, 0), TS_OK);
+    CU_ASSERT_EQUAL(sim.done_frame, 1u);
+    CU_ASSERT_FALSE(sim.done_idle);
+}
+
+/* The simulator side (no timeout) drops a message that is still incomplete one frame later. */
+static void test_sim_drops_stale_incomplete_message(void)
+{
+    node_setup();
+    static ts_bus_sim_t sim;
+    ts_bus_sim_init(&sim);
+    const ts_time_us_t t0 = INT64_C(820497600000000);
+    uint8_t msg[MSG_LEN];
+    make_msg(msg, MSG_LEN, 2);
+    ts_can_frame_t f[32];
+    size_t n = ts_seg_split(TS_CAN_ID_SEG_TM, 200, msg, MSG_LEN, f, 32);
+    for (size_t k = 0; k + 1u < n; k++) /* the last segment is lost */
+        (void)g_fsw_tp.send(g_fsw_tp.ctx, &f[k]);
+    CU_ASSERT_EQUAL(exchange(&sim, t0, 1000.0, true), TS_OK);
+    CU_ASSERT_EQUAL(sim.rx.dropped_incomplete, 0u); /* one more frame to complete */
+    CU_ASSERT_EQUAL(exchange(&sim, t0 + 100000, 1000.0, true), TS_OK);
+    CU_ASSERT_EQUAL(sim.rx.dropped_incomplete, 1u);
+    for (unsigned i = 0; i < TS_SEG_SLOTS; i++)
+        CU_ASSERT_FALSE(sim.rx.slots[i].used);
+}
+
+/* issue 15: an unknown or refused parameter is named: DONE (Idle) carries 1 + its index */
+static void test_refused_parameter_named_in_done(void)
+{
+    node_setup();
+    static ts_bus_sim_t sim;
+    ts_bus_sim_init(&sim);
+    ts_bus_sim_config_t c = {g_sim_tp, 1000, NULL, NULL, TS_BUS_FIELDS_DEFAULT};
+    const ts_app_param_t bad[] = {
+        {"busloop.gain", 1e-3}, {"busloop.m_max_Am2", 2.0}, {"busloop.no_such_key", 1.0}};
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "busloop", bad, 3), TS_OK);
+    CU_ASSERT_EQUAL(exchange(&sim, INT64_C(820497600000000), 1000.0, true), TS_OK);
+    CU_ASSERT_TRUE(sim.done_idle);
+    CU_ASSERT_EQUAL(sim.done_status, TS_ERR_ARG);
+    CU_ASSERT_EQUAL(sim.done_refused_param, 3u);
+    CU_ASSERT_EQUAL(g_fsw.refused_param, 3u);
+    CU_ASSERT_EQUAL(sim.done_instr, 0u);
+    /* a refused value (negative gain) is named the same way */
+    node_setup();
+    ts_bus_sim_init(&sim);
+    const ts_app_param_t neg[] = {{"busloop.gain", -1.0}};
+    CU_ASSERT_EQUAL(ts_bus_sim_send_params(&sim, &c, "busloop", neg, 1), TS_OK);
+    CU_ASSERT_EQUAL(exchange(&sim, INT64_C(820497600000000), 1000.0, true), TS_OK);
+    CU_ASSERT_EQUAL(sim.done_refused_param, 1u);
+    /* the node's own parameters refused: named too (index into its configuration) */
+    node_setup();
+    g_cfg.params = bad;
+    g_cfg.n_params = 3;
+    ts_bus_sim_init(&sim);
+    CU_ASSERT_EQUAL(exchange(&sim, INT64_C(820497600000000), 1000.0, true), TS_OK);
+    CU_ASSERT_TRUE(sim.done_idle);
+    CU_ASSERT_EQUAL(sim.done_refused_param, 3u);
+}
+
 static void test_fields_on_request(void)
 {
     node_setup();
@@ -429,6 +573,10 @@ int main(void)
         {"PARAMS configure the node", test_params_configure_the_node},
         {"PARAMS for another app refuse the run", test_params_for_another_app_refuse_the_run},
         {"fields on request", test_fields_on_request},
+        {"segment duplicate after completion", test_seg_duplicate_after_completion},
+        {"END before and after init", test_end_before_and_after_init},
+        {"simulator drops a stale incomplete message", test_sim_drops_stale_incomplete_message},
+        {"refused parameter named in DONE", test_refused_parameter_named_in_done},
     };
     return TS_RUN_SUITE("bus", cases);
 }

@@ -145,7 +145,7 @@ static int run_realtime(const ts_bus_fsw_config_t *c, const args_t *a)
     return 0;
 }
 
-static void print_summary(const ts_can_stats_t *st, size_t a_n_params)
+static void print_summary(const ts_can_stats_t *st, const ts_bus_fsw_config_t *c)
 {
     const ts_bus_fsw_t *s = &g_fsw;
     printf("fsw.frames=%" PRIu32 "\nfsw.steps=%" PRIu32 "\nfsw.step_errors=%" PRIu32
@@ -159,8 +159,14 @@ static void print_summary(const ts_can_stats_t *st, size_t a_n_params)
     /* run configuration: received from the simulator (PARAMS) or the command line's */
     printf("fsw.params_received=%d\nfsw.params_n=%zu\nfsw.params_rejected=%" PRIu32
            "\nfsw.config_status=%d\n",
-           s->have_rx_params ? 1 : 0, s->have_rx_params ? s->n_rx_params : a_n_params,
+           s->have_rx_params ? 1 : 0, s->have_rx_params ? s->n_rx_params : c->n_params,
            s->params_rejected, (int)s->config_status);
+    /* 1 + index of the parameter the application refused (0: none), and its key */
+    const ts_app_param_t *rp = s->have_rx_params ? s->rx_params : c->params;
+    printf("fsw.refused_param=%" PRIu32 "\n", s->refused_param);
+    if (s->refused_param > 0u && rp)
+        fprintf(stderr, "topspin-fsw: the application refused parameter %s = %.17g\n",
+                rp[s->refused_param - 1u].key, rp[s->refused_param - 1u].value);
     ts_host_link_print_stats(st, stdout);
 }
 
@@ -185,7 +191,7 @@ int main(int argc, char **argv)
     if (ts_bus_fsw_init(&g_fsw, &c) != TS_OK)
         return 1;
     int rc = a.realtime ? run_realtime(&c, &a) : run_lockstep(&c, &a);
-    print_summary(link.tp.stats, a.n_params);
+    print_summary(link.tp.stats, &c);
     fflush(stdout);
     ts_host_link_close(&link);
     return rc;

@@ -64,7 +64,7 @@ static bool coils_settled(ts_rosat_magrate_state_t *s, const ts_rosat_magrate_co
         s->coils_were_on = false;
         s->t_coils_off_us = t_us;
     }
-    return t_us - s->t_coils_off_us >= c->settle_us;
+    return ts_time_diff_us(t_us, s->t_coils_off_us) >= c->settle_us; /* any TIME: saturated */
 }
 
 static bool sample_ok(const ts_rosat_magrate_config_t *c, const ts_rosat_magrate_input_t *in)
@@ -107,7 +107,7 @@ ts_status_t ts_rosat_magrate_step(ts_rosat_magrate_state_t *s, const ts_rosat_ma
     out->obs_metric = s->obs_metric;
     ts_v3_copy(out->b_unit_body, s->b_unit_body);
     bool settled = coils_settled(s, c, t_us, in->coils_on);
-    if (!settled || (s->have_prev && t_us - s->t_prev_us < c->period_us))
+    if (!settled || (s->have_prev && ts_time_diff_us(t_us, s->t_prev_us) < c->period_us))
         return TS_OK; /* outside the sampling schedule: nothing to do */
     if (!sample_ok(c, in)) {
         if (in->mag_valid)
@@ -122,7 +122,7 @@ ts_status_t ts_rosat_magrate_step(ts_rosat_magrate_state_t *s, const ts_rosat_ma
     s->unobservable = out->unobservable;
     s->obs_metric = out->obs_metric;
     ts_v3_copy(s->b_unit_body, out->b_unit_body);
-    if (s->have_prev && t_us - s->t_prev_us <= c->max_gap_us)
+    if (s->have_prev && ts_time_diff_us(t_us, s->t_prev_us) <= c->max_gap_us)
         make_rate(s, in, t_us, out);
     s->have_prev = true;
     s->t_prev_us = t_us;

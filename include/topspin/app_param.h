@@ -1,0 +1,33 @@
+/* Checked conversion of application parameters (scenario section [fsw], PARAMS over the bus) and
+ * of other external doubles to integers, and the search for the parameter an init refused.
+ *
+ * A cast of a double to an integer type is undefined behaviour when the value does not fit
+ * (NaN, +/-inf, 1e300, -1 -> uint8_t, ...): every such conversion of a value from outside goes
+ * through these functions, which refuse instead of wrapping (fsw.mode = 256 is not mode 0).
+ */
+#ifndef TOPSPIN_APP_PARAM_H
+#define TOPSPIN_APP_PARAM_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include "topspin/app.h"
+#include "topspin/time.h"
+
+/* v is finite, integral and in [lo, hi]: *out = v, true; else false and *out unchanged. */
+bool ts_app_param_int(double v, int64_t lo, int64_t hi, int64_t *out);
+/* The same for an unsigned 8-bit value in [lo, hi] (modes, masks, flags). */
+bool ts_app_param_u8(double v, uint8_t lo, uint8_t hi, uint8_t *out);
+/* Seconds v in [lo_s, hi_s] (finite bounds, |bounds| <= 9.2e12 s) -> microseconds, rounded to
+ * nearest; false (and *out unchanged) otherwise. */
+bool ts_app_param_us(double v, double lo_s, double hi_s, ts_time_us_t *out);
+
+/* When app->init(mem, t0_us, params, n) fails: the index of the parameter it refused, found as
+ * the shortest leading part params[0..k] that init refuses (a parameter that is refused only
+ * together with a later one is named where the set, read in order, became refusable). n when
+ * init refuses even without parameters (not a parameter's fault) or accepts them all. Leaves mem
+ * initialised with some of the parameters: call it only on the way to reporting the refusal. */
+size_t ts_app_param_refused(const ts_app_ops_t *app, void *mem, ts_time_us_t t0_us,
+                            const ts_app_param_t *params, size_t n);
+
+#endif

@@ -1,0 +1,159 @@
+/* Issue 15 regression tests (flight side): parameters from outside converted checked (no
+ * float-to-int undefined behaviour, out of range refused and not wrapped), the refused parameter
+ * is found by index, and times anywhere in the int64 range do not overflow a difference.
+ * The ASan/UBSan build of this suite (-fno-sanitize-recover) aborts on each defect it covers;
+ * the plain build fails on the accepted values. */
+#include <math.h>
+#include <string.h>
+#include "topspin/app_busloop.h"
+#include "topspin/app_param.h"
+#include "topspin/app_scd.h"
+#include "topspin/math.h"
+#include "topspin/rosat_app.h"
+#include "topspin/rosat_magrate.h"
+#include "ts_test.h"
+
+static const ts_time_us_t T0 = INT64_C(800000000000000);
+
+static void test_param_conversions(void)
+{
+    int64_t i = 7;
+    uint8_t u = 7;
+    ts_time_us_t t = 7;
+    CU_ASSERT_TRUE(ts_app_param_int(3.0, 0, 5, &i));
+    CU_ASSERT_EQUAL(i, 3);
+    const double bad[] = {NAN, INFINITY, -INFINITY, 1e300, -1e300, -1.0, 6.0, 2.5, -0.5};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        CU_ASSERT_FALSE(ts_app_param_int(bad[k], 0, 5, &i));
+        CU_ASSERT_FALSE(ts_app_param_u8(bad[k], 0, 5, &u));
+    }
+    CU_ASSERT_EQUAL(i, 3);
+    CU_ASSERT_EQUAL(u, 7);
+    CU_ASSERT_FALSE(ts_app_param_u8(256.0, 0, 255, &u));
+    CU_ASSERT_TRUE(ts_app_param_u8(255.0, 0, 255, &u));
+    CU_ASSERT_EQUAL(u, 255);
+    CU_ASSERT_TRUE(ts_app_param_us(1.5, 0.0, 10.0, &t));
+    CU_ASSERT_EQUAL(t, 1500000);
+    CU_ASSERT_TRUE(ts_app_param_us(-2.0000005, -10.0, 10.0, &t)); /* halves away from zero */
+    CU_ASSERT_EQUAL(t, -2000001);
+    CU_ASSERT_FALSE(ts_app_param_us(1e300, 0.0, 10.0, &t));
+    CU_ASSERT_FALSE(ts_app_param_us(NAN, 0.0, 10.0, &t));
+    CU_ASSERT_FALSE(ts_app_param_us(10.5, 0.0, 10.0, &t));
+    CU_ASSERT_FALSE(ts_app_param_us(1.0, 0.0, 1e300, &t)); /* bound beyond int64 microseconds */
+    CU_ASSERT_EQUAL(t, -2000001);
+}
+
+static ts_rosat_app_t g_rosat;
+
+/* Each value must be refused by the ROSAT init, which must not convert it first. */
+static void refuse_rosat(const char *key, double v)
+{
+    const ts_app_param_t p[] = {{key, v}};
+    ts_status_t st = ts_rosat_app_init(&g_rosat, T0, p, 1);
+    if (st == TS_OK)
+        fprintf(stderr, "  rosat accepted %s = %g\n", key, v);
+    CU_ASSERT_NOT_EQUAL(st, TS_OK);
+}
+
+static void test_rosat_params_checked(void)
+{
+    /* issue 15: fsw.mode 256 ran as mode 0; NaN/huge/negative mode and gyro mask were UB */
+    const double bad_int[] = {256.0, -1.0, 1e300, -1e300, 2.5, -0.5};
+    for (size_t k = 0; k < sizeof bad_int / sizeof bad_int[0]; k++) {
+        refuse_rosat("mode", bad_int[k]);
+        refuse_rosat("gyro_mask", bad_int[k]);
+        refuse_rosat("field_degree", bad_int[k]);
+    }
+    refuse_rosat("mode", (double)TS_ROSAT_MODE_COUNT);
+    refuse_rosat("gyro_mask", 16.0); /* bit 4: a fifth gyro */
+    refuse_rosat("field_degree", 14.0);
+    refuse_rosat("mode", NAN);
+    refuse_rosat("gyro_mask", INFINITY);
+    const char *times[] = {"mag_period_s", "unload_period_s", "blank_s", "settle_s"};
+    for (size_t k = 0; k < 4; k++) {
+        refuse_rosat(times[k], 1e300);
+        refuse_rosat(times[k], -1.0);
+        refuse_rosat(times[k], 9.3e12);
+    }
+    const ts_app_param_t ok[] = {{"mode", 1.0}, {"gyro_mask", 5.0}, {"mag_period_s", 20.0}};
+    CU_ASSERT_EQUAL_FATAL(ts_rosat_app_init(&g_rosat, T0, ok, 3), TS_OK);
+    CU_ASSERT_EQUAL(g_rosat.exec.mode, 1);
+    CU_ASSERT_EQUAL(g_rosat.rs_cfg.gyro_enable_mask, 5);
+    CU_ASSERT_EQUAL(g_rosat.mag_cfg.period_us, 20 * TS_US_PER_S);
+}
+
+static void test_refused_parameter_is_found(void)
+{
+    static ts_busloop_app_t app;
+    const ts_app_param_t p[] = {
+        {"busloop.gain", 1e-3}, {"busloop.m_max_Am2", 2.0}, {"busloop.nope", 1.0}};
+    CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_busloop_ops, &app, T0, p, 3), 2u);
+    const ts_app_param_t q[] = {{"busloop.gain", -1.0}, {"busloop.nope", 1.0}};
+    CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_busloop_ops, &app, T0, q, 2), 0u);
+    /* all accepted: none to name */
+    CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_busloop_ops, &app, T0, p, 2), 2u);
+    const ts_app_param_t r[] = {{"mag_period_s", 10.0}, {"mode", 256.0}};
+    CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_rosat_ops, &g_rosat, T0, r, 2), 1u);
+}
+
+static void test_time_difference_saturates(void)
+{
+    CU_ASSERT_EQUAL(ts_time_diff_us(INT64_MAX, -1), INT64_MAX);
+    CU_ASSERT_EQUAL(ts_time_diff_us(INT64_MIN, 1), INT64_MIN);
+    CU_ASSERT_EQUAL(ts_time_diff_us(INT64_MIN + 1, 1), INT64_MIN);
+    CU_ASSERT_EQUAL(ts_time_diff_us(-5, INT64_MAX), INT64_MIN);
+    CU_ASSERT_EQUAL(ts_time_diff_us(-1, INT64_MAX), INT64_MIN); /* exact, not saturated */
+    CU_ASSERT_EQUAL(ts_time_diff_us(INT64_MAX, 0), INT64_MAX);
+    CU_ASSERT_EQUAL(ts_time_diff_us(7, 9), -2);
+}
+
+static void test_magrate_far_time(void)
+{
+    /* issue 15: a TIME of ~7e18 us overflowed t_us - t_coils_off ("off since ever", -2.3e18) */
+    ts_rosat_magrate_config_t c = {10 * TS_US_PER_S, 2 * TS_US_PER_S, 300 * TS_US_PER_S,
+                                   1000.0,           100000.0,        0.1};
+    ts_rosat_magrate_state_t s;
+    ts_rosat_magrate_output_t o;
+    CU_ASSERT_EQUAL_FATAL(ts_rosat_magrate_init(&s, &c), TS_OK);
+    ts_rosat_magrate_input_t in;
+    memset(&in, 0, sizeof in);
+    in.mag_valid = in.ref_valid = true;
+    ts_v3_set(in.b_body_nT, 20000, 0, 0);
+    ts_v3_set(in.b_ref_nT, 20000, 0, 0);
+    ts_quat_identity(in.q_body_ref);
+    CU_ASSERT_EQUAL(ts_rosat_magrate_step(&s, &c, INT64_C(7000000000000000000), &in, &o), TS_OK);
+    CU_ASSERT_TRUE(o.sampled); /* the coils have been off since ever: settled */
+    CU_ASSERT_EQUAL(ts_rosat_magrate_step(&s, &c, INT64_MAX, &in, &o), TS_OK);
+    CU_ASSERT_TRUE(o.sampled); /* 2.2e18 us after the first sample: beyond max_gap, no rate */
+    CU_ASSERT_EQUAL(s.rates, 0u);
+}
+
+static void test_scd_extreme_times(void)
+{
+    /* issue 15: src/app/scd.c overflowed t_us - mag_last_us for t_us near INT64_MIN */
+    static ts_scd_app_t a;
+    const ts_time_us_t t0 = INT64_MIN + 1000000;
+    CU_ASSERT_EQUAL_FATAL(ts_scd_app_init(&a, t0, NULL, 0), TS_OK);
+    a.sensors.mag.valid = true;
+    a.sensors.mag.t_us = INT64_MAX; /* a time tag from outside */
+    ts_v3_set(a.sensors.mag.b_body_nT, 30000, 0, 20000);
+    for (int k = 1; k <= 3; k++) {
+        ts_status_t st = ts_scd_app_step(&a, t0 + k * 100000);
+        CU_ASSERT(st == TS_OK || st == TS_ERR_INVALID_INPUT || st == TS_ERR_TIME);
+    }
+    for (size_t i = 0; i < TS_MAX_COILS; i++)
+        CU_ASSERT_TRUE(isfinite(a.actuators.coil_dipole_Am2[i]));
+}
+
+int main(void)
+{
+    static const ts_test_case_t cases[] = {
+        {"parameter conversions checked", test_param_conversions},
+        {"ROSAT parameters checked (mode 256 refused)", test_rosat_params_checked},
+        {"refused parameter found by index", test_refused_parameter_is_found},
+        {"time difference saturates", test_time_difference_saturates},
+        {"ROSAT magrate at a TIME of 7e18 us", test_magrate_far_time},
+        {"SCD at times near INT64_MIN", test_scd_extreme_times},
+    };
+    return TS_RUN_SUITE("reliability", cases);
+}
