@@ -3,6 +3,7 @@
 #include <stddef.h>
 #include <string.h>
 #include "topspin/app_interball.h"
+#include "topspin/app_param.h"
 #include "topspin/ephem.h"
 #include "topspin/igrf.h"
 
@@ -73,6 +74,7 @@ static bool apply_orbit_param(ts_interball_app_t *app, const char *key, double v
 static ts_status_t apply_special(ts_interball_app_t *app, const char *key, double v)
 {
     tos_config_t *c = &app->cfg;
+    int64_t iv;
     if (apply_orbit_param(app, key, v))
         return TS_OK;
     if (strcmp(key, "tos.period_min_s") == 0 && v > 0.0)
@@ -81,12 +83,12 @@ static ts_status_t apply_special(ts_interball_app_t *app, const char *key, doubl
         c->omega_min_radps = TS_TWO_PI / v;
     else if (strcmp(key, "tos.min_sun_field_deg") == 0 && v >= 0.0 && v < 90.0)
         c->min_sin_sv = sin(v * TS_DEG2RAD);
-    else if (strcmp(key, "tos.harmonics") == 0 && v >= 0.0 && v <= 3.0)
-        c->harmonics = (unsigned)v;
-    else if (strcmp(key, "tos.mode") == 0 && v >= 0.0 && v < (double)TOS_MODE_COUNT)
-        app->tos.mode = (uint8_t)v;
-    else if (strcmp(key, "tos.field_degree") == 0 && v >= 1.0 && v <= (double)TS_IGRF_NMAX)
-        app->field_degree = (unsigned)v;
+    else if (strcmp(key, "tos.harmonics") == 0 && ts_app_param_int(v, 0, 3, &iv))
+        c->harmonics = (unsigned)iv; /* integers: checked, 2.5 is refused (app_param.h) */
+    else if (strcmp(key, "tos.mode") == 0 && ts_app_param_int(v, 0, TOS_MODE_COUNT - 1, &iv))
+        app->tos.mode = (uint8_t)iv;
+    else if (strcmp(key, "tos.field_degree") == 0 && ts_app_param_int(v, 1, TS_IGRF_NMAX, &iv))
+        app->field_degree = (unsigned)iv;
     else if (strcmp(key, "tos.use_codes") == 0)
         app->use_codes = v != 0.0;
     else if (strcmp(key, "tos.sun_lsb_arcmin") == 0 && v > 0.0 && v <= 60.0)

@@ -2,6 +2,7 @@
  * the spin-axis manoeuvre executor, run by the executive at 10 Hz (docs/spincoil.md). */
 #include <math.h>
 #include <string.h>
+#include "topspin/app_param.h"
 #include "topspin/app_scd.h"
 #include "topspin/math.h"
 
@@ -92,9 +93,11 @@ static ts_status_t plan_block(ts_scd_app_t *a, ts_time_us_t t0_us, int i0, uint8
 /* Queue the parameter table: runs of contiguous segments become block telecommands. */
 static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
 {
-    if (a->plan_n < 0 || a->plan_n > SCD_PLAN_MAX || a->plan_id < 0 || a->plan_id > 65535)
-        return TS_ERR_ARG;
-    const int n = (int)a->plan_n;
+    int64_t n_plan, id; /* id: checked here, used as a->plan_id by plan_block */
+    if (!ts_app_param_int(a->plan_n, 0, SCD_PLAN_MAX, &n_plan) ||
+        !ts_app_param_int(a->plan_id, 0, 65535, &id))
+        return TS_ERR_ARG; /* integers, checked (2.5 is not 2) */
+    const int n = (int)n_plan;
     for (int i = 0; i < n; i++)
         if (a->plan[i].given != 7u)
             return TS_ERR_ARG;
@@ -129,10 +132,10 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->auto_cfg.on_below_radps = v * RPM;
     else if (strcmp(k, "spincoil.off_rpm") == 0)
         a->auto_cfg.off_above_radps = v * RPM;
-    else if (strcmp(k, "spincoil.mode") == 0 && v >= 0 && v < SC_AUTO_MODE_COUNT)
-        *mode = (uint8_t)v;
-    else if (strcmp(k, "spincoil.coil") == 0 && (v == 0 || v == 1))
-        *coil = (uint8_t)v;
+    else if (strcmp(k, "spincoil.mode") == 0)
+        return ts_app_param_u8(v, 0, (uint8_t)(SC_AUTO_MODE_COUNT - 1), mode) ? TS_OK : TS_ERR_ARG;
+    else if (strcmp(k, "spincoil.coil") == 0)
+        return ts_app_param_u8(v, 0, 1, coil) ? TS_OK : TS_ERR_ARG;
     else if (strcmp(k, "spincoil.lead") == 0)
         a->sw_cfg.lead = v != 0;
     else if (strcmp(k, "spincoil.m_s_Am2") == 0)

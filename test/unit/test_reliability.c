@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 #include "topspin/app_busloop.h"
+#include "topspin/app_interball.h"
 #include "topspin/app_param.h"
 #include "topspin/app_scd.h"
 #include "topspin/math.h"
@@ -82,6 +83,30 @@ static void test_rosat_params_checked(void)
     CU_ASSERT_EQUAL(g_rosat.mag_cfg.period_us, 20 * TS_US_PER_S);
 }
 
+/* The same class in the other applications: integer parameters must be integers in range. */
+static void test_integer_params_of_other_apps(void)
+{
+    static ts_interball_app_t ib;
+    static ts_scd_app_t scd;
+    const ts_app_param_t ib_bad[][1] = {{{"tos.harmonics", 2.5}},
+                                        {{"tos.mode", 0.5}},
+                                        {{"tos.mode", 1e300}},
+                                        {{"tos.field_degree", 7.5}},
+                                        {{"tos.field_degree", -1.0}}};
+    for (size_t k = 0; k < sizeof ib_bad / sizeof ib_bad[0]; k++)
+        CU_ASSERT_NOT_EQUAL(ts_interball_app_init(&ib, T0, ib_bad[k], 1), TS_OK);
+    const ts_app_param_t ib_ok[] = {{"tos.harmonics", 2.0}, {"tos.field_degree", 8.0}};
+    CU_ASSERT_EQUAL(ts_interball_app_init(&ib, T0, ib_ok, 2), TS_OK);
+    const ts_app_param_t scd_bad[][1] = {{{"spincoil.mode", 1e300}},   {{"spincoil.mode", -1.0}},
+                                         {{"spincoil.mode", 0.5}},     {{"spincoil.coil", 2.0}},
+                                         {{"spincoil.plan_n", 0.5}},   {{"spincoil.plan_id", 1.5}},
+                                         {{"spincoil.plan_id", 1e300}}};
+    for (size_t k = 0; k < sizeof scd_bad / sizeof scd_bad[0]; k++)
+        CU_ASSERT_NOT_EQUAL(ts_scd_app_init(&scd, T0, scd_bad[k], 1), TS_OK);
+    const ts_app_param_t scd_ok[] = {{"spincoil.mode", 1.0}, {"spincoil.plan_id", 7.0}};
+    CU_ASSERT_EQUAL(ts_scd_app_init(&scd, T0, scd_ok, 2), TS_OK);
+}
+
 static void test_refused_parameter_is_found(void)
 {
     static ts_busloop_app_t app;
@@ -151,6 +176,7 @@ int main(void)
         {"parameter conversions checked", test_param_conversions},
         {"ROSAT parameters checked (mode 256 refused)", test_rosat_params_checked},
         {"refused parameter found by index", test_refused_parameter_is_found},
+        {"integer parameters of the other applications", test_integer_params_of_other_apps},
         {"time difference saturates", test_time_difference_saturates},
         {"ROSAT magrate at a TIME of 7e18 us", test_magrate_far_time},
         {"SCD at times near INT64_MIN", test_scd_extreme_times},
