@@ -280,6 +280,11 @@ ts_can_transport_t ts_loop_transport(ts_loop_t *lp, unsigned end);
 #define TS_BUS_MAX_PARAMS 16   /* application parameters in the PARAMS message */
 #define TS_BUS_PARAMS_TEXT 384 /* their keys, NUL-terminated, in the flight node */
 #define TS_BUS_MAX_KEY 63      /* longest application name or parameter key */
+/* Largest |onboard time| a node accepts (TIME frame, real-time step): 2^62 - 1 us (146,000
+ * years), so that the difference of any two accepted times fits int64 (issue 15: a TIME near
+ * INT64_MAX overflowed the applications' time differences). Beyond it: TS_ERR_RANGE, counted in
+ * decode_errors, and the frame does not run. */
+#define TS_BUS_TIME_LIMIT_US INT64_C(0x3FFFFFFFFFFFFFFF)
 
 /* STEP Fields signal: which telemetry fields the simulator wants with this frame. */
 enum { TS_BUS_FIELDS_DEFAULT = 0, TS_BUS_FIELDS_SEND = 1, TS_BUS_FIELDS_SKIP = 2 };

@@ -229,6 +229,11 @@ static ts_status_t send_done(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_s
     return send_msg(s, c, TS_CAN_ID_DONE, done);
 }
 
+static bool time_ok(ts_time_us_t t_us)
+{
+    return t_us >= -TS_BUS_TIME_LIMIT_US && t_us <= TS_BUS_TIME_LIMIT_US;
+}
+
 static bool fields_wanted(const ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
 {
     if (s->fields_request == TS_BUS_FIELDS_SEND)
@@ -242,6 +247,10 @@ ts_status_t ts_bus_fsw_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_ti
 {
     if (!s || !c)
         return TS_ERR_ARG;
+    if (!time_ok(t_us)) {
+        s->decode_errors++;
+        return TS_ERR_RANGE;
+    }
     ts_status_t st = ensure_started(s, c, t_us);
     if (s->started) {
         uint32_t i0 = c->icount ? c->icount() : 0u;
@@ -286,8 +295,11 @@ static ts_status_t on_time(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const 
 {
     int64_t raw[TS_CAN_MAX_SIGNALS];
     ts_status_t st = ts_can_unpack_raw(ts_can_msg_find(TS_CAN_ID_TIME), f, raw);
+    if (st == TS_OK && !time_ok(raw[0]))
+        st = TS_ERR_RANGE; /* the frame does not run: have_time stays false, STEP is refused */
     if (st != TS_OK) {
         s->decode_errors++;
+        s->have_time = false;
         return st;
     }
     s->t_next_us = raw[0];

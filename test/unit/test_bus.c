@@ -461,6 +461,26 @@ static void test_end_before_and_after_init(void)
     CU_ASSERT_FALSE(sim.done_idle);
 }
 
+/* issue 15: a TIME near INT64_MAX overflowed the applications' time differences: refused */
+static void test_time_beyond_limit_refused(void)
+{
+    node_setup();
+    const int64_t far[] = {TS_BUS_TIME_LIMIT_US + 1};
+    ts_can_frame_t f;
+    CU_ASSERT_EQUAL(ts_can_pack_raw(ts_can_msg_find(TS_CAN_ID_TIME), far, &f), TS_OK);
+    CU_ASSERT_EQUAL(ts_bus_fsw_on_frame(&g_fsw, &g_cfg, &f), TS_ERR_RANGE);
+    CU_ASSERT_FALSE(g_fsw.started);
+    const int64_t step[] = {0, 0, 0};
+    CU_ASSERT_EQUAL(ts_can_pack_raw(ts_can_msg_find(TS_CAN_ID_STEP), step, &f), TS_OK);
+    CU_ASSERT_EQUAL(ts_bus_fsw_on_frame(&g_fsw, &g_cfg, &f), TS_ERR_STATE);
+    CU_ASSERT_EQUAL(g_fsw.steps, 0u);
+    CU_ASSERT_EQUAL(ts_bus_fsw_step(&g_fsw, &g_cfg, INT64_MIN), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(g_fsw.decode_errors, 2u);
+    /* the limit itself is accepted and runs */
+    CU_ASSERT_EQUAL(ts_bus_fsw_step(&g_fsw, &g_cfg, -TS_BUS_TIME_LIMIT_US), TS_OK);
+    CU_ASSERT_EQUAL(g_fsw.steps, 1u);
+}
+
 /* The simulator side (no timeout) drops a message that is still incomplete one frame later. */
 static void test_sim_drops_stale_incomplete_message(void)
 {
@@ -575,6 +595,7 @@ int main(void)
         {"fields on request", test_fields_on_request},
         {"segment duplicate after completion", test_seg_duplicate_after_completion},
         {"END before and after init", test_end_before_and_after_init},
+        {"TIME beyond the limit refused", test_time_beyond_limit_refused},
         {"simulator drops a stale incomplete message", test_sim_drops_stale_incomplete_message},
         {"refused parameter named in DONE", test_refused_parameter_named_in_done},
     };

@@ -61,8 +61,9 @@ ts_status_t ts_canlog_parse(const char *line, int64_t *t_us, char *iface, size_t
         return TS_ERR_ARG;
     long long sec, usec;
     char ifn[32], fr[64];
+    /* seconds: 0 .. 9.2e12 (t_us fits int64; issue 15: a larger value overflowed) */
     if (sscanf(line, " (%lld.%lld) %31s %63s", &sec, &usec, ifn, fr) != 4 || usec < 0 ||
-        usec > 999999)
+        usec > 999999 || sec < 0 || sec > INT64_MAX / 1000000 - 1)
         return TS_ERR_ARG;
     if (t_us)
         *t_us = (int64_t)sec * 1000000 + usec;
