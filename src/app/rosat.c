@@ -68,42 +68,46 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
 }
 
 /* ---- parameters (scenario section [fsw]) ---- */
-static bool set_param(ts_rosat_app_t *app, const char *key, double v, double q0[4], double qt[4],
-                      bool *have_qt, uint8_t *mode)
+/* TS_ERR_ARG: unknown key; TS_ERR_RANGE: a value out of its range (refused, not converted). */
+static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, double q0[4],
+                             double qt[4], bool *have_qt, uint8_t *mode)
 {
     static const char *const qn[4] = {"q0_w", "q0_x", "q0_y", "q0_z"};
     static const char *const tn[4] = {"qt_w", "qt_x", "qt_y", "qt_z"};
     for (int i = 0; i < 4; i++) {
         if (strcmp(key, qn[i]) == 0) {
             q0[i] = v;
-            return true;
+            return TS_OK;
         }
         if (strcmp(key, tn[i]) == 0) {
             qt[i] = v;
             *have_qt = true;
-            return true;
+            return TS_OK;
         }
     }
     ts_rosat_ctrl_config_t *c = &app->ctrl_cfg;
     /* integers and times are converted checked: out of range is refused, never wrapped */
     const double day_s = 86400.0;
     if (strcmp(key, "mode") == 0)
-        return ts_app_param_u8(v, 0, (uint8_t)(TS_ROSAT_MODE_COUNT - 1), mode);
+        return ts_app_param_u8(v, 0, (uint8_t)(TS_ROSAT_MODE_COUNT - 1), mode) ? TS_OK
+                                                                               : TS_ERR_RANGE;
     if (strcmp(key, "gyro_mask") == 0)
         return ts_app_param_u8(v, 0, (uint8_t)((1u << TS_MAX_GYROS) - 1u),
-                               &app->rs_cfg.gyro_enable_mask);
+                               &app->rs_cfg.gyro_enable_mask)
+                   ? TS_OK
+                   : TS_ERR_RANGE;
     if (strcmp(key, "mag_period_s") == 0)
-        return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.period_us);
+        return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.period_us) ? TS_OK : TS_ERR_RANGE;
     if (strcmp(key, "unload_period_s") == 0)
-        return ts_app_param_us(v, 0.0, day_s, &c->period_us);
+        return ts_app_param_us(v, 0.0, day_s, &c->period_us) ? TS_OK : TS_ERR_RANGE;
     if (strcmp(key, "blank_s") == 0)
-        return ts_app_param_us(v, 0.0, day_s, &c->blank_us);
+        return ts_app_param_us(v, 0.0, day_s, &c->blank_us) ? TS_OK : TS_ERR_RANGE;
     if (strcmp(key, "settle_s") == 0)
-        return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us);
+        return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us) ? TS_OK : TS_ERR_RANGE;
     if (strcmp(key, "field_degree") == 0) {
         uint8_t deg;
         if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg))
-            return false;
+            return TS_ERR_RANGE;
         app->cfg.field_degree = deg;
     } else if (strcmp(key, "unload_inhibit_shadow") == 0)
         c->inhibit_in_shadow = v != 0.0;
@@ -128,8 +132,8 @@ static bool set_param(ts_rosat_app_t *app, const char *key, double v, double q0[
     else if (strcmp(key, "Jxx") == 0 || strcmp(key, "Jyy") == 0 || strcmp(key, "Jzz") == 0)
         app->rs_cfg.inertia_kgm2.m[key[1] - 'x'][key[2] - 'x'] = v;
     else
-        return false;
-    return true;
+        return TS_ERR_ARG;
+    return TS_OK;
 }
 
 static ts_status_t rosat_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
@@ -160,10 +164,13 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
     double q0[4] = {1, 0, 0, 0}, qt[4] = {1, 0, 0, 0};
     bool have_qt = false;
     uint8_t mode = TS_ROSAT_MODE_SURVIVAL;
-    for (size_t i = 0; i < n_params; i++)
-        if (!params[i].key || !isfinite(params[i].value) ||
-            !set_param(app, params[i].key, params[i].value, q0, qt, &have_qt, &mode))
+    for (size_t i = 0; i < n_params; i++) {
+        if (!params[i].key || !isfinite(params[i].value))
             return TS_ERR_ARG;
+        ts_status_t st = set_param(app, params[i].key, params[i].value, q0, qt, &have_qt, &mode);
+        if (st != TS_OK)
+            return st;
+    }
     if (mode >= TS_ROSAT_MODE_COUNT)
         return TS_ERR_RANGE;
     ts_status_t st = init_modules(app, t0_us, q0);

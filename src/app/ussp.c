@@ -77,7 +77,8 @@ static ts_status_t tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint1
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)ctx;
     ts_status_t st = ggacs_command(&a->st, &a->cfg, t_us, opcode, data, len);
-    sync_mode(a, ex, t_us);
+    if (st == TS_OK) /* a refused command changes nothing, not even the mode (issue 15 fuzzing) */
+        sync_mode(a, ex, t_us);
     return st;
 }
 

@@ -9,6 +9,7 @@
 #include "topspin/app_interball.h"
 #include "topspin/app_param.h"
 #include "topspin/app_scd.h"
+#include "topspin/app_ussp.h"
 #include "topspin/math.h"
 #include "topspin/rosat_app.h"
 #include "topspin/rosat_magrate.h"
@@ -170,6 +171,23 @@ static void test_scd_extreme_times(void)
         CU_ASSERT_TRUE(isfinite(a.actuators.coil_dipole_Am2[i]));
 }
 
+/* Found by fuzz target app_tc: a refused USSP telecommand re-synchronised the executive mode to
+ * the GGACS phase (undoing an accepted SET_MODE and logging a transition). */
+static void test_ussp_refused_tc_changes_nothing(void)
+{
+    static ts_ussp_app_t u;
+    CU_ASSERT_EQUAL_FATAL(ts_app_ussp_ops.init(&u, T0, NULL, 0), TS_OK);
+    ts_exec_t *ex = ts_app_ussp_ops.exec(&u);
+    const uint8_t other = (uint8_t)(ex->mode == 0u ? 1u : 0u);
+    ts_tc_t set = {0, TS_TC_EXEC_SET_MODE, 1, {other}};
+    CU_ASSERT_EQUAL_FATAL(ts_exec_tc_immediate(ex, &set), TS_OK);
+    const uint32_t transitions = ex->mode_transitions;
+    ts_tc_t bad = {0, 0x06FF, 3, {1, 2, 3}}; /* in the USSP range, refused */
+    CU_ASSERT_NOT_EQUAL(ts_exec_tc_immediate(ex, &bad), TS_OK);
+    CU_ASSERT_EQUAL(ex->mode, other);
+    CU_ASSERT_EQUAL(ex->mode_transitions, transitions);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -180,6 +198,7 @@ int main(void)
         {"time difference saturates", test_time_difference_saturates},
         {"ROSAT magrate at a TIME of 7e18 us", test_magrate_far_time},
         {"SCD at times near INT64_MIN", test_scd_extreme_times},
+        {"USSP refused telecommand changes nothing", test_ussp_refused_tc_changes_nothing},
     };
     return TS_RUN_SUITE("reliability", cases);
 }
