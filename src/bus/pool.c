@@ -29,7 +29,8 @@ static bool put(enc_t *e, uint32_t id, const double *phys)
 
 static double dt_us(ts_time_us_t t_us, ts_time_us_t t_frame_us)
 {
-    return (double)(t_us - t_frame_us);
+    return (double)ts_time_diff_us(t_us,
+                                   t_frame_us); /* any time tag: saturated, then range-checked */
 }
 
 static double b(bool v)

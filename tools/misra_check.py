@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""MISRA C:2012 findings of cppcheck's misra addon on src/ (make misra, make lint).
+
+Findings come from a cppcheck output file, or with --run from running cppcheck's misra addon on
+the given sources here (one process per file, results cached by file content in --cache; with
+--gate a file whose content is the baseline's, by SHA-1, is not re-analysed: its baseline counts
+stand, so an unchanged tree costs nothing; a header change is only seen by make misra).
+
+Reads the cppcheck output (lines "file:line:col: misra-c2012-R.N: ..."), the rule categories
+(tools/misra_rules.csv) and the committed baseline (tools/misra_baseline.txt: "file rule count"
+per line, the findings accepted today). Prints the counts by rule and by category and writes
+build/misra/summary.json. With --gate, exits 1 when a file has more findings of a Mandatory or
+Required rule than its baseline allows (a NEW finding), naming the file, rule and lines.
+--write-baseline rewrites the baseline from the current findings (after fixing or deviating)."""
+import argparse
+import collections
+import concurrent.futures
+import csv
+import hashlib
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+CPPCHECK = ["cppcheck", "--quiet", "--std=c11", "--addon=misra", "--inline-suppr",
+            "--suppress=missingIncludeSystem", "-Iinclude", "-Ibuild/gen",
+            "--template={file}:{line}:{column}: {id}: {message}"]
+
+
+def sha1(path):
+    return hashlib.sha1(Path(path).read_bytes()).hexdigest()
+
+
+def run_one(src, cache):
+    out = Path(cache) / (sha1(src) + ".txt")
+    if not out.exists():
+        p = subprocess.run(CPPCHECK + [src], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
+        tmp = out.with_suffix(".tmp")
+        tmp.write_text(p.stdout)
+        tmp.rename(out)
+    return out.read_text(errors="replace")
+
+FINDING = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+):\d+: misra-c2012-(?P<rule>\d+\.\d+)\b")
+GATED = ("Mandatory", "Required")
+
+
+def rule_key(r):
+    a, b = r.split(".")
+    return int(a), int(b)
+
+
+def load_categories(path):
+    rows = [l for l in Path(path).read_text().splitlines() if l and not l.startswith("#")]
+    return {r["rule"]: r["category"] for r in csv.DictReader(rows)}
+
+
+def parse_findings(text):
+    """Findings in src/ only: a header's findings would come once per including file."""
+    out = []
+    for line in text.splitlines():
+        m = FINDING.match(line)
+        if m and m["file"].startswith("src/"):
+            out.append((m["file"], int(m["line"]), m["rule"]))
+    return sorted(set(out))
+
+
+def load_baseline(path):
+    base, shas = {}, {}
+    p = Path(path)
+    if p.exists():
+        for line in p.read_text().splitlines():
+            if line.startswith("sha "):
+                _, f, h = line.split()
+                shas[f] = h
+            elif line.strip() and not line.startswith("#"):
+                f, r, n = line.split()
+                base[(f, r)] = int(n)
+    return base, shas
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("inputs", nargs="+", help="cppcheck output file, or sources with --run")
+    ap.add_argument("--run", action="store_true")
+    ap.add_argument("--cache", default="build/misra/cache")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--rules", default="tools/misra_rules.csv")
+    ap.add_argument("--baseline", default="tools/misra_baseline.txt")
+    ap.add_argument("--summary")
+    ap.add_argument("--gate", action="store_true")
+    ap.add_argument("--write-baseline", action="store_true")
+    ap.add_argument("--quiet", action="store_true")
+    a = ap.parse_args()
+    cat = load_categories(a.rules)
+    base, shas = load_baseline(a.baseline)
+    reused = []
+    if a.run:
+        Path(a.cache).mkdir(parents=True, exist_ok=True)
+        todo = [f for f in a.inputs if a.write_baseline or not a.gate or shas.get(f) != sha1(f)]
+        reused = [f for f in a.inputs if f not in todo]
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+            texts = list(ex.map(lambda f: run_one(f, a.cache), todo))
+        found = parse_findings("\n".join(texts))
+        for f in reused:  # unchanged since the baseline: its accepted findings stand
+            found += [(f, 0, r) for (ff, r), n in base.items() if ff == f for _ in range(n)]
+    else:
+        found = parse_findings("\n".join(Path(p).read_text(errors="replace") for p in a.inputs))
+    unknown = sorted({r for _, _, r in found if r not in cat}, key=rule_key)
+    if unknown:
+        print("misra: rules missing from " + a.rules + ": " + " ".join(unknown), file=sys.stderr)
+        return 2
+    by_rule = collections.Counter(r for _, _, r in found)
+    by_cat = collections.Counter(cat[r] for _, _, r in found)
+    per_file = collections.Counter((f, r) for f, _, r in found)
+    if a.summary:
+        Path(a.summary).write_text(json.dumps({
+            "total": len(found),
+            "by_category": dict(sorted(by_cat.items())),
+            "by_rule": {r: {"category": cat[r], "count": by_rule[r]}
+                        for r in sorted(by_rule, key=rule_key)},
+        }, indent=2) + "\n")
+    if not a.quiet:
+        print(f"misra: {len(found)} findings: " +
+              ", ".join(f"{c} {by_cat[c]}" for c in ("Mandatory", "Required", "Advisory")))
+        for r in sorted(by_rule, key=lambda r: (-by_rule[r], rule_key(r))):
+            print(f"misra:   rule {r:6s} {cat[r]:9s} {by_rule[r]:5d}")
+    if a.write_baseline:
+        lines = ["# MISRA C:2012 findings accepted at the baseline (file rule count), tools/misra_check.py",
+                 "# A Mandatory/Required count above these fails make lint; lower counts are fine."]
+        lines += [f"sha {f} {sha1(f)}" for f in sorted(a.inputs)] if a.run else []
+        lines += [f"{f} {r} {n}" for (f, r), n in sorted(per_file.items(), key=lambda x: (x[0][0], rule_key(x[0][1])))]
+        Path(a.baseline).write_text("\n".join(lines) + "\n")
+        print(f"misra: baseline {a.baseline} written ({len(per_file)} file/rule entries)")
+        return 0
+    if a.run and not a.quiet:
+        print(f"misra: {len(a.inputs) - len(reused)} files analysed, {len(reused)} unchanged since the baseline")
+    new = [(f, r, n) for (f, r), n in sorted(per_file.items())
+           if cat[r] in GATED and n > base.get((f, r), 0)]
+    fixed = sum(max(0, n - per_file.get(k, 0)) for k, n in base.items())
+    if fixed and not a.quiet:
+        print(f"misra: {fixed} baseline findings gone (make misra-baseline records it)")
+    for f, r, n in new:
+        lines = [str(l) for ff, l, rr in found if ff == f and rr == r]
+        print(f"misra: NEW {cat[r]} finding(s): {f} rule {r}: {n} > baseline {base.get((f, r), 0)} "
+              f"(lines {', '.join(lines)})", file=sys.stderr)
+    if a.gate and new:
+        print("misra: fix them, or record a deviation in docs/misra.md and the baseline", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
