@@ -14,7 +14,7 @@ FUZZ_SHORT_RUNS ?= 4000
 FUZZ_MAX_LEN ?= 4096
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZ_CFLAGS := -std=c11 -g -O1 -fno-omit-frame-pointer -ffp-contract=off -Iinclude -I$(BUILD)/gen \
-	-Itest/fuzz $(FUZZ_SAN)
+	-Itest/fuzz -Itest/common $(FUZZ_SAN)
 FUZZ_TARGETS := $(sort $(patsubst test/fuzz/fuzz_%.c,%,$(filter-out test/fuzz/fuzz_common.c,\
 	$(wildcard test/fuzz/fuzz_*.c))))
 FUZZ_BINS := $(addprefix $(FUZZ)/bin/,$(FUZZ_TARGETS))

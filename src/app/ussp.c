@@ -108,6 +108,8 @@ static ts_status_t apply_params(ts_ussp_app_t *a, const ts_app_param_t *params, 
         {"gg_timeout_s", &a->cfg.gg_timeout_s, 1.0},
     };
     for (size_t i = 0; i < n; i++) {
+        if (!params[i].key) /* as every application: a parameter without a key is refused */
+            return TS_ERR_ARG;
         size_t j = 0;
         while (j < sizeof map / sizeof map[0] && strcmp(map[j].key, params[i].key) != 0)
             j++;

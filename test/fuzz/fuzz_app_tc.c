@@ -11,44 +11,16 @@
 #include "fuzz_common.h"
 #include "topspin/app_interball.h"
 #include "topspin/app_param.h"
+#include "ts_refusal.h"
 
 static unsigned char g_before[FZ_APP_MEM];
 
-typedef struct {
-    size_t off, len;
-} fz_range_t;
-
-/* Byte ranges of the state a refused TC may change. */
-static size_t allowed_ranges(const ts_app_ops_t *app, void *mem, fz_range_t *r)
-{
-    const unsigned char *base = (const unsigned char *)mem;
-    ts_exec_t *ex = app->exec(mem);
-    size_t n = 0;
-    r[n++] = (fz_range_t){(size_t)((unsigned char *)&ex->tm - base), sizeof ex->tm};
-    r[n++] =
-        (fz_range_t){(size_t)((unsigned char *)&ex->tc_rejected - base), sizeof ex->tc_rejected};
-    r[n++] = (fz_range_t){(size_t)((unsigned char *)&ex->ttq.rejected_full - base),
-                          3 * sizeof ex->ttq.rejected_full};
-    if (strcmp(app->name, "interball") == 0)
-        r[n++] = (fz_range_t){offsetof(ts_interball_app_t, orbit.state.uplinks_refused),
-                              sizeof(uint32_t)};
-    return n;
-}
-
 static void check_unchanged(const ts_app_ops_t *app, void *mem)
 {
-    fz_range_t r[8];
-    size_t nr = allowed_ranges(app, mem, r);
-    const unsigned char *now = (const unsigned char *)mem;
-    for (size_t i = 0; i < nr; i++) /* the bookkeeping may change: take it from now */
-        memcpy(&g_before[r[i].off], &now[r[i].off], r[i].len);
-    if (memcmp(g_before, now, app->mem_bytes) == 0)
-        return;
-    for (size_t i = 0; i < app->mem_bytes; i++) {
-        if (g_before[i] != now[i]) {
-            fprintf(stderr, "app %s: refused TC changed state byte %zu\n", app->name, i);
-            FZ_CHECK(!"a refused telecommand changed the application state");
-        }
+    size_t k = ts_refusal_changed_byte(app, mem, g_before);
+    if (k != SIZE_MAX) {
+        fprintf(stderr, "app %s: refused TC changed state byte %zu\n", app->name, k);
+        FZ_CHECK(!"a refused telecommand changed the application state");
     }
 }
 
