@@ -33,10 +33,13 @@ def sha1(path):
 
 
 def run_one(src, cache):
-    out = Path(cache) / (sha1(src) + ".txt")
+    h = sha1(src)
+    out = Path(cache) / (h + ".txt")
     if not out.exists():
-        p = subprocess.run(CPPCHECK + [src], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           text=True)
+        work = Path(cache) / ("work-" + h)  # the addon's dump files go here, not beside src
+        work.mkdir(parents=True, exist_ok=True)
+        p = subprocess.run(CPPCHECK + ["--cppcheck-build-dir=" + str(work), src],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         tmp = out.with_suffix(".tmp")
         tmp.write_text(p.stdout)
         tmp.rename(out)

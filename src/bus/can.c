@@ -7,7 +7,7 @@
 
 #define S(name, start, len, sgn, scale)                                                            \
     {                                                                                              \
-        name, start, len, sgn, scale                                                               \
+        (name), (start), (len), (sgn), (scale)                                                     \
     }
 #define U1(name, start) S(name, start, 1, false, 1.0)
 
@@ -82,32 +82,38 @@ const size_t ts_can_n_msgs = sizeof ts_can_msgs / sizeof ts_can_msgs[0];
 
 ts_status_t ts_can_frame_check(const ts_can_frame_t *f)
 {
-    if (!f || f->dlc > 8u)
+    if (!f || f->dlc > 8u) {
         return TS_ERR_ARG;
+    }
     uint32_t mask = (f->flags & TS_CAN_FLAG_EFF) ? TS_CAN_EFF_MASK : TS_CAN_SFF_MASK;
     return (f->id & ~mask) ? TS_ERR_RANGE : TS_OK;
 }
 
 const ts_can_msg_t *ts_can_msg_find(uint32_t id)
 {
-    for (size_t i = 0; i < ts_can_n_msgs; i++)
-        if (ts_can_msgs[i].id == id)
+    for (size_t i = 0; i < ts_can_n_msgs; i++) {
+        if (ts_can_msgs[i].id == id) {
             return &ts_can_msgs[i];
+        }
+    }
     return NULL;
 }
 
 static uint64_t load_le64(const uint8_t d[8])
 {
     uint64_t v = 0;
-    for (unsigned i = 8; i-- > 0;)
+    for (unsigned k = 0; k < 8u; k++) {
+        const unsigned i = 7u - k;
         v = (v << 8) | d[i];
+    }
     return v;
 }
 
 static void store_le64(uint8_t d[8], uint64_t v)
 {
-    for (unsigned i = 0; i < 8u; i++, v >>= 8)
+    for (unsigned i = 0; i < 8u; i++, v >>= 8) {
         d[i] = (uint8_t)(v & 0xFFu);
+    }
 }
 
 static uint64_t field_mask(unsigned len)
@@ -117,16 +123,18 @@ static uint64_t field_mask(unsigned len)
 
 void ts_can_put_bits(uint8_t data[8], unsigned start, unsigned len, uint64_t raw)
 {
-    if (len == 0u || len > 64u || start + len > 64u)
+    if (len == 0u || len > 64u || start + len > 64u) {
         return;
+    }
     uint64_t m = field_mask(len) << start;
     store_le64(data, (load_le64(data) & ~m) | ((raw << start) & m));
 }
 
 uint64_t ts_can_get_bits(const uint8_t data[8], unsigned start, unsigned len)
 {
-    if (len == 0u || len > 64u || start + len > 64u)
+    if (len == 0u || len > 64u || start + len > 64u) {
         return 0;
+    }
     return (load_le64(data) >> start) & field_mask(len);
 }
 
@@ -146,25 +154,29 @@ static void signal_range(const ts_can_signal_t *sig, int64_t *lo, int64_t *hi)
 
 ts_status_t ts_can_phys_to_raw(const ts_can_signal_t *sig, double v, int64_t *raw)
 {
-    if (!sig || !raw)
+    if (!sig || !raw) {
         return TS_ERR_ARG;
-    if (!isfinite(v))
+    }
+    if (!isfinite(v)) {
         return TS_ERR_INVALID_INPUT;
+    }
     double r = v / sig->scale;
     r = r < 0.0 ? -floor(-r + 0.5) : floor(r + 0.5); /* nearest, halves away from zero */
     int64_t lo, hi;
     signal_range(sig, &lo, &hi);
     /* 2^63 bounds are exact doubles; anything at or beyond them is out of range */
-    if (r < (double)lo || r >= 9.2233720368547758e18 || r > (double)hi)
+    if (r < (double)lo || r >= 9.2233720368547758e18 || r > (double)hi) {
         return TS_ERR_RANGE;
+    }
     *raw = (int64_t)r;
     return TS_OK;
 }
 
 ts_status_t ts_can_pack_raw(const ts_can_msg_t *m, const int64_t *raw, ts_can_frame_t *f)
 {
-    if (!m || !raw || !f)
+    if (!m || !raw || !f) {
         return TS_ERR_ARG;
+    }
     memset(f, 0, sizeof *f);
     f->id = m->id;
     f->dlc = m->dlc;
@@ -178,26 +190,30 @@ ts_status_t ts_can_pack_raw(const ts_can_msg_t *m, const int64_t *raw, ts_can_fr
 
 ts_status_t ts_can_pack(const ts_can_msg_t *m, const double *phys, ts_can_frame_t *f)
 {
-    if (!m || !phys || !f)
+    if (!m || !phys || !f) {
         return TS_ERR_ARG;
+    }
     int64_t raw[TS_CAN_MAX_SIGNALS];
     for (unsigned i = 0; i < m->n_signals; i++) {
         ts_status_t st = ts_can_phys_to_raw(&m->signals[i], phys[i], &raw[i]);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return st;
+        }
     }
     return ts_can_pack_raw(m, raw, f);
 }
 
 ts_status_t ts_can_unpack_raw(const ts_can_msg_t *m, const ts_can_frame_t *f, int64_t *raw)
 {
-    if (!m || !f || !raw || f->id != m->id || f->dlc != m->dlc)
+    if (!m || !f || !raw || f->id != m->id || f->dlc != m->dlc) {
         return TS_ERR_ARG;
+    }
     for (unsigned i = 0; i < m->n_signals; i++) {
         const ts_can_signal_t *sig = &m->signals[i];
         uint64_t u = ts_can_get_bits(f->data, sig->start, sig->len);
-        if (sig->is_signed && sig->len >= 1u && sig->len < 64u && (u >> (sig->len - 1u)) & 1u)
+        if (sig->is_signed && sig->len >= 1u && sig->len < 64u && (u >> (sig->len - 1u)) & 1u) {
             u |= ~field_mask(sig->len); /* sign extension */
+        }
         raw[i] = (int64_t)u;
     }
     return TS_OK;
@@ -207,9 +223,11 @@ ts_status_t ts_can_unpack(const ts_can_msg_t *m, const ts_can_frame_t *f, double
 {
     int64_t raw[TS_CAN_MAX_SIGNALS];
     ts_status_t st = ts_can_unpack_raw(m, f, raw);
-    if (st != TS_OK || !phys)
+    if (st != TS_OK || !phys) {
         return st == TS_OK ? TS_ERR_ARG : st;
-    for (unsigned i = 0; i < m->n_signals; i++)
+    }
+    for (unsigned i = 0; i < m->n_signals; i++) {
         phys[i] = (double)raw[i] * m->signals[i].scale;
+    }
     return TS_OK;
 }

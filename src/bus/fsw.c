@@ -13,17 +13,20 @@ static ts_status_t send_msg(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, uint3
 {
     ts_can_frame_t f;
     ts_status_t st = ts_can_pack_raw(ts_can_msg_find(id), raw, &f);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         st = c->tp.send(c->tp.ctx, &f);
-    if (st != TS_OK)
+    }
+    if (st != TS_OK) {
         s->tx_errors++;
+    }
     return st;
 }
 
 ts_status_t ts_bus_fsw_init(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
 {
-    if (!s || !c || !c->app || !c->app_mem || !c->tp.send)
+    if (!s || !c || !c->app || !c->app_mem || !c->tp.send) {
         return TS_ERR_ARG;
+    }
     memset(s, 0, sizeof *s);
     ts_seg_rx_init(&s->tc_rx);
     return TS_OK;
@@ -33,12 +36,14 @@ static void apply_tc(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_tc_
 {
     ts_exec_t *ex = c->app->exec(c->app_mem);
     ts_status_t st = TS_ERR_STATE;
-    if (s->started && ex)
+    if (s->started && ex) {
         st = timetag ? ts_exec_tc_timetag(ex, tc) : ts_exec_tc_immediate(ex, tc);
-    if (st == TS_OK)
+    }
+    if (st == TS_OK) {
         s->tc_accepted++;
-    else
+    } else {
         s->tc_rejected++;
+    }
 }
 
 static void on_tc_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_can_frame_t *f)
@@ -52,8 +57,9 @@ static void on_tc_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_
     memset(&tc, 0, sizeof tc);
     tc.opcode = (uint16_t)raw[0];
     tc.len = (uint8_t)raw[1];
-    for (unsigned i = 0; i < tc.len; i++)
+    for (unsigned i = 0; i < tc.len; i++) {
         tc.data[i] = (uint8_t)raw[2 + i];
+    }
     apply_tc(s, c, &tc, false);
 }
 
@@ -67,8 +73,9 @@ static void on_tc_segment(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const t
         s->tc_rejected++;
         return;
     }
-    if (len == 0u)
+    if (len == 0u) {
         return;
+    }
     if (len < 12u || msg[10] > 1u || (size_t)msg[11] + 12u != len) {
         s->tc_rejected++;
         return;
@@ -89,9 +96,11 @@ static void send_actuators(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_tim
     size_t n = ts_bus_encode_actuators(c->app->actuators(c->app_mem), t_us, f,
                                        TS_BUS_MAX_ACT_FRAMES, &bad);
     s->tx_errors += bad;
-    for (size_t i = 0; i < n; i++)
-        if (c->tp.send(c->tp.ctx, &f[i]) != TS_OK)
+    for (size_t i = 0; i < n; i++) {
+        if (c->tp.send(c->tp.ctx, &f[i]) != TS_OK) {
             s->tx_errors++;
+        }
+    }
 }
 
 static void send_tm(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
@@ -102,8 +111,9 @@ static void send_tm(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
     while (ex && ts_tm_pop(&ex->tm, pkt, sizeof pkt, &len) == TS_OK) {
         size_t n = ts_seg_send(&c->tp, TS_CAN_ID_SEG_TM, s->tm_seq++, pkt, len);
         s->tm_sent++;
-        if (n != ts_seg_count(len))
+        if (n != ts_seg_count(len)) {
             s->tx_errors++;
+        }
     }
 }
 
@@ -114,40 +124,47 @@ static void send_names(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_t
     size_t k = 0;
     for (size_t i = 0; i < n; i++) {
         size_t m = strlen(fl[i].name);
-        if (k + m + 1u > sizeof msg)
+        if (k + m + 1u > sizeof msg) {
             break;
+        }
         memcpy(&msg[k], fl[i].name, m);
         k += m;
         msg[k++] = '\n';
     }
-    if (ts_seg_send(&c->tp, TS_CAN_ID_SEG_NAMES, 0, msg, k) != ts_seg_count(k))
+    if (ts_seg_send(&c->tp, TS_CAN_ID_SEG_NAMES, 0, msg, k) != ts_seg_count(k)) {
         s->tx_errors++;
+    }
 }
 
 static void send_fields(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
 {
     ts_tm_field_t fl[TS_BUS_MAX_FIELDS];
     size_t n = c->app->tm_fields ? c->app->tm_fields(c->app_mem, fl, TS_BUS_MAX_FIELDS) : 0u;
-    if (n == 0u)
+    if (n == 0u) {
         return;
-    if (!s->names_sent)
+    }
+    if (!s->names_sent) {
         send_names(s, c, fl, n);
+    }
     s->names_sent = true;
     uint8_t msg[1 + 8 * TS_BUS_MAX_FIELDS];
     size_t k = 0;
     msg[k++] = (uint8_t)n;
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         k += ts_put_f64(&msg[k], fl[i].value);
-    if (ts_seg_send(&c->tp, TS_CAN_ID_SEG_FIELDS, s->fields_seq++, msg, k) != ts_seg_count(k))
+    }
+    if (ts_seg_send(&c->tp, TS_CAN_ID_SEG_FIELDS, s->fields_seq++, msg, k) != ts_seg_count(k)) {
         s->tx_errors++;
+    }
 }
 
 /* The application is initialised at the first frame time it is given (TIME or a real-time
  * step), before that frame's inputs are decoded into its data pool. */
 static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_time_us_t t_us)
 {
-    if (s->started || s->config_status != TS_OK)
+    if (s->started || s->config_status != TS_OK) {
         return s->config_status;
+    }
     const ts_app_param_t *p = s->have_rx_params ? s->rx_params : c->params;
     const size_t n = s->have_rx_params ? s->n_rx_params : c->n_params;
     ts_status_t st = c->app->init(c->app_mem, t_us, p, n);
@@ -165,8 +182,9 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
 static size_t get_str(const uint8_t *msg, size_t len, size_t k, char *dst, size_t cap)
 {
     if (k >= len || msg[k] == 0u || msg[k] > TS_BUS_MAX_KEY || (size_t)msg[k] + 1u > cap ||
-        k + 1u + msg[k] > len)
+        k + 1u + msg[k] > len) {
         return 0u;
+    }
     memcpy(dst, &msg[k + 1u], msg[k]);
     dst[msg[k]] = '\0';
     return 1u + msg[k];
@@ -179,17 +197,20 @@ static ts_status_t parse_params(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, c
 {
     char name[TS_BUS_MAX_KEY + 1];
     size_t k = get_str(msg, len, 0u, name, sizeof name);
-    if (k == 0u || k + 2u > len || msg[k + 1u] > TS_BUS_MAX_PARAMS)
+    if (k == 0u || k + 2u > len || msg[k + 1u] > TS_BUS_MAX_PARAMS) {
         return TS_ERR_RANGE;
-    if (strcmp(name, c->app->name) != 0)
+    }
+    if (strcmp(name, c->app->name) != 0) {
         return TS_ERR_ARG;
+    }
     s->have_rx_params = (msg[k] & 1u) != 0u;
     size_t n = msg[k + 1u], text = 0;
     k += 2u;
     for (size_t i = 0; i < n; i++) {
         size_t m = get_str(msg, len, k, &s->rx_text[text], sizeof s->rx_text - text);
-        if (m == 0u || k + m + 8u > len)
+        if (m == 0u || k + m + 8u > len) {
             return TS_ERR_RANGE;
+        }
         s->rx_params[i].key = &s->rx_text[text];
         s->rx_params[i].value = ts_get_f64(&msg[k + m]);
         text += m; /* key characters + NUL = m bytes */
@@ -205,18 +226,21 @@ static void on_params_segment(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
     uint8_t msg[TS_SEG_MAX_BYTES];
     size_t len;
     ts_status_t st = ts_seg_rx_feed(&s->tc_rx, &TC_RX, s->t_next_us, f, msg, sizeof msg, &len);
-    if (st == TS_OK && len == 0u)
+    if (st == TS_OK && len == 0u) {
         return;
+    }
     if (st != TS_OK || s->started) { /* corrupt, or too late: the running configuration stays */
         s->params_rejected++;
         return;
     }
     st = parse_params(s, c, msg, len);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         s->have_rx_params = false;
+    }
     s->config_status = st;
-    if (st != TS_OK)
+    if (st != TS_OK) {
         s->params_rejected++;
+    }
 }
 
 /* DONE: Instr is the instruction count while the application runs; while it is not running
@@ -236,37 +260,43 @@ static bool time_ok(ts_time_us_t t_us)
 
 static bool fields_wanted(const ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
 {
-    if (s->fields_request == TS_BUS_FIELDS_SEND)
+    if (s->fields_request == TS_BUS_FIELDS_SEND) {
         return true;
-    if (s->fields_request == TS_BUS_FIELDS_SKIP)
+    }
+    if (s->fields_request == TS_BUS_FIELDS_SKIP) {
         return false;
+    }
     return c->fields_divisor && s->frame % c->fields_divisor == 0u;
 }
 
 ts_status_t ts_bus_fsw_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, ts_time_us_t t_us)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     if (!time_ok(t_us)) {
         s->decode_errors++;
         return TS_ERR_RANGE;
     }
     ts_status_t st = ensure_started(s, c, t_us);
     if (s->started) {
-        uint32_t i0 = c->icount ? c->icount() : 0u;
+        uint32_t i0 = c->icount != NULL ? c->icount() : 0u;
         st = c->app->step(c->app_mem, t_us);
-        s->last_instr = c->icount ? c->icount() - i0 : 0u;
+        s->last_instr = c->icount != NULL ? c->icount() - i0 : 0u;
         s->sum_instr += s->last_instr;
-        if (s->last_instr > s->max_instr)
+        if (s->last_instr > s->max_instr) {
             s->max_instr = s->last_instr;
+        }
         s->steps++;
         send_actuators(s, c, t_us);
         send_tm(s, c);
-        if (fields_wanted(s, c))
+        if (fields_wanted(s, c)) {
             send_fields(s, c);
+        }
     }
-    if (st != TS_OK)
+    if (st != TS_OK) {
         s->step_errors++;
+    }
     s->last_step = st;
     (void)send_done(s, c, st);
     s->frame++;
@@ -283,10 +313,12 @@ static ts_status_t on_step(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const 
         s->seq_errors++;
         return st != TS_OK ? st : TS_ERR_STATE;
     }
-    if ((uint32_t)raw[0] != s->frame)
+    if ((uint32_t)raw[0] != s->frame) {
         s->seq_errors++;
-    if ((uint32_t)raw[1] > s->sensor_frames)
+    }
+    if ((uint32_t)raw[1] > s->sensor_frames) {
         s->missing_sensor_frames += (uint32_t)raw[1] - s->sensor_frames;
+    }
     s->fields_request = (uint8_t)raw[2];
     return ts_bus_fsw_step(s, c, s->t_next_us);
 }
@@ -295,8 +327,9 @@ static ts_status_t on_time(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const 
 {
     int64_t raw[TS_CAN_MAX_SIGNALS];
     ts_status_t st = ts_can_unpack_raw(ts_can_msg_find(TS_CAN_ID_TIME), f, raw);
-    if (st == TS_OK && !time_ok(raw[0]))
+    if (st == TS_OK && !time_ok(raw[0])) {
         st = TS_ERR_RANGE; /* the frame does not run: have_time stays false, STEP is refused */
+    }
     if (st != TS_OK) {
         s->decode_errors++;
         s->have_time = false;
@@ -305,8 +338,9 @@ static ts_status_t on_time(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const 
     s->t_next_us = raw[0];
     s->have_time = true;
     st = ensure_started(s, c, s->t_next_us);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     s->sensor_frames = 0;
     ts_bus_sensors_invalidate(c->app->sensors(c->app_mem));
     return TS_OK;
@@ -315,8 +349,9 @@ static ts_status_t on_time(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const 
 ts_status_t ts_bus_fsw_on_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
                                 const ts_can_frame_t *f)
 {
-    if (!s || !c || !f)
+    if (!s || !c || !f) {
         return TS_ERR_ARG;
+    }
     s->rx_frames++;
     switch (f->id) {
     case TS_CAN_ID_TIME:
@@ -342,11 +377,12 @@ ts_status_t ts_bus_fsw_on_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
         break;
     }
     ts_status_t st = ts_bus_decode_sensor(f, s->t_next_us, c->app->sensors(c->app_mem));
-    if (st == TS_OK)
+    if (st == TS_OK) {
         s->sensor_frames++;
-    else if (st == TS_ERR_UNKNOWN_OPCODE)
+    } else if (st == TS_ERR_UNKNOWN_OPCODE) {
         s->unknown_ids++;
-    else
+    } else {
         s->decode_errors++;
+    }
     return st;
 }

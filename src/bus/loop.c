@@ -6,8 +6,9 @@
 
 void ts_loop_init(ts_loop_t *lp)
 {
-    if (!lp)
+    if (!lp) {
         return;
+    }
     memset(lp, 0, sizeof *lp);
     for (unsigned e = 0; e < 2u; e++) {
         lp->ends[e].loop = lp;
@@ -38,8 +39,9 @@ static ts_status_t loop_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
     ts_loop_end_t *me = (ts_loop_end_t *)ctx;
     ts_loop_queue_t *q = &me->loop->q[me->end];
     (void)timeout_us; /* nothing else can fill the queue: waiting would not help */
-    if (q->used == 0u && me->loop->pump)
+    if (q->used == 0u && me->loop->pump) {
         me->loop->pump(me->loop->pump_ctx, 1u - me->end);
+    }
     if (q->used == 0u) {
         me->stats.timeouts++;
         return TS_ERR_EMPTY;

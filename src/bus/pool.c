@@ -15,8 +15,9 @@ typedef struct {
 static bool put(enc_t *e, uint32_t id, const double *phys)
 {
     const ts_can_msg_t *m = ts_can_msg_find(id);
-    if (!m || e->n >= e->max)
+    if (!m || e->n >= e->max) {
         return false;
+    }
     if (ts_can_pack(m, phys, &e->out[e->n]) == TS_OK) {
         e->n++;
         return true;
@@ -100,11 +101,12 @@ static void enc_ref(enc_t *e, const ts_sensors_t *s)
 size_t ts_bus_encode_sensors(const ts_sensors_t *s, ts_time_us_t t_frame_us, ts_can_frame_t *out,
                              size_t max, uint32_t *n_bad)
 {
-    if (!s || !out || max < TS_BUS_MAX_SENSOR_FRAMES)
+    if (!s || !out || max < TS_BUS_MAX_SENSOR_FRAMES) {
         return 0;
+    }
     enc_t e = {out, max, 0, 0};
     enc_sun2(&e, s, t_frame_us);
-    const double dss[] = {b(s->dss.crossing), b(s->dss.valid), (double)(s->dss.toggle_bit & 1u),
+    const double dss[] = {b(s->dss.crossing), b(s->dss.valid), b((s->dss.toggle_bit & 1u) != 0u),
                           s->dss.aspect_code,
                           s->dss.crossing ? dt_us(s->dss.t_crossing_us, t_frame_us) : 0.0};
     (void)put(&e, TS_CAN_ID_DSS, dss);
@@ -118,21 +120,24 @@ size_t ts_bus_encode_sensors(const ts_sensors_t *s, ts_time_us_t t_frame_us, ts_
         (void)put(&e, TS_CAN_ID_WHEEL0 + i, w);
     }
     enc_ref(&e, s);
-    if (n_bad)
+    if (n_bad != NULL) {
         *n_bad += e.bad;
+    }
     return e.n;
 }
 
 void ts_bus_sensors_invalidate(ts_sensors_t *s)
 {
-    if (!s)
+    if (!s) {
         return;
+    }
     s->sun2.valid = false;
     s->dss.crossing = false;
     s->dss.valid = false;
     s->mag.valid = false;
-    for (unsigned i = 0; i < TS_MAX_GYROS; i++)
+    for (unsigned i = 0; i < TS_MAX_GYROS; i++) {
         s->gyro.valid[i] = false;
+    }
     s->star.valid = false;
     s->wheels.valid = false;
     s->ref.sun_valid = false;
@@ -178,14 +183,15 @@ static void dec_wheel(ts_sensors_t *s, unsigned i, const double *p)
 
 static ts_status_t dec_indexed(uint32_t id, const double *p, ts_time_us_t t0, ts_sensors_t *s)
 {
-    if (id >= TS_CAN_ID_GYRO0 && id < TS_CAN_ID_GYRO0 + TS_MAX_GYROS)
+    if (id >= TS_CAN_ID_GYRO0 && id < TS_CAN_ID_GYRO0 + TS_MAX_GYROS) {
         dec_gyro(s, id - TS_CAN_ID_GYRO0, p, t0);
-    else if (id >= TS_CAN_ID_GYRO_AXIS0 && id < TS_CAN_ID_GYRO_AXIS0 + TS_MAX_GYROS)
+    } else if (id >= TS_CAN_ID_GYRO_AXIS0 && id < TS_CAN_ID_GYRO_AXIS0 + TS_MAX_GYROS) {
         set3(s->gyro.axis_body[id - TS_CAN_ID_GYRO_AXIS0], p);
-    else if (id >= TS_CAN_ID_WHEEL0 && id < TS_CAN_ID_WHEEL0 + TS_MAX_WHEELS)
+    } else if (id >= TS_CAN_ID_WHEEL0 && id < TS_CAN_ID_WHEEL0 + TS_MAX_WHEELS) {
         dec_wheel(s, id - TS_CAN_ID_WHEEL0, p);
-    else
+    } else {
         return TS_ERR_UNKNOWN_OPCODE;
+    }
     return TS_OK;
 }
 
@@ -244,23 +250,27 @@ static ts_status_t dec_fixed(uint32_t id, const double *p, ts_time_us_t t0, ts_s
 
 ts_status_t ts_bus_decode_sensor(const ts_can_frame_t *f, ts_time_us_t t_frame_us, ts_sensors_t *s)
 {
-    if (!f || !s)
+    if (!f || !s) {
         return TS_ERR_ARG;
+    }
     const ts_can_msg_t *m = ts_can_msg_find(f->id);
-    if (!m || (f->id & 0xFF000000u) != 0x04000000u)
+    if (!m || (f->id & 0xFF000000u) != 0x04000000u) {
         return TS_ERR_UNKNOWN_OPCODE;
+    }
     double p[TS_CAN_MAX_SIGNALS];
     ts_status_t st = ts_can_unpack(m, f, p);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     return dec_fixed(f->id, p, t_frame_us, s);
 }
 
 size_t ts_bus_encode_actuators(const ts_actuators_t *a, ts_time_us_t t_frame_us,
                                ts_can_frame_t *out, size_t max, uint32_t *n_bad)
 {
-    if (!a || !out || max < TS_BUS_MAX_ACT_FRAMES)
+    if (!a || !out || max < TS_BUS_MAX_ACT_FRAMES) {
         return 0;
+    }
     enc_t e = {out, max, 0, 0};
     const double *d = a->coil_dipole_Am2;
     const bool *on = a->coil_on;
@@ -278,23 +288,27 @@ size_t ts_bus_encode_actuators(const ts_actuators_t *a, ts_time_us_t t_frame_us,
         b(a->float_caged),    b(a->spring_on),
         b(a->boom_deploy),    a->ts_pulse_armed ? dt_us(a->ts_pulse_t_us, t_frame_us) : 0.0};
     (void)put(&e, TS_CAN_ID_ACT_FLAGS, fl);
-    if (n_bad)
+    if (n_bad != NULL) {
         *n_bad += e.bad;
+    }
     return e.n;
 }
 
 ts_status_t ts_bus_decode_actuator(const ts_can_frame_t *f, ts_time_us_t t_frame_us,
                                    ts_actuators_t *a)
 {
-    if (!f || !a)
+    if (!f || !a) {
         return TS_ERR_ARG;
+    }
     const ts_can_msg_t *m = ts_can_msg_find(f->id);
-    if (!m || (f->id & 0xFF000000u) != 0x05000000u)
+    if (!m || (f->id & 0xFF000000u) != 0x05000000u) {
         return TS_ERR_UNKNOWN_OPCODE;
+    }
     double p[TS_CAN_MAX_SIGNALS];
     ts_status_t st = ts_can_unpack(m, f, p);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     unsigned k = (f->id == TS_CAN_ID_COIL23 || f->id == TS_CAN_ID_WHEEL_TQ23) ? 2u : 0u;
     if (f->id == TS_CAN_ID_COIL01 || f->id == TS_CAN_ID_COIL23) {
         a->coil_dipole_Am2[k] = p[0];

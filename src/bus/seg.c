@@ -15,10 +15,12 @@
 
 size_t ts_seg_count(size_t len)
 {
-    if (len == 0u || len > TS_SEG_MAX_BYTES)
+    if (len == 0u || len > TS_SEG_MAX_BYTES) {
         return 0;
-    if (len <= TS_SEG_FIRST_BYTES)
+    }
+    if (len <= TS_SEG_FIRST_BYTES) {
         return 1;
+    }
     return 1u + (len - TS_SEG_FIRST_BYTES + TS_SEG_NEXT_BYTES - 1u) / TS_SEG_NEXT_BYTES;
 }
 
@@ -49,26 +51,30 @@ size_t ts_seg_split(uint32_t id, uint8_t seq, const uint8_t *msg, size_t len, ts
                     size_t max)
 {
     size_t n = ts_seg_count(len);
-    if (!msg || !out || n == 0u || n > max)
+    if (!msg || !out || n == 0u || n > max) {
         return 0;
+    }
     uint16_t crc = ts_crc16_ccitt(0xFFFFu, msg, len);
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         seg_make(id, seq, msg, len, crc, i, &out[i]);
+    }
     return n;
 }
 
 void ts_seg_rx_init(ts_seg_rx_t *rx)
 {
-    if (rx)
+    if (rx != NULL) {
         memset(rx, 0, sizeof *rx);
+    }
 }
 
 static ts_seg_slot_t *slot_lookup(ts_seg_rx_t *rx, uint32_t id, uint8_t seq)
 {
     for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
         ts_seg_slot_t *sl = &rx->slots[i];
-        if (sl->used && sl->id == id && sl->seq == seq)
+        if (sl->used && sl->id == id && sl->seq == seq) {
             return sl;
+        }
     }
     return NULL;
 }
@@ -78,10 +84,12 @@ static ts_seg_slot_t *slot_open(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_ti
     ts_seg_slot_t *fr = NULL, *oldest = NULL;
     for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
         ts_seg_slot_t *sl = &rx->slots[i];
-        if (!sl->used && !fr)
+        if (!sl->used && !fr) {
             fr = sl;
-        if (sl->used && (!oldest || sl->t_first_us < oldest->t_first_us))
+        }
+        if (sl->used && (!oldest || sl->t_first_us < oldest->t_first_us)) {
             oldest = sl;
+        }
     }
     if (!fr) { /* all busy: the oldest incomplete message is given up */
         fr = oldest;
@@ -116,17 +124,20 @@ static ts_status_t take_first(ts_seg_slot_t *sl, const ts_can_frame_t *f)
     size_t len = (size_t)f->data[2] | ((size_t)f->data[3] << 8);
     size_t n = ts_seg_count(len);
     size_t n0 = len < TS_SEG_FIRST_BYTES ? len : TS_SEG_FIRST_BYTES;
-    if (n == 0u)
+    if (n == 0u) {
         return TS_ERR_RANGE;
+    }
     sl->len = (uint16_t)len;
     sl->crc = (uint16_t)(f->data[4] | (f->data[5] << 8));
     sl->n_segs = (uint16_t)n;
     sl->have_first = true;
     memcpy(sl->buf, &f->data[6], n0);
     /* segments that arrived before segment 0 must agree with the now known size */
-    for (unsigned i = 1; i < SEG_MAX_COUNT; i++)
-        if (bit_get(sl->got, i) && i >= n)
+    for (unsigned i = 1; i < SEG_MAX_COUNT; i++) {
+        if (bit_get(sl->got, i) && i >= n) {
             return TS_ERR_RANGE;
+        }
+    }
     return TS_OK;
 }
 
@@ -135,9 +146,10 @@ static ts_status_t take_first(ts_seg_slot_t *sl, const ts_can_frame_t *f)
 static size_t seg_bytes(const ts_seg_slot_t *sl, unsigned idx)
 {
     size_t off = TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES;
-    if (!sl->have_first)
+    if (!sl->have_first) {
         return off + TS_SEG_NEXT_BYTES <= TS_SEG_MAX_BYTES ? TS_SEG_NEXT_BYTES
                                                            : TS_SEG_MAX_BYTES - off;
+    }
     return sl->len - off < TS_SEG_NEXT_BYTES ? sl->len - off : TS_SEG_NEXT_BYTES;
 }
 
@@ -152,8 +164,9 @@ static bool done_recently(const ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ui
 {
     for (unsigned i = 0; i < TS_SEG_DONE_IDS; i++) {
         const ts_seg_done_t *d = &rx->done[i];
-        if (d->used && d->id == id && d->seq == seq)
+        if (d->used && d->id == id && d->seq == seq) {
             return c->timeout_us <= 0 || ts_time_diff_us(t_us, d->t_us) <= c->timeout_us;
+        }
     }
     return false;
 }
@@ -165,12 +178,15 @@ static void done_record(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_time_us_t 
     ts_seg_done_t *same = NULL, *fr = NULL, *oldest = &rx->done[0];
     for (unsigned i = 0; i < TS_SEG_DONE_IDS; i++) {
         ts_seg_done_t *d = &rx->done[i];
-        if (d->used && d->id == id && !same)
+        if (d->used && d->id == id && !same) {
             same = d;
-        if (!d->used && !fr)
+        }
+        if (!d->used && !fr) {
             fr = d;
-        if (d->used && d->t_us < oldest->t_us)
+        }
+        if (d->used && d->t_us < oldest->t_us) {
             oldest = d;
+        }
     }
     ts_seg_done_t *e = same ? same : (fr ? fr : oldest);
     e->used = true;
@@ -182,8 +198,9 @@ static void done_record(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_time_us_t 
 ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_us_t t_us,
                            const ts_can_frame_t *f, uint8_t *out, size_t cap, size_t *len)
 {
-    if (!rx || !c || !f || !out || !len || f->dlc > 8u)
+    if (!rx || !c || !f || !out || !len || f->dlc > 8u) {
         return TS_ERR_ARG;
+    }
     *len = 0;
     (void)ts_seg_rx_expire(rx, c, t_us);
     unsigned idx = f->data[1];
@@ -196,8 +213,9 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
         rx->duplicates++; /* a late copy of a segment of a message already handed out */
         return TS_OK;
     }
-    if (!sl)
+    if (!sl) {
         sl = slot_open(rx, f->id, f->data[0], t_us);
+    }
     if (bit_get(sl->got, idx)) {
         rx->duplicates++;
         return TS_OK;
@@ -208,13 +226,15 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
         slot_free(sl);
         return TS_ERR_RANGE;
     }
-    if (idx > 0u)
+    if (idx > 0u) {
         memcpy(&sl->buf[TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES], &f->data[2],
                seg_bytes(sl, idx));
+    }
     bit_set(sl->got, idx);
     sl->n_got++;
-    if (!sl->have_first || sl->n_got < sl->n_segs)
+    if (!sl->have_first || sl->n_got < sl->n_segs) {
         return TS_OK;
+    }
     /* complete: check the CRC, then hand it out */
     slot_free(sl);
     done_record(rx, sl->id, sl->seq, t_us);
@@ -234,8 +254,9 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
 
 uint32_t ts_seg_rx_expire(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_us_t t_us)
 {
-    if (!rx || !c || c->timeout_us <= 0)
+    if (!rx || !c || c->timeout_us <= 0) {
         return 0;
+    }
     uint32_t n = 0;
     for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
         ts_seg_slot_t *sl = &rx->slots[i];
@@ -250,8 +271,9 @@ uint32_t ts_seg_rx_expire(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time_
 
 uint32_t ts_seg_rx_drop_before(ts_seg_rx_t *rx, ts_time_us_t t_us)
 {
-    if (!rx)
+    if (!rx) {
         return 0;
+    }
     uint32_t n = 0;
     for (unsigned i = 0; i < TS_SEG_SLOTS; i++) {
         ts_seg_slot_t *sl = &rx->slots[i];
@@ -268,14 +290,17 @@ size_t ts_seg_send(const ts_can_transport_t *tp, uint32_t id, uint8_t seq, const
                    size_t len)
 {
     size_t n = ts_seg_count(len);
-    if (!tp || !tp->send || !msg || n == 0u)
+    if (!tp || !tp->send || !msg || n == 0u) {
         return 0;
+    }
     uint16_t crc = ts_crc16_ccitt(0xFFFFu, msg, len);
     size_t sent = 0;
     for (size_t i = 0; i < n; i++) {
         ts_can_frame_t f;
         seg_make(id, seq, msg, len, crc, i, &f);
-        sent += tp->send(tp->ctx, &f) == TS_OK;
+        if (tp->send(tp->ctx, &f) == TS_OK) {
+            sent++;
+        }
     }
     return sent;
 }
