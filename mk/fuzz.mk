@@ -3,17 +3,19 @@
 # compiled with the same sanitizers into build/fuzz/. The fuzz build has no heap wrap: libFuzzer
 # itself allocates; the flight code's no-heap rule is kept by the normal build's wrap.
 #   make fuzz-short  every target for FUZZ_SHORT_RUNS executions from a fixed seed, after
-#                    replaying its committed corpus test/fuzz/corpus/<target>/ (part of make test)
+#                    replaying its committed corpus test/fuzz/corpus/<target>/ (part of make test;
+#                    built -O0 into build/fuzz-quick/: 4x faster to compile, the runs are short)
 #   make fuzz        every target for FUZZ_RUNS (>= 10^6) executions; executions, coverage
 #                    (libFuzzer cov / ft) and corpus size per target into build/fuzz/report.json
 #   make fuzz-merge  minimise the long runs' corpora into test/fuzz/corpus/<target>/ (to commit)
 FUZZ := $(BUILD)/fuzz
+FUZZ_OPT := -O1
 FUZZ_CC ?= clang
 FUZZ_RUNS ?= 1000000
 FUZZ_SHORT_RUNS ?= 4000
 FUZZ_MAX_LEN ?= 4096
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
-FUZZ_CFLAGS := -std=c11 -g -O1 -fno-omit-frame-pointer -ffp-contract=off -Iinclude -I$(BUILD)/gen \
+FUZZ_CFLAGS := -std=c11 -g $(FUZZ_OPT) -fno-omit-frame-pointer -ffp-contract=off -Iinclude -I$(BUILD)/gen \
 	-Itest/fuzz -Itest/common $(FUZZ_SAN)
 FUZZ_TARGETS := $(sort $(patsubst test/fuzz/fuzz_%.c,%,$(filter-out test/fuzz/fuzz_common.c,\
 	$(wildcard test/fuzz/fuzz_*.c))))
@@ -37,7 +39,7 @@ $(FUZZ)/bin/%: $(FUZZ)/obj/test/fuzz/fuzz_%.o $(FUZZ)/obj/test/fuzz/fuzz_common.
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ -lm -o $@
 
-.PHONY: fuzz fuzz-build fuzz-short fuzz-merge
+.PHONY: fuzz fuzz-build fuzz-short fuzz-short-run fuzz-merge
 fuzz-build: $(FUZZ_BINS)
 
 # One run: target, runs, log. A fresh work directory first (new inputs go there, never into the
@@ -50,6 +52,8 @@ $(FUZZ)/bin/$(1) -runs=$(2) -seed=1 -max_len=$(FUZZ_MAX_LEN) -print_final_stats=
 endef
 
 fuzz-short: | $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory FUZZ=$(BUILD)/fuzz-quick FUZZ_OPT=-O0 fuzz-short-run
+fuzz-short-run:
 	@$(MAKE) --no-print-directory -j$(JOBS) fuzz-build >/dev/null
 	@$(foreach t,$(FUZZ_TARGETS),$(call FUZZ_RUN,$(t),$(FUZZ_SHORT_RUNS),$(FUZZ)/logs/$(t).short.log) && \
 		echo "fuzz-short: $(t) $$(grep -o 'stat::number_of_executed_units: [0-9]*' $(FUZZ)/logs/$(t).short.log | grep -o '[0-9]*$$') executions, corpus $$(ls test/fuzz/corpus/$(t) | wc -l) replayed" &&) true
@@ -67,4 +71,4 @@ fuzz-merge: | $(DEPS_STAMP)
 
 -include $(shell find $(FUZZ)/obj -name '*.d' 2>/dev/null)
 TEST_EXTRA += fuzz-short
-CLEAN_EXTRA += $(FUZZ)
+CLEAN_EXTRA += $(FUZZ) $(BUILD)/fuzz-quick
