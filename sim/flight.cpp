@@ -40,9 +40,10 @@ class InProcessFlight : public Flight
         const ts_status_t st =
             app_->init(mem(), t0_us, params.empty() ? nullptr : params.data(), params.size());
         if (st != TS_OK) {
-            const size_t k = params.empty() ? 0u
+            std::vector<ts_app_param_t> search(params); // reordered during the search
+            const size_t k = search.empty() ? 0u
                                             : ts_app_param_refused(app_, mem(), t0_us,
-                                                                   params.data(), params.size());
+                                                                   search.data(), search.size());
             const std::string what = refused_param_text(params, k);
             throw ConfigError(std::string("fsw: application '") + app_->name + "' refused" +
                               (what.empty() ? std::string(" its parameters") : what) + ": " +

@@ -22,12 +22,14 @@ bool ts_app_param_u8(double v, uint8_t lo, uint8_t hi, uint8_t *out);
  * nearest; false (and *out unchanged) otherwise. */
 bool ts_app_param_us(double v, double lo_s, double hi_s, ts_time_us_t *out);
 
-/* When app->init(mem, t0_us, params, n) fails: the index of the parameter it refused, found as
- * the shortest leading part params[0..k] that init refuses (a parameter that is refused only
- * together with a later one is named where the set, read in order, became refusable). n when
- * init refuses even without parameters (not a parameter's fault) or accepts them all. Leaves mem
- * initialised with some of the parameters: call it only on the way to reporting the refusal. */
+/* When app->init(mem, t0_us, params, n) fails: the index of the parameter it refused. First the
+ * one parameter without which init accepts the others (so a parameter that only makes sense with
+ * others, such as one of a set of six orbit keys, is not blamed for a later unknown key); when
+ * no single one is (several are refused), the first k such that params[0..k] is refused. n when
+ * init refuses even without parameters (not a parameter's fault) or accepts them all. params is
+ * reordered during the search and restored; mem is left initialised with some of the
+ * parameters: call it only on the way to reporting the refusal. */
 size_t ts_app_param_refused(const ts_app_ops_t *app, void *mem, ts_time_us_t t0_us,
-                            const ts_app_param_t *params, size_t n);
+                            ts_app_param_t *params, size_t n);
 
 #endif

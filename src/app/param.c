@@ -29,13 +29,46 @@ bool ts_app_param_us(double v, double lo_s, double hi_s, ts_time_us_t *out)
     return true;
 }
 
-size_t ts_app_param_refused(const ts_app_ops_t *app, void *mem, ts_time_us_t t0_us,
-                            const ts_app_param_t *params, size_t n)
+/* Move params[i] to the end (or back from it) keeping the order of the others. */
+static void rotate_to_end(ts_app_param_t *params, size_t n, size_t i)
 {
-    if (!app || !app->init || !mem || !params || app->init(mem, t0_us, NULL, 0) != TS_OK)
+    const ts_app_param_t p = params[i];
+    for (size_t k = i; k + 1u < n; k++) {
+        params[k] = params[k + 1u];
+    }
+    params[n - 1u] = p;
+}
+
+static void rotate_back(ts_app_param_t *params, size_t n, size_t i)
+{
+    const ts_app_param_t p = params[n - 1u];
+    for (size_t k = n - 1u; k > i; k--) {
+        params[k] = params[k - 1u];
+    }
+    params[i] = p;
+}
+
+size_t ts_app_param_refused(const ts_app_ops_t *app, void *mem, ts_time_us_t t0_us,
+                            ts_app_param_t *params, size_t n)
+{
+    if (app == NULL || app->init == NULL || mem == NULL || params == NULL || n == 0u ||
+        app->init(mem, t0_us, NULL, 0) != TS_OK || app->init(mem, t0_us, params, n) == TS_OK) {
         return n;
-    for (size_t k = 1; k <= n; k++)
-        if (app->init(mem, t0_us, params, k) != TS_OK)
+    }
+    /* the one parameter without which the rest is accepted */
+    for (size_t i = 0; i < n; i++) {
+        rotate_to_end(params, n, i);
+        const ts_status_t st = app->init(mem, t0_us, params, n - 1u);
+        rotate_back(params, n, i);
+        if (st == TS_OK) {
+            return i;
+        }
+    }
+    /* more than one is refused: the first at which the list, read in order, is refused */
+    for (size_t k = 1; k <= n; k++) {
+        if (app->init(mem, t0_us, params, k) != TS_OK) {
             return k - 1u;
+        }
+    }
     return n;
 }

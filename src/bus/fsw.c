@@ -170,9 +170,14 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
     ts_status_t st = c->app->init(c->app_mem, t_us, p, n);
     s->started = st == TS_OK;
     s->config_status = st;
-    if (st != TS_OK && p) { /* name the refused parameter (DONE Instr while Idle) */
-        size_t k = ts_app_param_refused(c->app, c->app_mem, t_us, p, n);
-        s->refused_param = k < n && k < 0x7FFFFEu ? (uint32_t)(k + 1u) : 0u;
+    if (st != TS_OK && p != NULL && n <= TS_BUS_MAX_PARAMS) {
+        /* name the refused parameter (DONE Instr while Idle); the search reorders its list for a
+         * while, so the node's own (const) parameters are searched in the PARAMS buffer */
+        if (!s->have_rx_params) {
+            memcpy(s->rx_params, c->params, n * sizeof s->rx_params[0]);
+        }
+        size_t k = ts_app_param_refused(c->app, c->app_mem, t_us, s->rx_params, n);
+        s->refused_param = k < n ? (uint32_t)(k + 1u) : 0u;
     }
     return st;
 }

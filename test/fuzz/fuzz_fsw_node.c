@@ -85,8 +85,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             break;
         case 1: { /* TIME, usually later than the last one, sometimes anything */
             uint8_t how = fz_u8(&in);
-            t = how < 200u ? t + 1 + (int64_t)(fz_u16(&in)) * 100 : (int64_t)fz_u64(&in);
-            const int64_t raw[] = {t};
+            int64_t tt = (int64_t)fz_u64(&in); /* anything: beyond the limit it is refused */
+            if (how < 200u)
+                tt = t = t + 1 + (int64_t)(tt & 0xFFFF) * 100;
+            const int64_t raw[] = {tt};
             (void)ts_can_pack_raw(ts_can_msg_find(TS_CAN_ID_TIME), raw, &f);
             (void)ts_bus_fsw_on_frame(&g_node, &g_cfg, &f);
             break;

@@ -1,6 +1,7 @@
 """Issue 15: an [fsw] parameter the flight application refuses is named in the error, with its
-value (it used to say only "refused its parameters: ERR_ARG"), and an out-of-range integer
-parameter is refused instead of being wrapped (ROSAT fsw.mode = 256 ran as mode 0)."""
+value (it used to say only "refused its parameters: ERR_ARG"), and an integer parameter out of
+range or not integral is refused instead of being converted (ROSAT fsw.mode = 256 ran as mode 0;
+the ROSAT cases are in test/unit/test_reliability.c: ROSAT runs under its own harness)."""
 import os
 import subprocess
 from pathlib import Path
@@ -20,20 +21,19 @@ def sim(tmp_path, scen, *sets):
     return subprocess.run(args, capture_output=True, text=True, timeout=60)
 
 
-@pytest.mark.parametrize("key,value,status", [
-    ("mode", "256", "ERR_RANGE"),       # was run as mode 0
-    ("mode", "-1", "ERR_RANGE"),        # was a float-to-int conversion of a negative value
-    ("gyro_mask", "1e300", "ERR_RANGE"),
-    ("mag_period_s", "1e300", "ERR_RANGE"),
-    ("no_such_key", "1", "ERR_ARG"),
+@pytest.mark.parametrize("key,value", [
+    ("tos.mode", "7"),          # out of range
+    ("tos.mode", "-1e300"),     # would be a float-to-int conversion out of range if unchecked
+    ("tos.harmonics", "2.5"),   # an integer parameter: 2.5 is not 2
+    ("no_such_key", "1"),       # unknown: named, not blamed on the orbit keys before it
 ])
-def test_rosat_refused_parameter_is_named(tmp_path, key, value, status):
-    r = sim(tmp_path, "rosat-2gyro.ini", f"fsw.{key}={value}")
+def test_refused_parameter_is_named(tmp_path, key, value):
+    r = sim(tmp_path, "interball-auroral.ini", f"fsw.{key}={value}")
     assert r.returncode == 1, r.stderr
     assert f"refused parameter [fsw] {key} = " in r.stderr, r.stderr
-    assert status in r.stderr, r.stderr
+    assert "ERR_ARG" in r.stderr, r.stderr
 
 
-def test_rosat_valid_mode_runs(tmp_path):
-    r = sim(tmp_path, "rosat-2gyro.ini", "fsw.mode=0")
+def test_valid_integer_parameter_runs(tmp_path):
+    r = sim(tmp_path, "interball-auroral.ini", "fsw.tos.harmonics=2")
     assert r.returncode == 0, r.stderr

@@ -96,7 +96,7 @@ static void test_every_app_refuses_bad_params(void)
 {
     for (size_t i = 0; ts_app_registry[i]; i++) {
         const ts_app_ops_t *app = ts_app_registry[i];
-        const ts_app_param_t unknown[] = {{"no.such.key", 1.0}};
+        ts_app_param_t unknown[] = {{"no.such.key", 1.0}};
         CU_ASSERT_EQUAL(app->init(g_mem, T0, unknown, 1), TS_ERR_ARG);
         CU_ASSERT_EQUAL(ts_app_param_refused(app, g_mem, T0, unknown, 1), 0u);
         const ts_app_param_t nokey[] = {{NULL, 1.0}};

@@ -111,15 +111,29 @@ static void test_integer_params_of_other_apps(void)
 static void test_refused_parameter_is_found(void)
 {
     static ts_busloop_app_t app;
-    const ts_app_param_t p[] = {
+    ts_app_param_t p[] = {
         {"busloop.gain", 1e-3}, {"busloop.m_max_Am2", 2.0}, {"busloop.nope", 1.0}};
     CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_busloop_ops, &app, T0, p, 3), 2u);
-    const ts_app_param_t q[] = {{"busloop.gain", -1.0}, {"busloop.nope", 1.0}};
+    ts_app_param_t q[] = {{"busloop.gain", -1.0}, {"busloop.nope", 1.0}};
     CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_busloop_ops, &app, T0, q, 2), 0u);
     /* all accepted: none to name */
     CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_busloop_ops, &app, T0, p, 2), 2u);
-    const ts_app_param_t r[] = {{"mag_period_s", 10.0}, {"mode", 256.0}};
+    ts_app_param_t r[] = {{"mag_period_s", 10.0}, {"mode", 256.0}};
     CU_ASSERT_EQUAL(ts_app_param_refused(&ts_app_rosat_ops, &g_rosat, T0, r, 2), 1u);
+    CU_ASSERT_STRING_EQUAL(r[0].key, "mag_period_s"); /* the list is restored */
+    CU_ASSERT_STRING_EQUAL(r[1].key, "mode");
+    /* a parameter that is only valid with others (INTERBALL's six orbit keys) is not blamed for
+     * an unknown key after it: the one whose removal makes the rest acceptable is */
+    static ts_interball_app_t ib;
+    const ts_app_ops_t *ib_ops = ts_app_find("interball");
+    CU_ASSERT_PTR_NOT_NULL_FATAL(ib_ops);
+    ts_app_param_t o[] = {{"orbit.r0_x_km", -671.5},  {"orbit.r0_y_km", -3541.8},
+                          {"orbit.r0_z_km", -5857.8}, {"orbit.v0_x_kmps", 1.0},
+                          {"orbit.v0_y_kmps", 2.0},   {"orbit.v0_z_kmps", 3.0},
+                          {"tos.no_such_key", 1.0}};
+    CU_ASSERT_EQUAL(ts_interball_app_init(&ib, T0, o, 6), TS_OK);
+    CU_ASSERT_EQUAL(ts_interball_app_init(&ib, T0, o, 7), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_app_param_refused(ib_ops, &ib, T0, o, 7), 6u);
 }
 
 static void test_time_difference_saturates(void)
