@@ -170,7 +170,7 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
     ts_status_t st = c->app->init(c->app_mem, t_us, p, n);
     s->started = st == TS_OK;
     s->config_status = st;
-    if (st != TS_OK && p != NULL && n <= TS_BUS_MAX_PARAMS) {
+    if (st != TS_OK && p != NULL && n <= (size_t)TS_BUS_MAX_PARAMS) {
         /* name the refused parameter (DONE Instr while Idle); the search reorders its list for a
          * while, so the node's own (const) parameters are searched in the PARAMS buffer */
         if (!s->have_rx_params) {
