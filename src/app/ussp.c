@@ -94,7 +94,8 @@ static ts_status_t tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint1
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)ctx;
     ts_status_t st = ts_ggacs_command(&a->st, &a->cfg, t_us, opcode, data, len);
-    sync_mode(a, ex, t_us);
+    if (st == TS_OK) /* a refused command changes nothing, not even the mode (issue 15 fuzzing) */
+        sync_mode(a, ex, t_us);
     return st;
 }
 
@@ -126,6 +127,8 @@ static ts_status_t apply_params(ts_ussp_app_t *a, const ts_app_param_t *params, 
         {"gg_timeout_s", &a->cfg.gg_timeout_s, 1.0},
     };
     for (size_t i = 0; i < n; i++) {
+        if (!params[i].key) /* as every application: a parameter without a key is refused */
+            return TS_ERR_ARG;
         size_t j = 0;
         while (j < sizeof map / sizeof map[0] && strcmp(map[j].key, params[i].key) != 0)
             j++;
