@@ -113,6 +113,20 @@ void Summary::num(const std::string &k, double v)
     items_.push_back({k, b});
 }
 
+void Summary::sampled(const std::string &k, double v, long long n, const std::string &count_key)
+{
+    num(k, n > 0 ? v : std::nan(""));
+    num(count_key, static_cast<double>(n));
+}
+
+void Summary::flag(const std::string &k, bool v)
+{
+    num(k, 0.0);
+    for (auto &it : items_)
+        if (it.first == k)
+            it.second = v ? "true" : "false";
+}
+
 void Summary::str(const std::string &k, const std::string &v)
 {
     for (auto &it : items_)

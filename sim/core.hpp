@@ -72,6 +72,23 @@ struct ConfigError : std::runtime_error {
 // Scenario: declared keys "section.key" with type, default, doc; values from INI and --set.
 enum class KeyType { Num, Int, Bool, Str, Vec, Time };
 
+// Allowed range of a Num, Int or Vec key (every element of a Vec), checked when the value is
+// assigned: the message names file:line, the key and the range (issue 15).
+struct Range {
+    double lo = -1e308, hi = 1e308;
+    bool lo_open = false, hi_open = false;
+    static Range in(double lo, double hi) // [lo, hi]
+    {
+        return Range{lo, hi, false, false};
+    }
+    static Range gt(double lo, double hi) // (lo, hi]
+    {
+        return Range{lo, hi, true, false};
+    }
+    bool contains(double v) const;
+    std::string text() const; // "[0, 1]", "(0, 1000]"
+};
+
 class Scenario
 {
   public:
@@ -79,11 +96,16 @@ class Scenario
         std::string name, def, doc;
         KeyType type = KeyType::Num;
         int n = 0;                 // Vec: exact count (0 = any >= 1)
+        bool ranged = false;
+        Range range;
         std::string value, origin; // origin: "file:line" or "--set" or "default"
     };
     // Declare a key (models call this from declare()). Redeclaring the same key is an error.
     void declare(const std::string &key, KeyType type, const std::string &def,
                  const std::string &doc, int vec_n = 0);
+    // The same with an allowed range (Num, Int, Vec).
+    void declare(const std::string &key, KeyType type, const std::string &def,
+                 const std::string &doc, const Range &range, int vec_n = 0);
     // A section whose keys are free (e.g. [fsw] parameters passed to the flight app): every
     // key in it is accepted as a number, except the explicitly declared ones.
     void declare_free_section(const std::string &section, const std::string &doc);
@@ -100,6 +122,10 @@ class Scenario
         return keys_.count(key) != 0;
     }
     bool is_set(const std::string &key) const; // given explicitly (file or --set)
+    // Where the key's value comes from ("file:line", "--set ...", "default").
+    const std::string &origin(const std::string &key) const;
+    // A configuration error about a key: "ORIGIN: key 'K': WHAT" (for cross-key checks).
+    ConfigError error(const std::string &key, const std::string &what) const;
     double num(const std::string &key) const;
     long long integer(const std::string &key) const;
     bool flag(const std::string &key) const;
@@ -207,12 +233,17 @@ struct ObserveCtx {
     const double *fsw_value(const char *name) const;
 };
 
-// summary.json: a flat JSON object of numbers and strings, in insertion order.
+// summary.json: a flat JSON object of numbers and strings, in insertion order. A value that is
+// not finite (NaN, inf) is written as null: JSON has no NaN and nothing written contains one.
 class Summary
 {
   public:
     void num(const std::string &k, double v);
+    // A metric over n samples: with n == 0 it is null (never 0, which would read as perfect),
+    // and its sample count is written beside it under count_key.
+    void sampled(const std::string &k, double v, long long n, const std::string &count_key);
     void str(const std::string &k, const std::string &v);
+    void flag(const std::string &k, bool v); // JSON true / false
     std::string json() const;
     const std::vector<std::pair<std::string, std::string>> &items() const
     {

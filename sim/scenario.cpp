@@ -6,6 +6,7 @@
 #include <cstring>
 #include <set>
 #include <sstream>
+#include <sys/stat.h>
 
 #include <ini.h>
 
@@ -120,7 +121,38 @@ int handler(void *user, const char *section, const char *name, const char *value
     return 1;
 }
 
+std::string num_text(double v)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+
+// The first number of a Num/Int/Vec value outside the key's range: the reason, or "".
+std::string check_range(const Scenario::Key &k, const std::string &v)
+{
+    if (!k.ranged || (k.type != KeyType::Num && k.type != KeyType::Int && k.type != KeyType::Vec))
+        return "";
+    for (const auto &w : split_ws(v)) {
+        const double d = std::strtod(w.c_str(), nullptr);
+        if (!k.range.contains(d))
+            return w + " is outside the allowed range " + k.range.text();
+    }
+    return "";
+}
+
 } // namespace
+
+bool Range::contains(double v) const
+{
+    return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+}
+
+std::string Range::text() const
+{
+    return std::string(lo_open ? "(" : "[") + num_text(lo) + ", " + num_text(hi) +
+           (hi_open ? ")" : "]");
+}
 
 std::string check_value(KeyType t, int n, const std::string &v)
 {
@@ -183,6 +215,21 @@ void Scenario::declare(const std::string &key, KeyType type, const std::string &
     keys_[key] = k;
 }
 
+void Scenario::declare(const std::string &key, KeyType type, const std::string &def,
+                       const std::string &doc, const Range &range, int vec_n)
+{
+    declare(key, type, def, doc, vec_n);
+    Key &k = keys_[key];
+    k.ranged = true;
+    k.range = range;
+    std::string why = check_range(k, def);
+    if (!why.empty())
+        throw std::logic_error("bad default for " + key + ": " + why);
+    if (!k.doc.empty())
+        k.doc += " ";
+    k.doc += "(range " + range.text() + ")";
+}
+
 void Scenario::declare_free_section(const std::string &section, const std::string &doc)
 {
     free_docs_[section] = doc;
@@ -228,6 +275,8 @@ void Scenario::assign(const std::string &key_in, const std::string &value_in,
                           "' (see sim/scenarios/README.md for the keys)");
     }
     std::string why = check_value(it->second.type, it->second.n, value);
+    if (why.empty())
+        why = check_range(it->second, value);
     if (!why.empty())
         throw ConfigError(origin + ": key '" + key + "': bad value '" + value + "' (" + why + ")");
     it->second.value = value;
@@ -239,6 +288,9 @@ void Scenario::load_file(const std::string &path)
     ParseCtx c;
     c.sc = this;
     c.file = path;
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+        throw ConfigError(path + ": is a directory, not a scenario file");
     c.fp = std::fopen(path.c_str(), "r");
     if (!c.fp)
         throw ConfigError(path + ": cannot open scenario file: " + std::strerror(errno));
@@ -266,6 +318,19 @@ bool Scenario::is_set(const std::string &key) const
 {
     auto it = keys_.find(key);
     return it != keys_.end() && it->second.origin != "default";
+}
+
+const std::string &Scenario::origin(const std::string &key) const
+{
+    auto it = keys_.find(key);
+    if (it == keys_.end())
+        throw std::logic_error("undeclared scenario key: " + key);
+    return it->second.origin;
+}
+
+ConfigError Scenario::error(const std::string &key, const std::string &what) const
+{
+    return ConfigError(origin(key) + ": key '" + key + "': " + what);
 }
 
 const Scenario::Key &Scenario::get(const std::string &key, KeyType t) const

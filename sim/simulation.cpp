@@ -24,6 +24,12 @@ int axis_index(const std::string &s)
     return -1;
 }
 
+// Principal moments of a rigid body: each positive and at most the sum of the other two.
+bool inertia_physical(const Vec3 &I)
+{
+    return I.minCoeff() > 0.0 && I.sum() - 2.0 * I.maxCoeff() >= -1e-12 * I.sum();
+}
+
 double cpu_s()
 {
     return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
@@ -53,48 +59,62 @@ Simulation::Simulation()
         m->declare(sc_);
 }
 
+// The core keys with their allowed ranges: one table (issue 15). Ranges are physical bounds
+// (and bounds that keep the integrators from hanging); cross-key rules are in configure().
 void Simulation::declare_core_keys()
 {
-    auto N = KeyType::Num;
-    sc_.declare("orbit.perigee_alt_km", N, "500", "perigee altitude above 6378.137 km");
-    sc_.declare("orbit.apogee_alt_km", N, "500", "apogee altitude above 6378.137 km");
-    sc_.declare("orbit.inc_deg", N, "51.6", "inclination to the J2000 equator");
-    sc_.declare("orbit.raan_deg", N, "0", "right ascension of the ascending node (J2000)");
-    sc_.declare("orbit.argp_deg", N, "0", "argument of perigee");
-    sc_.declare("orbit.ma_deg", N, "0", "mean anomaly at the epoch");
+    const auto N = KeyType::Num, V = KeyType::Vec, I = KeyType::Int;
+    const Range ang = Range::in(-360, 360), alt = Range::in(100, 1e6), dur = Range::gt(0, 3.2e8);
+    sc_.declare("orbit.perigee_alt_km", N, "500", "perigee altitude above 6378.137 km", alt);
+    sc_.declare("orbit.apogee_alt_km", N, "500", "apogee altitude above 6378.137 km", alt);
+    sc_.declare("orbit.inc_deg", N, "51.6", "inclination to the J2000 equator", Range::in(0, 180));
+    sc_.declare("orbit.raan_deg", N, "0", "right ascension of the ascending node (J2000)", ang);
+    sc_.declare("orbit.argp_deg", N, "0", "argument of perigee", ang);
+    sc_.declare("orbit.ma_deg", N, "0", "mean anomaly at the epoch", ang);
     sc_.declare("orbit.epoch", KeyType::Time, "2026-03-20T12:00:00Z",
                 "UTC epoch of the elements and of the run start");
-    sc_.declare("orbit.zonal_degree", KeyType::Int, "4", "0 (two-body), 2, 3 or 4 (J2..J4)");
+    sc_.declare("orbit.zonal_degree", I, "4", "0 (two-body), 2, 3 or 4 (J2..J4)",
+                Range::in(0, 4));
     sc_.declare("orbit.third_body", KeyType::Bool, "1", "Sun and Moon point-mass gravity");
     sc_.declare("orbit.drag", KeyType::Bool, "0", "exponential-atmosphere drag");
-    sc_.declare("orbit.node_s", N, "30", "truth integrator node spacing (Hermite in between)");
-    sc_.declare("orbit.tol", N, "1e-13", "truth integrator relative tolerance");
-    sc_.declare("spacecraft.inertia_kgm2", KeyType::Vec, "100 90 80",
-                "principal moments along body x y z before misalignment", 3);
-    sc_.declare("spacecraft.products_kgm2", KeyType::Vec, "0 0 0",
-                "extra products of inertia Ixy Ixz Iyz added in body axes", 3);
+    sc_.declare("orbit.node_s", N, "30", "truth integrator node spacing (Hermite in between)",
+                Range::in(1, 600));
+    sc_.declare("orbit.tol", N, "1e-13", "truth integrator relative tolerance",
+                Range::in(1e-14, 1e-6));
+    sc_.declare("spacecraft.inertia_kgm2", V, "100 90 80",
+                "principal moments along body x y z before misalignment", Range::in(1e-4, 1e9),
+                3);
+    sc_.declare("spacecraft.products_kgm2", V, "0 0 0",
+                "extra products of inertia Ixy Ixz Iyz added in body axes", Range::in(-1e9, 1e9),
+                3);
     sc_.declare("spacecraft.axis_misalignment_deg", N, "0",
-                "rotation of the principal axes from the body axes");
-    sc_.declare("spacecraft.misalignment_axis", KeyType::Vec, "0 1 1",
+                "rotation of the principal axes from the body axes", Range::in(-180, 180));
+    sc_.declare("spacecraft.misalignment_axis", V, "0 1 1",
                 "body axis of that rotation (normalised)", 3);
-    sc_.declare("spacecraft.spin_rate_rpm", N, "5", "initial spin rate about the spin axis");
+    sc_.declare("spacecraft.spin_rate_rpm", N, "5", "initial spin rate about the spin axis",
+                Range::in(-600, 600));
     sc_.declare("spacecraft.spin_axis", KeyType::Str, "z",
                 "body axis (x, y or z) whose principal axis is the spin axis");
-    sc_.declare("spacecraft.mass_kg", N, "100", "mass");
-    sc_.declare("spacecraft.cd", N, "2.2", "drag coefficient");
-    sc_.declare("spacecraft.area_m2", N, "1", "drag reference area");
-    sc_.declare("attitude.h_ra_deg", N, "0", "right ascension of the angular momentum (J2000)");
-    sc_.declare("attitude.h_dec_deg", N, "90", "declination of the angular momentum");
+    sc_.declare("spacecraft.mass_kg", N, "100", "mass", Range::in(0.01, 1e6));
+    sc_.declare("spacecraft.cd", N, "2.2", "drag coefficient", Range::in(0, 10));
+    sc_.declare("spacecraft.area_m2", N, "1", "drag reference area", Range::in(0, 1e4));
+    sc_.declare("attitude.h_ra_deg", N, "0", "right ascension of the angular momentum (J2000)",
+                ang);
+    sc_.declare("attitude.h_dec_deg", N, "90", "declination of the angular momentum",
+                Range::in(-90, 90));
     sc_.declare("attitude.nutation_deg", N, "0",
-                "initial angle between the spin principal axis and the angular momentum");
-    sc_.declare("attitude.phase_deg", N, "0", "initial rotation about the angular momentum");
-    sc_.declare("attitude.rtol", N, "1e-12", "attitude integrator tolerance");
-    sc_.declare("sim.duration_s", N, "600", "run length");
-    sc_.declare("sim.seed", KeyType::Int, "1", "random seed (each model has its own stream)");
-    sc_.declare("sim.output_interval_s", N, "1", "row spacing of truth/sensors/fsw.csv (0: off)");
+                "initial angle between the spin principal axis and the angular momentum",
+                Range::in(0, 180));
+    sc_.declare("attitude.phase_deg", N, "0", "initial rotation about the angular momentum", ang);
+    sc_.declare("attitude.rtol", N, "1e-12", "attitude integrator tolerance",
+                Range::in(1e-14, 1e-3));
+    sc_.declare("sim.duration_s", N, "600", "run length (--duration)", dur);
+    sc_.declare("sim.seed", I, "1", "random seed (each model has its own stream)");
+    sc_.declare("sim.output_interval_s", N, "1", "row spacing of truth/sensors/fsw.csv (0: off)",
+                Range::in(0, 1e6));
     sc_.declare("sim.sensors_every_frame", KeyType::Bool, "0",
                 "write sensors.csv every frame (needed for an exact replay)");
-    sc_.declare("env.field_degree", KeyType::Int, "13", "truth IGRF degree (1 = dipole)");
+    sc_.declare("env.field_degree", I, "13", "truth IGRF degree (1 = dipole)", Range::in(1, 13));
     sc_.declare("fsw.app", KeyType::Str, "demo", "flight application (ts_app_registry name)");
     sc_.declare_free_section("fsw", "numeric parameters passed to the flight application");
     sc_.declare_text_section("uplink", "telecommands: KEY = SEND_S OPCODE [DATA_HEX|-] [@TAG_S]");
@@ -105,8 +125,8 @@ void Simulation::configure()
     // Orbit
     const double rp = kReEarth + sc_.num("orbit.perigee_alt_km");
     const double ra = kReEarth + sc_.num("orbit.apogee_alt_km");
-    if (sc_.num("orbit.perigee_alt_km") < 100.0 || ra < rp)
-        throw ConfigError("orbit: need 100 km <= orbit.perigee_alt_km <= orbit.apogee_alt_km");
+    if (ra < rp)
+        throw sc_.error("orbit.apogee_alt_km", "must be >= orbit.perigee_alt_km");
     Kepler k{0.5 * (rp + ra),
              (ra - rp) / (ra + rp),
              sc_.num("orbit.inc_deg") * kDeg,
@@ -117,27 +137,27 @@ void Simulation::configure()
     fm_ = ForceModel{};
     fm_.t0_us = t0_us_;
     fm_.zonal_degree = static_cast<int>(sc_.integer("orbit.zonal_degree"));
-    if (fm_.zonal_degree < 0 || fm_.zonal_degree > 4 || fm_.zonal_degree == 1)
-        throw ConfigError("orbit.zonal_degree: must be 0, 2, 3 or 4");
+    if (fm_.zonal_degree == 1)
+        throw sc_.error("orbit.zonal_degree", "must be 0, 2, 3 or 4");
     fm_.sun = fm_.moon = sc_.flag("orbit.third_body");
     fm_.drag = sc_.flag("orbit.drag");
     craft_.mass_kg = sc_.num("spacecraft.mass_kg");
-    if (craft_.mass_kg <= 0)
-        throw ConfigError("spacecraft.mass_kg: must be > 0");
     fm_.cd_area_over_mass_m2kg =
         sc_.num("spacecraft.cd") * sc_.num("spacecraft.area_m2") / craft_.mass_kg;
     Vec3 r0, v0;
     kepler_to_rv(k, kMuEarth, r0, v0);
-    if (sc_.num("orbit.node_s") <= 0 || sc_.num("orbit.tol") <= 0)
-        throw ConfigError("orbit.node_s and orbit.tol must be > 0");
     orbit_.init(fm_, r0, v0, sc_.num("orbit.node_s"), sc_.num("orbit.tol"));
 
     // Mass properties: I_body = R I_p R^T + products
     auto I = sc_.vec3("spacecraft.inertia_kgm2");
-    if (I.minCoeff() <= 0 || I.sum() - 2 * I.maxCoeff() < -1e-12 * I.sum())
-        throw ConfigError("spacecraft.inertia_kgm2: moments must be > 0 and satisfy the "
-                          "triangle inequality");
+    if (!inertia_physical(I))
+        throw sc_.error("spacecraft.inertia_kgm2",
+                        "principal moments must obey the triangle inequality (each <= the sum "
+                        "of the other two)");
     principal_moments_ = I;
+    if (sc_.num("spacecraft.axis_misalignment_deg") != 0.0 &&
+        !(sc_.vec3("spacecraft.misalignment_axis").norm() > 0.0))
+        throw sc_.error("spacecraft.misalignment_axis", "must not be the zero vector");
     R_body_principal_ = misalignment_rotation(sc_.num("spacecraft.axis_misalignment_deg") * kDeg,
                                               sc_.vec3("spacecraft.misalignment_axis"));
     Mat3 J = R_body_principal_ * I.asDiagonal() * R_body_principal_.transpose();
@@ -145,16 +165,21 @@ void Simulation::configure()
     J(0, 1) = J(1, 0) = J(0, 1) + p[0];
     J(0, 2) = J(2, 0) = J(0, 2) + p[1];
     J(1, 2) = J(2, 1) = J(1, 2) + p[2];
+    // the full tensor (moments + products) must be a rigid body's: positive definite, and its
+    // own principal moments obey the triangle inequality
+    const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(J).eigenvalues();
+    if (!(ev.minCoeff() > 0.0) || !inertia_physical(ev))
+        throw sc_.error("spacecraft.products_kgm2",
+                        "with spacecraft.inertia_kgm2 the inertia tensor is not physical "
+                        "(eigenvalues " + std::to_string(ev[0]) + " " + std::to_string(ev[1]) +
+                            " " + std::to_string(ev[2]) +
+                            " kg m^2: need all > 0 and the triangle inequality)");
     craft_.set_inertia(J);
     spin_axis_ = axis_index(sc_.str("spacecraft.spin_axis"));
     if (spin_axis_ < 0)
-        throw ConfigError("spacecraft.spin_axis: must be x, y or z");
+        throw sc_.error("spacecraft.spin_axis", "must be x, y or z");
 
     field_degree_ = static_cast<int>(sc_.integer("env.field_degree"));
-    if (field_degree_ < 1 || field_degree_ > 13)
-        throw ConfigError("env.field_degree: must be 1..13");
-    if (sc_.num("sim.duration_s") <= 0)
-        throw ConfigError("sim.duration_s: must be > 0");
 
     // Models
     active_.clear();

@@ -12,6 +12,8 @@ struct CoilSet {
     Vec3 axis[TS_MAX_COILS];
     double max_Am2[TS_MAX_COILS] = {0, 0, 0, 0};
     double polarity[TS_MAX_COILS] = {1, 1, 1, 1};
+    int stuck = -1;         // fault: this coil gives stuck_Am2 whatever the command (-1: none)
+    double stuck_Am2 = 0.0; // 0: stuck off
     static void declare(Scenario &sc);
     void configure(const Scenario &sc);
     // Dipole produced by coil i: commanded value if on, limited to +/- max, times the wiring

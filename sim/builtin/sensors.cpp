@@ -36,17 +36,20 @@ class Magnetometer : public SimModel
     void declare(Scenario &sc) override
     {
         sc.declare("mag.enabled", KeyType::Bool, "0", "three-axis fluxgate magnetometer");
-        sc.declare("mag.rate_hz", KeyType::Num, "2", "sample rate (SCD: 2 Hz)");
-        sc.declare("mag.bias_nT", KeyType::Vec, "0 0 0", "constant bias per axis", 3);
-        sc.declare("mag.noise_nT", KeyType::Num, "5", "1-sigma white noise per axis");
-        sc.declare("mag.lsb_nT", KeyType::Num, "4", "quantisation step (0: none)");
-        sc.declare("mag.range_nT", KeyType::Num, "65000", "saturation per axis");
-        sc.declare("mag.scale", KeyType::Vec, "1 1 1", "scale factor per axis", 3);
+        sc.declare("mag.rate_hz", KeyType::Num, "2", "sample rate (SCD: 2 Hz)", Range::gt(0, 1000));
+        sc.declare("mag.bias_nT", KeyType::Vec, "0 0 0", "constant bias per axis", Range::in(-1e6, 1e6), 3);
+        sc.declare("mag.noise_nT", KeyType::Num, "5", "1-sigma white noise per axis", Range::in(0, 1e5));
+        sc.declare("mag.lsb_nT", KeyType::Num, "4", "quantisation step (0: none)", Range::in(0, 1e4));
+        sc.declare("mag.range_nT", KeyType::Num, "65000", "saturation per axis", Range::gt(0, 1e7));
+        sc.declare("mag.scale", KeyType::Vec, "1 1 1", "scale factor per axis", Range::in(-10, 10), 3);
         sc.declare("mag.misalignment_deg", KeyType::Vec, "0 0 0",
-                   "small rotation of the sensor axes from body axes (rotation vector)", 3);
+                   "small rotation of the sensor axes from body axes (rotation vector)", Range::in(-180, 180), 3);
         sc.declare("mag.coil_coupling_nT_per_Am2", KeyType::Vec, "0 0 0 0 0 0 0 0 0 0 0 0",
                    "field at the sensor per A m^2 of each coil: 3 numbers (sensor axes) per coil",
                    12);
+        sc.declare("mag.fail_time_s", KeyType::Num, "-1", "fault: magnetometer fails at (< 0: never)",
+                   Range::in(-1, 3.2e8));
+        sc.declare("mag.fail_mode", KeyType::Str, "dead", "dead (no valid sample) or stuck (last value)");
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {
@@ -61,14 +64,24 @@ class Magnetometer : public SimModel
         for (int i = 0; i < TS_MAX_COILS; i++)
             coupling_.col(i) = Vec3(cc[3 * i], cc[3 * i + 1], cc[3 * i + 2]);
         coils_.configure(sc);
-        if (sc.num("mag.rate_hz") <= 0 || lsb_ < 0 || range_ <= 0)
-            throw ConfigError("mag: need mag.rate_hz > 0, mag.lsb_nT >= 0, mag.range_nT > 0");
+        fail_t_ = sc.num("mag.fail_time_s");
+        stuck_ = sc.str("mag.fail_mode") == "stuck";
+        if (!stuck_ && sc.str("mag.fail_mode") != "dead")
+            throw sc.error("mag.fail_mode", "must be dead or stuck");
         return sc.flag("mag.enabled");
     }
     void sense(const SenseCtx &c, ts_sensors_t &s) override
     {
         if (!clk_.due(c.env.t_s))
             return;
+        const bool failed = fail_t_ >= 0.0 && c.env.t_s >= fail_t_;
+        if (failed && !stuck_)
+            return;
+        if (failed) {
+            s.mag = last_;
+            s.mag.t_us = c.env.t_us;
+            return;
+        }
         const Vec3 b_true = c.att.A_body_eci() * c.env.b_eci_nT;
         Vec3 b = scale_.asDiagonal() * (M_ * b_true) + bias_;
         for (int i = 0; i < coils_.n; i++)
@@ -83,13 +96,14 @@ class Magnetometer : public SimModel
         s.mag.t_us = c.env.t_us;
         for (int i = 0; i < 3; i++)
             s.mag.b_body_nT[i] = b[i];
+        last_ = s.mag;
         err2_ += (b - b_true).squaredNorm();
         n_++;
     }
     void summary(Summary &o) const override
     {
         o.num("mag.samples", static_cast<double>(n_));
-        o.num("mag.err_rms_nT", n_ ? std::sqrt(err2_ / static_cast<double>(n_)) : 0.0);
+        o.sampled("mag.err_rms_nT", std::sqrt(err2_ / static_cast<double>(n_)), n_, "mag.samples");
     }
 
   private:
@@ -99,7 +113,9 @@ class Magnetometer : public SimModel
     Eigen::Matrix<double, 3, TS_MAX_COILS> coupling_ =
         Eigen::Matrix<double, 3, TS_MAX_COILS>::Zero();
     CoilSet coils_;
-    double noise_ = 0, lsb_ = 0, range_ = 1e9, err2_ = 0;
+    double noise_ = 0, lsb_ = 0, range_ = 1e9, err2_ = 0, fail_t_ = -1;
+    bool stuck_ = false;
+    decltype(ts_sensors_t::mag) last_{};
     long long n_ = 0;
 };
 
@@ -118,16 +134,16 @@ class Gyros : public SimModel
     }
     void declare(Scenario &sc) override
     {
-        sc.declare("gyro.n", KeyType::Int, "0", "number of single-axis gyros (0..4)");
+        sc.declare("gyro.n", KeyType::Int, "0", "number of single-axis gyros (0..4)", Range::in(0, TS_MAX_GYROS));
         sc.declare("gyro.axes", KeyType::Vec, "1 0 0 0 1 0 0 0 1 0.57735 0.57735 0.57735",
                    "sensitive axis of each gyro, body, 3 numbers per gyro");
-        sc.declare("gyro.rate_hz", KeyType::Num, "10", "sample rate");
-        sc.declare("gyro.bias_radps", KeyType::Vec, "0 0 0 0", "initial bias per gyro", 4);
-        sc.declare("gyro.arw_rad_per_sqrts", KeyType::Num, "1e-5", "angle random walk");
-        sc.declare("gyro.rrw_radps_per_sqrts", KeyType::Num, "1e-8", "bias random walk");
-        sc.declare("gyro.scale_ppm", KeyType::Vec, "0 0 0 0", "scale-factor error per gyro", 4);
-        sc.declare("gyro.fail_index", KeyType::Int, "-1", "gyro that fails (-1: none)");
-        sc.declare("gyro.fail_time_s", KeyType::Num, "0", "failure time");
+        sc.declare("gyro.rate_hz", KeyType::Num, "10", "sample rate", Range::gt(0, 1000));
+        sc.declare("gyro.bias_radps", KeyType::Vec, "0 0 0 0", "initial bias per gyro", Range::in(-10, 10), 4);
+        sc.declare("gyro.arw_rad_per_sqrts", KeyType::Num, "1e-5", "angle random walk", Range::in(0, 1));
+        sc.declare("gyro.rrw_radps_per_sqrts", KeyType::Num, "1e-8", "bias random walk", Range::in(0, 1));
+        sc.declare("gyro.scale_ppm", KeyType::Vec, "0 0 0 0", "scale-factor error per gyro", Range::in(-1e6, 1e6), 4);
+        sc.declare("gyro.fail_index", KeyType::Int, "-1", "gyro that fails (-1: none)", Range::in(-1, TS_MAX_GYROS - 1));
+        sc.declare("gyro.fail_time_s", KeyType::Num, "0", "failure time", Range::in(0, 3.2e8));
         sc.declare("gyro.fail_mode", KeyType::Str, "stuck", "stuck, zero or invalid");
     }
     bool configure(const Scenario &sc, Spacecraft &) override
@@ -148,6 +164,9 @@ class Gyros : public SimModel
         arw_ = sc.num("gyro.arw_rad_per_sqrts");
         rrw_ = sc.num("gyro.rrw_radps_per_sqrts");
         fail_ = static_cast<int>(sc.integer("gyro.fail_index"));
+        if (fail_ >= n_)
+            throw sc.error("gyro.fail_index",
+                           "must be -1 or < gyro.n = " + std::to_string(n_) + " (the gyro count)");
         fail_t_ = sc.num("gyro.fail_time_s");
         mode_ = sc.str("gyro.fail_mode");
         if (mode_ != "stuck" && mode_ != "zero" && mode_ != "invalid")
@@ -207,13 +226,13 @@ class StarTracker : public SimModel
     void declare(Scenario &sc) override
     {
         sc.declare("star.enabled", KeyType::Bool, "0", "star tracker");
-        sc.declare("star.rate_hz", KeyType::Num, "1", "output rate");
+        sc.declare("star.rate_hz", KeyType::Num, "1", "output rate", Range::gt(0, 1000));
         sc.declare("star.boresight", KeyType::Vec, "0 0 -1", "boresight, body axes", 3);
-        sc.declare("star.noise_arcsec", KeyType::Num, "10", "1-sigma cross-boresight noise");
-        sc.declare("star.roll_noise_arcsec", KeyType::Num, "60", "1-sigma noise about boresight");
-        sc.declare("star.earth_exclusion_deg", KeyType::Num, "20", "min angle boresight to limb");
-        sc.declare("star.sun_exclusion_deg", KeyType::Num, "30", "min angle boresight to Sun");
-        sc.declare("star.max_rate_degps", KeyType::Num, "2", "no solution above this body rate");
+        sc.declare("star.noise_arcsec", KeyType::Num, "10", "1-sigma cross-boresight noise", Range::in(0, 3.6e5));
+        sc.declare("star.roll_noise_arcsec", KeyType::Num, "60", "1-sigma noise about boresight", Range::in(0, 3.6e5));
+        sc.declare("star.earth_exclusion_deg", KeyType::Num, "20", "min angle boresight to limb", Range::in(0, 180));
+        sc.declare("star.sun_exclusion_deg", KeyType::Num, "30", "min angle boresight to Sun", Range::in(0, 180));
+        sc.declare("star.max_rate_degps", KeyType::Num, "2", "no solution above this body rate", Range::in(0, 3600));
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {

@@ -35,7 +35,9 @@ struct Stat {
         max = std::fmax(max, std::fabs(v));
         n++;
     }
-    double rms() const { return n ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0; }
+    // no samples: NaN, written as null in summary.json (never 0, which reads as perfect)
+    double rms() const { return n ? std::sqrt(sum2 / static_cast<double>(n)) : std::nan(""); }
+    double maxv() const { return n ? max : std::nan(""); }
 };
 
 class InterballModel : public tsim::SimModel {
@@ -51,15 +53,15 @@ public:
         declare_if(sc, "sensors.mag_noise_nT", "1", "magnetometer noise, nT (1 sigma per axis)");
         declare_if(sc, "sensors.sun_noise_deg", "0.005", "sun sensor noise, deg (1 sigma per axis)");
         declare_if(sc, "sensors.sun_lsb_arcmin", "0.5", "sun sensor code LSB, arcmin (paper 0.5)");
-        sc.declare("tos.sun_fov_deg", KeyType::Num, "30", "sun sensor field of view about +X");
-        sc.declare("tos.sun_step_s", KeyType::Num, "0.2", "sun sensor sample step (>= 0.2 s)");
+        sc.declare("tos.sun_fov_deg", KeyType::Num, "30", "sun sensor field of view about +X", tsim::Range::gt(0, 90));
+        sc.declare("tos.sun_step_s", KeyType::Num, "0.2", "sun sensor sample step (>= 0.2 s)", tsim::Range::in(0.2, 3600));
         sc.declare("tos.sun_theta_arcmin", KeyType::Num, "-2048", "code offset theta (paper)");
         sc.declare("tos.sun_psi_arcmin", KeyType::Num, "-2048", "code offset psi (paper)");
         sc.declare("tos.sun_position_m", KeyType::Vec, "0 0 0",
                    "sun sensor position, body axes, m (line of sight for shadow.* parts)", 3);
-        sc.declare("tos.mag_bias_nT", KeyType::Vec, "0 0 0", "magnetometer bias, body, nT", 3);
+        sc.declare("tos.mag_bias_nT", KeyType::Vec, "0 0 0", "magnetometer bias, body, nT", tsim::Range::in(-1e6, 1e6), 3);
         sc.declare("tos.ref_field_degree", KeyType::Int, "8",
-                   "field model degree of the reference block (with tos.ref_models)");
+                   "field model degree of the reference block (with tos.ref_models)", tsim::Range::in(1, 13));
         sc.declare("tos.ref_position", KeyType::Bool, "1",
                    "reference block carries the truth position (0: the flight's onboard orbit, "
                    "from [fsw] orbit.r0_*/v0_*, gives it)");
@@ -67,11 +69,11 @@ public:
                    "reference block carries Sun and field (1) or only the position (0: the "
                    "flight computes them with its own Sun series and IGRF)");
         sc.declare("tos.blackout_start_s", KeyType::Num, "-1",
-                   "forced sun-sensor outage start (shadow test), s; < 0: none");
-        sc.declare("tos.blackout_s", KeyType::Num, "3600", "forced outage length, s");
-        sc.declare("tos.eclipse_threshold", KeyType::Num, "0.5", "sun sensor dark below");
+                   "forced sun-sensor outage start (shadow test), s; < 0: none", tsim::Range::in(-1, 3.2e8));
+        sc.declare("tos.blackout_s", KeyType::Num, "3600", "forced outage length, s", tsim::Range::in(0, 3.2e8));
+        sc.declare("tos.eclipse_threshold", KeyType::Num, "0.5", "sun sensor dark below", tsim::Range::in(0, 1));
         sc.declare("tos.l0_alt_min_km", KeyType::Num, "7000",
-                   "L_m error is scored at window ends above this altitude");
+                   "L_m error is scored at window ends above this altitude", tsim::Range::in(0, 1e6));
     }
 
     bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
@@ -165,18 +167,17 @@ public:
 
     void summary(tsim::Summary &out) const override
     {
-        out.num("tos.phase_err_rms_deg", phase_.rms());
-        out.num("tos.phase_err_max_deg", phase_.max);
-        out.num("tos.pulses_scored", static_cast<double>(phase_.n));
-        out.num("tos.omega_rel_err", omega_.rms());
-        out.num("tos.L_err_deg", lerr_.rms());
-        out.num("tos.L_err_max_deg", lerr_.max);
-        out.num("tos.L_scored", static_cast<double>(lerr_.n));
-        out.num("tos.lock_time_s", lock_time_);
+        out.sampled("tos.phase_err_rms_deg", phase_.rms(), phase_.n, "tos.pulses_scored");
+        out.sampled("tos.phase_err_max_deg", phase_.maxv(), phase_.n, "tos.pulses_scored");
+        out.sampled("tos.omega_rel_err", omega_.rms(), omega_.n, "tos.omega_scored");
+        out.sampled("tos.L_err_deg", lerr_.rms(), lerr_.n, "tos.L_scored");
+        out.sampled("tos.L_err_max_deg", lerr_.maxv(), lerr_.n, "tos.L_scored");
+        out.num("tos.locked", lock_time_ >= 0.0 ? 1.0 : 0.0);
+        out.num("tos.lock_time_s", lock_time_ >= 0.0 ? lock_time_ : std::nan("")); // null: never
         if (bo_start_ >= 0.0)
-            out.num("tos.shadow_drift_deg", shadow_.max);
+            out.sampled("tos.shadow_drift_deg", shadow_.maxv(), shadow_.n, "tos.shadow_scored");
         out.num("tos.pulses_doubled", static_cast<double>(doubled_));
-        out.num("tos.orbit_err_max_km", orbit_err_max_km_);
+        out.num("tos.orbit_err_max_km", orbit_err_max_km_ >= 0.0 ? orbit_err_max_km_ : std::nan(""));
         if (!parts_.empty())
             out.num("tos.sun_samples_shadowed", static_cast<double>(n_sun_shadowed_));
     }
@@ -196,7 +197,7 @@ private:
     static void declare_if(tsim::Scenario &sc, const char *k, const char *def, const char *doc)
     {
         if (!sc.has(k))
-            sc.declare(k, KeyType::Num, def, doc);
+            sc.declare(k, KeyType::Num, def, doc, tsim::Range::in(0, 1e5));
     }
 
     bool blackout(double t) const { return bo_start_ >= 0.0 && t >= bo_start_ && t < bo_start_ + bo_len_; }

@@ -36,7 +36,7 @@ int main(int argc, char **argv)
     // a bus peer that closes its socket must end the run with a message, not kill us silently
     std::signal(SIGPIPE, SIG_IGN);
     std::string scen, out;
-    std::vector<std::string> sets;
+    std::vector<std::pair<std::string, std::string>> sets; // (key=value, origin)
     bool quiet = false, keys = false;
     tsim::FlightOptions flight;
     auto positive = [](const std::string &v, long &dst) {
@@ -59,15 +59,15 @@ int main(int argc, char **argv)
         } else if (a == "--duration") {
             if (!next(v))
                 return usage();
-            sets.push_back("sim.duration_s=" + v);
+            sets.push_back({"sim.duration_s=" + v, "--duration"});
         } else if (a == "--seed") {
             if (!next(v))
                 return usage();
-            sets.push_back("sim.seed=" + v);
+            sets.push_back({"sim.seed=" + v, "--seed"});
         } else if (a == "--set") {
             if (!next(v))
                 return usage();
-            sets.push_back(v);
+            sets.push_back({v, ""});
         } else if (a == "--bus") {
             if (!next(flight.bus))
                 return usage();
@@ -104,8 +104,13 @@ int main(int argc, char **argv)
         if (scen.empty() || out.empty())
             return usage();
         sim.scenario().load_file(scen);
-        for (const auto &s : sets)
-            sim.scenario().set(s);
+        for (const auto &s : sets) {
+            const size_t eq = s.first.find('=');
+            if (s.second.empty() || eq == std::string::npos)
+                sim.scenario().set(s.first);
+            else
+                sim.scenario().assign(s.first.substr(0, eq), s.first.substr(eq + 1), s.second);
+        }
         sim.scenario_name = scen;
         sim.flight = flight;
         sim.configure();

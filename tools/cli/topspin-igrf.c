@@ -8,13 +8,19 @@
  * Prints "X Y Z" in nT (north, east, down; geodetic NED for --geodetic, geocentric NED for
  * --geocentric). Angles in degrees. --coeffs reads an IGRF coefficient file in the standard
  * text table format (igrfNNcoeffs.txt), in SHC format (IGRF14.shc), or a WMM .COF file.
- * Without --coeffs the built-in IGRF-14 table (data/igrf/IGRF14.shc) is used. */
+ * Without --coeffs the built-in IGRF-14 table (data/igrf/IGRF14.shc) is used.
+ * Numbers are parsed strictly (cli_num.h): LAT in [-90, 90] deg, LON in [-360, 360] deg, ALT_KM
+ * in [-500, 1e6], R_KM in [5800, 1e6]; the message names the option and range. A --coeffs file
+ * is validated on load: every number finite, degree 1..13, every g (and h, m > 0) coefficient
+ * of every degree up to the file's present in every epoch, no short rows; the message gives
+ * FILE:LINE. Exit 0; 1 a refused point; 2 usage or a bad coefficient file. --help: usage, exit 0. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "topspin/ephem.h"
 #include "topspin/igrf.h"
+#include "cli_num.h"
 
 #define MAX_EPOCHS 64
 #define MAX_LINE 4096
@@ -29,6 +35,58 @@ typedef struct {
 } coeffs_t;
 
 static coeffs_t g_file; /* host tool: one file per run */
+
+/* Load-time validation state: which coefficients were given, where the first error is. */
+static struct {
+    const char *path;
+    int line;
+    char why[160];
+    unsigned char have[2][TS_IGRF_NCOEF]; /* [g/h][idx] */
+} g_load;
+
+static int load_error(const char *why)
+{
+    if (!g_load.why[0])
+        snprintf(g_load.why, sizeof g_load.why, "%s", why);
+    return -1;
+}
+
+/* A strictly parsed finite number of a coefficient file, or a recorded error. */
+static int file_num(const char *tok, double *out)
+{
+    char *end = NULL;
+    *out = strtod(tok, &end);
+    if (end == tok || *end != '\0' || !isfinite(*out))
+        return load_error("not a finite number");
+    return 0;
+}
+
+static int file_int(const char *tok, int *out)
+{
+    double d;
+    if (file_num(tok, &d) != 0 || d != floor(d) || fabs(d) > 1e6)
+        return load_error("not an integer");
+    *out = (int)d;
+    return 0;
+}
+
+/* Every g(n, m) for n <= nmax and every h(n, m) with m > 0 given. */
+static int check_complete(int nmax)
+{
+    if (nmax < 1 || nmax > TS_IGRF_NMAX)
+        return load_error("degree outside 1..13");
+    for (int n = 1; n <= nmax; n++)
+        for (int m = 0; m <= n; m++)
+            if (!g_load.have[0][TS_IGRF_IDX(n, m)] || (m > 0 && !g_load.have[1][TS_IGRF_IDX(n, m)])) {
+                g_load.line = 0;
+                snprintf(g_load.why, sizeof g_load.why,
+                         "coefficient %c(%d,%d) missing (file truncated? degree %d needs %d rows)",
+                         g_load.have[0][TS_IGRF_IDX(n, m)] ? 'h' : 'g', n, m, nmax,
+                         nmax * (nmax + 2));
+                return -1;
+            }
+    return 0;
+}
 
 static int fail(const char *msg, const char *arg)
 {
@@ -46,9 +104,10 @@ static int split(char *line, char **tok, int max)
 
 static int store_coef(coeffs_t *c, int is_h, int n, int m, int e, double v)
 {
-    if (n < 1 || n > TS_IGRF_NMAX || m < 0 || m > n || e < 0 || e >= MAX_EPOCHS)
-        return -1;
+    if (n < 1 || n > TS_IGRF_NMAX || m < 0 || m > n || e < 0 || e >= MAX_EPOCHS || (is_h && m == 0))
+        return load_error("degree/order outside 1..13, 0..n (or h with m = 0)");
     (is_h ? c->h : c->g)[e][TS_IGRF_IDX(n, m)] = v;
+    g_load.have[is_h][TS_IGRF_IDX(n, m)] = 1;
     return 0;
 }
 
@@ -59,29 +118,37 @@ static int parse_igrf_txt(FILE *f, coeffs_t *c)
     char line[MAX_LINE], *tok[MAX_EPOCHS + 8];
     int ne = 0, nmax = 0;
     while (fgets(line, sizeof line, f)) {
+        g_load.line++;
         int nt = split(line, tok, MAX_EPOCHS + 8);
         if (nt < 4 || tok[0][0] == '#')
             continue;
         if (strcmp(tok[0], "g/h") == 0) {
             ne = nt - 4; /* last column is the SV */
             if (ne < 1 || ne + 1 > MAX_EPOCHS)
-                return -1;
+                return load_error("too many or too few epochs");
             for (int e = 0; e < ne; e++)
-                c->epoch[e] = atof(tok[3 + e]);
+                if (file_num(tok[3 + e], &c->epoch[e]) != 0)
+                    return -1;
             continue;
         }
-        if ((strcmp(tok[0], "g") != 0 && strcmp(tok[0], "h") != 0) || ne == 0 || nt != ne + 4)
+        if ((strcmp(tok[0], "g") != 0 && strcmp(tok[0], "h") != 0) || ne == 0)
             continue;
-        int n = atoi(tok[1]), m = atoi(tok[2]), is_h = tok[0][0] == 'h';
-        double sv = atof(tok[nt - 1]);
+        if (nt != ne + 4)
+            return load_error("row has the wrong number of values");
+        int n, m, is_h = tok[0][0] == 'h';
+        double sv, v[MAX_EPOCHS];
+        if (file_int(tok[1], &n) != 0 || file_int(tok[2], &m) != 0 || file_num(tok[nt - 1], &sv))
+            return -1;
         for (int e = 0; e < ne; e++)
-            if (store_coef(c, is_h, n, m, e, atof(tok[3 + e])) != 0)
+            if (file_num(tok[3 + e], &v[e]) != 0 || store_coef(c, is_h, n, m, e, v[e]) != 0)
                 return -1;
-        if (store_coef(c, is_h, n, m, ne, atof(tok[3 + ne - 1]) + 5.0 * sv) != 0)
+        if (store_coef(c, is_h, n, m, ne, v[ne - 1] + 5.0 * sv) != 0)
             return -1;
         nmax = n > nmax ? n : nmax;
     }
-    if (ne == 0 || nmax == 0)
+    if (ne == 0)
+        return load_error("no 'g/h n m' header line");
+    if (check_complete(nmax) != 0)
         return -1;
     c->epoch[ne] = c->epoch[ne - 1] + 5.0;
     c->table.n_epochs = (uint8_t)(ne + 1);
@@ -96,33 +163,40 @@ static int parse_shc(FILE *f, coeffs_t *c)
     char line[MAX_LINE], *tok[MAX_EPOCHS + 8];
     int stage = 0, ne = 0, nmax = 0;
     while (fgets(line, sizeof line, f)) {
+        g_load.line++;
         if (line[0] == '#')
             continue;
         int nt = split(line, tok, MAX_EPOCHS + 8);
         if (nt == 0)
             continue;
         if (stage == 0) {
-            ne = nt >= 3 ? atoi(tok[2]) : 0;
-            if (ne < 2 || ne > MAX_EPOCHS)
-                return -1;
+            if (nt < 3 || file_int(tok[2], &ne) != 0 || ne < 2 || ne > MAX_EPOCHS)
+                return load_error("SHC header: epoch count not 2..64");
             stage = 1;
         } else if (stage == 1) {
             if (nt != ne)
-                return -1;
+                return load_error("SHC epochs row: wrong number of epochs");
             for (int e = 0; e < ne; e++)
-                c->epoch[e] = atof(tok[e]);
+                if (file_num(tok[e], &c->epoch[e]) != 0)
+                    return -1;
             stage = 2;
         } else {
             if (nt != ne + 2)
+                return load_error("row has the wrong number of values");
+            int n, m;
+            if (file_int(tok[0], &n) != 0 || file_int(tok[1], &m) != 0)
                 return -1;
-            int n = atoi(tok[0]), m = atoi(tok[1]);
-            for (int e = 0; e < ne; e++)
-                if (store_coef(c, m < 0, n, abs(m), e, atof(tok[2 + e])) != 0)
+            for (int e = 0; e < ne; e++) {
+                double v;
+                if (file_num(tok[2 + e], &v) != 0 || store_coef(c, m < 0, n, abs(m), e, v) != 0)
                     return -1;
+            }
             nmax = n > nmax ? n : nmax;
         }
     }
-    if (stage != 2 || nmax == 0)
+    if (stage != 2)
+        return load_error("SHC file without header and epochs rows");
+    if (check_complete(nmax) != 0)
         return -1;
     c->table.n_epochs = (uint8_t)ne;
     c->table.nmax = (uint8_t)nmax;
@@ -137,29 +211,40 @@ static int parse_cof(FILE *f, coeffs_t *c)
     memset(m, 0, sizeof *m);
     int have_epoch = 0;
     while (fgets(line, sizeof line, f)) {
+        g_load.line++;
         int nt = split(line, tok, 16);
         if (nt == 0)
             continue;
         if (!have_epoch) {
-            m->epoch_yr = atof(tok[0]);
+            if (file_num(tok[0], &m->epoch_yr) != 0)
+                return -1;
             have_epoch = 1;
             continue;
         }
         if (strncmp(tok[0], "9999", 4) == 0)
             break;
         if (nt < 6)
+            return load_error("row has fewer than 6 values (n m g h gdot hdot)");
+        int n, j;
+        double v[4];
+        if (file_int(tok[0], &n) != 0 || file_int(tok[1], &j) != 0)
             return -1;
-        int n = atoi(tok[0]), j = atoi(tok[1]);
         if (n < 1 || n > TS_IGRF_NMAX || j < 0 || j > n)
-            return -1;
+            return load_error("degree/order outside 1..13, 0..n");
+        for (int q = 0; q < 4; q++)
+            if (file_num(tok[2 + q], &v[q]) != 0)
+                return -1;
         int k = TS_IGRF_IDX(n, j);
-        m->g_nT[k] = atof(tok[2]);
-        m->h_nT[k] = atof(tok[3]);
-        m->gdot_nTpyr[k] = atof(tok[4]);
-        m->hdot_nTpyr[k] = atof(tok[5]);
+        m->g_nT[k] = v[0];
+        m->h_nT[k] = v[1];
+        m->gdot_nTpyr[k] = v[2];
+        m->hdot_nTpyr[k] = v[3];
+        g_load.have[0][k] = g_load.have[1][k] = 1;
         m->nmax = (uint8_t)(n > m->nmax ? n : m->nmax);
     }
-    if (!have_epoch || m->nmax == 0)
+    if (!have_epoch)
+        return load_error("empty file");
+    if (check_complete(m->nmax) != 0)
         return -1;
     m->valid_from_yr = m->epoch_yr;
     m->valid_to_yr = m->epoch_yr + 5.0;
@@ -169,9 +254,11 @@ static int parse_cof(FILE *f, coeffs_t *c)
 
 static int load_coeffs(const char *path, coeffs_t *c)
 {
+    memset(&g_load, 0, sizeof g_load);
+    g_load.path = path;
     FILE *f = fopen(path, "r");
     if (!f)
-        return -1;
+        return load_error("cannot open");
     char first[MAX_LINE] = "";
     int kind = 0; /* 0 = txt, 1 = shc, 2 = cof */
     while (fgets(first, sizeof first, f)) {
@@ -193,6 +280,7 @@ static int load_coeffs(const char *path, coeffs_t *c)
         break;
     }
     rewind(f);
+    g_load.line = 0;
     c->table.epoch_yr = c->epoch;
     c->table.g_nT = (const double(*)[TS_IGRF_NCOEF])c->g;
     c->table.h_nT = (const double(*)[TS_IGRF_NCOEF])c->h;
@@ -244,15 +332,49 @@ static int eval_point(const coeffs_t *c, const point_t *p, int degree, int use_f
     return 0;
 }
 
+/* Position ranges (one table for the CLI and --batch lines). */
+static int check_point(const point_t *p, const char *opt, char **txt)
+{
+    char nm[4][48];
+    double v;
+    snprintf(nm[0], sizeof nm[0], "%s DECIMAL_YEAR", opt);
+    snprintf(nm[1], sizeof nm[1], "%s LAT", opt);
+    snprintf(nm[2], sizeof nm[2], "%s LON", opt);
+    snprintf(nm[3], sizeof nm[3], "%s %s", opt, p->geodetic ? "ALT_KM" : "R_KM");
+    if (ts_cli_num(nm[0], txt[0], 0.0, 3000.0, "", &v) != 0 ||
+        ts_cli_num(nm[1], txt[1], -90.0, 90.0, "deg", &v) != 0 ||
+        ts_cli_num(nm[2], txt[2], -360.0, 360.0, "deg", &v) != 0)
+        return -1;
+    return p->geodetic ? ts_cli_num(nm[3], txt[3], -500.0, 1e6, "km", &v)
+                       : ts_cli_num(nm[3], txt[3], 5800.0, 1e6, "km", &v);
+}
+
 static int run_batch(const coeffs_t *c, int degree, int use_float)
 {
-    char line[512], kind[8];
-    int bad = 0;
+    char line[512], kind[8], t[4][64];
+    int bad = 0, lineno = 0;
     while (fgets(line, sizeof line, stdin)) {
         point_t p;
-        if (sscanf(line, "%lf %7s %lf %lf %lf", &p.year, kind, &p.lat_deg, &p.lon_deg, &p.alt) != 5)
+        lineno++;
+        if (sscanf(line, "%63s %7s %63s %63s %63s", t[0], kind, t[1], t[2], t[3]) != 5) {
+            fprintf(stderr, "topspin-igrf: stdin:%d: expected DECIMAL_YEAR gd|gc LAT LON ALT\n",
+                    lineno);
+            printf("nan nan nan\n");
+            bad = 1;
             continue;
+        }
+        char where[32], *txt[4] = {t[0], t[1], t[2], t[3]};
+        snprintf(where, sizeof where, "stdin:%d", lineno);
         p.geodetic = strcmp(kind, "gd") == 0;
+        if ((!p.geodetic && strcmp(kind, "gc") != 0) || check_point(&p, where, txt) != 0) {
+            printf("nan nan nan\n");
+            bad = 1;
+            continue;
+        }
+        p.year = strtod(t[0], NULL);
+        p.lat_deg = strtod(t[1], NULL);
+        p.lon_deg = strtod(t[2], NULL);
+        p.alt = strtod(t[3], NULL);
         if (eval_point(c, &p, degree, use_float) != 0) {
             printf("nan nan nan\n");
             bad = 1;
@@ -261,27 +383,44 @@ static int run_batch(const coeffs_t *c, int degree, int use_float)
     return bad;
 }
 
+static const char *const k_usage =
+    "usage: topspin-igrf --date DECIMAL_YEAR (--geodetic LAT_DEG LON_DEG ALT_KM | --geocentric "
+    "LAT_DEG LON_DEG R_KM)\n"
+    "                    [--degree 1..13] [--coeffs FILE] [--float]\n"
+    "       topspin-igrf --batch [--degree N] [--coeffs FILE] [--float]  (stdin lines "
+    "\"DECIMAL_YEAR gd|gc LAT LON ALT_OR_R\")\n"
+    "  prints \"X Y Z\" nT (north, east, down); exit 0 ok, 1 refused point, 2 usage or bad file\n";
+
 int main(int argc, char **argv)
 {
     point_t p = {0};
     int have_date = 0, have_pos = 0, degree = 0, use_float = 0, batch = 0;
     const char *coeffs = NULL;
+    ts_cli_prog = "topspin-igrf";
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (strcmp(a, "--date") == 0 && i + 1 < argc) {
-            p.year = atof(argv[++i]);
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(k_usage, stdout);
+            return 0;
+        } else if (strcmp(a, "--date") == 0 && i + 1 < argc) {
+            if (ts_cli_num("--date", argv[++i], 0.0, 3000.0, "decimal year", &p.year) != 0)
+                return 2;
             have_date = 1;
         } else if ((strcmp(a, "--geodetic") == 0 || strcmp(a, "--geocentric") == 0) &&
                    i + 3 < argc) {
+            char *txt[4] = {"2000", argv[i + 1], argv[i + 2], argv[i + 3]};
             p.geodetic = strcmp(a, "--geodetic") == 0;
-            p.lat_deg = atof(argv[++i]);
-            p.lon_deg = atof(argv[++i]);
-            p.alt = atof(argv[++i]);
+            if (check_point(&p, a, txt) != 0)
+                return 2;
+            p.lat_deg = strtod(argv[++i], NULL);
+            p.lon_deg = strtod(argv[++i], NULL);
+            p.alt = strtod(argv[++i], NULL);
             have_pos = 1;
         } else if (strcmp(a, "--degree") == 0 && i + 1 < argc) {
-            degree = atoi(argv[++i]);
-            if (degree < 1 || degree > TS_IGRF_NMAX)
-                return fail("--degree must be 1..13", argv[i]);
+            long d;
+            if (ts_cli_int("--degree", argv[++i], 1, TS_IGRF_NMAX, &d) != 0)
+                return 2;
+            degree = (int)d;
         } else if (strcmp(a, "--coeffs") == 0 && i + 1 < argc) {
             coeffs = argv[++i];
         } else if (strcmp(a, "--float") == 0) {
@@ -289,13 +428,19 @@ int main(int argc, char **argv)
         } else if (strcmp(a, "--batch") == 0) {
             batch = 1;
         } else {
-            return fail("usage: --date YEAR (--geodetic LAT LON ALT_KM | --geocentric LAT LON "
-                        "R_KM) [--degree N] [--coeffs FILE] [--float] | --batch",
-                        a);
+            fprintf(stderr, "topspin-igrf: bad or incomplete option '%s'\n", a);
+            fputs(k_usage, stderr);
+            return 2;
         }
     }
-    if (coeffs && load_coeffs(coeffs, &g_file) != 0)
-        return fail("cannot read coefficient file", coeffs);
+    if (coeffs && load_coeffs(coeffs, &g_file) != 0) {
+        if (g_load.line > 0)
+            fprintf(stderr, "topspin-igrf: %s:%d: bad coefficient file: %s\n", coeffs, g_load.line,
+                    g_load.why);
+        else
+            fprintf(stderr, "topspin-igrf: %s: bad coefficient file: %s\n", coeffs, g_load.why);
+        return 2;
+    }
     const coeffs_t *c = coeffs ? &g_file : NULL;
     if (batch)
         return run_batch(c, degree, use_float);
