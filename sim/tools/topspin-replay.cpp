@@ -97,6 +97,13 @@ void invalidate_empty(const std::vector<std::string> &header, const std::string 
     }
 }
 
+std::string g(double v)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%.10g", v);
+    return b;
+}
+
 const double *field(const std::vector<ts_tm_field_t> &f, const char *name)
 {
     for (const auto &x : f)
@@ -163,9 +170,9 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
                                   "): times must increase strictly");
             const double gap = static_cast<double>(r.t - p.t) * 1e-6;
             if (gap > max_gap_s)
-                throw ConfigError(where + ": gap of " + std::to_string(gap) + " s after row " +
+                throw ConfigError(where + ": gap of " + g(gap) + " s after row " +
                                   std::to_string(p.line) + " exceeds replay.max_gap_s = " +
-                                  std::to_string(max_gap_s) + " s (raise it in [replay])");
+                                  g(max_gap_s) + " s (raise it in [replay], at most 86400)");
         }
         if (cols.codes && r.s.sun2.valid) {
             const auto cells = tsim::csv_split(line);
@@ -303,6 +310,10 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
         sum.num("replay.flags_seen", static_cast<double>(flags_seen));
         if (locked_frames == 0) {
             std::string why;
+            if (empty > 0)
+                why += std::to_string(empty) + " of " + std::to_string(frames) +
+                       " frames had no row within replay.hold_max_s = " + g(hold_s) +
+                       " s (an empty data pool: no sun, field or reference block); ";
             if (n_sun == 0)
                 why += "no valid sun sample in the stream; ";
             if (n_mag == 0)

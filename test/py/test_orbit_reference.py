@@ -89,7 +89,7 @@ def test_cli_refuses_bad_states_and_options():
     # --mu override: a circular orbit with mu = 1 km^3/s^2 closes after 2 pi sqrt(r^3)
     period = 2 * math.pi * math.sqrt(1000.0**3)
     p = run("--r0", "1000", "0", "0", "--v0", "0", repr(math.sqrt(1e-3)), "0", "--mu", "1",
-            "--duration", repr(period), "--step", repr(period / 2000), "--method", "dp54")
+            "--re", "100", "--duration", repr(period), "--step", repr(period / 2000), "--method", "dp54")
     x = [float(t) for t in p.stdout.split()]
     assert abs(x[0] - 1000.0) < 1e-6 and abs(x[1]) < 1e-6
 
