@@ -70,6 +70,10 @@ class InProcessFlight : public Flight
     {
         sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets_));
         sum.num("fsw.tm_crc32", static_cast<double>(tm_crc32_));
+        sum.num("fsw.tc_accepted", static_cast<double>(ex_->tc_accepted)); // executive counters
+        sum.num("fsw.tc_rejected", static_cast<double>(ex_->tc_rejected));
+        sum.num("fsw.ttq_executed", static_cast<double>(ex_->ttq.executed));
+        sum.num("fsw.ttq_rejected_past", static_cast<double>(ex_->ttq.rejected_past));
     }
 
   private:

@@ -118,6 +118,8 @@ void Simulation::declare_core_keys()
     sc_.declare("fsw.app", KeyType::Str, "demo", "flight application (ts_app_registry name)");
     sc_.declare_free_section("fsw", "numeric parameters passed to the flight application");
     sc_.declare_text_section("uplink", "telecommands: KEY = SEND_S OPCODE [DATA_HEX|-] [@TAG_S]");
+    sc_.declare_text_section("expect", "expected reaction of a fault scenario (not read by the "
+                                       "simulator; test/py/test_faults.py checks it)");
 }
 
 void Simulation::configure()
