@@ -95,7 +95,7 @@ class Scenario
     struct Key {
         std::string name, def, doc;
         KeyType type = KeyType::Num;
-        int n = 0;                 // Vec: exact count (0 = any >= 1)
+        int n = 0; // Vec: exact count (0 = any >= 1)
         bool ranged = false;
         Range range;
         std::string value, origin; // origin: "file:line" or "--set" or "default"

@@ -288,7 +288,8 @@ void Scenario::load_file(const std::string &path)
     ParseCtx c;
     c.sc = this;
     c.file = path;
-    struct stat st {};
+    struct stat st {
+    };
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
         throw ConfigError(path + ": is a directory, not a scenario file");
     c.fp = std::fopen(path.c_str(), "r");

@@ -73,8 +73,7 @@ void Simulation::declare_core_keys()
     sc_.declare("orbit.ma_deg", N, "0", "mean anomaly at the epoch", ang);
     sc_.declare("orbit.epoch", KeyType::Time, "2026-03-20T12:00:00Z",
                 "UTC epoch of the elements and of the run start");
-    sc_.declare("orbit.zonal_degree", I, "4", "0 (two-body), 2, 3 or 4 (J2..J4)",
-                Range::in(0, 4));
+    sc_.declare("orbit.zonal_degree", I, "4", "0 (two-body), 2, 3 or 4 (J2..J4)", Range::in(0, 4));
     sc_.declare("orbit.third_body", KeyType::Bool, "1", "Sun and Moon point-mass gravity");
     sc_.declare("orbit.drag", KeyType::Bool, "0", "exponential-atmosphere drag");
     sc_.declare("orbit.node_s", N, "30", "truth integrator node spacing (Hermite in between)",
@@ -82,8 +81,7 @@ void Simulation::declare_core_keys()
     sc_.declare("orbit.tol", N, "1e-13", "truth integrator relative tolerance",
                 Range::in(1e-14, 1e-6));
     sc_.declare("spacecraft.inertia_kgm2", V, "100 90 80",
-                "principal moments along body x y z before misalignment", Range::in(1e-4, 1e9),
-                3);
+                "principal moments along body x y z before misalignment", Range::in(1e-4, 1e9), 3);
     sc_.declare("spacecraft.products_kgm2", V, "0 0 0",
                 "extra products of inertia Ixy Ixz Iyz added in body axes", Range::in(-1e9, 1e9),
                 3);
@@ -173,8 +171,9 @@ void Simulation::configure()
     if (!(ev.minCoeff() > 0.0) || !inertia_physical(ev))
         throw sc_.error("spacecraft.products_kgm2",
                         "with spacecraft.inertia_kgm2 the inertia tensor is not physical "
-                        "(eigenvalues " + std::to_string(ev[0]) + " " + std::to_string(ev[1]) +
-                            " " + std::to_string(ev[2]) +
+                        "(eigenvalues " +
+                            std::to_string(ev[0]) + " " + std::to_string(ev[1]) + " " +
+                            std::to_string(ev[2]) +
                             " kg m^2: need all > 0 and the triangle inequality)");
     craft_.set_inertia(J);
     spin_axis_ = axis_index(sc_.str("spacecraft.spin_axis"));

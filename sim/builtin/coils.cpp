@@ -8,13 +8,16 @@ namespace tsim
 
 void CoilSet::declare(Scenario &sc)
 {
-    sc.declare("coils.n", KeyType::Int, "0", "number of air-core coils (0..4)", Range::in(0, TS_MAX_COILS));
+    sc.declare("coils.n", KeyType::Int, "0", "number of air-core coils (0..4)",
+               Range::in(0, TS_MAX_COILS));
     sc.declare("coils.axes", KeyType::Vec, "0 0 1 1 0 0 0 1 0 1 1 0",
                "body axis of each coil, 3 numbers per coil (first coils.n used)");
-    sc.declare("coils.max_dipole_Am2", KeyType::Vec, "10 10 10 10", "moment limit per coil", Range::in(0, 1e4), 4);
-    sc.declare("coils.polarity", KeyType::Vec, "1 1 1 1", "wiring polarity per coil (+1 or -1)", Range::in(-1, 1), 4);
-    sc.declare("coils.stuck_index", KeyType::Int, "-1", "fault: coil stuck at coils.stuck_Am2 (-1: none)",
-               Range::in(-1, TS_MAX_COILS - 1));
+    sc.declare("coils.max_dipole_Am2", KeyType::Vec, "10 10 10 10", "moment limit per coil",
+               Range::in(0, 1e4), 4);
+    sc.declare("coils.polarity", KeyType::Vec, "1 1 1 1", "wiring polarity per coil (+1 or -1)",
+               Range::in(-1, 1), 4);
+    sc.declare("coils.stuck_index", KeyType::Int, "-1",
+               "fault: coil stuck at coils.stuck_Am2 (-1: none)", Range::in(-1, TS_MAX_COILS - 1));
     sc.declare("coils.stuck_Am2", KeyType::Num, "0", "dipole of the stuck coil (0: stuck off)",
                Range::in(-1e4, 1e4));
 }

@@ -26,8 +26,10 @@ class NutationDamper : public SimModel
     void declare(Scenario &sc) override
     {
         sc.declare("damper.enabled", KeyType::Bool, "0", "spherical viscous nutation damper");
-        sc.declare("damper.inertia_kgm2", KeyType::Num, "0.05", "damper sphere inertia Jd", Range::gt(0, 1e3));
-        sc.declare("damper.c_Nms", KeyType::Num, "0.01", "viscous coupling c, N m s", Range::in(0, 1e3));
+        sc.declare("damper.inertia_kgm2", KeyType::Num, "0.05", "damper sphere inertia Jd",
+                   Range::gt(0, 1e3));
+        sc.declare("damper.c_Nms", KeyType::Num, "0.01", "viscous coupling c, N m s",
+                   Range::in(0, 1e3));
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {

@@ -37,19 +37,25 @@ class Magnetometer : public SimModel
     {
         sc.declare("mag.enabled", KeyType::Bool, "0", "three-axis fluxgate magnetometer");
         sc.declare("mag.rate_hz", KeyType::Num, "2", "sample rate (SCD: 2 Hz)", Range::gt(0, 1000));
-        sc.declare("mag.bias_nT", KeyType::Vec, "0 0 0", "constant bias per axis", Range::in(-1e6, 1e6), 3);
-        sc.declare("mag.noise_nT", KeyType::Num, "5", "1-sigma white noise per axis", Range::in(0, 1e5));
-        sc.declare("mag.lsb_nT", KeyType::Num, "4", "quantisation step (0: none)", Range::in(0, 1e4));
+        sc.declare("mag.bias_nT", KeyType::Vec, "0 0 0", "constant bias per axis",
+                   Range::in(-1e6, 1e6), 3);
+        sc.declare("mag.noise_nT", KeyType::Num, "5", "1-sigma white noise per axis",
+                   Range::in(0, 1e5));
+        sc.declare("mag.lsb_nT", KeyType::Num, "4", "quantisation step (0: none)",
+                   Range::in(0, 1e4));
         sc.declare("mag.range_nT", KeyType::Num, "65000", "saturation per axis", Range::gt(0, 1e7));
-        sc.declare("mag.scale", KeyType::Vec, "1 1 1", "scale factor per axis", Range::in(-10, 10), 3);
+        sc.declare("mag.scale", KeyType::Vec, "1 1 1", "scale factor per axis", Range::in(-10, 10),
+                   3);
         sc.declare("mag.misalignment_deg", KeyType::Vec, "0 0 0",
-                   "small rotation of the sensor axes from body axes (rotation vector)", Range::in(-180, 180), 3);
+                   "small rotation of the sensor axes from body axes (rotation vector)",
+                   Range::in(-180, 180), 3);
         sc.declare("mag.coil_coupling_nT_per_Am2", KeyType::Vec, "0 0 0 0 0 0 0 0 0 0 0 0",
                    "field at the sensor per A m^2 of each coil: 3 numbers (sensor axes) per coil",
                    12);
-        sc.declare("mag.fail_time_s", KeyType::Num, "-1", "fault: magnetometer fails at (< 0: never)",
-                   Range::in(-1, 3.2e8));
-        sc.declare("mag.fail_mode", KeyType::Str, "dead", "dead (no valid sample) or stuck (last value)");
+        sc.declare("mag.fail_time_s", KeyType::Num, "-1",
+                   "fault: magnetometer fails at (< 0: never)", Range::in(-1, 3.2e8));
+        sc.declare("mag.fail_mode", KeyType::Str, "dead",
+                   "dead (no valid sample) or stuck (last value)");
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {
@@ -134,15 +140,21 @@ class Gyros : public SimModel
     }
     void declare(Scenario &sc) override
     {
-        sc.declare("gyro.n", KeyType::Int, "0", "number of single-axis gyros (0..4)", Range::in(0, TS_MAX_GYROS));
+        sc.declare("gyro.n", KeyType::Int, "0", "number of single-axis gyros (0..4)",
+                   Range::in(0, TS_MAX_GYROS));
         sc.declare("gyro.axes", KeyType::Vec, "1 0 0 0 1 0 0 0 1 0.57735 0.57735 0.57735",
                    "sensitive axis of each gyro, body, 3 numbers per gyro");
         sc.declare("gyro.rate_hz", KeyType::Num, "10", "sample rate", Range::gt(0, 1000));
-        sc.declare("gyro.bias_radps", KeyType::Vec, "0 0 0 0", "initial bias per gyro", Range::in(-10, 10), 4);
-        sc.declare("gyro.arw_rad_per_sqrts", KeyType::Num, "1e-5", "angle random walk", Range::in(0, 1));
-        sc.declare("gyro.rrw_radps_per_sqrts", KeyType::Num, "1e-8", "bias random walk", Range::in(0, 1));
-        sc.declare("gyro.scale_ppm", KeyType::Vec, "0 0 0 0", "scale-factor error per gyro", Range::in(-1e6, 1e6), 4);
-        sc.declare("gyro.fail_index", KeyType::Int, "-1", "gyro that fails (-1: none)", Range::in(-1, TS_MAX_GYROS - 1));
+        sc.declare("gyro.bias_radps", KeyType::Vec, "0 0 0 0", "initial bias per gyro",
+                   Range::in(-10, 10), 4);
+        sc.declare("gyro.arw_rad_per_sqrts", KeyType::Num, "1e-5", "angle random walk",
+                   Range::in(0, 1));
+        sc.declare("gyro.rrw_radps_per_sqrts", KeyType::Num, "1e-8", "bias random walk",
+                   Range::in(0, 1));
+        sc.declare("gyro.scale_ppm", KeyType::Vec, "0 0 0 0", "scale-factor error per gyro",
+                   Range::in(-1e6, 1e6), 4);
+        sc.declare("gyro.fail_index", KeyType::Int, "-1", "gyro that fails (-1: none)",
+                   Range::in(-1, TS_MAX_GYROS - 1));
         sc.declare("gyro.fail_time_s", KeyType::Num, "0", "failure time", Range::in(0, 3.2e8));
         sc.declare("gyro.fail_mode", KeyType::Str, "stuck", "stuck, zero or invalid");
     }
@@ -228,11 +240,16 @@ class StarTracker : public SimModel
         sc.declare("star.enabled", KeyType::Bool, "0", "star tracker");
         sc.declare("star.rate_hz", KeyType::Num, "1", "output rate", Range::gt(0, 1000));
         sc.declare("star.boresight", KeyType::Vec, "0 0 -1", "boresight, body axes", 3);
-        sc.declare("star.noise_arcsec", KeyType::Num, "10", "1-sigma cross-boresight noise", Range::in(0, 3.6e5));
-        sc.declare("star.roll_noise_arcsec", KeyType::Num, "60", "1-sigma noise about boresight", Range::in(0, 3.6e5));
-        sc.declare("star.earth_exclusion_deg", KeyType::Num, "20", "min angle boresight to limb", Range::in(0, 180));
-        sc.declare("star.sun_exclusion_deg", KeyType::Num, "30", "min angle boresight to Sun", Range::in(0, 180));
-        sc.declare("star.max_rate_degps", KeyType::Num, "2", "no solution above this body rate", Range::in(0, 3600));
+        sc.declare("star.noise_arcsec", KeyType::Num, "10", "1-sigma cross-boresight noise",
+                   Range::in(0, 3.6e5));
+        sc.declare("star.roll_noise_arcsec", KeyType::Num, "60", "1-sigma noise about boresight",
+                   Range::in(0, 3.6e5));
+        sc.declare("star.earth_exclusion_deg", KeyType::Num, "20", "min angle boresight to limb",
+                   Range::in(0, 180));
+        sc.declare("star.sun_exclusion_deg", KeyType::Num, "30", "min angle boresight to Sun",
+                   Range::in(0, 180));
+        sc.declare("star.max_rate_degps", KeyType::Num, "2", "no solution above this body rate",
+                   Range::in(0, 3600));
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {

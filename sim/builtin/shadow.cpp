@@ -91,7 +91,7 @@ std::string part_key(int k, const char *what)
 void Shadow::declare(Scenario &sc)
 {
     sc.declare("shadow.parts", KeyType::Int, "0",
-               "number of convex spacecraft parts that can shadow the sun sensors (0..8)", Range::in(0, kMaxShadowParts));
+               "number of convex spacecraft parts that can shadow the sun sensors (0..8)");
     for (int k = 1; k <= kMaxShadowParts; k++) {
         sc.declare(part_key(k, "type"), KeyType::Str, "box", "part shape: box, cylinder, sphere");
         sc.declare(part_key(k, "center_m"), KeyType::Vec, "0 0 0", "part centre, body axes, m", 3);

@@ -38,11 +38,14 @@ class Sun2 : public SimModel
     void declare(Scenario &sc) override
     {
         sc.declare("sun2.enabled", KeyType::Bool, "0", "INTERBALL two-axis sun sensor");
-        sc.declare("sun2.interval_s", KeyType::Num, "0.2", "sample interval (>= 0.2 s)", Range::in(0.2, 3600));
-        sc.declare("sun2.fov_deg", KeyType::Num, "60", "half-cone field of view about body +X", Range::gt(0, 90));
+        sc.declare("sun2.interval_s", KeyType::Num, "0.2", "sample interval (>= 0.2 s)",
+                   Range::in(0.2, 3600));
+        sc.declare("sun2.fov_deg", KeyType::Num, "60", "half-cone field of view about body +X",
+                   Range::gt(0, 90));
         sc.declare("sun2.theta_arcmin", KeyType::Num, "-16384", "constant theta of d1");
         sc.declare("sun2.psi_arcmin", KeyType::Num, "-16384", "constant psi of d2");
-        sc.declare("sun2.noise_arcmin", KeyType::Num, "0.3", "1-sigma noise on d1 and d2", Range::in(0, 600));
+        sc.declare("sun2.noise_arcmin", KeyType::Num, "0.3", "1-sigma noise on d1 and d2",
+                   Range::in(0, 600));
         sc.declare("sun2.min_illumination", KeyType::Num, "0.5",
                    "visible solar-disc fraction below which there is no output", Range::in(0, 1));
         sc.declare("sun2.position_m", KeyType::Vec, "0 0 0",
@@ -136,10 +139,14 @@ class DigitalSunSensor : public SimModel
     {
         sc.declare("dss.enabled", KeyType::Bool, "0", "SCD one-axis digital sun sensor");
         sc.declare("dss.slit_azimuth_deg", KeyType::Num, "0",
-                   "azimuth of the slit plane about the spin axis, from the next body axis", Range::in(-360, 360));
-        sc.declare("dss.aspect_noise_deg", KeyType::Num, "0.1", "1-sigma aspect noise", Range::in(0, 90));
-        sc.declare("dss.timing_noise_s", KeyType::Num, "0.001", "1-sigma crossing-time noise", Range::in(0, 10));
-        sc.declare("dss.min_illumination", KeyType::Num, "0.5", "no crossing detected below", Range::in(0, 1));
+                   "azimuth of the slit plane about the spin axis, from the next body axis",
+                   Range::in(-360, 360));
+        sc.declare("dss.aspect_noise_deg", KeyType::Num, "0.1", "1-sigma aspect noise",
+                   Range::in(0, 90));
+        sc.declare("dss.timing_noise_s", KeyType::Num, "0.001", "1-sigma crossing-time noise",
+                   Range::in(0, 10));
+        sc.declare("dss.min_illumination", KeyType::Num, "0.5", "no crossing detected below",
+                   Range::in(0, 1));
         sc.declare("dss.position_m", KeyType::Vec, "0 0 0",
                    "sensor position, body axes, m (origin of the line of sight for shadow.*)", 3);
     }

@@ -56,7 +56,8 @@ class MagneticTorque : public SimModel
         sc.declare("torques.residual_dipole_Am2", KeyType::Vec, "0 0 0",
                    "residual spacecraft dipole, body axes", Range::in(-1e4, 1e4), 3);
         sc.declare("torques.eddy_p", KeyType::Num, "0",
-                   "eddy-current coefficient p in T = p (w x B) x B, N m s / T^2", Range::in(0, 1e6));
+                   "eddy-current coefficient p in T = p (w x B) x B, N m s / T^2",
+                   Range::in(0, 1e6));
         CoilSet::declare(sc);
     }
     bool configure(const Scenario &sc, Spacecraft &) override

@@ -25,13 +25,16 @@ class Wheels : public SimModel
     }
     void declare(Scenario &sc) override
     {
-        sc.declare("wheels.n", KeyType::Int, "0", "number of reaction wheels (0..4)", Range::in(0, TS_MAX_WHEELS));
+        sc.declare("wheels.n", KeyType::Int, "0", "number of reaction wheels (0..4)",
+                   Range::in(0, TS_MAX_WHEELS));
         sc.declare("wheels.axes", KeyType::Vec, "1 0 0 0 1 0 0 0 1 0.57735 0.57735 0.57735",
                    "axis of each wheel, body, 3 numbers per wheel");
         sc.declare("wheels.inertia_kgm2", KeyType::Num, "0.002", "wheel inertia", Range::gt(0, 10));
-        sc.declare("wheels.max_torque_Nm", KeyType::Num, "0.005", "motor torque limit", Range::in(0, 10));
+        sc.declare("wheels.max_torque_Nm", KeyType::Num, "0.005", "motor torque limit",
+                   Range::in(0, 10));
         sc.declare("wheels.max_speed_radps", KeyType::Num, "600", "speed limit", Range::gt(0, 1e5));
-        sc.declare("wheels.speed0_radps", KeyType::Vec, "0 0 0 0", "initial speeds", Range::in(-1e5, 1e5), 4);
+        sc.declare("wheels.speed0_radps", KeyType::Vec, "0 0 0 0", "initial speeds",
+                   Range::in(-1e5, 1e5), 4);
     }
     bool configure(const Scenario &sc, Spacecraft &) override
     {

@@ -56,17 +56,26 @@ class ScdMetrics : public tsim::SimModel
     {
         sc.declare("scd.enabled", KeyType::Bool, "0",
                    "SCD metrics (spincoil., precession., decay.)");
-        sc.declare("scd.m_s_Am2", KeyType::Num, "4", "spin-plane coil moment for eqs 10-12", tsim::Range::in(0, 1e3));
-        sc.declare("scd.b_on_mG", KeyType::Num, "120", "gate activation level for eqs 9-12", tsim::Range::in(0, 1e4));
-        sc.declare("scd.b_off_mG", KeyType::Num, "60", "gate release level for eqs 9-12", tsim::Range::in(0, 1e4));
-        sc.declare("scd.spinup_from_rpm", KeyType::Num, "28", "spin-up timing start", tsim::Range::in(0, 600));
-        sc.declare("scd.spinup_to_rpm", KeyType::Num, "32", "spin-up timing end", tsim::Range::in(0, 600));
+        sc.declare("scd.m_s_Am2", KeyType::Num, "4", "spin-plane coil moment for eqs 10-12",
+                   tsim::Range::in(0, 1e3));
+        sc.declare("scd.b_on_mG", KeyType::Num, "120", "gate activation level for eqs 9-12",
+                   tsim::Range::in(0, 1e4));
+        sc.declare("scd.b_off_mG", KeyType::Num, "60", "gate release level for eqs 9-12",
+                   tsim::Range::in(0, 1e4));
+        sc.declare("scd.spinup_from_rpm", KeyType::Num, "28", "spin-up timing start",
+                   tsim::Range::in(0, 600));
+        sc.declare("scd.spinup_to_rpm", KeyType::Num, "32", "spin-up timing end",
+                   tsim::Range::in(0, 600));
         sc.declare("scd.rate_settle_s", KeyType::Num, "120",
-                   "rate errors counted after this time (estimator windows filled)", tsim::Range::in(0, 1e6));
+                   "rate errors counted after this time (estimator windows filled)",
+                   tsim::Range::in(0, 1e6));
         sc.declare("scd.alias_margin_deg", KeyType::Num, "20.05",
-                   "alias band half width in spin phase per sample (flight: 0.35 rad)", tsim::Range::in(0, 180));
-        sc.declare("scd.cone_deg", KeyType::Num, "1", "precession target cone", tsim::Range::in(0, 180));
-        sc.declare("scd.decay_ref_rpm", KeyType::Num, "69", "flown spin after one year (SCD1)", tsim::Range::gt(0, 600));
+                   "alias band half width in spin phase per sample (flight: 0.35 rad)",
+                   tsim::Range::in(0, 180));
+        sc.declare("scd.cone_deg", KeyType::Num, "1", "precession target cone",
+                   tsim::Range::in(0, 180));
+        sc.declare("scd.decay_ref_rpm", KeyType::Num, "69", "flown spin after one year (SCD1)",
+                   tsim::Range::gt(0, 600));
     }
     bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
     {
@@ -112,7 +121,8 @@ class ScdMetrics : public tsim::SimModel
         const double nan_sub = std::nan(""); // written as null: not reached / not applicable
         o.num("spincoil.spinup_time_h", t32_ >= 0 && t28_ >= 0 ? (t32_ - t28_) / 3600.0 : nan_sub);
         o.num("spincoil.spinup_reached", t32_ >= 0 ? 1.0 : 0.0);
-        const double tm = n_on_ ? tq_act_ / n_on_ : nan_sub, ti = n_on_ ? tq_ideal_ / n_on_ : nan_sub;
+        const double tm = n_on_ ? tq_act_ / n_on_ : nan_sub,
+                     ti = n_on_ ? tq_ideal_ / n_on_ : nan_sub;
         o.num("spincoil.torque_mean_Nm", tm);
         o.num("spincoil.torque_ideal_Nm", ti);
         o.num("spincoil.torque_rel_err", ti != 0.0 ? std::fabs(tm / ti - 1.0) : nan_sub);
@@ -120,7 +130,8 @@ class ScdMetrics : public tsim::SimModel
         o.num("spincoil.rate_dss_err_max_rpm", e_dss_.maxv());
         o.num("spincoil.rate_dss_err_rms_rpm", e_dss_.rms());
         o.num("spincoil.rate_dss_samples", static_cast<double>(e_dss_.n));
-        o.sampled("spincoil.rate_toggle_err_max_rpm", e_tog_.maxv(), e_tog_.n, "spincoil.rate_toggle_samples");
+        o.sampled("spincoil.rate_toggle_err_max_rpm", e_tog_.maxv(), e_tog_.n,
+                  "spincoil.rate_toggle_samples");
         o.num("spincoil.rate_mag_err_max_rpm", e_mag_.maxv());
         o.num("spincoil.rate_mag_err_rms_rpm", e_mag_.rms());
         o.num("spincoil.rate_mag_samples", static_cast<double>(e_mag_.n));

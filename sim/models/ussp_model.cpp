@@ -34,8 +34,10 @@ class UsspModel : public tsim::SimModel
         sc.declare("ussp.m_d_Am2", N, "2.7", "ECD float dipole", tsim::Range::in(0, 1e3));
         sc.declare("ussp.k_d_Nms", N, "0.0026", "ECD damping coefficient", tsim::Range::in(0, 10));
         sc.declare("ussp.J_float_kgm2", N, "3e-4", "float inertia", tsim::Range::gt(0, 10));
-        sc.declare("ussp.H_c_Apm", N, "9", "magnetic spring field at the float", tsim::Range::in(0, 1e4));
-        sc.declare("ussp.I_eq_deployed_kgm2", N, "50", "equatorial inertia, boom out", tsim::Range::gt(0, 1e7));
+        sc.declare("ussp.H_c_Apm", N, "9", "magnetic spring field at the float",
+                   tsim::Range::in(0, 1e4));
+        sc.declare("ussp.I_eq_deployed_kgm2", N, "50", "equatorial inertia, boom out",
+                   tsim::Range::gt(0, 1e7));
         sc.declare("ussp.tip_mass_kg", N, "1", "ECD mass at the boom tip", tsim::Range::gt(0, 1e3));
         sc.declare("ussp.boom_length_m", N, "6", "boom length", tsim::Range::gt(0, 100));
         sc.declare("ussp.deploy_time_s", N, "300", "deployment duration", tsim::Range::in(0, 1e6));
@@ -43,7 +45,8 @@ class UsspModel : public tsim::SimModel
                    "own GG torque (only with the core's torques.gravity_gradient = 0)");
         sc.declare("ussp.magnetometer", KeyType::Bool, "0",
                    "own simple magnetometer (the core's mag.* model is the better one)");
-        sc.declare("ussp.mag_noise_nT", N, "20", "magnetometer noise, 1 sigma per axis", tsim::Range::in(0, 1e5));
+        sc.declare("ussp.mag_noise_nT", N, "20", "magnetometer noise, 1 sigma per axis",
+                   tsim::Range::in(0, 1e5));
     }
     bool configure(const tsim::Scenario &sc, tsim::Spacecraft &craft) override
     {

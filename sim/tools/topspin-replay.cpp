@@ -216,9 +216,9 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
     std::unique_ptr<tsim::Flight> fl = tsim::make_flight(fo, app, t0, params);
     const ts_time_us_t frame_us = fl->frame_us();
     const auto hold_us = static_cast<ts_time_us_t>(std::llround(hold_s * 1e6));
-    const auto gap_every = std::max(
-        1LL, static_cast<long long>(std::llround(sc.num("replay.gap_output_s") * 1e6 /
-                                                 static_cast<double>(frame_us))));
+    const auto gap_every =
+        std::max(1LL, static_cast<long long>(std::llround(sc.num("replay.gap_output_s") * 1e6 /
+                                                          static_cast<double>(frame_us))));
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     FILE *ff = std::fopen((out + "/fsw.csv").c_str(), "w");
@@ -323,15 +323,14 @@ int replay(const std::string &in, const std::string &out, const std::string &cfg
                     int b = 0;
                     while ((1u << b) != f.bit)
                         b++;
-                    why += std::string(f.text) + " (" + std::to_string(flag_frames[b]) +
-                           " frames); ";
+                    why +=
+                        std::string(f.text) + " (" + std::to_string(flag_frames[b]) + " frames); ";
                 }
             if (why.empty())
                 why = "no window completed with a solution (stream too short for tos.window_s?); ";
             why.resize(why.size() - 2);
             sum.str("replay.not_locked_reasons", why);
-            std::fprintf(stderr, "topspin-replay: the application never locked: %s\n",
-                         why.c_str());
+            std::fprintf(stderr, "topspin-replay: the application never locked: %s\n", why.c_str());
         }
     }
     FILE *fj = std::fopen((out + "/summary.json").c_str(), "w");

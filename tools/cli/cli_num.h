@@ -14,8 +14,8 @@
 static const char *ts_cli_prog = "topspin";
 
 /* Number in [lo, hi] (unit: text appended to the message, may be ""). Returns 0 or -1. */
-static inline int ts_cli_num(const char *opt, const char *s, double lo, double hi,
-                             const char *unit, double *out)
+static inline int ts_cli_num(const char *opt, const char *s, double lo, double hi, const char *unit,
+                             double *out)
 {
     char *end = NULL;
     errno = 0;

@@ -13,7 +13,8 @@
  * in [-500, 1e6], R_KM in [5800, 1e6]; the message names the option and range. A --coeffs file
  * is validated on load: every number finite, degree 1..13, every g (and h, m > 0) coefficient
  * of every degree up to the file's present in every epoch, no short rows; the message gives
- * FILE:LINE. Exit 0; 1 a refused point; 2 usage or a bad coefficient file. --help: usage, exit 0. */
+ * FILE:LINE. Exit 0; 1 a refused point; 2 usage or a bad coefficient file. --help: usage, exit 0.
+ */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,7 +78,8 @@ static int check_complete(int nmax)
         return load_error("degree outside 1..13");
     for (int n = 1; n <= nmax; n++)
         for (int m = 0; m <= n; m++)
-            if (!g_load.have[0][TS_IGRF_IDX(n, m)] || (m > 0 && !g_load.have[1][TS_IGRF_IDX(n, m)])) {
+            if (!g_load.have[0][TS_IGRF_IDX(n, m)] ||
+                (m > 0 && !g_load.have[1][TS_IGRF_IDX(n, m)])) {
                 g_load.line = 0;
                 snprintf(g_load.why, sizeof g_load.why,
                          "coefficient %c(%d,%d) missing (file truncated? degree %d needs %d rows)",

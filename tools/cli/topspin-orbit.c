@@ -56,10 +56,10 @@ static int opt_num(const char *opt, const char *v, double *out)
         double lo, hi;
         const char *unit;
     } ranges[] = {
-        {"--r0", -1e7, 1e7, "km"},          {"--v0", -1e3, 1e3, "km/s"},
-        {"--duration", 1e-6, 1e10, "s"},    {"--step", 1e-6, 1e10, "s"},
-        {"--mu", 1e-12, 1e12, "km^3/s^2"},  {"--re", 0.0, 1e6, "km"},
-        {"--j2", -1.0, 1.0, ""},            {"--err-limit", 0.0, 1e9, "km"},
+        {"--r0", -1e7, 1e7, "km"},         {"--v0", -1e3, 1e3, "km/s"},
+        {"--duration", 1e-6, 1e10, "s"},   {"--step", 1e-6, 1e10, "s"},
+        {"--mu", 1e-12, 1e12, "km^3/s^2"}, {"--re", 0.0, 1e6, "km"},
+        {"--j2", -1.0, 1.0, ""},           {"--err-limit", 0.0, 1e9, "km"},
         {"--body-update", 0.0, 1e7, "s"},
     };
     for (size_t i = 0; i < sizeof ranges / sizeof ranges[0]; i++)
@@ -145,7 +145,8 @@ static const char *parse_opt(cli_args_t *a, int argc, char **argv, int *i)
              !strcmp(o, "--print-constants"))
         need = 0;
     if (*i + need >= argc) {
-        fprintf(stderr, "topspin-orbit: %s: missing value%s\n", o, need == 3 ? "s (3 numbers)" : "");
+        fprintf(stderr, "topspin-orbit: %s: missing value%s\n", o,
+                need == 3 ? "s (3 numbers)" : "");
         return "";
     }
     const char *v = argv[*i + 1];
@@ -250,7 +251,10 @@ int main(int argc, char **argv)
     const ts_status_t st = ts_orbit_propagate(&g_state, &a.cfg, &a.u0, a.duration_s, (uint32_t)n, r,
                                               v, &steps, &err_max);
     if (st != TS_OK && st != TS_ERR_LIMIT) {
-        fprintf(stderr, "topspin-orbit: refused --r0/--v0 (%s: the propagator takes a bound orbit above --re)\n", ts_status_name(st));
+        fprintf(stderr,
+                "topspin-orbit: refused --r0/--v0 (%s: the propagator takes a bound orbit above "
+                "--re)\n",
+                ts_status_name(st));
         return 1;
     }
     printf("%.17g %.17g %.17g %.17g %.17g %.17g\n", r[0], r[1], r[2], v[0], v[1], v[2]);
