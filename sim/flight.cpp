@@ -28,9 +28,20 @@ class InProcessFlight : public Flight
     {
         const ts_status_t st =
             app_->init(mem(), t0_us, params.empty() ? nullptr : params.data(), params.size());
-        if (st != TS_OK)
+        if (st != TS_OK) {
+            // name the refused parameter: the one whose removal makes the set acceptable
+            std::string which;
+            for (size_t i = 0; i < params.size() && which.empty(); i++) {
+                std::vector<ts_app_param_t> rest = params;
+                rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+                if (app_->init(mem(), t0_us, rest.empty() ? nullptr : rest.data(), rest.size()) ==
+                    TS_OK)
+                    which = std::string(" (refused: [fsw] ") + params[i].key + " = " +
+                            std::to_string(params[i].value) + ")";
+            }
             throw ConfigError(std::string("fsw: application '") + app_->name +
-                              "' refused its parameters: " + ts_status_name(st));
+                              "' refused its parameters: " + ts_status_name(st) + which);
+        }
         ex_ = app_->exec(mem());
     }
     ts_sensors_t &sensors() override

@@ -112,3 +112,10 @@ def test_sensor_metric_without_samples_is_null(tmp_path):
     assert s["mag.samples"] == 0 and s["mag.err_rms_nT"] is None
     for k, v in s.items():
         assert not (isinstance(v, float) and not math.isfinite(v)), k
+
+
+def test_refused_fsw_parameter_is_named(tmp_path):
+    # before: "refused its parameters: ERR_ARG" without the key
+    p = sim(tmp_path, "--duration", "1", "--set", "fsw.tos.nosuch=3",
+            scenario=ROOT / "sim" / "scenarios" / "interball-auroral.ini")
+    assert p.returncode == 1 and "refused: [fsw] tos.nosuch = 3" in p.stderr, p.stderr
