@@ -40,7 +40,8 @@ def rows(path):
 def summary(d):
     s = json.loads((Path(d) / "summary.json").read_text())
     return {k: v for k, v in s.items()
-            if k not in TIMING and not k.startswith(("bus.", "can."))}
+            if k not in TIMING and not k.startswith(("bus.", "can.", "fsw.tc_", "fsw.ttq_"))}
+    # (fsw.tc_*, fsw.ttq_*: the executive's counters, reported by the in-process flight only)
 
 
 def start_fsw(*extra):

@@ -24,14 +24,15 @@ def run(scenario, *sets, duration):
 
 
 def test_auroral_alg1_and_shadow():
-    # 4 h 50 min: lock, the first orbit's arcs and the forced 1 h outage at 4 h
-    s = run("interball-auroral.ini", duration=17400)
+    # 5 h: lock, the first orbit's arcs and the forced 1 h outage at 4 h (its drift is scored
+    # over the outage's last 600 s: a 4 h 50 min run ended before them, drift null with 0 samples)
+    s = run("interball-auroral.ini", duration=18000)
     assert s["tos.lock_time_s"] == pytest.approx(600.0, abs=1.0)
     assert s["tos.pulses_scored"] > 100
     assert s["tos.phase_err_rms_deg"] <= 0.2
     assert s["tos.phase_err_max_deg"] <= 0.5
     assert s["tos.omega_rel_err"] < 1e-4
-    assert s["tos.shadow_drift_deg"] <= 1.0
+    assert s["tos.shadow_scored"] > 0 and s["tos.shadow_drift_deg"] <= 1.0
     assert s["tos.pulses_doubled"] == 0
 
 
