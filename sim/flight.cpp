@@ -85,6 +85,10 @@ class InProcessFlight : public Flight
         sum.num("fsw.tm_crc32", static_cast<double>(tm_.crc32));
         sum.num("fsw.tm_bad", static_cast<double>(tm_.bad));
         sum.num("fsw.tm_seq_gaps", static_cast<double>(tm_.seq_gaps));
+        sum.num("fsw.tc_accepted", static_cast<double>(ex_->tc_accepted)); // executive counters
+        sum.num("fsw.tc_rejected", static_cast<double>(ex_->tc_rejected));
+        sum.num("fsw.ttq_executed", static_cast<double>(ex_->ttq.executed));
+        sum.num("fsw.ttq_rejected_past", static_cast<double>(ex_->ttq.rejected_past));
     }
 
   private:
