@@ -1,6 +1,8 @@
 // Flight side of the closed loop: in process, or a flight node on the bus link (docs/bus.md).
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <thread>
 
 #include "flight.hpp"
 
@@ -8,6 +10,7 @@ extern "C" {
 #include "topspin/bus.h"
 #include "topspin/bus_host.h"
 #include "topspin/crc.h"
+#include "topspin/pus_services.h"
 }
 
 namespace tsim
@@ -32,6 +35,13 @@ class InProcessFlight : public Flight
             throw ConfigError(std::string("fsw: application '") + app_->name +
                               "' refused its parameters: " + ts_status_name(st));
         ex_ = app_->exec(mem());
+        (void)ts_pus_app_attach(ex_, app_, mem()); // ST[03] fields report, where defined
+    }
+    void set_ground(std::unique_ptr<GroundDownlink> down, std::unique_ptr<GroundUplink> up, double pace)
+    {
+        down_ = std::move(down);
+        up_ = std::move(up);
+        pace_ = pace;
     }
     ts_sensors_t &sensors() override
     {
@@ -39,12 +49,18 @@ class InProcessFlight : public Flight
     }
     ts_status_t step(ts_time_us_t t_us, bool) override
     {
+        pace_wait(t_us);
+        if (up_)
+            for (const auto &tc : up_->poll())
+                tc_packets_status_[ts_pus_tc_accept(ex_, tc.data(), tc.size()) == TS_OK]++;
         const ts_status_t st = app_->step(mem(), t_us);
         uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
         size_t len;
         while (ts_tm_pop(&ex_->tm, pkt, sizeof pkt, &len) == TS_OK) {
             tm_packets_++;
             tm_crc32_ = ts_crc32(tm_crc32_, pkt, len);
+            if (down_)
+                down_->packet(pkt, len);
         }
         fields_.resize(kMaxFields);
         fields_.resize(app_->tm_fields(mem(), fields_.data(), fields_.size()));
@@ -70,6 +86,15 @@ class InProcessFlight : public Flight
     {
         sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(tm_packets_));
         sum.num("fsw.tm_crc32", static_cast<double>(tm_crc32_));
+        if (down_) {
+            sum.num("ground.tm_packets", static_cast<double>(down_->packets()));
+            sum.num("ground.udp_send_errors", static_cast<double>(down_->udp_errors()));
+        }
+        if (up_) {
+            sum.num("ground.tc_packets_received", static_cast<double>(up_->received()));
+            sum.num("ground.tc_packets_completed", static_cast<double>(tc_packets_status_[1]));
+            sum.num("ground.tc_packets_refused", static_cast<double>(tc_packets_status_[0]));
+        }
     }
 
   private:
@@ -77,6 +102,27 @@ class InProcessFlight : public Flight
     {
         return mem_.data();
     }
+    void pace_wait(ts_time_us_t t_us)
+    {
+        if (pace_ <= 0)
+            return;
+        using clk = std::chrono::steady_clock;
+        if (!paced_) {
+            paced_ = true;
+            pace_t0_ = t_us;
+            pace_w0_ = clk::now();
+        }
+        const double due_s = static_cast<double>(t_us - pace_t0_) * 1e-6 / pace_;
+        std::this_thread::sleep_until(pace_w0_ + std::chrono::duration_cast<clk::duration>(
+                                                     std::chrono::duration<double>(due_s)));
+    }
+    std::unique_ptr<GroundDownlink> down_;
+    std::unique_ptr<GroundUplink> up_;
+    double pace_ = 0;
+    bool paced_ = false;
+    ts_time_us_t pace_t0_ = 0;
+    std::chrono::steady_clock::time_point pace_w0_;
+    long long tc_packets_status_[2] = {0, 0};
     const ts_app_ops_t *app_;
     std::vector<double> mem_; // 8-byte aligned storage for the application state
     ts_exec_t *ex_ = nullptr;
@@ -120,7 +166,7 @@ class BusFlight : public Flight
         std::memset(&link_, 0, sizeof link_);
         ts_bus_sim_init(&bus_);
         open_transport(app);
-        cfg_ = ts_bus_sim_config_t{tp_, opt.timeout_ms * 1000, nullptr, nullptr,
+        cfg_ = ts_bus_sim_config_t{tp_, opt.timeout_ms * 1000, on_tm, this,
                                    static_cast<uint8_t>(TS_BUS_FIELDS_SEND)};
         const ts_status_t st = ts_bus_sim_send_params(
             &bus_, &cfg_, app->name, opt.send_params ? params.data() : nullptr,
@@ -137,6 +183,16 @@ class BusFlight : public Flight
         if (!csv_)
             throw ConfigError(p + ": cannot write: " + std::strerror(errno));
         std::fprintf(csv_, "frame,t_us,status,instr\n");
+    }
+    void set_downlink(std::unique_ptr<GroundDownlink> down)
+    {
+        down_ = std::move(down);
+    }
+    static void on_tm(void *ctx, const uint8_t *msg, size_t len)
+    {
+        auto *self = static_cast<BusFlight *>(ctx);
+        if (self->down_)
+            self->down_->packet(msg, len);
     }
     ~BusFlight() override
     {
@@ -229,6 +285,7 @@ class BusFlight : public Flight
     }
 
   private:
+    std::unique_ptr<GroundDownlink> down_;
     void open_transport(const ts_app_ops_t *app)
     {
         if (opt_.bus == "loop") {
@@ -304,9 +361,21 @@ std::unique_ptr<Flight> make_flight(const FlightOptions &opt, const ts_app_ops_t
     // The in-process instance also checks the parameters and gives the frame period before
     // anything goes on a bus.
     auto local = std::make_unique<InProcessFlight>(app, t0_us, params);
-    if (opt.bus.empty())
+    std::unique_ptr<GroundDownlink> down;
+    if (!opt.out_dir.empty())
+        down = std::make_unique<GroundDownlink>(opt.out_dir, opt.downlink);
+    if (opt.bus.empty()) {
+        local->set_ground(std::move(down),
+                          opt.uplink.empty() ? nullptr : std::make_unique<GroundUplink>(opt.uplink),
+                          opt.pace);
         return local;
-    return std::make_unique<BusFlight>(opt, app, local->frame_us(), params);
+    }
+    if (!opt.uplink.empty())
+        throw ConfigError("--uplink: TC packets are accepted by the in-process flight software "
+                          "only (not with --bus " + opt.bus + ")");
+    auto bus = std::make_unique<BusFlight>(opt, app, local->frame_us(), params);
+    bus->set_downlink(std::move(down));
+    return bus;
 }
 
 } // namespace tsim

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core.hpp"
+#include "downlink.hpp"
 
 extern "C" {
 #include "topspin/exec.h"
@@ -31,6 +32,9 @@ struct FlightOptions {
     long fields_every = 1;           // bus: telemetry fields with every Nth frame (and every row)
     bool send_params = true;         // bus: the scenario's [fsw] parameters go to the flight node
                                      // (false: the node keeps its own, only fsw.app is checked)
+    std::string downlink;            // "udp:HOST:PORT": TM packets also as UDP datagrams
+    std::string uplink;              // "udp:HOST:PORT": TC packets received (in process only)
+    double pace = 0;                 // > 0: at most this many simulated seconds per wall second
 };
 
 class Flight

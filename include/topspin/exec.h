@@ -13,14 +13,13 @@
  *   order they arrived;
  * - at each frame, every command with time tag <= frame time is executed before the tasks run.
  *
- * Telemetry packet (all fields big-endian):
- *   off 0  u8  type          off 1 u8 subtype
- *   off 2  u16 sequence count (incremented for every packet produced, also for dropped ones,
- *              so a gap on ground reveals a loss)
- *   off 4  i64 onboard time, microseconds (see time.h)
- *   off 12 u16 payload length N
- *   off 14 N bytes payload
- *   off 14+N u16 CRC-16/CCITT-FALSE over bytes 0 .. 13+N
+ * Telemetry packet: a CCSDS Space Packet with a PUS-C TM secondary header and CRC-16 (layout
+ * in pus.h). ts_tm_push(type, subtype) looks the packet up in the generated definition table
+ * (tools/tmtc/packets.yaml: APID, PUS service/subtype, structure or event ID, payload length)
+ * and refuses a (type, subtype) that is not defined or a payload of another length. The
+ * 14-bit sequence count is per APID and is incremented for every packet produced, also for
+ * dropped ones, so a gap on ground reveals a loss; the message type counter is per packet
+ * definition. A report disabled by ST[03,6] is not produced (and does not count).
  * The buffer is a FIFO of packets; a packet that does not fit is dropped and counted
  * (older packets are never overwritten).
  */
@@ -32,6 +31,7 @@
 #include <stdint.h>
 #include "topspin/status.h"
 #include "topspin/time.h"
+#include "topspin/pus.h"
 
 #define TS_EXEC_MAX_TASKS 16
 #define TS_EXEC_MAX_TC_HANDLERS 16
@@ -39,7 +39,9 @@
 #define TS_TC_MAX_DATA 64
 #define TS_MODE_LOG_LEN 16
 #define TS_TM_BUF_BYTES 8192
-#define TS_TM_HEADER_BYTES 14
+/* Offset of the payload of an ST[03]/ST[05] packet (primary + PUS-C TM secondary header +
+ * 16-bit structure/event ID); other packets have no ID (payload at TS_PUS_TM_HEADER_BYTES). */
+#define TS_TM_HEADER_BYTES (TS_PUS_TM_HEADER_BYTES + 2u)
 #define TS_TM_MAX_PAYLOAD 512
 #define TS_EXEC_DEFAULT_FRAME_US INT64_C(100000) /* 10 Hz minor frame */
 
@@ -47,7 +49,9 @@
 enum {
     TS_TM_EXEC_HK = 0x01,     /* executive housekeeping */
     TS_TM_EXEC_MODE = 0x02,   /* mode transition event */
-    TS_TM_EXEC_TC_ACK = 0x03, /* telecommand acceptance/execution report */
+    TS_TM_EXEC_TC_ACK = 0x03, /* ST[01] request verification, subtype = PUS subtype */
+    TS_TM_EXEC_ALIVE = 0x04,  /* ST[17,2] */
+    TS_TM_APP_FIELDS = 0x09,  /* ST[03,25] application fields (pus.h ts_pus_app_hks) */
     TS_TM_APP = 0x08,         /* application summary (trivial/test apps) */
     TS_TM_ENV = 0x10,
     TS_TM_ORBIT = 0x20,
@@ -103,9 +107,12 @@ typedef struct {
 
 typedef struct {
     ts_tc_t items[TS_TTQ_CAPACITY]; /* sorted by t_us, stable */
+    /* sequence control word of the TC packet each item came in (ST[11,4]; 0: not a packet) */
+    uint16_t req_seq[TS_TTQ_CAPACITY];
     uint16_t count;
     uint32_t accepted, executed, failed;
     uint32_t rejected_full, rejected_past, rejected_duplicate;
+    uint16_t popped_req;
 } ts_ttq_t;
 
 typedef struct {
@@ -117,8 +124,11 @@ typedef struct {
 typedef struct {
     uint8_t bytes[TS_TM_BUF_BYTES];
     size_t head, used; /* ring buffer of whole packets */
-    uint16_t seq;
+    uint16_t seq;      /* packets produced or dropped, all APIDs */
     uint32_t produced, dropped;
+    uint16_t apid_seq[TS_PUS_N_TM_APIDS]; /* sequence count per APID (ts_pus_tm_apids) */
+    uint16_t msg_count[TS_PUS_N_TM_DEFS]; /* message type counter per definition */
+    uint32_t disabled;                    /* bit i: definition i disabled (ST[03,6]) */
 } ts_tm_buf_t;
 
 struct ts_exec {
@@ -131,6 +141,15 @@ struct ts_exec {
     ts_mode_transition_t mode_log[TS_MODE_LOG_LEN];
     uint32_t mode_transitions;
     uint16_t hk_divisor; /* housekeeping packet every hk_divisor frames (0 = off) */
+    /* ST[03] application fields report (ts_pus_app_attach): every app_hk_divisor frames */
+    uint16_t app_hk_divisor;
+    const ts_pus_app_hk_t *app_hk;
+    size_t (*app_hk_values)(const void *ops, const void *mem, double *values, size_t max);
+    const void *app_hk_ops, *app_hk_mem;
+    bool ttq_disabled; /* ST[11,2]: due time-tagged TCs are held */
+    /* request ID (first two words of the TC packet) of the TC being executed; 0, 0 when it
+     * did not come in a packet. Set by the packet layer around its dispatch. */
+    uint16_t req_packet_id, req_seq_ctrl;
     ts_task_t tasks[TS_EXEC_MAX_TASKS];
     ts_task_stats_t task_stats[TS_EXEC_MAX_TASKS];
     uint8_t n_tasks;
@@ -166,11 +185,21 @@ ts_status_t ts_exec_mode_log_get(const ts_exec_t *ex, uint32_t i, ts_mode_transi
 ts_status_t ts_exec_tc_immediate(ts_exec_t *ex, const ts_tc_t *tc);
 ts_status_t ts_exec_tc_timetag(ts_exec_t *ex, const ts_tc_t *tc);
 
+/* ST[01] report of subtype 1 (accepted), 2 (acceptance failure, code), 3 (started), 7 (completed)
+ * or 8 (execution failure, code = ts_status_t) for the request ID in ex->req_packet_id /
+ * req_seq_ctrl; a failure also raises the
+ * ST[05,2] tc_refused event. */
+void ts_exec_verify(ts_exec_t *ex, uint8_t subtype, uint16_t opcode, uint16_t code);
+
 /* Time-tag queue primitives (used by the executive; public for tests and tools). */
 void ts_ttq_init(ts_ttq_t *q);
 ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us);
 /* Pop the earliest command if its time tag <= now_us; TS_ERR_EMPTY otherwise. */
 ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out);
+/* The request sequence control of the last inserted item (ts_ttq_insert returned TS_OK) and of
+ * the last popped one. */
+void ts_ttq_set_last_req(ts_ttq_t *q, const ts_tc_t *tc, uint16_t seq_ctrl);
+uint16_t ts_ttq_popped_req(const ts_ttq_t *q);
 /* Remove all queued commands with an opcode in [first, last]; returns how many. */
 uint16_t ts_ttq_remove_opcodes(ts_ttq_t *q, uint16_t first, uint16_t last);
 
@@ -184,7 +213,9 @@ ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len);
 /* Pop every packet (the platform's downlink stand-in): counts packets and packets failing
  * ts_tm_check, and runs a CRC-32 over all their bytes. Any counter pointer may be NULL. */
 void ts_tm_drain(ts_tm_buf_t *tm, uint32_t *packets, uint32_t *bad, uint32_t *crc32);
-/* Validate a packet: length fields and CRC. */
+/* True when pkt is a valid packet of the definition (type, subtype) of ts_tm_push. */
+bool ts_tm_is(const uint8_t *pkt, size_t len, uint8_t type, uint8_t subtype);
+/* Validate a packet: primary/secondary header fields, length and CRC. */
 ts_status_t ts_tm_check(const uint8_t *pkt, size_t len);
 
 /* Big-endian field writers/readers for payloads. */

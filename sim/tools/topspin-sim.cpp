@@ -1,6 +1,8 @@
 // topspin-sim SCENARIO.ini --out DIR [--duration S] [--seed N] [--set sec.key=value ...]
 //             [--bus loop|can:IFACE|slcan:PATH [--bus-timeout-ms T] [--bus-log FILE]
 //              [--bus-fields-every N] [--bus-params scenario|node]]
+//             [--downlink udp:HOST:PORT] [--uplink udp:HOST:PORT] [--pace F]
+// The downlink (every TM packet) is always written to DIR/tm.bin (docs/ground.md).
 // Exit status: 0 done, 1 configuration error, 2 usage, 3 the bus link failed during the run.
 #include <csignal>
 #include <cstdio>
@@ -19,7 +21,8 @@ int usage()
                          "[--set sec.key=value ...] [--quiet] [--list-keys]\n"
                          "       [--bus loop|can:IFACE|slcan:PATH [--bus-timeout-ms T] "
                          "[--bus-log FILE] [--bus-fields-every N]\n"
-                         "        [--bus-params scenario|node]]\n");
+                         "        [--bus-params scenario|node]]\n"
+                         "       [--downlink udp:HOST:PORT] [--uplink udp:HOST:PORT] [--pace F]\n");
     return 2;
 }
 
@@ -84,6 +87,20 @@ int main(int argc, char **argv)
         } else if (a == "--bus-fields-every") {
             if (!next(v) || !positive(v, flight.fields_every))
                 return usage();
+        } else if (a == "--downlink") {
+            if (!next(flight.downlink))
+                return usage();
+        } else if (a == "--uplink") {
+            if (!next(flight.uplink))
+                return usage();
+        } else if (a == "--pace") {
+            char *end = nullptr;
+            if (!next(v) || (flight.pace = std::strtod(v.c_str(), &end), *end != '\0') ||
+                !(flight.pace > 0)) {
+                std::fprintf(stderr, "topspin-sim: --pace '%s': expected a number > 0 "
+                                     "(simulated seconds per wall-clock second)\n", v.c_str());
+                return 2;
+            }
         } else if (a == "--quiet")
             quiet = true;
         else if (a == "--list-keys")

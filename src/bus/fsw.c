@@ -4,6 +4,7 @@
  * handshake. */
 #include <string.h>
 #include "topspin/bus.h"
+#include "topspin/pus_services.h"
 
 static const ts_seg_rx_config_t TC_RX = {TS_BUS_TC_SLOTS_TIMEOUT_US};
 
@@ -151,6 +152,8 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
                          ? c->app->init(c->app_mem, t_us, s->rx_params, s->n_rx_params)
                          : c->app->init(c->app_mem, t_us, c->params, c->n_params);
     s->started = st == TS_OK;
+    if (s->started) /* ST[03] report of the fields (issue 16); an app without one has none */
+        (void)ts_pus_app_attach(c->app->exec(c->app_mem), c->app, c->app_mem);
     s->config_status = st;
     return st;
 }

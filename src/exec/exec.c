@@ -32,6 +32,7 @@ ts_status_t ts_exec_init(ts_exec_t *ex, ts_time_us_t frame_us, uint8_t mode_coun
     ex->mode_count = mode_count;
     ex->mode = initial_mode;
     ex->hk_divisor = (uint16_t)(TS_US_PER_S / frame_us > 0 ? TS_US_PER_S / frame_us : 1);
+    ex->app_hk_divisor = ex->hk_divisor;
     ts_ttq_init(&ex->ttq);
     ts_tm_init(&ex->tm);
     ts_tc_handler_t h = {0x0000, 0x00FF, exec_tc_handler, NULL};
@@ -73,7 +74,7 @@ ts_status_t ts_exec_set_mode(ts_exec_t *ex, uint8_t mode, uint16_t reason)
     ex->mode_log[ex->mode_transitions % TS_MODE_LOG_LEN] = tr;
     ex->mode_transitions++;
     ex->mode = mode;
-    uint8_t p[4] = {tr.from, tr.to, 0, 0};
+    uint8_t p[4] = {tr.from, tr.to, 0, 0}; /* ST[05,1] mode_event */
     ts_put_u16(&p[2], reason);
     (void)ts_tm_push(&ex->tm, TS_TM_EXEC_MODE, 0, ex->t_us, p, sizeof p);
     return TS_OK;
@@ -89,10 +90,29 @@ ts_status_t ts_exec_mode_log_get(const ts_exec_t *ex, uint32_t i, ts_mode_transi
     return TS_OK;
 }
 
-/* Dispatch to the handler of the opcode and report the result in a TC_ACK packet. */
+void ts_exec_verify(ts_exec_t *ex, uint8_t subtype, uint16_t opcode, uint16_t code)
+{
+    uint8_t p[8];
+    size_t n = ts_put_u16(p, ex->req_packet_id);
+    n += ts_put_u16(&p[n], ex->req_seq_ctrl);
+    if (subtype == 2u || subtype == 8u)
+        n += ts_put_u16(&p[n], code);
+    if (subtype == 8u)
+        n += ts_put_u16(&p[n], opcode);
+    (void)ts_tm_push(&ex->tm, TS_TM_EXEC_TC_ACK, subtype, ex->t_us, p, n);
+    if (subtype == 2u || subtype == 8u) {
+        uint8_t e[3];
+        ts_put_u16(e, opcode);
+        e[2] = (uint8_t)code;
+        (void)ts_tm_push(&ex->tm, TS_TM_EXEC_MODE, 1, ex->t_us, e, sizeof e);
+    }
+}
+
+/* Dispatch to the handler of the opcode; ST[01] start, then completion or failure reports. */
 static ts_status_t dispatch(ts_exec_t *ex, const ts_tc_t *tc)
 {
     ts_status_t st = TS_ERR_UNKNOWN_OPCODE;
+    ts_exec_verify(ex, 3u, tc->opcode, 0u);
     if (tc->len <= TS_TC_MAX_DATA) {
         for (uint8_t i = 0; i < ex->n_tc_handlers; i++) {
             const ts_tc_handler_t *h = &ex->tc_handlers[i];
@@ -108,10 +128,7 @@ static ts_status_t dispatch(ts_exec_t *ex, const ts_tc_t *tc)
         ex->tc_accepted++;
     else
         ex->tc_rejected++;
-    uint8_t p[3];
-    ts_put_u16(p, tc->opcode);
-    p[2] = (uint8_t)st;
-    (void)ts_tm_push(&ex->tm, TS_TM_EXEC_TC_ACK, 0, ex->t_us, p, sizeof p);
+    ts_exec_verify(ex, st == TS_OK ? 7u : 8u, tc->opcode, (uint16_t)st);
     return st;
 }
 
@@ -151,6 +168,20 @@ static void housekeeping(ts_exec_t *ex)
     (void)ts_tm_push(&ex->tm, TS_TM_EXEC_HK, 0, ex->t_us, p, n);
 }
 
+/* ST[03,25] of the application's telemetry fields (attached by ts_pus_app_attach). */
+static void app_housekeeping(ts_exec_t *ex)
+{
+    const ts_pus_app_hk_t *d = ex->app_hk;
+    double v[TS_PUS_MAX_APP_FIELDS];
+    uint8_t p[TS_PUS_MAX_APP_FIELDS * 8u];
+    if (ex->app_hk_values(ex->app_hk_ops, ex->app_hk_mem, v, d->n_fields) != d->n_fields)
+        return;
+    size_t n = 0;
+    for (size_t i = 0; i < d->n_fields; i++)
+        n += ts_put_f64(&p[n], v[i]);
+    (void)ts_tm_push(&ex->tm, d->type, d->subtype, ex->t_us, p, n);
+}
+
 ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
 {
     if (!ex)
@@ -162,12 +193,19 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
     ex->started = true;
     ex->t_us = t_us;
     ts_tc_t tc;
-    while (ts_ttq_pop_due(&ex->ttq, t_us, &tc) == TS_OK) {
+    while (!ex->ttq_disabled && ts_ttq_pop_due(&ex->ttq, t_us, &tc) == TS_OK) {
+        /* a TC queued by ST[11,4] is verified under its own packet's request ID */
+        const uint16_t seq = ts_ttq_popped_req(&ex->ttq);
+        const ts_pus_tc_def_t *d = seq ? ts_pus_tc_opcode_def(tc.opcode) : NULL;
+        ex->req_packet_id = d ? (uint16_t)(0x1800u | d->apid) : 0u;
+        ex->req_seq_ctrl = d ? seq : 0u;
         if (dispatch(ex, &tc) == TS_OK)
             ex->ttq.executed++;
         else
             ex->ttq.failed++;
     }
+    ex->req_packet_id = 0;
+    ex->req_seq_ctrl = 0;
     ts_status_t worst = TS_OK;
     for (uint8_t i = 0; i < ex->n_tasks; i++) {
         const ts_task_t *tk = &ex->tasks[i];
@@ -191,6 +229,8 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
     }
     if (ex->hk_divisor && ex->frame % ex->hk_divisor == 0)
         housekeeping(ex);
+    if (ex->app_hk && ex->app_hk_divisor && ex->frame % ex->app_hk_divisor == 0)
+        app_housekeeping(ex);
     ex->frame++;
     return worst;
 }

@@ -1,7 +1,9 @@
-/* Telemetry packet FIFO (packet layout in exec.h). */
+/* Telemetry packet FIFO of CCSDS / PUS-C packets (layout in pus.h, rules in exec.h). */
 #include <string.h>
 #include "topspin/crc.h"
 #include "topspin/exec.h"
+
+_Static_assert(TS_PUS_N_TM_DEFS <= 32u, "ts_tm_buf_t.disabled has one bit per definition");
 
 void ts_tm_init(ts_tm_buf_t *tm)
 {
@@ -25,26 +27,31 @@ ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_u
 {
     if (!tm || (len > 0 && !payload) || len > TS_TM_MAX_PAYLOAD)
         return TS_ERR_ARG;
+    const ts_pus_tm_def_t *def = ts_pus_tm_def(type, subtype);
+    if (!def || def->data_len != len)
+        return TS_ERR_ARG;
+    const size_t k = (size_t)(def - ts_pus_tm_defs);
+    if (tm->disabled & (UINT32_C(1) << k))
+        return TS_OK;
+    tm->seq++;
+    const uint16_t seq = tm->apid_seq[def->apid_index];
+    tm->apid_seq[def->apid_index] = (uint16_t)((seq + 1u) & TS_PUS_SEQ_MASK);
+    const uint16_t count = tm->msg_count[k]++;
     uint8_t hdr[TS_TM_HEADER_BYTES];
-    uint16_t seq = tm->seq++;
-    size_t total = TS_TM_HEADER_BYTES + len + 2;
+    const size_t nh = ts_pus_tm_header(hdr, def, seq, count, t_us, len);
+    const size_t total = nh + len + TS_PUS_CRC_BYTES;
     if (tm->used + total > TS_TM_BUF_BYTES) {
         tm->dropped++;
         return TS_ERR_FULL;
     }
-    hdr[0] = type;
-    hdr[1] = subtype;
-    ts_put_u16(&hdr[2], seq);
-    ts_put_i64(&hdr[4], t_us);
-    ts_put_u16(&hdr[12], (uint16_t)len);
-    uint16_t crc = ts_crc16_ccitt(0xFFFF, hdr, sizeof hdr);
+    uint16_t crc = ts_crc16_ccitt(0xFFFF, hdr, nh);
     crc = ts_crc16_ccitt(crc, payload, len);
     uint8_t crc_be[2];
     ts_put_u16(crc_be, crc);
     size_t tail = (tm->head + tm->used) % TS_TM_BUF_BYTES;
-    ring_write(tm, tail, hdr, sizeof hdr);
-    ring_write(tm, tail + sizeof hdr, (const uint8_t *)payload, len);
-    ring_write(tm, tail + sizeof hdr + len, crc_be, 2);
+    ring_write(tm, tail, hdr, nh);
+    ring_write(tm, tail + nh, (const uint8_t *)payload, len);
+    ring_write(tm, tail + nh + len, crc_be, 2);
     tm->used += total;
     tm->produced++;
     return TS_OK;
@@ -56,9 +63,9 @@ ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len)
         return TS_ERR_ARG;
     if (tm->used == 0)
         return TS_ERR_EMPTY;
-    uint8_t hdr[TS_TM_HEADER_BYTES];
+    uint8_t hdr[TS_PUS_PRIMARY_BYTES];
     ring_read(tm, tm->head, hdr, sizeof hdr);
-    size_t total = TS_TM_HEADER_BYTES + ts_get_u16(&hdr[12]) + 2;
+    size_t total = ts_pus_packet_len(hdr);
     if (cap < total)
         return TS_ERR_ARG;
     ring_read(tm, tm->head, out, total);
@@ -70,13 +77,16 @@ ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len)
 
 ts_status_t ts_tm_check(const uint8_t *pkt, size_t len)
 {
-    if (!pkt || len < TS_TM_HEADER_BYTES + 2)
-        return TS_ERR_ARG;
-    size_t n = ts_get_u16(&pkt[12]);
-    if (len != TS_TM_HEADER_BYTES + n + 2)
-        return TS_ERR_ARG;
-    uint16_t crc = ts_crc16_ccitt(0xFFFF, pkt, TS_TM_HEADER_BYTES + n);
-    return crc == ts_get_u16(&pkt[TS_TM_HEADER_BYTES + n]) ? TS_OK : TS_ERR_CRC;
+    ts_pus_tm_info_t info;
+    const ts_status_t st = ts_pus_tm_decode(pkt, len, &info);
+    return st == TS_ERR_CRC ? TS_ERR_CRC : (st == TS_OK ? TS_OK : TS_ERR_ARG);
+}
+
+bool ts_tm_is(const uint8_t *pkt, size_t len, uint8_t type, uint8_t subtype)
+{
+    ts_pus_tm_info_t info;
+    return ts_pus_tm_decode(pkt, len, &info) == TS_OK && info.def && info.def->type == type &&
+           info.def->subtype == subtype;
 }
 
 void ts_tm_drain(ts_tm_buf_t *tm, uint32_t *packets, uint32_t *bad, uint32_t *crc32)

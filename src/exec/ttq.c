@@ -35,9 +35,11 @@ ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
     uint16_t pos = q->count;
     while (pos > 0 && q->items[pos - 1].t_us > tc->t_us) {
         q->items[pos] = q->items[pos - 1];
+        q->req_seq[pos] = q->req_seq[pos - 1];
         pos--;
     }
     q->items[pos] = *tc;
+    q->req_seq[pos] = 0;
     q->count++;
     q->accepted++;
     return TS_OK;
@@ -50,7 +52,9 @@ ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
     if (q->count == 0 || q->items[0].t_us > now_us)
         return TS_ERR_EMPTY;
     *out = q->items[0];
+    q->popped_req = q->req_seq[0];
     memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
+    memmove(&q->req_seq[0], &q->req_seq[1], (size_t)(q->count - 1) * sizeof q->req_seq[0]);
     q->count--;
     return TS_OK;
 }
@@ -59,11 +63,29 @@ uint16_t ts_ttq_remove_opcodes(ts_ttq_t *q, uint16_t first, uint16_t last)
 {
     uint16_t kept = 0, removed = 0;
     for (uint16_t i = 0; i < q->count; i++) {
-        if (q->items[i].opcode >= first && q->items[i].opcode <= last)
+        if (q->items[i].opcode >= first && q->items[i].opcode <= last) {
             removed++;
-        else
+        } else {
+            q->req_seq[kept] = q->req_seq[i];
             q->items[kept++] = q->items[i];
+        }
     }
     q->count = kept;
     return removed;
+}
+
+void ts_ttq_set_last_req(ts_ttq_t *q, const ts_tc_t *tc, uint16_t seq_ctrl)
+{
+    /* the inserted item is the last one equal to tc (stable order for equal time tags) */
+    for (uint16_t i = q->count; i > 0; i--) {
+        if (tc_equal(&q->items[i - 1], tc)) {
+            q->req_seq[i - 1] = seq_ctrl;
+            return;
+        }
+    }
+}
+
+uint16_t ts_ttq_popped_req(const ts_ttq_t *q)
+{
+    return q->popped_req;
 }

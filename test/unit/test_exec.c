@@ -211,42 +211,51 @@ static void test_tm_packets(void)
 {
     static ts_tm_buf_t tm;
     ts_tm_init(&tm);
-    uint8_t pay[3] = {0xAA, 0xBB, 0xCC}, pkt[600];
+    uint8_t pay[4] = {0xAA, 0xBB, 0xCC, 0xDD}, pkt[600];
     size_t len;
-    CU_ASSERT_EQUAL(ts_tm_push(&tm, 0x30, 2, INT64_C(0x0102030405060708), pay, 3), TS_OK);
+    /* mode_event (type 2/0): APID 0x012, ST[05,1], event ID 1; t = J2000.0 TT = 1958+
+     * 1325419167.816 s TAI: coarse 0x4F004A9F, fine floor(0.816 * 2^24) = 0xD0E560 */
+    CU_ASSERT_EQUAL(ts_tm_push(&tm, 2, 0, 0, pay, 4), TS_OK);
     CU_ASSERT_EQUAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_OK);
-    CU_ASSERT_EQUAL(len, 14 + 3 + 2);
-    /* header layout by hand: type, subtype, seq 0, time big-endian, length 3 */
-    const uint8_t hdr[14] = {0x30, 2, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 3};
-    CU_ASSERT_EQUAL(memcmp(pkt, hdr, 14), 0);
-    CU_ASSERT_EQUAL(ts_get_u16(&pkt[17]), ts_crc16_ccitt(0xFFFF, pkt, 17));
+    CU_ASSERT_EQUAL(len, 6 + 14 + 2 + 4 + 2);
+    const uint8_t hdr[22] = {0x08, 0x12, 0xC0, 0x00, 0x00, 21,   0x20, 5,    1,    0,    0,
+                             0,    0,    0x4F, 0x00, 0x4A, 0x9F, 0xD0, 0xE5, 0x60, 0x00, 0x01};
+    CU_ASSERT_EQUAL(memcmp(pkt, hdr, sizeof hdr), 0);
+    CU_ASSERT_EQUAL(memcmp(&pkt[22], pay, 4), 0);
+    CU_ASSERT_EQUAL(ts_get_u16(&pkt[26]), ts_crc16_ccitt(0xFFFF, pkt, 26));
     CU_ASSERT_EQUAL(ts_tm_check(pkt, len), TS_OK);
-    pkt[15] ^= 1;
+    pkt[23] ^= 1;
     CU_ASSERT_EQUAL(ts_tm_check(pkt, len), TS_ERR_CRC);
     CU_ASSERT_EQUAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_ERR_EMPTY);
-    /* fill: 512-byte payloads (528-byte packets): 15 fit in 8192 bytes, the 16th is dropped and
-     * its sequence number is consumed so ground sees the gap */
-    static uint8_t big[512];
+    /* not in the definition table, or another length: refused */
+    CU_ASSERT_EQUAL(ts_tm_push(&tm, 0x30, 2, 0, pay, 3), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_tm_push(&tm, 2, 0, 0, pay, 3), TS_ERR_ARG);
+    /* fill: interball_fields (256-byte payload, 280-byte packets): 29 fit in 8192 bytes, the
+     * 30th is dropped and its sequence number is consumed so ground sees the gap */
+    static uint8_t big[256];
     int accepted = 0;
-    for (int i = 0; i < 16; i++)
-        accepted += ts_tm_push(&tm, 1, 0, i, big, sizeof big) == TS_OK;
-    CU_ASSERT_EQUAL(accepted, 15);
+    for (int i = 0; i < 30; i++)
+        accepted += ts_tm_push(&tm, 0x09, 1, i, big, sizeof big) == TS_OK;
+    CU_ASSERT_EQUAL(accepted, 29);
     CU_ASSERT_EQUAL(tm.dropped, 1);
     CU_ASSERT_EQUAL(ts_tm_pop(&tm, pkt, 100, &len), TS_ERR_ARG); /* too small: kept */
-    for (int i = 0; i < 15; i++) {
+    for (int i = 0; i < 29; i++) {
         CU_ASSERT_EQUAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_OK);
-        CU_ASSERT_EQUAL(ts_get_u16(&pkt[2]), i + 1);
+        CU_ASSERT_EQUAL(ts_get_u16(&pkt[2]), 0xC000 | i); /* own APID 0x091: from 0 */
+        CU_ASSERT_EQUAL(ts_get_u16(&pkt[0]), 0x0800 | 0x091);
     }
-    CU_ASSERT_EQUAL(ts_tm_push(&tm, 1, 0, 0, big, 4), TS_OK);
+    CU_ASSERT_EQUAL(ts_tm_push(&tm, 0x09, 1, 0, big, sizeof big), TS_OK);
     CU_ASSERT_EQUAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_OK);
-    CU_ASSERT_EQUAL(ts_get_u16(&pkt[2]), 17); /* 16 was the dropped one */
-    /* wrap-around: many small packets through the ring keep their CRC */
-    for (int i = 0; i < 2000; i++) {
+    CU_ASSERT_EQUAL(ts_get_u16(&pkt[2]), 0xC000 | 30); /* 29 was the dropped one */
+    /* wrap-around: many small packets through the ring keep their CRC; the APID 0x012
+     * sequence count continues from 1 and wraps at 2^14 */
+    for (int i = 0; i < 20000; i++) {
         pay[0] = (uint8_t)i;
-        CU_ASSERT_EQUAL(ts_tm_push(&tm, 2, 0, i, pay, 1 + i % 3), TS_OK);
+        CU_ASSERT_EQUAL(ts_tm_push(&tm, 2, 0, i, pay, 4), TS_OK);
         CU_ASSERT_EQUAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_OK);
         CU_ASSERT_EQUAL(ts_tm_check(pkt, len), TS_OK);
-        CU_ASSERT_EQUAL(pkt[14], (uint8_t)i);
+        CU_ASSERT_EQUAL(pkt[22], (uint8_t)i);
+        CU_ASSERT_EQUAL(ts_get_u16(&pkt[2]) & 0x3FFF, (i + 1) % 16384);
     }
     CU_ASSERT_EQUAL(ts_tm_push(&tm, 1, 0, 0, big, 513), TS_ERR_ARG);
 }

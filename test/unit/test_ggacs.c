@@ -425,7 +425,7 @@ static void test_app(void)
         uint8_t pkt[600];
         size_t len;
         while (ts_tm_pop(&ex->tm, pkt, sizeof pkt, &len) == TS_OK)
-            if (pkt[0] == TS_TM_GGACS && pkt[1] == 1)
+            if (ts_tm_is(pkt, len, TS_TM_GGACS, 1))
                 ggacs_tm++;
     }
     CU_ASSERT_EQUAL(ex->mode, GGACS_PH_MAG_MODE);

@@ -61,6 +61,7 @@ static void test_uplink_task_telemetry(void)
     CU_ASSERT_EQUAL(g_app.state.uplinks_refused, 3);
     CU_ASSERT_EQUAL(g_app.state.epoch_us, T0);
 
+    g_ex.hk_divisor = 0; /* undrained, 120 s of executive HK would fill the TM buffer */
     /* 10 Hz frames for 120 s: the task runs at 1 Hz */
     for (int k = 0; k <= 1200; k++)
         (void)ts_exec_step(&g_ex, T0 + k * TS_EXEC_DEFAULT_FRAME_US);
@@ -83,14 +84,14 @@ static void test_uplink_task_telemetry(void)
     int n_orbit = 0;
     while (ts_tm_pop(&g_ex.tm, pkt, sizeof pkt, &len) == TS_OK) {
         CU_ASSERT_EQUAL(ts_tm_check(pkt, len), TS_OK);
-        if (pkt[0] == TS_TM_ORBIT && pkt[1] == TS_TM_ORBIT_STATE) {
+        if (ts_tm_is(pkt, len, TS_TM_ORBIT, TS_TM_ORBIT_STATE)) {
             n_orbit++;
             memcpy(last, pkt, len);
             last_len = len;
         }
     }
     CU_ASSERT_EQUAL(n_orbit, 11); /* every 11 runs: runs 11, ..., 121 (t = 0 .. 120 s) */
-    CU_ASSERT_EQUAL(ts_get_i64(last + 4), T0 + 120 * TS_US_PER_S);
+    CU_ASSERT_EQUAL(ts_pus_cuc_get(last + 13), T0 + 120 * TS_US_PER_S);
     CU_ASSERT_EQUAL(last_len, TS_TM_HEADER_BYTES + TS_TM_ORBIT_STATE_LEN + 2);
     const uint8_t *p = last + TS_TM_HEADER_BYTES;
     CU_ASSERT_EQUAL(p[0], TS_OK);

@@ -95,7 +95,7 @@ static int step_count_switch_packets(ts_time_us_t t)
     int n = 0;
     while (ts_tm_pop(&g_app.exec.tm, pkt, sizeof pkt, &len) == TS_OK) {
         CU_ASSERT_EQUAL(ts_tm_check(pkt, len), TS_OK);
-        if (pkt[0] == TS_TM_ROSAT && pkt[1] == 1 && pkt[TS_TM_HEADER_BYTES] == TS_ROSAT_RATE_GYRO &&
+        if (ts_tm_is(pkt, len, TS_TM_ROSAT, 1) && pkt[TS_TM_HEADER_BYTES] == TS_ROSAT_RATE_GYRO &&
             pkt[TS_TM_HEADER_BYTES + 2] == TS_ROSAT_SW_GYROS)
             n++;
     }
