@@ -30,14 +30,20 @@ start() {
     if [ -f "$dir/yamcs.pid" ] && kill -0 "$(cat "$dir/yamcs.pid")" 2>/dev/null; then
         echo "ground: already running (pid $(cat "$dir/yamcs.pid"))"; return 0
     fi
+    if curl -s -o /dev/null "http://127.0.0.1:$PORT/"; then
+        echo "ground: port $PORT already answers (another Yamcs? make ground-stop)" >&2; exit 1
+    fi
     rm -rf "$dir/topspin-ground-0.1.0" "$dir/yamcs-data"
     tar xzf "$BUNDLE" -C "$dir"
     local home
     home=$(cd "$dir/topspin-ground-0.1.0" && pwd)
     local data
     data=$(cd "$dir" && pwd)/yamcs-data
-    (cd "$home" && JAVA_OPTS="${JAVA_OPTS:--Xmx384m}" setsid bin/yamcsd --data-dir "$data" --no-color \
-        >"$dir/yamcs.log" 2>&1 & echo $! >"$dir/yamcs.pid")
+    # a simple command in the background: $! is the JVM (bin/yamcsd execs java)
+    (cd "$home" || exit 1
+     JAVA_OPTS="${JAVA_OPTS:--Xmx384m}" nohup bin/yamcsd --data-dir "$data" --no-color \
+        >"$dir/yamcs.log" 2>&1 &
+     echo $! >"$dir/yamcs.pid")
     local pid
     pid=$(cat "$dir/yamcs.pid")
     for _ in $(seq 1 240); do

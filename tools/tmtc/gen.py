@@ -142,15 +142,20 @@ def gen_xtce(t):
         return p
 
     length = sysm.find_parameter("ccsds_packet_length")
+    seen = {}
     for x in t.tm:
         # the length condition keeps a short packet from decoding garbage (feasibility.md)
         plen = tmtc.TM_SEC + (2 if x.id is not None else 0) + x.data_len + 2 - 1
         cond = [eq(hdr.tm_apid, x.apid), eq(service, x.service), eq(subtype, x.msg_subtype),
                 eq(length, plen)]
         entries = []
-        if x.id is not None:
+        if x.id is not None:  # not in the condition: XTCE restricts on the base's entries only
             entries.append(ParameterEntry(sid))
-            cond.append(eq(sid, x.id))
+        key = (x.apid, x.service, x.msg_subtype, plen)
+        if key in seen:
+            raise ValueError(f"packets.yaml: {x.name} and {seen[key]}: same APID, service, "
+                             "subtype and length: Yamcs cannot tell them apart")
+        seen[key] = x.name
         entries += [ParameterEntry(param(n, ty)) for n, ty in x.params]
         Container(sysm, x.name, base=pus_tm, condition=all_of(*cond), entries=entries,
                   short_description=x.doc or None)

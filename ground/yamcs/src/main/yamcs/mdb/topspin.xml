@@ -1676,11 +1676,6 @@ use a different convention where 0=core and 1=payload.
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>89</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>15</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -1762,11 +1757,6 @@ use a different convention where 0=core and 1=payload.
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>74</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>21</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -1870,11 +1860,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>73</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>14</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -1951,11 +1936,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>66</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>20</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -2143,11 +2123,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>55</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>1</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -2204,11 +2179,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>22</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>61</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -2286,11 +2256,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>40</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>62</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -2489,11 +2454,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>273</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>10</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -2545,11 +2505,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>21</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>1</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -2642,11 +2597,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>79</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>30</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -2875,11 +2825,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>233</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>12</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -2987,11 +2932,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>89</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>52</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -3048,11 +2988,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>28</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>51</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -3191,11 +3126,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>177</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>11</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -3303,11 +3233,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>53</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>50</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -3396,11 +3321,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>20</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>2</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -3589,11 +3509,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>225</Value>
                 </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>40</Value>
-                </Condition>
               </ANDedConditions>
             </BooleanExpression>
           </RestrictionCriteria>
@@ -3690,11 +3605,6 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>113</Value>
-                </Condition>
-                <Condition>
-                  <ParameterInstanceRef parameterRef="pus_id" useCalibratedValue="true"/>
-                  <ComparisonOperator>==</ComparisonOperator>
-                  <Value>13</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
