@@ -33,13 +33,25 @@ void parse_udp_spec(const std::string &opt, const std::string &spec, std::string
     port = static_cast<int>(p);
 }
 
-static sockaddr_in make_addr(const std::string &host, int port)
+// A UDP socket connected to (downlink) or bound at (uplink) the option's address.
+static int open_udp(const std::string &opt, const std::string &spec, bool bind_it)
 {
+    std::string host;
+    int port = 0;
+    parse_udp_spec(opt, spec, host, port);
     sockaddr_in sa{};
     sa.sin_family = AF_INET;
     sa.sin_port = htons(static_cast<uint16_t>(port));
     inet_pton(AF_INET, host.c_str(), &sa.sin_addr);
-    return sa;
+    const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    const auto *a = reinterpret_cast<const sockaddr *>(&sa);
+    if (fd < 0 || (bind_it ? bind(fd, a, sizeof sa) : connect(fd, a, sizeof sa)) != 0) {
+        const std::string why = std::strerror(errno);
+        if (fd >= 0)
+            close(fd);
+        throw ConfigError(opt + " " + spec + (bind_it ? ": cannot bind: " : ": ") + why);
+    }
+    return fd;
 }
 
 GroundDownlink::GroundDownlink(const std::string &out_dir, const std::string &udp_spec)
@@ -48,15 +60,8 @@ GroundDownlink::GroundDownlink(const std::string &out_dir, const std::string &ud
     f_ = std::fopen(p.c_str(), "wb");
     if (!f_)
         throw ConfigError(p + ": cannot write: " + std::strerror(errno));
-    if (udp_spec.empty())
-        return;
-    std::string host;
-    int port = 0;
-    parse_udp_spec("--downlink", udp_spec, host, port);
-    sock_ = socket(AF_INET, SOCK_DGRAM, 0);
-    const sockaddr_in sa = make_addr(host, port);
-    if (sock_ < 0 || connect(sock_, reinterpret_cast<const sockaddr *>(&sa), sizeof sa) != 0)
-        throw ConfigError("--downlink " + udp_spec + ": " + std::strerror(errno));
+    if (!udp_spec.empty())
+        sock_ = open_udp("--downlink", udp_spec, false);
 }
 
 GroundDownlink::~GroundDownlink()
@@ -76,14 +81,8 @@ void GroundDownlink::packet(const uint8_t *p, size_t n)
 }
 
 GroundUplink::GroundUplink(const std::string &udp_spec)
+    : sock_(open_udp("--uplink", udp_spec, true))
 {
-    std::string host;
-    int port = 0;
-    parse_udp_spec("--uplink", udp_spec, host, port);
-    sock_ = socket(AF_INET, SOCK_DGRAM, 0);
-    const sockaddr_in sa = make_addr(host, port);
-    if (sock_ < 0 || bind(sock_, reinterpret_cast<const sockaddr *>(&sa), sizeof sa) != 0)
-        throw ConfigError("--uplink " + udp_spec + ": cannot bind: " + std::strerror(errno));
 }
 
 GroundUplink::~GroundUplink()
