@@ -258,6 +258,10 @@ class BusFlight : public Flight
         const double n = static_cast<double>(bus_.frame);
         sum.num("fsw.tm_packets_drained_by_sim", static_cast<double>(bus_.tm_packets));
         sum.num("fsw.tm_crc32", static_cast<double>(bus_.tm_crc32));
+        if (down_) {
+            sum.num("ground.tm_packets", static_cast<double>(down_->packets()));
+            sum.num("ground.udp_send_errors", static_cast<double>(down_->udp_errors()));
+        }
         sum.str("bus.transport", opt_.bus);
         sum.num("bus.frames", n);
         sum.num("bus.frames_sent", bus_.frames_sent);
