@@ -182,8 +182,10 @@ class PtyPeer:
                         msg = (s[0][4:6] + b"".join(s[i] for i in range(1, n_seg)))[:length]
                         assert crc16_ccitt_false(msg) == s[0][2] | s[0][3] << 8
                         assert crc16_ccitt_false(msg[:-2]) == int.from_bytes(msg[-2:], "big")
-                        self.packets.append((int.from_bytes(msg[4:12], "big", signed=True), now,
-                                             unix_now))
+                        # PUS-C TM time: CUC 4+3 at byte 13, TAI since 1958 (docs/ground.md)
+                        us = int.from_bytes(msg[13:17], "big") * 10**6 + \
+                            -(-int.from_bytes(msg[17:20], "big") * 10**6 // 2**24)
+                        self.packets.append((us - 1325419167816000, now, unix_now))
                         del self.segs[data[0]]
 
     def close(self):
