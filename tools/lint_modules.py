@@ -6,8 +6,8 @@
    (base: status, time, byte codec, CRCs, fixed limits; an algorithm in adcs/env/orbit includes
    nothing of the executive or of the application that composes it).
 2. One name per module: every public header include/topspin/X.h has its source folder
-   (src/**/X/, or for X = A_B the file src/**/A/B.c or folder src/**/A/B/) and its CUnit suite
-   (test/unit/test_X.c or test_X_*.c; for A_B also test_B_A*.c). Application headers app_X.h are
+   (src/**/X/; for X = A_B, a part of module A, the folder src/**/A/) and its CUnit suite
+   (test/unit/test_X.c or test_X_*.c; for A_B also test_B_A*.c or module A's test_A.c). Application headers app_X.h are
    covered by test/unit/test_app.c, which runs every registered application; port headers by the
    target images (test/target/) and test_can_host.c.
 3. Every exported symbol of the flight library carries its module prefix: ts_<header>_ for the
@@ -28,7 +28,7 @@ HEADER_LAYER = {
     "math": "math",
     "igrf": "env", "ephem": "env", "refs": "env",
     "orbit": "orbit",
-    "exec": "exec",
+    "exec": "exec", "pus": "exec", "pus_gen": "exec", "pus_services": "app",
     "app": "app",
     "bus": "bus",
     "port": "port", "port_host": "port", "port_shlink": "port", "port_uart": "port",
@@ -37,7 +37,7 @@ LAYER_BY_PREFIX = [("app_", "app"), ("rosat_", "adcs"), ("tos", "adcs"), ("ggacs
                    ("spin", "adcs"), ("scd", "adcs")]
 # folder of src/ -> layer
 SRC_LAYER = {"base": "base", "math": "math", "env": "env", "orbit": "orbit", "adcs": "adcs",
-             "exec": "exec", "app": "app", "bus": "bus", "port": "port"}
+             "exec": "exec", "pus": "exec", "app": "app", "bus": "bus", "port": "port"}
 # documented exceptions to rule 1: (including file, included header) -> why
 LAYER_EXCEPTIONS = {
     ("include/topspin/spincoil.h", "exec"):
@@ -57,6 +57,7 @@ VOCABULARY = {
     "bus": ["ts_bus_", "ts_can_", "ts_seg_", "ts_slcan_", "ts_loop_", "ts_hex_"],
     "app": ["ts_app_", "ts_tm_field", "ts_sensors_t", "ts_actuators_t"],
     "status": ["ts_status"],
+    "pus": ["ts_pus_"], "pus_gen": ["ts_pus_"], "pus_services": ["ts_pus_"],
     "time": ["ts_utc_t"],
     "port_host": ["ts_can_", "ts_canlog_", "ts_host_", "ts_socketcan_", "ts_slcan_"],
 }
@@ -71,8 +72,14 @@ def header_layer(name):
     return None
 
 
+# files whose layer is not their folder's: the PUS services attach applications (app layer)
+FILE_LAYER = {"src/pus/service.c": "app"}
+
+
 def file_layer(path):
     rel = path.relative_to(ROOT)
+    if str(rel) in FILE_LAYER:
+        return FILE_LAYER[str(rel)]
     if rel.parts[0] == "include":
         return header_layer(path.stem)
     return SRC_LAYER.get(rel.parts[1]) if rel.parts[0] == "src" else None
@@ -100,11 +107,9 @@ def has_folder(name):
     src = ROOT / "src"
     if any(p.is_dir() for p in src.rglob(name)):
         return True
-    if "_" in name:
-        a, b = name.split("_", 1)
-        for d in src.rglob(a):
-            if d.is_dir() and (any(d.rglob(b + ".c")) or any(p.is_dir() for p in d.rglob(b))):
-                return True
+    if "_" in name:  # A_B.h: a part of module A, in A's folder
+        a = name.split("_", 1)[0]
+        return any(d.is_dir() for d in src.rglob(a))
     return False
 
 
@@ -112,9 +117,9 @@ def has_suite(name):
     unit = ROOT / "test" / "unit"
     if (unit / f"test_{name}.c").exists() or any(unit.glob(f"test_{name}_*.c")):
         return True
-    if "_" in name:
+    if "_" in name:  # a part of module A: its own suite, or A's
         a, b = name.split("_", 1)
-        return any(unit.glob(f"test_{b}_{a}*.c"))
+        return any(unit.glob(f"test_{b}_{a}*.c")) or (unit / f"test_{a}.c").exists()
     return False
 
 

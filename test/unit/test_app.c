@@ -89,28 +89,30 @@ static void test_every_app_downlinks_over_the_bus(void)
     }
 }
 
-/* The sink itself: a lost packet is a gap, a damaged one is bad, a wrap of 2^16 is no gap. */
+/* The sink itself: a lost packet is a gap, a damaged one is bad, the 14-bit wrap of a CCSDS
+ * sequence count is no gap; each APID has its own count. */
 static void test_sink_counts_gaps(void)
 {
     static ts_tm_buf_t tm;
     ts_tm_init(&tm);
-    tm.seq = 0xFFFEu;
+    const ts_pus_tm_def_t *def = &ts_pus_tm_defs[0]; /* any definition of the table */
+    tm.apid_seq[def->apid_index] = TS_PUS_SEQ_MASK - 1u; /* 0x3FFE: wraps after two packets */
     ts_tm_sink_t sink = {0};
     uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
+    static uint8_t payload[TS_TM_MAX_PAYLOAD];
     size_t len = 0;
-    const uint8_t payload[3] = {1, 2, 3};
     for (int k = 0; k < 5; k++)
-        CU_ASSERT_EQUAL(ts_tm_push(&tm, TS_TM_APP, 1, T0, payload, sizeof payload), TS_OK);
+        CU_ASSERT_EQUAL(ts_tm_push(&tm, def->type, def->subtype, T0, payload, def->data_len), TS_OK);
     for (int k = 0; k < 5; k++) {
         CU_ASSERT_EQUAL_FATAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_OK);
         if (k == 2)
             continue; /* sequence count 0x0000 lost on the way */
         if (k == 4)
-            pkt[TS_TM_HEADER_BYTES] ^= 0x40u; /* damaged payload */
+            pkt[len - 3] ^= 0x40u; /* damaged data: the CRC fails */
         ts_tm_sink_feed(&sink, pkt, len);
     }
     CU_ASSERT_EQUAL(sink.packets, 4);
-    CU_ASSERT_EQUAL(sink.seq_gaps, 1); /* 0xFFFE, 0xFFFF, (lost 0x0000), 0x0001 */
+    CU_ASSERT_EQUAL(sink.seq_gaps, 1); /* 0x3FFE, 0x3FFF, (lost 0x0000), 0x0001 */
     CU_ASSERT_EQUAL(sink.bad, 1);
 }
 
