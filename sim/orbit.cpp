@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "physics.hpp"
+#include "truth.hpp"
 
 namespace tsim
 {
@@ -87,8 +88,9 @@ Vec3 orbit_accel(const ForceModel &fm, double t_s, const Vec3 &r, const Vec3 &v)
     Vec3 a = -kMuEarth / std::pow(r.norm(), 3) * r;
     ts_time_us_t t_us = fm.t0_us + static_cast<ts_time_us_t>(std::llround(t_s * 1e6));
     if (fm.zonal_degree >= 2) {
-        // zonal harmonics about the mean pole of date
-        Mat3 P = precession_j2000_to_mod(t_us);
+        // zonal harmonics about the pole of date (the CIP, IAU 2006/2000A: ERFA, interpolated)
+        thread_local const EarthOrientation eo;
+        const Mat3 P = eo.cirs_from_gcrs(t_us);
         a += P.transpose() * zonal_accel(P * r, fm.zonal_degree);
     }
     if (fm.sun)

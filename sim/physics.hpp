@@ -22,17 +22,17 @@ constexpr double kWEarth = 7.292115e-5; // rad/s
 constexpr double kRSun = 696000.0;      // km
 constexpr double kAU = 149597870.7;     // km
 
-// ---- frames and ephemerides ----
-Mat3 precession_j2000_to_mod(ts_time_us_t t_us); // IAU 1976 (Lieske 1977)
-double gmst_rad(ts_time_us_t t_us);              // IAU 1982 (Aoki 1982), UT1 = UTC
-Mat3 eci_to_ecef(ts_time_us_t t_us);             // R3(GMST) P; nutation and polar motion neglected
+// ---- frames and ephemerides (ERFA, GeographicLib: sim/truth.hpp) ----
+// Low-precision Montenbruck & Gill (2000) series: an independent cross-check of the ERFA truth.
 Vec3 sun_eci_km(ts_time_us_t t_us);
 Vec3 moon_eci_km(ts_time_us_t t_us);
 // Fraction of the solar disc visible from r (conical Earth shadow, disc overlap area).
 double illumination(const Vec3 &r_eci_km, const Vec3 &sun_km);
 double density_kgm3(double alt_km); // exponential atmosphere, Vallado (2013) Table 8-4
+// Truth field (IGRF-14 via GeographicLib, degree 1..13) in ECI = GCRS, A_ecef_eci = the truth
+// GCRS -> ITRS rotation at t_us (Env::A_ecef_eci).
 Vec3 field_eci_nT(ts_time_us_t t_us, const Vec3 &r_eci_km, int degree, const Mat3 &A_ecef_eci);
-// Truth Sun/Moon: the flight ephemerides (field.cpp); the series above cross-check them.
+// Truth Sun/Moon, geometric and geocentric (ERFA eraEpv00 / eraMoon98, interpolated).
 Vec3 sun_truth_eci_km(ts_time_us_t t_us);
 Vec3 moon_truth_eci_km(ts_time_us_t t_us);
 

@@ -95,6 +95,15 @@ void Simulation::declare_core_keys()
     sc_.declare("sim.sensors_every_frame", KeyType::Bool, "0",
                 "write sensors.csv every frame (needed for an exact replay)");
     sc_.declare("env.field_degree", KeyType::Int, "13", "truth IGRF degree (1 = dipole)");
+    sc_.declare("env.ut1_utc_s", N, "0", "UT1 - UTC of the truth Earth rotation, s (|.| <= 0.9)");
+    sc_.declare("env.polar_x_arcsec", N, "0", "truth polar motion x_p, arcsec (|.| <= 2)");
+    sc_.declare("env.polar_y_arcsec", N, "0", "truth polar motion y_p, arcsec (|.| <= 2)");
+    sc_.declare("env.orientation_node_s", N, "600",
+                "spacing of the ERFA precession-nutation nodes (linear in between), 1..86400 s");
+    sc_.declare("env.flight_field_degree", KeyType::Int, "0",
+                "IGRF degree of the flight field judged against the truth (0: the application's)");
+    sc_.declare("env.flight_check_interval_s", N, "1",
+                "sampling of the flight-model errors env.flight_* (0: off)");
     sc_.declare("fsw.app", KeyType::Str, "demo", "flight application (ts_app_registry name)");
     sc_.declare_free_section("fsw", "numeric parameters passed to the flight application");
     sc_.declare_text_section("uplink", "telecommands: KEY = SEND_S OPCODE [DATA_HEX|-] [@TAG_S]");
@@ -155,6 +164,13 @@ void Simulation::configure()
         throw ConfigError("env.field_degree: must be 1..13");
     if (sc_.num("sim.duration_s") <= 0)
         throw ConfigError("sim.duration_s: must be > 0");
+    EopConfig eop;
+    eop.ut1_utc_s = sc_.num("env.ut1_utc_s");
+    eop.xp_arcsec = sc_.num("env.polar_x_arcsec");
+    eop.yp_arcsec = sc_.num("env.polar_y_arcsec");
+    eop.node_s = sc_.num("env.orientation_node_s");
+    eo_ = std::make_unique<EarthOrientation>(eop);
+    field_ = &truth_field(field_degree_); // loads the model files (ConfigError when missing)
 
     // Models
     active_.clear();
@@ -189,6 +205,9 @@ void Simulation::configure()
         throw ConfigError("fsw.app: unknown application '" + sc_.str("fsw.app") +
                           "' (built in: " + names + ")");
     }
+    judge_.configure(app_->name, sc_.free_entries("fsw"),
+                     static_cast<int>(sc_.integer("env.flight_field_degree")),
+                     sc_.num("env.flight_check_interval_s"));
 }
 
 void Simulation::make_env(double t_s, Env &e)
@@ -196,14 +215,16 @@ void Simulation::make_env(double t_s, Env &e)
     e.t_s = t_s;
     e.t_us = t0_us_ + static_cast<ts_time_us_t>(std::llround(t_s * 1e6));
     orbit_.state(t_s, e.r_eci_km, e.v_eci_kmps);
-    e.A_ecef_eci = eci_to_ecef(e.t_us);
-    e.sun_eci_km = sun_truth_eci_km(e.t_us);
-    e.moon_eci_km = moon_truth_eci_km(e.t_us);
-    e.sun_eci_unit = (e.sun_eci_km - e.r_eci_km).normalized();
+    // truth environment (sim/truth.hpp): ERFA Earth orientation, Sun, Moon; GeographicLib IGRF
+    e.A_ecef_eci = eo_->itrs_from_gcrs(e.t_us);
+    e.sun_eci_km = sun_apparent_geo_km(e.t_us); // casts the shadow
+    e.moon_eci_km = moon_retarded_km(e.t_us, e.r_eci_km);
+    e.sun_eci_unit = sun_apparent_unit(e.t_us, e.r_eci_km, e.v_eci_kmps);
     e.illumination = illumination(e.r_eci_km, e.sun_eci_km);
     e.alt_km = e.r_eci_km.norm() - kReEarth;
     e.density_kgm3 = density_kgm3(e.alt_km);
-    e.b_eci_nT = field_eci_nT(e.t_us, e.r_eci_km, field_degree_, e.A_ecef_eci);
+    e.b_eci_nT = e.A_ecef_eci.transpose() *
+                 field_->itrs_nT(decimal_year_utc(e.t_us), e.A_ecef_eci * e.r_eci_km);
 }
 
 void Simulation::write_truth_header(FILE *f)
@@ -287,6 +308,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
     for (long long k = 0; k <= n_frames; k++) {
         const double t = static_cast<double>(k) * dt;
         make_env(t, env);
+        judge_.observe(env);
         const Attitude a = att_.att();
         ts_sensors_t *s = &fl->sensors();
         std::memset(s, 0, sizeof *s);
@@ -353,6 +375,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
     sum_.num("fsw.step_errors", static_cast<double>(step_errors));
     sum_.num("uplink.sent", static_cast<double>(next_uplink));
     fl->finish(sum_);
+    judge_.summary(sum_);
     std::string models;
     for (auto *m : active_)
         models += std::string(models.empty() ? "" : " ") + m->name();

@@ -10,6 +10,8 @@
 #include "flight.hpp"
 #include "uplink.hpp"
 #include "physics.hpp"
+#include "judge.hpp"
+#include "truth.hpp"
 
 namespace tsim
 {
@@ -102,6 +104,9 @@ class Simulation
     int spin_axis_ = 2;
     ts_time_us_t t0_us_ = 0;
     int field_degree_ = 13;
+    std::unique_ptr<EarthOrientation> eo_;
+    const TruthField *field_ = nullptr;
+    FlightEnvJudge judge_;
     std::vector<Uplink> uplinks_;
     Summary sum_;
     const ts_app_ops_t *app_ = nullptr;

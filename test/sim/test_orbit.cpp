@@ -5,6 +5,7 @@
 
 #include "check.hpp"
 #include "physics.hpp"
+#include "truth.hpp"
 
 using namespace tsim;
 
@@ -183,12 +184,11 @@ TEST(j2_secular_node_and_perigee_rates)
     CHECK_NEAR(argp_rate / argp_th, 1.0, 3e-3);
 }
 
-TEST(flight_sun_moon_agree_with_independent_series)
+TEST(erfa_sun_moon_agree_with_independent_series)
 {
-    // The truth uses the flight ephemerides (ephem.h); the simulator's own Montenbruck & Gill
-    // low-precision series are an independent check of the Sun at the 0.1 deg level (their
-    // stated accuracy; the flight series claims 0.01 deg). The flight Moon is the same M&G
-    // series, so the Moon check only guards the transcription.
+    // The truth Sun and Moon are ERFA's (eraEpv00, eraMoon98, interpolated between nodes); the
+    // simulator's own Montenbruck & Gill low-precision series check them at the level of the
+    // series' stated accuracy (Sun ~0.1 deg; Moon "a few arcmin": 0.1 deg).
     double worst_sun = 0, worst_moon = 0;
     for (int d = 0; d < 400; d += 7) {
         const ts_time_us_t t = 827280069184000LL + d * 86400000000LL;
@@ -199,10 +199,10 @@ TEST(flight_sun_moon_agree_with_independent_series)
         worst_moon = std::max(worst_moon, std::acos(m.normalized().dot(n.normalized())) / kDeg);
         CHECK_NEAR(m.norm() / n.norm(), 1.0, 2e-3);
     }
-    std::printf("    flight vs M&G series: Sun %.4f deg, Moon %.4f deg worst\n", worst_sun,
+    std::printf("    ERFA vs M&G series: Sun %.4f deg, Moon %.4f deg worst\n", worst_sun,
                 worst_moon);
     CHECK_LT(worst_sun, 0.12);
-    CHECK_LT(worst_moon, 0.01);
+    CHECK_LT(worst_moon, 0.1);
 }
 
 TEST(truth_field_is_igrf_degree_13)
@@ -210,7 +210,7 @@ TEST(truth_field_is_igrf_degree_13)
     // Field magnitude at 500 km over the South Atlantic anomaly is far below the dipole value;
     // at the same altitude over Siberia it is stronger (IGRF maps: ~23000 nT vs ~55000 nT).
     const ts_time_us_t t = 827280069184000LL;
-    const Mat3 A = eci_to_ecef(t);
+    const Mat3 A = EarthOrientation().itrs_from_gcrs(t);
     auto at = [&](double lat, double lon, int deg) {
         Vec3 r_ecef = (kReEarth + 500) * Vec3(std::cos(lat * kDeg) * std::cos(lon * kDeg),
                                               std::cos(lat * kDeg) * std::sin(lon * kDeg),
