@@ -4,10 +4,6 @@
 
 #include "judge.hpp"
 
-extern "C" {
-#include "topspin/ephem.h"
-#include "topspin/igrf.h"
-}
 
 namespace tsim
 {
@@ -29,14 +25,27 @@ double param(const std::vector<std::pair<std::string, double>> &p, const char *k
 }
 } // namespace
 
-int FlightEnvJudge::flight_field_degree(const std::string &app,
-                                        const std::vector<std::pair<std::string, double>> &params)
+ts_refs_config_t FlightEnvJudge::flight_refs_config(
+    const std::string &app, const std::vector<std::pair<std::string, double>> &params)
 {
-    if (app == "interball")
-        return static_cast<int>(param(params, "tos.field_degree", 8));
-    if (app == "rosat")
-        return static_cast<int>(param(params, "field_degree", 8));
-    return TS_IGRF_NMAX;
+    ts_refs_config_t c{};
+    if (app == "interball") {
+        c.field_degree = static_cast<unsigned>(param(params, "tos.field_degree", 8));
+        c.sun_from_spacecraft = true;
+    } else if (app == "rosat") {
+        c.field_degree = static_cast<unsigned>(param(params, "field_degree", 8));
+        c.field_period_us = TS_US_PER_S;
+        c.field_extrapolate = true;
+        c.sun_period_us = 10 * TS_US_PER_S;
+        c.sun_apparent = true;
+    } else if (app == "ussp") {
+        c.field_degree = static_cast<unsigned>(param(params, "refs.field_degree", 10));
+    } else {
+        c.field_degree = TS_IGRF_NMAX;
+        c.sun_from_spacecraft = true;
+        c.sun_apparent = true;
+    }
+    return c;
 }
 
 void FlightEnvJudge::configure(const std::string &app,
@@ -47,8 +56,14 @@ void FlightEnvJudge::configure(const std::string &app,
         throw ConfigError("env.flight_field_degree: must be 0 (the application's) or 1..13");
     if (!(interval_s >= 0.0))
         throw ConfigError("env.flight_check_interval_s: must be >= 0 (0: off)");
-    degree_ = degree > 0 ? degree : flight_field_degree(app, params);
-    geocentric_sun_ = app == "rosat";
+    cfg_ = flight_refs_config(app, params);
+    if (degree > 0)
+        cfg_.field_degree = static_cast<unsigned>(degree);
+    if (ts_refs_init(&st_, &cfg_) != TS_OK)
+        throw ConfigError("env.flight_field_degree: the application's reference configuration "
+                          "is refused by ts_refs_init (degree " +
+                          std::to_string(cfg_.field_degree) + ")");
+    every_frame_ = cfg_.field_period_us > 0 || cfg_.sun_period_us > 0;
     every_us_ = std::llround(interval_s * 1e6);
     started_ = false;
     n_field_ = n_sun_ = 0;
@@ -57,35 +72,32 @@ void FlightEnvJudge::configure(const std::string &app,
 
 void FlightEnvJudge::observe(const Env &e)
 {
-    if (every_us_ <= 0 || (started_ && e.t_us < next_us_))
+    if (every_us_ <= 0)
+        return;
+    const bool sample = !started_ || e.t_us >= next_us_;
+    if (!sample && !every_frame_)
+        return;
+    ts_refs_input_t in{};
+    in.orbit_valid = true;
+    in.orbit_t_us = e.t_us;
+    for (int i = 0; i < 3; i++)
+        in.orbit_r_eci_km[i] = e.r_eci_km[i];
+    ts_refs_output_t out{};
+    (void)ts_refs_step(&st_, &cfg_, e.t_us, &in, &out);
+    if (!sample)
         return;
     next_us_ = (started_ ? next_us_ : e.t_us) + every_us_;
     started_ = true;
-    const double r[3] = {e.r_eci_km.x(), e.r_eci_km.y(), e.r_eci_km.z()};
-    if (degree_ > 0) {
-        double b[3];
-        const ts_status_t st =
-            ts_igrf_eci(&ts_igrf14_model, e.t_us, static_cast<unsigned>(degree_), r, b);
-        const Vec3 bf(b[0], b[1], b[2]);
-        if ((st == TS_OK || st == TS_ERR_LIMIT) && bf.allFinite()) {
-            const double d = (bf - e.b_eci_nT).norm();
-            field_nT_ = std::max(field_nT_, d);
-            field_rms_acc_ += d * d;
-            field_deg_ = std::max(field_deg_, angle_deg(bf, e.b_eci_nT));
-            n_field_++;
-        }
+    const Vec3 bf(out.b_eci_nT[0], out.b_eci_nT[1], out.b_eci_nT[2]);
+    if (out.field_valid && bf.allFinite()) {
+        const double d = (bf - e.b_eci_nT).norm();
+        field_nT_ = std::max(field_nT_, d);
+        field_rms_acc_ += d * d;
+        field_deg_ = std::max(field_deg_, angle_deg(bf, e.b_eci_nT));
+        n_field_++;
     }
-    Vec3 s;
-    if (geocentric_sun_) {
-        double u[3];
-        ts_sun_eci(e.t_us, u, nullptr);
-        s = Vec3(u[0], u[1], u[2]);
-    } else {
-        double p[3];
-        ts_sun_pos_eci(e.t_us, p);
-        s = Vec3(p[0], p[1], p[2]) - e.r_eci_km;
-    }
-    if (s.allFinite() && s.norm() > 0) {
+    const Vec3 s(out.sun_eci[0], out.sun_eci[1], out.sun_eci[2]);
+    if (out.sun_valid && s.allFinite() && s.norm() > 0) {
         sun_deg_ = std::max(sun_deg_, angle_deg(s, e.sun_eci_unit));
         n_sun_++;
     }
@@ -94,7 +106,7 @@ void FlightEnvJudge::observe(const Env &e)
 void FlightEnvJudge::summary(Summary &out) const
 {
     const double nan = std::nan("");
-    out.num("env.flight_field_degree", degree_);
+    out.num("env.flight_field_degree", cfg_.field_degree);
     out.num("env.flight_field_samples", static_cast<double>(n_field_));
     out.num("env.flight_field_err_max_nT", n_field_ ? field_nT_ : nan);
     out.num("env.flight_field_err_rms_nT",

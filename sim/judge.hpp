@@ -1,6 +1,8 @@
 // Scoring of the flight environment models against the truth (issue 14): the simulator's truth
 // does not use them (mk/truth.mk checks that with nm); this code, and only this code, evaluates
-// them for comparison, the way the flight application uses them, at the truth position and time.
+// them for comparison, through the flight's own reference layer (refs.h: IGRF degree, update
+// period and extrapolation, Sun series, parallax, aberration) configured as the application
+// configures it, at the truth position and time.
 #ifndef TSIM_JUDGE_HPP
 #define TSIM_JUDGE_HPP
 
@@ -9,6 +11,10 @@
 #include <vector>
 
 #include "core.hpp"
+
+extern "C" {
+#include "topspin/refs.h"
+}
 
 namespace tsim
 {
@@ -22,16 +28,19 @@ class FlightEnvJudge
                    int degree, double interval_s);
     void observe(const Env &e); // call every frame; samples every interval_s
     void summary(Summary &out) const;
-    // The onboard IGRF degree the application uses (INTERBALL tos.field_degree, default 8;
-    // ROSAT field_degree, default 8, 0 = none); 13 (the flight library's full model) for the
-    // others, which carry no field model of their own (SCD, demo) or another one (USSP: the
-    // GGACS dipole, not judged here).
-    static int flight_field_degree(const std::string &app,
-                                   const std::vector<std::pair<std::string, double>> &params);
+    // The reference-layer configuration the application uses: INTERBALL (tos.field_degree,
+    // default 8, every step; Sun series from the spacecraft, geometric), ROSAT (field_degree,
+    // default 8, every 1 s extrapolated; apparent geocentric Sun every 10 s), USSP
+    // (refs.field_degree, default 10; 0 = its tilted dipole, not judged); the others carry no
+    // onboard model (SCD, demo): the flight library's best, degree 13 and the apparent Sun from
+    // the spacecraft, every step.
+    static ts_refs_config_t flight_refs_config(
+        const std::string &app, const std::vector<std::pair<std::string, double>> &params);
 
   private:
-    int degree_ = 13;
-    bool geocentric_sun_ = false; // ROSAT: the geocentric ts_sun_eci direction as spacecraft->Sun
+    ts_refs_config_t cfg_{};
+    ts_refs_state_t st_{};
+    bool every_frame_ = false; // periods > 0: the layer is stepped every frame, as onboard
     long long every_us_ = 0, next_us_ = 0;
     bool started_ = false;
     long long n_field_ = 0, n_sun_ = 0;
