@@ -28,11 +28,11 @@ $(TRUTH_PROBE): $(HOST)/obj/sim/tools/topspin-truth.o $(TRUTH_OBJ) $(LIB_PORT) $
 ALL_EXTRA += $(TRUTH_PROBE)
 
 # Lint: the simulator's truth objects must not reference any flight environment model
-# (ts_igrf_*, ts_sun_*, ts_moon_*, ts_gmst*, ts_era_*, ...). Only the scoring code (judge.o),
+# (ts_igrf_*, ts_refs_*, ts_sun_*, ts_moon_*, ts_gmst*, ts_era_*, ...). Only the scoring code (judge.o),
 # the flight link (flight.o) and the plants that issue 14 retires may.
 TRUTH_NM_ALLOW := $(HOST)/obj/sim/judge.o $(HOST)/obj/sim/flight.o \
 	$(HOST)/obj/sim/models/rosat_sim.o $(HOST)/obj/sim/models/ussp_run.o
-TRUTH_NM_RE := ' U (ts_igrf_|ts_sun_|ts_moon_|ts_gmst|ts_era_|ts_precession|ts_dcm_ecef|ts_ecliptic|ts_eclipse|ts_time_decimal_year|ts_time_days_ut1)'
+TRUTH_NM_RE := ' U (ts_igrf_|ts_refs_|ts_sun_|ts_moon_|ts_gmst|ts_era_|ts_precession|ts_dcm_ecef|ts_ecliptic|ts_eclipse|ts_time_decimal_year|ts_time_days_ut1)'
 .PHONY: truth-nm
 TEST_EXTRA += truth-nm
 truth-nm: $(SIM_OBJ) $(HOST)/obj/sim/tools/topspin-truth.o

@@ -179,25 +179,35 @@ MoonNode moon_node_at(ts_time_us_t t_us)
     return n;
 }
 
-SunNode sun_interp(ts_time_us_t t_us)
+SunNode mix(const SunNode &a, const SunNode &b, double f)
 {
-    thread_local NodeCache<SunNode> cache;
-    const long long k = floor_div(t_us, kEphemNodeUs);
-    const double f = static_cast<double>(t_us - k * kEphemNodeUs) / kEphemNodeUs;
-    auto make = [](long long kk) { return sun_node_at(kk * kEphemNodeUs); };
-    const SunNode a = cache.get(k, make), &b = cache.get(k + 1, make);
     return SunNode{a.r_km + f * (b.r_km - a.r_km),
                    a.v_earth_kmps + f * (b.v_earth_kmps - a.v_earth_kmps),
                    a.v_sun_kmps + f * (b.v_sun_kmps - a.v_sun_kmps)};
 }
+MoonNode mix(const MoonNode &a, const MoonNode &b, double f)
+{
+    return MoonNode{a.r_km + f * (b.r_km - a.r_km), a.v_kmps + f * (b.v_kmps - a.v_kmps)};
+}
+
+// Linear between the ephemeris nodes that bracket t.
+template <class V> V interp_nodes(NodeCache<V> &cache, ts_time_us_t t_us, V (*at)(ts_time_us_t))
+{
+    const long long k = floor_div(t_us, kEphemNodeUs);
+    const double f = static_cast<double>(t_us - k * kEphemNodeUs) / kEphemNodeUs;
+    auto make = [at](long long kk) { return at(kk * kEphemNodeUs); };
+    const V a = cache.get(k, make);
+    return mix(a, cache.get(k + 1, make), f);
+}
+SunNode sun_interp(ts_time_us_t t_us)
+{
+    thread_local NodeCache<SunNode> cache;
+    return interp_nodes(cache, t_us, sun_node_at);
+}
 MoonNode moon_interp(ts_time_us_t t_us)
 {
     thread_local NodeCache<MoonNode> cache;
-    const long long k = floor_div(t_us, kEphemNodeUs);
-    const double f = static_cast<double>(t_us - k * kEphemNodeUs) / kEphemNodeUs;
-    auto make = [](long long kk) { return moon_node_at(kk * kEphemNodeUs); };
-    const MoonNode a = cache.get(k, make), &b = cache.get(k + 1, make);
-    return MoonNode{a.r_km + f * (b.r_km - a.r_km), a.v_kmps + f * (b.v_kmps - a.v_kmps)};
+    return interp_nodes(cache, t_us, moon_node_at);
 }
 
 // Light-time corrected (the Sun's barycentric motion) and aberrated direction of the Sun from
