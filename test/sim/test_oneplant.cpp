@@ -8,6 +8,7 @@
 #include "check.hpp"
 #include "model_fixture.hpp"
 #include "physics.hpp"
+#include "truth.hpp"
 
 using namespace tsim;
 
@@ -30,7 +31,7 @@ TEST(field_model_dipole_is_the_igrf_degree_one_and_names_are_checked)
 {
     const ts_time_us_t t = 836827200000000LL; // 2026-07-09
     const Vec3 r(4000, -3000, 5000);
-    const Mat3 A = eci_to_ecef(t);
+    const Mat3 A = EarthOrientation().itrs_from_gcrs(t);
     const Vec3 d = field_model_eci_nT(FieldModel::Dipole, t, r, 13, A);
     CHECK_NEAR((d - field_eci_nT(t, r, 1, A)).norm(), 0.0, 0.0);
     // a dipole: |B| ~ 30000 (a/r)^3 .. 2x that; igrf differs from it by the higher degrees
@@ -145,7 +146,7 @@ TEST(rosat_reference_field_is_the_turned_frozen_model)
     const ts_time_us_t t = 836827200000000LL; // 2026-07-09, the model epoch's date
     p.env.t_us = t;
     p.env.r_eci_km = Vec3(4000, -3000, 5000);
-    p.env.A_ecef_eci = eci_to_ecef(t);
+    p.env.A_ecef_eci = EarthOrientation().itrs_from_gcrs(t);
     p.env.b_eci_nT = field_eci_nT(t, p.env.r_eci_km, 13, p.env.A_ecef_eci);
     const ts_sensors_t s = p.sense(0.0);
     CHECK(s.ref.pos_valid && s.ref.field_valid && s.ref.sun_valid);
