@@ -142,6 +142,9 @@ typedef struct {
 typedef struct {
     bool have_good;
     ts_scdad_mag_output_t last_good;
+    /* scratch of the least-squares fit (caller-owned, keeps the stack small) */
+    double a[2 * TS_SCDAD_SET_N * 7], r[2 * TS_SCDAD_SET_N];
+    double work[2 * TS_SCDAD_SET_N * 7 + 2 * TS_SCDAD_SET_N];
 } ts_scdad_mag_state_t;
 
 void ts_scdad_mag_config_default(ts_scdad_mag_config_t *c);
@@ -277,8 +280,9 @@ void ts_scdad_config_default(ts_scdad_config_t *c);
 ts_status_t ts_scdad_init(ts_scdad_state_t *s, ts_scdad_config_t *c);
 void ts_scdad_reset(ts_scdad_state_t *s);
 
-#define TS_SCDAD_TC_RESET 0x1801u      /* no data */
-#define TS_SCDAD_TC_SEED_AXIS 0x1802u  /* f64 RA, f64 Dec (rad), f64 omega (rad/s), little endian  \
+#define TS_SCDAD_TC_RESET 0x1801u /* no data */
+#define TS_SCDAD_TC_SEED_AXIS                                                                      \
+    0x1802u                            /* f64 RA, f64 Dec (rad), f64 omega (rad/s), little endian  \
                                         */
 #define TS_SCDAD_TC_SET_GUARDS 0x1803u /* f64 sun_b_guard_rad, f64 coplanar_min */
 /* The one telecommand handler. Guards are validated (0 <= guard < pi/2, 0 <= coplanar < 1) and
