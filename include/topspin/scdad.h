@@ -185,6 +185,8 @@ typedef struct {
     bool held;          /* eclipse / no valid word this pass: last pass value ("evening") */
     double aspect_rad, sigma_rad;
     uint32_t n_words; /* valid words in the value's pass */
+    bool pass_closed; /* this step's new_pass closed a pass with valid words: its final */
+    double closed_rad, closed_sigma_rad; /* value (feed an estimator once per pass) */
     ts_time_us_t age_us;
 } ts_scdad_sun_output_t;
 
@@ -209,7 +211,7 @@ ts_status_t ts_scdad_sun_step(ts_scdad_sun_state_t *s, const ts_scdad_sun_config
  *   da/dt = (p_drift / omega) (a x B)       (residual moment along the spin axis / inertia)
  *   d omega/dt = -p_decay |a x B|^2 omega   (eddy-current parameter / inertia)
  * B = model field in the reference frame (tesla). Measurements: sun aspect acos(a . S),
- * magnetic aspect acos(a . B/|B|), spin rate. */
+ * magnetic aspect acos(a . B/|B|), the magnetometer's spin rate ts_scdad_apparent_rate. */
 #define TS_SCDAD_EST_N 5
 typedef struct {
     double q_axis_rad2ps; /* process noise of RA and Dec (rad^2/s) */
@@ -229,8 +231,10 @@ typedef struct {
 } ts_scdad_est_state_t;
 
 typedef struct {
-    double b_ref_t[3]; /* model field at t_us, reference frame, tesla */
-    double sun_r[3];   /* Sun direction, reference (unit) */
+    double b_ref_t[3];   /* model field at t_us, reference frame, tesla */
+    double b_dot_tps[3]; /* its rate of change (tesla/s): the MAG "gyro" measures the spin
+                          * relative to the field's rotation about the axis */
+    double sun_r[3];     /* Sun direction, reference (unit) */
     bool have_sun, have_mag, have_rate;
     double sun_aspect_rad, sigma_sun_rad;
     double mag_aspect_rad, sigma_mag_rad;
@@ -246,6 +250,10 @@ typedef struct {
     uint8_t accepted, gated; /* measurements of this step */
 } ts_scdad_est_output_t;
 
+/* Spin rate the magnetometer sees (the fitted frequency of a set): omega minus the rotation rate
+ * of the field about the axis, a . (B x Bdot) / |B_perp|^2. Seed ts_scdad_mag_step with it. */
+double ts_scdad_apparent_rate(const double axis_r[3], const double b[3], const double b_dot[3],
+                              double omega_radps);
 void ts_scdad_est_config_default(ts_scdad_est_config_t *c);
 ts_status_t ts_scdad_est_init(ts_scdad_est_state_t *s, const ts_scdad_est_config_t *c);
 void ts_scdad_est_reset(ts_scdad_est_state_t *s);
@@ -277,21 +285,20 @@ typedef struct {
 } ts_scdad_state_t;
 
 void ts_scdad_config_default(ts_scdad_config_t *c);
-ts_status_t ts_scdad_init(ts_scdad_state_t *s, ts_scdad_config_t *c);
+ts_status_t ts_scdad_init(ts_scdad_state_t *s, const ts_scdad_config_t *c);
 void ts_scdad_reset(ts_scdad_state_t *s);
 
-#define TS_SCDAD_TC_RESET 0x1801u /* no data */
-#define TS_SCDAD_TC_SEED_AXIS                                                                      \
-    0x1802u                            /* f64 RA, f64 Dec (rad), f64 omega (rad/s), little endian  \
-                                        */
+/* Telecommand opcodes; payload fields big endian (ts_put_f64). */
+#define TS_SCDAD_TC_RESET 0x1801u      /* no data */
+#define TS_SCDAD_TC_SEED_AXIS 0x1802u  /* f64 RA, f64 Dec (rad), f64 omega (rad/s) */
 #define TS_SCDAD_TC_SET_GUARDS 0x1803u /* f64 sun_b_guard_rad, f64 coplanar_min */
 /* The one telecommand handler. Guards are validated (0 <= guard < pi/2, 0 <= coplanar < 1) and
  * written to the config; TS_ERR_RANGE names nothing written. */
 ts_status_t ts_scdad_tc(ts_scdad_state_t *s, ts_scdad_config_t *c, ts_time_us_t t_us,
                         uint16_t opcode, const uint8_t *data, size_t len);
 
-/* Telemetry (little-endian f32): sun aspect + sigma, mag aspect + sigma, both solutions' axes
- * (RA, Dec each), the estimate (5) and its sigmas (5) = 18 f32, then i8 chosen, u8 att status,
+/* Telemetry (big-endian f32, ts_put_f32): sun aspect + sigma, mag aspect + sigma, both solutions'
+ * axes (RA, Dec each), the estimate (5) and its sigmas (5) = 18 f32, then i8 chosen, u8 att status,
  * u8 est status, u8 sun held. */
 #define TS_SCDAD_TM_PAYLOAD_BYTES 76u
 size_t ts_scdad_tm_payload(const ts_scdad_state_t *s, uint8_t *buf, size_t cap);

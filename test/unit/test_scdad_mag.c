@@ -123,6 +123,16 @@ static void test_spike_each_position(void)
     CU_ASSERT_EQUAL(ts_scdad_mag_step(&s, &c, 0, &in, &out), TS_OK);
     CU_ASSERT((out.rejected[0] & 3u) == 3u);
     TS_ASSERT_NEAR(out.b_perp, 250.0, 0.6);
+    /* three 40 mG spikes in one set: with an rms scale they inflate sigma to ~12 mG and hide
+     * below 3 sigma (seen in test_scdad_loop); the median scale rejects all three */
+    build(&in, &g, g.omega);
+    in.x[0] += 40.0;
+    in.x[3] += 40.0;
+    in.x[23] += 40.0;
+    CU_ASSERT_EQUAL(ts_scdad_mag_step(&s, &c, 0, &in, &out), TS_OK);
+    CU_ASSERT_EQUAL(out.rejected[0] & 0x00800009u, 0x00800009u);
+    CU_ASSERT(out.n_iter >= 4u); /* one point per iteration */
+    TS_ASSERT_NEAR(out.b_perp, 250.0, 0.6);
 }
 
 /* Problem 9: 120 rpm at 2 Hz is a full turn per sample; 119.2 rpm (orbit 2) is < pi/2 apparent

@@ -139,7 +139,6 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
         return out->status = TS_ERR_SINGULAR;
     }
     double p[7] = {0};
-    const int dof_w = in->freq_fixed ? 0 : 1;
     for (uint8_t iter = 0; iter < NS; iter++) {
         if (popcount32(used[0]) < c->min_points || popcount32(used[1]) < c->min_points)
             return out->status = TS_ERR_RANK;
@@ -147,21 +146,29 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
         const ts_status_t st = fit(s, c, in, used, p);
         if (st != TS_OK)
             return out->status = st;
-        /* residual sigma per axis, then the single worst point over both axes */
+        /* residual scale per axis (robust: 1.4826 x median |r|, so that several spikes in a
+         * set cannot inflate it and hide each other), then the single worst point over both
+         * axes */
         double sig[2], worst = 0.0;
         int wa = -1, wk = -1;
         for (int ax = 0; ax < 2; ax++) {
             const double *v = ax ? in->y : in->x;
-            double ss = 0.0;
+            double ss = 0.0, ar[NS];
             const int nu = popcount32(used[ax]);
+            int na = 0;
             for (int k = 0; k < NS; k++)
                 if (used[ax] & (1u << k)) {
                     const double t = c->dt_s * (double)k;
                     const double r = v[k] - (p[3 * ax] * cos(p[6] * t) +
                                              p[3 * ax + 1] * sin(p[6] * t) + p[3 * ax + 2]);
                     ss += r * r;
+                    int j = na++; /* insertion sort of |r| */
+                    for (; j > 0 && ar[j - 1] > fabs(r); j--)
+                        ar[j] = ar[j - 1];
+                    ar[j] = fabs(r);
                 }
-            sig[ax] = fmax(c->sigma_floor, sqrt(ss / ((double)(nu - 3) - 0.5 * dof_w)));
+            const double med = (na % 2) ? ar[na / 2] : 0.5 * (ar[na / 2 - 1] + ar[na / 2]);
+            sig[ax] = fmax(c->sigma_floor, 1.4826 * med);
             out->resid_rms[ax] = sqrt(ss / (double)nu);
             for (int k = 0; k < NS; k++)
                 if (used[ax] & (1u << k)) {
@@ -347,6 +354,9 @@ ts_status_t ts_scdad_sun_step(ts_scdad_sun_state_t *s, const ts_scdad_sun_config
             s->held_n = s->n;
             s->have_held = true;
             s->t_held_us = t_us;
+            out->pass_closed = true;
+            out->closed_rad = s->held_rad;
+            out->closed_sigma_rad = s->held_sigma_rad;
         }
         s->sum = s->sum2 = 0.0;
         s->n = 0u;
