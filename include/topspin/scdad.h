@@ -166,6 +166,12 @@ ts_status_t ts_scdad_mag_aspect(const double b_perp[2], const double sigma_perp[
                                 double theta_seed, uint8_t max_iter, double tol_rad, double *theta,
                                 double *sigma_theta, uint8_t *n_iter);
 
+/* Sign of the field along the spin axis for ts_scdad_mag_aspect (problem 11: z for the sign
+ * only): the z mean's sign when |z_mean| >= z_sign_min (the z-bias uncertainty, several sigma),
+ * else the sign of cos(predicted magnetic aspect) when a prediction exists (the propagated
+ * axis), else 0: unresolved, the set gives no magnetic aspect. */
+int ts_scdad_aspect_sign(double z_mean, double z_sign_min, bool have_pred, double pred_aspect_rad);
+
 /* ---------------- sun: aspect per pass ---------------- */
 typedef struct {
     double lsb_rad;    /* 1 deg */

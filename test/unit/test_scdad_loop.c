@@ -238,8 +238,10 @@ static void run_loop(figs_t *f, double days)
             const double bmod = ts_v3_norm(Bm) / MG;
             double th = 0.0, sth = 0.0;
             const double seed = ts_v3_angle(S.est_out.status == TS_OK ? S.est_out.axis_r : bu, bu);
-            if (ts_scdad_mag_aspect(bp, sp, mo.z_mean, 0.0, bmod, 0.01 * bmod, seed, 20u, 1e-9, &th,
-                                    &sth, NULL) == TS_OK) {
+            /* z sign trusted beyond 3 sigma of the per-pass z bias, else the prediction's */
+            const int sgn = ts_scdad_aspect_sign(mo.z_mean, 60.0, S.est_out.status == TS_OK, seed);
+            if (sgn != 0 && ts_scdad_mag_aspect(bp, sp, (double)sgn, 0.0, bmod, 0.01 * bmod, seed,
+                                                20u, 1e-9, &th, &sth, NULL) == TS_OK) {
                 f->n_aspect_ok++;
                 ei.have_mag = true;
                 ei.mag_aspect_rad = th;
@@ -338,6 +340,7 @@ static void test_closed_loop_5_days(void)
     CU_ASSERT(f.err_max_deg <= 1.0); /* SCD1's target (Lopes et al., digest s6(b)) */
     CU_ASSERT(f.n_sh_ok > 1000u);
     CU_ASSERT(f.n_sh_wrong * 100u <= f.n_sh_ok); /* continuity picks the true one >= 99 % */
+    CU_ASSERT(f.sh_err_med_deg < 1.0);           /* the single-set solution, typical */
     CU_ASSERT(fabs(f.drift_rel_err) < 0.2);
     CU_ASSERT(f.n_spikes > 500u && f.n_spikes_rejected == f.n_spikes); /* every 40 mG spike */
     const char *path = getenv("TS_SCDAD_BENCH_JSON");

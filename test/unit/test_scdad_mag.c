@@ -254,6 +254,16 @@ static void test_aspect_newton(void)
         TS_ERR_ARG);
 }
 
+static void test_aspect_sign(void)
+{
+    CU_ASSERT_EQUAL(ts_scdad_aspect_sign(-80.0, 60.0, true, 10.0 * DEG), -1); /* z decides */
+    CU_ASSERT_EQUAL(ts_scdad_aspect_sign(70.0, 60.0, false, 0.0), 1);
+    CU_ASSERT_EQUAL(ts_scdad_aspect_sign(-20.0, 60.0, true, 80.0 * DEG), 1); /* prediction */
+    CU_ASSERT_EQUAL(ts_scdad_aspect_sign(20.0, 60.0, true, 100.0 * DEG), -1);
+    CU_ASSERT_EQUAL(ts_scdad_aspect_sign(20.0, 60.0, false, 0.0), 0); /* unresolved */
+    CU_ASSERT_EQUAL(ts_scdad_aspect_sign(NAN, 60.0, false, 0.0), 0);
+}
+
 static void test_sun_pass(void)
 {
     ts_scdad_sun_config_t c;
@@ -299,6 +309,7 @@ int main(void)
         {"2 Hz / 120 rpm resonance flagged (problem 9)", test_resonance},
         {"bad input, too few points, seed tolerance", test_bad_input},
         {"Newton-Raphson aspect: closed form, grid, refusals", test_aspect_newton},
+        {"field sign: z beyond its bias, else the prediction", test_aspect_sign},
         {"sun aspect per pass, held through eclipse", test_sun_pass},
     };
     return TS_RUN_SUITE("scdad_mag", cases);

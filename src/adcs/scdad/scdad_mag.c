@@ -294,6 +294,15 @@ ts_status_t ts_scdad_mag_aspect(const double b_perp[2], const double sigma_perp[
     return TS_ERR_NOT_CONVERGED;
 }
 
+int ts_scdad_aspect_sign(double z_mean, double z_sign_min, bool have_pred, double pred_aspect_rad)
+{
+    if (isfinite(z_mean) && fabs(z_mean) >= z_sign_min)
+        return z_mean >= 0.0 ? 1 : -1;
+    if (have_pred && isfinite(pred_aspect_rad) && fabs(cos(pred_aspect_rad)) > 1e-9)
+        return cos(pred_aspect_rad) > 0.0 ? 1 : -1;
+    return 0;
+}
+
 /* ---------------- sun aspect per pass ---------------- */
 void ts_scdad_sun_config_default(ts_scdad_sun_config_t *c)
 {
