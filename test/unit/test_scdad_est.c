@@ -44,7 +44,7 @@ static void test_propagation_closed_form(void)
     const double lam = 200.0 * ts_v3_dot(axb, axb);
     const double wT = w0 * exp(-lam * T);
     /* precession angle: integral of p |B| / omega(t) dt, omega(t) = w0 exp(-lam t) */
-    const double ang = -0.06 * bn * (exp(lam * T) - 1.0) / (lam * w0);
+    const double ang = -0.06 * bn * expm1(lam * T) / (lam * w0);
     rodrigues(want, a0, bu, ang);
     CU_ASSERT(fabs(ang) > 1.0 * DEG); /* 1.1 deg: the test sees a missing propagation */
     TS_ASSERT_NEAR(ts_v3_angle(out.axis_r, want), 0.0, 1e-4 * DEG);

@@ -59,7 +59,7 @@ static ts_status_t gn_solve(ts_scdad_mag_state_t *s, const ts_scdad_mag_config_t
 {
     const size_t n = free_w ? 7u : 6u;
     size_t m = 0;
-    for (int ax = 0; ax < 2; ax++) {
+    for (size_t ax = 0; ax < 2u; ax++) {
         const double *v = ax ? in->y : in->x;
         const double a = p[3 * ax], b = p[3 * ax + 1], cc = p[3 * ax + 2];
         for (int k = 0; k < NS; k++) {
@@ -151,9 +151,9 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
          * axes */
         double sig[2], worst = 0.0;
         int wa = -1, wk = -1;
-        for (int ax = 0; ax < 2; ax++) {
+        for (size_t ax = 0; ax < 2u; ax++) {
             const double *v = ax ? in->y : in->x;
-            double ss = 0.0, ar[NS];
+            double ss = 0.0, ar[NS] = {0};
             const int nu = popcount32(used[ax]);
             int na = 0;
             for (int k = 0; k < NS; k++)
@@ -177,13 +177,13 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
                                              p[3 * ax + 1] * sin(p[6] * t) + p[3 * ax + 2]);
                     if (fabs(r) / sig[ax] > worst) {
                         worst = fabs(r) / sig[ax];
-                        wa = ax;
+                        wa = (int)ax;
                         wk = k;
                     }
                 }
         }
         if (worst <= c->gate_sigma || wa < 0) {
-            for (int ax = 0; ax < 2; ax++) {
+            for (size_t ax = 0; ax < 2u; ax++) {
                 const int nu = popcount32(used[ax]);
                 out->amp[ax] = hypot(p[3 * ax], p[3 * ax + 1]);
                 out->phase_rad[ax] = atan2(-p[3 * ax + 1], p[3 * ax]);
