@@ -38,14 +38,19 @@ static void build(ts_scdad_mag_input_t *in, const sig_t *g, double seed)
     in->omega_seed_radps = seed;
 }
 
+static void mag_fixture(ts_scdad_mag_config_t *c, ts_scdad_mag_state_t *s)
+{
+    ts_scdad_mag_config_default(c);
+    CU_ASSERT_EQUAL_FATAL(ts_scdad_mag_init(s, c), TS_OK);
+}
+
 static const sig_t SCD = {250.0, -16.0, 55.0, 0.7, 100.0 * RPM, -120.0, 0.0};
 
 static void test_clean_fit(void)
 {
     ts_scdad_mag_config_t c;
-    ts_scdad_mag_config_default(&c);
     ts_scdad_mag_state_t s;
-    CU_ASSERT_EQUAL_FATAL(ts_scdad_mag_init(&s, &c), TS_OK);
+    mag_fixture(&c, &s);
     ts_scdad_mag_input_t in;
     build(&in, &SCD, SCD.omega * 1.01);
     ts_scdad_mag_output_t out;
@@ -68,9 +73,8 @@ static void test_clean_fit(void)
 static void test_frequency_fit_needed(void)
 {
     ts_scdad_mag_config_t c;
-    ts_scdad_mag_config_default(&c);
     ts_scdad_mag_state_t s;
-    CU_ASSERT_EQUAL_FATAL(ts_scdad_mag_init(&s, &c), TS_OK);
+    mag_fixture(&c, &s);
     sig_t g = SCD;
     g.sigma = 0.5;
     ts_scdad_mag_input_t in;
@@ -91,9 +95,8 @@ static void test_frequency_fit_needed(void)
 static void test_spike_each_position(void)
 {
     ts_scdad_mag_config_t c;
-    ts_scdad_mag_config_default(&c);
     ts_scdad_mag_state_t s;
-    CU_ASSERT_EQUAL_FATAL(ts_scdad_mag_init(&s, &c), TS_OK);
+    mag_fixture(&c, &s);
     sig_t g = SCD;
     g.sigma = 0.5;
     int bad = 0;
@@ -140,9 +143,8 @@ static void test_spike_each_position(void)
 static void test_resonance(void)
 {
     ts_scdad_mag_config_t c;
-    ts_scdad_mag_config_default(&c);
     ts_scdad_mag_state_t s;
-    CU_ASSERT_EQUAL_FATAL(ts_scdad_mag_init(&s, &c), TS_OK);
+    mag_fixture(&c, &s);
     ts_scdad_mag_input_t in;
     ts_scdad_mag_output_t out;
     build(&in, &SCD, SCD.omega);
@@ -173,9 +175,8 @@ static void test_resonance(void)
 static void test_bad_input(void)
 {
     ts_scdad_mag_config_t c;
-    ts_scdad_mag_config_default(&c);
     ts_scdad_mag_state_t s;
-    CU_ASSERT_EQUAL_FATAL(ts_scdad_mag_init(&s, &c), TS_OK);
+    mag_fixture(&c, &s);
     ts_scdad_mag_input_t in;
     ts_scdad_mag_output_t out;
     build(&in, &SCD, NAN);

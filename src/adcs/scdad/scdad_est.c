@@ -96,6 +96,26 @@ static void dyn(double xd[N], const double x[N], const double B[3])
     xd[4] = 0.0;
 }
 
+/* P = A P A^T (+ r k k^T when k is given) */
+static void congruence(double P[N][N], double A[N][N], const double *k, double r)
+{
+    double T[N][N];
+    for (int i = 0; i < N; i++)
+        for (int j = 0; j < N; j++) {
+            double acc = 0.0;
+            for (int m = 0; m < N; m++)
+                acc += A[i][m] * P[m][j];
+            T[i][j] = acc;
+        }
+    for (int i = 0; i < N; i++)
+        for (int j = 0; j < N; j++) {
+            double acc = k ? k[i] * r * k[j] : 0.0;
+            for (int m = 0; m < N; m++)
+                acc += T[i][m] * A[j][m];
+            P[i][j] = acc;
+        }
+}
+
 static void propagate(ts_scdad_est_state_t *s, const ts_scdad_est_config_t *c, double dt,
                       const double B[3])
 {
@@ -121,24 +141,11 @@ static void propagate(ts_scdad_est_state_t *s, const ts_scdad_est_config_t *c, d
     s->x[0] = ts_wrap_two_pi(s->x[0]);
     s->x[1] = fmin(fmax(s->x[1], -DEC_MAX), DEC_MAX);
     /* P = F P F^T + Q dt, F = I + J dt */
-    double F[N][N], T[N][N];
+    double F[N][N];
     for (int i = 0; i < N; i++)
         for (int j = 0; j < N; j++)
             F[i][j] = (i == j ? 1.0 : 0.0) + J[i][j] * dt;
-    for (int i = 0; i < N; i++)
-        for (int j = 0; j < N; j++) {
-            double acc = 0.0;
-            for (int k = 0; k < N; k++)
-                acc += F[i][k] * s->P[k][j];
-            T[i][j] = acc;
-        }
-    for (int i = 0; i < N; i++)
-        for (int j = 0; j < N; j++) {
-            double acc = 0.0;
-            for (int k = 0; k < N; k++)
-                acc += T[i][k] * F[j][k];
-            s->P[i][j] = acc;
-        }
+    congruence(s->P, F, NULL, 0.0);
     const double q[N] = {c->q_axis_rad2ps, c->q_axis_rad2ps, c->q_rate, c->q_drift, c->q_decay};
     for (int i = 0; i < N; i++)
         s->P[i][i] += q[i] * dt;
@@ -202,24 +209,11 @@ static bool update(ts_scdad_est_state_t *s, const ts_scdad_est_config_t *c, int 
         s->x[i] += K[i] * nu;
     }
     /* Joseph: P = (I - K H) P (I - K H)^T + K R K^T */
-    double A[N][N], T[N][N];
+    double A[N][N];
     for (int i = 0; i < N; i++)
         for (int j = 0; j < N; j++)
             A[i][j] = (i == j ? 1.0 : 0.0) - K[i] * H[j];
-    for (int i = 0; i < N; i++)
-        for (int j = 0; j < N; j++) {
-            double acc = 0.0;
-            for (int k = 0; k < N; k++)
-                acc += A[i][k] * s->P[k][j];
-            T[i][j] = acc;
-        }
-    for (int i = 0; i < N; i++)
-        for (int j = 0; j < N; j++) {
-            double acc = K[i] * R * K[j];
-            for (int k = 0; k < N; k++)
-                acc += T[i][k] * A[j][k];
-            s->P[i][j] = acc;
-        }
+    congruence(s->P, A, K, R);
     s->x[0] = ts_wrap_two_pi(s->x[0]);
     s->x[1] = fmin(fmax(s->x[1], -DEC_MAX), DEC_MAX);
     s->n_update++;
