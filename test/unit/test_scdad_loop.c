@@ -1,12 +1,12 @@
 /* Closed loop of the SCD spin-axis attitude module on synthetic geometry (issue 18 part 4):
- * SCD1-like orbit (760 km circular, 25 deg), tilted dipole field (the truth carries a 150 nT
- * field the onboard model lacks), Sun moving on the ecliptic with cylindrical eclipses, the spin
- * axis drifting under a residual moment along it and the spin decaying by eddy currents (the
- * same laws the estimator models: a limitation, the truth and the model share them), 2 Hz
- * magnetometer with SCD1's biases (x -16 mG, y 55 mG, z varying per pass, 0.5 mG noise, spikes)
- * and a 1-degree DSS. Every chain link runs: mag set fit -> Newton-Raphson magnetic aspect,
- * sun aspect per pass -> EKF; Shuster's solution per set with the EKF axis as the prior.
- * Figures printed, and written as the bench part when TS_SCDAD_BENCH_JSON names a file. */
+ * SCD1-like orbit (760 km circular, 25 deg), tilted dipole field (the truth carries 150-190 nT
+ * the onboard model lacks), Sun moving on the ecliptic with cylindrical eclipses, the angular
+ * momentum integrated under SCD1's residual dipole (-0.65 A m^2 along the axis) and eddy torque
+ * (p = 500 m^4/ohm, I_z 13.4 kg m^2; scd1-decay.ini), 90 rpm; 2 Hz magnetometer with SCD1's
+ * biases (x -16 mG, y 55 mG, z random per pass), 0.5 mG noise, 40 mG spikes; 1-degree DSS.
+ * Chain: mag set fit -> field sign -> Newton-Raphson magnetic aspect, sun aspect per pass ->
+ * EKF; Shuster's solution per set with the EKF axis as the prior. Figures printed, and written
+ * as the bench part when TS_SCDAD_BENCH_JSON names a file. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,7 +21,6 @@
 
 static const double RE = 6371.2e3, MU = 3.986004418e14, B0 = 3.0e-5, WE = 7.2921159e-5;
 static const double R_ORB = 6378.137e3 + 760e3, INC = 25.0 * DEG;
-static const double PD_TRUE = 0.063, PE_TRUE = 230.0; /* ~1 deg/day drift, ~100 day decay */
 
 static uint32_t rng = 20261222u;
 static double urand(void)
@@ -77,37 +76,52 @@ static bool eclipse(double t)
     return p < 0.0 && ts_v3_norm(perp) < 6378.137e3;
 }
 
-/* truth: x = [ra dec omega], the laws of scdad.h */
-static void truth_f(double xd[3], const double x[3], const double B[3])
+/* truth: the angular momentum vector h (inertial) of a nutation-free spin about the principal
+ * axis, torques of Carrara & Guedes (digest s3) with SCD1's numbers (sim/scenarios/scd1-decay.ini):
+ * residual dipole M_RES along the spin axis, eddy currents T = p (w x B) x B. Written
+ * independently of the estimator's RA/Dec laws; the eddy torque's component normal to the axis
+ * (p (w.B) B_perp) is a drift the estimator does not model. */
+static const double IZ = 13.4, M_RES = -0.65, P_EDDY = 500.0;
+static const double PD_TRUE = -0.65 / 13.4, PE_TRUE = 500.0 / 13.4; /* what the EKF estimates */
+static double g_h[3];
+
+static void torque(double T[3], const double h[3], const double B[3])
 {
-    double a[3] = {cos(x[1]) * cos(x[0]), cos(x[1]) * sin(x[0]), sin(x[1])}, axb[3];
+    double a[3], w[3], axb[3], wxb[3], e[3];
+    (void)ts_v3_unit(a, h);
+    ts_v3_scale(w, 1.0 / IZ, h);
     ts_v3_cross(axb, a, B);
-    const double era[3] = {-sin(x[0]), cos(x[0]), 0.0};
-    const double ede[3] = {-sin(x[1]) * cos(x[0]), -sin(x[1]) * sin(x[0]), cos(x[1])};
-    xd[0] = PD_TRUE / x[2] * ts_v3_dot(axb, era) / cos(x[1]);
-    xd[1] = PD_TRUE / x[2] * ts_v3_dot(axb, ede);
-    xd[2] = -PE_TRUE * ts_v3_dot(axb, axb) * x[2];
+    ts_v3_cross(wxb, w, B);
+    ts_v3_cross(e, wxb, B);
+    for (int i = 0; i < 3; i++)
+        T[i] = M_RES * axb[i] + P_EDDY * e[i];
+}
+
+static void h_to_x(double x[3])
+{
+    const double hn = ts_v3_norm(g_h);
+    x[0] = ts_wrap_two_pi(atan2(g_h[1], g_h[0]));
+    x[1] = asin(g_h[2] / hn);
+    x[2] = hn / IZ;
 }
 
 static void truth_step(double x[3], double *psi, double t, double h)
 {
-    double k1[3], k2[3], k3[3], k4[3], xt[3], B[3];
+    double k1[3], k2[3], k3[3], k4[3], ht[3], B[3];
     field(B, t, 1);
-    truth_f(k1, x, B);
+    torque(k1, g_h, B);
     field(B, t + 0.5 * h, 1);
-    for (int i = 0; i < 3; i++)
-        xt[i] = x[i] + 0.5 * h * k1[i];
-    truth_f(k2, xt, B);
-    for (int i = 0; i < 3; i++)
-        xt[i] = x[i] + 0.5 * h * k2[i];
-    truth_f(k3, xt, B);
+    ts_v3_axpy(ht, 0.5 * h, k1, g_h);
+    torque(k2, ht, B);
+    ts_v3_axpy(ht, 0.5 * h, k2, g_h);
+    torque(k3, ht, B);
     field(B, t + h, 1);
-    for (int i = 0; i < 3; i++)
-        xt[i] = x[i] + h * k3[i];
-    truth_f(k4, xt, B);
+    ts_v3_axpy(ht, h, k3, g_h);
+    torque(k4, ht, B);
     const double w0 = x[2];
     for (int i = 0; i < 3; i++)
-        x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        g_h[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    h_to_x(x);
     *psi += 0.5 * h * (w0 + x[2]);
 }
 
@@ -141,6 +155,8 @@ static void run_loop(figs_t *f, double days)
     ts_scdad_config_default(&C);
     CU_ASSERT_EQUAL_FATAL(ts_scdad_init(&S, &C), TS_OK);
     double x[3] = {60.0 * DEG, 35.0 * DEG, 90.0 * RPM}, psi = 0.3;
+    axis(g_h, x);
+    ts_v3_scale(g_h, IZ * x[2], g_h);
     /* seed: the attitude prediction, 8 deg and 0.5 rpm off */
     uint8_t d[24];
     ts_put_f64(d, x[0] + 7.0 * DEG);
