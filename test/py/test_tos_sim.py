@@ -26,7 +26,10 @@ def run(scenario, *sets, duration):
 def test_auroral_alg1_and_shadow():
     # 4 h 50 min: lock, the first orbit's arcs and the forced 1 h outage at 4 h
     s = run("interball-auroral.ini", duration=17400)
-    assert s["tos.lock_time_s"] == pytest.approx(600.0, abs=1.0)
+    # issue 21 honest gate: the run starts at perigee, where the degree-8 onboard field is
+    # ~0.16 deg off (500 km); pulses start once the predicted 3 sigma is <= 0.25 deg, at the
+    # latest with the third window (the first one fully above 3,000 km); issue 6 had 600 s
+    assert 600.0 - 1.0 <= s["tos.lock_time_s"] <= 1800.0 + 1.0
     assert s["tos.pulses_scored"] > 100
     assert s["tos.phase_err_rms_deg"] <= 0.2
     assert s["tos.phase_err_max_deg"] <= 0.5
@@ -38,7 +41,7 @@ def test_auroral_alg1_and_shadow():
 @pytest.mark.parametrize("rpm", [2.0, 0.3])  # spin periods 30 s and 200 s
 def test_auroral_spin_period_range(rpm):
     s = run("interball-auroral.ini", f"spacecraft.spin_rate_rpm={rpm}", duration=3600)
-    assert s["tos.lock_time_s"] == pytest.approx(600.0, abs=1.0)
+    assert 600.0 - 1.0 <= s["tos.lock_time_s"] <= 1800.0 + 1.0  # as above
     assert s["tos.phase_err_max_deg"] <= 0.5
     assert s["tos.pulses_doubled"] == 0
 
@@ -105,3 +108,20 @@ def test_tail_alg2_phase_and_l0():
         worst = max(worst, np.degrees(np.arccos(np.clip(l @ h[i + 1], -1, 1))))
     assert np.degrees(np.arccos(np.clip(h[0] @ h[-1], -1, 1))) > 0.2
     assert worst <= 0.002
+
+
+@pytest.mark.parametrize("offset", [420.0, 450.0])
+def test_ext_stream_eclipse_exit(offset):
+    # issue 21, short version of the ext_5nT sweep (tools/tos_sweep.py, 20 offsets in make bench):
+    # the window-grid offsets at which the eclipse exit (12,280 s) falls 140 and 170 s before a
+    # window boundary, the worst of the sweep before the fix (0.39 and 0.61 deg max). Bars: the
+    # issue's 5 nT / 0.05 deg targets and gate coverage >= 99.7 % (here: every pulse).
+    import sys
+    sys.path.insert(0, str(ROOT / "tools"))
+    import tos_sweep
+    r = tos_sweep.run_one(BUILD, "ext_5nT", offset)
+    assert r["exits"] and abs(r["exits"][0] - 12280.0) < 30.0
+    assert r["pulses"] >= 120 and r["after_exit_pulses"] >= 25
+    assert r["rms_deg"] <= 0.08
+    assert r["max_deg"] <= 0.25
+    assert r["gate_in"] >= 0.997 * r["gate_n"] and r["gate_n"] == r["pulses"]

@@ -76,9 +76,37 @@ static void test_autonomy_closed_frames(void)
 
 static ts_tc_t segment_tc(ts_time_us_t t, uint16_t id, int8_t u, uint32_t dur_s)
 {
-    ts_tc_t tc = {t, SC_TC_MNV_SEGMENT, SC_TC_MNV_SEGMENT_LEN, {0}};
-    sc_tc_mnv_segment_encode(tc.data, id, u, dur_s);
+    ts_tc_t tc = {t, TS_SPINCOIL_TC_MNV_SEGMENT, TS_SPINCOIL_TC_MNV_SEGMENT_LEN, {0}};
+    ts_spincoil_tc_mnv_segment_encode(tc.data, id, u, dur_s);
     return tc;
+}
+
+/* Issue 19: in eclipse the magnetometer gyro still measures the spin (10 Hz, no reference
+ * needed), but the autonomy acts only on the sun-sensor rate (meridian crossings, else toggle
+ * bit): with that rate missing the electronics are inhibited, whatever the magnetometer says. */
+static void test_autonomy_ignores_mag_rate(void)
+{
+    static ts_scd_app_t a;
+    const ts_app_param_t p[] = {{"spincoil.mag_rate_hz", 10}};
+    CU_ASSERT_EQUAL_FATAL(ts_scd_app_init(&a, T0, p, 1), TS_OK);
+    double last = -1, rate;
+    int k = 1;
+    for (; k <= 1200; k++) {
+        sensors_at(&a, 0.1 * k, 27.0, &last);
+        (void)ts_scd_app_step(&a, T0 + k * 100000);
+    }
+    CU_ASSERT(a.auto_out.enable);
+    for (; k <= 7000; k++) { /* eclipse: 580 s, beyond the toggle-bit timeout */
+        sensors_at(&a, 0.1 * k, 27.0, &last);
+        a.sensors.dss.valid = false;
+        (void)ts_scd_app_step(&a, T0 + k * 100000);
+    }
+    CU_ASSERT(!ts_scd_sun_rate(&a, &rate));
+    CU_ASSERT(a.gyro_out.valid); /* the magnetometer rate is there (27 rpm < 28) ... */
+    TS_ASSERT_NEAR(a.gyro_out.rate_radps / RPM, 27.0, 0.05);
+    CU_ASSERT(!a.auto_out.enable); /* ... but the autonomy is inhibited */
+    CU_ASSERT(a.auto_out.inhibited);
+    CU_ASSERT(!a.actuators.coil_on[1]);
 }
 
 static void test_timetagged_manoeuvre_and_abort(void)
@@ -93,7 +121,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s1), TS_OK);
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s2), TS_OK);
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s3), TS_OK);
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 3);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 3);
     int8_t seen[80] = {0};
     for (int k = 1; k <= 550; k++) {
         t = T0 + k * 100000;
@@ -107,7 +135,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     CU_ASSERT_EQUAL(seen[15], 1);
     CU_ASSERT_EQUAL(seen[35], -1);
     TS_ASSERT_NEAR(a.actuators.coil_dipole_Am2[0], 0, 0); /* 55 s: between s2 and s3 */
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 1);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 1);
     CU_ASSERT_EQUAL(a.mnv.segments_done, 2);
     /* abort while s3 is still queued and after it started */
     for (int k = 551; k <= 650; k++)
@@ -116,9 +144,9 @@ static void test_timetagged_manoeuvre_and_abort(void)
     TS_ASSERT_NEAR(a.actuators.coil_dipole_Am2[0], 6.0, 0);
     ts_tc_t s4 = segment_tc(T0 + 200 * TS_US_PER_S, 4, -1, 20);
     CU_ASSERT_EQUAL(ts_exec_tc_timetag(&a.exec, &s4), TS_OK);
-    ts_tc_t abort_tc = {0, SC_TC_MNV_ABORT, 0, {0}};
+    ts_tc_t abort_tc = {0, TS_SPINCOIL_TC_MNV_ABORT, 0, {0}};
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &abort_tc), TS_OK);
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 0);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 0);
     TS_ASSERT_NEAR(a.actuators.coil_dipole_Am2[0], 0, 0);
     for (int k = 651; k <= 2200; k++)
         (void)ts_scd_app_step(&a, T0 + k * 100000);
@@ -127,7 +155,7 @@ static void test_timetagged_manoeuvre_and_abort(void)
     /* bad telecommands are refused and change nothing */
     ts_tc_t bad = segment_tc(0, 1, 1, 0);
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &bad), TS_ERR_RANGE);
-    ts_tc_t lim = {0, SC_TC_SET_RATE_LIMITS, 8, {0}};
+    ts_tc_t lim = {0, TS_SPINCOIL_TC_SET_RATE_LIMITS, 8, {0}};
     (void)ts_put_f32(lim.data, 33.0f);
     (void)ts_put_f32(&lim.data[4], 29.0f);
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &lim), TS_ERR_RANGE);
@@ -135,9 +163,30 @@ static void test_timetagged_manoeuvre_and_abort(void)
     (void)ts_put_f32(lim.data, 25.0f);
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &lim), TS_OK);
     TS_ASSERT_NEAR(a.auto_cfg.on_below_radps / RPM, 25.0, 1e-6);
-    ts_tc_t sel = {0, SC_TC_SELECT_COIL, 1, {1}};
+    ts_tc_t sel = {0, TS_SPINCOIL_TC_SELECT_COIL, 1, {1}};
     CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &sel), TS_OK);
     CU_ASSERT_EQUAL(a.sw.coil, 1);
+    /* the opcode table checks length (TS_ERR_ARG) then range (TS_ERR_RANGE) before dispatch */
+    ts_tc_t mode = {0, TS_SPINCOIL_TC_SET_MODE, 2, {2, 0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &mode), TS_ERR_ARG);
+    mode.len = 1;
+    mode.data[0] = TS_SPINCOIL_AUTO_MODE_COUNT;
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &mode), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(a.autonomy.mode, TS_SPINCOIL_AUTO_OFF); /* unchanged (mode 0 at init) */
+    sel.data[0] = 2;
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &sel), TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(a.sw.coil, 1);
+    ts_tc_t gate = {0, TS_SPINCOIL_TC_SET_GATE, 7, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &gate), TS_ERR_ARG);
+    gate.len = 8;
+    (void)ts_put_f32(gate.data, 50.0f); /* on below off: refused */
+    (void)ts_put_f32(&gate.data[4], 60.0f);
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &gate), TS_ERR_RANGE);
+    TS_ASSERT_NEAR(a.sw_cfg.b_on_nT, 12000.0, 1e-9);
+    ts_tc_t abort_len = {0, TS_SPINCOIL_TC_MNV_ABORT, 1, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &abort_len), TS_ERR_ARG);
+    ts_tc_t unknown = {0, 0x04EE, 0, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &unknown), TS_ERR_UNKNOWN_OPCODE);
 }
 
 static void test_params(void)
@@ -159,8 +208,8 @@ static void test_params(void)
     };
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 8), TS_OK);
     /* contiguous (150 = 100 + 50): one block of two segments */
-    CU_ASSERT_EQUAL(sc_mnv_pending(&a.exec.ttq), 1);
-    CU_ASSERT_EQUAL(a.exec.ttq.items[0].opcode, SC_TC_MNV_BLOCK);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_pending(&a.exec.ttq), 1);
+    CU_ASSERT_EQUAL(a.exec.ttq.items[0].opcode, TS_SPINCOIL_TC_MNV_BLOCK);
     CU_ASSERT_EQUAL(a.exec.ttq.items[0].t_us, T0 + 100 * TS_US_PER_S);
     CU_ASSERT_EQUAL(a.exec.ttq.items[0].data[2], 2);
     CU_ASSERT_EQUAL(ts_scd_app_init(&a, T0, plan, 7), TS_ERR_ARG); /* seg1_u missing */
@@ -178,6 +227,8 @@ int main(void)
     static const ts_test_case_t cases[] = {
         {"autonomy and coil torque in the executive", test_autonomy_closed_frames},
         {"time-tagged manoeuvre segments and abort", test_timetagged_manoeuvre_and_abort},
+        {"eclipse: the autonomy does not act on the magnetometer rate",
+         test_autonomy_ignores_mag_rate},
         {"parameters and registry", test_params},
     };
     return TS_RUN_SUITE("spincoil_app", cases);
