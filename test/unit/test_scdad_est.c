@@ -4,7 +4,7 @@
  * field turning about the axis, gating, bad input keeping the state, telecommand validation. */
 #include <math.h>
 #include <string.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/scdad.h"
 #include "ts_test.h"
 

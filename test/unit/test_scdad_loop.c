@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/scdad.h"
 #include "ts_test.h"
 

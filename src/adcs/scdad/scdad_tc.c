@@ -2,7 +2,7 @@
  * (issue 18). */
 #include <math.h>
 #include <string.h>
-#include "topspin/exec.h"
+#include "topspin/codec.h"
 #include "topspin/scdad.h"
 
 void ts_scdad_config_default(ts_scdad_config_t *c)
