@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """SCD spin-axis attitude benchmark (issue 18): the 5-day synthetic closed loop of
 test/unit/test_scdad_loop.c (scd_ad.spin_axis_err_max_deg and the other scd_ad.* keys it
-writes) and the instruction counts of test/target/bench_scdad.c on the QEMU targets
+writes, scd_ad.june.* for its 2-day southern-winter run) and the instruction counts of test/target/bench_scdad.c on the QEMU targets
 (scd_ad.instr.<core>.set per 15.5 s set, .est per estimator step). Writes
 BUILD/bench/parts/scdad.json. Usage: scdad_bench.py BUILD_DIR"""
 import json
@@ -20,12 +20,15 @@ def main(build):
     out = Path(build) / "bench" / "parts"
     out.mkdir(parents=True, exist_ok=True)
     loop_json = Path(build) / "bench" / "scdad_loop.json"
-    env = dict(os.environ, TS_SCDAD_BENCH_JSON=str(loop_json))
+    june_json = Path(build) / "bench" / "scdad_loop_june.json"
+    env = dict(os.environ, TS_SCDAD_BENCH_JSON=str(loop_json),
+               TS_SCDAD_BENCH_JSON_JUNE=str(june_json))
     p = subprocess.run([f"{build}/host/test/test_scdad_loop"], env=env, capture_output=True,
                        text=True, timeout=300)
     if p.returncode != 0:
         raise SystemExit(f"scdad_bench: test_scdad_loop failed:\n{p.stdout}\n{p.stderr}")
     res = json.loads(loop_json.read_text())
+    res.update(json.loads(june_json.read_text()))
     for core, s in SHORT.items():
         rc, txt = run_image(core, f"{build}/{core}/bench_scdad.elf", timeout_s=120)
         kv = parse_kv(txt)

@@ -57,9 +57,11 @@ static void field(double B[3], double t, int truth)
         B[i] = k * (3.0 * mr * ru[i] - m[i]) + (truth ? 150e-9 * (i == 1 ? 1.0 : 0.5) : 0.0);
 }
 
+static double g_sun_lon0_deg = 280.0; /* ecliptic longitude of the Sun at t = 0 */
+
 static void sun_dir(double s[3], double t)
 {
-    const double lam = (280.0 + 0.9856 * t / 86400.0) * DEG, eps = 23.44 * DEG;
+    const double lam = (g_sun_lon0_deg + 0.9856 * t / 86400.0) * DEG, eps = 23.44 * DEG;
     s[0] = cos(lam);
     s[1] = sin(lam) * cos(eps);
     s[2] = sin(lam) * sin(eps);
@@ -147,8 +149,9 @@ static int cmp_d(const void *a, const void *b)
 
 static double sh_errs[20000];
 
-static void run_loop(figs_t *f, double days)
+static void run_loop(figs_t *f, double days, double sun_lon0_deg)
 {
+    g_sun_lon0_deg = sun_lon0_deg;
     memset(f, 0, sizeof *f);
     static ts_scdad_state_t S;
     ts_scdad_config_t C;
@@ -343,7 +346,7 @@ static void json_num(FILE *fp, const char *k, double v, int last)
 static void test_closed_loop_5_days(void)
 {
     figs_t f;
-    run_loop(&f, 5.0);
+    run_loop(&f, 5.0, 280.0); /* from 1 January */
     printf("\n  scd_ad: sets %u, fits %u, aspects %u, sun passes %u; spin-axis err days 1-5: max "
            "%.3f deg, rms %.3f, final %.3f (n %u)\n  drift rel err %.3f, decay rel err %.3f, rate "
            "err %.4f rpm; Shuster ok %u wrong %u refused %u, err median %.3f max %.3f deg; spikes "
@@ -383,10 +386,40 @@ static void test_closed_loop_5_days(void)
     }
 }
 
+/* Southern winter (Sun at 90 deg ecliptic longitude, 21 June): small Sun-B angles over the
+ * southern day side (Lopes et al. problem 11); the att guards refuse those sets, the EKF keeps
+ * its target. 2 days. */
+static void test_closed_loop_june(void)
+{
+    figs_t f;
+    run_loop(&f, 2.0, 90.0);
+    printf("\n  scd_ad june: spin-axis err day 1-2 max %.3f deg (n %u); Shuster ok %u wrong %u "
+           "refused %u, median %.3f deg\n",
+           f.err_max_deg, f.n_err, f.n_sh_ok, f.n_sh_wrong, f.n_sh_refused, f.sh_err_med_deg);
+    CU_ASSERT(f.n_err > 1000u);
+    CU_ASSERT(f.err_max_deg <= 1.0);
+    CU_ASSERT(f.n_sh_refused > 0u); /* the season's small Sun-B angles reach the guards */
+    CU_ASSERT(f.n_sh_wrong * 100u <= f.n_sh_ok);
+    const char *path = getenv("TS_SCDAD_BENCH_JSON_JUNE");
+    if (path) {
+        FILE *fp = fopen(path, "w");
+        CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
+        fprintf(fp, "{\n");
+        json_num(fp, "scd_ad.june.spin_axis_err_max_deg", f.err_max_deg, 0);
+        json_num(fp, "scd_ad.june.spin_axis_err_samples", f.n_err, 0);
+        json_num(fp, "scd_ad.june.shuster_refused", f.n_sh_refused, 0);
+        json_num(fp, "scd_ad.june.shuster_wrong_branch", f.n_sh_wrong, 0);
+        json_num(fp, "scd_ad.june.shuster_err_median_deg", f.sh_err_med_deg, 1);
+        fprintf(fp, "}\n");
+        fclose(fp);
+    }
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
         {"closed loop, 5 days synthetic SCD1 geometry", test_closed_loop_5_days},
+        {"closed loop, 2 days in southern winter (small Sun-B)", test_closed_loop_june},
     };
     return TS_RUN_SUITE("scdad_loop", cases);
 }
