@@ -335,12 +335,39 @@ static void run_loop(figs_t *f, double days, double sun_lon0_deg)
     CU_ASSERT_EQUAL(ts_scdad_tm_payload(&S, tm, sizeof tm), TS_SCDAD_TM_PAYLOAD_BYTES);
 }
 
-static void json_num(FILE *fp, const char *k, double v, int last)
+static void json_num(FILE *fp, const char *pre, const char *k, double v, int last)
 {
     if (isfinite(v))
-        fprintf(fp, "  \"%s\": %.6g%s\n", k, v, last ? "" : ",");
+        fprintf(fp, "  \"%s%s\": %.6g%s\n", pre, k, v, last ? "" : ",");
     else
-        fprintf(fp, "  \"%s\": null%s\n", k, last ? "" : ",");
+        fprintf(fp, "  \"%s%s\": null%s\n", pre, k, last ? "" : ",");
+}
+
+/* The run's figures as a bench part (flat JSON) when the environment variable names a file. */
+static void write_part(const char *env, const char *pre, const figs_t *f)
+{
+    const char *path = getenv(env);
+    if (!path)
+        return;
+    FILE *fp = fopen(path, "w");
+    CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
+    fprintf(fp, "{\n");
+    json_num(fp, pre, "spin_axis_err_max_deg", f->err_max_deg, 0);
+    json_num(fp, pre, "spin_axis_err_rms_deg", f->err_rms_deg, 0);
+    json_num(fp, pre, "spin_axis_err_final_deg", f->err_final_deg, 0);
+    json_num(fp, pre, "spin_axis_err_samples", f->n_err, 0);
+    json_num(fp, pre, "drift_rel_err", f->drift_rel_err, 0);
+    json_num(fp, pre, "decay_rel_err", f->decay_rel_err, 0);
+    json_num(fp, pre, "spin_rate_err_rpm", f->rate_err_rpm, 0);
+    json_num(fp, pre, "shuster_err_median_deg", f->sh_err_med_deg, 0);
+    json_num(fp, pre, "shuster_err_max_deg", f->sh_err_max_deg, 0);
+    json_num(fp, pre, "shuster_samples", f->n_sh_ok - f->n_sh_wrong, 0);
+    json_num(fp, pre, "shuster_wrong_branch", f->n_sh_wrong, 0);
+    json_num(fp, pre, "shuster_refused", f->n_sh_refused, 0);
+    json_num(fp, pre, "sets", f->n_sets, 0);
+    json_num(fp, pre, "sets_fitted", f->n_fit_ok, 1);
+    fprintf(fp, "}\n");
+    fclose(fp);
 }
 
 static void test_closed_loop_5_days(void)
@@ -362,28 +389,7 @@ static void test_closed_loop_5_days(void)
     CU_ASSERT(f.sh_err_med_deg < 1.0);           /* the single-set solution, typical */
     CU_ASSERT(fabs(f.drift_rel_err) < 0.2);
     CU_ASSERT(f.n_spikes > 500u && f.n_spikes_rejected == f.n_spikes); /* every 40 mG spike */
-    const char *path = getenv("TS_SCDAD_BENCH_JSON");
-    if (path) {
-        FILE *fp = fopen(path, "w");
-        CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
-        fprintf(fp, "{\n");
-        json_num(fp, "scd_ad.spin_axis_err_max_deg", f.err_max_deg, 0);
-        json_num(fp, "scd_ad.spin_axis_err_rms_deg", f.err_rms_deg, 0);
-        json_num(fp, "scd_ad.spin_axis_err_final_deg", f.err_final_deg, 0);
-        json_num(fp, "scd_ad.spin_axis_err_samples", f.n_err, 0);
-        json_num(fp, "scd_ad.drift_rel_err", f.drift_rel_err, 0);
-        json_num(fp, "scd_ad.decay_rel_err", f.decay_rel_err, 0);
-        json_num(fp, "scd_ad.spin_rate_err_rpm", f.rate_err_rpm, 0);
-        json_num(fp, "scd_ad.shuster_err_median_deg", f.sh_err_med_deg, 0);
-        json_num(fp, "scd_ad.shuster_err_max_deg", f.sh_err_max_deg, 0);
-        json_num(fp, "scd_ad.shuster_samples", f.n_sh_ok - f.n_sh_wrong, 0);
-        json_num(fp, "scd_ad.shuster_wrong_branch", f.n_sh_wrong, 0);
-        json_num(fp, "scd_ad.shuster_refused", f.n_sh_refused, 0);
-        json_num(fp, "scd_ad.sets", f.n_sets, 0);
-        json_num(fp, "scd_ad.sets_fitted", f.n_fit_ok, 1);
-        fprintf(fp, "}\n");
-        fclose(fp);
-    }
+    write_part("TS_SCDAD_BENCH_JSON", "scd_ad.", &f);
 }
 
 /* Southern winter (Sun at 90 deg ecliptic longitude, 21 June): small Sun-B angles over the
@@ -400,19 +406,7 @@ static void test_closed_loop_june(void)
     CU_ASSERT(f.err_max_deg <= 1.0);
     CU_ASSERT(f.n_sh_refused > 0u); /* the season's small Sun-B angles reach the guards */
     CU_ASSERT(f.n_sh_wrong * 100u <= f.n_sh_ok);
-    const char *path = getenv("TS_SCDAD_BENCH_JSON_JUNE");
-    if (path) {
-        FILE *fp = fopen(path, "w");
-        CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
-        fprintf(fp, "{\n");
-        json_num(fp, "scd_ad.june.spin_axis_err_max_deg", f.err_max_deg, 0);
-        json_num(fp, "scd_ad.june.spin_axis_err_samples", f.n_err, 0);
-        json_num(fp, "scd_ad.june.shuster_refused", f.n_sh_refused, 0);
-        json_num(fp, "scd_ad.june.shuster_wrong_branch", f.n_sh_wrong, 0);
-        json_num(fp, "scd_ad.june.shuster_err_median_deg", f.sh_err_med_deg, 1);
-        fprintf(fp, "}\n");
-        fclose(fp);
-    }
+    write_part("TS_SCDAD_BENCH_JSON_JUNE", "scd_ad.june.", &f);
 }
 
 int main(void)
