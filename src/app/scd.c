@@ -2,6 +2,7 @@
  * the spin-axis manoeuvre executor, run by the executive at 10 Hz (docs/spincoil.md). */
 #include <math.h>
 #include <string.h>
+#include "topspin/app_param.h"
 #include "topspin/app_scd.h"
 #include "topspin/math.h"
 
@@ -107,9 +108,11 @@ static ts_status_t plan_block(ts_scd_app_t *a, ts_time_us_t t0_us, int i0, uint8
 /* Queue the parameter table: runs of contiguous segments become block telecommands. */
 static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
 {
-    if (a->plan_n < 0 || a->plan_n > SCD_PLAN_MAX || a->plan_id < 0 || a->plan_id > 65535)
-        return TS_ERR_ARG;
-    const int n = (int)a->plan_n;
+    int64_t n_plan, id; /* id: checked here, used as a->plan_id by plan_block */
+    if (!ts_app_param_int(a->plan_n, 0, SCD_PLAN_MAX, &n_plan) ||
+        !ts_app_param_int(a->plan_id, 0, 65535, &id))
+        return TS_ERR_ARG; /* integers, checked (2.5 is not 2) */
+    const int n = (int)n_plan;
     for (int i = 0; i < n; i++)
         if (a->plan[i].given != 7u)
             return TS_ERR_ARG;
@@ -144,10 +147,10 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->auto_cfg.on_below_radps = v * RPM;
     else if (strcmp(k, "spincoil.off_rpm") == 0)
         a->auto_cfg.off_above_radps = v * RPM;
-    else if (strcmp(k, "spincoil.mode") == 0 && v >= 0 && v < TS_SPINCOIL_AUTO_MODE_COUNT)
-        *mode = (uint8_t)v;
-    else if (strcmp(k, "spincoil.coil") == 0 && (v == 0 || v == 1))
-        *coil = (uint8_t)v;
+    else if (strcmp(k, "spincoil.mode") == 0)
+        return ts_app_param_u8(v, 0, (uint8_t)(TS_SPINCOIL_AUTO_MODE_COUNT - 1), mode) ? TS_OK : TS_ERR_ARG;
+    else if (strcmp(k, "spincoil.coil") == 0)
+        return ts_app_param_u8(v, 0, 1, coil) ? TS_OK : TS_ERR_ARG;
     else if (strcmp(k, "spincoil.lead") == 0)
         a->sw_cfg.lead = v != 0;
     else if (strcmp(k, "spincoil.m_s_Am2") == 0)
@@ -220,7 +223,8 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us,
                                  const ts_spincoil_auto_input_t *rate)
 {
-    bool stale = !a->mag_seen || t_us - a->mag_last_us > a->sw_cfg.sample_us * 5 / 2;
+    bool stale =
+        !a->mag_seen || ts_time_diff_us(t_us, a->mag_last_us) > a->sw_cfg.sample_us * 5 / 2;
     if (!a->mag_new && !stale && a->auto_out.enable)
         return TS_OK; /* hold the decision of the last sample */
     ts_spincoil_switch_input_t si = {a->mag_new && !stale, {0},
