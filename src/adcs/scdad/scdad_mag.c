@@ -4,12 +4,14 @@
 #include <string.h>
 #include "topspin/scdad.h"
 
-#define NS TS_SCDAD_SET_N
+#define NS ((uint32_t)TS_SCDAD_SET_N)
+#define BIT(k) ((uint32_t)1u << (k))
 
 void ts_scdad_mag_config_default(ts_scdad_mag_config_t *c)
 {
-    if (!c)
+    if (!c) {
         return;
+    }
     c->dt_s = 0.5;
     c->gate_sigma = 3.0;
     c->sigma_floor = 0.05;
@@ -30,25 +32,28 @@ static bool mag_config_ok(const ts_scdad_mag_config_t *c)
 
 ts_status_t ts_scdad_mag_init(ts_scdad_mag_state_t *s, const ts_scdad_mag_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
-    if (!mag_config_ok(c))
+    }
+    if (!mag_config_ok(c)) {
         return TS_ERR_RANGE;
+    }
     ts_scdad_mag_reset(s);
     return TS_OK;
 }
 
 void ts_scdad_mag_reset(ts_scdad_mag_state_t *s)
 {
-    if (s)
-        memset(s, 0, sizeof *s);
+    if (s != NULL) {
+        (void)memset(s, 0, sizeof *s);
+    }
 }
 
 /* min(|phi|, pi - |phi|) (N - 1): the apparent rotation of the sampled sinusoid over the set. */
 static double apparent_rotation(double omega, double dt)
 {
     const double phi = fabs(ts_wrap_pi(omega * dt));
-    return fmin(phi, TS_PI - phi) * (double)(NS - 1);
+    return fmin(phi, TS_PI - phi) * ((double)NS - 1.0);
 }
 
 /* One Gauss-Newton solve of the joint model (x, y share omega) on the used points.
@@ -57,32 +62,39 @@ static ts_status_t gn_solve(ts_scdad_mag_state_t *s, const ts_scdad_mag_config_t
                             const ts_scdad_mag_input_t *in, const uint32_t used[2], double p[7],
                             bool free_w, bool linear_only)
 {
-    const size_t n = free_w ? 7u : 6u;
+    size_t n = 6u;
+    if (free_w) {
+        n = 7u;
+    }
     size_t m = 0;
     for (size_t ax = 0; ax < 2u; ax++) {
         const double *v = ax ? in->y : in->x;
-        const double a = p[3 * ax], b = p[3 * ax + 1], cc = p[3 * ax + 2];
-        for (int k = 0; k < NS; k++) {
-            if (!(used[ax] & (1u << k)))
+        const double a = p[3u * ax], b = p[3u * ax + 1u], cc = p[3u * ax + 2u];
+        for (uint32_t k = 0u; k < NS; k++) {
+            if (!((used[ax] & (BIT(k))) != 0u)) {
                 continue;
+            }
             const double t = c->dt_s * (double)k, co = cos(p[6] * t), si = sin(p[6] * t);
             double *row = &s->a[m * n];
-            memset(row, 0, n * sizeof *row);
-            row[3 * ax] = co;
-            row[3 * ax + 1] = si;
-            row[3 * ax + 2] = 1.0;
-            if (free_w)
+            (void)memset(row, 0, n * sizeof *row);
+            row[3u * ax] = co;
+            row[3u * ax + 1u] = si;
+            row[3u * ax + 2u] = 1.0;
+            if (free_w) {
                 row[6] = (-a * si + b * co) * t;
+            }
             s->r[m] = linear_only ? v[k] : v[k] - (a * co + b * si + cc);
             m++;
         }
     }
     double x[7] = {0};
     ts_status_t st = ts_qr_lstsq(m, n, s->a, s->r, x, s->work, 1e12, NULL, NULL);
-    if (st != TS_OK && st != TS_ERR_ILLCOND)
+    if (st != TS_OK && st != TS_ERR_ILLCOND) {
         return st;
-    for (size_t i = 0; i < n; i++)
+    }
+    for (size_t i = 0; i < n; i++) {
         p[i] = linear_only ? x[i] : p[i] + x[i];
+    }
     return TS_OK;
 }
 
@@ -92,26 +104,31 @@ static ts_status_t fit(ts_scdad_mag_state_t *s, const ts_scdad_mag_config_t *c,
 {
     p[6] = in->omega_seed_radps;
     ts_status_t st = gn_solve(s, c, in, used, p, false, true);
-    if (st != TS_OK || in->freq_fixed)
+    if (st != TS_OK || in->freq_fixed) {
         return st;
+    }
     for (uint8_t it = 0; it < c->max_gn_iter; it++) {
         const double w0 = p[6];
         st = gn_solve(s, c, in, used, p, true, false);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return st;
-        if (!isfinite(p[6]))
+        }
+        if (!isfinite(p[6])) {
             return TS_ERR_NOT_CONVERGED;
-        if (fabs(p[6] - w0) <= 1e-10 * fabs(w0))
+        }
+        if (fabs(p[6] - w0) <= 1e-10 * fabs(w0)) {
             return TS_OK;
+        }
     }
     return TS_ERR_NOT_CONVERGED;
 }
 
-static int popcount32(uint32_t v)
+static uint32_t popcount32(uint32_t v)
 {
-    int n = 0;
-    for (; v; v &= v - 1u)
+    uint32_t n = 0u;
+    for (; v; v &= v - 1u) {
         n++;
+    }
     return n;
 }
 
@@ -120,18 +137,23 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
                               ts_scdad_mag_output_t *out)
 {
     (void)t_us;
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
-    memset(out, 0, sizeof *out);
-    if (!mag_config_ok(c))
+    }
+    (void)memset(out, 0, sizeof *out);
+    if (!mag_config_ok(c)) {
         return out->status = TS_ERR_RANGE;
-    if (!isfinite(in->omega_seed_radps) || !(in->omega_seed_radps > 0.0))
+    }
+    if (!isfinite(in->omega_seed_radps) || !(in->omega_seed_radps > 0.0)) {
         return out->status = TS_ERR_INVALID_INPUT;
+    }
     uint32_t used[2] = {0u, 0u};
-    for (int k = 0; k < NS; k++)
-        if ((in->valid_mask & (1u << k)) && isfinite(in->x[k]) && isfinite(in->y[k]) &&
-            isfinite(in->z[k]))
-            used[0] |= 1u << k;
+    for (uint32_t k = 0u; k < NS; k++) {
+        if (((in->valid_mask & (BIT(k))) != 0u) && isfinite(in->x[k]) && isfinite(in->y[k]) &&
+            isfinite(in->z[k])) {
+            used[0] |= BIT(k);
+        }
+    }
     used[1] = used[0];
     out->apparent_rot_rad = apparent_rotation(in->omega_seed_radps, c->dt_s);
     if (out->apparent_rot_rad < c->resonance_guard_rad) {
@@ -140,64 +162,74 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
     }
     double p[7] = {0};
     for (uint8_t iter = 0; iter < NS; iter++) {
-        if (popcount32(used[0]) < c->min_points || popcount32(used[1]) < c->min_points)
+        if (popcount32(used[0]) < c->min_points || popcount32(used[1]) < c->min_points) {
             return out->status = TS_ERR_RANK;
+        }
         out->n_iter = (uint8_t)(iter + 1u);
         const ts_status_t st = fit(s, c, in, used, p);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return out->status = st;
+        }
         /* residual scale per axis (robust: 1.4826 x median |r|, so that several spikes in a
          * set cannot inflate it and hide each other), then the single worst point over both
          * axes */
         double sig[2], worst = 0.0;
-        int wa = -1, wk = -1;
+        int wa = -1;
+        uint32_t wk = 0u;
         for (size_t ax = 0; ax < 2u; ax++) {
             const double *v = ax ? in->y : in->x;
             double ss = 0.0, ar[NS] = {0};
-            const int nu = popcount32(used[ax]);
-            int na = 0;
-            for (int k = 0; k < NS; k++)
-                if (used[ax] & (1u << k)) {
+            const uint32_t nu = popcount32(used[ax]);
+            uint32_t na = 0u;
+            for (uint32_t k = 0u; k < NS; k++) {
+                if ((used[ax] & (BIT(k))) != 0u) {
                     const double t = c->dt_s * (double)k;
-                    const double r = v[k] - (p[3 * ax] * cos(p[6] * t) +
-                                             p[3 * ax + 1] * sin(p[6] * t) + p[3 * ax + 2]);
+                    const double r = v[k] - (p[3u * ax] * cos(p[6] * t) +
+                                             p[3u * ax + 1u] * sin(p[6] * t) + p[3u * ax + 2u]);
                     ss += r * r;
-                    int j = na++; /* insertion sort of |r| */
-                    for (; j > 0 && ar[j - 1] > fabs(r); j--)
-                        ar[j] = ar[j - 1];
+                    uint32_t j = na; /* insertion sort of |r| */
+                    na++;
+                    while (j > 0u && ar[j - 1u] > fabs(r)) {
+                        ar[j] = ar[j - 1u];
+                        j--;
+                    }
                     ar[j] = fabs(r);
                 }
-            const double med = (na % 2) ? ar[na / 2] : 0.5 * (ar[na / 2 - 1] + ar[na / 2]);
+            }
+            const double med =
+                ((na % 2u) != 0u) ? ar[na / 2u] : 0.5 * (ar[(na / 2u) - 1u] + ar[na / 2u]);
             sig[ax] = fmax(c->sigma_floor, 1.4826 * med);
             out->resid_rms[ax] = sqrt(ss / (double)nu);
-            for (int k = 0; k < NS; k++)
-                if (used[ax] & (1u << k)) {
+            for (uint32_t k = 0u; k < NS; k++) {
+                if ((used[ax] & (BIT(k))) != 0u) {
                     const double t = c->dt_s * (double)k;
-                    const double r = v[k] - (p[3 * ax] * cos(p[6] * t) +
-                                             p[3 * ax + 1] * sin(p[6] * t) + p[3 * ax + 2]);
+                    const double r = v[k] - (p[3u * ax] * cos(p[6] * t) +
+                                             p[3u * ax + 1u] * sin(p[6] * t) + p[3u * ax + 2u]);
                     if (fabs(r) / sig[ax] > worst) {
                         worst = fabs(r) / sig[ax];
                         wa = (int)ax;
                         wk = k;
                     }
                 }
+            }
         }
         if (worst <= c->gate_sigma || wa < 0) {
             for (size_t ax = 0; ax < 2u; ax++) {
-                const int nu = popcount32(used[ax]);
-                out->amp[ax] = hypot(p[3 * ax], p[3 * ax + 1]);
-                out->phase_rad[ax] = atan2(-p[3 * ax + 1], p[3 * ax]);
-                out->bias[ax] = p[3 * ax + 2];
+                const uint32_t nu = popcount32(used[ax]);
+                out->amp[ax] = hypot(p[3u * ax], p[3u * ax + 1u]);
+                out->phase_rad[ax] = atan2(-p[3u * ax + 1u], p[3u * ax]);
+                out->bias[ax] = p[3u * ax + 2u];
                 out->sigma_amp[ax] = sig[ax] * sqrt(2.0 / (double)nu);
                 out->rejected[ax] = in->valid_mask & ~used[ax];
             }
             break;
         }
-        used[wa] &= ~(1u << (unsigned)wk); /* one point per iteration: the worst (problem 5) */
+        used[wa] &= ~(BIT(wk)); /* one point per iteration: the worst (problem 5) */
     }
     out->omega_radps = p[6];
-    if (fabs(p[6] - in->omega_seed_radps) > c->freq_tol_rel * in->omega_seed_radps)
+    if (fabs(p[6] - in->omega_seed_radps) > c->freq_tol_rel * in->omega_seed_radps) {
         return out->status = TS_ERR_LIMIT;
+    }
     out->apparent_rot_rad = apparent_rotation(p[6], c->dt_s);
     if (out->apparent_rot_rad < c->resonance_guard_rad) {
         out->resonance = true;
@@ -208,10 +240,12 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
     out->b_perp = (w0 * out->amp[0] + w1 * out->amp[1]) / (w0 + w1);
     out->sigma_b_perp = 1.0 / sqrt(w0 + w1);
     double zs = 0.0;
-    const int nz = popcount32(used[0] | used[1]);
-    for (int k = 0; k < NS; k++)
-        if ((used[0] | used[1]) & (1u << k))
+    const uint32_t nz = popcount32(used[0] | used[1]);
+    for (uint32_t k = 0u; k < NS; k++) {
+        if (((used[0] | used[1]) & (BIT(k))) != 0u) {
             zs += in->z[k];
+        }
+    }
     out->z_mean = zs / (double)nz;
     out->z_sign = out->z_mean >= 0.0 ? (int8_t)1 : (int8_t)-1;
     out->status = TS_OK;
@@ -228,17 +262,20 @@ ts_status_t ts_scdad_mag_aspect(const double b_perp[2], const double sigma_perp[
     if (!b_perp || !sigma_perp || !theta || !sigma_theta || !isfinite(b_perp[0]) ||
         !isfinite(b_perp[1]) || !(sigma_perp[0] > 0.0) || !(sigma_perp[1] > 0.0) || !isfinite(bz) ||
         !isfinite(sigma_z) || !(b_model > 0.0) || !(sigma_model > 0.0) || !isfinite(theta_seed) ||
-        max_iter == 0u || !(tol_rad > 0.0))
+        max_iter == 0u || !(tol_rad > 0.0)) {
         return TS_ERR_ARG;
+    }
     const bool use_z = sigma_z > 0.0;
     const double wp0 = 1.0 / sigma_perp[0], wp1 = 1.0 / sigma_perp[1];
     const double wsum = wp0 * wp0 + wp1 * wp1;
     const double bbar = (wp0 * wp0 * b_perp[0] + wp1 * wp1 * b_perp[1]) / wsum;
-    if (bbar > b_model + 3.0 * sqrt(sigma_model * sigma_model + 1.0 / wsum))
+    if (bbar > b_model + 3.0 * sqrt(sigma_model * sigma_model + 1.0 / wsum)) {
         return TS_ERR_RANGE; /* B-perp larger than the field: no real aspect angle */
+    }
     double th = fmin(fmax(theta_seed, 1e-6), TS_PI - 1e-6), M = b_model;
-    if (!use_z && ((bz >= 0.0) != (th <= 0.5 * TS_PI)))
+    if (!use_z && ((bz >= 0.0) != (th <= 0.5 * TS_PI))) {
         th = TS_PI - th; /* z for the sign only: seed on the sign's half */
+    }
     for (uint8_t it = 0; it < max_iter; it++) {
         /* rows: b_perp x, b_perp y, (bz), model magnitude; columns: dtheta, dM */
         double A[4 * 2], r[4], work[4 * 2 + 4], dx[2];
@@ -246,30 +283,32 @@ ts_status_t ts_scdad_mag_aspect(const double b_perp[2], const double sigma_perp[
         const double sn = sin(th), cs = cos(th);
         const double obs[2] = {b_perp[0], b_perp[1]}, wgt[2] = {wp0, wp1};
         for (int i = 0; i < 2; i++, m++) {
-            A[2 * m] = M * cs * wgt[i];
-            A[2 * m + 1] = sn * wgt[i];
+            A[2u * m] = M * cs * wgt[i];
+            A[2u * m + 1u] = sn * wgt[i];
             r[m] = (obs[i] - M * sn) * wgt[i];
         }
         if (use_z) {
-            A[2 * m] = -M * sn / sigma_z;
-            A[2 * m + 1] = cs / sigma_z;
+            A[2u * m] = -M * sn / sigma_z;
+            A[2u * m + 1u] = cs / sigma_z;
             r[m] = (bz - M * cs) / sigma_z;
             m++;
         }
-        A[2 * m] = 0.0;
-        A[2 * m + 1] = 1.0 / sigma_model;
+        A[2u * m] = 0.0;
+        A[2u * m + 1u] = 1.0 / sigma_model;
         r[m] = (b_model - M) / sigma_model;
         m++;
         const ts_status_t st = ts_qr_lstsq(m, 2u, A, r, dx, work, 1e8, NULL, NULL);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return TS_ERR_SINGULAR;
+        }
         th += dx[0];
         M += dx[1];
-        if (!use_z) /* stay on the sign's half: the mirrored root is the same fit */
+        if (!use_z) { /* stay on the sign's half: the mirrored root is the same fit */
             th = bz >= 0.0 ? fmin(fmax(th, 1e-6), 0.5 * TS_PI - 1e-6)
                            : fmin(fmax(th, 0.5 * TS_PI + 1e-6), TS_PI - 1e-6);
-        else
+        } else {
             th = fmin(fmax(th, 1e-6), TS_PI - 1e-6);
+        }
         if (fabs(dx[0]) < tol_rad) {
             /* covariance (H^T H)^-1 at the solution, theta part */
             const double s2 = sin(th), c2 = cos(th);
@@ -282,12 +321,14 @@ ts_status_t ts_scdad_mag_aspect(const double b_perp[2], const double sigma_perp[
             }
             n11 += 1.0 / (sigma_model * sigma_model);
             const double det = n00 * n11 - n01 * n01;
-            if (!(det > 0.0))
+            if (!(det > 0.0)) {
                 return TS_ERR_SINGULAR;
+            }
             *theta = th;
             *sigma_theta = sqrt(n11 / det);
-            if (n_iter)
+            if (n_iter != NULL) {
                 *n_iter = (uint8_t)(it + 1u);
+            }
             return TS_OK;
         }
     }
@@ -296,18 +337,21 @@ ts_status_t ts_scdad_mag_aspect(const double b_perp[2], const double sigma_perp[
 
 int ts_scdad_aspect_sign(double z_mean, double z_sign_min, bool have_pred, double pred_aspect_rad)
 {
-    if (isfinite(z_mean) && fabs(z_mean) >= z_sign_min)
+    if (isfinite(z_mean) && fabs(z_mean) >= z_sign_min) {
         return z_mean >= 0.0 ? 1 : -1;
-    if (have_pred && isfinite(pred_aspect_rad) && fabs(cos(pred_aspect_rad)) > 1e-9)
+    }
+    if (have_pred && isfinite(pred_aspect_rad) && fabs(cos(pred_aspect_rad)) > 1e-9) {
         return cos(pred_aspect_rad) > 0.0 ? 1 : -1;
+    }
     return 0;
 }
 
 /* ---------------- sun aspect per pass ---------------- */
 void ts_scdad_sun_config_default(ts_scdad_sun_config_t *c)
 {
-    if (!c)
+    if (!c) {
         return;
+    }
     c->lsb_rad = TS_DEG2RAD;
     c->offset_rad = 0.0;
     c->word_max = 180u;
@@ -321,18 +365,21 @@ static bool sun_config_ok(const ts_scdad_sun_config_t *c)
 
 ts_status_t ts_scdad_sun_init(ts_scdad_sun_state_t *s, const ts_scdad_sun_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
-    if (!sun_config_ok(c))
+    }
+    if (!sun_config_ok(c)) {
         return TS_ERR_RANGE;
+    }
     ts_scdad_sun_reset(s);
     return TS_OK;
 }
 
 void ts_scdad_sun_reset(ts_scdad_sun_state_t *s)
 {
-    if (s)
-        memset(s, 0, sizeof *s);
+    if (s != NULL) {
+        (void)memset(s, 0, sizeof *s);
+    }
 }
 
 static void sun_value(const ts_scdad_sun_state_t *s, const ts_scdad_sun_config_t *c, double *m,
@@ -350,13 +397,16 @@ ts_status_t ts_scdad_sun_step(ts_scdad_sun_state_t *s, const ts_scdad_sun_config
                               ts_time_us_t t_us, const ts_scdad_sun_input_t *in,
                               ts_scdad_sun_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
-    memset(out, 0, sizeof *out);
-    if (!sun_config_ok(c))
+    }
+    (void)memset(out, 0, sizeof *out);
+    if (!sun_config_ok(c)) {
         return out->status = TS_ERR_RANGE;
-    if (in->n > NS)
+    }
+    if (in->n > NS) {
         return out->status = TS_ERR_INVALID_INPUT;
+    }
     if (in->new_pass) {
         if (s->n > 0u) { /* close the previous pass: its value is held ("evening measurement") */
             sun_value(s, c, &s->held_rad, &s->held_sigma_rad);
@@ -370,20 +420,22 @@ ts_status_t ts_scdad_sun_step(ts_scdad_sun_state_t *s, const ts_scdad_sun_config
         s->sum = s->sum2 = 0.0;
         s->n = 0u;
     }
-    for (unsigned k = 0; k < in->n; k++)
-        if ((in->valid_mask & (1u << k)) && in->word[k] <= c->word_max) {
+    for (unsigned k = 0; k < in->n; k++) {
+        if ((in->valid_mask & (BIT(k))) && in->word[k] <= c->word_max) {
             const double w = (double)in->word[k];
             s->sum += w;
             s->sum2 += w * w;
             s->n++;
         }
+    }
     if (s->n > 0u) {
         sun_value(s, c, &out->aspect_rad, &out->sigma_rad);
         out->n_words = s->n;
         return out->status = TS_OK;
     }
-    if (!s->have_held)
+    if (!s->have_held) {
         return out->status = TS_ERR_EMPTY;
+    }
     out->held = true;
     out->aspect_rad = s->held_rad;
     out->sigma_rad = s->held_sigma_rad;
