@@ -161,7 +161,7 @@ ts_status_t ts_scdad_mag_step(ts_scdad_mag_state_t *s, const ts_scdad_mag_config
         return out->status = TS_ERR_SINGULAR;
     }
     double p[7] = {0};
-    for (uint8_t iter = 0; iter < NS; iter++) {
+    for (uint32_t iter = 0u; iter < NS; iter++) {
         if (popcount32(used[0]) < c->min_points || popcount32(used[1]) < c->min_points) {
             return out->status = TS_ERR_RANK;
         }
