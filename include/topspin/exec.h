@@ -39,7 +39,10 @@
 #define TS_TTQ_CAPACITY 32
 #define TS_TC_MAX_DATA 64
 #define TS_MODE_LOG_LEN 16
-#define TS_TM_BUF_BYTES 8192
+/* 7 KiB: the platform drains every frame, and the largest frame (an INTERBALL window end: 3
+ * packets, < 1 KiB) fits seven times; 8 KiB pushed the INTERBALL image 128 B over the 24 KiB
+ * RAM budget once the packet layer, the reference layer and the issue-21 history were in */
+#define TS_TM_BUF_BYTES 7168
 /* Offset of the payload of an ST[03]/ST[05] packet (primary + PUS-C TM secondary header +
  * 16-bit structure/event ID); other packets have no ID (payload at TS_PUS_TM_HEADER_BYTES). */
 #define TS_TM_HEADER_BYTES (TS_PUS_TM_HEADER_BYTES + 2u)
