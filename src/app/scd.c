@@ -148,7 +148,8 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     else if (strcmp(k, "spincoil.off_rpm") == 0)
         a->auto_cfg.off_above_radps = v * RPM;
     else if (strcmp(k, "spincoil.mode") == 0)
-        return ts_app_param_u8(v, 0, (uint8_t)(TS_SPINCOIL_AUTO_MODE_COUNT - 1), mode) ? TS_OK : TS_ERR_ARG;
+        return ts_app_param_u8(v, 0, (uint8_t)(TS_SPINCOIL_AUTO_MODE_COUNT - 1), mode) ? TS_OK
+                                                                                       : TS_ERR_ARG;
     else if (strcmp(k, "spincoil.coil") == 0)
         return ts_app_param_u8(v, 0, 1, coil) ? TS_OK : TS_ERR_ARG;
     else if (strcmp(k, "spincoil.lead") == 0)

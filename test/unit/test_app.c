@@ -95,14 +95,15 @@ static void test_sink_counts_gaps(void)
 {
     static ts_tm_buf_t tm;
     ts_tm_init(&tm);
-    const ts_pus_tm_def_t *def = &ts_pus_tm_defs[0]; /* any definition of the table */
+    const ts_pus_tm_def_t *def = &ts_pus_tm_defs[0];     /* any definition of the table */
     tm.apid_seq[def->apid_index] = TS_PUS_SEQ_MASK - 1u; /* 0x3FFE: wraps after two packets */
     ts_tm_sink_t sink = {0};
     uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
     static uint8_t payload[TS_TM_MAX_PAYLOAD];
     size_t len = 0;
     for (int k = 0; k < 5; k++)
-        CU_ASSERT_EQUAL(ts_tm_push(&tm, def->type, def->subtype, T0, payload, def->data_len), TS_OK);
+        CU_ASSERT_EQUAL(ts_tm_push(&tm, def->type, def->subtype, T0, payload, def->data_len),
+                        TS_OK);
     for (int k = 0; k < 5; k++) {
         CU_ASSERT_EQUAL_FATAL(ts_tm_pop(&tm, pkt, sizeof pkt, &len), TS_OK);
         if (k == 2)

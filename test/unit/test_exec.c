@@ -221,8 +221,8 @@ static void test_tm_packets(void)
     CU_ASSERT_EQUAL(ts_tm_push(&tm, 0x30, 2, 0, pay, 3), TS_ERR_ARG);
     CU_ASSERT_EQUAL(ts_tm_push(&tm, 2, 0, 0, pay, 3), TS_ERR_ARG);
     /* fill: interball_fields (n x f64 payload; packet = 6 primary + 14 secondary + 2 structure
-     * ID + n + 2 CRC bytes): floor(TS_TM_BUF_BYTES / packet) fit, the next is dropped and its sequence
-     * number is consumed so ground sees the gap */
+     * ID + n + 2 CRC bytes): floor(TS_TM_BUF_BYTES / packet) fit, the next is dropped and its
+     * sequence number is consumed so ground sees the gap */
     const size_t big_len = ts_pus_tm_def(0x09, 1)->data_len;
     const int fit = (int)(TS_TM_BUF_BYTES / (6u + 14u + 2u + big_len + 2u));
     static uint8_t big[TS_TM_MAX_PAYLOAD];
