@@ -128,16 +128,34 @@ static void node_from_y(ts_orbit_state_t *s)
     }
 }
 
-/* Mean pole of date in GCRF: the third row of P (r_mod = P r_eci), i.e. P^T e_z. The pole moves
- * 0.014 arcsec per day: one value per table (<= 600 s) is exact enough. */
+/* True pole of date in GCRF: the mean pole of date (IAU 1976 precession, P^T e_z) moved by the
+ * nutation, whose 18.6-year term alone is 9.2" in obliquity: with the mean pole the onboard orbit
+ * drifted 8 m in 2 h from an ERFA (IAU 2006/2000A) truth (issue 14). First-order CIP coordinates
+ * in the mean-of-date frame, X = dpsi sin(eps), Y = deps (IERS Conventions 2010 s5.4.4), with the
+ * four largest terms of the IAU 1980 series (Meeus, Astronomical Algorithms, ch. 22: 0.5"). The
+ * pole moves 0.014"/day by precession and < 0.1"/hour by nutation: one value per table
+ * (<= 600 s) is exact enough. */
 static ts_status_t fill_pole(ts_orbit_bodies_t *b, ts_time_us_t t_us)
 {
     ts_m3_t P;
     const ts_status_t st = ts_precession_mod_from_eci(t_us, &P);
-    for (int i = 0; i < 3 && st == TS_OK; i++)
-        b->pole_eci[i] = P.m[2][i];
     b->pole_valid = st == TS_OK;
-    return st;
+    if (st != TS_OK)
+        return st;
+    const double T = ts_time_centuries_tt(t_us), as = TS_DEG2RAD / 3600.0;
+    const double om = (125.04452 - 1934.136261 * T) * TS_DEG2RAD; /* Moon's node */
+    const double ls = (280.4665 + 36000.7698 * T) * TS_DEG2RAD;   /* Sun's mean longitude */
+    const double lm = (218.3165 + 481267.8813 * T) * TS_DEG2RAD;  /* Moon's mean longitude */
+    const double dpsi =
+        (-17.20 * sin(om) - 1.32 * sin(2.0 * ls) - 0.23 * sin(2.0 * lm) + 0.21 * sin(2.0 * om)) *
+        as;
+    const double deps =
+        (9.20 * cos(om) + 0.57 * cos(2.0 * ls) + 0.10 * cos(2.0 * lm) - 0.09 * cos(2.0 * om)) * as;
+    double p_mod[3] = {dpsi * sin(ts_obliquity_mean_rad(t_us)), deps, 1.0}, p_eci[3];
+    (void)ts_v3_unit(p_mod, p_mod);
+    ts_m3_tmul_v3(p_eci, &P, p_mod); /* r_eci = P^T r_mod */
+    ts_v3_copy(b->pole_eci, p_eci);
+    return TS_OK;
 }
 
 /* Keep the third-body table covering [t, t + dt_est]; a refill invalidates the cached f0. */

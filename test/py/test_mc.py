@@ -188,7 +188,8 @@ def test_local_campaign_outputs_resume_and_repro(tmp_path):
     acc.write_text("[acceptance]\ntos.phase_err_rms_deg = <= 0.2 | valid_if=tos.pulses_scored | "
                    "issue 6\n")
     out = tmp_path / "mc"
-    args = [scen, "--runs", 4, "--out", out, "--seed", 40, "--duration", 900, "--jobs", 2,
+    # 2400 s: the issue-21 gate locks with the third window at the latest (1800 s from perigee)
+    args = [scen, "--runs", 4, "--out", out, "--seed", 40, "--duration", 2400, "--jobs", 2,
             "--acceptance", acc]
     p = run_mc(args)
     assert p.returncode == 0, p.stderr

@@ -74,11 +74,8 @@ def test_smoke_campaign(tmp_path, name, scen, dur, ranges):
     assert "Acceptance" in (out / "report.html").read_text() and (out / "runs.parquet").exists()
 
 
-def test_rosat_campaign_pending_or_runs(tmp_path):
-    """ROSAT 2-gyro: written against rosat-2gyro.ini's keys; it runs once fsw.app = rosat runs
-    under topspin-sim (its keys appear in --list-keys)."""
-    keys = sim_keys()
-    text = (ROOT / "tools/mc/rosat-2gyro.disp.ini").read_text()
+def test_rosat_campaign_runs(tmp_path):
+    """ROSAT 2-gyro under topspin-sim (issue 14): every dispersed key is one of the scenario's."""
     import sys
     sys.path.insert(0, str(ROOT / "tools"))
     import topspin_mc as mc
@@ -87,10 +84,6 @@ def test_rosat_campaign_pending_or_runs(tmp_path):
     for k in disps:  # every key is one of the scenario's
         sec, key = k.split(".", 1)
         assert any(kk == key for kk, _, _ in scen.get(sec, [])), k
-    assert "PENDING" in text
-    if "rosat.gyro_bias_x_arcsec_s" not in keys:
-        pytest.skip("ROSAT campaign pending: fsw.app = rosat does not run under topspin-sim yet "
-                    "(no rosat.* keys in topspin-sim --list-keys)")
     p = subprocess.run([str(MC), str(ROOT / "sim/scenarios/rosat-2gyro.ini"), "--runs", "4",
                         "--out", str(tmp_path / "r"), "--duration", "600", "--dispersions",
                         str(ROOT / "tools/mc/rosat-2gyro.disp.ini")],
