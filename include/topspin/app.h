@@ -20,6 +20,7 @@
 #include <stdint.h>
 #include "topspin/base.h" /* TS_MAX_GYROS, TS_MAX_WHEELS, TS_MAX_COILS */
 #include "topspin/exec.h"
+#include "topspin/refs.h"
 
 typedef struct {
     /* two-axis sun sensor (INTERBALL type): raw K1/K2 codes and the derived unit vector */
@@ -139,6 +140,10 @@ size_t ts_tm_fields_copy(ts_tm_field_t *dst, size_t max, const ts_tm_field_t *sr
     {                                                                                              \
         return &((TYPE *)mem)->exec;                                                               \
     }
+
+/* The data pool's reference block as the input of the reference layer (refs.h); the onboard
+ * position (orbit_*) is left invalid for the caller to fill. */
+void ts_app_refs_input(const ts_sensors_t *s, ts_refs_input_t *in);
 
 /* NULL-terminated list of the applications built into this image. */
 extern const ts_app_ops_t *const ts_app_registry[];

@@ -134,13 +134,7 @@ static void onboard_refs(ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_inpu
     const ts_sensors_t *s = &app->sensors;
     const ts_orbit_output_t *o = &app->orbit.out;
     ts_refs_input_t ri;
-    memset(&ri, 0, sizeof ri);
-    ri.block_pos_valid = s->ref.pos_valid;
-    ri.block_sun_valid = s->ref.sun_valid;
-    ri.block_field_valid = s->ref.field_valid;
-    ts_v3_copy(ri.block_r_eci_km, s->ref.r_eci_km);
-    ts_v3_copy(ri.block_sun_eci, s->ref.sun_eci);
-    ts_v3_copy(ri.block_b_eci_nT, s->ref.b_eci_nT);
+    ts_app_refs_input(s, &ri);
     ri.orbit_valid = o->valid;
     ri.orbit_t_us = o->t_us;
     ts_v3_copy(ri.orbit_r_eci_km, o->r_eci_km);

@@ -1,6 +1,7 @@
 /* The flight applications built into every image (one line per application). */
 #include <string.h>
 #include "topspin/app.h"
+#include "topspin/math.h"
 
 extern const ts_app_ops_t ts_app_demo_ops;
 extern const ts_app_ops_t ts_app_busloop_ops;
@@ -30,6 +31,17 @@ const ts_app_ops_t *ts_app_find(const char *name)
         if (strcmp(ts_app_registry[i]->name, name) == 0)
             return ts_app_registry[i];
     return NULL;
+}
+
+void ts_app_refs_input(const ts_sensors_t *s, ts_refs_input_t *in)
+{
+    (void)memset(in, 0, sizeof *in);
+    in->block_pos_valid = s->ref.pos_valid;
+    in->block_sun_valid = s->ref.sun_valid;
+    in->block_field_valid = s->ref.field_valid;
+    ts_v3_copy(in->block_r_eci_km, s->ref.r_eci_km);
+    ts_v3_copy(in->block_sun_eci, s->ref.sun_eci);
+    ts_v3_copy(in->block_b_eci_nT, s->ref.b_eci_nT);
 }
 
 size_t ts_tm_fields_copy(ts_tm_field_t *dst, size_t max, const ts_tm_field_t *src, size_t n)

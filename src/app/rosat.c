@@ -252,15 +252,8 @@ static ts_status_t rosat_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_
  * 10 s. A stale field model (date beyond its secular-variation range) is refused, as flown. */
 static void onboard_refs(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
-    const ts_sensors_t *se = &app->sensors;
     ts_refs_input_t ri;
-    memset(&ri, 0, sizeof ri);
-    ri.block_pos_valid = se->ref.pos_valid;
-    ri.block_sun_valid = se->ref.sun_valid;
-    ri.block_field_valid = se->ref.field_valid;
-    ts_v3_copy(ri.block_r_eci_km, se->ref.r_eci_km);
-    ts_v3_copy(ri.block_sun_eci, se->ref.sun_eci);
-    ts_v3_copy(ri.block_b_eci_nT, se->ref.b_eci_nT);
+    ts_app_refs_input(&app->sensors, &ri);
     (void)ts_refs_step(&app->refs, &app->refs_cfg, t_us, &ri, &app->ref);
     if (app->ref.field_stale)
         app->ref.field_valid = false;

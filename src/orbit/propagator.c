@@ -140,8 +140,9 @@ static ts_status_t fill_pole(ts_orbit_bodies_t *b, ts_time_us_t t_us)
     ts_m3_t P;
     const ts_status_t st = ts_precession_mod_from_eci(t_us, &P);
     b->pole_valid = st == TS_OK;
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     const double T = ts_time_centuries_tt(t_us), as = TS_DEG2RAD / 3600.0;
     const double om = (125.04452 - 1934.136261 * T) * TS_DEG2RAD; /* Moon's node */
     const double ls = (280.4665 + 36000.7698 * T) * TS_DEG2RAD;   /* Sun's mean longitude */
