@@ -4,6 +4,10 @@
 #include <string.h>
 #include "topspin/app_param.h"
 #include "topspin/app_scd.h"
+
+/* a magnetometer silent for longer than this (3 samples at SCD's 2 Hz) ends the magnetometer rate
+ */
+#define SCD_MAG_MAX_AGE_US (INT64_C(1500000))
 #include "topspin/math.h"
 
 enum { SCD_MODE_SAFE, SCD_MODE_NOMINAL, SCD_MODE_COUNT };
@@ -215,6 +219,16 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         (void)ts_spincoil_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
         a->mag_last_us = sn->mag.t_us;
         a->mag_seen = true;
+    } else if (a->mag_seen && a->gyro_out.valid &&
+               ts_time_diff_us(t_us, a->mag_last_us) > SCD_MAG_MAX_AGE_US) {
+        /* the magnetometer went silent: "no rate", never the last one carried on (issue 19;
+         * fault scenario scd-mag-dead) */
+        double ref = 0.0;
+        bool ref_ok = ts_scd_sun_rate(a, &ref);
+        ts_spincoil_maggyro_input_t m = {false, t_us, {0}, ref_ok, ref};
+        (void)ts_spincoil_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
+    } else {
+        /* between samples, or already "no rate": the gyro output stands (MISRA 15.7) */
     }
     return st != TS_OK ? st : st2;
 }
