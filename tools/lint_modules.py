@@ -123,15 +123,9 @@ def has_suite(name):
     return False
 
 
-PENDING_HEADERS = {}  # header: why its rule is waived for now
-
-
 def check_headers(findings):
     for h in sorted(INC.glob("*.h")):
         name = h.stem
-        if name in PENDING_HEADERS:
-            print(f"lint-modules: pending: include/topspin/{name}.h ({PENDING_HEADERS[name]})")
-            continue
         if not has_folder(name):
             findings.append(f"include/topspin/{name}.h: no source folder src/**/{name}/ "
                             "(a header is named after its folder)")
@@ -168,11 +162,6 @@ def prefix_ok(sym, header):
     return any(sym.startswith(p) or sym == p.rstrip("_") for p in allowed)
 
 
-# prefixes being renamed by work in flight (printed, not failed): remove an entry when it lands
-PENDING_RENAMES = {
-}
-
-
 def check_symbols(lib, findings):
     nm = subprocess.run(["nm", "-g", "--defined-only", lib], capture_output=True, text=True,
                         check=True).stdout
@@ -182,10 +171,7 @@ def check_symbols(lib, findings):
         if len(parts) != 3 or parts[1] not in "TDRBC":
             continue
         sym = parts[2]
-        pending = [why for p, why in PENDING_RENAMES.items() if sym.startswith(p)]
-        if pending:
-            print(f"lint-modules: pending: {sym} ({pending[0]})")
-        elif not sym.startswith("ts_"):
+        if not sym.startswith("ts_"):
             findings.append(f"{lib}: exported symbol {sym} lacks the ts_<module>_ prefix")
         elif sym in decl and not prefix_ok(sym, decl[sym]):
             findings.append(f"{sym} (declared in topspin/{decl[sym]}.h) lacks the "

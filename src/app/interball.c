@@ -8,8 +8,6 @@
 
 enum { IB_MODE_NOMINAL, IB_MODE_COUNT };
 
-#define IB_EARTH_RADIUS_KM 6378.137
-
 /* ---------------------------------------------------------------- parameters ---- */
 typedef struct {
     const char *key;
