@@ -22,6 +22,7 @@ const IdClass kClasses[] = {
     {"end", TS_CAN_ID_END, TS_CAN_EFF_MASK},
     {"tc", TS_CAN_ID_TC, TS_CAN_EFF_MASK},
     {"tc", TS_CAN_ID_SEG_TC, TS_CAN_EFF_MASK},
+    {"tc", TS_CAN_ID_SEG_TC_PKT, TS_CAN_EFF_MASK},
     {"sensor", 0x04000000u, 0x1F000000u},
     {"act", 0x05000000u, 0x1F000000u},
     {"seg", TS_CAN_ID_SEG_TM, TS_CAN_EFF_MASK},

@@ -241,6 +241,9 @@ struct ObserveCtx {
     // flight telemetry fields of this frame (name -> value), from ops->tm_fields
     const std::vector<ts_tm_field_t> &fsw;
     const double *fsw_value(const char *name) const;
+    // --score-from downlink: this frame's TM packets as ground received them (docs/ground.md),
+    // for scores that come from packets (INTERBALL's TS pulse events); null otherwise
+    const std::vector<std::vector<uint8_t>> *downlink = nullptr;
 };
 
 // summary.json: a flat JSON object of numbers and strings, in insertion order. A value that is

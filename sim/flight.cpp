@@ -6,6 +6,7 @@
 
 #include "flight.hpp"
 #include "bus_fault.hpp"
+#include "uplink.hpp"
 
 extern "C" {
 #include "topspin/app_param.h"
@@ -66,6 +67,7 @@ class DownlinkFields
     // A downlinked packet: the fields report's values (f64 after the structure ID) are kept.
     void packet(const uint8_t *p, size_t n)
     {
+        packets_.emplace_back(p, p + n);
         if (!ts_tm_is(p, n, hk_->type, hk_->subtype))
             return;
         fields_.resize(hk_->n_fields);
@@ -76,6 +78,14 @@ class DownlinkFields
     const std::vector<ts_tm_field_t> &fields() const
     {
         return fields_;
+    }
+    void new_frame()
+    {
+        packets_.clear();
+    }
+    const std::vector<std::vector<uint8_t>> *packets() const
+    {
+        return &packets_;
     }
     void finish(Summary &sum) const
     {
@@ -88,6 +98,7 @@ class DownlinkFields
     std::vector<ts_tm_field_t> names_;
     std::vector<uint8_t> interval_tc_;
     std::vector<ts_tm_field_t> fields_;
+    std::vector<std::vector<uint8_t>> packets_; // of the current frame
     long long reports_ = 0;
 };
 
@@ -140,6 +151,8 @@ class InProcessFlight : public Flight
             for (const auto &tc : up_->poll(static_cast<double>(t_us - t0_us_) * 1e-6))
                 tc_packets_status_[ts_pus_tc_accept(ex_, tc.data(), tc.size()) == TS_OK]++;
         const ts_status_t st = app_->step(mem(), t_us);
+        if (dl_)
+            dl_->new_frame();
         uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
         size_t len;
         while (ts_tm_pop(&ex_->tm, pkt, sizeof pkt, &len) == TS_OK) {
@@ -169,9 +182,14 @@ class InProcessFlight : public Flight
     {
         return ex_->frame_us;
     }
+    const std::vector<std::vector<uint8_t>> *downlink_packets() const override
+    {
+        return dl_ ? dl_->packets() : nullptr;
+    }
     void send_tc(const ts_tc_t &tc, bool timetag) override
     {
-        (void)(timetag ? ts_exec_tc_timetag(ex_, &tc) : ts_exec_tc_immediate(ex_, &tc));
+        const std::vector<uint8_t> p = tc_packets_.packet(tc, timetag); // as on the bus
+        (void)ts_pus_tc_accept(ex_, p.data(), p.size());
     }
     void finish(Summary &sum) override
     {
@@ -226,6 +244,7 @@ class InProcessFlight : public Flight
     ts_time_us_t pace_t0_ = 0;
     std::chrono::steady_clock::time_point pace_w0_;
     long long tc_packets_status_[2] = {0, 0};
+    UplinkPackets tc_packets_; // the scenario's [uplink] telecommands as PUS TC packets
     const ts_app_ops_t *app_;
     std::vector<double> mem_; // 8-byte aligned storage for the application state
     ts_exec_t *ex_ = nullptr;
@@ -318,20 +337,23 @@ class BusFlight : public Flight
     {
         cfg_.fields = static_cast<uint8_t>(want_fields ? TS_BUS_FIELDS_SEND : TS_BUS_FIELDS_SKIP);
         const uint32_t frame = bus_.frame;
-        // TC packets of the uplink go to the node unchanged (SEG_TC_PKT), after this frame's TIME
-        std::vector<std::vector<uint8_t>> up;
+        // TC packets go to the node unchanged (SEG_TC_PKT), after this frame's TIME: the
+        // scenario's [uplink] telecommands first (as in process), then the ground's
+        std::vector<std::vector<uint8_t>> up = std::move(pending_tc_);
+        pending_tc_.clear();
         if (dl_ && bus_.frame == 0)
             up.push_back(dl_->interval_tc());
         if (up_)
             for (auto &p : up_->poll(static_cast<double>(t_us - t0_us_) * 1e-6))
                 up.push_back(std::move(p));
+        if (dl_)
+            dl_->new_frame();
         std::vector<ts_bus_tc_packet_t> pkts;
         for (const auto &p : up)
             pkts.push_back(ts_bus_tc_packet_t{p.data(), p.size()});
         const ts_status_t st =
-            ts_bus_sim_exchange_pkts(&bus_, &cfg_, t_us, &sens_, pending_tc_.data(),
-                                     pending_tc_.size(), pkts.data(), pkts.size());
-        pending_tc_.clear();
+            ts_bus_sim_exchange_pkts(&bus_, &cfg_, t_us, &sens_, nullptr, 0, pkts.data(),
+                                     pkts.size());
         if (st != TS_OK && st != TS_ERR_TIME)
             throw RunError("bus " + opt_.bus + ": the transport refused a frame of frame " +
                            std::to_string(frame) + " (" + status_text(st) + ")");
@@ -375,9 +397,13 @@ class BusFlight : public Flight
     {
         return frame_us_;
     }
+    const std::vector<std::vector<uint8_t>> *downlink_packets() const override
+    {
+        return dl_ ? dl_->packets() : nullptr;
+    }
     void send_tc(const ts_tc_t &tc, bool timetag) override
     {
-        pending_tc_.push_back(ts_bus_tc_t{tc, timetag}); // goes out with the next frame's TIME
+        pending_tc_.push_back(tc_packets_.packet(tc, timetag)); // with the next frame's TIME
     }
     void finish(Summary &sum) override
     {
@@ -420,6 +446,17 @@ class BusFlight : public Flight
             sum.num("bus.node_decode_errors", node_->fsw.decode_errors);
             sum.num("bus.node_tx_errors", node_->fsw.tx_errors);
             sum.num("bus.node_seq_errors", node_->fsw.seq_errors);
+            // telecommands the node ran / refused (segment CRC, packet layer), and uplink
+            // messages (TC, PARAMS) damaged on the link: CRC failed, malformed segments, never
+            // completed (dropped, or still incomplete at the end of the run)
+            const ts_seg_rx_t &rx = node_->fsw.tc_rx;
+            double open = 0;
+            for (const ts_seg_slot_t &sl : rx.slots)
+                open += sl.used ? 1 : 0;
+            sum.num("bus.node_tc_accepted", node_->fsw.tc_accepted);
+            sum.num("bus.node_tc_rejected", node_->fsw.tc_rejected);
+            sum.num("bus.node_uplink_damaged",
+                    rx.crc_errors + rx.bad_segments + rx.dropped_incomplete + open);
         }
         if (fault_)
             fault_->summary(sum);
@@ -500,7 +537,8 @@ class BusFlight : public Flight
     std::vector<std::string> names_;
     std::vector<ts_tm_field_t> fields_;
     FILE *csv_ = nullptr;
-    std::vector<ts_bus_tc_t> pending_tc_;
+    UplinkPackets tc_packets_;                   // the scenario's [uplink] telecommands
+    std::vector<std::vector<uint8_t>> pending_tc_; // their packets, for the next frame
     uint64_t instr_sum_ = 0;
     uint32_t instr_max_ = 0;
 };

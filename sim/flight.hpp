@@ -56,8 +56,14 @@ class Flight
     virtual const ts_actuators_t &actuators() const = 0;
     virtual const std::vector<ts_tm_field_t> &fields() const = 0;
     virtual ts_time_us_t frame_us() const = 0;
-    // Uplink a telecommand before the next step (immediate, or time-tagged for tc.t_us). In
-    // process it is handed to the executive; on the bus it goes out as a TC / SEG_TC message.
+    // --score-from downlink: the TM packets of the last step (ObserveCtx::downlink); else null.
+    virtual const std::vector<std::vector<uint8_t>> *downlink_packets() const
+    {
+        return nullptr;
+    }
+    // Uplink a telecommand before the next step (immediate, or time-tagged for tc.t_us) as a
+    // PUS TC packet (uplink.hpp UplinkPackets): in process to the packet layer, on the bus as a
+    // SEG_TC_PKT message, so both see the same bytes (sequence count, CRC).
     // The flight side's verdict is its own (telemetry, counters), not returned here.
     virtual void send_tc(const ts_tc_t &tc, bool timetag) = 0;
     // End of run (on the bus: END and its acknowledgement); adds its metrics to the summary.

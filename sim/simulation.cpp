@@ -384,7 +384,7 @@ void Simulation::run(const std::string &out_dir, bool progress)
             step_errors++;
         act = fl->actuators();
         const std::vector<ts_tm_field_t> &fields = fl->fields();
-        ObserveCtx oc{env, a, *s, act, fields};
+        ObserveCtx oc{env, a, *s, act, fields, fl->downlink_packets()};
         for (auto *m : active_)
             m->observe(oc);
         if (out_row) {

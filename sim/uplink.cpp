@@ -6,6 +6,10 @@
 
 #include "uplink.hpp"
 
+extern "C" {
+#include "topspin/pus.h"
+}
+
 namespace tsim
 {
 
@@ -79,6 +83,32 @@ std::vector<Uplink> parse_uplinks(const Scenario &sc, ts_time_us_t t0_us)
     std::stable_sort(out.begin(), out.end(),
                      [](const Uplink &a, const Uplink &b) { return a.send_s < b.send_s; });
     return out;
+}
+
+std::vector<uint8_t> UplinkPackets::encode(uint16_t apid, uint8_t service, uint8_t subtype,
+                                           const uint8_t *data, size_t len)
+{
+    uint16_t &seq = seq_[apid];
+    std::vector<uint8_t> p(TS_PUS_TC_MAX_BYTES);
+    p.resize(ts_pus_tc_encode(p.data(), p.size(), apid, seq, service, subtype, kSourceId, data, len));
+    seq = static_cast<uint16_t>((seq + 1u) & TS_PUS_SEQ_MASK);
+    return p;
+}
+
+std::vector<uint8_t> UplinkPackets::packet(const ts_tc_t &tc, bool timetag)
+{
+    const ts_pus_tc_def_t *d = ts_pus_tc_opcode_def(tc.opcode);
+    const unsigned family = tc.opcode >> 8;
+    const uint16_t apid =
+        d ? d->apid : static_cast<uint16_t>(family == 0u ? 0x010u : (family << 4) & 0x7FFu);
+    std::vector<uint8_t> m = encode(apid, 128, static_cast<uint8_t>(tc.opcode & 0xFFu), tc.data,
+                                    tc.len);
+    if (!timetag)
+        return m;
+    std::vector<uint8_t> ins(TS_PUS_CUC_BYTES);
+    ts_pus_cuc_put(ins.data(), tc.t_us);
+    ins.insert(ins.end(), m.begin(), m.end());
+    return encode(TS_PUS_APID_TC_00, 11, 4, ins.data(), ins.size());
 }
 
 } // namespace tsim

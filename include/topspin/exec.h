@@ -155,6 +155,9 @@ struct ts_exec {
     /* request ID (first two words of the TC packet) of the TC being executed; 0, 0 when it
      * did not come in a packet. Set by the packet layer around its dispatch. */
     uint16_t req_packet_id, req_seq_ctrl;
+    /* request ID + source ID of the last TC packet accepted (0: none): the same again is a
+     * duplicate, refused (pus_services.h ts_pus_tc_accept) */
+    uint16_t last_tc_packet_id, last_tc_seq_ctrl, last_tc_source_id;
     ts_task_t tasks[TS_EXEC_MAX_TASKS];
     ts_task_stats_t task_stats[TS_EXEC_MAX_TASKS];
     uint8_t n_tasks;

@@ -42,17 +42,21 @@
 #define TS_PUS_SEQ_MASK 0x3FFFu
 /* TAI microseconds since 1958-01-01 minus onboard TT microseconds since J2000. */
 #define TS_PUS_TAI58_MINUS_TT2000_US INT64_C(1325419167816000)
-#define TS_PUS_MAX_TC_DATA 80u
+/* application data: an ST[11,4] insert of the largest mission TC (CUC + its whole packet with
+ * TS_TC_MAX_DATA = 64 bytes of data, exec.h) */
+#define TS_PUS_MAX_TC_DATA (TS_PUS_CUC_BYTES + TS_PUS_TC_HEADER_BYTES + 64u + TS_PUS_CRC_BYTES)
 #define TS_PUS_TC_MAX_BYTES (TS_PUS_TC_HEADER_BYTES + TS_PUS_MAX_TC_DATA + TS_PUS_CRC_BYTES)
 
 /* Acceptance failure codes of ST[01,2] (execution failures, ST[01,8], carry the ts_status_t). */
 enum {
-    TS_PUS_FAIL_LENGTH = 0x0101,  /* packet length field and datagram disagree / too short */
-    TS_PUS_FAIL_CRC = 0x0102,     /* packet error control mismatch */
-    TS_PUS_FAIL_HEADER = 0x0103,  /* version, type, secondary header flag or PUS version */
-    TS_PUS_FAIL_APID = 0x0104,    /* no application behind the APID */
-    TS_PUS_FAIL_SERVICE = 0x0105, /* service type/subtype not defined for the APID */
-    TS_PUS_FAIL_DATA = 0x0106     /* application data length differs from the definition */
+    TS_PUS_FAIL_LENGTH = 0x0101,   /* packet length field and datagram disagree / too short */
+    TS_PUS_FAIL_CRC = 0x0102,      /* packet error control mismatch */
+    TS_PUS_FAIL_HEADER = 0x0103,   /* version, type, secondary header flag or PUS version */
+    TS_PUS_FAIL_APID = 0x0104,     /* no application behind the APID */
+    TS_PUS_FAIL_SERVICE = 0x0105,  /* service type/subtype not defined for the APID */
+    TS_PUS_FAIL_DATA = 0x0106,     /* application data length differs from the definition */
+    TS_PUS_FAIL_DUPLICATE = 0x0107 /* same request ID (packet ID, sequence control) and source
+                                    * ID as the TC packet accepted before it: a repetition */
 };
 /* Execution failure codes of ST[01,8] for the ST[11] / ST[20] requests (the request is refused
  * as a whole: nothing deleted, reported or set). */

@@ -35,20 +35,29 @@ typedef struct {
     uint32_t names_crc32;
 } ts_pus_app_hk_t;
 
-/* One ST[20] parameter: wire value (f64, parameter unit) * scale = the f64 at byte offset
- * `offset` of the application's state block; settable within [min, max]. */
+/* One ST[20] parameter: wire value (`wire`: f64 in the parameter unit, or u8) * scale = the
+ * member at byte offset `offset` of the application's state block (`store`); settable within
+ * [min, max], an integer for the u8 wire type. */
+enum { TS_PUS_PARAM_WIRE_F64 = 0, TS_PUS_PARAM_WIRE_U8 = 1 };
+enum {
+    TS_PUS_PARAM_STORE_F64 = 0,
+    TS_PUS_PARAM_STORE_U8 = 1,
+    TS_PUS_PARAM_STORE_U32 = 2,
+    TS_PUS_PARAM_STORE_BOOL = 3
+};
 typedef struct {
     double scale, min, max;
     const char *app; /* ts_app_ops_t name */
     uint32_t offset;
     uint16_t id; /* the name ([fsw] key) is in packets.yaml and the docs, not in the image */
+    uint8_t wire, store;
 } ts_pus_param_def_t;
 
-#define TS_PUS_N_TM_DEFS 27u
+#define TS_PUS_N_TM_DEFS 30u
 #define TS_PUS_N_TM_APIDS 17u
-#define TS_PUS_N_TC_DEFS 42u
+#define TS_PUS_N_TC_DEFS 43u
 #define TS_PUS_N_APP_HK 6u
-#define TS_PUS_N_PARAMS 14u
+#define TS_PUS_N_PARAMS 20u
 #define TS_PUS_MAX_APP_FIELDS 35u
 #define TS_PUS_MAX_TM_DATA 282u
 
@@ -59,6 +68,7 @@ typedef struct {
 #define TS_PUS_SID_BUSLOOP_REPORT 21u
 #define TS_PUS_SID_ORBIT_STATE 30u
 #define TS_PUS_SID_TOS_WINDOW 40u
+#define TS_PUS_EID_TOS_PULSE 41u
 #define TS_PUS_SID_SCD_HK 50u
 #define TS_PUS_EID_SCD_MNV_EVENT 53u
 #define TS_PUS_EID_ROSAT_RATE_SWITCH 51u

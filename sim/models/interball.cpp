@@ -12,6 +12,10 @@
 #include "core.hpp"
 #include "physics.hpp"
 
+extern "C" {
+#include "topspin/pus.h"
+}
+
 namespace {
 using tsim::KeyType;
 using tsim::Mat3;
@@ -260,27 +264,42 @@ private:
             omega_true_ = -(g_unw_ - hist_.front().second) / (t - hist_.front().first);
     }
 
+    // A TS pulse at pulse_us (during the last frame), armed while the estimator was locked or not.
+    void score_fired(const tsim::ObserveCtx &c, double t, double g, ts_time_us_t pulse_us, bool locked)
+    {
+        const double tp = t - static_cast<double>(c.env.t_us - pulse_us) * 1e-6;
+        const double err = wrap_pi(g + rate_inst_ * (t - tp)) / tsim::kDeg;
+        if (have_last_pulse_ && tp - last_pulse_t_ < 0.5 * 2.0 * tsim::kPi / std::fmax(rate_inst_, 1e-3))
+            doubled_++;
+        have_last_pulse_ = true;
+        last_pulse_t_ = tp;
+        last_pulse_err_deg_ = err;
+        if (blackout(tp)) {
+            if (tp >= bo_start_ + bo_len_ - 600.0)
+                shadow_.add(err);
+        } else if (locked) {
+            phase_.add(err);
+        }
+    }
+
+    // --score-from downlink: the TS instants ground decodes from the pulse events (ST[05,1]
+    // tos_pulse, docs/ground.md); else the pulse command the flight gave the platform timer.
     void score_pulse(const tsim::ObserveCtx &c, double t, double g)
     {
         const double *locked = c.fsw_value("tos.locked");
-        if (pending_ && static_cast<double>(c.env.t_us - pulse_us_) >= 0.0) {
-            // the platform timer fired at pulse_us_ during the last frame
-            const double tp = t - static_cast<double>(c.env.t_us - pulse_us_) * 1e-6;
-            const double err = wrap_pi(g + rate_inst_ * (t - tp)) / tsim::kDeg;
-            if (have_last_pulse_ && tp - last_pulse_t_ < 0.5 * 2.0 * tsim::kPi / std::fmax(rate_inst_, 1e-3))
-                doubled_++;
-            have_last_pulse_ = true;
-            last_pulse_t_ = tp;
-            last_pulse_err_deg_ = err;
-            if (blackout(tp)) {
-                if (tp >= bo_start_ + bo_len_ - 600.0)
-                    shadow_.add(err);
-            } else if (pending_locked_) {
-                phase_.add(err);
+        if (c.downlink) {
+            for (const std::vector<uint8_t> &p : *c.downlink) {
+                ts_pus_tm_info_t in;
+                if (ts_pus_tm_decode(p.data(), p.size(), &in) == TS_OK && in.def &&
+                    in.def->type == TS_TM_TOS && in.def->subtype == 2u)
+                    score_fired(c, t, g, ts_pus_cuc_get(in.data), in.data[TS_PUS_CUC_BYTES + 4] != 0u);
             }
+        } else if (pending_ && static_cast<double>(c.env.t_us - pulse_us_) >= 0.0) {
+            // the platform timer fired at pulse_us_ during the last frame
+            score_fired(c, t, g, pulse_us_, pending_locked_);
             pending_ = false;
         }
-        if (c.act.ts_pulse_armed) {
+        if (!c.downlink && c.act.ts_pulse_armed) {
             pending_ = true;
             pulse_us_ = c.act.ts_pulse_t_us;
             pending_locked_ = locked && *locked > 0.5;

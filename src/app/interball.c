@@ -5,6 +5,7 @@
 #include "topspin/app_interball.h"
 #include "topspin/app_param.h"
 #include "topspin/igrf.h"
+#include "topspin/pus.h"
 
 enum { IB_MODE_NOMINAL, IB_MODE_COUNT };
 
@@ -171,7 +172,18 @@ static ts_status_t ts_tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     ts_interball_app_t *app = (ts_interball_app_t *)ctx;
     ts_tos_input_t in;
     make_input(app, t_us, &in);
+    const uint32_t fired = app->tos.pulse.fired; /* TS pulse event: */
+    const uint8_t armed_flags[2] = {/* locked, extrapolating when the pulse was armed */
+                                    (uint8_t)((app->out.flags & TS_TOS_F_LOCKED) != 0u ? 1u : 0u),
+                                    (uint8_t)(app->out.pulse_extrapolating ? 1u : 0u)};
     ts_status_t st = ts_tos_step(&app->tos, &app->cfg, t_us, &in, &app->out);
+    if (app->tos.pulse.fired != fired) { /* ST[05,1] (issue 16, docs/ground.md) */
+        uint8_t p[TS_PUS_CUC_BYTES + 6u];
+        ts_pus_cuc_put(p, app->tos.pulse.last_us);
+        (void)ts_put_u32(&p[TS_PUS_CUC_BYTES], app->tos.pulse.fired);
+        memcpy(&p[TS_PUS_CUC_BYTES + 4u], armed_flags, sizeof armed_flags);
+        (void)ts_tm_push(&ex->tm, TS_TM_TOS, 2, t_us, p, sizeof p);
+    }
     app->last_status = st;
     ts_actuators_t *a = &app->actuators;
     a->ts_pulse_armed = app->out.pulse_armed;

@@ -37,14 +37,18 @@ const ts_pus_tm_def_t *ts_pus_tm_def(uint8_t type, uint8_t subtype)
 static const ts_pus_tm_def_t *tm_def_by_header(uint16_t apid, uint8_t service, uint8_t subtype,
                                                const uint8_t *data, size_t len)
 {
+    const ts_pus_tm_def_t *first = NULL; /* definitions that differ only in length (ST[20,2]) */
     for (size_t i = 0; i < TS_PUS_N_TM_DEFS; i++) {
         const ts_pus_tm_def_t *d = &ts_pus_tm_defs[i];
         if (d->apid != apid || d->service != service || d->msg_subtype != subtype)
             continue;
-        if (!d->has_id || (len >= 2u && ts_get_u16(data) == d->id))
-            return d;
+        if (!d->has_id || (len >= 2u && ts_get_u16(data) == d->id)) {
+            if (len == (d->has_id ? 2u : 0u) + (size_t)d->data_len)
+                return d;
+            first = first ? first : d;
+        }
     }
-    return NULL;
+    return first;
 }
 
 const ts_pus_tc_def_t *ts_pus_tc_def(uint16_t apid, uint8_t service, uint8_t subtype)

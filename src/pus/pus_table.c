@@ -12,11 +12,14 @@ const ts_pus_tm_def_t ts_pus_tm_defs[TS_PUS_N_TM_DEFS] = {
     {0x03, 8, 0x010, 1, 8, 0, 0, 0, 8},      /* done_fail */
     {0x04, 2, 0x010, 17, 2, 0, 0, 0, 0},     /* alive */
     {0x05, 2, 0x010, 20, 2, 0, 0, 0, 11},    /* param_report */
+    {0x05, 3, 0x010, 20, 2, 0, 0, 0, 4},     /* param_report_u8 */
     {0x06, 10, 0x010, 11, 10, 0, 0, 0, 16},  /* sched_detail */
+    {0x06, 13, 0x010, 11, 13, 0, 0, 0, 12},  /* sched_summary */
     {0x08, 1, 0x081, 3, 25, 1, 10, 20, 49},  /* demo_summary */
     {0x08, 2, 0x081, 3, 25, 1, 10, 21, 57},  /* busloop_report */
     {0x20, 1, 0x021, 3, 25, 1, 3, 30, 62},   /* orbit_state */
     {0x30, 1, 0x031, 3, 25, 1, 4, 40, 208},  /* tos_window */
+    {0x30, 2, 0x031, 5, 1, 1, 4, 41, 13},    /* tos_pulse */
     {0x40, 1, 0x041, 3, 25, 1, 5, 50, 36},   /* scd_hk */
     {0x40, 2, 0x041, 5, 2, 1, 5, 53, 9},     /* scd_mnv_event */
     {0x50, 1, 0x052, 5, 1, 1, 7, 51, 11},    /* rosat_rate_switch */
@@ -46,8 +49,9 @@ const ts_pus_tc_def_t ts_pus_tc_defs[TS_PUS_N_TC_DEFS] = {
     {0x010, 11, 4, 7, 1, 0x0000},   /* sched_insert */
     {0x010, 11, 5, 5, 1, 0x0000},   /* sched_delete */
     {0x010, 11, 16, 0, 0, 0x0000},  /* sched_list */
+    {0x010, 11, 17, 0, 0, 0x0000},  /* sched_summary_req */
     {0x010, 20, 1, 3, 1, 0x0000},   /* param_report_req */
-    {0x010, 20, 3, 11, 1, 0x0000},  /* param_set */
+    {0x010, 20, 3, 4, 1, 0x0000},   /* param_set */
     {0x010, 128, 1, 0, 0, 0x0001},  /* exec_noop */
     {0x010, 128, 2, 1, 0, 0x0002},  /* exec_set_mode */
     {0x010, 128, 3, 0, 0, 0x0003},  /* exec_ttq_clear */

@@ -98,14 +98,16 @@ static const ts_pus_param_def_t *param_def(const ts_exec_t *ex, uint16_t id)
     return NULL;
 }
 
-static double *param_ptr(const ts_exec_t *ex, const ts_pus_param_def_t *d)
+static void *param_ptr(const ts_exec_t *ex, const ts_pus_param_def_t *d)
 {
-    return (double *)(void *)((unsigned char *)ex->app_hk_mem + d->offset);
+    return (void *)((unsigned char *)ex->app_hk_mem + d->offset);
 }
 
+/* A value in range, and a whole number for the integer (u8 wire) parameters. */
 static bool param_ok(const ts_pus_param_def_t *d, double v)
 {
-    return isfinite(v) && v >= d->min && v <= d->max;
+    return isfinite(v) && v >= d->min && v <= d->max &&
+           (d->wire == (uint8_t)TS_PUS_PARAM_WIRE_F64 || v == floor(v));
 }
 
 ts_status_t ts_pus_param_get(const ts_exec_t *ex, uint16_t id, double *value)
@@ -114,7 +116,23 @@ ts_status_t ts_pus_param_get(const ts_exec_t *ex, uint16_t id, double *value)
     if (!d) {
         return TS_ERR_ARG;
     }
-    *value = *param_ptr(ex, d) / d->scale;
+    const void *m = param_ptr(ex, d);
+    double v;
+    switch (d->store) {
+    case TS_PUS_PARAM_STORE_U8:
+        v = (double)*(const uint8_t *)m;
+        break;
+    case TS_PUS_PARAM_STORE_U32:
+        v = (double)*(const uint32_t *)m;
+        break;
+    case TS_PUS_PARAM_STORE_BOOL:
+        v = *(const bool *)m ? 1.0 : 0.0;
+        break;
+    default:
+        v = *(const double *)m;
+        break;
+    }
+    *value = v / d->scale;
     return TS_OK;
 }
 
@@ -127,7 +145,21 @@ ts_status_t ts_pus_param_set(ts_exec_t *ex, uint16_t id, double value)
     if (!param_ok(d, value)) {
         return TS_ERR_RANGE;
     }
-    *param_ptr(ex, d) = value * d->scale;
+    void *m = param_ptr(ex, d);
+    switch (d->store) {
+    case TS_PUS_PARAM_STORE_U8:
+        *(uint8_t *)m = (uint8_t)value;
+        break;
+    case TS_PUS_PARAM_STORE_U32:
+        *(uint32_t *)m = (uint32_t)value;
+        break;
+    case TS_PUS_PARAM_STORE_BOOL:
+        *(bool *)m = value != 0.0;
+        break;
+    default:
+        *(double *)m = value * d->scale;
+        break;
+    }
     return TS_OK;
 }
 
@@ -138,40 +170,84 @@ static uint16_t count_check(const ts_pus_tc_info_t *in, size_t size, size_t *n)
     return (*n == 0u || in->data_len != 1u + *n * size) ? (uint16_t)TS_PUS_FAIL_COUNT : 0u;
 }
 
-/* [20,1] report / [20,3] set: every entry checked first, then all reported / set. */
+/* The value of a [20,3] entry (ID then the value in the parameter's wire type); its size. */
+static size_t param_wire_get(const ts_pus_param_def_t *d, const uint8_t *p, double *v)
+{
+    if (d->wire == (uint8_t)TS_PUS_PARAM_WIRE_U8) {
+        *v = (double)p[0];
+        return 1u;
+    }
+    *v = ts_get_f64(p);
+    return 8u;
+}
+
+/* [20,3]: N (u8), N x (ID u16, value): every entry checked first (its size follows from its ID),
+ * then all set. */
+static uint16_t param_set_request(ts_exec_t *ex, const ts_pus_tc_info_t *in)
+{
+    const size_t n = in->data_len > 0u ? in->data[0] : 0u;
+    size_t k = 1u;
+    for (size_t i = 0; i < n; i++) { /* N whole entries of known IDs */
+        if (k + 2u > in->data_len) {
+            return TS_PUS_FAIL_COUNT;
+        }
+        const ts_pus_param_def_t *d = param_def(ex, ts_get_u16(&in->data[k]));
+        if (!d) {
+            return TS_PUS_FAIL_PARAM_ID;
+        }
+        k += d->wire == (uint8_t)TS_PUS_PARAM_WIRE_U8 ? 3u : 10u;
+    }
+    if (n == 0u || k != in->data_len) {
+        return TS_PUS_FAIL_COUNT;
+    }
+    for (int pass = 0; pass < 2; pass++) { /* every value in range, then all set */
+        k = 1u;
+        for (size_t i = 0; i < n; i++) {
+            const uint16_t id = ts_get_u16(&in->data[k]);
+            const ts_pus_param_def_t *d = param_def(ex, id);
+            double v;
+            k += 2u + param_wire_get(d, &in->data[k + 2u], &v);
+            if (pass == 0 && !param_ok(d, v)) {
+                return TS_PUS_FAIL_PARAM_RANGE;
+            }
+            if (pass == 1) {
+                (void)ts_pus_param_set(ex, id, v);
+            }
+        }
+    }
+    return 0u;
+}
+
+/* [20,1] report: every ID checked first, then one [20,2] per ID (its value in its wire type). */
 static uint16_t param_request(ts_exec_t *ex, const ts_pus_tc_info_t *in)
 {
-    const bool set = in->subtype == 3u;
-    const size_t size = set ? (size_t)10 : (size_t)2;
+    if (in->subtype == 3u) {
+        return param_set_request(ex, in);
+    }
     size_t n;
-    const uint16_t code = count_check(in, size, &n);
+    const uint16_t code = count_check(in, 2u, &n);
     if (code != 0u) {
         return code;
     }
     for (size_t i = 0; i < n; i++) {
-        const uint8_t *e = &in->data[1u + i * size];
-        const ts_pus_param_def_t *d = param_def(ex, ts_get_u16(e));
-        if (!d) {
+        if (!param_def(ex, ts_get_u16(&in->data[1u + i * 2u]))) {
             return TS_PUS_FAIL_PARAM_ID;
-        }
-        if (set && !param_ok(d, ts_get_f64(&e[2]))) {
-            return TS_PUS_FAIL_PARAM_RANGE;
         }
     }
     for (size_t i = 0; i < n; i++) {
-        const uint8_t *e = &in->data[1u + i * size];
-        const uint16_t id = ts_get_u16(e);
-        if (set) {
-            (void)ts_pus_param_set(ex, id, ts_get_f64(&e[2]));
+        const uint16_t id = ts_get_u16(&in->data[1u + i * 2u]);
+        const bool u8 = param_def(ex, id)->wire == (uint8_t)TS_PUS_PARAM_WIRE_U8;
+        uint8_t p[11];
+        double v = 0.0;
+        p[0] = 1u;
+        (void)ts_pus_param_get(ex, id, &v);
+        (void)ts_put_u16(&p[1], id);
+        if (u8) {
+            p[3] = (uint8_t)v;
         } else {
-            uint8_t p[11];
-            double v = 0.0;
-            p[0] = 1u;
-            (void)ts_pus_param_get(ex, id, &v);
-            (void)ts_put_u16(&p[1], id);
             (void)ts_put_f64(&p[3], v);
-            (void)ts_tm_push(&ex->tm, TS_PUS_TM_PARAM, 2u, ex->t_us, p, sizeof p);
         }
+        (void)ts_tm_push(&ex->tm, TS_PUS_TM_PARAM, u8 ? 3u : 2u, ex->t_us, p, u8 ? 4u : 11u);
     }
     return 0u;
 }
@@ -222,8 +298,9 @@ static uint16_t sched_delete(ts_exec_t *ex, const ts_pus_tc_info_t *in)
     return 0u;
 }
 
-/* [11,16] -> one [11,10] per queued activity, in release order. */
-static void sched_list(ts_exec_t *ex)
+/* [11,16] -> one [11,10] detail report, [11,17] -> one [11,13] summary report (release time as
+ * CUC, request ID) per queued activity, in release order. */
+static void sched_list(ts_exec_t *ex, bool summary)
 {
     for (uint16_t i = 0; i < ex->ttq.count; i++) {
         const ts_tc_t *tc = &ex->ttq.items[i];
@@ -232,13 +309,20 @@ static void sched_list(ts_exec_t *ex)
         uint8_t p[16];
         size_t k = 1u;
         p[0] = 1u;
-        k += ts_put_i64(&p[k], tc->t_us);
+        if (summary) {
+            ts_pus_cuc_put(&p[k], tc->t_us);
+            k += TS_PUS_CUC_BYTES;
+        } else {
+            k += ts_put_i64(&p[k], tc->t_us);
+        }
         k += ts_put_u16(&p[k], pid);
         k += ts_put_u16(&p[k], pid != 0u ? ex->ttq.req_seq[i] : 0u);
-        p[k++] = d ? d->service : 0u;
-        p[k++] = d ? d->subtype : 0u;
-        p[k++] = tc->len;
-        (void)ts_tm_push(&ex->tm, TS_PUS_TM_SCHED, 10u, ex->t_us, p, k);
+        if (!summary) {
+            p[k++] = d ? d->service : 0u;
+            p[k++] = d ? d->subtype : 0u;
+            p[k++] = tc->len;
+        }
+        (void)ts_tm_push(&ex->tm, TS_PUS_TM_SCHED, summary ? 13u : 10u, ex->t_us, p, k);
     }
 }
 
@@ -291,8 +375,8 @@ static ts_status_t standard(ts_exec_t *ex, const ts_pus_tc_info_t *in, uint16_t 
             ex->ttq.count = 0;
             return TS_OK;
         }
-        if (in->subtype == 16u) {
-            sched_list(ex);
+        if (in->subtype == 16u || in->subtype == 17u) {
+            sched_list(ex, in->subtype == 17u);
             return TS_OK;
         }
         if (in->subtype == 5u) {
@@ -347,7 +431,16 @@ ts_status_t ts_pus_tc_accept(ts_exec_t *ex, const uint8_t *pkt, size_t len)
     }
     ts_pus_tc_info_t in;
     uint16_t code;
-    const ts_status_t st = ts_pus_tc_decode(pkt, len, &in, &code);
+    ts_status_t st = ts_pus_tc_decode(pkt, len, &in, &code);
+    if (st == TS_OK && in.packet_id == ex->last_tc_packet_id &&
+        in.seq_ctrl == ex->last_tc_seq_ctrl && in.source_id == ex->last_tc_source_id) {
+        st = TS_ERR_STATE; /* the same packet again (a link or ground repetition): not run twice */
+        code = TS_PUS_FAIL_DUPLICATE;
+    } else if (st == TS_OK) {
+        ex->last_tc_packet_id = in.packet_id;
+        ex->last_tc_seq_ctrl = in.seq_ctrl;
+        ex->last_tc_source_id = in.source_id;
+    }
     ex->req_packet_id = in.packet_id;
     ex->req_seq_ctrl = in.seq_ctrl;
     const ts_status_t r = accept(ex, &in, st, code);

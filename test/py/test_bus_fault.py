@@ -11,8 +11,10 @@ run of the same scenario (the reference is the fault-free loop run, never a stor
   delivered damaged or twice), the physics unchanged (telemetry does not close the loop);
 - sensor frames lost: the node counts every one (STEP carries the count), sample invalid not stale;
 - PARAMS lost in part or damaged: the node stays idle, exit 3 (found with this layer, fixed);
-- two known limits kept as strict xfails (the single-frame messages carry no sequence number or
-  end-to-end check)."""
+- scenario telecommands are PUS TC packets in segmented messages (issue 16): every frame of one
+  duplicated, it runs once; every frame corrupted, it is refused and nothing of it runs;
+- one known limit kept as a strict xfail: the single-frame sensor/lockstep messages carry no
+  end-to-end check beyond the CAN CRC."""
 import json
 import os
 import subprocess
@@ -146,21 +148,65 @@ def test_damaged_params_refuse_the_run(tmp_path, spec, status):
     assert "not running the application (" + status in p.stderr, p.stderr
 
 
-@pytest.mark.xfail(strict=True, reason="a duplicated single-frame immediate TC (TS_CAN_ID_TC) is "
-                   "executed twice: the frame has no sequence number (SEG_TC has one); needs a "
-                   "protocol change in src/bus (TC over CAN, issue 16)")
-def test_duplicated_immediate_tc_runs_once(tmp_path):
-    tc = ["--set", "uplink.noop=10 0x0001 -"]
+def tm_reports(path, service, subtype):
+    """(source data) of every TM packet [service, subtype] in a tm.bin (header layout written out
+    from CCSDS 133.0-B-2 / ECSS-E-ST-70-41C: service, subtype at bytes 7, 8; data after 20)."""
+    return [p[20:-2] for p in packets(path) if (p[7], p[8]) == (service, subtype)]
+
+
+def seg_frames(n):
+    """CAN frames of an n-byte segmented message (docs/bus.md: 2 payload bytes in the first
+    segment, 6 in each later one)."""
+    return 1 + -(-(n - 2) // 6)
+
+
+# A scenario telecommand is a PUS TC packet on the bus (SEG_TC_PKT, docs/ground.md): exec_noop
+# on APID 0x010, source ID 1, the scenario uplink's first sequence count (0): request ID
+# 0x1810 / 0xC000, 6 + 5 + 0 + 2 = 13 bytes.
+NOOP = ["--set", "uplink.noop=10 0x0001 -"]
+NOOP_REQ = bytes([0x18, 0x10, 0xC0, 0x00])
+
+
+def test_duplicated_tc_runs_once(tmp_path):
+    """Every frame of the TC duplicated: the node runs it once (the segment layer drops the
+    copies; a whole packet repeated with its request ID is refused by the packet layer, test_pus
+    "duplicate TC packet refused"); the downlink is byte-identical to the clean run's."""
     a, b = tmp_path / "a", tmp_path / "b"
-    assert run(a, *tc, duration=30).returncode == 0
-    p = run(b, *tc, "--bus-fault", "dup=1,ids=tc", duration=30)
-    assert p.returncode == 0 and summary(b)["bus_fault.sim_duplicated"] == 1
+    assert run(a, *NOOP, duration=30).returncode == 0
+    p = run(b, *NOOP, "--bus-fault", "dup=1,ids=tc", duration=30)
+    assert p.returncode == 0, p.stderr
+    s = summary(b)
+    assert s["bus_fault.sim_duplicated"] == seg_frames(13)
     assert (a / "tm.bin").read_bytes() == (b / "tm.bin").read_bytes()
+    done = [d for d in tm_reports(b / "tm.bin", 1, 7) if d[:4] == NOOP_REQ]
+    assert len(done) == 1 and s["bus.node_tc_accepted"] == 1
+    assert not tm_reports(b / "tm.bin", 1, 2)  # and no refusal either: the copies are gone
+
+
+def test_corrupted_tc_refused(tmp_path):
+    """Every frame of a TC corrupted past the CAN CRC (one bit flipped): the segment CRC-16 (and
+    behind it the packet's own CRC-16) refuses it, nothing of it runs: the run equals one
+    without the TC, and the node counted the damaged message."""
+    off = ["--set", "uplink.off=5 0x0401 00"]  # scd_set_mode 0: the coils stay off
+    clean, none, bad = tmp_path / "clean", tmp_path / "none", tmp_path / "bad"
+    for d, extra in ((clean, off), (none, []), (bad, off + ["--bus-fault", "corrupt=1,ids=tc"])):
+        p = run(d, *extra, duration=60)
+        assert p.returncode == 0, p.stderr
+    # the TC matters (the clean run differs from the run without it), the damaged one does not
+    assert (clean / "truth.csv").read_bytes() != (none / "truth.csv").read_bytes()
+    assert (bad / "truth.csv").read_bytes() == (none / "truth.csv").read_bytes()
+    s = summary(bad)
+    assert s["bus_fault.sim_corrupted"] == seg_frames(13 + 1)
+    assert s["bus.node_tc_accepted"] == 0
+    assert s["bus.node_uplink_damaged"] >= 1
+    assert not tm_reports(bad / "tm.bin", 1, 1)  # never accepted
+    assert tm_reports(clean / "tm.bin", 1, 1)
 
 
 @pytest.mark.xfail(strict=True, reason="single-frame messages (TIME, sensors, STEP, actuators) "
                    "carry no end-to-end check beyond the CAN CRC: a corruption the CAN CRC missed "
-                   "is used as data (docs/sim.md s5a)")
+                   "is used as data (docs/sim.md s5a). Telecommands no longer are single frames "
+                   "(test_corrupted_tc_refused); these need a check in the CAN frame table")
 def test_corrupted_sensor_frame_detected(tmp_path):
     p = run(tmp_path, "--bus-fault", "corrupt=0.01,dir=sim,ids=sensor,seed=3")
     assert p.returncode == 0, p.stderr

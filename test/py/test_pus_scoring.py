@@ -57,3 +57,64 @@ def test_downlink_scores_over_the_bus(tmp_path):
     assert {k: dl.get(k) for k in keys} == {k: mem[k] for k in keys}
     assert (tmp_path / "downlink" / "fsw.csv").read_bytes() == \
         (tmp_path / "memory" / "fsw.csv").read_bytes()
+
+
+def pulse_events(path):
+    """(t_us, count, locked, extrapolating) of every TS pulse event (ST[05,1] tos_pulse) in a
+    downlink, decoded with the packet table (tools/tmtc), CRC checked."""
+    import sys
+    sys.path.insert(0, str(ROOT / "tools" / "tmtc"))
+    import topspin_tm  # noqa: PLC0415
+    out = []
+    for p in topspin_tm.decode(path.read_bytes()):
+        assert p.crc_ok
+        if p.defn is not None and p.defn.name == "tos_pulse":
+            v = dict(topspin_tm.values(p))
+            out.append((v["tos_pulse_time"], v["tos_pulse_count"], v["tos_pulse_locked"],
+                        v["tos_pulse_extrap"]))
+    return out
+
+
+def fsw_rows(path):
+    import csv  # noqa: PLC0415
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+PULSE_KEYS = ("tos.phase_err_rms_deg", "tos.phase_err_max_deg", "tos.pulses_scored",
+              "tos.pulses_doubled", "tos.shadow_drift_deg", "tos.shadow_scored")
+
+
+def test_interball_pulses_scored_from_the_downlinked_ts_instants(tmp_path):
+    """INTERBALL's TOS phase error from the TS instants ground decodes from the pulse events
+    equals the in-memory figure (scored from the pulse command); every event's instant is the
+    pulse time the flight commanded in the frame before it fired; the events are numbered 1..N
+    as the flight's pulse counter and the locked ones are exactly the pulses scored. And the
+    score really follows the downlink: with TM segments lost on the bus (--bus loop,
+    --bus-fault on SEG_TM) pulse events are lost (gaps in their numbers) and exactly the locked
+    ones that arrived are scored."""
+    every = ["--set", "sim.output_interval_s=0.1"]
+    mem = run(tmp_path / "memory", "interball-auroral.ini", 3600, *every)
+    dl = run(tmp_path / "downlink", "interball-auroral.ini", 3600, *every,
+             "--score-from", "downlink")
+    assert mem["tos.pulses_scored"] >= 10
+    assert {k: dl.get(k) for k in PULSE_KEYS} == {k: mem.get(k) for k in PULSE_KEYS}
+    ev = pulse_events(tmp_path / "downlink" / "tm.bin")
+    assert ev == pulse_events(tmp_path / "memory" / "tm.bin")  # the events do not need dl mode
+    rows = fsw_rows(tmp_path / "memory" / "fsw.csv")
+    assert [e[1] for e in ev] == list(range(1, int(float(rows[-1]["tos.pulses"])) + 1))
+    by_t = {int(r["t_us"]): r for r in rows}
+    frame_us = int(rows[1]["t_us"]) - int(rows[0]["t_us"])
+    for t_us, _, locked, _ in ev:
+        # fired during the frame after the last one that armed it, at the commanded instant
+        fired_in = min(t for t in by_t if t >= t_us)
+        armed = by_t[fired_in - frame_us]
+        assert armed["tos.pulse_armed"] == "1" and int(float(armed["tos.pulse_t_us"])) == t_us
+        assert locked == int(float(armed["tos.locked"]))
+    assert sum(e[2] for e in ev) == mem["tos.pulses_scored"]  # no blackout in the first hour
+    lossy = run(tmp_path / "lossy", "interball-auroral.ini", 3600, "--score-from", "downlink",
+                "--bus", "loop", "--bus-fault", "drop=0.02,dir=fsw,ids=seg,seed=4")
+    got = pulse_events(tmp_path / "lossy" / "tm.bin")
+    counts = [e[1] for e in got]
+    assert counts == sorted(set(counts)) and len(got) < counts[-1]  # gaps: events were lost
+    assert lossy["tos.pulses_scored"] == sum(e[2] for e in got)

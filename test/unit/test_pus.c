@@ -265,7 +265,7 @@ static void sched_insert_at(uint16_t seq, ts_time_us_t t_us, uint8_t mode)
     const size_t ni = ts_pus_tc_encode(inner, sizeof inner, 0x030, seq, 128, 6, 0, &mode, 1);
     ts_pus_cuc_put(act, t_us);
     memcpy(&act[7], inner, ni);
-    const size_t n = ts_pus_tc_encode(outer, sizeof outer, 0x010, 500, 11, 4, 0, act, 7 + ni);
+    const size_t n = ts_pus_tc_encode(outer, sizeof outer, 0x010, seq, 11, 4, 0, act, 7 + ni);
     CU_ASSERT_EQUAL(ts_pus_tc_accept(&g_ex, outer, n), TS_OK);
 }
 
@@ -273,8 +273,9 @@ static void sched_insert_at(uint16_t seq, ts_time_us_t t_us, uint8_t mode)
 static uint16_t std_tc(ts_exec_t *ex, uint8_t service, uint8_t subtype, const uint8_t *d,
                        size_t len, reports_t *r)
 {
+    static uint16_t seq = 900; /* the ground's count: a new one per request (same = repeat) */
     uint8_t p[TS_PUS_TC_MAX_BYTES];
-    const size_t n = ts_pus_tc_encode(p, sizeof p, 0x010, 900, service, subtype, 0, d, len);
+    const size_t n = ts_pus_tc_encode(p, sizeof p, 0x010, seq++, service, subtype, 0, d, len);
     CU_ASSERT_FATAL(n > 0u);
     const ts_status_t st = ts_pus_tc_accept(ex, p, n);
     drain_ex(ex, r);
@@ -337,6 +338,62 @@ static void test_schedule_list_delete(void)
     CU_ASSERT_EQUAL(find(&r, 11, 10), -1); /* empty queue: no report */
 }
 
+/* The same TC packet again (request ID and source ID) is refused at acceptance with 0x0107 and
+ * not run twice; another source ID or the next sequence count is a new request. */
+static void test_duplicate_refused(void)
+{
+    setup();
+    uint8_t d[1] = {2}, p[32];
+    size_t n = ts_pus_tc_encode(p, sizeof p, 0x030, 9, 128, 6, 0, d, 1);
+    CU_ASSERT_EQUAL(ts_pus_tc_accept(&g_ex, p, n), TS_OK);
+    CU_ASSERT_EQUAL(g_mode_tc_data, 2);
+    reports_t r;
+    drain(&r);
+    g_mode_tc_data = -1;
+    CU_ASSERT_NOT_EQUAL(ts_pus_tc_accept(&g_ex, p, n), TS_OK);
+    CU_ASSERT_EQUAL(g_mode_tc_data, -1); /* not run again */
+    drain(&r);
+    const int f = find(&r, 1, 2);
+    CU_ASSERT(f >= 0 && find(&r, 1, 1) < 0 && find(&r, 1, 7) < 0);
+    CU_ASSERT(f >= 0 && r.w[f][0] == 0x1830 && r.w[f][1] == 0xC009 &&
+              r.w[f][2] == TS_PUS_FAIL_DUPLICATE);
+    n = ts_pus_tc_encode(p, sizeof p, 0x030, 9, 128, 6, 7, d, 1); /* another source */
+    CU_ASSERT_EQUAL(ts_pus_tc_accept(&g_ex, p, n), TS_OK);
+    CU_ASSERT_EQUAL(g_mode_tc_data, 2);
+    g_mode_tc_data = -1;
+    n = ts_pus_tc_encode(p, sizeof p, 0x030, 10, 128, 6, 7, d, 1); /* the next count */
+    CU_ASSERT_EQUAL(ts_pus_tc_accept(&g_ex, p, n), TS_OK);
+    CU_ASSERT_EQUAL(g_mode_tc_data, 2);
+}
+
+/* [11,17] -> one [11,13] per queued activity in release order: N = 1, release time CUC 4+3,
+ * request ID; nothing when the queue is empty. */
+static void test_schedule_summary(void)
+{
+    setup();
+    sched_insert_at(78, T0 + 30 * FR, 2);
+    sched_insert_at(77, T0 + 20 * FR, 1);
+    reports_t r;
+    drain(&r);
+    CU_ASSERT_EQUAL(std_tc(&g_ex, 11, 17, NULL, 0, &r), 0u);
+    int k = 0;
+    for (int i = 0; i < r.n; i++) {
+        if (r.service[i] != 11 || r.subtype[i] != 13)
+            continue;
+        const uint8_t *d = r.data[i];
+        CU_ASSERT_EQUAL(d[0], 1);
+        CU_ASSERT_EQUAL(ts_pus_cuc_get(&d[1]), T0 + (20 + 10 * k) * FR);
+        CU_ASSERT_EQUAL(ts_get_u16(&d[8]), 0x1830);
+        CU_ASSERT_EQUAL(ts_get_u16(&d[10]), k == 0 ? 0xC000 | 77 : 0xC000 | 78);
+        k++;
+    }
+    CU_ASSERT_EQUAL(k, 2);
+    CU_ASSERT_EQUAL(find(&r, 11, 10), -1);                  /* the summary, not the detail report */
+    CU_ASSERT_EQUAL(std_tc(&g_ex, 11, 3, NULL, 0, &r), 0u); /* reset: empty */
+    CU_ASSERT_EQUAL(std_tc(&g_ex, 11, 17, NULL, 0, &r), 0u);
+    CU_ASSERT_EQUAL(find(&r, 11, 13), -1);
+}
+
 /* A [20,1] report request or [20,3] set of (id, value) pairs. */
 static size_t param_tc(uint8_t *d, uint8_t n, const uint16_t *ids, const double *values)
 {
@@ -350,11 +407,17 @@ static size_t param_tc(uint8_t *d, uint8_t n, const uint16_t *ids, const double 
     return k;
 }
 
+/* [20,3] of one parameter, its value in the parameter's wire type (f64 for an unknown ID). */
 static uint16_t param_set1(ts_exec_t *ex, uint16_t id, double v)
 {
     uint8_t d[16];
     reports_t r;
-    const size_t n = param_tc(d, 1, &id, &v);
+    size_t n = param_tc(d, 1, &id, &v);
+    for (size_t i = 0; i < TS_PUS_N_PARAMS; i++)
+        if (ts_pus_param_defs[i].id == id && ts_pus_param_defs[i].wire == TS_PUS_PARAM_WIRE_U8) {
+            d[3] = (uint8_t)v;
+            n = 4;
+        }
     return std_tc(ex, 20, 3, d, n, &r);
 }
 
@@ -462,6 +525,73 @@ static void test_parameters_rosat_scd(void)
     CU_ASSERT_EQUAL(param_set1(&g_ex, 1, 0.5), TS_PUS_FAIL_PARAM_ID);
 }
 
+/* ST[20] beyond f64: enum (u32 member), bool, u8 integer (u32 member); u8 on the wire, the
+ * range enforced, mixed entries in one [20,3], the report's u8 value. */
+static void test_parameters_typed(void)
+{
+    static uint64_t mem[(1u << 18) / 8];
+    const ts_app_ops_t *ib = ts_app_find("interball");
+    CU_ASSERT_FATAL(ib != NULL && ib->mem_bytes <= sizeof mem);
+    CU_ASSERT_EQUAL_FATAL(ib->init(mem, T0, NULL, 0), TS_OK);
+    ts_interball_app_t *a = (ts_interball_app_t *)(void *)mem;
+    ts_exec_t *ex = ib->exec(mem);
+    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, ib, mem), TS_OK);
+    reports_t r;
+    CU_ASSERT_EQUAL(a->cfg.harmonics, 0u);
+    CU_ASSERT(a->use_codes);
+    /* tos.harmonics (8) = 3, tos.c_ratio (1) = 0.3, tos.use_codes (9) = 0 in one request */
+    const uint8_t mixed[] = {3,    0,    8,    3,    0,    1, 0x3F, 0xD3, 0x33,
+                             0x33, 0x33, 0x33, 0x33, 0x33, 0, 9,    0};
+    CU_ASSERT_EQUAL(std_tc(ex, 20, 3, mixed, sizeof mixed, &r), 0u);
+    CU_ASSERT_EQUAL(a->cfg.harmonics, 3u);
+    CU_ASSERT_EQUAL(a->cfg.c_ratio, 0.3);
+    CU_ASSERT(!a->use_codes);
+    CU_ASSERT_EQUAL(ts_tos_config_check(&a->cfg), TS_OK);
+    /* out of range: harmonics 4, use_codes 2; nothing set, the first entry neither */
+    const uint8_t bad[] = {2, 0, 8, 1, 0, 9, 2};
+    CU_ASSERT_EQUAL(std_tc(ex, 20, 3, bad, sizeof bad, &r), TS_PUS_FAIL_PARAM_RANGE);
+    const uint8_t bad2[] = {1, 0, 8, 4};
+    CU_ASSERT_EQUAL(std_tc(ex, 20, 3, bad2, sizeof bad2, &r), TS_PUS_FAIL_PARAM_RANGE);
+    CU_ASSERT_EQUAL(a->cfg.harmonics, 3u);
+    CU_ASSERT(!a->use_codes);
+    /* an f64-sized value for a u8 parameter: not one whole entry */
+    const uint8_t wide[] = {1, 0, 8, 0x3F, 0xF0, 0, 0, 0, 0, 0, 0};
+    CU_ASSERT_EQUAL(std_tc(ex, 20, 3, wide, sizeof wide, &r), TS_PUS_FAIL_COUNT);
+    CU_ASSERT_EQUAL(a->cfg.harmonics, 3u);
+    /* report: [20,2] with a u8 value (4 bytes of data) */
+    const uint8_t rep[] = {2, 0, 8, 0, 9};
+    CU_ASSERT_EQUAL(std_tc(ex, 20, 1, rep, sizeof rep, &r), 0u);
+    int k = 0;
+    for (int i = 0; i < r.n; i++)
+        if (r.service[i] == 20 && r.subtype[i] == 2) {
+            CU_ASSERT_EQUAL(r.data[i][0], 1);
+            CU_ASSERT_EQUAL(ts_get_u16(&r.data[i][1]), k == 0 ? 8u : 9u);
+            CU_ASSERT_EQUAL(r.data[i][3], k == 0 ? 3u : 0u);
+            k++;
+        }
+    CU_ASSERT_EQUAL(k, 2);
+    for (int f = 1; f <= 20; f++) /* runs on them */
+        CU_ASSERT_EQUAL(ib->step(mem, T0 + f * FR), TS_OK);
+    /* ROSAT: refs.field_degree (46, u8 into an unsigned member), a bool */
+    const ts_app_ops_t *ro = ts_app_find("rosat");
+    CU_ASSERT_FATAL(ro != NULL && ro->mem_bytes <= sizeof mem);
+    CU_ASSERT_EQUAL_FATAL(ro->init(mem, T0, NULL, 0), TS_OK);
+    ts_rosat_app_t *ra = (ts_rosat_app_t *)(void *)mem;
+    ex = ro->exec(mem);
+    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, ro, mem), TS_OK);
+    CU_ASSERT_EQUAL(param_set1(ex, 46, 6), 0u);
+    CU_ASSERT_EQUAL(ra->cfg.field_degree, 6u);
+    CU_ASSERT_EQUAL(param_set1(ex, 46, 14), TS_PUS_FAIL_PARAM_RANGE); /* TS_IGRF_NMAX 13 */
+    CU_ASSERT_EQUAL(ra->cfg.field_degree, 6u);
+    const bool inh = ra->ctrl_cfg.inhibit_in_shadow;
+    CU_ASSERT_EQUAL(param_set1(ex, 44, inh ? 0 : 1), 0u);
+    CU_ASSERT_EQUAL(ra->ctrl_cfg.inhibit_in_shadow, !inh);
+    double v = -1;
+    CU_ASSERT_EQUAL(ts_pus_param_get(ex, 44, &v), TS_OK);
+    CU_ASSERT_EQUAL(v, inh ? 0.0 : 1.0);
+    CU_ASSERT_EQUAL(param_set1(ex, 8, 1), TS_PUS_FAIL_PARAM_ID); /* INTERBALL's */
+}
+
 /* Every application housekeeping definition of packets.yaml matches the application's own field
  * names (ts_pus_app_attach compares them), and the report carries the field values. */
 static void test_app_fields_match(void)
@@ -501,6 +631,9 @@ int main(void)
         {"ST[11] list (detail report) and delete by request ID", test_schedule_list_delete},
         {"ST[20] report and set, ranges enforced, refusal codes", test_parameters},
         {"ST[20] ROSAT and SCD parameters", test_parameters_rosat_scd},
+        {"ST[20] enum, bool and integer parameters", test_parameters_typed},
+        {"duplicate TC packet refused (0x0107), not run twice", test_duplicate_refused},
+        {"ST[11,17] summary report [11,13]", test_schedule_summary},
     };
     return TS_RUN_SUITE("pus", cases);
 }

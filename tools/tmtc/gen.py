@@ -50,11 +50,16 @@ def gen_h(t):
       "    /* CRC-32 (codec.h ts_crc32) of the field names in order, each followed by its NUL: the\n"
       "     * image holds no other application's names */\n"
       "    uint32_t names_crc32;\n} ts_pus_app_hk_t;\n\n")
-    w("/* One ST[20] parameter: wire value (f64, parameter unit) * scale = the f64 at byte offset\n"
-      " * `offset` of the application's state block; settable within [min, max]. */\n")
+    w("/* One ST[20] parameter: wire value (`wire`: f64 in the parameter unit, or u8) * scale = the\n"
+      " * member at byte offset `offset` of the application's state block (`store`); settable within\n"
+      " * [min, max], an integer for the u8 wire type. */\n")
+    w("enum { TS_PUS_PARAM_WIRE_F64 = 0, TS_PUS_PARAM_WIRE_U8 = 1 };\n")
+    w("enum { TS_PUS_PARAM_STORE_F64 = 0, TS_PUS_PARAM_STORE_U8 = 1, TS_PUS_PARAM_STORE_U32 = 2,\n"
+      "       TS_PUS_PARAM_STORE_BOOL = 3 };\n")
     w("typedef struct {\n    double scale, min, max;\n"
       "    const char *app; /* ts_app_ops_t name */\n    uint32_t offset;\n"
       "    uint16_t id; /* the name ([fsw] key) is in packets.yaml and the docs, not in the image */\n"
+      "    uint8_t wire, store;\n"
       "} ts_pus_param_def_t;\n\n")
     w(f"#define TS_PUS_N_TM_DEFS {len(t.tm)}u\n")
     w(f"#define TS_PUS_N_TM_APIDS {len(t.tm_apids())}u\n")
@@ -112,19 +117,26 @@ def gen_params_c(t):
     for app in sorted(t.param_structs):
         w(f"#include \"topspin/{t.param_structs[app][1]}\"\n")
     w("#include \"topspin/pus.h\"\n\n")
-    w("const ts_pus_param_def_t ts_pus_param_defs[TS_PUS_N_PARAMS] = {\n")
+    w("/* each member has the size of its stored type */\n")
+    for p in t.params:
+        st = t.param_structs[p.app][0]
+        w(f"_Static_assert(sizeof(((const {st} *)0)->{p.field}) == "
+          f"{tmtc.PARAM_STORE_BYTES[p.store]}u, \"{p.name}: member is not {p.store}\");\n")
+    w("\nconst ts_pus_param_def_t ts_pus_param_defs[TS_PUS_N_PARAMS] = {\n")
     for p in t.params:
         st = t.param_structs[p.app][0]
         w(f"    {{.id = {p.id} /* {p.name} */, .app = \"{p.app}\", "
           f".offset = (uint32_t)offsetof({st}, {p.field}), .scale = {p.scale!r}, "
-          f".min = {p.min!r}, .max = {p.max!r}}},\n")
+          f".min = {p.min!r}, .max = {p.max!r}, .wire = {tmtc.PARAM_TYPES[p.type][0]}u, "
+          f".store = {tmtc.PARAM_STORES[p.store]}u}},\n")
     w("};\n")
     return o.getvalue()
 
 
 def gen_xtce(t):
     from yamcs.pymdb import (  # noqa: PLC0415 (test-only dependency)
-        ArgumentEntry, BinaryArgument, Command, Container, FixedValueEntry, FloatArgument,
+        ArgumentEntry, BinaryArgument, BooleanArgument, Command, Container, EnumeratedArgument,
+        FixedValueEntry, FloatArgument,
         FloatParameter, IntegerArgument, IntegerParameter, ParameterEntry, System, all_of, eq,
         ccsds)
     from yamcs.pymdb.encodings import BinaryEncoding, FloatEncoding, IntegerEncoding
@@ -183,7 +195,12 @@ def gen_xtce(t):
             raise ValueError(f"packets.yaml: {x.name} and {seen[key]}: same APID, service, "
                              "subtype and length: Yamcs cannot tell them apart")
         seen[key] = x.name
-        entries += [ParameterEntry(param(n, ty)) for n, ty in x.params]
+        for n, ty in x.params:
+            if ty == "cuc":  # CUC 4+3 as in the secondary header
+                entries += [ParameterEntry(uint(f"{n}_coarse", 32, "TAI s since 1958")),
+                            ParameterEntry(uint(f"{n}_fine", 24, "2^-24 s"))]
+            else:
+                entries.append(ParameterEntry(param(n, ty)))
         Container(sysm, x.name, base=pus_tm, condition=all_of(*cond), entries=entries,
                   short_description=x.doc or None)
 
@@ -214,6 +231,28 @@ def gen_xtce(t):
         Command(sysm, c.name, base=base, arguments=args, entries=entries,
                 assignments={"ccsds_apid": c.apid, "pus_service": c.service,
                              "pus_subtype": c.subtype}, short_description=c.doc or None)
+    # ST[20]: one [20,3] command per parameter with its own typed, range-checked value
+    for p in t.params:
+        pname = p.name.replace(".", "_")
+        doc = f"ST[20,3] set {p.name} ({p.app}, ID {p.id}): {p.doc}"
+        if p.type == "f64":
+            a = FloatArgument(name="value", bits=64, encoding=FloatEncoding(bits=64),
+                              minimum=p.min, maximum=p.max, units=p.unit or None)
+        elif p.type == "bool":
+            a = BooleanArgument(name="value", encoding=ienc(8))
+        elif p.type == "enum":
+            a = EnumeratedArgument(name="value", encoding=ienc(8),
+                                   choices=[(v, k) for k, v in sorted(p.values.items(),
+                                                                     key=lambda kv: kv[1])])
+        else:
+            a = IntegerArgument(name="value", signed=False, bits=8, encoding=ienc(8),
+                                minimum=int(p.min), maximum=int(p.max))
+        Command(sysm, f"param_set_{pname}", base=base, arguments=[a],
+                entries=[FixedValueEntry(name="n", binary="01", bits=8),
+                         FixedValueEntry(name="param_id", binary=f"{p.id:04X}", bits=16),
+                         ArgumentEntry(a)],
+                assignments={"ccsds_apid": 0x010, "pus_service": 20, "pus_subtype": 3},
+                short_description=doc[:80], long_description=doc)
     f = io.StringIO()
     sysm.dump(f)
     return f.getvalue()
@@ -237,12 +276,14 @@ def gen_doc_tables(t):
         op = f"0x{t.opcode(c):04X}" if c.service == 128 else "(packet layer)"
         args = ", ".join(f"{n}:{ty}" for n, ty in c.args) or "none"
         w(f"| `{c.name}` | 0x{c.apid:03X} | [{c.service},{c.subtype}] | {op} | {args} |\n")
-    w("\n### ST[20] parameters\n\n| ID | parameter ([fsw] key) | application | unit | range | "
-      "stored as | meaning |\n|---|---|---|---|---|---|---|\n")
+    w("\n### ST[20] parameters\n\n| ID | parameter ([fsw] key) | application | type | unit | "
+      "range | stored as | meaning |\n|---|---|---|---|---|---|---|---|\n")
     for p in t.params:
         sc = f" x {p.scale_name}" if p.scale_name else ""
-        w(f"| {p.id} | `{p.name}` | {p.app} | {p.unit} | {p.min:g} .. {p.max:g} | "
-          f"`{p.field}`{sc} | {p.doc} |\n")
+        ty = p.type + (" (" + ", ".join(f"{v} {k}" for k, v in sorted(
+            p.values.items(), key=lambda kv: kv[1])) + ")" if p.values else "")
+        w(f"| {p.id} | `{p.name}` | {p.app} | {ty} | {p.unit} | {p.min:g} .. {p.max:g} | "
+          f"`{p.field}` ({p.store}){sc} | {p.doc} |\n")
     w("\n" + END)
     return o.getvalue()
 

@@ -8,7 +8,8 @@
 # ts_tm_push refuses any other. The packet is a CCSDS space packet with a PUS-C TM secondary
 # header; `service` = [type, subtype] of PUS; `id` is the 16-bit structure ID (ST[03,25]) or
 # event definition ID (ST[05,x]) that starts the source data; `params` are the fields after it,
-# big-endian. Types: u8 u16 u32 i8 i64 f32 f64, `bytes` (the rest of the packet).
+# big-endian. Types: u8 u16 u32 i8 i64 f32 f64, `cuc` (time, CUC 4+3 as in the header: 7 bytes;
+# XTCE: NAME_coarse u32 + NAME_fine 24 bits), `bytes` (the rest of the packet).
 # TC: mission telecommands are PUS private service 128, subtype = low byte of the opcode, APID
 # of the application (family = opcode >> 8); standard services are on the executive's APID.
 
@@ -46,11 +47,18 @@ tm:
   - {name: param_report, type: 0x05, subtype: 2, apid: 0x010, service: [20, 2],
      doc: "ST[20] parameter value report, one per requested parameter (N = 1; value in the parameter's unit)",
      params: [[param_n, u8], [param_id, u16], [param_value, f64]]}
+  - {name: param_report_u8, type: 0x05, subtype: 3, apid: 0x010, service: [20, 2],
+     doc: "ST[20] parameter value report of a u8 / bool / enum parameter (N = 1)",
+     params: [[param_n, u8], [param_id, u16], [param_value_u8, u8]]}
   - {name: sched_detail, type: 0x06, subtype: 10, apid: 0x010, service: [11, 10],
      doc: "ST[11] time-based schedule detail report, one per queued activity in release order (N = 1): release time (onboard TT us), request ID, the activity's service/subtype and application data length",
      params: [[sched_n, u8], [sched_release_t_us, i64], [sched_req_packet_id, u16],
               [sched_req_seq_ctrl, u16], [sched_service, u8], [sched_subtype, u8],
               [sched_data_len, u8]]}
+  - {name: sched_summary, type: 0x06, subtype: 13, apid: 0x010, service: [11, 13],
+     doc: "ST[11] time-based schedule summary report, one per queued activity in release order (N = 1): release time (CUC 4+3) and request ID",
+     params: [[sched_sum_n, u8], [sched_sum_release, cuc], [sched_sum_req_packet_id, u16],
+              [sched_sum_req_seq_ctrl, u16]]}
   - {name: demo_summary, type: 0x08, subtype: 1, apid: 0x081, service: [3, 25], id: 20,
      doc: demo application summary,
      params: [[ds_q0, f64], [ds_q1, f64], [ds_q2, f64], [ds_q3, f64], [demo_phase_rad, f64],
@@ -74,6 +82,10 @@ tm:
               [tos_ts0_us, i64], [tos_ts1_us, i64], [tos_ts2_us, i64], [tos_x0, f64],
               [tos_x1, f64], [tos_resid_f32, f32], [tos_cond, f32], [tos_n, u16],
               [tos_flags_w, u32], [tos_active_alg, u8], [tos_mode, u8]]}
+  - {name: tos_pulse, type: 0x30, subtype: 2, apid: 0x031, service: [5, 1], id: 41,
+     doc: "TS (top-of-spin) pulse: the instant the platform timer fired (CUC 4+3), the pulse count, whether the estimator was locked when it armed the pulse and whether it was extrapolating (informative event, one per pulse)",
+     params: [[tos_pulse_time, cuc], [tos_pulse_count, u32], [tos_pulse_locked, u8],
+              [tos_pulse_extrap, u8]]}
   - {name: scd_hk, type: 0x40, subtype: 1, apid: 0x041, service: [3, 25], id: 50,
      doc: SCD spin-rate and coil housekeeping,
      params: [[scd_rate_dss_rpm_f, f32], [scd_rate_toggle_rpm_f, f32], [scd_rate_gyro_rpm_f, f32],
@@ -159,11 +171,13 @@ tc:
      doc: "delete N queued activities by request ID (packet ID, sequence control); all found or nothing deleted"}
   - {name: sched_list, apid: 0x010, service: [11, 16], args: [],
      doc: "report every queued activity (one ST[11,10] each, in release order)"}
+  - {name: sched_summary_req, apid: 0x010, service: [11, 17], args: [],
+     doc: "summary-report every queued activity (one ST[11,13] each, in release order)"}
   - {name: param_report_req, apid: 0x010, service: [20, 1], args: [[n, u8], [param_id, u16], [more_ids, bytes]],
      doc: "report N parameters (one ST[20,2] each); all IDs known or nothing reported"}
-  - {name: param_set, apid: 0x010, service: [20, 3],
+  - {name: param_set, apid: 0x010, service: [20, 3], min_data: 4,
      args: [[n, u8], [param_id, u16], [param_value, f64], [more_values, bytes]],
-     doc: "set N parameters (ID u16, value f64 each); all in range or nothing set"}
+     doc: "set N parameters (ID u16, then the value in the parameter's type: f64, or u8 for u8/bool/enum; here the first as f64, param_set_NAME for each parameter's own type); all in range or nothing set"}
   - {name: exec_noop, apid: 0x010, service: [128, 1], args: []}
   - {name: exec_set_mode, apid: 0x010, service: [128, 2], args: [[mode, u8]]}
   - {name: exec_ttq_clear, apid: 0x010, service: [128, 3], args: []}
@@ -199,11 +213,15 @@ tc:
 
 # ST[20] on-board parameter management: the tunable parameters of each application (its
 # configuration, read by its modules every step, so a new value acts from the next frame).
-# `name` is the [fsw] scenario key (<module>.<key>) of the same setting; the value on the wire
-# is f64 in the parameter's unit (`unit`), stored as field * `scale` (e.g. deg -> rad); [20,3]
-# refuses a value that is not finite or outside [min, max] (ST[01,8] code 0x0203), an ID the
-# running application does not have (0x0202), N = 0 or data that is not N entries (0x0201),
-# and then sets nothing. `field` is the member of the application's state struct (param_structs).
+# `name` is the [fsw] scenario key (<module>.<key>) of the same setting. `type` is the value's
+# type on the wire ([20,2] value, [20,3] entry after the ID): f64 (default; in `unit`, stored as
+# field * `scale`, e.g. deg -> rad), u8 (an integer), bool (u8 0/1) or enum (u8, `values`: label
+# -> number, contiguous); `store` is the C type of the member (f64, u8, u32 or bool; default f64
+# for f64, u8 for u8, bool for bool; the generated C checks its size). [20,3] refuses a value that
+# is not finite, not an integer for the integer types, or outside [min, max] (ST[01,8] code
+# 0x0203; bool: 0 .. 1, enum: its values), an ID the running application does not have (0x0202),
+# N = 0 or data that is not N whole entries (0x0201), and then sets nothing. `field` is the
+# member of the application's state struct (param_structs).
 param_structs:
   interball: [ts_interball_app_t, app_interball.h]
   scd: [ts_scd_app_t, app_scd.h]
@@ -223,12 +241,19 @@ parameters:
      doc: "history rejection threshold in sigma"}
   - {id: 7, name: tos.max_phase_unc_deg, app: interball, field: cfg.max_phase_unc_rad, unit: deg,
      scale: deg2rad, min: 0.001, max: 180.0, doc: "phase uncertainty above which no pulse is armed"}
+  - {id: 8, name: tos.harmonics, app: interball, field: cfg.harmonics, type: enum, store: u32,
+     values: {none: 0, spin: 1, nutation: 2, spin_nutation: 3}, unit: "", min: 0, max: 3,
+     doc: "harmonic terms of the window fit (TS_TOS_HARM_* bits; config check: 0 .. 3)"}
+  - {id: 9, name: tos.use_codes, app: interball, field: use_codes, type: bool, unit: "", min: 0, max: 1,
+     doc: "decode the sun sensor's K1/K2 codes onboard (0: take the pool's unit vector)"}
   - {id: 20, name: spincoil.mag_min_perp_ratio, app: scd, field: gyro_cfg.min_perp_ratio, unit: "1",
      min: 0.0, max: 0.99, doc: "magnetometer gyro: spin-plane field / |B| below which the window is cleared"}
   - {id: 21, name: spincoil.m_s_Am2, app: scd, field: sw_cfg.m_s_Am2, unit: A m^2, min: 0.1, max: 100.0,
      doc: "spin-plane coil dipole"}
   - {id: 22, name: spincoil.m_c_Am2, app: scd, field: mnv_cfg.m_c_Am2, unit: A m^2, min: 0.1, max: 100.0,
      doc: "axial (precession) coil dipole"}
+  - {id: 23, name: spincoil.lead, app: scd, field: sw_cfg.lead, type: bool, unit: "", min: 0, max: 1,
+     doc: "half-sample lead compensation of the spin-plane coil switching"}
   - {id: 40, name: rosat.update_limit_deg, app: rosat, field: att_cfg.update_limit_rad, unit: deg,
      scale: deg2rad, min: 0.0, max: 11.45, doc: "star update limit (TC rosat_update_limit: 0 .. 0.2 rad)"}
   - {id: 41, name: rosat.kp, app: rosat, field: ctrl_cfg.kp_Nm_per_rad, unit: N m/rad, min: 0.0, max: 100.0,
@@ -237,3 +262,9 @@ parameters:
      max: 10000.0, doc: "attitude controller derivative gain"}
   - {id: 43, name: rosat.unload_gain, app: rosat, field: ctrl_cfg.unload_gain_per_s, unit: 1/s, min: 0.0,
      max: 1.0, doc: "wheel momentum unloading gain"}
+  - {id: 44, name: rosat.unload_inhibit_shadow, app: rosat, field: ctrl_cfg.inhibit_in_shadow, type: bool,
+     unit: "", min: 0, max: 1, doc: "wheel unloading inhibited in the Earth's shadow (TC rosat_unload_shadow)"}
+  - {id: 45, name: rosat.euler_coil_torque, app: rosat, field: cfg.euler_coil_torque, type: bool, unit: "",
+     min: 0, max: 1, doc: "the coil torque in the Euler prior of the attitude estimator (not as flown)"}
+  - {id: 46, name: refs.field_degree, app: rosat, field: cfg.field_degree, type: u8, store: u32, unit: "",
+     min: 0, max: 13, doc: "onboard IGRF degree when the pool has no field (0: none; parameter check 0 .. 13)"}

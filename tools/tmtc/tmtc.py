@@ -12,7 +12,7 @@ TABLE = os.path.join(HERE, "packets.yaml")
 # type -> (struct code, bytes, XTCE kind)
 TYPES = {
     "u8": ("B", 1), "u16": ("H", 2), "u32": ("I", 4), "i8": ("b", 1), "i64": ("q", 8),
-    "f32": ("f", 4), "f64": ("d", 8),
+    "f32": ("f", 4), "f64": ("d", 8), "cuc": ("7s", 7),
 }
 PRIMARY = 6
 TM_SEC = 14
@@ -51,7 +51,8 @@ class TmDef:
 
     def decode(self, data):
         """Source data after the ID -> list of (name, value)."""
-        vals = struct.unpack(self.fmt, data)
+        vals = [cuc_to_us(int.from_bytes(v[:4], "big"), int.from_bytes(v[4:], "big"))
+                if t == "cuc" else v for v, (_, t) in zip(struct.unpack(self.fmt, data), self.params)]
         return list(zip([n for n, _ in self.params], vals))
 
 
@@ -63,17 +64,26 @@ class TcDef:
         self.args = [tuple(a) for a in d.get("args", [])]
         self.doc = d.get("doc", "")
         self.variable = any(t in ("bytes",) for _, t in self.args)
+        self.min_data = d.get("min_data")  # shortest application data, when below the args'
 
     @property
     def min_len(self):
+        if self.min_data is not None:
+            return self.min_data
         return sum(7 if t == "cuc" else TYPES[t][1] for _, t in self.args if t != "bytes")
 
 
 SCALES = {"deg2rad": math.pi / 180.0}
 
 
+# ST[20] value types on the wire -> (wire code of pus_gen.h, struct code); stored types -> code
+PARAM_TYPES = {"f64": (0, "d"), "u8": (1, "B"), "bool": (1, "B"), "enum": (1, "B")}
+PARAM_STORES = {"f64": 0, "u8": 1, "u32": 2, "bool": 3}
+PARAM_STORE_BYTES = {"f64": 8, "u8": 1, "u32": 4, "bool": 1}
+
+
 class ParamDef:
-    """One ST[20] parameter: wire value (f64, `unit`) * scale = the stored field."""
+    """One ST[20] parameter: wire value (`type`, `unit`) * scale = the stored field (`store`)."""
 
     def __init__(self, d):
         self.id = d["id"]
@@ -81,12 +91,23 @@ class ParamDef:
         self.app = d["app"]
         self.field = d["field"]
         self.unit = d.get("unit", "")
+        self.type = d.get("type", "f64")
+        self.store = d.get("store", {"f64": "f64", "u8": "u8", "bool": "bool"}.get(self.type))
+        self.values = dict(d.get("values", {}))
         sc = d.get("scale", 1.0)
         self.scale_name = sc if isinstance(sc, str) else None
         self.scale = SCALES[sc] if isinstance(sc, str) else float(sc)
         self.min = float(d["min"])
         self.max = float(d["max"])
         self.doc = d.get("doc", "")
+
+    @property
+    def integer(self):
+        return self.type != "f64"
+
+    @property
+    def wire_fmt(self):
+        return PARAM_TYPES[self.type][1]
 
 
 class Table:
@@ -119,9 +140,9 @@ class Table:
             if k in seen:
                 raise ValueError(f"packets.yaml: tm {t.name}: type/subtype {k} used twice")
             seen[k] = t
-            k2 = (t.apid, t.service, t.msg_subtype, t.id)
+            k2 = (t.apid, t.service, t.msg_subtype, t.id, t.data_len)
             if k2 in keys:
-                raise ValueError(f"packets.yaml: tm {t.name}: apid/service/id {k2} used twice")
+                raise ValueError(f"packets.yaml: tm {t.name}: apid/service/id/length {k2} used twice")
             keys.add(k2)
             if t.name in names:
                 raise ValueError(f"packets.yaml: tm name {t.name} used twice")
@@ -155,6 +176,20 @@ class Table:
                 raise ValueError(f"{where}: app {p.app} not in param_structs")
             if not (math.isfinite(p.min) and math.isfinite(p.max) and p.min <= p.max and p.scale > 0):
                 raise ValueError(f"{where}: needs finite min <= max and scale > 0")
+            if p.type not in PARAM_TYPES or p.store not in PARAM_STORES:
+                raise ValueError(f"{where}: type {p.type} / store {p.store}: type one of "
+                                 f"{', '.join(PARAM_TYPES)}, store one of {', '.join(PARAM_STORES)}")
+            if p.integer and (p.scale != 1.0 or p.store == "f64" or p.min != int(p.min) or
+                              p.max != int(p.max) or p.min < 0 or p.max > 255):
+                raise ValueError(f"{where}: an integer type needs an integer store, scale 1 and "
+                                 "integer min/max within 0 .. 255")
+            if (p.type == "f64") != (p.store == "f64"):
+                raise ValueError(f"{where}: f64 values are stored as f64 only")
+            if p.type == "bool" and (p.min, p.max) != (0, 1):
+                raise ValueError(f"{where}: bool needs min 0, max 1")
+            if (p.type == "enum") != bool(p.values) or (p.values and sorted(p.values.values()) !=
+                                                        list(range(int(p.min), int(p.max) + 1))):
+                raise ValueError(f"{where}: enum needs values numbered min .. max (and only enum)")
             pid.add(p.id)
             pname.add(p.name)
 
@@ -162,7 +197,8 @@ class Table:
         return sorted({t.apid for t in self.tm})
 
     def tm_by_key(self):
-        return {(t.apid, t.service, t.msg_subtype, t.id): t for t in self.tm}
+        """(apid, service, subtype, id, source data bytes after the ID) -> definition."""
+        return {(t.apid, t.service, t.msg_subtype, t.id, t.data_len): t for t in self.tm}
 
     def param_by_id(self):
         return {p.id: p for p in self.params}

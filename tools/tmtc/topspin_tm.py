@@ -56,8 +56,11 @@ def decode(buf, table=None):
         p.crc_ok = tmtc.crc16(raw[:-2]) == struct.unpack_from(">H", raw, len(raw) - 2)[0]
         body = raw[tmtc.TM_HDR:-2]
         p.id = struct.unpack_from(">H", body, 0)[0] if len(body) >= 2 else None
-        d = by_key.get((p.apid, p.service, p.subtype, p.id)) or \
-            by_key.get((p.apid, p.service, p.subtype, None))
+        d = by_key.get((p.apid, p.service, p.subtype, p.id, len(body) - 2)) or \
+            by_key.get((p.apid, p.service, p.subtype, None, len(body)))
+        if d is None:  # a definition of another length (values() then gives None)
+            d = next((t for k, t in by_key.items() if k[:3] == (p.apid, p.service, p.subtype)
+                      and k[3] in (p.id, None)), None)
         p.defn = d
         if d is not None and d.id is None:
             p.id = None

@@ -296,6 +296,9 @@ use a different convention where 0=core and 1=payload.
       <FloatParameterType name="param_value" sizeInBits="64">
         <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
       </FloatParameterType>
+      <IntegerParameterType name="param_value_u8" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
       <IntegerParameterType name="phase_from" signed="false" sizeInBits="8">
         <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
       </IntegerParameterType>
@@ -614,6 +617,21 @@ use a different convention where 0=core and 1=payload.
       <IntegerParameterType name="sched_subtype" signed="false" sizeInBits="8">
         <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
       </IntegerParameterType>
+      <IntegerParameterType name="sched_sum_n" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="sched_sum_release_coarse" signed="false" sizeInBits="32">
+        <IntegerDataEncoding sizeInBits="32" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="sched_sum_release_fine" signed="false" sizeInBits="32">
+        <IntegerDataEncoding sizeInBits="24" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="sched_sum_req_packet_id" signed="false" sizeInBits="16">
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="sched_sum_req_seq_ctrl" signed="false" sizeInBits="16">
+        <IntegerDataEncoding sizeInBits="16" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
       <IntegerParameterType name="task_errors" signed="false" sizeInBits="32">
         <IntegerDataEncoding sizeInBits="32" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
       </IntegerParameterType>
@@ -755,9 +773,24 @@ use a different convention where 0=core and 1=payload.
       <FloatParameterType name="tos_pulse_armed" sizeInBits="64">
         <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
       </FloatParameterType>
+      <IntegerParameterType name="tos_pulse_count" signed="false" sizeInBits="32">
+        <IntegerDataEncoding sizeInBits="32" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="tos_pulse_extrap" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="tos_pulse_locked" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
       <FloatParameterType name="tos_pulse_t_us" sizeInBits="64">
         <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
       </FloatParameterType>
+      <IntegerParameterType name="tos_pulse_time_coarse" signed="false" sizeInBits="32">
+        <IntegerDataEncoding sizeInBits="32" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="tos_pulse_time_fine" signed="false" sizeInBits="32">
+        <IntegerDataEncoding sizeInBits="24" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
       <FloatParameterType name="tos_pulses" sizeInBits="64">
         <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
       </FloatParameterType>
@@ -1058,6 +1091,9 @@ use a different convention where 0=core and 1=payload.
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
       <Parameter name="param_value" parameterTypeRef="param_value">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="param_value_u8" parameterTypeRef="param_value_u8">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
       <Parameter name="phase_from" parameterTypeRef="phase_from">
@@ -1378,6 +1414,21 @@ use a different convention where 0=core and 1=payload.
       <Parameter name="sched_subtype" parameterTypeRef="sched_subtype">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
+      <Parameter name="sched_sum_n" parameterTypeRef="sched_sum_n">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="sched_sum_release_coarse" parameterTypeRef="sched_sum_release_coarse" shortDescription="TAI s since 1958">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="sched_sum_release_fine" parameterTypeRef="sched_sum_release_fine" shortDescription="2^-24 s">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="sched_sum_req_packet_id" parameterTypeRef="sched_sum_req_packet_id">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="sched_sum_req_seq_ctrl" parameterTypeRef="sched_sum_req_seq_ctrl">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
       <Parameter name="task_errors" parameterTypeRef="task_errors">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
@@ -1519,7 +1570,22 @@ use a different convention where 0=core and 1=payload.
       <Parameter name="tos_pulse_armed" parameterTypeRef="tos_pulse_armed">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
+      <Parameter name="tos_pulse_count" parameterTypeRef="tos_pulse_count">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="tos_pulse_extrap" parameterTypeRef="tos_pulse_extrap">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="tos_pulse_locked" parameterTypeRef="tos_pulse_locked">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
       <Parameter name="tos_pulse_t_us" parameterTypeRef="tos_pulse_t_us">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="tos_pulse_time_coarse" parameterTypeRef="tos_pulse_time_coarse" shortDescription="TAI s since 1958">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="tos_pulse_time_fine" parameterTypeRef="tos_pulse_time_fine" shortDescription="2^-24 s">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
       <Parameter name="tos_pulses" parameterTypeRef="tos_pulses">
@@ -2767,6 +2833,53 @@ The first 6 bytes of a Space Packet are known as the
           </RestrictionCriteria>
         </BaseContainer>
       </SequenceContainer>
+      <SequenceContainer name="param_report_u8" abstract="false" shortDescription="ST[20] parameter value report of a u8 / bool / enum parameter (N = 1)">
+        <EntryList>
+          <ParameterRefEntry parameterRef="param_n">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="param_id">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="param_value_u8">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+        </EntryList>
+        <BaseContainer containerRef="pus_tm">
+          <RestrictionCriteria>
+            <BooleanExpression>
+              <ANDedConditions>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_id/apid" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>16</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_service" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>20</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_subtype" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>2</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>19</Value>
+                </Condition>
+              </ANDedConditions>
+            </BooleanExpression>
+          </RestrictionCriteria>
+        </BaseContainer>
+      </SequenceContainer>
       <SequenceContainer name="pus_tm" abstract="true">
         <EntryList>
           <ParameterRefEntry parameterRef="pus_version">
@@ -3526,6 +3639,63 @@ The first 6 bytes of a Space Packet are known as the
           </RestrictionCriteria>
         </BaseContainer>
       </SequenceContainer>
+      <SequenceContainer name="sched_summary" abstract="false" shortDescription="ST[11] time-based schedule summary report, one per queued activity in release order (N = 1): release time (CUC 4+3) and request ID">
+        <EntryList>
+          <ParameterRefEntry parameterRef="sched_sum_n">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="sched_sum_release_coarse">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="sched_sum_release_fine">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="sched_sum_req_packet_id">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="sched_sum_req_seq_ctrl">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+        </EntryList>
+        <BaseContainer containerRef="pus_tm">
+          <RestrictionCriteria>
+            <BooleanExpression>
+              <ANDedConditions>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_id/apid" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>16</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_service" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>11</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_subtype" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>13</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>27</Value>
+                </Condition>
+              </ANDedConditions>
+            </BooleanExpression>
+          </RestrictionCriteria>
+        </BaseContainer>
+      </SequenceContainer>
       <SequenceContainer name="start_ok" abstract="false" shortDescription="TC execution started">
         <EntryList>
           <ParameterRefEntry parameterRef="req_packet_id">
@@ -3609,6 +3779,68 @@ The first 6 bytes of a Space Packet are known as the
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
                   <Value>20</Value>
+                </Condition>
+              </ANDedConditions>
+            </BooleanExpression>
+          </RestrictionCriteria>
+        </BaseContainer>
+      </SequenceContainer>
+      <SequenceContainer name="tos_pulse" abstract="false" shortDescription="TS (top-of-spin) pulse: the instant the platform timer fired (CUC 4+3), the pulse count, whether the estimator was locked when it armed the pulse and whether it was extrapolating (informative event, one per pulse)">
+        <EntryList>
+          <ParameterRefEntry parameterRef="pus_id">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="tos_pulse_time_coarse">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="tos_pulse_time_fine">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="tos_pulse_count">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="tos_pulse_locked">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="tos_pulse_extrap">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+        </EntryList>
+        <BaseContainer containerRef="pus_tm">
+          <RestrictionCriteria>
+            <BooleanExpression>
+              <ANDedConditions>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_id/apid" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>49</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_service" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>5</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_subtype" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>1</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>30</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
@@ -3986,6 +4218,159 @@ The first 6 bytes of a Space Packet are known as the
           </SizeInBits>
         </BinaryDataEncoding>
       </BinaryArgumentType>
+      <IntegerArgumentType name="param_set_refs_field_degree__value" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0" maxInclusive="13"/>
+        </ValidRangeSet>
+      </IntegerArgumentType>
+      <BooleanArgumentType name="param_set_rosat_euler_coil_torque__value" zeroStringValue="False" oneStringValue="True">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </BooleanArgumentType>
+      <FloatArgumentType name="param_set_rosat_kd__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">N m s/rad</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="10000.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_rosat_kp__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">N m/rad</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="100.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_rosat_unload_gain__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">1/s</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="1.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <BooleanArgumentType name="param_set_rosat_unload_inhibit_shadow__value" zeroStringValue="False" oneStringValue="True">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </BooleanArgumentType>
+      <FloatArgumentType name="param_set_rosat_update_limit_deg__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">deg</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="11.45"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <BooleanArgumentType name="param_set_spincoil_lead__value" zeroStringValue="False" oneStringValue="True">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </BooleanArgumentType>
+      <FloatArgumentType name="param_set_spincoil_m_c_Am2__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">A m^2</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.1" maxInclusive="100.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_spincoil_m_s_Am2__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">A m^2</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.1" maxInclusive="100.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_spincoil_mag_min_perp_ratio__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">1</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="0.99"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_tos_c_ratio__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">1</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="1e-06" maxInclusive="2.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_tos_extrap_s__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">s</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="7200.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <EnumeratedArgumentType name="param_set_tos_harmonics__value">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+        <EnumerationList>
+          <Enumeration value="0" label="none"/>
+          <Enumeration value="1" label="spin"/>
+          <Enumeration value="2" label="nutation"/>
+          <Enumeration value="3" label="spin_nutation"/>
+        </EnumerationList>
+      </EnumeratedArgumentType>
+      <FloatArgumentType name="param_set_tos_max_phase_unc_deg__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">deg</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.001" maxInclusive="180.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_tos_max_resid_deg__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">deg</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="57.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_tos_outlier_deg__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">deg</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.01" maxInclusive="180.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_tos_reject_sigma__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">1</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="1.0" maxInclusive="100.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <FloatArgumentType name="param_set_tos_shadow_extrap_s__value" sizeInBits="64">
+        <UnitSet>
+          <Unit form="calibrated">s</Unit>
+        </UnitSet>
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+        <ValidRangeSet validRangeAppliesToCalibrated="true">
+          <ValidRange minInclusive="0.0" maxInclusive="7200.0"/>
+        </ValidRangeSet>
+      </FloatArgumentType>
+      <BooleanArgumentType name="param_set_tos_use_codes__value" zeroStringValue="False" oneStringValue="True">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </BooleanArgumentType>
       <IntegerArgumentType name="pus_tc__pus_service" signed="false" sizeInBits="32">
         <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
       </IntegerArgumentType>
@@ -4481,7 +4866,7 @@ The first 6 bytes of a Space Packet are known as the
         <DefaultSignificance consequenceLevel="normal"/>
         <VerifierSet/>
       </MetaCommand>
-      <MetaCommand name="param_set" abstract="false" shortDescription="set N parameters (ID u16, value f64 each); all in range or nothing set">
+      <MetaCommand name="param_set" abstract="false" shortDescription="set N parameters (ID u16, then the value in the parameter's type: f64, or u8 for u8/bool/enum; here the first as f64, param_set_NAME for each parameter's own type); all in range or nothing set">
         <BaseMetaCommand metaCommandRef="pus_tc">
           <ArgumentAssignmentList>
             <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
@@ -4513,6 +4898,706 @@ The first 6 bytes of a Space Packet are known as the
               </LocationInContainerInBits>
             </ArgumentRefEntry>
             <ArgumentRefEntry argumentRef="more_values">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_refs_field_degree" abstract="false" shortDescription="ST[20,3] set refs.field_degree (rosat, ID 46): onboard IGRF degree when the pool">
+        <LongDescription>ST[20,3] set refs.field_degree (rosat, ID 46): onboard IGRF degree when the pool has no field (0: none; parameter check 0 .. 13)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_refs_field_degree__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_refs_field_degree">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="002e" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_rosat_euler_coil_torque" abstract="false" shortDescription="ST[20,3] set rosat.euler_coil_torque (rosat, ID 45): the coil torque in the Eule">
+        <LongDescription>ST[20,3] set rosat.euler_coil_torque (rosat, ID 45): the coil torque in the Euler prior of the attitude estimator (not as flown)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_rosat_euler_coil_torque__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_rosat_euler_coil_torque">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="002d" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_rosat_kd" abstract="false" shortDescription="ST[20,3] set rosat.kd (rosat, ID 42): attitude controller derivative gain">
+        <LongDescription>ST[20,3] set rosat.kd (rosat, ID 42): attitude controller derivative gain</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_rosat_kd__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_rosat_kd">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="002a" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_rosat_kp" abstract="false" shortDescription="ST[20,3] set rosat.kp (rosat, ID 41): attitude controller proportional gain">
+        <LongDescription>ST[20,3] set rosat.kp (rosat, ID 41): attitude controller proportional gain</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_rosat_kp__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_rosat_kp">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0029" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_rosat_unload_gain" abstract="false" shortDescription="ST[20,3] set rosat.unload_gain (rosat, ID 43): wheel momentum unloading gain">
+        <LongDescription>ST[20,3] set rosat.unload_gain (rosat, ID 43): wheel momentum unloading gain</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_rosat_unload_gain__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_rosat_unload_gain">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="002b" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_rosat_unload_inhibit_shadow" abstract="false" shortDescription="ST[20,3] set rosat.unload_inhibit_shadow (rosat, ID 44): wheel unloading inhibit">
+        <LongDescription>ST[20,3] set rosat.unload_inhibit_shadow (rosat, ID 44): wheel unloading inhibited in the Earth's shadow (TC rosat_unload_shadow)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_rosat_unload_inhibit_shadow__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_rosat_unload_inhibit_shadow">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="002c" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_rosat_update_limit_deg" abstract="false" shortDescription="ST[20,3] set rosat.update_limit_deg (rosat, ID 40): star update limit (TC rosat_">
+        <LongDescription>ST[20,3] set rosat.update_limit_deg (rosat, ID 40): star update limit (TC rosat_update_limit: 0 .. 0.2 rad)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_rosat_update_limit_deg__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_rosat_update_limit_deg">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0028" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_spincoil_lead" abstract="false" shortDescription="ST[20,3] set spincoil.lead (scd, ID 23): half-sample lead compensation of the sp">
+        <LongDescription>ST[20,3] set spincoil.lead (scd, ID 23): half-sample lead compensation of the spin-plane coil switching</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_spincoil_lead__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_spincoil_lead">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0017" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_spincoil_m_c_Am2" abstract="false" shortDescription="ST[20,3] set spincoil.m_c_Am2 (scd, ID 22): axial (precession) coil dipole">
+        <LongDescription>ST[20,3] set spincoil.m_c_Am2 (scd, ID 22): axial (precession) coil dipole</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_spincoil_m_c_Am2__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_spincoil_m_c_Am2">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0016" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_spincoil_m_s_Am2" abstract="false" shortDescription="ST[20,3] set spincoil.m_s_Am2 (scd, ID 21): spin-plane coil dipole">
+        <LongDescription>ST[20,3] set spincoil.m_s_Am2 (scd, ID 21): spin-plane coil dipole</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_spincoil_m_s_Am2__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_spincoil_m_s_Am2">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0015" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_spincoil_mag_min_perp_ratio" abstract="false" shortDescription="ST[20,3] set spincoil.mag_min_perp_ratio (scd, ID 20): magnetometer gyro: spin-p">
+        <LongDescription>ST[20,3] set spincoil.mag_min_perp_ratio (scd, ID 20): magnetometer gyro: spin-plane field / |B| below which the window is cleared</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_spincoil_mag_min_perp_ratio__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_spincoil_mag_min_perp_ratio">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0014" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_c_ratio" abstract="false" shortDescription="ST[20,3] set tos.c_ratio (interball, ID 1): C = c_ratio * omega1 of the spin mod">
+        <LongDescription>ST[20,3] set tos.c_ratio (interball, ID 1): C = c_ratio * omega1 of the spin model (ts_tos_config_check range)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_c_ratio__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_c_ratio">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0001" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_extrap_s" abstract="false" shortDescription="ST[20,3] set tos.extrap_s (interball, ID 2): pulses extrapolated at most this lo">
+        <LongDescription>ST[20,3] set tos.extrap_s (interball, ID 2): pulses extrapolated at most this long after the last good window</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_extrap_s__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_extrap_s">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0002" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_harmonics" abstract="false" shortDescription="ST[20,3] set tos.harmonics (interball, ID 8): harmonic terms of the window fit (">
+        <LongDescription>ST[20,3] set tos.harmonics (interball, ID 8): harmonic terms of the window fit (TS_TOS_HARM_* bits; config check: 0 .. 3)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_harmonics__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_harmonics">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0008" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_max_phase_unc_deg" abstract="false" shortDescription="ST[20,3] set tos.max_phase_unc_deg (interball, ID 7): phase uncertainty above wh">
+        <LongDescription>ST[20,3] set tos.max_phase_unc_deg (interball, ID 7): phase uncertainty above which no pulse is armed</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_max_phase_unc_deg__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_max_phase_unc_deg">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0007" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_max_resid_deg" abstract="false" shortDescription="ST[20,3] set tos.max_resid_deg (interball, ID 4): window fit residual limit (con">
+        <LongDescription>ST[20,3] set tos.max_resid_deg (interball, ID 4): window fit residual limit (config check: 0 .. 1 rad)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_max_resid_deg__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_max_resid_deg">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0004" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_outlier_deg" abstract="false" shortDescription="ST[20,3] set tos.outlier_deg (interball, ID 5): sample outlier threshold (config">
+        <LongDescription>ST[20,3] set tos.outlier_deg (interball, ID 5): sample outlier threshold (config check: 1e-4 rad .. pi)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_outlier_deg__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_outlier_deg">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0005" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_reject_sigma" abstract="false" shortDescription="ST[20,3] set tos.reject_sigma (interball, ID 6): history rejection threshold in ">
+        <LongDescription>ST[20,3] set tos.reject_sigma (interball, ID 6): history rejection threshold in sigma</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_reject_sigma__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_reject_sigma">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0006" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_shadow_extrap_s" abstract="false" shortDescription="ST[20,3] set tos.shadow_extrap_s (interball, ID 3): extrapolation limit in the E">
+        <LongDescription>ST[20,3] set tos.shadow_extrap_s (interball, ID 3): extrapolation limit in the Earth's shadow</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_shadow_extrap_s__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_shadow_extrap_s">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0003" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </ArgumentRefEntry>
+          </EntryList>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="param_set_tos_use_codes" abstract="false" shortDescription="ST[20,3] set tos.use_codes (interball, ID 9): decode the sun sensor's K1/K2 code">
+        <LongDescription>ST[20,3] set tos.use_codes (interball, ID 9): decode the sun sensor's K1/K2 codes onboard (0: take the pool's unit vector)</LongDescription>
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="20"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="3"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <ArgumentList>
+          <Argument name="value" argumentTypeRef="param_set_tos_use_codes__value"/>
+        </ArgumentList>
+        <CommandContainer name="param_set_tos_use_codes">
+          <EntryList>
+            <FixedValueEntry binaryValue="01" sizeInBits="8" name="n">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <FixedValueEntry binaryValue="0009" sizeInBits="16" name="param_id">
+              <LocationInContainerInBits referenceLocation="previousEntry">
+                <FixedValue>0</FixedValue>
+              </LocationInContainerInBits>
+            </FixedValueEntry>
+            <ArgumentRefEntry argumentRef="value">
               <LocationInContainerInBits referenceLocation="previousEntry">
                 <FixedValue>0</FixedValue>
               </LocationInContainerInBits>
@@ -5038,6 +6123,21 @@ The first 6 bytes of a Space Packet are known as the
           </ArgumentAssignmentList>
         </BaseMetaCommand>
         <CommandContainer name="sched_reset">
+          <EntryList/>
+          <BaseContainer containerRef="pus_tc"/>
+        </CommandContainer>
+        <DefaultSignificance consequenceLevel="normal"/>
+        <VerifierSet/>
+      </MetaCommand>
+      <MetaCommand name="sched_summary_req" abstract="false" shortDescription="summary-report every queued activity (one ST[11,13] each, in release order)">
+        <BaseMetaCommand metaCommandRef="pus_tc">
+          <ArgumentAssignmentList>
+            <ArgumentAssignment argumentName="ccsds_apid" argumentValue="16"/>
+            <ArgumentAssignment argumentName="pus_service" argumentValue="11"/>
+            <ArgumentAssignment argumentName="pus_subtype" argumentValue="17"/>
+          </ArgumentAssignmentList>
+        </BaseMetaCommand>
+        <CommandContainer name="sched_summary_req">
           <EntryList/>
           <BaseContainer containerRef="pus_tc"/>
         </CommandContainer>
