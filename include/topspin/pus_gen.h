@@ -35,9 +35,9 @@ typedef struct {
     uint32_t names_crc32;
 } ts_pus_app_hk_t;
 
-/* One ST[20] parameter: wire value (`wire`: f64 in the parameter unit, or u8) * scale = the
- * member at byte offset `offset` of the application's state block (`store`); settable within
- * [min, max], an integer for the u8 wire type. */
+/* One ST[20] parameter: wire value (`wire`: f64 in the parameter unit, or u8) * scale (1, or
+ * TS_DEG2RAD when `deg2rad`) = the member at byte offset `offset` of the application's state
+ * block (`store`); settable within [min, max], an integer for the u8 wire type. */
 enum { TS_PUS_PARAM_WIRE_F64 = 0, TS_PUS_PARAM_WIRE_U8 = 1 };
 enum {
     TS_PUS_PARAM_STORE_F64 = 0,
@@ -46,11 +46,11 @@ enum {
     TS_PUS_PARAM_STORE_BOOL = 3
 };
 typedef struct {
-    double scale, min, max;
+    double min, max;
     const char *app; /* ts_app_ops_t name */
     uint32_t offset;
     uint16_t id; /* the name ([fsw] key) is in packets.yaml and the docs, not in the image */
-    uint8_t wire, store;
+    uint8_t wire, store, deg2rad;
 } ts_pus_param_def_t;
 
 #define TS_PUS_N_TM_DEFS 30u

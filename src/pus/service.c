@@ -1,6 +1,7 @@
 /* PUS-C services on the executive (pus_services.h). */
 #include <math.h>
 #include <string.h>
+#include "topspin/math.h"
 #include "topspin/pus_services.h"
 
 static size_t app_values(const void *ops, const void *mem, double *values, size_t max)
@@ -132,7 +133,7 @@ ts_status_t ts_pus_param_get(const ts_exec_t *ex, uint16_t id, double *value)
         v = *(const double *)m;
         break;
     }
-    *value = v / d->scale;
+    *value = d->deg2rad != 0u ? v / TS_DEG2RAD : v;
     return TS_OK;
 }
 
@@ -157,7 +158,7 @@ ts_status_t ts_pus_param_set(ts_exec_t *ex, uint16_t id, double value)
         *(bool *)m = value != 0.0;
         break;
     default:
-        *(double *)m = value * d->scale;
+        *(double *)m = d->deg2rad != 0u ? value * TS_DEG2RAD : value;
         break;
     }
     return TS_OK;

@@ -195,3 +195,44 @@ def test_topspin_fsw_own_uplink(tmp_path):
     assert any((t.service, t.message_subtype) == (17, 2) for t in tms)
     assert any((t.service, t.message_subtype) == (1, 7) and
                struct.unpack_from(">HH", t.source_data) == (0x1810, 0xC000 | 77) for t in tms)
+
+
+def test_schedule_enable_disable_reset_summary(tmp_path, uplink):
+    """ST[11] [11,2] disable / [11,1] enable / [11,3] reset / [11,17] summary, built and read
+    with spacepackets: an activity due while the release is disabled is held and runs at the
+    enable; the [11,13] summary gives each queued activity's CUC release time and request ID
+    in release order; a reset deletes every queued activity (it never runs)."""
+    from spacepackets.ecss.tm import PusTm
+    _, t0 = uplink
+    noop = lambda seq: tc(128, 1, seq=seq)  # noqa: E731
+    lines = [(1, tc(11, 4, cuc(t0 + 3_000_000) + noop(51), seq=1)),
+             (1, tc(11, 4, cuc(t0 + 4_000_000) + noop(52), seq=2)),
+             (2, tc(11, 2, seq=3)),                                 # disable
+             (2, tc(11, 17, seq=4)),                                # summary: 51, 52
+             (6, tc(11, 1, seq=5)),                                 # enable: both run now
+             (7, tc(11, 4, cuc(t0 + 10_000_000) + noop(53), seq=6)),
+             (8, tc(11, 3, seq=7)),                                 # reset: 53 never runs
+             (9, tc(11, 17, seq=8))]                                # summary: empty
+    path = tmp_path / "up.txt"
+    path.write_text("".join(f"{t} {p.hex()}\n" for t, p in lines))
+    tms = [PusTm.unpack(r, timestamp_len=7) for r in
+           topspin_tm.split(run_sim(tmp_path / "run", uplink=path, duration=12))]
+
+    def done(seq):  # times of the [1,7] completions of request (exec APID, seq)
+        return [tmtc.cuc_to_us(int.from_bytes(t.timestamp[:4], "big"),
+                               int.from_bytes(t.timestamp[4:], "big")) for t in tms
+                if (t.service, t.message_subtype) == (1, 7) and
+                struct.unpack_from(">HH", t.source_data) == (0x1810, 0xC000 | seq)]
+    for seq in range(1, 9):
+        assert len(done(seq)) == 1, seq  # every request completed
+    # held while disabled (due at 3 s and 4 s), released by the first step after the enable
+    # (sent at 6 s; its report carries the time of the frame before, TCs go in before a step)
+    frame = 100_000
+    assert done(51) == done(52) and done(5)[0] < done(51)[0] <= done(5)[0] + frame
+    assert done(51)[0] >= t0 + 6_000_000
+    assert not done(53)
+    summaries = [t for t in tms if (t.service, t.message_subtype) == (11, 13)]
+    got = [struct.unpack(">B7sHH", t.source_data) for t in summaries]
+    assert [(n, tmtc.cuc_to_us(int.from_bytes(c[:4], "big"), int.from_bytes(c[4:], "big")),
+             pid, sc) for n, c, pid, sc in got] == \
+        [(1, t0 + 3_000_000, 0x1810, 0xC000 | 51), (1, t0 + 4_000_000, 0x1810, 0xC000 | 52)]

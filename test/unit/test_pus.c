@@ -106,13 +106,21 @@ static void test_tc_encode_layout(void)
     CU_ASSERT_EQUAL(ts_pus_tc_encode(p, 13, 0x030, 5, 128, 6, 0, d, 1), 0u); /* no room */
 }
 
-static void test_mission_tc_verified(void)
+/* A fresh executive accepts tos_set_mode(2) (APID 0x030, count 9, source 0), packet in p. */
+static size_t accept_set_mode2(uint8_t *p, size_t cap, uint8_t *d)
 {
     setup();
-    uint8_t d[1] = {2}, p[32];
-    size_t n = ts_pus_tc_encode(p, sizeof p, 0x030, 9, 128, 6, 0, d, 1);
+    d[0] = 2;
+    const size_t n = ts_pus_tc_encode(p, cap, 0x030, 9, 128, 6, 0, d, 1);
     CU_ASSERT_EQUAL(ts_pus_tc_accept(&g_ex, p, n), TS_OK);
     CU_ASSERT_EQUAL(g_mode_tc_data, 2);
+    return n;
+}
+
+static void test_mission_tc_verified(void)
+{
+    uint8_t d[1], p[32];
+    size_t n = accept_set_mode2(p, sizeof p, d);
     reports_t r;
     drain(&r);
     /* acceptance, start, completion in this order, each with the request ID 0x1830 / 0xC009 */
@@ -342,11 +350,8 @@ static void test_schedule_list_delete(void)
  * not run twice; another source ID or the next sequence count is a new request. */
 static void test_duplicate_refused(void)
 {
-    setup();
-    uint8_t d[1] = {2}, p[32];
-    size_t n = ts_pus_tc_encode(p, sizeof p, 0x030, 9, 128, 6, 0, d, 1);
-    CU_ASSERT_EQUAL(ts_pus_tc_accept(&g_ex, p, n), TS_OK);
-    CU_ASSERT_EQUAL(g_mode_tc_data, 2);
+    uint8_t d[1], p[32];
+    size_t n = accept_set_mode2(p, sizeof p, d);
     reports_t r;
     drain(&r);
     g_mode_tc_data = -1;
@@ -421,15 +426,22 @@ static uint16_t param_set1(ts_exec_t *ex, uint16_t id, double v)
     return std_tc(ex, 20, 3, d, n, &r);
 }
 
+/* Application `name` initialised in mem at T0 with its fields report attached: its executive. */
+static ts_exec_t *attached_app(const char *name, uint64_t *mem, size_t cap)
+{
+    const ts_app_ops_t *o = ts_app_find(name);
+    CU_ASSERT_FATAL(o != NULL && o->mem_bytes <= cap);
+    CU_ASSERT_EQUAL_FATAL(o->init(mem, T0, NULL, 0), TS_OK);
+    ts_exec_t *ex = o->exec(mem);
+    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, o, mem), TS_OK);
+    return ex;
+}
+
 static void test_parameters(void)
 {
     static uint64_t mem[(1u << 18) / 8];
-    const ts_app_ops_t *ib = ts_app_find("interball");
-    CU_ASSERT_FATAL(ib != NULL && ib->mem_bytes <= sizeof mem);
-    CU_ASSERT_EQUAL_FATAL(ib->init(mem, T0, NULL, 0), TS_OK);
+    ts_exec_t *ex = attached_app("interball", mem, sizeof mem);
     ts_interball_app_t *a = (ts_interball_app_t *)(void *)mem;
-    ts_exec_t *ex = ib->exec(mem);
-    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, ib, mem), TS_OK);
     reports_t r;
     /* report two: one [20,2] each, N = 1, the values of the configuration members */
     const uint16_t ids[2] = {1, 4};
@@ -488,19 +500,15 @@ static void test_parameters(void)
     }
     /* and the application keeps running on them */
     for (int f = 1; f <= 20; f++)
-        CU_ASSERT_EQUAL(ib->step(mem, T0 + f * FR), TS_OK);
+        CU_ASSERT_EQUAL(ts_app_find("interball")->step(mem, T0 + f * FR), TS_OK);
 }
 
 /* ROSAT and SCD: their parameters, in their members; the other application's are unknown. */
 static void test_parameters_rosat_scd(void)
 {
     static uint64_t mem[(1u << 18) / 8];
-    const ts_app_ops_t *ro = ts_app_find("rosat");
-    CU_ASSERT_FATAL(ro != NULL && ro->mem_bytes <= sizeof mem);
-    CU_ASSERT_EQUAL_FATAL(ro->init(mem, T0, NULL, 0), TS_OK);
+    ts_exec_t *ex = attached_app("rosat", mem, sizeof mem);
     ts_rosat_app_t *a = (ts_rosat_app_t *)(void *)mem;
-    ts_exec_t *ex = ro->exec(mem);
-    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, ro, mem), TS_OK);
     CU_ASSERT_EQUAL(param_set1(ex, 41, 2.5), 0u);
     CU_ASSERT_EQUAL(a->ctrl_cfg.kp_Nm_per_rad, 2.5);
     CU_ASSERT_EQUAL(param_set1(ex, 40, 11.46), TS_PUS_FAIL_PARAM_RANGE); /* > 0.2 rad */
@@ -508,12 +516,8 @@ static void test_parameters_rosat_scd(void)
     double v = 0;
     CU_ASSERT_EQUAL(ts_pus_param_get(ex, 42, &v), TS_OK);
     CU_ASSERT_EQUAL(v, a->ctrl_cfg.kd_Nms_per_rad);
-    const ts_app_ops_t *sc = ts_app_find("scd");
-    CU_ASSERT_FATAL(sc != NULL && sc->mem_bytes <= sizeof mem);
-    CU_ASSERT_EQUAL_FATAL(sc->init(mem, T0, NULL, 0), TS_OK);
+    ex = attached_app("scd", mem, sizeof mem);
     ts_scd_app_t *s = (ts_scd_app_t *)(void *)mem;
-    ex = sc->exec(mem);
-    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, sc, mem), TS_OK);
     CU_ASSERT_EQUAL(param_set1(ex, 22, 20.0), 0u);
     CU_ASSERT_EQUAL(s->mnv_cfg.m_c_Am2, 20.0);
     CU_ASSERT_EQUAL(param_set1(ex, 20, 0.99), 0u);
@@ -530,12 +534,8 @@ static void test_parameters_rosat_scd(void)
 static void test_parameters_typed(void)
 {
     static uint64_t mem[(1u << 18) / 8];
-    const ts_app_ops_t *ib = ts_app_find("interball");
-    CU_ASSERT_FATAL(ib != NULL && ib->mem_bytes <= sizeof mem);
-    CU_ASSERT_EQUAL_FATAL(ib->init(mem, T0, NULL, 0), TS_OK);
+    ts_exec_t *ex = attached_app("interball", mem, sizeof mem);
     ts_interball_app_t *a = (ts_interball_app_t *)(void *)mem;
-    ts_exec_t *ex = ib->exec(mem);
-    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, ib, mem), TS_OK);
     reports_t r;
     CU_ASSERT_EQUAL(a->cfg.harmonics, 0u);
     CU_ASSERT(a->use_codes);
@@ -571,14 +571,10 @@ static void test_parameters_typed(void)
         }
     CU_ASSERT_EQUAL(k, 2);
     for (int f = 1; f <= 20; f++) /* runs on them */
-        CU_ASSERT_EQUAL(ib->step(mem, T0 + f * FR), TS_OK);
+        CU_ASSERT_EQUAL(ts_app_find("interball")->step(mem, T0 + f * FR), TS_OK);
     /* ROSAT: refs.field_degree (46, u8 into an unsigned member), a bool */
-    const ts_app_ops_t *ro = ts_app_find("rosat");
-    CU_ASSERT_FATAL(ro != NULL && ro->mem_bytes <= sizeof mem);
-    CU_ASSERT_EQUAL_FATAL(ro->init(mem, T0, NULL, 0), TS_OK);
+    ex = attached_app("rosat", mem, sizeof mem);
     ts_rosat_app_t *ra = (ts_rosat_app_t *)(void *)mem;
-    ex = ro->exec(mem);
-    CU_ASSERT_EQUAL_FATAL(ts_pus_app_attach(ex, ro, mem), TS_OK);
     CU_ASSERT_EQUAL(param_set1(ex, 46, 6), 0u);
     CU_ASSERT_EQUAL(ra->cfg.field_degree, 6u);
     CU_ASSERT_EQUAL(param_set1(ex, 46, 14), TS_PUS_FAIL_PARAM_RANGE); /* TS_IGRF_NMAX 13 */

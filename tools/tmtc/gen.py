@@ -50,16 +50,16 @@ def gen_h(t):
       "    /* CRC-32 (codec.h ts_crc32) of the field names in order, each followed by its NUL: the\n"
       "     * image holds no other application's names */\n"
       "    uint32_t names_crc32;\n} ts_pus_app_hk_t;\n\n")
-    w("/* One ST[20] parameter: wire value (`wire`: f64 in the parameter unit, or u8) * scale = the\n"
-      " * member at byte offset `offset` of the application's state block (`store`); settable within\n"
-      " * [min, max], an integer for the u8 wire type. */\n")
+    w("/* One ST[20] parameter: wire value (`wire`: f64 in the parameter unit, or u8) * scale (1, or\n"
+      " * TS_DEG2RAD when `deg2rad`) = the member at byte offset `offset` of the application's state\n"
+      " * block (`store`); settable within [min, max], an integer for the u8 wire type. */\n")
     w("enum { TS_PUS_PARAM_WIRE_F64 = 0, TS_PUS_PARAM_WIRE_U8 = 1 };\n")
     w("enum { TS_PUS_PARAM_STORE_F64 = 0, TS_PUS_PARAM_STORE_U8 = 1, TS_PUS_PARAM_STORE_U32 = 2,\n"
       "       TS_PUS_PARAM_STORE_BOOL = 3 };\n")
-    w("typedef struct {\n    double scale, min, max;\n"
+    w("typedef struct {\n    double min, max;\n"
       "    const char *app; /* ts_app_ops_t name */\n    uint32_t offset;\n"
       "    uint16_t id; /* the name ([fsw] key) is in packets.yaml and the docs, not in the image */\n"
-      "    uint8_t wire, store;\n"
+      "    uint8_t wire, store, deg2rad;\n"
       "} ts_pus_param_def_t;\n\n")
     w(f"#define TS_PUS_N_TM_DEFS {len(t.tm)}u\n")
     w(f"#define TS_PUS_N_TM_APIDS {len(t.tm_apids())}u\n")
@@ -126,9 +126,10 @@ def gen_params_c(t):
     for p in t.params:
         st = t.param_structs[p.app][0]
         w(f"    {{.id = {p.id} /* {p.name} */, .app = \"{p.app}\", "
-          f".offset = (uint32_t)offsetof({st}, {p.field}), .scale = {p.scale!r}, "
+          f".offset = (uint32_t)offsetof({st}, {p.field}), "
           f".min = {p.min!r}, .max = {p.max!r}, .wire = {tmtc.PARAM_TYPES[p.type][0]}u, "
-          f".store = {tmtc.PARAM_STORES[p.store]}u}},\n")
+          f".store = {tmtc.PARAM_STORES[p.store]}u, "
+          f".deg2rad = {1 if p.scale_name == 'deg2rad' else 0}u}},\n")
     w("};\n")
     return o.getvalue()
 

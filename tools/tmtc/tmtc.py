@@ -176,6 +176,8 @@ class Table:
                 raise ValueError(f"{where}: app {p.app} not in param_structs")
             if not (math.isfinite(p.min) and math.isfinite(p.max) and p.min <= p.max and p.scale > 0):
                 raise ValueError(f"{where}: needs finite min <= max and scale > 0")
+            if p.scale_name not in (None, "deg2rad") or (p.scale_name is None and p.scale != 1.0):
+                raise ValueError(f"{where}: scale 1 or deg2rad (the flight table has a flag)")
             if p.type not in PARAM_TYPES or p.store not in PARAM_STORES:
                 raise ValueError(f"{where}: type {p.type} / store {p.store}: type one of "
                                  f"{', '.join(PARAM_TYPES)}, store one of {', '.join(PARAM_STORES)}")
