@@ -181,7 +181,7 @@ static ts_status_t ts_tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         uint8_t p[TS_PUS_CUC_BYTES + 6u];
         ts_pus_cuc_put(p, app->tos.pulse.last_us);
         (void)ts_put_u32(&p[TS_PUS_CUC_BYTES], app->tos.pulse.fired);
-        memcpy(&p[TS_PUS_CUC_BYTES + 4u], armed_flags, sizeof armed_flags);
+        (void)memcpy(&p[TS_PUS_CUC_BYTES + 4u], armed_flags, sizeof armed_flags);
         (void)ts_tm_push(&ex->tm, TS_TM_TOS, 2, t_us, p, sizeof p);
     }
     app->last_status = st;

@@ -43,8 +43,9 @@ static const ts_pus_tm_def_t *tm_def_by_header(uint16_t apid, uint8_t service, u
         if (d->apid != apid || d->service != service || d->msg_subtype != subtype)
             continue;
         if (!d->has_id || (len >= 2u && ts_get_u16(data) == d->id)) {
-            if (len == (d->has_id ? 2u : 0u) + (size_t)d->data_len)
+            if (len == (d->has_id ? 2u : 0u) + (size_t)d->data_len) {
                 return d;
+            }
             first = first ? first : d;
         }
     }

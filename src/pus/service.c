@@ -433,14 +433,16 @@ ts_status_t ts_pus_tc_accept(ts_exec_t *ex, const uint8_t *pkt, size_t len)
     ts_pus_tc_info_t in;
     uint16_t code;
     ts_status_t st = ts_pus_tc_decode(pkt, len, &in, &code);
-    if (st == TS_OK && in.packet_id == ex->last_tc_packet_id &&
-        in.seq_ctrl == ex->last_tc_seq_ctrl && in.source_id == ex->last_tc_source_id) {
-        st = TS_ERR_STATE; /* the same packet again (a link or ground repetition): not run twice */
-        code = TS_PUS_FAIL_DUPLICATE;
-    } else if (st == TS_OK) {
-        ex->last_tc_packet_id = in.packet_id;
-        ex->last_tc_seq_ctrl = in.seq_ctrl;
-        ex->last_tc_source_id = in.source_id;
+    if (st == TS_OK) {
+        if (in.packet_id == ex->last_tc_packet_id && in.seq_ctrl == ex->last_tc_seq_ctrl &&
+            in.source_id == ex->last_tc_source_id) {
+            st = TS_ERR_STATE; /* the same packet again (a link or ground repetition) */
+            code = TS_PUS_FAIL_DUPLICATE;
+        } else {
+            ex->last_tc_packet_id = in.packet_id;
+            ex->last_tc_seq_ctrl = in.seq_ctrl;
+            ex->last_tc_source_id = in.source_id;
+        }
     }
     ex->req_packet_id = in.packet_id;
     ex->req_seq_ctrl = in.seq_ctrl;

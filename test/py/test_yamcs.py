@@ -70,6 +70,17 @@ def test_yamcs_end_to_end(yamcs, tmp_path):
         # 2) refused by the flight software: executive mode 5 (INTERBALL has one mode)
         proc.issue_command("/topspin/exec_set_mode", args={"mode": 5})
         time.sleep(1.0)
+        # 4) ST[20] typed commands of the XTCE: an enumeration (tos.harmonics = spin) and a
+        # boolean (tos.use_codes = False), then a report of both; an unknown label is refused
+        # by Yamcs itself before anything is sent
+        proc.issue_command("/topspin/param_set_tos_harmonics", args={"value": "spin"})
+        proc.issue_command("/topspin/param_set_tos_use_codes", args={"value": False})
+        time.sleep(0.5)
+        proc.issue_command("/topspin/param_report_req",
+                           args={"n": 2, "param_id": 8, "more_ids": b"\x00\x09"})
+        with pytest.raises(Exception):
+            proc.issue_command("/topspin/param_set_tos_harmonics", args={"value": "bogus"})
+        time.sleep(1.0)
         # 3) malformed: a TC packet with a bad CRC, straight to the flight software's uplink
         bad = bytearray(struct.pack(">HHHBBBH", 0x1810, 0xC000 | 1234, 7, 0x2F, 128, 2, 0))
         bad += b"\x00\x00\x00"  # mode 0 and a wrong CRC
@@ -137,6 +148,13 @@ def test_yamcs_end_to_end(yamcs, tmp_path):
     # nothing of the refused TCs applied: the mode stays 0 in every report
     assert all(dict(zip(hk_def.fields, (x for _, x in p.defn.decode(p.data))))["exec.mode"] == 0
                for p in packets if p.defn is hk_def)
+    # the typed ST[20] sets completed and the u8 reports (decoded by Yamcs too) show the values
+    assert len(reports("done_ok", 0x1810)) >= 3  # the two sets and the report request
+    rep = [dict(p.defn.decode(p.data)) for p in by.get("param_report_u8", [])]
+    assert [(r["param_id"], r["param_value_u8"]) for r in rep] == [(8, 1), (9, 0)]
+    u8 = wait_for(lambda: (lambda v: v if len(v) >= 2 else None)(
+        list(archive.list_parameter_values("/topspin/param_value_u8"))), 20)
+    assert u8 is not None and sorted(v.eng_value for v in u8) == [0, 1]
     # command history in Yamcs has both commands
     names = {c.name for c in archive.list_command_history()}
     assert {"/topspin/tos_set_l0", "/topspin/exec_set_mode"} <= names
