@@ -61,17 +61,23 @@ def test_downlink_scores_over_the_bus(tmp_path):
 
 def pulse_events(path):
     """(t_us, count, locked, extrapolating) of every TS pulse event (ST[05,1] tos_pulse) in a
-    downlink, decoded with the packet table (tools/tmtc), CRC checked."""
-    import sys
+    downlink: the packets picked by their header (APID, service, event ID), CRC checked and
+    decoded with the packet table (tools/tmtc)."""
+    import struct  # noqa: PLC0415
+    import sys  # noqa: PLC0415
     sys.path.insert(0, str(ROOT / "tools" / "tmtc"))
+    import tmtc  # noqa: PLC0415
     import topspin_tm  # noqa: PLC0415
+    d = {t.name: t for t in tmtc.Table().tm}["tos_pulse"]
     out = []
-    for p in topspin_tm.decode(path.read_bytes()):
-        assert p.crc_ok
-        if p.defn is not None and p.defn.name == "tos_pulse":
-            v = dict(topspin_tm.values(p))
-            out.append((v["tos_pulse_time"], v["tos_pulse_count"], v["tos_pulse_locked"],
-                        v["tos_pulse_extrap"]))
+    for raw in topspin_tm.split(path.read_bytes()):
+        if (struct.unpack_from(">H", raw)[0] & 0x7FF, raw[7], raw[8]) != \
+                (d.apid, d.service, d.msg_subtype) or struct.unpack_from(">H", raw, 20)[0] != d.id:
+            continue
+        assert tmtc.crc16(raw[:-2]) == struct.unpack_from(">H", raw, len(raw) - 2)[0]
+        v = dict(d.decode(raw[22:-2]))
+        out.append((v["tos_pulse_time"], v["tos_pulse_count"], v["tos_pulse_locked"],
+                    v["tos_pulse_extrap"]))
     return out
 
 
