@@ -57,9 +57,6 @@ std::vector<Col> make_cols()
         c.push_back({p + ".valid", K::B, offsetof(ts_sensors_t, gyro.valid) + i * sizeof(bool)});
         c.push_back({p + ".rate_radps", K::D,
                      offsetof(ts_sensors_t, gyro.rate_radps) + i * sizeof(double)});
-        for (size_t j = 0; j < 3; j++)
-            c.push_back({p + ".axis_" + xyz[j], K::D,
-                         offsetof(ts_sensors_t, gyro.axis_body) + (3 * i + j) * sizeof(double)});
     }
     for (const Col &x :
          {C_("star.valid", K::B, star.valid), C_("star.t_us", K::I64, star.t_us),
@@ -176,6 +173,18 @@ bool put(ts_sensors_t &s, const Col &c, const std::string &v)
     return false;
 }
 
+// Columns written by older simulators and no longer part of the sample: read and ignored, so a
+// recorded stream still replays. gyro<i>.axis_x/_y/_z: the gyro mounting axes (configuration,
+// out of ts_sensors_t since issue 20; the application takes them as parameters).
+bool retired_column(const std::string &h)
+{
+    for (size_t i = 0; i < TS_MAX_GYROS; i++)
+        for (const char *ax : {"x", "y", "z"})
+            if (h == "gyro" + std::to_string(i) + ".axis_" + ax)
+                return true;
+    return false;
+}
+
 } // namespace
 
 std::vector<std::string> csv_split(const std::string &line)
@@ -232,6 +241,8 @@ void sensors_csv_parse(const std::vector<std::string> &header, const std::string
         for (const auto &x : cols())
             if (x.name == h)
                 c = &x;
+        if (!c && retired_column(h))
+            continue;
         if (!c)
             throw ConfigError(where + ": unknown column '" + h + "'");
         if (!v.empty() && !put(s, *c, v))

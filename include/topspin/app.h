@@ -46,12 +46,12 @@ typedef struct {
         ts_time_us_t t_us;
         double b_body_nT[3];
     } mag;
-    /* single-axis rate gyros, each with its sensitive axis in body axes */
+    /* single-axis rate gyros: rates only. The sensitive axes are mounting configuration, given to
+     * the application that uses them as parameters (rosat.gyro<i>_axis_x/_y/_z), never sampled */
     struct {
         bool valid[TS_MAX_GYROS];
         ts_time_us_t t_us;
         double rate_radps[TS_MAX_GYROS];
-        double axis_body[TS_MAX_GYROS][3];
         uint8_t n;
     } gyro;
     /* star tracker attitude */

@@ -51,21 +51,20 @@ ts_status_t ts_can_frame_check(const ts_can_frame_t *f);
 
 /* ---- message identifiers (29-bit; lower = higher bus priority) ---- */
 enum {
-    TS_CAN_ID_TIME = 0x01000000,       /* sim -> fsw: onboard time of the next frame */
-    TS_CAN_ID_STEP = 0x01000001,       /* sim -> fsw: all inputs sent, run the frame */
-    TS_CAN_ID_DONE = 0x01000002,       /* fsw -> sim: frame done */
-    TS_CAN_ID_END = 0x01000003,        /* sim -> fsw: end of run (flight process / image exits) */
-    TS_CAN_ID_TC = 0x02000000,         /* ground -> fsw: immediate telecommand, <= 5 data bytes */
-    TS_CAN_ID_SUN2_RAW = 0x04000010,   /* two-axis sun sensor codes */
-    TS_CAN_ID_SUN2_ANG = 0x04000011,   /* alpha, beta */
-    TS_CAN_ID_SUN2_VEC = 0x04000012,   /* unit sun vector, body */
-    TS_CAN_ID_DSS = 0x04000020,        /* one-axis digital sun sensor crossing */
-    TS_CAN_ID_MAG = 0x04000030,        /* magnetometer */
-    TS_CAN_ID_GYRO0 = 0x04000040,      /* + i, i < TS_MAX_GYROS: rate of gyro i */
-    TS_CAN_ID_GYRO_AXIS0 = 0x04000048, /* + i: sensitive axis of gyro i */
-    TS_CAN_ID_STAR = 0x04000050,       /* star tracker quaternion */
-    TS_CAN_ID_WHEEL0 = 0x04000060,     /* + i: wheel tachometer i */
-    TS_CAN_ID_REF_SUN = 0x04000070,    /* reference vectors (replay / external) */
+    TS_CAN_ID_TIME = 0x01000000,     /* sim -> fsw: onboard time of the next frame */
+    TS_CAN_ID_STEP = 0x01000001,     /* sim -> fsw: all inputs sent, run the frame */
+    TS_CAN_ID_DONE = 0x01000002,     /* fsw -> sim: frame done */
+    TS_CAN_ID_END = 0x01000003,      /* sim -> fsw: end of run (flight process / image exits) */
+    TS_CAN_ID_TC = 0x02000000,       /* ground -> fsw: immediate telecommand, <= 5 data bytes */
+    TS_CAN_ID_SUN2_RAW = 0x04000010, /* two-axis sun sensor codes */
+    TS_CAN_ID_SUN2_ANG = 0x04000011, /* alpha, beta */
+    TS_CAN_ID_SUN2_VEC = 0x04000012, /* unit sun vector, body */
+    TS_CAN_ID_DSS = 0x04000020,      /* one-axis digital sun sensor crossing */
+    TS_CAN_ID_MAG = 0x04000030,      /* magnetometer */
+    TS_CAN_ID_GYRO0 = 0x04000040,    /* + i, i < TS_MAX_GYROS: rate of gyro i */
+    TS_CAN_ID_STAR = 0x04000050,     /* star tracker quaternion */
+    TS_CAN_ID_WHEEL0 = 0x04000060,   /* + i: wheel tachometer i */
+    TS_CAN_ID_REF_SUN = 0x04000070,  /* reference vectors (replay / external) */
     TS_CAN_ID_REF_B = 0x04000071,
     TS_CAN_ID_REF_R_XY = 0x04000072,
     TS_CAN_ID_REF_R_Z = 0x04000073,
@@ -121,7 +120,8 @@ ts_status_t ts_can_unpack_raw(const ts_can_msg_t *m, const ts_can_frame_t *f, in
 ts_status_t ts_can_unpack(const ts_can_msg_t *m, const ts_can_frame_t *f, double *phys);
 
 /* ---- data pool <-> frames ---- */
-#define TS_BUS_MAX_SENSOR_FRAMES 24
+/* sun2 3 + dss 1 + mag 1 + gyros 4 + star 1 + wheels 4 + reference vectors 4 */
+#define TS_BUS_MAX_SENSOR_FRAMES 18
 #define TS_BUS_MAX_ACT_FRAMES 5
 
 /* Encode the valid/active parts of the sensor pool for a frame at t_frame_us (time tags are sent

@@ -215,8 +215,6 @@ class Gyros : public SimModel
             last_[i] = r;
             s.gyro.valid[i] = valid;
             s.gyro.rate_radps[i] = r;
-            for (int j = 0; j < 3; j++)
-                s.gyro.axis_body[i][j] = axis_[i][j];
         }
     }
 

@@ -40,9 +40,6 @@ const ts_can_msg_t ts_can_msgs[] = {
      (const ts_can_signal_t[]){U1("Valid", 0), S("N", 1, 3, false, 1.0), S("RateRadps", 4, 40, true, 1e-10), \
       S("DtUs", 44, 20, true, 1.0)}}
     GYRO(0, "GYRO0"), GYRO(1, "GYRO1"), GYRO(2, "GYRO2"), GYRO(3, "GYRO3"),
-#define AXIS(i, nm) {.id = TS_CAN_ID_GYRO_AXIS0 + (i), .name = (nm), .dlc = 8, .n_signals = 3, .signals = \
-     (const ts_can_signal_t[]){S("Ax", 0, 21, true, 1e-6), S("Ay", 21, 21, true, 1e-6), S("Az", 42, 21, true, 1e-6)}}
-    AXIS(0, "GYRO_AXIS0"), AXIS(1, "GYRO_AXIS1"), AXIS(2, "GYRO_AXIS2"), AXIS(3, "GYRO_AXIS3"),
     {.id = TS_CAN_ID_STAR, .name = "STAR", .dlc = 8, .n_signals = 4, .signals =
      (const ts_can_signal_t[]){U1("Valid", 0), S("Q1", 1, 21, true, 1e-6), S("Q2", 22, 21, true, 1e-6),
       S("Q3", 43, 21, true, 1e-6)}},

@@ -57,10 +57,7 @@ static void enc_gyros(enc_t *e, const ts_sensors_t *s, ts_time_us_t t0)
 {
     unsigned n = s->gyro.n < TS_MAX_GYROS ? (unsigned)s->gyro.n : TS_MAX_GYROS;
     for (unsigned i = 0; i < n; i++) {
-        const double *ax = s->gyro.axis_body[i];
-        const double axis[] = {ax[0], ax[1], ax[2]};
-        bool ok = put(e, TS_CAN_ID_GYRO_AXIS0 + i, axis);
-        bool v = s->gyro.valid[i] && ok;
+        bool v = s->gyro.valid[i];
         const double g[] = {b(v), (double)n, v ? s->gyro.rate_radps[i] : 0.0,
                             v ? dt_us(s->gyro.t_us, t0) : 0.0};
         if (!put(e, TS_CAN_ID_GYRO0 + i, g)) {
@@ -185,8 +182,6 @@ static ts_status_t dec_indexed(uint32_t id, const double *p, ts_time_us_t t0, ts
 {
     if (id >= TS_CAN_ID_GYRO0 && id < TS_CAN_ID_GYRO0 + TS_MAX_GYROS) {
         dec_gyro(s, id - TS_CAN_ID_GYRO0, p, t0);
-    } else if (id >= TS_CAN_ID_GYRO_AXIS0 && id < TS_CAN_ID_GYRO_AXIS0 + TS_MAX_GYROS) {
-        set3(s->gyro.axis_body[id - TS_CAN_ID_GYRO_AXIS0], p);
     } else if (id >= TS_CAN_ID_WHEEL0 && id < TS_CAN_ID_WHEEL0 + TS_MAX_WHEELS) {
         dec_wheel(s, id - TS_CAN_ID_WHEEL0, p);
     } else {

@@ -135,3 +135,22 @@ def test_uplink_section_sends_telecommands(tmp_path, stream):
     after = [r.split(",") for r in body if int(r.split(",")[0]) - t0 > 101e6]
     assert all(float(r[known]) == 0 for r in before)
     assert float(after[0][known]) == 1 and float(after[0][z]) == 1.0
+
+
+def test_retired_gyro_axis_columns_are_ignored(tmp_path):
+    # issue 20: the gyro mounting axes left the sample (they are application parameters); a
+    # sensors.csv written before still replays, to the same fsw.csv as without those columns
+    body = [f"{k * 100000},0,{k * 1e-3}" for k in range(20)]
+    plain = write(tmp_path / "plain.csv", "t_us,mag.valid,gyro0.rate_radps", body)
+    old_cols = ",".join(f"gyro{i}.axis_{a}" for i in range(4) for a in "xyz")
+    old = write(tmp_path / "old.csv", "t_us,mag.valid,gyro0.rate_radps," + old_cols,
+                [r + ",1,0,0" + ",0.5" * 9 for r in body])
+    p1, _ = replay(tmp_path, plain, name="p")
+    p2, _ = replay(tmp_path, old, name="o")
+    assert p1.returncode == 0 and p2.returncode == 0, p2.stderr
+    assert (tmp_path / "p" / "fsw.csv").read_bytes() == (tmp_path / "o" / "fsw.csv").read_bytes()
+    # only those twelve names: a fifth gyro's axis or another component is still an unknown column
+    for bad in ("gyro4.axis_x", "gyro0.axis_w"):
+        f = write(tmp_path / "b.csv", "t_us,mag.valid," + bad, ["0,0,1"])
+        p, _ = replay(tmp_path, f, name="b")
+        assert p.returncode == 1 and f"unknown column '{bad}'" in p.stderr, p.stderr

@@ -40,9 +40,6 @@ static void environment(ts_sensors_t *se, ts_time_us_t t_us, double t_s, const d
     se->mag.valid = true;
     ts_quat_rotate_frame(se->mag.b_body_nT, q_true, b);
     se->gyro.n = 2;
-    const double kk = 1.0 / sqrt(3.0);
-    ts_v3_set(se->gyro.axis_body[0], 1, 0, 0);
-    ts_v3_set(se->gyro.axis_body[1], kk, kk, kk);
     se->gyro.valid[0] = se->gyro.valid[1] = true;
     se->gyro.rate_radps[0] = 7.0 / 3600.0 * TS_DEG2RAD;
     se->gyro.rate_radps[1] = -4.0 / 3600.0 * TS_DEG2RAD;

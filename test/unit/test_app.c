@@ -160,8 +160,6 @@ static void feed(ts_sensors_t *s, ts_time_us_t t_us)
         s->gyro.valid[i] = true;
         s->gyro.rate_radps[i] = 1e-3 * sin(a + i);
     }
-    ts_v3_set(s->gyro.axis_body[0], 1, 0, 0);
-    ts_v3_set(s->gyro.axis_body[1], 0.57735026919, 0.57735026919, 0.57735026919);
     s->wheels.valid = true;
     s->wheels.n = 4;
     for (int j = 0; j < 4; j++)

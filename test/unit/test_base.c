@@ -12,7 +12,6 @@ static void test_pool_sized_by_base_limits(void)
     ts_sensors_t s;
     ts_actuators_t a;
     CU_ASSERT_EQUAL(COUNT(s.gyro.rate_radps), TS_MAX_GYROS);
-    CU_ASSERT_EQUAL(COUNT(s.gyro.axis_body), TS_MAX_GYROS);
     CU_ASSERT_EQUAL(COUNT(s.wheels.speed_radps), TS_MAX_WHEELS);
     CU_ASSERT_EQUAL(COUNT(a.coil_dipole_Am2), TS_MAX_COILS);
     CU_ASSERT_EQUAL(COUNT(a.wheel_torque_Nm), TS_MAX_WHEELS);

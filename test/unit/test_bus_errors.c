@@ -178,7 +178,6 @@ static void test_sensor_pool_round_trip(void)
     for (unsigned i = 0; i < TS_MAX_GYROS; i++) {
         s.gyro.valid[i] = true;
         s.gyro.rate_radps[i] = 0.01 * (i + 1.0) - 0.025;
-        ts_v3_set(s.gyro.axis_body[i], i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0, i >= 2 ? 1.0 : 0.0);
     }
     s.star.valid = true;
     const double q[4] = {-0.5, 0.5, -0.5, 0.5}; /* q0 < 0: the other hemisphere is sent */
@@ -195,7 +194,9 @@ static void test_sensor_pool_round_trip(void)
     uint32_t bad = 0;
     size_t n = ts_bus_encode_sensors(&s, T0, f, TS_BUS_MAX_SENSOR_FRAMES, &bad);
     CU_ASSERT_EQUAL(bad, 0u);
-    CU_ASSERT_EQUAL(n, 3u + 1u + 1u + 2u * TS_MAX_GYROS + 1u + TS_MAX_WHEELS + 4u);
+    /* one frame per gyro (its rate): the mounting axes are configuration, not sampled */
+    CU_ASSERT_EQUAL(n, 3u + 1u + 1u + TS_MAX_GYROS + 1u + TS_MAX_WHEELS + 4u);
+    CU_ASSERT_EQUAL(n, TS_BUS_MAX_SENSOR_FRAMES);
     memset(&r, 0, sizeof r);
     for (size_t i = 0; i < n; i++)
         CU_ASSERT_EQUAL(ts_bus_decode_sensor(&f[i], T0, &r), TS_OK);
@@ -214,7 +215,6 @@ static void test_sensor_pool_round_trip(void)
     for (unsigned i = 0; i < TS_MAX_GYROS; i++) {
         CU_ASSERT_TRUE(r.gyro.valid[i]);
         TS_ASSERT_NEAR(r.gyro.rate_radps[i], s.gyro.rate_radps[i], 0.5e-10);
-        TS_ASSERT_NEAR(r.gyro.axis_body[i][2], s.gyro.axis_body[i][2], 0.5e-6);
     }
     CU_ASSERT_TRUE(r.star.valid);
     for (int k = 0; k < 4; k++) /* the same rotation: -q */
@@ -244,9 +244,9 @@ static void test_sensor_values_that_do_not_fit(void)
     s.sun2.t_us = T0;
     s.sun2.alpha_rad = 3.0; /* 32-bit at 1e-9 rad: +/- 2.147 rad */
     s.gyro.n = 2;
+    s.gyro.t_us = T0;
     s.gyro.valid[0] = s.gyro.valid[1] = true;
-    s.gyro.rate_radps[0] = 60.0;               /* 40-bit at 1e-10: +/- 54.98 rad/s */
-    ts_v3_set(s.gyro.axis_body[1], 2.0, 0, 0); /* 21-bit at 1e-6: +/- 1.048 */
+    s.gyro.rate_radps[0] = 60.0; /* 40-bit at 1e-10: +/- 54.98 rad/s */
     s.gyro.rate_radps[1] = 0.1;
     s.ref.pos_valid = true;
     ts_v3_set(s.ref.r_eci_km, 3.0e6, 0.0, 0.0); /* 32-bit at 1e-3 km: +/- 2.1e6 km */
@@ -255,13 +255,14 @@ static void test_sensor_values_that_do_not_fit(void)
     ts_can_frame_t f[TS_BUS_MAX_SENSOR_FRAMES];
     uint32_t bad = 0;
     size_t n = ts_bus_encode_sensors(&s, T0, f, TS_BUS_MAX_SENSOR_FRAMES, &bad);
-    CU_ASSERT_EQUAL(bad, 5u);
+    CU_ASSERT_EQUAL(bad, 4u);
     memset(&r, 0xFF, sizeof r);
     for (size_t i = 0; i < n; i++)
         CU_ASSERT_EQUAL(ts_bus_decode_sensor(&f[i], T0, &r), TS_OK);
     CU_ASSERT_FALSE(r.sun2.valid);
     CU_ASSERT_FALSE(r.gyro.valid[0]);
-    CU_ASSERT_FALSE(r.gyro.valid[1]);
+    CU_ASSERT_TRUE(r.gyro.valid[1]); /* the other gyro is intact */
+    TS_ASSERT_NEAR(r.gyro.rate_radps[1], 0.1, 0.5e-10);
     CU_ASSERT_FALSE(r.ref.pos_valid);
     CU_ASSERT_FALSE(r.star.valid);
     CU_ASSERT_EQUAL(ts_bus_encode_sensors(&s, T0, f, TS_BUS_MAX_SENSOR_FRAMES - 1u, NULL), 0u);
@@ -272,6 +273,13 @@ static void test_sensor_values_that_do_not_fit(void)
     CU_ASSERT_EQUAL(ts_bus_decode_sensor(&g, T0, &r), TS_ERR_ARG);
     g.id = TS_CAN_ID_COIL01; /* an actuator frame is no sensor */
     CU_ASSERT_EQUAL(ts_bus_decode_sensor(&g, T0, &r), TS_ERR_UNKNOWN_OPCODE);
+    /* the retired GYRO_AXIS0-3 identifiers (issue 20) are no frame any more */
+    g.dlc = 8;
+    for (uint32_t id = 0x04000048u; id < 0x0400004Cu; id++) {
+        g.id = id;
+        CU_ASSERT_PTR_NULL(ts_can_msg_find(id));
+        CU_ASSERT_EQUAL(ts_bus_decode_sensor(&g, T0, &r), TS_ERR_UNKNOWN_OPCODE);
+    }
 }
 
 static void test_actuator_pool_round_trip(void)

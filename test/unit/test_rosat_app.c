@@ -112,27 +112,27 @@ static ts_status_t init_xyz(void)
     return ts_rosat_app_init(&g_app, T0, p, sizeof p / sizeof p[0]);
 }
 
-/* Issue 20: the gyro mounting is configuration: the axes in the data pool are not read. */
+/* Issue 20: the gyro mounting is configuration (the sample carries rates only): the same rates
+ * read through the configured axes (x, y, z) and through the default ones (x, s, y) differ. */
 static void test_gyro_axes_are_configuration(void)
 {
     CU_ASSERT_EQUAL_FATAL(init_xyz(), TS_OK);
     CU_ASSERT_EQUAL(g_app.cfg.gyro_axis_body[1][1], 1.0);
     double w[2][3];
+    const ts_app_param_t dflt[] = {{"rosat.mode", 1}};
     for (int run = 0; run < 2; run++) {
-        CU_ASSERT_EQUAL_FATAL(init_xyz(), TS_OK);
+        CU_ASSERT_EQUAL_FATAL(run ? ts_rosat_app_init(&g_app, T0, dflt, 1) : init_xyz(), TS_OK);
         ts_time_us_t t = T0;
         for (int k = 0; k < 30; k++, t += 100000) {
             pool(&g_app, false, 3);
-            for (int i = 0; i < 3; i++) { /* body rate (1, 2, 3) mrad/s; pool axes garbage */
+            for (int i = 0; i < 3; i++) /* gyro rates (1, 2, 3) mrad/s */
                 g_app.sensors.gyro.rate_radps[i] = 1e-3 * (i + 1);
-                ts_v3_set(g_app.sensors.gyro.axis_body[i], run ? 0.0 : 7.0, run ? 3.0 : 0.0, 0.0);
-            }
             CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
         }
         ts_v3_copy(w[run], g_app.rs_out.w_body_radps);
     }
-    CU_ASSERT_EQUAL(memcmp(w[0], w[1], sizeof w[0]), 0);
     TS_ASSERT_NEAR(w[0][1], 2e-3, 1e-6); /* gyro 1 read along body y, as configured */
+    TS_ASSERT_NEAR(w[1][1], 3e-3, 1e-6); /* default mounting: gyro 2 is the y gyro */
     /* a mounting axis must be a unit vector; only gyros 0..3 and components x, y, z exist */
     const ts_app_param_t bad[] = {{"rosat.gyro1_axis_y", 2.0}};
     CU_ASSERT_EQUAL(ts_rosat_app_init(&g_app, T0, bad, 1), TS_ERR_RANGE);

@@ -58,7 +58,6 @@ static void make_sensors(const plant_t *p, ts_time_us_t t, ts_sensors_t *s)
     for (int i = 0; i < 3; i++) {
         s->gyro.valid[i] = true;
         s->gyro.rate_radps[i] = p->w[i];
-        s->gyro.axis_body[i][i] = 1.0;
     }
     double sb[3];
     ts_quat_rotate_frame(sb, p->q, SUN_ECI);

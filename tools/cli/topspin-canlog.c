@@ -113,7 +113,6 @@ static int pool(void)
     s.gyro.t_us = t0 - 5000;
     s.gyro.rate_radps[0] = urand(-3, 3);
     s.gyro.rate_radps[1] = urand(-3, 3);
-    s.gyro.axis_body[0][0] = s.gyro.axis_body[1][1] = 1.0;
     s.ref.field_valid = s.ref.pos_valid = true;
     a.ts_pulse_armed = true;
     a.ts_pulse_t_us = t0 + 61234567;
