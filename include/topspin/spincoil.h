@@ -512,4 +512,26 @@ ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
                                 ts_spincoil_mnv_entry_t entries[TS_SPINCOIL_MNV_BLOCK_MAX],
                                 uint8_t *n);
 
+/* Telecommand handlers, one per part (issue 20). The application's table (app.h
+ * ts_app_tc_dispatch) checks each opcode's length, then its values with the part's _tc_check
+ * (TS_ERR_RANGE), and only then calls the handler; d holds the length the table allows.
+ * - autonomy: SET_MODE (mode < TS_SPINCOIL_AUTO_MODE_COUNT; the AUTO hysteresis restarts off),
+ *   SET_RATE_LIMITS (ts_spincoil_auto_config_check on the new limits);
+ * - switch: SELECT_COIL (0 main, 1 backup; the switch state restarts), SET_GATE (b_on <= 1000 mG
+ *   and a configuration ts_spincoil_switch_init accepts: 0 < b_off < b_on);
+ * - manoeuvre executor: MNV_SEGMENT, MNV_BLOCK (decoded and checked entry by entry by the
+ *   executor: a refused block changes nothing, TS_ERR_RANGE), MNV_ABORT; out as from the step.
+ *   The queued segments of an abort are the executive's: the application removes them.
+ * Any other opcode: TS_ERR_UNKNOWN_OPCODE. */
+ts_status_t ts_spincoil_auto_tc_check(uint16_t opcode, const uint8_t *d, size_t len);
+ts_status_t ts_spincoil_auto_tc(ts_spincoil_auto_state_t *s, ts_spincoil_auto_config_t *c,
+                                ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len);
+ts_status_t ts_spincoil_switch_tc_check(const ts_spincoil_switch_config_t *c, uint16_t opcode,
+                                        const uint8_t *d, size_t len);
+ts_status_t ts_spincoil_switch_tc(ts_spincoil_switch_state_t *s, ts_spincoil_switch_config_t *c,
+                                  ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len);
+ts_status_t ts_spincoil_mnv_tc(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                               ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len,
+                               ts_spincoil_mnv_output_t *out);
+
 #endif

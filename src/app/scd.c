@@ -298,182 +298,74 @@ static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     return ts_tm_push(&ex->tm, TS_TM_SPINCOIL, 1, t_us, p, n);
 }
 
-/* ---- telecommands 0x04xx: opcode -> (length range, value range check, handler) ----
- * The table is the one place where a telecommand is dispatched: its length is checked against
- * the entry (TS_ERR_ARG), then its values by the entry's range check (TS_ERR_RANGE), and only
- * then does the handler change state. */
-typedef ts_status_t (*scd_tc_check_fn)(const ts_scd_app_t *a, const uint8_t *d, size_t len);
-typedef ts_status_t (*scd_tc_fn)(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us,
-                                 const uint8_t *d, size_t len);
-typedef struct {
-    uint16_t opcode;
-    uint8_t len_min, len_max;
-    scd_tc_check_fn range; /* NULL: the handler's module call checks (manoeuvre decode) */
-    scd_tc_fn handler;
-} scd_tc_entry_t;
-
-static ts_status_t range_mode(const ts_scd_app_t *a, const uint8_t *d, size_t len)
+/* ---- telecommands 0x04xx: opcode -> the spincoil part's handler (app.h ts_app_tc_dispatch) ----
+ * The table checks the length, then the values with the part's check, before the handler runs. */
+static ts_status_t range_auto(const void *ctx, uint16_t opcode, const uint8_t *d, size_t len)
 {
-    (void)a;
-    (void)len;
-    return d[0] < TS_SPINCOIL_AUTO_MODE_COUNT ? TS_OK : TS_ERR_RANGE;
+    (void)ctx;
+    return ts_spincoil_auto_tc_check(opcode, d, len);
 }
 
-static ts_status_t range_coil(const ts_scd_app_t *a, const uint8_t *d, size_t len)
+static ts_status_t range_switch(const void *ctx, uint16_t opcode, const uint8_t *d, size_t len)
 {
-    (void)a;
-    (void)len;
-    return d[0] < TS_SPINCOIL_N_PLANE_COILS ? TS_OK : TS_ERR_RANGE;
+    return ts_spincoil_switch_tc_check(&((const ts_scd_app_t *)ctx)->sw_cfg, opcode, d, len);
 }
 
-static ts_spincoil_auto_config_t limits_of(const uint8_t *d)
+static ts_status_t tc_auto(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                           const uint8_t *d, size_t len)
 {
-    ts_spincoil_auto_config_t c = {(double)ts_get_f32(d) * RPM, (double)ts_get_f32(&d[4]) * RPM};
-    return c;
-}
-
-static ts_status_t range_limits(const ts_scd_app_t *a, const uint8_t *d, size_t len)
-{
-    (void)a;
-    (void)len;
-    ts_spincoil_auto_config_t c = limits_of(d);
-    return ts_spincoil_auto_config_check(&c) == TS_OK ? TS_OK : TS_ERR_RANGE;
-}
-
-static ts_spincoil_switch_config_t gate_of(const ts_scd_app_t *a, const uint8_t *d)
-{
-    ts_spincoil_switch_config_t c = a->sw_cfg;
-    c.b_on_nT = (double)ts_get_f32(d) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    c.b_off_nT = (double)ts_get_f32(&d[4]) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    return c;
-}
-
-static ts_status_t range_gate(const ts_scd_app_t *a, const uint8_t *d, size_t len)
-{
-    (void)len;
-    ts_spincoil_switch_config_t c = gate_of(a, d);
-    ts_spincoil_switch_state_t probe;
-    if (!((double)ts_get_f32(d) <= 1000.0) || ts_spincoil_switch_init(&probe, &c) != TS_OK)
-        return TS_ERR_RANGE;
-    return TS_OK;
-}
-
-static ts_status_t tc_mode(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                           size_t len)
-{
+    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
     (void)ex;
-    (void)t_us;
-    (void)len;
-    a->autonomy.mode = d[0];
-    a->autonomy.active = false;
-    return TS_OK;
+    return ts_spincoil_auto_tc(&a->autonomy, &a->auto_cfg, t_us, opcode, d, len);
 }
 
-static ts_status_t tc_coil(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                           size_t len)
+static ts_status_t tc_switch(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                             const uint8_t *d, size_t len)
 {
+    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
     (void)ex;
-    (void)t_us;
-    (void)len;
-    return ts_spincoil_switch_select(&a->sw, d[0]);
+    return ts_spincoil_switch_tc(&a->sw, &a->sw_cfg, t_us, opcode, d, len);
 }
 
-static ts_status_t tc_limits(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                             size_t len)
+/* The manoeuvre executor's commands; an abort also removes the queued segments (the executive's
+ * time-tag queue belongs to the application) and releases the axial coil now, not at the next
+ * control task. */
+static ts_status_t tc_mnv(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                          const uint8_t *d, size_t len)
 {
-    (void)ex;
-    (void)t_us;
-    (void)len;
-    a->auto_cfg = limits_of(d);
-    return TS_OK;
+    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
+    const bool abort = opcode == (uint16_t)TS_SPINCOIL_TC_MNV_ABORT;
+    if (abort) {
+        (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_SEGMENT,
+                                    TS_SPINCOIL_TC_MNV_SEGMENT);
+        (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK);
+    }
+    const ts_status_t st =
+        ts_spincoil_mnv_tc(&a->mnv, &a->mnv_cfg, t_us, opcode, d, len, &a->mnv_out);
+    if (abort) {
+        a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0;
+        a->actuators.coil_on[SCD_COIL_AXIAL] = false;
+    }
+    return st;
 }
 
-static ts_status_t tc_gate(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                           size_t len)
-{
-    (void)ex;
-    (void)t_us;
-    (void)len;
-    a->sw_cfg = gate_of(a, d);
-    return TS_OK;
-}
-
-static ts_status_t tc_segment(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                              size_t len)
-{
-    (void)ex;
-    ts_spincoil_mnv_input_t in;
-    memset(&in, 0, sizeof in);
-    in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
-    in.n = 1;
-    uint32_t dur_s;
-    ts_status_t st =
-        ts_spincoil_tc_mnv_segment_decode(d, len, &in.id, &in.entries[0].polarity, &dur_s);
-    if (st != TS_OK)
-        return st;
-    in.entries[0].duration_s = dur_s;
-    return ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
-}
-
-static ts_status_t tc_block(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                            size_t len)
-{
-    (void)ex;
-    ts_spincoil_mnv_input_t in;
-    memset(&in, 0, sizeof in);
-    in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
-    ts_status_t st = ts_spincoil_tc_mnv_block_decode(d, len, &in.id, in.entries, &in.n);
-    if (st != TS_OK)
-        return st;
-    return ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
-}
-
-static ts_status_t tc_abort(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, const uint8_t *d,
-                            size_t len)
-{
-    (void)d;
-    (void)len;
-    (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_SEGMENT, TS_SPINCOIL_TC_MNV_SEGMENT);
-    (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK);
-    ts_spincoil_mnv_input_t in;
-    memset(&in, 0, sizeof in);
-    in.cmd = TS_SPINCOIL_MNV_CMD_ABORT;
-    (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
-    a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
-    a->actuators.coil_on[SCD_COIL_AXIAL] = false;
-    return TS_OK;
-}
-
-static const scd_tc_entry_t SCD_TC_TABLE[] = {
-    {TS_SPINCOIL_TC_SET_MODE, 1, 1, range_mode, tc_mode},
-    {TS_SPINCOIL_TC_SELECT_COIL, 1, 1, range_coil, tc_coil},
-    {TS_SPINCOIL_TC_SET_RATE_LIMITS, 8, 8, range_limits, tc_limits},
-    {TS_SPINCOIL_TC_SET_GATE, 8, 8, range_gate, tc_gate},
+static const ts_app_tc_entry_t SCD_TC[] = {
+    {TS_SPINCOIL_TC_SET_MODE, 1, 1, range_auto, tc_auto},
+    {TS_SPINCOIL_TC_SELECT_COIL, 1, 1, range_switch, tc_switch},
+    {TS_SPINCOIL_TC_SET_RATE_LIMITS, 8, 8, range_auto, tc_auto},
+    {TS_SPINCOIL_TC_SET_GATE, 8, 8, range_switch, tc_switch},
     {TS_SPINCOIL_TC_MNV_SEGMENT, TS_SPINCOIL_TC_MNV_SEGMENT_LEN, TS_SPINCOIL_TC_MNV_SEGMENT_LEN,
-     NULL, tc_segment},
-    {TS_SPINCOIL_TC_MNV_ABORT, 0, 0, NULL, tc_abort},
+     NULL, tc_mnv},
+    {TS_SPINCOIL_TC_MNV_ABORT, 0, 0, NULL, tc_mnv},
     {TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK_LEN(1),
-     TS_SPINCOIL_TC_MNV_BLOCK_LEN(TS_SPINCOIL_MNV_BLOCK_MAX), NULL, tc_block},
+     TS_SPINCOIL_TC_MNV_BLOCK_LEN(TS_SPINCOIL_MNV_BLOCK_MAX), NULL, tc_mnv},
 };
 
 static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
                           const uint8_t *d, size_t len)
 {
-    ts_scd_app_t *a = (ts_scd_app_t *)ctx;
-    for (size_t i = 0; i < sizeof SCD_TC_TABLE / sizeof SCD_TC_TABLE[0]; i++) {
-        const scd_tc_entry_t *e = &SCD_TC_TABLE[i];
-        if (e->opcode != opcode)
-            continue;
-        if (len < e->len_min || len > e->len_max || (len > 0 && !d))
-            return TS_ERR_ARG;
-        if (e->range) {
-            ts_status_t st = e->range(a, d, len);
-            if (st != TS_OK)
-                return st;
-        }
-        return e->handler(a, ex, t_us, d, len);
-    }
-    return TS_ERR_UNKNOWN_OPCODE;
+    return ts_app_tc_dispatch(SCD_TC, sizeof SCD_TC / sizeof SCD_TC[0], ctx, ex, t_us, opcode, d,
+                              len);
 }
 
 /* ---- application ---- */

@@ -3,6 +3,7 @@
  * evaluated here by hand formulas, and from the digest's independent brute-force vector. */
 #include <stdlib.h>
 #include <string.h>
+#include "topspin/codec.h"
 #include "topspin/exec.h" /* TS_TC_MAX_DATA: the block TC must fit a telecommand */
 #include "topspin/math.h"
 #include "topspin/spincoil.h"
@@ -431,6 +432,79 @@ static void test_maneuver_blocks(void)
     CU_ASSERT_EQUAL(s.id, 5);
 }
 
+static void put2(uint8_t d[8], float a, float b)
+{
+    (void)ts_put_f32(d, a);
+    (void)ts_put_f32(&d[4], b);
+}
+
+/* Issue 20: each part's telecommand handler checks its values itself (a refused one changes
+ * nothing) and takes only its own opcodes. */
+static void test_part_tc_handlers(void)
+{
+    uint8_t d[TS_TC_MAX_DATA] = {0};
+    ts_spincoil_auto_config_t ac = {28 * RPM, 32 * RPM};
+    ts_spincoil_auto_state_t as;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_auto_init(&as, &ac), TS_OK);
+    as.active = true;
+    d[0] = TS_SPINCOIL_AUTO_MODE_COUNT;
+    CU_ASSERT_EQUAL(ts_spincoil_auto_tc(&as, &ac, 0, TS_SPINCOIL_TC_SET_MODE, d, 1), TS_ERR_RANGE);
+    CU_ASSERT(as.mode == TS_SPINCOIL_AUTO_AUTO && as.active);
+    d[0] = TS_SPINCOIL_AUTO_DOWN;
+    CU_ASSERT_EQUAL(ts_spincoil_auto_tc(&as, &ac, 0, TS_SPINCOIL_TC_SET_MODE, d, 1), TS_OK);
+    CU_ASSERT(as.mode == TS_SPINCOIL_AUTO_DOWN && !as.active);
+    put2(d, 32.0f, 28.0f); /* on above off */
+    CU_ASSERT_EQUAL(ts_spincoil_auto_tc(&as, &ac, 0, TS_SPINCOIL_TC_SET_RATE_LIMITS, d, 8),
+                    TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ac.on_below_radps, 28 * RPM);
+    put2(d, 20.0f, 25.0f);
+    CU_ASSERT_EQUAL(ts_spincoil_auto_tc(&as, &ac, 0, TS_SPINCOIL_TC_SET_RATE_LIMITS, d, 8), TS_OK);
+    TS_ASSERT_NEAR(ac.on_below_radps, 20.0 * TS_TWO_PI / 60.0, 1e-15);
+    TS_ASSERT_NEAR(ac.off_above_radps, 25.0 * TS_TWO_PI / 60.0, 1e-15);
+    CU_ASSERT_EQUAL(ts_spincoil_auto_tc(&as, &ac, 0, TS_SPINCOIL_TC_SELECT_COIL, d, 1),
+                    TS_ERR_UNKNOWN_OPCODE);
+
+    ts_spincoil_switch_config_t sc = scd2_switch(true);
+    ts_spincoil_switch_state_t ss;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_switch_init(&ss, &sc), TS_OK);
+    d[0] = TS_SPINCOIL_N_PLANE_COILS;
+    CU_ASSERT_EQUAL(ts_spincoil_switch_tc(&ss, &sc, 0, TS_SPINCOIL_TC_SELECT_COIL, d, 1),
+                    TS_ERR_RANGE);
+    CU_ASSERT_EQUAL(ss.coil, TS_SPINCOIL_COIL_MAIN);
+    d[0] = 1;
+    CU_ASSERT_EQUAL(ts_spincoil_switch_tc(&ss, &sc, 0, TS_SPINCOIL_TC_SELECT_COIL, d, 1), TS_OK);
+    CU_ASSERT_EQUAL(ss.coil, 1);
+    const float bad_gate[][2] = {{50.0f, 60.0f}, {1001.0f, 60.0f}, {100.0f, 0.0f}};
+    for (size_t i = 0; i < 3; i++) {
+        put2(d, bad_gate[i][0], bad_gate[i][1]);
+        CU_ASSERT_EQUAL(ts_spincoil_switch_tc(&ss, &sc, 0, TS_SPINCOIL_TC_SET_GATE, d, 8),
+                        TS_ERR_RANGE);
+        CU_ASSERT(sc.b_on_nT == 120 * MG && sc.b_off_nT == 60 * MG);
+    }
+    put2(d, 100.0f, 50.0f);
+    CU_ASSERT_EQUAL(ts_spincoil_switch_tc(&ss, &sc, 0, TS_SPINCOIL_TC_SET_GATE, d, 8), TS_OK);
+    CU_ASSERT(sc.b_on_nT == 100 * MG && sc.b_off_nT == 50 * MG);
+
+    ts_spincoil_mnv_config_t mc = {12.0, INT64_C(86400) * TS_US_PER_S};
+    ts_spincoil_mnv_state_t ms;
+    ts_spincoil_mnv_output_t mo;
+    CU_ASSERT_EQUAL_FATAL(ts_spincoil_mnv_init(&ms, &mc), TS_OK);
+    ts_spincoil_tc_mnv_segment_encode(d, 7, 2, 60); /* polarity 2 */
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_tc(&ms, &mc, 0, TS_SPINCOIL_TC_MNV_SEGMENT, d,
+                                       TS_SPINCOIL_TC_MNV_SEGMENT_LEN, &mo),
+                    TS_ERR_RANGE);
+    CU_ASSERT(!ms.active && ms.id == 0);
+    ts_spincoil_tc_mnv_segment_encode(d, 7, -1, 60);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_tc(&ms, &mc, 0, TS_SPINCOIL_TC_MNV_SEGMENT, d,
+                                       TS_SPINCOIL_TC_MNV_SEGMENT_LEN, &mo),
+                    TS_OK);
+    CU_ASSERT(ms.active && ms.id == 7 && mo.polarity == -1 && mo.dipole_Am2 == -12.0);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_tc(&ms, &mc, 1, TS_SPINCOIL_TC_MNV_ABORT, d, 0, &mo), TS_OK);
+    CU_ASSERT(!ms.active && mo.dipole_Am2 == 0.0 && ms.aborts == 1);
+    CU_ASSERT_EQUAL(ts_spincoil_mnv_tc(&ms, &mc, 1, TS_SPINCOIL_TC_SET_MODE, d, 1, &mo),
+                    TS_ERR_UNKNOWN_OPCODE);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -444,6 +518,7 @@ int main(void)
         {"28/32 rpm autonomy", test_autonomy},
         {"manoeuvre segments and TC data", test_maneuver_segments},
         {"manoeuvre blocks: TC data and execution", test_maneuver_blocks},
+        {"telecommand handler of each part", test_part_tc_handlers},
     };
     return TS_RUN_SUITE("spincoil_coil", cases);
 }

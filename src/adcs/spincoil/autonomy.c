@@ -3,6 +3,8 @@
  */
 #include <math.h>
 #include <string.h>
+#include "topspin/codec.h"
+#include "topspin/math.h"
 #include "topspin/spincoil.h"
 
 ts_status_t ts_spincoil_auto_config_check(const ts_spincoil_auto_config_t *c)
@@ -71,4 +73,42 @@ ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil
         break; /* TS_SPINCOIL_AUTO_OFF */
     }
     return st;
+}
+
+/* ---- telecommands ---- */
+static ts_spincoil_auto_config_t limits_of(const uint8_t *d)
+{
+    const double rpm = TS_TWO_PI / 60.0;
+    ts_spincoil_auto_config_t c = {(double)ts_get_f32(d) * rpm, (double)ts_get_f32(&d[4]) * rpm};
+    return c;
+}
+
+ts_status_t ts_spincoil_auto_tc_check(uint16_t opcode, const uint8_t *d, size_t len)
+{
+    (void)len;
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_MODE) {
+        return d[0] < (uint8_t)TS_SPINCOIL_AUTO_MODE_COUNT ? TS_OK : TS_ERR_RANGE;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_RATE_LIMITS) {
+        const ts_spincoil_auto_config_t c = limits_of(d);
+        return ts_spincoil_auto_config_check(&c) == TS_OK ? TS_OK : TS_ERR_RANGE;
+    }
+    return TS_ERR_UNKNOWN_OPCODE;
+}
+
+ts_status_t ts_spincoil_auto_tc(ts_spincoil_auto_state_t *s, ts_spincoil_auto_config_t *c,
+                                ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len)
+{
+    (void)t_us;
+    const ts_status_t st = ts_spincoil_auto_tc_check(opcode, d, len);
+    if (st != TS_OK) {
+        return st;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_MODE) {
+        s->mode = d[0];
+        s->active = false;
+    } else {
+        *c = limits_of(d);
+    }
+    return TS_OK;
 }

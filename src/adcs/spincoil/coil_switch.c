@@ -3,6 +3,7 @@
  * digest s3(d)). */
 #include <math.h>
 #include <string.h>
+#include "topspin/codec.h"
 #include "topspin/math.h"
 #include "topspin/spincoil.h"
 
@@ -117,5 +118,43 @@ ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
     out->dipole_Am2[s->coil] = (double)s->polarity * c->m_s_Am2;
     out->b_ctrl_nT = b;
     out->status = TS_OK;
+    return TS_OK;
+}
+
+/* ---- telecommands ---- */
+static ts_spincoil_switch_config_t gate_of(const ts_spincoil_switch_config_t *c, const uint8_t *d)
+{
+    ts_spincoil_switch_config_t g = *c;
+    g.b_on_nT = (double)ts_get_f32(d) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+    g.b_off_nT = (double)ts_get_f32(&d[4]) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+    return g;
+}
+
+ts_status_t ts_spincoil_switch_tc_check(const ts_spincoil_switch_config_t *c, uint16_t opcode,
+                                        const uint8_t *d, size_t len)
+{
+    (void)len;
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
+        return d[0] < TS_SPINCOIL_N_PLANE_COILS ? TS_OK : TS_ERR_RANGE;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_GATE) {
+        const ts_spincoil_switch_config_t g = gate_of(c, d);
+        return ((double)ts_get_f32(d) <= 1000.0 && config_ok(&g)) ? TS_OK : TS_ERR_RANGE;
+    }
+    return TS_ERR_UNKNOWN_OPCODE;
+}
+
+ts_status_t ts_spincoil_switch_tc(ts_spincoil_switch_state_t *s, ts_spincoil_switch_config_t *c,
+                                  ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len)
+{
+    (void)t_us;
+    const ts_status_t st = ts_spincoil_switch_tc_check(c, opcode, d, len);
+    if (st != TS_OK) {
+        return st;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
+        return ts_spincoil_switch_select(s, d[0]);
+    }
+    *c = gate_of(c, d);
     return TS_OK;
 }

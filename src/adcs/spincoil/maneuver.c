@@ -156,3 +156,30 @@ ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
     *n = count;
     return TS_OK;
 }
+
+ts_status_t ts_spincoil_mnv_tc(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
+                               ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len,
+                               ts_spincoil_mnv_output_t *out)
+{
+    ts_spincoil_mnv_input_t in;
+    (void)memset(&in, 0, sizeof in);
+    ts_status_t st = TS_OK;
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_MNV_SEGMENT) {
+        uint32_t dur_s = 0;
+        in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
+        in.n = 1;
+        st = ts_spincoil_tc_mnv_segment_decode(d, len, &in.id, &in.entries[0].polarity, &dur_s);
+        in.entries[0].duration_s = dur_s;
+    } else if (opcode == (uint16_t)TS_SPINCOIL_TC_MNV_BLOCK) {
+        in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
+        st = ts_spincoil_tc_mnv_block_decode(d, len, &in.id, in.entries, &in.n);
+    } else if (opcode == (uint16_t)TS_SPINCOIL_TC_MNV_ABORT) {
+        in.cmd = TS_SPINCOIL_MNV_CMD_ABORT;
+    } else {
+        st = TS_ERR_UNKNOWN_OPCODE;
+    }
+    if (st != TS_OK) {
+        return st;
+    }
+    return ts_spincoil_mnv_step(s, c, t_us, &in, out);
+}
