@@ -31,7 +31,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     void *mem = fz_app_mem;
     ts_app_param_t params[TS_BUS_MAX_PARAMS];
     char text[TS_BUS_PARAMS_TEXT];
-    size_t np = fz_params(&in, params, TS_BUS_MAX_PARAMS, text, sizeof text);
+    size_t np = fz_params(&in, params, TS_BUS_MAX_PARAMS, text, sizeof text, FZ_APP_TC_KEY_MOD);
     ts_time_us_t t = INT64_C(820497600000000) + (int64_t)(fz_u32(&in) % 1000000000u) * 1000;
     if (app->init(mem, t, params, np) != TS_OK) {
         size_t k = ts_app_param_refused(app, mem, t, params, np);

@@ -90,11 +90,12 @@ void fz_check_actuators(const ts_app_ops_t *app, const void *mem)
         FZ_CHECK(isfinite(a->wheel_torque_Nm[i]));
 }
 
-size_t fz_params(fz_in_t *in, ts_app_param_t *p, size_t max, char *text, size_t text_cap)
+size_t fz_params(fz_in_t *in, ts_app_param_t *p, size_t max, char *text, size_t text_cap,
+                 size_t key_mod)
 {
     size_t n = fz_u8(in) % (max + 1u), used = 0, k = 0;
     for (; k < n; k++) {
-        size_t len = 1u + fz_u8(in) % 24u;
+        size_t len = 1u + fz_u8(in) % key_mod;
         if (used + len + 1u > text_cap)
             break;
         for (size_t i = 0; i < len; i++) {

@@ -43,8 +43,14 @@ void fz_sensor_frame(fz_in_t *in, ts_can_frame_t *f);
 /* Actuator commands of the application are finite (property). */
 void fz_check_actuators(const ts_app_ops_t *app, const void *mem);
 /* Parameters from the input: keys are short strings taken from it (libFuzzer learns the keys
- * from the comparisons), values any f64. Returns how many (<= max), keys stored in text. */
-size_t fz_params(fz_in_t *in, ts_app_param_t *p, size_t max, char *text, size_t text_cap);
+ * from the comparisons), 1..key_mod characters (a length byte modulo key_mod, plus 1), values any
+ * f64. Returns how many (<= max), keys stored in text. app_tc reads keys up to 32 characters (the
+ * longest application key, rosat.unload_inhibit_shadow, has 27; its corpus was rewritten for it
+ * by tools/fuzz_seeds_app_tc.py); fsw_node keeps 24, the length its corpus was written with. */
+#define FZ_APP_TC_KEY_MOD 32
+#define FZ_FSW_NODE_KEY_MOD 24
+size_t fz_params(fz_in_t *in, ts_app_param_t *p, size_t max, char *text, size_t text_cap,
+                 size_t key_mod);
 /* One telecommand with an opcode in or near the ranges the executive and applications use. */
 void fz_tc(fz_in_t *in, ts_tc_t *tc);
 

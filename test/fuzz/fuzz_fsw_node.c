@@ -109,7 +109,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 4: { /* PARAMS, for this application or another name */
             ts_app_param_t p[TS_BUS_MAX_PARAMS];
             char text[TS_BUS_PARAMS_TEXT];
-            size_t n = fz_params(&in, p, TS_BUS_MAX_PARAMS, text, sizeof text);
+            size_t n = fz_params(&in, p, TS_BUS_MAX_PARAMS, text, sizeof text, FZ_FSW_NODE_KEY_MOD);
             uint8_t how = fz_u8(&in);
             const char *name = how & 1u ? app->name : (how & 2u ? "busloop" : "nosuchapp");
             (void)ts_bus_sim_send_params(&sim, &sc, name, how & 4u ? NULL : p, n);
