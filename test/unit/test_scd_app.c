@@ -231,5 +231,5 @@ int main(void)
          test_autonomy_ignores_mag_rate},
         {"parameters and registry", test_params},
     };
-    return TS_RUN_SUITE("spincoil_app", cases);
+    return TS_RUN_SUITE("scd_app", cases);
 }
