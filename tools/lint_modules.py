@@ -5,11 +5,19 @@
      base < math < env < orbit < adcs < exec < app < bus < port
    (base: status, time, byte codec, CRCs, fixed limits; an algorithm in adcs/env/orbit includes
    nothing of the executive or of the application that composes it).
-2. One name per module: every public header include/topspin/X.h has its source folder
-   (src/**/X/; for X = A_B, a part of module A, the folder src/**/A/) and its CUnit suite
-   (test/unit/test_X.c or test_X_*.c; for A_B also test_B_A*.c or module A's test_A.c). Application headers app_X.h are
-   covered by test/unit/test_app.c, which runs every registered application; port headers by the
-   target images (test/target/) and test_can_host.c.
+2. One name per module (issue 20): a header is named after its folder, and the folder, the
+   header, the suite and the document share that name.
+   - A module header include/topspin/X.h has its folder src/**/X/, its CUnit suite
+     test/unit/test_X.c (or test_X_*.c) and its document docs/X.md (or the shared document named
+     in DOC_OF, which must name X.h).
+   - A part header include/topspin/A_B.h is part B of module A: A's folder src/**/A/ holds the
+     part's source B.c, A_B.c or folder B/ (PART_SOURCE lists the documented exceptions); its
+     suite is test_A_B.c (or test_A_B_*.c, test_B_A*.c, or module A's test_A.c); its document is
+     A's. ROSAT: rosat_att.h <-> src/adcs/rosat/att.c <-> test_rosat_att.c <-> docs/rosat.md.
+   - Every source folder (a folder of src/ holding .c files) is a module or a part: it has a
+     header X.h or X_*.h, or, as part B of the module A above it, A_B.h (FOLDER_EXCEPTIONS).
+   Application headers app_X.h are covered by test/unit/test_app.c, which runs every registered
+   application; port headers by the target images (test/target/) and test_can_host.c.
 3. Every exported symbol of the flight library carries its module prefix: ts_<header>_ for the
    header that declares it, or one of the documented vocabularies below (math types, the
    ephemeris, the executive, the bus frame set); every public typedef likewise.
@@ -38,6 +46,24 @@ LAYER_BY_PREFIX = [("app_", "app"), ("rosat_", "adcs"), ("tos", "adcs"), ("ggacs
 # folder of src/ -> layer
 SRC_LAYER = {"base": "base", "math": "math", "env": "env", "orbit": "orbit", "adcs": "adcs",
              "exec": "exec", "pus": "exec", "app": "app", "bus": "bus", "port": "port"}
+# rule 2: modules documented in a shared document (which must name the header) -> that document
+DOC_OF = {
+    "base": "DEVELOPING.md", "codec": "DEVELOPING.md", "status": "DEVELOPING.md",
+    "time": "DEVELOPING.md", "math": "DEVELOPING.md", "exec": "DEVELOPING.md",
+    "app": "DEVELOPING.md", "port": "DEVELOPING.md",  # the platform layers: the developer guide
+    "igrf": "env.md", "ephem": "env.md",  # the environment models: one document
+    "pus": "ground.md",  # the PUS services: the ground segment's document
+}
+# rule 2: part headers whose source is not B.c / A_B.c / B/ -> (source, why)
+PART_SOURCE = {
+    "pus_gen": ("src/pus/pus_table.c", "generated together by tools/tmtc (mk/ground.mk)"),
+    "pus_services": ("src/pus/service.c", "the service layer; the file name is singular"),
+}
+# rule 2: source folders named otherwise than a module or part -> why
+FOLDER_EXCEPTIONS = {
+    "src/port/cortex-m": "the target port, named after the core; headers port.h, port_shlink.h, "
+                         "port_uart.h (one per device)",
+}
 # documented exceptions to rule 1: (including file, included header) -> why
 LAYER_EXCEPTIONS = {}  # none left (issue 20: spincoil.h no longer includes exec.h)
 # rule 3 vocabularies: header -> allowed prefixes besides ts_<header>_
@@ -99,14 +125,41 @@ def check_layers(findings):
                                 f"layers go {' < '.join(LAYERS)}")
 
 
-def has_folder(name):
-    src = ROOT / "src"
-    if any(p.is_dir() for p in src.rglob(name)):
-        return True
-    if "_" in name:  # A_B.h: a part of module A, in A's folder
-        a = name.split("_", 1)[0]
-        return any(d.is_dir() for d in src.rglob(a))
-    return False
+def folders(name):
+    return [p for p in (ROOT / "src").rglob(name) if p.is_dir()]
+
+
+def is_part(name):
+    """A_B.h is a part of module A when src/**/A/ exists and no folder is named A_B."""
+    return "_" in name and bool(folders(name.split("_", 1)[0])) and not folders(name)
+
+
+def check_module_header(name, findings):
+    h = f"include/topspin/{name}.h"
+    if not folders(name):
+        findings.append(f"{h}: no source folder src/**/{name}/ (a header is named after its "
+                        "folder; a part A_B.h lives in module A's folder)")
+    doc = DOC_OF.get(name, f"{name}.md")
+    path = ROOT / "docs" / doc
+    if not path.exists():
+        findings.append(f"{h}: no document docs/{name}.md")
+    elif doc != f"{name}.md" and f"{name}.h" not in path.read_text():
+        findings.append(f"{h}: docs/{doc} (its document, DOC_OF) does not name {name}.h")
+
+
+def check_part_header(name, findings):
+    a, b = name.split("_", 1)
+    h = f"include/topspin/{name}.h"
+    if name in PART_SOURCE:
+        if not (ROOT / PART_SOURCE[name][0]).exists():
+            findings.append(f"{h}: its source {PART_SOURCE[name][0]} (PART_SOURCE) is missing")
+        return
+    for d in folders(a):
+        if any(d.rglob(f"{b}.c")) or any(d.rglob(f"{name}.c")) or \
+                any(p.is_dir() for p in d.rglob(b)):
+            return
+    findings.append(f"{h}: part {b} of module {a} has no source {b}.c, {name}.c or folder {b}/ "
+                    f"in src/**/{a}/ (module_part.h <-> {a}/{b}.c <-> test_{name}.c)")
 
 
 def has_suite(name):
@@ -119,17 +172,32 @@ def has_suite(name):
     return False
 
 
+def check_folders(findings):
+    """Every source folder is a module (X.h, X_*.h) or a part (A_B.h under module A)."""
+    names = {h.stem for h in INC.glob("*.h")}
+    for d in sorted({p.parent for p in (ROOT / "src").rglob("*.c")}):
+        rel = str(d.relative_to(ROOT))
+        x, a = d.name, d.parent.name
+        if rel in FOLDER_EXCEPTIONS or x in names or any(n.startswith(x + "_") for n in names) \
+                or f"{a}_{x}" in names:
+            continue
+        findings.append(f"{rel}/: no header include/topspin/{x}.h or {x}_*.h (or {a}_{x}.h as "
+                        f"a part of {a}): a folder is a module and names its header")
+
+
 def check_headers(findings):
     for h in sorted(INC.glob("*.h")):
         name = h.stem
-        if not has_folder(name):
-            findings.append(f"include/topspin/{name}.h: no source folder src/**/{name}/ "
-                            "(a header is named after its folder)")
+        if is_part(name):
+            check_part_header(name, findings)
+        else:
+            check_module_header(name, findings)
         layer = header_layer(name)
         if layer == "port" or name.startswith("app_"):
             continue  # covered by test/target images / test_app.c (docstring)
         if not has_suite(name):
             findings.append(f"include/topspin/{name}.h: no CUnit suite test/unit/test_{name}.c")
+    check_folders(findings)
 
 
 def declared_in():
