@@ -21,6 +21,12 @@
 3. Every exported symbol of the flight library carries its module prefix: ts_<header>_ for the
    header that declares it, or one of the documented vocabularies below (math types, the
    ephemeris, the executive, the bus frame set); every public typedef likewise.
+4. The module contract (ARCHITECTURE.md s2, issue 20): every module step, a ts_X_step whose first
+   parameter is a state (..._state_t *), is
+     ts_X_step(ts_X_state_t *, const ts_X_config_t *, ts_time_us_t, const ts_X_input_t *,
+               ts_X_output_t *)
+   with ts_status_t ts_X_init(ts_X_state_t *, const ts_X_config_t *) and a ts_X_reset beside it
+   (STEP_EXCEPTIONS lists the documented others). Applications keep the ts_app_ops_t contract.
 Usage: lint_modules.py LIBTOPSPIN.a   (exit 1 with one line per finding)"""
 import re
 import subprocess
@@ -63,6 +69,11 @@ PART_SOURCE = {
 FOLDER_EXCEPTIONS = {
     "src/port/cortex-m": "the target port, named after the core; headers port.h, port_shlink.h, "
                          "port_uart.h (one per device)",
+}
+# rule 4: module steps of another shape -> why
+STEP_EXCEPTIONS = {
+    "ts_spincoil_maggyro_cross_step": "the magnetometer gyro's crossing-level entry: the state, "
+    "config and output of ts_spincoil_maggyro_step, the crossings of one step as its input",
 }
 # documented exceptions to rule 1: (including file, included header) -> why
 LAYER_EXCEPTIONS = {}  # none left (issue 20: spincoil.h no longer includes exec.h)
@@ -245,12 +256,33 @@ def check_symbols(lib, findings):
             findings.append(f"type {ident} (topspin/{header}.h) lacks the ts_{header}_ prefix")
 
 
+def check_contract(findings):
+    text = " ".join(re.sub(r"\s+", " ", re.sub(r"/\*.*?\*/", "", h.read_text(), flags=re.S))
+                    for h in sorted(INC.glob("*.h")))
+    for m in re.finditer(r"\b(ts_([a-z0-9_]+)_step)\(\s*(?:const )?(ts_[a-z0-9_]+_state_t) \*"
+                         r"[^)]*\)", text):
+        fn, x = m.group(1), m.group(2)
+        if fn in STEP_EXCEPTIONS:
+            continue
+        want = (rf"ts_status_t {fn}\( ?ts_{x}_state_t \*\w*, const ts_{x}_config_t \*\w*, "
+                rf"ts_time_us_t \w+, const ts_{x}_input_t \*\w*, ts_{x}_output_t \*\w*\)")
+        if not re.search(want, text):
+            findings.append(f"{fn}: not step(ts_{x}_state_t *, const ts_{x}_config_t *, "
+                            f"ts_time_us_t, const ts_{x}_input_t *, ts_{x}_output_t *)")
+        if not re.search(rf"ts_status_t ts_{x}_init\( ?ts_{x}_state_t \*\w*, "
+                         rf"const ts_{x}_config_t \*\w*\)", text):
+            findings.append(f"ts_{x}_init: not init(ts_{x}_state_t *, const ts_{x}_config_t *)")
+        if not re.search(rf"\bts_{x}_reset\(", text):
+            findings.append(f"ts_{x}: no ts_{x}_reset beside its step")
+
+
 def main():
     if len(sys.argv) != 2:
         raise SystemExit(__doc__)
     findings = []
     check_layers(findings)
     check_headers(findings)
+    check_contract(findings)
     check_symbols(sys.argv[1], findings)
     for f in findings:
         print("lint-modules:", f)

@@ -356,6 +356,7 @@ typedef struct {
     ts_scdad_sun_input_t sun;
     uint8_t stage, n_slots;
     bool collecting, have_ref[2], have_mag_meas, rate_valid;
+    bool started; /* the first step set the set, pass and estimator clocks to its time */
     ts_time_us_t t_set0_us, t_next_set_us, t_next_pass_us, t_mid_us;
     bool have_mag_used;         /* the estimator took a magnetic aspect ... */
     ts_time_us_t t_mag_used_us; /* ... at this time */
@@ -367,13 +368,22 @@ typedef struct {
     double coil_Am2, coil_int_Am2s;   /* this frame's dipole; its integral since t_est_us */
 } ts_scdad_drv_state_t;
 
+typedef struct {
+    bool valid;         /* ts_scdad_drv_valid at this step's time */
+    double axis_r[3];   /* the estimated spin axis (inertial), as s->m.est_out */
+    double omega_radps; /* the estimated spin rate */
+} ts_scdad_drv_output_t;
+
 void ts_scdad_drv_config_default(ts_scdad_drv_config_t *c);
-ts_status_t ts_scdad_drv_init(ts_scdad_drv_state_t *s, const ts_scdad_drv_config_t *c,
-                              ts_time_us_t t0_us);
-void ts_scdad_drv_reset(ts_scdad_drv_state_t *s, ts_time_us_t t_us);
-/* TS_OK; TS_ERR_ARG NULL pointers. The estimate is s->m.est_out. */
+/* The module contract (issue 20): init(state, config); the first step after init or reset starts
+ * the set, pass and estimator clocks at its time. reset keeps the estimator (its own reset is
+ * TS_SCDAD_TC_RESET). */
+ts_status_t ts_scdad_drv_init(ts_scdad_drv_state_t *s, const ts_scdad_drv_config_t *c);
+void ts_scdad_drv_reset(ts_scdad_drv_state_t *s);
+/* TS_OK; TS_ERR_ARG NULL pointers. The whole estimate is s->m.est_out. */
 ts_status_t ts_scdad_drv_step(ts_scdad_drv_state_t *s, const ts_scdad_drv_config_t *c,
-                              ts_time_us_t t_us, const ts_scdad_drv_input_t *in);
+                              ts_time_us_t t_us, const ts_scdad_drv_input_t *in,
+                              ts_scdad_drv_output_t *out);
 /* The estimate is valid at t_us: the estimator runs and took a magnetic aspect within
  * meas_max_age_s (a seed propagated with the sun aspect alone, e.g. through the 2 Hz resonance
  * where every set is refused, is not an estimate of the axis). */

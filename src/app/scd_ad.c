@@ -135,20 +135,19 @@ static void mnv_command(ts_scd_app_t *a, ts_time_us_t t_us, uint8_t cmd, int8_t 
 }
 
 /* The closed-loop precession (ts_scd_mnv_closed_t), once per frame after the estimator. */
-static void mnv_closed(ts_scd_app_t *a, ts_time_us_t t_us)
+static void mnv_closed(ts_scd_app_t *a, ts_time_us_t t_us, const ts_scdad_drv_output_t *est)
 {
     ts_scd_ad_t *ad = &a->ad;
     ts_scd_mnv_closed_t *m = &ad->mnv;
     if (!m->enabled || m->stopped || !ad->ref_valid) {
         return;
     }
-    const ts_scdad_drv_state_t *d = &ad->drv;
-    const bool valid = ts_scdad_drv_valid(d, &ad->cfg, t_us);
+    const bool valid = est->valid;
     double e[3], axb[3], bu[3];
     unit_of(e, m->target_ra_deg, m->target_dec_deg);
     if (valid) {
-        m->saa_est_deg = ts_v3_angle(d->m.est_out.axis_r, ad->sun_r) * TS_RAD2DEG;
-        m->err_est_deg = ts_v3_angle(d->m.est_out.axis_r, e) * TS_RAD2DEG;
+        m->saa_est_deg = ts_v3_angle(est->axis_r, ad->sun_r) * TS_RAD2DEG;
+        m->err_est_deg = ts_v3_angle(est->axis_r, e) * TS_RAD2DEG;
     }
     if (a->mnv_out.active) { /* a running segment: abort at the prohibited region */
         if (valid && m->saa_est_deg > m->saa_max_deg) {
@@ -171,7 +170,7 @@ static void mnv_closed(ts_scd_app_t *a, ts_time_us_t t_us)
         mnv_event(a, t_us, TS_SCD_MNV_REACHED);
         return;
     }
-    const double *ax = d->m.est_out.axis_r;
+    const double *ax = est->axis_r;
     (void)ts_v3_unit(bu, ad->b_ref_nT);
     ts_v3_cross(axb, ax, bu);
     double exa[3];
@@ -185,7 +184,7 @@ static void mnv_closed(ts_scd_app_t *a, ts_time_us_t t_us)
     const int8_t u = sw > 0.0 ? (int8_t)1 : (int8_t)-1;
     /* the axis after the segment: da/dt = (u m_c / (I_z w)) (a x B) */
     const double k = (double)u * a->mnv_cfg.m_c_Am2 * ts_v3_norm(ad->b_ref_nT) * 1e-9 /
-                     (ad->cfg.inertia_z_kgm2 * d->m.est_out.x[2]) * m->seg_s;
+                     (ad->cfg.inertia_z_kgm2 * est->omega_radps) * m->seg_s;
     double a1[3];
     ts_v3_axpy(a1, k, axb, ax);
     (void)ts_v3_unit(a1, a1);
@@ -231,8 +230,9 @@ static ts_status_t ad_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     in->rate_valid = a->dss_out.valid;
     in->rate_radps = a->dss_out.rate_radps;
     in->coil_axial_Am2 = a->actuators.coil_on[SCD_COIL_AXIAL] ? a->mnv_out.dipole_Am2 : 0.0;
-    const ts_status_t st = ts_scdad_drv_step(&ad->drv, &ad->cfg, t_us, in);
-    mnv_closed(a, t_us);
+    ts_scdad_drv_output_t est;
+    const ts_status_t st = ts_scdad_drv_step(&ad->drv, &ad->cfg, t_us, in, &est);
+    mnv_closed(a, t_us, &est);
     return st;
 }
 
@@ -275,7 +275,7 @@ ts_status_t ts_scd_ad_init(ts_scd_app_t *app, ts_time_us_t t0_us)
         st = ts_refs_init(&ad->refs, &ad->refs_cfg);
     }
     if (st == TS_OK) {
-        st = ts_scdad_drv_init(&ad->drv, &ad->cfg, t0_us);
+        st = ts_scdad_drv_init(&ad->drv, &ad->cfg);
     }
     if (st == TS_OK) {
         st = seed(ad, t0_us);

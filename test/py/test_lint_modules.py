@@ -77,3 +77,28 @@ def test_every_source_folder_names_a_header(tmp_path):
     (t / "test/unit/test_tosx_sub.c").write_text("")
     rc, out = lint(t)  # now part sub of module tosx: tosx_sub.h <-> tosx/sub/
     assert rc == 0 and out == [], out
+
+
+def test_module_step_keeps_the_contract(tmp_path):
+    t = tree(tmp_path)
+    h = t / "include/topspin/tosx.h"
+    types = "".join(f"typedef struct {{ int a; }} ts_tosx_{k}_t;\n"
+                    for k in ("state", "config", "input", "output"))
+    good = ("ts_status_t ts_tosx_init(ts_tosx_state_t *s, const ts_tosx_config_t *c);\n"
+            "void ts_tosx_reset(ts_tosx_state_t *s);\n"
+            "ts_status_t ts_tosx_step(ts_tosx_state_t *s, const ts_tosx_config_t *c,\n"
+            "                         ts_time_us_t t_us, const ts_tosx_input_t *in,\n"
+            "                         ts_tosx_output_t *out);\n")
+    h.write_text(types + good)
+    rc, out = lint(t)
+    assert rc == 0 and out == [], out
+    # no time, commands through the state, init with the time: each named
+    h.write_text(types + good.replace("ts_time_us_t t_us, ", "")
+                 .replace("(ts_tosx_state_t *s, const ts_tosx_config_t *c);",
+                          "(ts_tosx_state_t *s, const ts_tosx_config_t *c, ts_time_us_t t0);")
+                 .replace("void ts_tosx_reset(ts_tosx_state_t *s);\n", ""))
+    rc, out = lint(t)
+    assert rc == 1
+    assert any(x.startswith("lint-modules: ts_tosx_step: not step(") for x in out), out
+    assert any(x.startswith("lint-modules: ts_tosx_init: not init(") for x in out), out
+    assert any("no ts_tosx_reset" in x for x in out), out

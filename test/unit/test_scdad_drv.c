@@ -35,10 +35,12 @@ static void frame(ts_scdad_drv_input_t *in, ts_time_us_t t_us, double w, int mag
     in->rate_radps = w;
 }
 
+static ts_scdad_drv_output_t OUT;
+
 static void seed(double w)
 {
     ts_scdad_drv_config_default(&C);
-    CU_ASSERT_EQUAL_FATAL(ts_scdad_drv_init(&S, &C, 0), TS_OK);
+    CU_ASSERT_EQUAL_FATAL(ts_scdad_drv_init(&S, &C), TS_OK);
     uint8_t d[24];
     ts_put_f64(d, 0.1);
     ts_put_f64(d + 8, 1.45); /* 6.9 deg off +z */
@@ -51,7 +53,7 @@ static void run(double w, int mag_every, double seconds)
     ts_scdad_drv_input_t in;
     for (ts_time_us_t t = 0; t <= (ts_time_us_t)(seconds * 1e6); t += 100000) {
         frame(&in, t, w, mag_every);
-        CU_ASSERT_EQUAL(ts_scdad_drv_step(&S, &C, t, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_scdad_drv_step(&S, &C, t, &in, &OUT), TS_OK);
     }
 }
 
@@ -66,19 +68,25 @@ static void test_decimated_set_and_stages(void)
     CU_ASSERT_EQUAL(S.n_fitted, 0u);
     ts_scdad_drv_input_t in;
     frame(&in, 15600000, w, 1);
-    (void)ts_scdad_drv_step(&S, &C, 15600000, &in);
+    (void)ts_scdad_drv_step(&S, &C, 15600000, &in, &OUT);
     CU_ASSERT_EQUAL(S.n_fitted, 1u); /* stage 1: the fit */
     CU_ASSERT_EQUAL(S.set_status, TS_OK);
     CU_ASSERT_DOUBLE_EQUAL(S.m.mag.last_good.b_perp, 259.81, 0.5); /* mG: 25981 nT */
     CU_ASSERT_DOUBLE_EQUAL(S.m.mag.last_good.bias[0], 16.0, 0.3);
     CU_ASSERT_EQUAL(S.n_aspect, 0u);
-    (void)ts_scdad_drv_step(&S, &C, 15700000, &in);
+    (void)ts_scdad_drv_step(&S, &C, 15700000, &in, &OUT);
     CU_ASSERT_EQUAL(S.n_aspect, 1u); /* stage 2: the magnetic aspect (60 deg) and Shuster */
     CU_ASSERT_DOUBLE_EQUAL(S.m.mag_aspect_rad * TS_RAD2DEG, 60.0, 0.5);
     CU_ASSERT_FALSE(ts_scdad_drv_valid(&S, &C, 15700000));
-    (void)ts_scdad_drv_step(&S, &C, 15800000, &in);
+    CU_ASSERT_FALSE(OUT.valid);
+    (void)ts_scdad_drv_step(&S, &C, 15800000, &in, &OUT);
     CU_ASSERT_EQUAL(S.n_est_ok, 1u); /* stage 3: the estimator, now valid */
     CU_ASSERT_TRUE(ts_scdad_drv_valid(&S, &C, 15800000));
+    /* the step's output (issue 20: the module contract) is that estimate */
+    CU_ASSERT_TRUE(OUT.valid);
+    CU_ASSERT_EQUAL(memcmp(OUT.axis_r, S.m.est_out.axis_r, sizeof OUT.axis_r), 0);
+    CU_ASSERT_EQUAL(OUT.omega_radps, S.m.est_out.x[2]);
+    CU_ASSERT_EQUAL(ts_scdad_drv_step(&S, &C, 15900000, &in, NULL), TS_ERR_ARG);
     CU_ASSERT_FALSE(ts_scdad_drv_valid(&S, &C, 15800000 + INT64_C(1801000000)));
     /* a sample off its slot by more than dt/8 is not taken */
     const double x0 = S.set.x[3];
@@ -86,7 +94,7 @@ static void test_decimated_set_and_stages(void)
     S.t_set0_us = 100000000;
     frame(&in, 101500000 + 70000, w, 1);
     S.stage = 0u;
-    (void)ts_scdad_drv_step(&S, &C, 101570000, &in);
+    (void)ts_scdad_drv_step(&S, &C, 101570000, &in, &OUT);
     CU_ASSERT_EQUAL(S.set.x[3], x0);
 }
 

@@ -43,8 +43,7 @@ static bool drv_config_ok(const ts_scdad_drv_config_t *c)
            c->sigma_rate_radps < 10.0;
 }
 
-ts_status_t ts_scdad_drv_init(ts_scdad_drv_state_t *s, const ts_scdad_drv_config_t *c,
-                              ts_time_us_t t0_us)
+ts_status_t ts_scdad_drv_init(ts_scdad_drv_state_t *s, const ts_scdad_drv_config_t *c)
 {
     if (!s || !c) {
         return TS_ERR_ARG;
@@ -55,12 +54,12 @@ ts_status_t ts_scdad_drv_init(ts_scdad_drv_state_t *s, const ts_scdad_drv_config
     (void)memset(s, 0, sizeof *s);
     const ts_status_t st = ts_scdad_init(&s->m, &c->m);
     if (st == TS_OK) {
-        ts_scdad_drv_reset(s, t0_us);
+        ts_scdad_drv_reset(s);
     }
     return st;
 }
 
-void ts_scdad_drv_reset(ts_scdad_drv_state_t *s, ts_time_us_t t_us)
+void ts_scdad_drv_reset(ts_scdad_drv_state_t *s)
 {
     if (!s) {
         return;
@@ -68,9 +67,7 @@ void ts_scdad_drv_reset(ts_scdad_drv_state_t *s, ts_time_us_t t_us)
     const ts_scdad_state_t keep = s->m; /* the module's own reset is its telecommand */
     (void)memset(s, 0, sizeof *s);
     s->m = keep;
-    /* next set, next pass, last call, last estimator step: now; no set yet */
-    s->t_next_set_us = s->t_next_pass_us = s->t_prev_us = s->t_est_us = t_us;
-    s->set_status = s->att_status = s->est_status = TS_ERR_EMPTY;
+    s->set_status = s->att_status = s->est_status = TS_ERR_EMPTY; /* no set yet */
 }
 
 static ts_time_us_t us_of(double s)
@@ -281,10 +278,15 @@ bool ts_scdad_drv_valid(const ts_scdad_drv_state_t *s, const ts_scdad_drv_config
 }
 
 ts_status_t ts_scdad_drv_step(ts_scdad_drv_state_t *s, const ts_scdad_drv_config_t *c,
-                              ts_time_us_t t_us, const ts_scdad_drv_input_t *in)
+                              ts_time_us_t t_us, const ts_scdad_drv_input_t *in,
+                              ts_scdad_drv_output_t *out)
 {
-    if (!s || !c || !in) {
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
+    if (!s->started) { /* next set, next pass, last call, last estimator step: now */
+        s->t_next_set_us = s->t_next_pass_us = s->t_prev_us = s->t_est_us = t_us;
+        s->started = true;
     }
     /* the commanded axial dipole, held since the previous call, integrated for the estimator */
     const ts_time_us_t held_us = t_us - s->t_prev_us;
@@ -308,5 +310,8 @@ ts_status_t ts_scdad_drv_step(ts_scdad_drv_state_t *s, const ts_scdad_drv_config
         collect(s, c, t_us, in);
         break;
     }
+    out->valid = ts_scdad_drv_valid(s, c, t_us);
+    (void)memcpy(out->axis_r, s->m.est_out.axis_r, sizeof out->axis_r);
+    out->omega_radps = s->m.est_out.x[2];
     return TS_OK;
 }
