@@ -207,12 +207,47 @@ static void test_bad_arguments(void)
     CU_ASSERT_EQUAL(ts_refs_step(&s, &c, T2022, NULL, &out), TS_ERR_ARG);
 }
 
+/* Issue 20, IGRF validity: a date inside the definitive range (DGRF 1900-2020) is valid when its
+ * interval is carried (here uplinked: the 1965-1970 interval of the table), never stale; only a
+ * date beyond the newest carried interval's secular-variation range is stale. */
+static void test_definitive_range_is_valid(void)
+{
+    static ts_igrf_model_t m1965, m2020;
+    CU_ASSERT_EQUAL_FATAL(ts_igrf_model_from_table(&ts_igrf14_table, 1965.5, &m1965), TS_OK);
+    CU_ASSERT_EQUAL_FATAL(ts_igrf_model_from_table(&ts_igrf14_table, 2020.5, &m2020), TS_OK);
+    CU_ASSERT(m1965.valid_from_yr == 1965.0 && m1965.valid_to_yr == 1970.0);
+    const ts_igrf_model_t *const list[] = {&m1965, &m2020, NULL};
+    ts_status_t v;
+    double age = -1.0;
+    CU_ASSERT_PTR_EQUAL(ts_refs_field_model(list, 1967.25, &v, &age), &m1965);
+    CU_ASSERT(v == TS_OK && age == 0.0);
+    /* between the carried intervals (1970-2020 not carried): no field, not a stale one */
+    CU_ASSERT_PTR_NULL(ts_refs_field_model(list, 1990.0, &v, &age));
+    CU_ASSERT_EQUAL(v, TS_ERR_RANGE);
+    CU_ASSERT_PTR_EQUAL(ts_refs_field_model(list, 2020.0, &v, &age), &m2020);
+    CU_ASSERT_EQUAL(v, TS_OK);
+    CU_ASSERT_PTR_EQUAL(ts_refs_field_model(list, 2027.0, &v, &age), &m2020);
+    CU_ASSERT_EQUAL(v, TS_ERR_LIMIT); /* beyond 2025, the newest carried interval's end */
+    TS_ASSERT_NEAR(age, 2.0, 1e-12);
+    /* through the module: a 1967 date with that list is a valid field, not stale */
+    ts_refs_config_t c = config();
+    c.field_models = list;
+    ts_refs_state_t s;
+    CU_ASSERT_EQUAL_FATAL(ts_refs_init(&s, &c), TS_OK);
+    const ts_time_us_t t1967 = T2022 - (ts_time_us_t)(55.25 * 365.25 * 86400.0) * TS_US_PER_S;
+    ts_refs_input_t in = orbit_input(t1967, 7000.0, 0.0, 0.0);
+    ts_refs_output_t out;
+    (void)ts_refs_step(&s, &c, t1967, &in, &out);
+    CU_ASSERT(out.field_valid && !out.field_stale);
+}
+
 int main(void)
 {
     const ts_test_case_t cases[] = {
         {"field model chosen by date", test_model_choice_by_date},
         {"2022 field equals the official synthesis", test_2022_field_equals_official_synthesis},
         {"stale and missing field", test_stale_and_missing_field},
+        {"definitive range valid, only beyond the SV range stale", test_definitive_range_is_valid},
         {"field rate and extrapolation", test_field_rate_and_extrapolation},
         {"sources and ages", test_sources_and_ages},
         {"Sun parallax", test_sun_parallax},
