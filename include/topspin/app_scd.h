@@ -132,6 +132,10 @@ ts_status_t ts_scd_app_step(ts_scd_app_t *app, ts_time_us_t t_us);
 void ts_scd_ad_defaults(ts_scd_ad_t *ad);
 ts_status_t ts_scd_ad_param(ts_scd_ad_t *ad, const char *key, double v);
 ts_status_t ts_scd_ad_init(ts_scd_app_t *app, ts_time_us_t t0_us);
+/* The scdad module's telecommands (0x18xx) for the application's table: ts_scdad_tc, which checks
+ * every value before it changes anything. */
+ts_status_t ts_scd_ad_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+                         const uint8_t *d, size_t len);
 size_t ts_scd_ad_tm_fields(const ts_scd_app_t *app, ts_tm_field_t *f, size_t max);
 /* The rate the autonomy uses: DSS meridian crossings, else the toggle bit. */
 /* Queued manoeuvre segment and block telecommands in the executive's time-tag queue (a manoeuvre

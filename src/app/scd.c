@@ -298,8 +298,9 @@ static ts_status_t tm_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     return ts_tm_push(&ex->tm, TS_TM_SPINCOIL, 1, t_us, p, n);
 }
 
-/* ---- telecommands 0x04xx: opcode -> the spincoil part's handler (app.h ts_app_tc_dispatch) ----
- * The table checks the length, then the values with the part's check, before the handler runs. */
+/* ---- telecommands 0x04xx and, with the estimator, 0x18xx: opcode -> the handler of the module
+ * (part) that owns it (app.h ts_app_tc_dispatch). The table checks the length, then the values
+ * with the part's check, before the handler runs; scdad's handler checks its values itself. */
 static ts_status_t range_auto(const void *ctx, uint16_t opcode, const uint8_t *d, size_t len)
 {
     (void)ctx;
@@ -359,6 +360,9 @@ static const ts_app_tc_entry_t SCD_TC[] = {
     {TS_SPINCOIL_TC_MNV_ABORT, 0, 0, NULL, tc_mnv},
     {TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK_LEN(1),
      TS_SPINCOIL_TC_MNV_BLOCK_LEN(TS_SPINCOIL_MNV_BLOCK_MAX), NULL, tc_mnv},
+    {TS_SCDAD_TC_RESET, 0, 0, NULL, ts_scd_ad_tc},
+    {TS_SCDAD_TC_SEED_AXIS, 24, 24, NULL, ts_scd_ad_tc},
+    {TS_SCDAD_TC_SET_GUARDS, 16, 16, NULL, ts_scd_ad_tc},
 };
 
 static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
@@ -438,9 +442,11 @@ static ts_status_t start(ts_scd_app_t *app, ts_time_us_t t0_us)
         if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
             return st;
     const ts_tc_handler_t h = {0x0400, 0x04FF, scd_tc, app};
+    const ts_tc_handler_t h_ad = {0x1800, 0x18FF, scd_tc, app}; /* only with the estimator */
     app->exec.t_us = t0_us;
     if ((st = ts_exec_add_tc_handler(&app->exec, &h)) != TS_OK ||
-        (st = ts_scd_ad_init(app, t0_us)) != TS_OK)
+        (st = ts_scd_ad_init(app, t0_us)) != TS_OK ||
+        (app->ad.enabled && (st = ts_exec_add_tc_handler(&app->exec, &h_ad)) != TS_OK))
         return st;
     return plan_queue(app, t0_us);
 }

@@ -236,7 +236,7 @@ static ts_status_t ad_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     return st;
 }
 
-static ts_status_t ad_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
+ts_status_t ts_scd_ad_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t opcode,
                          const uint8_t *d, size_t len)
 {
     ts_scd_ad_t *ad = &((ts_scd_app_t *)ctx)->ad;
@@ -281,14 +281,10 @@ ts_status_t ts_scd_ad_init(ts_scd_app_t *app, ts_time_us_t t0_us)
         st = seed(ad, t0_us);
     }
     const ts_task_t task = {"scd.ad", 1, 0, ad_task, app};
-    const ts_tc_handler_t h = {0x1800, 0x18FF, ad_tc, app};
     if (st == TS_OK) {
         st = ts_exec_add_task(&app->exec, &task);
     }
-    if (st == TS_OK) {
-        st = ts_exec_add_tc_handler(&app->exec, &h);
-    }
-    return st;
+    return st; /* its telecommands 0x18xx: the application's table (scd.c) */
 }
 
 static double deg_of_axis(const double a[3], int dec)

@@ -2,6 +2,7 @@
  * spin-plane coil torque sign, time-tagged spin-axis manoeuvre segments and their abort. */
 #include <string.h>
 #include "topspin/app_scd.h"
+#include "topspin/codec.h"
 #include "topspin/math.h"
 #include "ts_test.h"
 
@@ -222,6 +223,35 @@ static void test_params(void)
     CU_ASSERT(ops->tm_fields(&a, f, 32) >= 16);
 }
 
+/* Issue 20: the estimator's telecommands 0x18xx go through the application's table (length, then
+ * the scdad handler's own value checks); without the estimator the range is not handled. */
+static void test_estimator_telecommands_in_the_table(void)
+{
+    static ts_scd_app_t a;
+    CU_ASSERT_EQUAL_FATAL(ts_scd_app_init(&a, T0, NULL, 0), TS_OK);
+    ts_tc_t seed = {0, TS_SCDAD_TC_SEED_AXIS, 24, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &seed), TS_ERR_UNKNOWN_OPCODE);
+    const ts_app_param_t on[] = {{"scdad.enabled", 1}};
+    CU_ASSERT_EQUAL_FATAL(ts_scd_app_init(&a, T0, on, 1), TS_OK);
+    CU_ASSERT_FALSE(a.ad.drv.m.est.seeded);
+    seed.len = 23; /* the table refuses the length */
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &seed), TS_ERR_ARG);
+    seed.len = 24;
+    (void)ts_put_f64(seed.data, 0.1);
+    (void)ts_put_f64(&seed.data[8], 2.0); /* |dec| > pi/2: the module refuses the value */
+    (void)ts_put_f64(&seed.data[16], 3.0);
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &seed), TS_ERR_RANGE);
+    CU_ASSERT_FALSE(a.ad.drv.m.est.seeded);
+    (void)ts_put_f64(&seed.data[8], 1.2);
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &seed), TS_OK);
+    CU_ASSERT_TRUE(a.ad.drv.m.est.seeded);
+    ts_tc_t reset = {0, TS_SCDAD_TC_RESET, 0, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &reset), TS_OK);
+    CU_ASSERT_FALSE(a.ad.drv.m.est.seeded);
+    ts_tc_t unknown = {0, 0x18EE, 0, {0}};
+    CU_ASSERT_EQUAL(ts_exec_tc_immediate(&a.exec, &unknown), TS_ERR_UNKNOWN_OPCODE);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -230,6 +260,8 @@ int main(void)
         {"eclipse: the autonomy does not act on the magnetometer rate",
          test_autonomy_ignores_mag_rate},
         {"parameters and registry", test_params},
+        {"estimator telecommands in the application's table",
+         test_estimator_telecommands_in_the_table},
     };
     return TS_RUN_SUITE("scd_app", cases);
 }

@@ -83,24 +83,34 @@ static ts_spincoil_auto_config_t limits_of(const uint8_t *d)
     return c;
 }
 
-ts_status_t ts_spincoil_auto_tc_check(uint16_t opcode, const uint8_t *d, size_t len)
+/* The values of an autonomy telecommand; *cand: the new limits of SET_RATE_LIMITS. */
+static ts_status_t auto_tc_values(uint16_t opcode, const uint8_t *d,
+                                  ts_spincoil_auto_config_t *cand)
 {
-    (void)len;
     if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_MODE) {
         return d[0] < (uint8_t)TS_SPINCOIL_AUTO_MODE_COUNT ? TS_OK : TS_ERR_RANGE;
     }
     if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_RATE_LIMITS) {
-        const ts_spincoil_auto_config_t c = limits_of(d);
-        return ts_spincoil_auto_config_check(&c) == TS_OK ? TS_OK : TS_ERR_RANGE;
+        *cand = limits_of(d);
+        return ts_spincoil_auto_config_check(cand) == TS_OK ? TS_OK : TS_ERR_RANGE;
     }
     return TS_ERR_UNKNOWN_OPCODE;
+}
+
+ts_status_t ts_spincoil_auto_tc_check(uint16_t opcode, const uint8_t *d, size_t len)
+{
+    ts_spincoil_auto_config_t cand;
+    (void)len;
+    return auto_tc_values(opcode, d, &cand);
 }
 
 ts_status_t ts_spincoil_auto_tc(ts_spincoil_auto_state_t *s, ts_spincoil_auto_config_t *c,
                                 ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len)
 {
+    ts_spincoil_auto_config_t cand;
     (void)t_us;
-    const ts_status_t st = ts_spincoil_auto_tc_check(opcode, d, len);
+    (void)len;
+    const ts_status_t st = auto_tc_values(opcode, d, &cand);
     if (st != TS_OK) {
         return st;
     }
@@ -108,7 +118,7 @@ ts_status_t ts_spincoil_auto_tc(ts_spincoil_auto_state_t *s, ts_spincoil_auto_co
         s->mode = d[0];
         s->active = false;
     } else {
-        *c = limits_of(d);
+        *c = cand;
     }
     return TS_OK;
 }

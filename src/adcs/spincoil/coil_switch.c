@@ -122,39 +122,49 @@ ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
 }
 
 /* ---- telecommands ---- */
-static ts_spincoil_switch_config_t gate_of(const ts_spincoil_switch_config_t *c, const uint8_t *d)
+static void gate_of(ts_spincoil_switch_config_t *g, const ts_spincoil_switch_config_t *c,
+                    const uint8_t *d)
 {
-    ts_spincoil_switch_config_t g = *c;
-    g.b_on_nT = (double)ts_get_f32(d) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    g.b_off_nT = (double)ts_get_f32(&d[4]) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    return g;
+    *g = *c;
+    g->b_on_nT = (double)ts_get_f32(d) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+    g->b_off_nT = (double)ts_get_f32(&d[4]) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+}
+
+/* The values of a switch telecommand; *cand: the new configuration of SET_GATE. */
+static ts_status_t switch_tc_values(const ts_spincoil_switch_config_t *c, uint16_t opcode,
+                                    const uint8_t *d, ts_spincoil_switch_config_t *cand)
+{
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
+        return d[0] < TS_SPINCOIL_N_PLANE_COILS ? TS_OK : TS_ERR_RANGE;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_GATE) {
+        gate_of(cand, c, d);
+        return ((double)ts_get_f32(d) <= 1000.0 && config_ok(cand)) ? TS_OK : TS_ERR_RANGE;
+    }
+    return TS_ERR_UNKNOWN_OPCODE;
 }
 
 ts_status_t ts_spincoil_switch_tc_check(const ts_spincoil_switch_config_t *c, uint16_t opcode,
                                         const uint8_t *d, size_t len)
 {
+    ts_spincoil_switch_config_t cand;
     (void)len;
-    if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
-        return d[0] < TS_SPINCOIL_N_PLANE_COILS ? TS_OK : TS_ERR_RANGE;
-    }
-    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_GATE) {
-        const ts_spincoil_switch_config_t g = gate_of(c, d);
-        return ((double)ts_get_f32(d) <= 1000.0 && config_ok(&g)) ? TS_OK : TS_ERR_RANGE;
-    }
-    return TS_ERR_UNKNOWN_OPCODE;
+    return switch_tc_values(c, opcode, d, &cand);
 }
 
 ts_status_t ts_spincoil_switch_tc(ts_spincoil_switch_state_t *s, ts_spincoil_switch_config_t *c,
                                   ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len)
 {
+    ts_spincoil_switch_config_t cand;
     (void)t_us;
-    const ts_status_t st = ts_spincoil_switch_tc_check(c, opcode, d, len);
+    (void)len;
+    const ts_status_t st = switch_tc_values(c, opcode, d, &cand);
     if (st != TS_OK) {
         return st;
     }
     if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
         return ts_spincoil_switch_select(s, d[0]);
     }
-    *c = gate_of(c, d);
+    *c = cand;
     return TS_OK;
 }
