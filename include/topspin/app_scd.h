@@ -79,6 +79,7 @@ typedef struct {
     ts_refs_input_t ri;
     ts_refs_output_t ro;
     ts_scdad_drv_input_t in;
+    ts_scdad_drv_output_t out;
 } ts_scd_ad_t;
 
 typedef struct {

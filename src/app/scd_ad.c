@@ -230,9 +230,8 @@ static ts_status_t ad_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     in->rate_valid = a->dss_out.valid;
     in->rate_radps = a->dss_out.rate_radps;
     in->coil_axial_Am2 = a->actuators.coil_on[SCD_COIL_AXIAL] ? a->mnv_out.dipole_Am2 : 0.0;
-    ts_scdad_drv_output_t est;
-    const ts_status_t st = ts_scdad_drv_step(&ad->drv, &ad->cfg, t_us, in, &est);
-    mnv_closed(a, t_us, &est);
+    const ts_status_t st = ts_scdad_drv_step(&ad->drv, &ad->cfg, t_us, in, &ad->out);
+    mnv_closed(a, t_us, &ad->out);
     return st;
 }
 
