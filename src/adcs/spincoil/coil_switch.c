@@ -3,6 +3,7 @@
  * digest s3(d)). */
 #include <math.h>
 #include <string.h>
+#include "topspin/codec.h"
 #include "topspin/math.h"
 #include "topspin/spincoil.h"
 
@@ -117,5 +118,53 @@ ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
     out->dipole_Am2[s->coil] = (double)s->polarity * c->m_s_Am2;
     out->b_ctrl_nT = b;
     out->status = TS_OK;
+    return TS_OK;
+}
+
+/* ---- telecommands ---- */
+static void gate_of(ts_spincoil_switch_config_t *g, const ts_spincoil_switch_config_t *c,
+                    const uint8_t *d)
+{
+    *g = *c;
+    g->b_on_nT = (double)ts_get_f32(d) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+    g->b_off_nT = (double)ts_get_f32(&d[4]) * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
+}
+
+/* The values of a switch telecommand; *cand: the new configuration of SET_GATE. */
+static ts_status_t switch_tc_values(const ts_spincoil_switch_config_t *c, uint16_t opcode,
+                                    const uint8_t *d, ts_spincoil_switch_config_t *cand)
+{
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
+        return d[0] < TS_SPINCOIL_N_PLANE_COILS ? TS_OK : TS_ERR_RANGE;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SET_GATE) {
+        gate_of(cand, c, d);
+        return ((double)ts_get_f32(d) <= 1000.0 && config_ok(cand)) ? TS_OK : TS_ERR_RANGE;
+    }
+    return TS_ERR_UNKNOWN_OPCODE;
+}
+
+ts_status_t ts_spincoil_switch_tc_check(const ts_spincoil_switch_config_t *c, uint16_t opcode,
+                                        const uint8_t *d, size_t len)
+{
+    ts_spincoil_switch_config_t cand;
+    (void)len;
+    return switch_tc_values(c, opcode, d, &cand);
+}
+
+ts_status_t ts_spincoil_switch_tc(ts_spincoil_switch_state_t *s, ts_spincoil_switch_config_t *c,
+                                  ts_time_us_t t_us, uint16_t opcode, const uint8_t *d, size_t len)
+{
+    ts_spincoil_switch_config_t cand;
+    (void)t_us;
+    (void)len;
+    const ts_status_t st = switch_tc_values(c, opcode, d, &cand);
+    if (st != TS_OK) {
+        return st;
+    }
+    if (opcode == (uint16_t)TS_SPINCOIL_TC_SELECT_COIL) {
+        return ts_spincoil_switch_select(s, d[0]);
+    }
+    *c = cand;
     return TS_OK;
 }
