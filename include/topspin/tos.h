@@ -153,6 +153,7 @@ typedef struct {
     ts_time_us_t t_mid_us;   /* where the phase is best known (the data's weighted centroid) */
     double sigma_phase_rad;  /* 1-sigma phase at t_mid */
     double sigma_rate_radps; /* 1-sigma rate (one window, or the long-baseline line) */
+    double sigma_l0_rad;     /* Algorithm II: phase 1-sigma from L0, common to every window */
     double span_s;           /* real time span of the data (first to last sample) */
     uint16_t n;
 } ts_tos_solution_t;
@@ -204,6 +205,8 @@ typedef struct {
         want_sigma; /* the solve forms the phase sigma (Algorithm II pulses only; set after open) */
     double q_att[TS_TOS_L0_ATT_SAMPLES][4];
     ts_time_us_t t_att_us[TS_TOS_L0_ATT_SAMPLES];
+    /* each attitude's gamma; at the window's close its residual against the window's fit */
+    float g_att[TS_TOS_L0_ATT_SAMPLES];
     ts_time_us_t t_att_next_us;
 } ts_tos_alg2_acc_t;
 
@@ -233,9 +236,11 @@ typedef struct {
 } ts_tos_pulse_t;
 
 typedef struct {
-    double omega_seed; /* Algorithm II omega1 seed (w13 of the paper: -c2) */
-    double l0_weight;  /* accumulated weight of the L0 estimate */
-    double omega_long; /* rate of the line through the history (0: none) */
+    double omega_seed;    /* Algorithm II omega1 seed (w13 of the paper: -c2) */
+    double l0_weight;     /* information of the L0 estimate, rad^-2 (1 / l0_sigma_rad^2) */
+    double l0_sigma_rad;  /* 1-sigma of L0 per axis (0: uplinked, the ground's) */
+    double win_sigma_rad; /* phase 1-sigma of the last Algorithm I window (< 0: refused) */
+    double omega_long;    /* rate of the line through the history (0: none) */
     ts_time_us_t t_first_us, t_lock_us, t_last_data_us;
     double l0_ref[3]; /* L in the inertial frame */
     double l_body[3]; /* last L_m */
@@ -252,6 +257,7 @@ typedef struct {
     uint32_t flags; /* sticky window flags (cleared when a window succeeds) */
     uint32_t windows_ok, windows_refused, reacq;
     uint16_t windows_short, hist_rejects; /* windows kept out of the history; phases voted out */
+    uint16_t l0_refused;                  /* Algorithm I windows kept out of L0 (short, no fit) */
     uint8_t mode;
     uint8_t active_alg; /* 1 or 2 for the accumulating window, 0 none */
     uint8_t n_hist;
@@ -327,6 +333,9 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
                               double cond_limit, ts_tos_alg2_fit_t *fit);
 /* L_m at t from a fit: unit(1, tan alpha_L, tan beta_L). */
 void ts_tos_alg2_l_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double l_body[3]);
+/* Formal 1-sigma (rad, per body angle) of L_m averaged over the times t_us[0..n-1]; -1 if none. */
+double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *fit,
+                           const ts_time_us_t *t_us, size_t n, double cond_limit);
 /* Sun direction in body from the fitted eqs (1)-(2) at t. */
 void ts_tos_alg2_s_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3]);
 /* Gravity-gradient precession of the angular momentum direction l (unit, inertial) over dt_s at

@@ -149,3 +149,42 @@ def test_ext2_alg2_first_window_locks():
     assert r["rms_deg"] <= 0.05
     assert r["max_deg"] <= 0.2
     assert r["gate_in"] == r["gate_n"] == r["pulses"]
+
+
+# Run 18 of the 1000-run Tail campaign (issue 17, tools/mc/interball-tail.disp.ini, seed 1): the
+# October eclipse season, a 68-min eclipse from 1,830 s (7,700 km) to 5,910 s (26,200 km), spin
+# 166 s. Only ~170 s of sunlit data lie above 7,000 km (one spin), the Sun-field geometry of the
+# last window below the eclipse is poor (refused as a phase window).
+RUN18 = ["spacecraft.inertia_kgm2=495.4817930119477 404.4611302952288 346.5927961676993",
+         "spacecraft.axis_misalignment_deg=0.9805924707641498",
+         "spacecraft.misalignment_axis=-0.34027065634637155 -0.6757876107606783 0.6538554775881161",
+         "spacecraft.spin_rate_rpm=0.36203959778747336", "attitude.nutation_deg=0.34551857564778365",
+         "attitude.phase_deg=222.24335143725153", "orbit.epoch=2026-10-23T17:08:47Z",
+         "attitude.h_ra_deg=211.5641553139603", "attitude.h_dec_deg=-11.89237087520052",
+         "sensors.mag_noise_nT=1.973852899242228", "sensors.sun_noise_deg=0.007671380880508952",
+         "tos.mag_bias_nT=-0.3766042071982596 0.9081095034780217 -1.265877268749029",
+         "fsw.tos.c_ratio=0.3110827993495128"]
+
+
+def test_tail_eclipse_season_l0():
+    # issue 21 (found by the issue-17 Monte Carlo): the window cut by the eclipse after 70 s of sun
+    # data put an L_m 0.9 deg off into L0 with a full window's weight; Algorithm II then ran on it
+    # (S and L 3.7 deg apart: 8.2 deg phase RMS) with the pulses armed. Now a cut window stays out
+    # of L0, the windows are weighted by their L0 sigma, and the L0 sigma / sin(S, L0) is in the
+    # predicted phase sigma. Bars: issue 6 (Tail phase RMS <= 0.2 deg), issue 21 (every pulse
+    # within its predicted 3 sigma), and pulses at all (the honest gate could close for good).
+    import sys
+    sys.path.insert(0, str(ROOT / "tools"))
+    import tos_sweep
+    with tempfile.TemporaryDirectory() as d:
+        cmd = [str(SIM), str(ROOT / "sim" / "scenarios" / "interball-tail.ini"), "--out", d,
+               "--duration", "10800", "--seed", "19"]
+        for s in RUN18:
+            cmd += ["--set", s]
+        subprocess.run(cmd, check=True, timeout=120, stdout=subprocess.DEVNULL)
+        r = tos_sweep.score(d)
+        s = json.loads((Path(d) / "summary.json").read_text())
+    assert r["exits"] and abs(r["exits"][0] - 5900.0) < 60.0  # the eclipse is there
+    assert r["pulses"] >= 20
+    assert r["rms_deg"] <= 0.2 and s["tos.phase_err_rms_deg"] <= 0.2
+    assert r["gate_in"] == r["gate_n"] == r["pulses"]

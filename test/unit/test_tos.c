@@ -767,6 +767,69 @@ static void test_alg2_phase_sigma_calibrated(void)
     CU_ASSERT(meas / pred > 0.85 && meas / pred < 1.15);
 }
 
+/* Issue 21, L0 in the eclipse season: the formal L_m sigma (ts_tos_alg2_l_sigma, mean over eight
+ * attitude times) against the scatter of the fitted L_m over 300 noisy windows, for a full window
+ * (120 samples at 5 s) and one cut by an eclipse after 70 s (15 samples, less than a spin: the
+ * circle and the nutation terms trade, the case that put an L_m 0.9 deg off into L0). The
+ * prediction must follow the scatter in both (0.8-1.25: 300 windows give the sigma to ~4 %). */
+static void lm_sigma_case(int n_samp, double *meas, double *pred)
+{
+    const double w = TS_TWO_PI / 120.0, c = 0.577, r = 2.9 * DEG, sn = 0.05 * DEG;
+    uint64_t st = 777u;
+    double sum2 = 0.0, pred2 = 0.0;
+    const int nw = 300;
+    int used = 0;
+    for (int k = 0; k < nw; k++) {
+        double ph = 0.37 * k, pn = 0.11 * k;
+        ts_tos_alg2_acc_t a;
+        ts_tos_alg2_open(&a, 0, 5.0, w, 0.01 * TS_TWO_PI / 600.0, c);
+        for (int i = 0; i < n_samp; i++) {
+            double t = 5.0 * i;
+            double al = 0.01 + r * sin(w * t + ph) + 0.004 * sin(c * w * t + pn) + sn * gauss(&st);
+            double be = -0.02 + r * cos(w * t + ph) + 0.004 * cos(c * w * t + pn) + sn * gauss(&st);
+            CU_ASSERT_EQUAL(ts_tos_alg2_add(&a, (int64_t)i * 5000000, al, be, c), TS_OK);
+        }
+        ts_tos_alg2_fit_t fit;
+        ts_status_t rs = ts_tos_alg2_solve(&a, c, false, 1e15, &fit);
+        CU_ASSERT_FATAL(rs == TS_OK || rs == TS_ERR_ILLCOND);
+        ts_time_us_t ta[8];
+        double e = 0.0;
+        for (int i = 0; i < 8; i++) { /* attitudes spread over the data */
+            ta[i] = (ts_time_us_t)((5.0 * (n_samp - 1) * (i + 0.5) / 8.0) * 1e6);
+            double t = (double)ta[i] * 1e-6;
+            double lb[3];
+            ts_tos_alg2_l_body(&fit, ta[i], lb);
+            e += (atan2(lb[1], lb[0]) - (0.01 + 0.004 * sin(c * w * t + pn))) / 8.0;
+        }
+        double sg = ts_tos_alg2_l_sigma(&a, &fit, ta, 8, 1e15);
+        CU_ASSERT_FATAL(sg > 0.0);
+        sum2 += e * e;
+        pred2 += sg * sg;
+        used++;
+    }
+    *meas = sqrt(sum2 / used);
+    *pred = sqrt(pred2 / used);
+}
+
+static void test_alg2_lm_sigma_calibrated(void)
+{
+    double m_full, p_full, m_cut, p_cut;
+    lm_sigma_case(120, &m_full, &p_full);
+    lm_sigma_case(15, &m_cut, &p_cut);
+    CU_ASSERT(m_full / p_full > 0.8 && m_full / p_full < 1.25);
+    CU_ASSERT(m_cut / p_cut > 0.8 && m_cut / p_cut < 1.25);
+    /* by hand, full window: the mean of 120 samples, sn / sqrt(120) = 0.0046 deg, within 2x (the
+     * nutation terms share the constant); the cut window is far worse */
+    CU_ASSERT(p_full > 0.05 * DEG / sqrt(120.0) && p_full < 2.0 * 0.05 * DEG / sqrt(120.0));
+    CU_ASSERT(p_cut > 5.0 * p_full);
+    ts_tos_alg2_acc_t a;
+    ts_tos_alg2_fit_t fit;
+    memset(&fit, 0, sizeof fit);
+    memset(&a, 0, sizeof a);
+    ts_time_us_t t0 = 0;
+    CU_ASSERT(ts_tos_alg2_l_sigma(&a, &fit, &t0, 0, 1e15) < 0.0); /* nothing: refused */
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -788,6 +851,8 @@ int main(void)
         {"L0 follows the precession in ts_tos_step (gg_ratio 0: fixed)",
          test_l0_follows_precession},
         {"Algorithm II phase sigma calibrated on noisy windows", test_alg2_phase_sigma_calibrated},
+        {"Algorithm II L_m sigma calibrated, full and eclipse-cut windows",
+         test_alg2_lm_sigma_calibrated},
     };
     return TS_RUN_SUITE("tos", cases);
 }

@@ -176,7 +176,7 @@ static double phase_sigma(const ts_tos_state_t *s, ts_time_us_t t_us)
     double dt = (double)(t_us - sol->t_mid_us) * 1e-6;
     double sr = sol->sigma_rate_radps * dt;
     return sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + sr * sr +
-                s->gg_drift_rad * s->gg_drift_rad);
+                s->gg_drift_rad * s->gg_drift_rad + sol->sigma_l0_rad * sol->sigma_l0_rad);
 }
 
 ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,

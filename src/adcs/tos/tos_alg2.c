@@ -192,6 +192,37 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
     return st;
 }
 
+/* Formal 1-sigma of the fitted L_m direction (per body angle, rad), averaged over the n times t
+ * (the attitudes that turn it into L0): s0^2 g^T N^-1 g with g the mean of (1, 0, 0, sin w2 tau,
+ * cos w2 tau), s0^2 = J / (2n - 10) as for the phase (issue 21: a window cut by an eclipse gave an
+ * L_m 0.9 deg off, averaged into L0 with the weight of a full one). -1 when it cannot be formed. */
+double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *fit,
+                           const ts_time_us_t *t_us, size_t n, double cond_limit)
+{
+    double Nm[25], ba[5], bb[5], g[NP] = {0.0, 0.0, 0.0, 0.0, 0.0}, x[NP], cond = 0.0;
+    if ((n == 0u) || ((size_t)fit->n <= (size_t)NP) || !(fit->omega1 > 0.0)) {
+        return -1.0;
+    }
+    for (size_t i = 0; i < n; i++) {
+        ts_time_us_t dt_us = t_us[i] - fit->t0_us;
+        double tau = (double)dt_us * 1e-6;
+        g[0] += 1.0 / (double)n;
+        g[3] += sin(fit->omega2 * tau) / (double)n;
+        g[4] += cos(fit->omega2 * tau) / (double)n;
+    }
+    normal_at(a, fit->omega1, fit->omega2 / fit->omega1, Nm, ba, bb);
+    ts_status_t st = ts_cholesky_solve(NP, Nm, g, x, cond_limit, &cond);
+    if ((st != TS_OK) && (st != TS_ERR_ILLCOND)) {
+        return -1.0;
+    }
+    double q = 0.0;
+    for (size_t k = 0; k < (size_t)NP; k++) {
+        q += g[k] * x[k];
+    }
+    double s02 = fit->J / ((2.0 * (double)fit->n) - (2.0 * (double)NP));
+    return (q > 0.0) ? sqrt(s02 * q) : -1.0;
+}
+
 static void unit_from_tangents(double v[3], double tan_a, double tan_b)
 {
     double u[3] = {1.0, tan_a, tan_b};

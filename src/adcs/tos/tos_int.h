@@ -13,6 +13,10 @@
 #define ALG_SUN_L 3u /* Sun + given L (L_m = +X) */
 #define ALG_FLD_L 4u /* given L (L_m = +X) + field */
 #define L0_WEIGHT_CAP 10.0
+/* L0 error that no averaging removes (the L_m model error of eqs 1-2 at slow spins: 4-5 times
+ * its formal sigma in the Tail Monte Carlo, docs/tos.md), added to the L0 sigma of the gate */
+#define L0_FLOOR_RAD (0.003 * TS_DEG2RAD)
+#define L0_MIN_ATT 4u         /* attitudes per L0 window: the scatter needs 3 degrees of freedom */
 #define ALG2_LOCKED_TRIAL 0.1 /* Algorithm II trial spacing factor once the rate is locked */
 #define TS_TOS_R_EARTH_KM 6378.137
 #define WINDOW_FLAGS                                                                               \

@@ -109,13 +109,14 @@ static bool vector_pair(const ts_tos_state_t *s, const ts_tos_input_t *in, unsig
 }
 
 static void keep_attitude(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
-                          const ts_m3_t *M)
+                          const ts_m3_t *M, double g)
 {
     ts_tos_alg2_acc_t *a = &s->a2;
     if (!a->open || a->n_att >= TS_TOS_L0_ATT_SAMPLES || t_us < a->t_att_next_us)
         return;
     ts_dcm_to_quat(a->q_att[a->n_att], M);
     a->t_att_us[a->n_att] = t_us;
+    a->g_att[a->n_att] = (float)g;
     a->n_att++;
     a->t_att_next_us = t_us + (ts_time_us_t)(c->window_s * 1e6 / TS_TOS_L0_ATT_SAMPLES);
 }
@@ -143,7 +144,7 @@ void ts_tos_gamma_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
         s->acc.n_ferr++;
     }
     if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km) /* where L_m is fitted (sun_sample) */
-        keep_attitude(s, c, t_us, &M);
+        keep_attitude(s, c, t_us, &M, g);
 }
 
 void ts_tos_sun_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,

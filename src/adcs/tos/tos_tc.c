@@ -36,7 +36,8 @@ static ts_status_t tc_set_l0(ts_tos_state_t *s, const uint8_t *d, size_t len)
         return TS_ERR_RANGE;
     ts_v3_scale(s->l0_ref, 1.0 / n, v);
     s->l0_known = true;
-    s->l0_weight = 10.0; /* an uplinked L outweighs single in-flight windows */
+    s->l0_weight = 1e30;   /* the ground's L: counts L0_WEIGHT_CAP in-flight windows (update_l0) */
+    s->l0_sigma_rad = 0.0; /* its error is the ground's (docs/tos.md) */
     return TS_OK;
 }
 

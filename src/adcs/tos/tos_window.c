@@ -112,13 +112,22 @@ void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_t
     if (!s->acc.open || s->acc.n == 0)
         return;
     ts_status_t st = ts_tos_accum_solve(&s->acc, c, t_us, &sol);
+    s->win_sigma_rad = -1.0; /* no usable window: its attitudes stay out of L0 */
+    if (s->acc.n_ferr > 0 && (st == TS_OK || st == TS_ERR_ILLCOND)) {
+        /* field-model error of the window, through sin(S, B) */
+        double fe = c->field_err_rad * s->acc.ferr_sum / (double)s->acc.n_ferr /
+                    sqrt(fmax(s->acc.wsum / (double)s->acc.n, 1e-6));
+        sol.sigma_phase_rad = sqrt(sol.sigma_phase_rad * sol.sigma_phase_rad + fe * fe);
+    }
+    if (st == TS_OK && s->acc.n >= c->min_samples) { /* for L0 (tos_l0.c), poor geometry too: */
+        s->win_sigma_rad = hypot(sol.sigma_phase_rad, c->phase_floor_rad); /* its phase sigma */
+        for (size_t i = 0; i < s->a2.n_att; i++) { /* and each attitude's phase residual */
+            s->a2.g_att[i] = (float)ts_wrap_pi((double)s->a2.g_att[i] -
+                                               ts_tos_model_gamma(&sol, s->a2.t_att_us[i], NULL));
+        }
+    }
     if (window_usable(s, c, &s->acc, st, &sol)) {
         sol.from_alg2 = false;
-        if (s->acc.n_ferr > 0) { /* field-model error of the window, through sin(S, B) */
-            double fe = c->field_err_rad * s->acc.ferr_sum / (double)s->acc.n_ferr /
-                        sqrt(fmax(s->acc.wsum / (double)s->acc.n, 1e-6));
-            sol.sigma_phase_rad = sqrt(sol.sigma_phase_rad * sol.sigma_phase_rad + fe * fe);
-        }
         accept_solution(s, c, &sol, t_us);
     } else if (s->acc.n >= c->min_samples) {
         s->windows_refused++;
@@ -164,6 +173,12 @@ static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
         double sr = (sqrt(12.0) * fit->sigma_phase_rad) / span_s;
         sol.sigma_phase_rad = hypot(sol.sigma_phase_rad, fit->sigma_phase_rad);
         sol.sigma_rate_radps = hypot(sol.sigma_rate_radps, sr);
+        /* L0's error normal to the S-L plane turns the TRIAD about S: phase = it / sin(S, L0)
+         * (docs/tos.md); common to all windows, so added after the history (phase_sigma) */
+        double sxl[3];
+        ts_v3_cross(sxl, s->a2.s_ref, s->l0_ref);
+        double sn = ts_v3_norm(sxl);
+        sol.sigma_l0_rad = (sn > 0.0) ? s->l0_sigma_rad / sn : 0.0;
         accept_solution(s, c, &sol, t_end_us);
     } else {
         s->flags |= TS_TOS_F_POOR_GEOM;
