@@ -172,13 +172,16 @@ def test_yamcs_display_screenshot(yamcs, tmp_path):
     import ground_shot  # noqa: PLC0415 (tools/tmtc)
     url = "http://127.0.0.1:8090"
     list_id, params = ground_shot.create_display(url)
-    sim = ground_shot.stream(660, 60, str(tmp_path / "run"))  # the TOS window report at 600 s
     png = os.path.join(BUILD, "ground", "test-display.png")
+    sims = []  # started once the page lists the parameters: the 600 s TOS report is sent once
     try:
-        why, text = ground_shot.shoot(url, png, list_id, params, wait_s=30)
+        why, text = ground_shot.shoot(
+            url, png, list_id, params, wait_s=30,
+            on_loaded=lambda: sims.append(ground_shot.stream(660, 60, str(tmp_path / "run"))))
     finally:
-        sim.kill()
-        sim.wait()
+        for sim in sims:
+            sim.kill()
+            sim.wait()
     assert not why, f"{png}: {why}\n{text[-800:]}"
     vals = ground_shot.page_values(text, params)
     assert 0.04 < float(vals["/topspin/tos_omega1_radps"]) < 0.07  # INTERBALL: 0.5 rpm spin

@@ -138,8 +138,11 @@ def check_page(text, params, first=None):
     return ""
 
 
-def shoot(url, out_png, list_id, params, wait_s=40.0):
-    """Screenshot of the list page once it shows every value, live; returns (why not, text)."""
+def shoot(url, out_png, list_id, params, wait_s=40.0, on_loaded=None):
+    """Screenshot of the list page once it shows every value, live; returns (why not, text).
+    on_loaded() is called once the page lists every parameter (values or not): the caller starts
+    its telemetry stream then, so a parameter reported once (the TS instants of the 600 s window
+    report) cannot arrive before the page has subscribed to it (it did under load: '-' shown)."""
     page = f"{url}/telemetry/parameter-lists/{list_id}/realtime?c={INSTANCE}__realtime"
     c = Chromium()
     try:
@@ -149,6 +152,10 @@ def shoot(url, out_png, list_id, params, wait_s=40.0):
         while time.monotonic() < end:
             time.sleep(1.0)
             text = c.text()
+            if on_loaded is not None and all(p in page_values(text, params) for p in params):
+                on_loaded()
+                on_loaded, end = None, time.monotonic() + wait_s  # the stream's time from now
+                continue
             why = check_page(text, params, first)
             if not why:
                 break
@@ -187,16 +194,17 @@ def main(argv=None):
         print(f"ground_shot: Yamcs at {a.url} does not answer ({e}): make ground", file=sys.stderr)
         return 2
     with tempfile.TemporaryDirectory() as d:
-        sim = stream(a.duration, a.pace, d)
-        try:
-            time.sleep(1.0)  # the TOS window report (TS instants) comes at 600 s: 15 s at pace 40
-            why, _ = shoot(a.url, a.out, list_id, params, wait_s=a.duration / a.pace + 10)
+        sims = []
+        try:  # the TOS window report (TS instants) comes at 600 s: 15 s at pace 40
+            why, _ = shoot(a.url, a.out, list_id, params, wait_s=a.duration / a.pace + 10,
+                           on_loaded=lambda: sims.append(stream(a.duration, a.pace, d)))
         except FileNotFoundError as e:
             print(f"ground_shot: {e}", file=sys.stderr)
             return 2
         finally:
-            sim.kill()
-            sim.wait()
+            for sim in sims:
+                sim.kill()
+                sim.wait()
     if why:
         print(f"ground_shot: {a.out}: {why}", file=sys.stderr)
         return 1
