@@ -14,13 +14,15 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core.hpp"
 
 namespace GeographicLib
 {
 class MagneticModel;
-}
+class SphericalHarmonic;
+} // namespace GeographicLib
 
 namespace tsim
 {
@@ -31,9 +33,9 @@ constexpr double kEphemNodeS = 600.0; // Sun/Moon node spacing (docs/sim.md: int
 void tt_jd(ts_time_us_t t_us, double &d1, double &d2);
 
 struct EopConfig {
-    double ut1_utc_s = 0.0;              // UT1 - UTC, s (|.| < 0.9 by definition)
+    double ut1_utc_s = 0.0;                  // UT1 - UTC, s (|.| < 0.9 by definition)
     double xp_arcsec = 0.0, yp_arcsec = 0.0; // polar motion
-    double node_s = 600.0;               // spacing of the X, Y, s nodes
+    double node_s = 600.0;                   // spacing of the X, Y, s nodes
 };
 
 class EarthOrientation
@@ -97,8 +99,16 @@ class TruthField
     ~TruthField();
     TruthField(const TruthField &) = delete;
     TruthField &operator=(const TruthField &) = delete;
-    // Field (nT) in ITRS axes at r (ITRS km), time as a decimal year.
+    // Field (nT) in ITRS axes at r (ITRS km), time as a decimal year: one series with the
+    // coefficients interpolated to the nearest time node (node_years() apart; sim/field.cpp).
     Vec3 itrs_nT(double year, const Vec3 &r_itrs_km) const;
+    // The same from MagneticModel::FieldGeocentric on every call (two series; the reference
+    // of the single-series error, test/sim/test_orbit.cpp).
+    Vec3 itrs_nT_every_call(double year, const Vec3 &r_itrs_km) const;
+    double node_years() const
+    {
+        return node_yr_;
+    }
     int degree() const
     {
         return degree_;
@@ -106,8 +116,16 @@ class TruthField
     static std::string model_dir(); // where the files were found (throws when nowhere)
 
   private:
+    void load_series(const std::string &dir);
+    void refresh(long long node) const;
     int degree_;
     std::unique_ptr<GeographicLib::MagneticModel> m_;
+    double a_ = 0, t0_ = 0, dt0_ = 0, node_yr_ = 0;
+    int n_models_ = 0, n_const_ = 0;
+    std::vector<std::vector<double>> gs_, hs_; // each coefficient set at the full degree
+    mutable std::vector<double> cw_, sw_;      // the coefficients at node_
+    mutable long long node_ = 0;
+    std::unique_ptr<GeographicLib::SphericalHarmonic> series_;
 };
 
 // The model for a degree (1..13), loaded once per process.

@@ -2,6 +2,7 @@
 // potential gradient, J2 secular node and perigee rates against the closed-form rates.
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "check.hpp"
 #include "physics.hpp"
@@ -223,4 +224,37 @@ TEST(truth_field_is_igrf_degree_13)
     CHECK(saa > 18000 && saa < 26000);
     CHECK(sib > 45000 && sib < 60000);
     CHECK(at(-26, -50, 1) > saa + 3000);
+}
+
+TEST(truth_field_single_series_matches_magneticmodel)
+{
+    // The truth field sums one series with the coefficients interpolated to a time node
+    // (sim/field.cpp) instead of MagneticModel's two series on every call. Bar: 0.1 nT, the
+    // issue's ppigrf bar; the expected error is the secular variation (IGRF: <= ~200 nT/yr at the
+    // surface, ~100 nT/yr in LEO) over half a node spacing. Sampled at the worst place in the
+    // node cell (half a spacing away) and at random offsets, LEO to GEO, in the interpolated
+    // (1995-2025, degree 10 -> 13 in 2000) and secular-variation (2025-2030) spans.
+    for (int deg : {13, 10, 1}) {
+        const TruthField &f = truth_field(deg);
+        const double h = f.node_years();
+        CHECK(h > 1e-4 && h < 1.2e-4); // 1.0 h for IGRF's 5-year snapshots
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        double worst = 0.0, worst_rel = 0.0;
+        for (int i = 0; i < 4000; i++) {
+            double y = 1995.0 + 35.0 * u(rng);
+            y = 1900.0 + (std::round((y - 1900.0) / h) + (i % 2 ? 0.4999 : u(rng) - 0.5)) * h;
+            const double r = kReEarth + 300.0 + (i % 4 < 2 ? 1500.0 : 36000.0) * u(rng);
+            const double lat = std::asin(2.0 * u(rng) - 1.0), lon = 2.0 * kPi * u(rng);
+            const Vec3 p = r * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                                    std::sin(lat));
+            const Vec3 a = f.itrs_nT(y, p), b = f.itrs_nT_every_call(y, p);
+            worst = std::max(worst, (a - b).norm());
+            worst_rel = std::max(worst_rel, (a - b).norm() / b.norm());
+        }
+        std::printf("    degree %d: single series vs MagneticModel %.2e nT worst (%.1e rel)\n", deg,
+                    worst, worst_rel);
+        CHECK_LT(worst, 0.1);
+        CHECK(worst > 0.0); // the comparison compares two different computations
+    }
 }
