@@ -1,7 +1,9 @@
 # Simulator and harness (issue 3): C++17 + Eigen, links the flight library with extern "C".
 # The one C++ flag set of the project (every C++ object is compiled by the rules below, once):
 # -ffp-contract=off as for the flight code, so no fused multiply-add changes the rounding.
-SIM_CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off \
+# -O3 (issue 14): inlines the Eigen 3x3 products of the attitude right-hand side; no -ffast-math,
+# no -march: the results are bit-identical to -O2 (LEO spinner truth/sensors/fsw.csv, tm.bin).
+SIM_CXXFLAGS := -std=c++17 -O3 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -ffp-contract=off \
 	-Iinclude -I$(BUILD)/gen -Isim -isystem /usr/include/eigen3 -MMD -MP
 # libccd is referenced weakly by sim/builtin/shadow.cpp (one object for this build and the static
 # VM build, mk/bus.mk): --no-as-needed keeps it linked here.
