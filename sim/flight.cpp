@@ -114,7 +114,8 @@ class InProcessFlight : public Flight
         ex_ = app_->exec(mem());
         (void)ts_pus_app_attach(ex_, app_, mem()); // ST[03] fields report, where defined
     }
-    void set_ground(std::unique_ptr<GroundDownlink> down, std::unique_ptr<GroundUplink> up, double pace)
+    void set_ground(std::unique_ptr<GroundDownlink> down, std::unique_ptr<GroundUplink> up,
+                    double pace)
     {
         down_ = std::move(down);
         up_ = std::move(up);
@@ -153,8 +154,11 @@ class InProcessFlight : public Flight
             fields_ = dl_->fields(); // what ground decoded, not the memory
             return st;
         }
-        fields_.resize(kMaxFields);
-        fields_.resize(app_->tm_fields(mem(), fields_.data(), fields_.size()));
+        // read into a buffer made once (resizing fields_ to 256 zeroed entries every frame
+        // was 2 % of the spinner's frame), then copy the fields the application wrote
+        buf_.resize(kMaxFields);
+        const size_t n = app_->tm_fields(mem(), buf_.data(), buf_.size());
+        fields_.assign(buf_.begin(), buf_.begin() + static_cast<std::ptrdiff_t>(n));
         return st;
     }
     const ts_actuators_t &actuators() const override
@@ -229,7 +233,7 @@ class InProcessFlight : public Flight
     const ts_app_ops_t *app_;
     std::vector<double> mem_; // 8-byte aligned storage for the application state
     ts_exec_t *ex_ = nullptr;
-    std::vector<ts_tm_field_t> fields_;
+    std::vector<ts_tm_field_t> fields_, buf_;
     ts_tm_sink_t tm_{};
 };
 

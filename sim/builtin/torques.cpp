@@ -32,11 +32,22 @@ class GravityGradient : public SimModel
     }
     void dynamics(const DynCtx &c, const double *, double *, Vec3 &t) const override
     {
-        // T = 3 mu / r^3 (u x I u), u = nadir-to-spacecraft unit vector in body (Wertz 1978)
-        const double r_m = c.env.r_eci_km.norm() * 1e3;
-        const Vec3 u = c.A_body_eci * c.env.r_eci_km.normalized();
-        t += 3.0 * kMuEarth * 1e9 / (r_m * r_m * r_m) * u.cross(c.inertia() * u);
+        // T = 3 mu / r^3 (u x I u), u = nadir-to-spacecraft unit vector in body (Wertz 1978).
+        // The position is the frame's (frozen over the integration): 3 mu / r^3 and r / |r| are
+        // made once per position, the same expressions as per stage (bit-identical, issue 14).
+        if (!(c.env.r_eci_km.array() == r_key_.array()).all()) {
+            r_key_ = c.env.r_eci_km;
+            const double r_m = c.env.r_eci_km.norm() * 1e3;
+            k_ = 3.0 * kMuEarth * 1e9 / (r_m * r_m * r_m);
+            r_unit_ = c.env.r_eci_km.normalized();
+        }
+        const Vec3 u = c.A_body_eci * r_unit_;
+        t += k_ * u.cross(c.inertia() * u);
     }
+
+  private:
+    mutable Vec3 r_key_ = Vec3::Constant(std::nan("")), r_unit_ = Vec3::Zero();
+    mutable double k_ = 0.0;
 };
 
 class MagneticTorque : public SimModel
