@@ -1,8 +1,10 @@
 // sensors.csv writer and reader, driven by one column table so both stay in step.
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 
 #include "sensors_csv.hpp"
@@ -254,16 +256,36 @@ void fsw_csv_header(FILE *f, const std::vector<ts_tm_field_t> &fields)
                     "act.float_caged,act.spring_on,act.boom_deploy\n");
 }
 
+namespace
+{
+// ",%.17g" of v: std::to_chars with chars_format::general and precision 17 is defined as printf's
+// %.17g in the "C" locale (the same characters, issue 14: the fields row was 5 % of the spinner's
+// instructions in glibc's printf); not-finite values keep printf's spelling.
+void put_g17(FILE *f, double v)
+{
+    if (!std::isfinite(v)) {
+        std::fprintf(f, ",%.17g", v);
+        return;
+    }
+    char b[40];
+    b[0] = ',';
+    const auto r = std::to_chars(b + 1, b + sizeof b, v, std::chars_format::general, 17);
+    std::fwrite(b, 1, static_cast<size_t>(r.ptr - b), f);
+}
+} // namespace
+
 void fsw_csv_row(FILE *f, ts_time_us_t t_us, const std::vector<ts_tm_field_t> &fields,
                  const ts_actuators_t &act)
 {
     std::fprintf(f, "%lld", static_cast<long long>(t_us));
     for (const auto &x : fields)
-        std::fprintf(f, ",%.17g", x.value);
-    for (int i = 0; i < TS_MAX_COILS; i++)
-        std::fprintf(f, ",%.17g,%d", act.coil_dipole_Am2[i], act.coil_on[i] ? 1 : 0);
+        put_g17(f, x.value);
+    for (int i = 0; i < TS_MAX_COILS; i++) {
+        put_g17(f, act.coil_dipole_Am2[i]);
+        std::fputs(act.coil_on[i] ? ",1" : ",0", f);
+    }
     for (int i = 0; i < TS_MAX_WHEELS; i++)
-        std::fprintf(f, ",%.17g", act.wheel_torque_Nm[i]);
+        put_g17(f, act.wheel_torque_Nm[i]);
     std::fprintf(f, ",%d,%lld,%d,%d,%d,%d\n", act.ts_pulse_armed ? 1 : 0,
                  static_cast<long long>(act.ts_pulse_t_us), act.ts_pulse_extrapolating ? 1 : 0,
                  act.float_caged ? 1 : 0, act.spring_on ? 1 : 0, act.boom_deploy ? 1 : 0);

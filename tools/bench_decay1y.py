@@ -27,6 +27,13 @@ OUT_IV_S = 3600
 
 def main(build):
     out = os.path.join(build, "bench", "sim_decay1y")
+    # the downlink file is always written (~2 MB per simulated hour here: ~17 GB for the year):
+    # not needed for the decay, so it goes to /dev/null
+    os.makedirs(out, exist_ok=True)
+    tm = os.path.join(out, "tm.bin")
+    if os.path.lexists(tm):
+        os.remove(tm)
+    os.symlink(os.devnull, tm)
     cmd = ["nice", "-n", "15", os.path.join(build, "host", "bin", "topspin-sim"), SCENARIO,
            "--out", out, "--duration", str(int(YEAR_S)),
            "--set", f"sim.output_interval_s={OUT_IV_S}", "--quiet"]

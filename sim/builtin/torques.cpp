@@ -2,6 +2,7 @@
 // eddy current T = p (w x B) x B (SCD, Carrara & Guedes), aerodynamic with a centre-of-pressure
 // offset. All in body axes, N m.
 #include <cmath>
+#include <cstring>
 
 #include "builtin/coils.hpp"
 #include "physics.hpp"
@@ -74,6 +75,7 @@ class MagneticTorque : public SimModel
     bool configure(const Scenario &sc, Spacecraft &) override
     {
         coils_.configure(sc);
+        have_m_ = false;
         residual_ = sc.vec3("torques.residual_dipole_Am2");
         p_ = sc.num("torques.eddy_p");
         if (p_ < 0)
@@ -83,11 +85,23 @@ class MagneticTorque : public SimModel
     void dynamics(const DynCtx &c, const double *, double *, Vec3 &t) const override
     {
         const Vec3 b_T = c.A_body_eci * c.env.b_eci_nT * 1e-9;
-        const Vec3 m = residual_ + coils_.moment_body(c.act);
-        t += m.cross(b_T) + p_ * c.w.cross(b_T).cross(b_T);
+        // the commands are the frame's: the coils' moment is made again only when they change
+        // (the same expression, bit-identical; issue 14)
+        if (!have_m_ || std::memcmp(c.act.coil_dipole_Am2, dip_key_, sizeof dip_key_) != 0 ||
+            std::memcmp(c.act.coil_on, on_key_, sizeof on_key_) != 0) {
+            std::memcpy(dip_key_, c.act.coil_dipole_Am2, sizeof dip_key_);
+            std::memcpy(on_key_, c.act.coil_on, sizeof on_key_);
+            m_ = residual_ + coils_.moment_body(c.act);
+            have_m_ = true;
+        }
+        t += m_.cross(b_T) + p_ * c.w.cross(b_T).cross(b_T);
     }
 
   private:
+    mutable bool have_m_ = false;
+    mutable double dip_key_[TS_MAX_COILS] = {};
+    mutable bool on_key_[TS_MAX_COILS] = {};
+    mutable Vec3 m_ = Vec3::Zero();
     CoilSet coils_;
     Vec3 residual_ = Vec3::Zero();
     double p_ = 0.0;
