@@ -203,9 +203,29 @@ struct Attitude {
 };
 
 // Quaternion helpers in the flight convention (scalar first, passive, A_b_a v_a = v_b).
-Mat3 quat_to_dcm(const Vec4 &q_b_a);
+// quat_to_dcm and quat_mul are inline: the attitude right-hand side calls them at every RKF7(8)
+// stage (the same expressions as before, issue 14)
+inline Mat3 quat_to_dcm(const Vec4 &q)
+{
+    // Passive DCM of a scalar-first Hamilton quaternion (same as ts_quat_to_dcm).
+    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    Mat3 A;
+    A << w * w + x * x - y * y - z * z, 2.0 * (x * y + w * z), 2.0 * (x * z - w * y),
+        2.0 * (x * y - w * z), w * w - x * x + y * y - z * z, 2.0 * (y * z + w * x),
+        2.0 * (x * z + w * y), 2.0 * (y * z - w * x), w * w - x * x - y * y + z * z;
+    return A;
+}
 Vec4 dcm_to_quat(const Mat3 &A_b_a);
-Vec4 quat_mul(const Vec4 &p, const Vec4 &q); // Hamilton product p (x) q
+// Hamilton product p (x) q
+inline Vec4 quat_mul(const Vec4 &p, const Vec4 &q)
+{
+    Vec4 r;
+    r << p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
+        p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],
+        p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1],
+        p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
+    return r;
+}
 Vec4 quat_conj(const Vec4 &q);
 double quat_angle_between(const Vec4 &a, const Vec4 &b); // rad, in [0, pi]
 
