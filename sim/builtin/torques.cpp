@@ -2,6 +2,7 @@
 // eddy current T = p (w x B) x B (SCD, Carrara & Guedes), aerodynamic with a centre-of-pressure
 // offset. All in body axes, N m.
 #include <cmath>
+#include <cstring>
 
 #include "builtin/coils.hpp"
 #include "physics.hpp"
@@ -32,11 +33,22 @@ class GravityGradient : public SimModel
     }
     void dynamics(const DynCtx &c, const double *, double *, Vec3 &t) const override
     {
-        // T = 3 mu / r^3 (u x I u), u = nadir-to-spacecraft unit vector in body (Wertz 1978)
-        const double r_m = c.env.r_eci_km.norm() * 1e3;
-        const Vec3 u = c.A_body_eci * c.env.r_eci_km.normalized();
-        t += 3.0 * kMuEarth * 1e9 / (r_m * r_m * r_m) * u.cross(c.inertia() * u);
+        // T = 3 mu / r^3 (u x I u), u = nadir-to-spacecraft unit vector in body (Wertz 1978).
+        // The position is the frame's (frozen over the integration): 3 mu / r^3 and r / |r| are
+        // made once per position, the same expressions as per stage (bit-identical, issue 14).
+        if (!(c.env.r_eci_km.array() == r_key_.array()).all()) {
+            r_key_ = c.env.r_eci_km;
+            const double r_m = c.env.r_eci_km.norm() * 1e3;
+            k_ = 3.0 * kMuEarth * 1e9 / (r_m * r_m * r_m);
+            r_unit_ = c.env.r_eci_km.normalized();
+        }
+        const Vec3 u = c.A_body_eci * r_unit_;
+        t += k_ * u.cross(c.inertia() * u);
     }
+
+  private:
+    mutable Vec3 r_key_ = Vec3::Constant(std::nan("")), r_unit_ = Vec3::Zero();
+    mutable double k_ = 0.0;
 };
 
 class MagneticTorque : public SimModel
@@ -63,6 +75,7 @@ class MagneticTorque : public SimModel
     bool configure(const Scenario &sc, Spacecraft &) override
     {
         coils_.configure(sc);
+        have_m_ = false;
         residual_ = sc.vec3("torques.residual_dipole_Am2");
         p_ = sc.num("torques.eddy_p");
         if (p_ < 0)
@@ -72,11 +85,23 @@ class MagneticTorque : public SimModel
     void dynamics(const DynCtx &c, const double *, double *, Vec3 &t) const override
     {
         const Vec3 b_T = c.A_body_eci * c.env.b_eci_nT * 1e-9;
-        const Vec3 m = residual_ + coils_.moment_body(c.act);
-        t += m.cross(b_T) + p_ * c.w.cross(b_T).cross(b_T);
+        // the commands are the frame's: the coils' moment is made again only when they change
+        // (the same expression, bit-identical; issue 14)
+        if (!have_m_ || std::memcmp(c.act.coil_dipole_Am2, dip_key_, sizeof dip_key_) != 0 ||
+            std::memcmp(c.act.coil_on, on_key_, sizeof on_key_) != 0) {
+            std::memcpy(dip_key_, c.act.coil_dipole_Am2, sizeof dip_key_);
+            std::memcpy(on_key_, c.act.coil_on, sizeof on_key_);
+            m_ = residual_ + coils_.moment_body(c.act);
+            have_m_ = true;
+        }
+        t += m_.cross(b_T) + p_ * c.w.cross(b_T).cross(b_T);
     }
 
   private:
+    mutable bool have_m_ = false;
+    mutable double dip_key_[TS_MAX_COILS] = {};
+    mutable bool on_key_[TS_MAX_COILS] = {};
+    mutable Vec3 m_ = Vec3::Zero();
     CoilSet coils_;
     Vec3 residual_ = Vec3::Zero();
     double p_ = 0.0;
