@@ -52,6 +52,7 @@ typedef struct {
     double star_gate_rad;          /* star-identification gate (~2 deg) */
     ts_time_us_t star_gate_age_us; /* combined update must be this recent */
     ts_time_us_t sun_rate_dt_us;   /* sun-rate differencing interval */
+    ts_time_us_t sun_lost_us;      /* no sun sample this long: the sun-rate pair is dropped */
     ts_time_us_t mag_age_us;       /* magnetometer rate stays "available" this long */
     bool euler_coil_torque;        /* model the coil torque in the Euler prior (not as flown) */
     double earth_mu_km3s2;
@@ -83,7 +84,7 @@ typedef struct {
     uint8_t mode0;    /* initial mode (rosat.mode) */
     /* sun and star rate differencing */
     bool have_sun_prev, have_star_prev;
-    ts_time_us_t t_sun_prev_us, t_star_prev_us;
+    ts_time_us_t t_sun_prev_us, t_star_prev_us, t_sun_seen_us;
     double sun_prev_body[3], sun_prev_eci[3], q_star_prev[4];
     ts_rosat_ratesel_meas_t sun_rate, star_rate;
     ts_time_us_t t_mag_rate_us; /* last magnetometer rate */

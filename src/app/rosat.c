@@ -16,6 +16,7 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
                                2.0 * TS_DEG2RAD,
                                300 * TS_US_PER_S,
                                5 * TS_US_PER_S,
+                               TS_US_PER_S,
                                250 * TS_US_PER_S,
                                false,
                                398600.4418,
@@ -383,11 +384,17 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_ratesel_meas_t *m = &app->sun_rate;
     m->fresh = false;
-    m->available = se->sun2.valid && app->ref.sun_valid && app->have_sun_prev;
-    if (!se->sun2.valid || !app->ref.sun_valid || !ts_v3_is_finite(se->sun2.s_body)) {
-        app->have_sun_prev = false;
+    const bool seen = se->sun2.valid && app->ref.sun_valid && ts_v3_is_finite(se->sun2.s_body);
+    if (!seen) {
+        /* the sensor samples slower than the frame (ROSAT 5 Hz): a frame without a sample keeps
+         * the pair; a sun not seen for sun_lost_us is lost */
+        if (t_us - app->t_sun_seen_us > app->cfg.sun_lost_us)
+            app->have_sun_prev = false;
+        m->available = m->available && app->have_sun_prev;
         return;
     }
+    app->t_sun_seen_us = t_us;
+    m->available = app->have_sun_prev;
     if (app->have_sun_prev && t_us - app->t_sun_prev_us < app->cfg.sun_rate_dt_us)
         return;
     if (app->have_sun_prev) {

@@ -244,6 +244,27 @@ static void test_onboard_reference(void)
     CU_ASSERT_EQUAL(g_app.status_errors, 0u);
 }
 
+/* The sun sensor samples at 5 Hz, the AMCS frame at 10 Hz: a frame without a sample keeps the
+ * sun-rate pair, so the SUN rate source is selected with two gyros (it never was while every
+ * empty frame dropped the pair); a sun unseen for sun_lost_us loses it. */
+static void test_sun_rate_from_a_slower_sensor(void)
+{
+    CU_ASSERT_EQUAL_FATAL(init_xyz(), TS_OK);
+    ts_time_us_t t = T0;
+    for (int k = 0; k < 150; k++, t += 100000) {
+        pool(&g_app, false, 2);
+        g_app.sensors.sun2.valid = (k % 2) == 0;
+        CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
+    }
+    CU_ASSERT_EQUAL(g_app.rs.src, TS_ROSAT_RATE_SUN);
+    for (int k = 0; k < 30; k++, t += 100000) { /* 3 s without a sun sample (lost after 1 s) */
+        pool(&g_app, false, 2);
+        g_app.sensors.sun2.valid = false;
+        CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
+    }
+    CU_ASSERT_NOT_EQUAL(g_app.rs.src, TS_ROSAT_RATE_SUN);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -253,6 +274,7 @@ int main(void)
         {"FDIR fallback to survival, bad input", test_fdir_fallback},
         {"onboard field and sun when the pool has only the position", test_onboard_reference},
         {"gyro mounting axes are configuration", test_gyro_axes_are_configuration},
+        {"sun rate from a sensor slower than the frame", test_sun_rate_from_a_slower_sensor},
     };
     return TS_RUN_SUITE("rosat_app", cases);
 }
