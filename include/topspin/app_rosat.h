@@ -3,7 +3,10 @@
  * gyro drift compensation -> magnetometer rate (coil-blanked schedule) -> sun/star rates ->
  * rate-source selection and composition -> strapdown + sun/magnetometer updates -> wheel
  * controller + unloading -> actuators; a 1 Hz task sends housekeeping, and every rate-source
- * switch is telemetered (TS_TM_ROSAT subtype 1).
+ * switch is telemetered (TS_TM_ROSAT subtype 1). Sensor FDIR (rosat_fdir.h) checks every
+ * magnetometer sample before it is used, watches the sun sensor and checks the gyros against the
+ * magnetometer rate; a flag that comes up is an ST[05,2] event (TS_TM_ROSAT subtype 3), a gyro
+ * it excludes is dropped from the rate selection as a failed one (docs/rosat.md s9).
  *
  * Modes (exec modes): SURVIVAL (point -x at the sun with the sun sensor alone; in shadow no
  * control and no unloading, wheels at constant speed), SURVEILLANCE (normal-mode attitude
@@ -31,6 +34,7 @@
 #include "topspin/refs.h"
 #include "topspin/rosat_att.h"
 #include "topspin/rosat_ctrl.h"
+#include "topspin/rosat_fdir.h"
 #include "topspin/rosat_magrate.h"
 #include "topspin/rosat_ratesel.h"
 
@@ -56,6 +60,7 @@ typedef struct {
     ts_time_us_t mag_age_us;       /* magnetometer rate stays "available" this long */
     bool euler_coil_torque;        /* model the coil torque in the Euler prior (not as flown) */
     double earth_mu_km3s2;
+    double sun_fov_rad;    /* sun expected in the sensor when within this of -x (FDIR) */
     unsigned field_degree; /* onboard IGRF degree when the pool has no field (0: none) */
     /* gyro mounting: unit sensitive axis of gyro i in body axes (configuration, not a sample;
      * ROSAT: x and the skewed s gyro; parameters rosat.gyro<i>_axis_x/_y/_z) */
@@ -71,10 +76,12 @@ typedef struct {
     ts_rosat_ratesel_config_t rs_cfg;
     ts_rosat_att_config_t att_cfg;
     ts_rosat_ctrl_config_t ctrl_cfg;
+    ts_rosat_fdir_config_t fdir_cfg;
     ts_rosat_magrate_state_t mag;
     ts_rosat_ratesel_state_t rs;
     ts_rosat_att_state_t att;
     ts_rosat_ctrl_state_t ctrl;
+    ts_rosat_fdir_state_t fdir;
     ts_rosat_magrate_output_t mag_out;
     ts_rosat_ratesel_output_t rs_out;
     ts_rosat_att_output_t att_out;
@@ -95,6 +102,7 @@ typedef struct {
     ts_refs_output_t ref;
     bool in_shadow, star_gate_ok;
     uint32_t switches_sent, frames, status_errors;
+    uint32_t fdir_sent[TS_ROSAT_FDIR_FLAG_COUNT]; /* FDIR events telemetered per flag */
 } ts_rosat_app_t;
 
 ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,

@@ -44,7 +44,7 @@ typedef struct {
     uint16_t id; /* the name ([fsw] key) is in packets.yaml and the docs, not in the image */
 } ts_pus_param_def_t;
 
-#define TS_PUS_N_TM_DEFS 27u
+#define TS_PUS_N_TM_DEFS 28u
 #define TS_PUS_N_TM_APIDS 17u
 #define TS_PUS_N_TC_DEFS 42u
 #define TS_PUS_N_APP_HK 6u
@@ -62,6 +62,7 @@ typedef struct {
 #define TS_PUS_SID_SCD_HK 50u
 #define TS_PUS_EID_SCD_MNV_EVENT 53u
 #define TS_PUS_EID_ROSAT_RATE_SWITCH 51u
+#define TS_PUS_EID_ROSAT_FDIR_EVENT 54u
 #define TS_PUS_SID_ROSAT_HK 52u
 #define TS_PUS_EID_GGACS_PHASE_EVENT 61u
 #define TS_PUS_SID_GGACS_STATUS 62u

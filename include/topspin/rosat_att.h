@@ -67,6 +67,7 @@ typedef struct {
     double sun_body[3], sun_eci[3]; /* measured and reference sun direction (any length) */
     bool mag_valid;
     double b_body_nT[3], b_eci_nT[3];
+    bool drift_hold; /* FDIR: no drift update (corrections of the window discarded) */
 } ts_rosat_att_input_t;
 
 typedef struct {

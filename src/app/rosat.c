@@ -1,6 +1,7 @@
 /* ROSAT mission application: module wiring, modes, telecommands, telemetry
  * (include/topspin/app_rosat.h; Bollner et al. 1994, seed 002 L3198). */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include "topspin/app_param.h"
 #include "topspin/ephem.h"
@@ -20,6 +21,7 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
                                250 * TS_US_PER_S,
                                false,
                                398600.4418,
+                               50.0 * TS_DEG2RAD,
                                8,
                                {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
     app->cfg = a;
@@ -78,9 +80,32 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
     c->inhibit_in_shadow = true;
     c->period_us = 120 * TS_US_PER_S;
     c->blank_us = 3 * TS_US_PER_S;
+    /* FDIR thresholds (docs/rosat.md s9 derives each) */
+    ts_rosat_fdir_config_t f = {
+        2 * TS_US_PER_S,   10, 65000.0, 10.0, 10000.0, 2000.0, 10 * TS_US_PER_S,
+        0.03 * TS_DEG2RAD, 2,  0.5};
+    app->fdir_cfg = f;
 }
 
 /* ---- parameters (scenario section [fsw]) ---- */
+/* FDIR thresholds that are plain numbers: key, range (in the key's unit), scale to the field */
+typedef struct {
+    const char *key;
+    double lo, hi, scale;
+    size_t off;
+} fdir_num_t;
+static const fdir_num_t FDIR_NUM[] = {
+    {"rosat.mag_range_nT", 1000.0, 1e6, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.mag_range_nT)},
+    {"rosat.fdir_mag_clamp_margin_nT", 0.0, 1000.0, 1.0,
+     offsetof(ts_rosat_app_t, fdir_cfg.clamp_margin_nT)},
+    {"rosat.fdir_mag_pin_min_nT", 100.0, 1e6, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.pin_min_nT)},
+    {"rosat.fdir_mag_norm_nT", 100.0, 50000.0, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.norm_tol_nT)},
+    {"rosat.fdir_gyro_dps", 1e-4, 10.0, TS_DEG2RAD,
+     offsetof(ts_rosat_app_t, fdir_cfg.gyro_tol_radps)},
+    {"rosat.fdir_gyro_min_perp", 0.0, 1.0, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.min_perp)},
+    {"rosat.fdir_sun_fov_deg", 1.0, 89.0, TS_DEG2RAD, offsetof(ts_rosat_app_t, cfg.sun_fov_rad)},
+};
+
 /* TS_ERR_ARG: unknown key; TS_ERR_RANGE: a value out of its range (refused, not converted). */
 static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, double q0[4],
                              double qt[4], bool *have_qt, uint8_t *mode)
@@ -123,6 +148,23 @@ static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, dou
         return ts_app_param_us(v, 0.0, day_s, &c->blank_us) ? TS_OK : TS_ERR_RANGE;
     if (strcmp(key, "rosat.settle_s") == 0)
         return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us) ? TS_OK : TS_ERR_RANGE;
+    ts_rosat_fdir_config_t *f = &app->fdir_cfg;
+    if (strcmp(key, "rosat.fdir_mag_dead_s") == 0)
+        return ts_app_param_us(v, 0.1, 3600.0, &f->mag_dead_us) ? TS_OK : TS_ERR_RANGE;
+    if (strcmp(key, "rosat.fdir_sun_dead_s") == 0)
+        return ts_app_param_us(v, 0.5, 3600.0, &f->sun_dead_us) ? TS_OK : TS_ERR_RANGE;
+    if (strcmp(key, "rosat.fdir_frozen_n") == 0)
+        return ts_app_param_u8(v, 2, 100, &f->frozen_n) ? TS_OK : TS_ERR_RANGE;
+    if (strcmp(key, "rosat.fdir_gyro_n") == 0)
+        return ts_app_param_u8(v, 1, 100, &f->gyro_n) ? TS_OK : TS_ERR_RANGE;
+    for (size_t i = 0; i < sizeof FDIR_NUM / sizeof FDIR_NUM[0]; i++) {
+        if (strcmp(key, FDIR_NUM[i].key) == 0) {
+            if (!(v >= FDIR_NUM[i].lo && v <= FDIR_NUM[i].hi))
+                return TS_ERR_RANGE;
+            *(double *)((char *)app + FDIR_NUM[i].off) = v * FDIR_NUM[i].scale;
+            return TS_OK;
+        }
+    }
     if (strcmp(key, "refs.field_degree") == 0) {
         uint8_t deg;
         if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg))
@@ -170,7 +212,8 @@ static ts_status_t init_modules(ts_rosat_app_t *app, ts_time_us_t t0_us, const d
         (st = ts_rosat_att_init(&app->att, &app->att_cfg)) != TS_OK ||
         /* the estimate is valid one frame before the first frame, which propagates it */
         (st = ts_rosat_att_set(&app->att, t0_us - TS_EXEC_DEFAULT_FRAME_US, q0)) != TS_OK ||
-        (st = ts_rosat_ctrl_init(&app->ctrl, &app->ctrl_cfg)) != TS_OK)
+        (st = ts_rosat_ctrl_init(&app->ctrl, &app->ctrl_cfg)) != TS_OK ||
+        (st = ts_rosat_fdir_init(&app->fdir, &app->fdir_cfg)) != TS_OK)
         return st;
     return TS_OK;
 }
@@ -265,7 +308,10 @@ static ts_status_t tc_ratesel(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint1
 {
     ts_rosat_app_t *app = (ts_rosat_app_t *)ctx;
     (void)ex;
-    return ts_rosat_ratesel_tc(&app->rs, &app->rs_cfg, t_us, op, d, len);
+    const ts_status_t st = ts_rosat_ratesel_tc(&app->rs, &app->rs_cfg, t_us, op, d, len);
+    if (st == TS_OK)
+        ts_rosat_fdir_clear_gyros(&app->fdir); /* ground re-enables: FDIR exclusions cleared */
+    return st;
 }
 
 static ts_status_t tc_ctrl(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t op,
@@ -348,10 +394,12 @@ static uint8_t gyro_inputs(ts_rosat_app_t *app, ts_rosat_ratesel_input_t *ri)
     uint8_t mask = 0;
     ri->n_gyro = se->gyro.n > TS_MAX_GYROS ? TS_MAX_GYROS : se->gyro.n;
     for (uint8_t i = 0; i < ri->n_gyro; i++) {
-        ri->gyro_valid[i] = se->gyro.valid[i];
+        /* a gyro FDIR excluded (rosat_fdir.h F1) counts as failed */
+        ri->gyro_valid[i] =
+            se->gyro.valid[i] && ((unsigned)app->fdir.gyro_failed_mask & (1u << i)) == 0u;
         ts_v3_copy(ri->gyro_axis_body[i], app->cfg.gyro_axis_body[i]); /* configuration */
         ri->gyro_rate_radps[i] = se->gyro.rate_radps[i] - app->att.drift_radps[i];
-        if (se->gyro.valid[i] && isfinite(se->gyro.rate_radps[i]) &&
+        if (ri->gyro_valid[i] && isfinite(se->gyro.rate_radps[i]) &&
             ((unsigned)app->rs_cfg.gyro_enable_mask & (1u << i)) != 0u)
             mask = (uint8_t)(mask | (1u << i));
     }
@@ -364,7 +412,15 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_magrate_input_t mi;
     memset(&mi, 0, sizeof mi);
-    mi.mag_valid = se->mag.valid;
+    /* FDIR first: a dead, stuck, clamped or off-model sample never reaches the rate or the
+     * attitude update; the norm is judged only with the coils quiet (their field adds to it) */
+    ts_rosat_fdir_mag_input_t fi;
+    fi.valid = se->mag.valid;
+    ts_v3_copy(fi.b_body_nT, se->mag.b_body_nT);
+    fi.ref_valid = app->ref.field_valid && !app->ctrl_out.coils_on && !app->mag.coils_were_on &&
+                   ts_time_diff_us(t_us, app->mag.t_coils_off_us) >= app->mag_cfg.settle_us;
+    ts_v3_copy(fi.b_ref_nT, app->ref.b_eci_nT);
+    mi.mag_valid = ts_rosat_fdir_mag(&app->fdir, &app->fdir_cfg, t_us, &fi);
     ts_v3_copy(mi.b_body_nT, se->mag.b_body_nT);
     mi.ref_valid = app->ref.field_valid;
     ts_v3_copy(mi.b_ref_nT, app->ref.b_eci_nT);
@@ -502,10 +558,55 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
     ai.mag_valid = app->mag_out.sampled && app->ref.field_valid; /* clean (coil-free) samples */
     ts_v3_copy(ai.b_body_nT, se->mag.b_body_nT);
     ts_v3_copy(ai.b_eci_nT, app->ref.b_eci_nT);
+    /* without the sun the magnetometer corrections carry the ~1 deg field-model error alone:
+     * the drift estimate is held (docs/rosat.md s9) */
+    ai.drift_hold = (app->fdir.flags & TS_ROSAT_FDIR_SUN_DEAD) != 0u;
     if (ts_rosat_att_step(&app->att, &app->att_cfg, t_us, &ai, &app->att_out) != TS_OK)
         app->status_errors++;
     if (app->att_out.sun_used && app->att_out.mag_used)
         app->t_combined_us = t_us;
+}
+
+/* Sensor FDIR of the frame (rosat_fdir.h): sun liveness against the onboard geometry, gyro
+ * consistency (F1) with the magnetometer rate; every flag that comes up is an ST[05,2] event. */
+static void fdir_frame(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us,
+                       const ts_rosat_ratesel_input_t *ri, uint8_t gmask)
+{
+    const ts_sensors_t *se = &app->sensors;
+    ts_rosat_fdir_input_t fi;
+    memset(&fi, 0, sizeof fi);
+    fi.sun_sample = se->sun2.valid;
+    if (!app->in_shadow && app->ref.sun_valid && app->ref.pos_valid) {
+        double s_pred[3];
+        ts_quat_rotate_frame(s_pred, app->att.q_body_eci, app->ref.sun_eci);
+        fi.sun_expected = ts_v3_angle(s_pred, app->ctrl_cfg.sun_axis_body) < app->cfg.sun_fov_rad;
+    }
+    fi.n_gyro = ri->n_gyro;
+    fi.gyro_used_mask = gmask;
+    for (uint8_t i = 0; i < ri->n_gyro; i++) {
+        fi.gyro_valid[i] = se->gyro.valid[i];
+        fi.gyro_rate_radps[i] = ri->gyro_rate_radps[i];
+        fi.gyro_raw_radps[i] = se->gyro.rate_radps[i];
+    }
+    memcpy(fi.gyro_axis_body, ri->gyro_axis_body, sizeof fi.gyro_axis_body);
+    ts_v3_copy(fi.w_body_radps, app->rs_out.w_body_radps);
+    fi.mag_sampled = app->mag_out.sampled;
+    fi.mag_new_rate = app->mag_out.new_rate;
+    ts_v3_copy(fi.w_perp_body_radps, app->mag_out.w_perp_body_radps);
+    ts_v3_copy(fi.b_unit_body, app->mag_out.b_unit_body);
+    if (ts_rosat_fdir_step(&app->fdir, &app->fdir_cfg, t_us, &fi) != TS_OK)
+        app->status_errors++;
+    for (unsigned k = 0; k < (unsigned)TS_ROSAT_FDIR_FLAG_COUNT; k++) {
+        if (app->fdir_sent[k] == app->fdir.events[k])
+            continue;
+        app->fdir_sent[k] = app->fdir.events[k];
+        uint8_t p[3 + 8];
+        p[0] = (uint8_t)(1u << k);
+        p[1] = app->fdir.flags;
+        p[2] = app->fdir.gyro_failed_mask;
+        (void)ts_put_i64(&p[3], t_us);
+        (void)ts_tm_push(&ex->tm, TS_TM_ROSAT, 3, t_us, p, sizeof p);
+    }
 }
 
 /* Solar-array constraint (15 deg): the sun sensor disagreeing with the estimate by more means the
@@ -543,7 +644,10 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
     memcpy(ci.q_target_eci, app->q_target_eci, sizeof ci.q_target_eci);
     ci.sun_valid = se->sun2.valid;
     ts_v3_copy(ci.sun_body, se->sun2.s_body);
-    ci.in_shadow = app->in_shadow;
+    /* a dead sun sensor leaves the attitude to the magnetometer as in shadow: unloading waits
+     * (coil-free samples every mag_period_s, no coil torque in the Euler prior; docs/rosat.md s9)
+     */
+    ci.in_shadow = app->in_shadow || (app->fdir.flags & TS_ROSAT_FDIR_SUN_DEAD) != 0u;
     ci.field_valid = app->ref.field_valid;
     ts_quat_rotate_frame(ci.b_body_nT, app->att.q_body_eci, app->ref.b_eci_nT);
     ci.wheels_valid = se->wheels.valid && se->wheels.n >= app->ctrl_cfg.n_wheels;
@@ -589,6 +693,7 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     sun_rate(app, t_us);
     star_rate(app, t_us);
     select_rate(app, t_us, &ri);
+    fdir_frame(app, ex, t_us, &ri, gmask);
     fdir_sun(app, ex); /* on the innovation, before the update absorbs it */
     attitude(app, t_us, gmask, &ri);
     star_gate(app, ex, t_us);
@@ -612,7 +717,10 @@ static ts_status_t hk_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     n += ts_put_u32(&p[n], app->rs.n_switches);
     p[n++] = (uint8_t)app->rs.src;
     p[n++] = (uint8_t)((app->in_shadow ? 1u : 0u) | (app->mag_out.unobservable ? 2u : 0u) |
-                       (app->ctrl_out.unloading ? 4u : 0u) | (app->star_gate_ok ? 8u : 0u));
+                       (app->ctrl_out.unloading ? 4u : 0u) | (app->star_gate_ok ? 8u : 0u) |
+                       ((app->fdir.flags & 0x0Fu) != 0u ? 16u : 0u) |
+                       ((app->fdir.flags & TS_ROSAT_FDIR_SUN_DEAD) != 0u ? 32u : 0u) |
+                       ((app->fdir.flags & 0x60u) != 0u ? 64u : 0u));
     p[n++] = ex->mode;
     p[n++] = (uint8_t)(app->status_errors > 255u ? 255u : app->status_errors);
     return ts_tm_push(&ex->tm, TS_TM_ROSAT, 2, t_us, p, n);
@@ -623,7 +731,7 @@ ts_status_t ts_rosat_app_reset(ts_rosat_app_t *app, ts_time_us_t t_us)
     if (!app) {
         return TS_ERR_ARG;
     }
-    static const ts_app_keep_t keep[] = {TS_APP_KEEP(ts_rosat_app_t, cfg, ctrl_cfg),
+    static const ts_app_keep_t keep[] = {TS_APP_KEEP(ts_rosat_app_t, cfg, fdir_cfg),
                                          TS_APP_KEEP(ts_rosat_app_t, q_target_eci, mode0)};
     ts_app_clear_except(app, sizeof *app, keep, sizeof keep / sizeof keep[0]);
     return start(app, t_us);
@@ -654,6 +762,14 @@ static ts_status_t op_reset(void *mem, ts_time_us_t t_us)
 }
 
 TS_APP_DEFINE_ACCESSORS(op, ts_rosat_app_t)
+
+static uint32_t fdir_events(const ts_rosat_app_t *a)
+{
+    uint32_t n = 0;
+    for (unsigned k = 0; k < (unsigned)TS_ROSAT_FDIR_FLAG_COUNT; k++)
+        n += a->fdir.events[k];
+    return n;
+}
 
 static size_t op_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
 {
@@ -686,6 +802,12 @@ static size_t op_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"rosat.ctrl_err_deg", a->ctrl_out.att_err_rad * TS_RAD2DEG},
         {"rosat.star_gate_ok", a->star_gate_ok ? 1.0 : 0.0},
         {"rosat.status_errors", (double)a->status_errors},
+        {"rosat.fdir_flags", (double)a->fdir.flags},
+        {"rosat.fdir_gyro_failed", (double)a->fdir.gyro_failed_mask},
+        {"rosat.fdir_events", (double)fdir_events(a)},
+        {"rosat.fdir_mag_refused", (double)a->fdir.mag_refused},
+        {"rosat.fdir_resid0_dps", a->fdir.resid_radps[0] * TS_RAD2DEG},
+        {"rosat.fdir_resid1_dps", a->fdir.resid_radps[1] * TS_RAD2DEG},
     };
     return ts_tm_fields_copy(f, max, all, sizeof all / sizeof all[0]);
 }

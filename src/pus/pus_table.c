@@ -20,12 +20,13 @@ const ts_pus_tm_def_t ts_pus_tm_defs[TS_PUS_N_TM_DEFS] = {
     {0x40, 1, 0x041, 3, 25, 1, 5, 50, 36},   /* scd_hk */
     {0x40, 2, 0x041, 5, 2, 1, 5, 53, 9},     /* scd_mnv_event */
     {0x50, 1, 0x052, 5, 1, 1, 7, 51, 11},    /* rosat_rate_switch */
+    {0x50, 3, 0x052, 5, 2, 1, 7, 54, 11},    /* rosat_fdir_event */
     {0x50, 2, 0x051, 3, 25, 1, 6, 52, 72},   /* rosat_hk */
     {0x60, 1, 0x062, 5, 1, 1, 9, 61, 5},     /* ggacs_phase_event */
     {0x60, 2, 0x061, 3, 25, 1, 8, 62, 23},   /* ggacs_status */
     {0x09, 1, 0x091, 3, 25, 1, 11, 10, 280}, /* interball_fields */
     {0x09, 2, 0x092, 3, 25, 1, 12, 11, 168}, /* scd_fields */
-    {0x09, 3, 0x093, 3, 25, 1, 13, 12, 216}, /* rosat_fields */
+    {0x09, 3, 0x093, 3, 25, 1, 13, 12, 264}, /* rosat_fields */
     {0x09, 4, 0x094, 3, 25, 1, 14, 13, 96},  /* ussp_fields */
     {0x09, 5, 0x095, 3, 25, 1, 15, 14, 56},  /* demo_fields */
     {0x09, 6, 0x096, 3, 25, 1, 16, 15, 72},  /* busloop_fields */
@@ -83,7 +84,7 @@ const ts_pus_tc_def_t ts_pus_tc_defs[TS_PUS_N_TC_DEFS] = {
 const ts_pus_app_hk_t ts_pus_app_hks[TS_PUS_N_APP_HK] = {
     {"interball", 0x09, 1, 10, 35, 0xD103DE7Bu}, /* interball: exec.mode, tos.gamma_rad, ... */
     {"scd", 0x09, 2, 11, 21, 0x0FF34EACu},    /* scd: scd.rate_dss_rpm, scd.rate_dss_valid, ... */
-    {"rosat", 0x09, 3, 12, 27, 0x63DBAC56u},  /* rosat: exec.mode, rosat.q0, ... */
+    {"rosat", 0x09, 3, 12, 33, 0xE329499Du},  /* rosat: exec.mode, rosat.q0, ... */
     {"ussp", 0x09, 4, 13, 12, 0x0089FDE6u},   /* ussp: ggacs.phase, ggacs.lib_window_deg, ... */
     {"demo", 0x09, 5, 14, 7, 0xA1FE4D3Cu},    /* demo: exec.mode, demo.q0, ... */
     {"busloop", 0x09, 6, 15, 9, 0xA4FD1774u}, /* busloop: exec.mode, busloop.bdot_x_nTps, ... */

@@ -1,9 +1,11 @@
 """Fault scenarios (issue 15): every sim/scenarios/faults/*.ini states its expected reaction and
 safe envelope in comments and in an [expect] table that this test checks after a run:
-    NAME = SOURCE KEY OP VALUE      (OP: == != <= >= < >, or "is null")
+    NAME = SOURCE KEY OP VALUE      (OP: == != <= >= < >, "is null", or has / lacks: bits)
 SOURCE: summary (summary.json), fsw_end / fsw_max / fsw_min (fsw.csv column, last row or over
 the run), truth_end / truth_max / truth_min (truth.csv), truth_sunlit_min / truth_sunlit_max (truth.csv
-rows with illumination > 0.5: e.g. the solar-array constraint on sun_aspect_deg). "xfail = REASON": a known defect,
+rows with illumination > 0.5: e.g. the solar-array constraint on sun_aspect_deg), fsw_bits (the
+bitwise OR of an integer fsw.csv column over the run, for flag words: "has 16" = bit 4 was set at
+some time, "lacks 3" = bits 0 and 1 never were). "xfail = REASON": a known defect,
 reported, the expectation is the wanted reaction (strict: passes only while the defect is
 there). Values are the issue's bars or physical envelopes, not copied from a run."""
 import configparser
@@ -44,6 +46,11 @@ def value(out, source, key):
     if agg.startswith("sunlit_"):
         lit = column(out / f"{kind}.csv", "illumination")
         v, agg = [x for x, f in zip(v, lit) if f > 0.5], agg[len("sunlit_"):]
+    if agg == "bits":
+        acc = 0
+        for x in v:
+            acc |= int(x)
+        return acc
     return {"end": v[-1], "max": max(v), "min": min(v)}[agg]
 
 
@@ -56,6 +63,9 @@ def check(out, exp):
         got = value(out, w[0], w[1])
         if w[2:] == ["is", "null"]:
             ok = got is None
+        elif w[2] in ("has", "lacks"):
+            bits = int(w[3])
+            ok = got is not None and (int(got) & bits) == (bits if w[2] == "has" else 0)
         else:
             ok = got is not None and OPS[w[2]](got, float(w[3]))
         if not ok:
@@ -82,4 +92,26 @@ def test_fault_reaction_and_envelope(path, tmp_path):
     if "xfail" in exp:
         assert failed, f"{path.name}: the known defect is gone ({exp['xfail']}): drop the xfail"
         pytest.xfail(exp["xfail"] + ": " + "; ".join(failed))
+    assert not failed, failed
+
+
+# No false alarm: the nominal ROSAT run (sim/scenarios/rosat-2gyro.ini, three orbits, the base of
+# every rosat-* fault) raises no FDIR flag, refuses no magnetometer sample and excludes no gyro.
+ROSAT_NOMINAL_QUIET = {
+    "no_flag": "fsw_bits rosat.fdir_flags lacks 127",
+    "no_event": "fsw_end rosat.fdir_events == 0",
+    "no_refusal": "fsw_end rosat.fdir_mag_refused == 0",
+    "no_exclusion": "fsw_max rosat.fdir_gyro_failed == 0",
+    "sunlit": "summary rosat.att_err_sun_max_deg <= 2",
+    "eclipse_end": "summary rosat.att_err_eclipse_max_deg <= 5",
+    "magrate": "summary rosat.magrate_err_rms_dps <= 0.005",
+}
+
+
+def test_rosat_fdir_quiet_on_the_nominal_run(tmp_path):
+    scen = ROOT / "sim" / "scenarios" / "rosat-2gyro.ini"
+    p = subprocess.run([str(SIM), str(scen), "--out", str(tmp_path), "--quiet"],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    failed = check(tmp_path, ROSAT_NOMINAL_QUIET)
     assert not failed, failed

@@ -24,9 +24,14 @@ static void pool(ts_rosat_app_t *a, bool shadow, int n_gyro)
     se->mag.valid = true;
     ts_v3_copy(se->mag.b_body_nT, se->ref.b_eci_nT);
     se->gyro.n = 3;
+    /* live sensors: every sample differs a little (a frozen output is an FDIR fault) */
+    static unsigned frame;
+    frame++;
     for (int i = 0; i < 3; i++) {
         se->gyro.valid[i] = i < n_gyro;
+        se->gyro.rate_radps[i] = 1e-9 * (double)(frame % 7u);
     }
+    se->mag.b_body_nT[0] += (double)(frame % 3u);
     se->wheels.valid = true;
     se->wheels.n = 4;
     for (int j = 0; j < 4; j++)
@@ -124,7 +129,7 @@ static void test_gyro_axes_are_configuration(void)
         for (int k = 0; k < 30; k++, t += 100000) {
             pool(&g_app, false, 3);
             for (int i = 0; i < 3; i++) { /* body rate (1, 2, 3) mrad/s; pool axes garbage */
-                g_app.sensors.gyro.rate_radps[i] = 1e-3 * (i + 1);
+                g_app.sensors.gyro.rate_radps[i] = 1e-3 * (i + 1) + 1e-12 * k; /* live */
                 ts_v3_set(g_app.sensors.gyro.axis_body[i], run ? 0.0 : 7.0, run ? 3.0 : 0.0, 0.0);
             }
             CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);

@@ -87,6 +87,9 @@ tm:
   - {name: rosat_rate_switch, type: 0x50, subtype: 1, apid: 0x052, service: [5, 1], id: 51,
      doc: ROSAT rate source switch (event),
      params: [[rate_from, u8], [rate_to, u8], [rate_reason, u8], [rate_t_us, i64]]}
+  - {name: rosat_fdir_event, type: 0x50, subtype: 3, apid: 0x052, service: [5, 2], id: 54,
+     doc: "ROSAT sensor FDIR flag raised (rosat_fdir.h bit: 1 mag dead, 2 mag stuck, 4 mag clamped, 8 mag off-model, 16 sun dead, 32 gyro excluded, 64 gyro invalid)",
+     params: [[fdir_flag, u8], [fdir_flags, u8], [fdir_gyro_failed, u8], [fdir_t_us, i64]]}
   - {name: rosat_hk, type: 0x50, subtype: 2, apid: 0x051, service: [3, 25], id: 52,
      doc: ROSAT attitude housekeeping,
      params: [[ros_q0, f64], [ros_q1, f64], [ros_q2, f64], [ros_q3, f64], [ros_w_x, f64],
@@ -127,7 +130,9 @@ app_hk:
               rosat.magrate_t_s, rosat.w_perp_x_radps, rosat.w_perp_y_radps, rosat.w_perp_z_radps,
               rosat.unobservable, rosat.obs_metric, rosat.in_shadow, rosat.unloading,
               rosat.coils_on, rosat.att_residual_deg, rosat.att_updates, rosat.drift0_dps,
-              rosat.drift1_dps, rosat.ctrl_err_deg, rosat.star_gate_ok, rosat.status_errors]}
+              rosat.drift1_dps, rosat.ctrl_err_deg, rosat.star_gate_ok, rosat.status_errors,
+              rosat.fdir_flags, rosat.fdir_gyro_failed, rosat.fdir_events, rosat.fdir_mag_refused,
+              rosat.fdir_resid0_dps, rosat.fdir_resid1_dps]}
   - {app: ussp, type: 0x09, subtype: 4, apid: 0x094, id: 13,
      fields: [ggacs.phase, ggacs.lib_window_deg, ggacs.lib_bound_deg, ggacs.pole_angle_deg,
               ggacs.mag_rate_dps, ggacs.mag_angle_deg, ggacs.earth_pointing, ggacs.float_caged,

@@ -105,6 +105,12 @@ static void update_drift(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c
                          const ts_rosat_att_input_t *in, ts_time_us_t t_us)
 {
     ts_time_us_t dt_us = t_us - s->t_window_us;
+    if (in->drift_hold) { /* the window restarts: no drift from corrections made meanwhile */
+        ts_v3_set(s->drift_sum_rad, 0, 0, 0);
+        s->t_window_us = t_us;
+        s->gyros_used_mask = in->gyros_used_mask;
+        return;
+    }
     if (dt_us < c->drift_window_us)
         return;
     double dt_s = (double)dt_us * 1e-6;

@@ -152,6 +152,18 @@ use a different convention where 0=core and 1=payload.
       <IntegerParameterType name="failure_code" signed="false" sizeInBits="16">
         <IntegerDataEncoding sizeInBits="16" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
       </IntegerParameterType>
+      <IntegerParameterType name="fdir_flag" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="fdir_flags" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="fdir_gyro_failed" signed="false" sizeInBits="8">
+        <IntegerDataEncoding sizeInBits="8" encoding="unsigned"/>
+      </IntegerParameterType>
+      <IntegerParameterType name="fdir_t_us" signed="true" sizeInBits="64">
+        <IntegerDataEncoding sizeInBits="64" encoding="twosComplement" byteOrder="mostSignificantByteFirst"/>
+      </IntegerParameterType>
       <IntegerParameterType name="frame" signed="false" sizeInBits="32">
         <IntegerDataEncoding sizeInBits="32" encoding="unsigned" byteOrder="mostSignificantByteFirst"/>
       </IntegerParameterType>
@@ -417,6 +429,24 @@ use a different convention where 0=core and 1=payload.
         <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
       </FloatParameterType>
       <FloatParameterType name="rosat_drift1_dps" sizeInBits="64">
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+      </FloatParameterType>
+      <FloatParameterType name="rosat_fdir_events" sizeInBits="64">
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+      </FloatParameterType>
+      <FloatParameterType name="rosat_fdir_flags" sizeInBits="64">
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+      </FloatParameterType>
+      <FloatParameterType name="rosat_fdir_gyro_failed" sizeInBits="64">
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+      </FloatParameterType>
+      <FloatParameterType name="rosat_fdir_mag_refused" sizeInBits="64">
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+      </FloatParameterType>
+      <FloatParameterType name="rosat_fdir_resid0_dps" sizeInBits="64">
+        <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
+      </FloatParameterType>
+      <FloatParameterType name="rosat_fdir_resid1_dps" sizeInBits="64">
         <FloatDataEncoding sizeInBits="64" encoding="IEEE754_1985" byteOrder="mostSignificantByteFirst"/>
       </FloatParameterType>
       <FloatParameterType name="rosat_in_shadow" sizeInBits="64">
@@ -916,6 +946,18 @@ use a different convention where 0=core and 1=payload.
       <Parameter name="failure_code" parameterTypeRef="failure_code">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
+      <Parameter name="fdir_flag" parameterTypeRef="fdir_flag">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="fdir_flags" parameterTypeRef="fdir_flags">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="fdir_gyro_failed" parameterTypeRef="fdir_gyro_failed">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="fdir_t_us" parameterTypeRef="fdir_t_us">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
       <Parameter name="frame" parameterTypeRef="frame">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
@@ -1181,6 +1223,24 @@ use a different convention where 0=core and 1=payload.
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
       <Parameter name="rosat_drift1_dps" parameterTypeRef="rosat_drift1_dps">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="rosat_fdir_events" parameterTypeRef="rosat_fdir_events">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="rosat_fdir_flags" parameterTypeRef="rosat_fdir_flags">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="rosat_fdir_gyro_failed" parameterTypeRef="rosat_fdir_gyro_failed">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="rosat_fdir_mag_refused" parameterTypeRef="rosat_fdir_mag_refused">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="rosat_fdir_resid0_dps" parameterTypeRef="rosat_fdir_resid0_dps">
+        <ParameterProperties dataSource="telemetered" persistence="true"/>
+      </Parameter>
+      <Parameter name="rosat_fdir_resid1_dps" parameterTypeRef="rosat_fdir_resid1_dps">
         <ParameterProperties dataSource="telemetered" persistence="true"/>
       </Parameter>
       <Parameter name="rosat_in_shadow" parameterTypeRef="rosat_in_shadow">
@@ -2822,6 +2882,63 @@ The first 6 bytes of a Space Packet are known as the
           </RestrictionCriteria>
         </BaseContainer>
       </SequenceContainer>
+      <SequenceContainer name="rosat_fdir_event" abstract="false" shortDescription="ROSAT sensor FDIR flag raised (rosat_fdir.h bit: 1 mag dead, 2 mag stuck, 4 mag clamped, 8 mag off-model, 16 sun dead, 32 gyro excluded, 64 gyro invalid)">
+        <EntryList>
+          <ParameterRefEntry parameterRef="pus_id">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="fdir_flag">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="fdir_flags">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="fdir_gyro_failed">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="fdir_t_us">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+        </EntryList>
+        <BaseContainer containerRef="pus_tm">
+          <RestrictionCriteria>
+            <BooleanExpression>
+              <ANDedConditions>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_id/apid" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>82</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_service" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>5</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="pus_subtype" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>2</Value>
+                </Condition>
+                <Condition>
+                  <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
+                  <ComparisonOperator>==</ComparisonOperator>
+                  <Value>28</Value>
+                </Condition>
+              </ANDedConditions>
+            </BooleanExpression>
+          </RestrictionCriteria>
+        </BaseContainer>
+      </SequenceContainer>
       <SequenceContainer name="rosat_fields" abstract="false" shortDescription="rosat application telemetry fields (fsw.csv columns)">
         <EntryList>
           <ParameterRefEntry parameterRef="pus_id">
@@ -2964,6 +3081,36 @@ The first 6 bytes of a Space Packet are known as the
               <FixedValue>0</FixedValue>
             </LocationInContainerInBits>
           </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="rosat_fdir_flags">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="rosat_fdir_gyro_failed">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="rosat_fdir_events">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="rosat_fdir_mag_refused">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="rosat_fdir_resid0_dps">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
+          <ParameterRefEntry parameterRef="rosat_fdir_resid1_dps">
+            <LocationInContainerInBits referenceLocation="previousEntry">
+              <FixedValue>0</FixedValue>
+            </LocationInContainerInBits>
+          </ParameterRefEntry>
         </EntryList>
         <BaseContainer containerRef="pus_tm">
           <RestrictionCriteria>
@@ -2987,7 +3134,7 @@ The first 6 bytes of a Space Packet are known as the
                 <Condition>
                   <ParameterInstanceRef parameterRef="ccsds_packet_length" useCalibratedValue="true"/>
                   <ComparisonOperator>==</ComparisonOperator>
-                  <Value>233</Value>
+                  <Value>281</Value>
                 </Condition>
               </ANDedConditions>
             </BooleanExpression>
