@@ -1,7 +1,6 @@
 /* ROSAT mission application: module wiring, modes, telecommands, telemetry
  * (include/topspin/app_rosat.h; Bollner et al. 1994, seed 002 L3198). */
 #include <math.h>
-#include <stddef.h>
 #include <string.h>
 #include "topspin/app_param.h"
 #include "topspin/ephem.h"
@@ -88,22 +87,20 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
 }
 
 /* ---- parameters (scenario section [fsw]) ---- */
-/* FDIR thresholds that are plain numbers: key, range (in the key's unit), scale to the field */
+/* FDIR thresholds that are plain numbers: key, range (in the key's unit), scale to the field
+ * (the fields in this order in set_param) */
 typedef struct {
     const char *key;
     double lo, hi, scale;
-    size_t off;
 } fdir_num_t;
 static const fdir_num_t FDIR_NUM[] = {
-    {"rosat.mag_range_nT", 1000.0, 1e6, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.mag_range_nT)},
-    {"rosat.fdir_mag_clamp_margin_nT", 0.0, 1000.0, 1.0,
-     offsetof(ts_rosat_app_t, fdir_cfg.clamp_margin_nT)},
-    {"rosat.fdir_mag_pin_min_nT", 100.0, 1e6, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.pin_min_nT)},
-    {"rosat.fdir_mag_norm_nT", 100.0, 50000.0, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.norm_tol_nT)},
-    {"rosat.fdir_gyro_dps", 1e-4, 10.0, TS_DEG2RAD,
-     offsetof(ts_rosat_app_t, fdir_cfg.gyro_tol_radps)},
-    {"rosat.fdir_gyro_min_perp", 0.0, 1.0, 1.0, offsetof(ts_rosat_app_t, fdir_cfg.min_perp)},
-    {"rosat.fdir_sun_fov_deg", 1.0, 89.0, TS_DEG2RAD, offsetof(ts_rosat_app_t, cfg.sun_fov_rad)},
+    {"rosat.mag_range_nT", 1000.0, 1e6, 1.0},
+    {"rosat.fdir_mag_clamp_margin_nT", 0.0, 1000.0, 1.0},
+    {"rosat.fdir_mag_pin_min_nT", 100.0, 1e6, 1.0},
+    {"rosat.fdir_mag_norm_nT", 100.0, 50000.0, 1.0},
+    {"rosat.fdir_gyro_dps", 1e-4, 10.0, TS_DEG2RAD},
+    {"rosat.fdir_gyro_min_perp", 0.0, 1.0, 1.0},
+    {"rosat.fdir_sun_fov_deg", 1.0, 89.0, TS_DEG2RAD},
 };
 
 /* TS_ERR_ARG: unknown key; TS_ERR_RANGE: a value out of its range (refused, not converted). */
@@ -149,19 +146,27 @@ static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, dou
     if (strcmp(key, "rosat.settle_s") == 0)
         return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us) ? TS_OK : TS_ERR_RANGE;
     ts_rosat_fdir_config_t *f = &app->fdir_cfg;
-    if (strcmp(key, "rosat.fdir_mag_dead_s") == 0)
+    if (strcmp(key, "rosat.fdir_mag_dead_s") == 0) {
         return ts_app_param_us(v, 0.1, 3600.0, &f->mag_dead_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.fdir_sun_dead_s") == 0)
+    }
+    if (strcmp(key, "rosat.fdir_sun_dead_s") == 0) {
         return ts_app_param_us(v, 0.5, 3600.0, &f->sun_dead_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.fdir_frozen_n") == 0)
+    }
+    if (strcmp(key, "rosat.fdir_frozen_n") == 0) {
         return ts_app_param_u8(v, 2, 100, &f->frozen_n) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.fdir_gyro_n") == 0)
+    }
+    if (strcmp(key, "rosat.fdir_gyro_n") == 0) {
         return ts_app_param_u8(v, 1, 100, &f->gyro_n) ? TS_OK : TS_ERR_RANGE;
+    }
+    double *const fdir_dst[] = {&f->mag_range_nT,     &f->clamp_margin_nT, &f->pin_min_nT,
+                                &f->norm_tol_nT,      &f->gyro_tol_radps,  &f->min_perp,
+                                &app->cfg.sun_fov_rad};
     for (size_t i = 0; i < sizeof FDIR_NUM / sizeof FDIR_NUM[0]; i++) {
         if (strcmp(key, FDIR_NUM[i].key) == 0) {
-            if (!(v >= FDIR_NUM[i].lo && v <= FDIR_NUM[i].hi))
+            if (!(v >= FDIR_NUM[i].lo && v <= FDIR_NUM[i].hi)) {
                 return TS_ERR_RANGE;
-            *(double *)((char *)app + FDIR_NUM[i].off) = v * FDIR_NUM[i].scale;
+            }
+            *fdir_dst[i] = v * FDIR_NUM[i].scale;
             return TS_OK;
         }
     }
@@ -309,8 +314,9 @@ static ts_status_t tc_ratesel(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint1
     ts_rosat_app_t *app = (ts_rosat_app_t *)ctx;
     (void)ex;
     const ts_status_t st = ts_rosat_ratesel_tc(&app->rs, &app->rs_cfg, t_us, op, d, len);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         ts_rosat_fdir_clear_gyros(&app->fdir); /* ground re-enables: FDIR exclusions cleared */
+    }
     return st;
 }
 
@@ -400,8 +406,9 @@ static uint8_t gyro_inputs(ts_rosat_app_t *app, ts_rosat_ratesel_input_t *ri)
         ts_v3_copy(ri->gyro_axis_body[i], app->cfg.gyro_axis_body[i]); /* configuration */
         ri->gyro_rate_radps[i] = se->gyro.rate_radps[i] - app->att.drift_radps[i];
         if (ri->gyro_valid[i] && isfinite(se->gyro.rate_radps[i]) &&
-            ((unsigned)app->rs_cfg.gyro_enable_mask & (1u << i)) != 0u)
+            ((unsigned)app->rs_cfg.gyro_enable_mask & (1u << i)) != 0u) {
             mask = (uint8_t)(mask | (1u << i));
+        }
     }
     return mask;
 }
@@ -574,7 +581,7 @@ static void fdir_frame(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us,
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_fdir_input_t fi;
-    memset(&fi, 0, sizeof fi);
+    (void)memset(&fi, 0, sizeof fi);
     fi.sun_sample = se->sun2.valid;
     if (!app->in_shadow && app->ref.sun_valid && app->ref.pos_valid) {
         double s_pred[3];
@@ -588,17 +595,19 @@ static void fdir_frame(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us,
         fi.gyro_rate_radps[i] = ri->gyro_rate_radps[i];
         fi.gyro_raw_radps[i] = se->gyro.rate_radps[i];
     }
-    memcpy(fi.gyro_axis_body, ri->gyro_axis_body, sizeof fi.gyro_axis_body);
+    (void)memcpy(fi.gyro_axis_body, ri->gyro_axis_body, sizeof fi.gyro_axis_body);
     ts_v3_copy(fi.w_body_radps, app->rs_out.w_body_radps);
     fi.mag_sampled = app->mag_out.sampled;
     fi.mag_new_rate = app->mag_out.new_rate;
     ts_v3_copy(fi.w_perp_body_radps, app->mag_out.w_perp_body_radps);
     ts_v3_copy(fi.b_unit_body, app->mag_out.b_unit_body);
-    if (ts_rosat_fdir_step(&app->fdir, &app->fdir_cfg, t_us, &fi) != TS_OK)
+    if (ts_rosat_fdir_step(&app->fdir, &app->fdir_cfg, t_us, &fi) != TS_OK) {
         app->status_errors++;
+    }
     for (unsigned k = 0; k < (unsigned)TS_ROSAT_FDIR_FLAG_COUNT; k++) {
-        if (app->fdir_sent[k] == app->fdir.events[k])
+        if (app->fdir_sent[k] == app->fdir.events[k]) {
             continue;
+        }
         app->fdir_sent[k] = app->fdir.events[k];
         uint8_t p[3 + 8];
         p[0] = (uint8_t)(1u << k);
@@ -766,8 +775,9 @@ TS_APP_DEFINE_ACCESSORS(op, ts_rosat_app_t)
 static uint32_t fdir_events(const ts_rosat_app_t *a)
 {
     uint32_t n = 0;
-    for (unsigned k = 0; k < (unsigned)TS_ROSAT_FDIR_FLAG_COUNT; k++)
+    for (unsigned k = 0; k < (unsigned)TS_ROSAT_FDIR_FLAG_COUNT; k++) {
         n += a->fdir.events[k];
+    }
     return n;
 }
 

@@ -29,6 +29,14 @@ static ts_rosat_fdir_config_t cfg(void)
     return c;
 }
 
+/* The defaults, and s initialised with them. */
+static ts_rosat_fdir_config_t fresh(ts_rosat_fdir_state_t *s)
+{
+    const ts_rosat_fdir_config_t c = cfg();
+    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(s, &c), TS_OK);
+    return c;
+}
+
 /* A live magnetometer at sample k: |B| = 30000 nT turning at 2 x 1.1e-3 rad/s about (0.3, 0.5,
  * 0.81) plus noise, quantised to 1 nT; ref = the true field. */
 static void live_mag(ts_rosat_fdir_mag_input_t *in, long k, double noise_nT)
@@ -66,8 +74,7 @@ static void test_config_ranges(void)
 static void test_mag_quiet_on_a_live_sensor(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     ts_rosat_fdir_mag_input_t in;
     long bad = 0;
     for (long k = 0; k < 864000; k++) {
@@ -82,8 +89,7 @@ static void test_mag_quiet_on_a_live_sensor(void)
 static void test_mag_dead(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     ts_rosat_fdir_mag_input_t in;
     live_mag(&in, 0, 5.0);
     CU_ASSERT(ts_rosat_fdir_mag(&s, &c, 0, &in));
@@ -104,8 +110,7 @@ static void test_mag_dead(void)
 static void test_mag_stuck(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     ts_rosat_fdir_mag_input_t in;
     long k = 0;
     for (; k < 100; k++) {
@@ -124,8 +129,7 @@ static void test_mag_stuck(void)
 static void test_mag_clamp_configured_and_learned(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     ts_rosat_fdir_mag_input_t in;
     live_mag(&in, 0, 5.0);
     in.ref_valid = false;
@@ -154,8 +158,7 @@ static void test_mag_clamp_configured_and_learned(void)
 static void test_mag_norm(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     ts_rosat_fdir_mag_input_t in;
     live_mag(&in, 0, 0.0);
     ts_v3_scale(in.b_body_nT, 31900.0 / 30000.0, in.b_body_nT); /* 1900 nT long: kept */
@@ -172,8 +175,7 @@ static void test_mag_norm(void)
 static void test_sun_dead(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     ts_rosat_fdir_input_t in;
     memset(&in, 0, sizeof in);
     ts_time_us_t t = 0;
@@ -227,8 +229,7 @@ static void gyro_frame(ts_rosat_fdir_input_t *in, const double w[3], const doubl
 static uint8_t run_gyros(const double b[3], double off_x, long frames, uint8_t sun_dead)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     s.flags = sun_dead;
     const double w[3] = {2e-4, -1e-4, 5e-5}, off[2] = {off_x, 0.0};
     ts_rosat_fdir_input_t in;
@@ -253,8 +254,7 @@ static void test_gyro_consistency(void)
 static void test_gyro_frozen(void)
 {
     ts_rosat_fdir_state_t s;
-    const ts_rosat_fdir_config_t c = cfg();
-    CU_ASSERT_EQUAL_FATAL(ts_rosat_fdir_init(&s, &c), TS_OK);
+    const ts_rosat_fdir_config_t c = fresh(&s);
     const double w[3] = {0, 0, 0}, b[3] = {0, 1, 0}, off[2] = {0, 0};
     ts_rosat_fdir_input_t in;
     long k = 1;
