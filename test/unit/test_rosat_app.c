@@ -24,9 +24,14 @@ static void pool(ts_rosat_app_t *a, bool shadow, int n_gyro)
     se->mag.valid = true;
     ts_v3_copy(se->mag.b_body_nT, se->ref.b_eci_nT);
     se->gyro.n = 3;
+    /* live sensors: every sample differs a little (a frozen output is an FDIR fault) */
+    static unsigned frame;
+    frame++;
     for (int i = 0; i < 3; i++) {
         se->gyro.valid[i] = i < n_gyro;
+        se->gyro.rate_radps[i] = 1e-9 * (double)(frame % 7u);
     }
+    se->mag.b_body_nT[0] += (double)(frame % 3u);
     se->wheels.valid = true;
     se->wheels.n = 4;
     for (int j = 0; j < 4; j++)
@@ -125,8 +130,9 @@ static void test_gyro_axes_are_configuration(void)
         ts_time_us_t t = T0;
         for (int k = 0; k < 30; k++, t += 100000) {
             pool(&g_app, false, 3);
-            for (int i = 0; i < 3; i++) /* gyro rates (1, 2, 3) mrad/s */
-                g_app.sensors.gyro.rate_radps[i] = 1e-3 * (i + 1);
+            for (int i = 0; i < 3; i++) { /* gyro rates (1, 2, 3) mrad/s, live (FDIR) */
+                g_app.sensors.gyro.rate_radps[i] = 1e-3 * (i + 1) + 1e-12 * k;
+            }
             CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
         }
         ts_v3_copy(w[run], g_app.rs_out.w_body_radps);
@@ -244,6 +250,27 @@ static void test_onboard_reference(void)
     CU_ASSERT_EQUAL(g_app.status_errors, 0u);
 }
 
+/* The sun sensor samples at 5 Hz, the AMCS frame at 10 Hz: a frame without a sample keeps the
+ * sun-rate pair, so the SUN rate source is selected with two gyros (it never was while every
+ * empty frame dropped the pair); a sun unseen for sun_lost_us loses it. */
+static void test_sun_rate_from_a_slower_sensor(void)
+{
+    CU_ASSERT_EQUAL_FATAL(init_xyz(), TS_OK);
+    ts_time_us_t t = T0;
+    for (int k = 0; k < 150; k++, t += 100000) {
+        pool(&g_app, false, 2);
+        g_app.sensors.sun2.valid = (k % 2) == 0;
+        CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
+    }
+    CU_ASSERT_EQUAL(g_app.rs.src, TS_ROSAT_RATE_SUN);
+    for (int k = 0; k < 30; k++, t += 100000) { /* 3 s without a sun sample (lost after 1 s) */
+        pool(&g_app, false, 2);
+        g_app.sensors.sun2.valid = false;
+        CU_ASSERT_EQUAL(ts_rosat_app_step(&g_app, t), TS_OK);
+    }
+    CU_ASSERT_NOT_EQUAL(g_app.rs.src, TS_ROSAT_RATE_SUN);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -253,6 +280,7 @@ int main(void)
         {"FDIR fallback to survival, bad input", test_fdir_fallback},
         {"onboard field and sun when the pool has only the position", test_onboard_reference},
         {"gyro mounting axes are configuration", test_gyro_axes_are_configuration},
+        {"sun rate from a sensor slower than the frame", test_sun_rate_from_a_slower_sensor},
     };
     return TS_RUN_SUITE("rosat_app", cases);
 }
