@@ -17,7 +17,8 @@ $(MC_BIN): mk/mc.mk | $(DEPS_STAMP)
 # MC_ONLY=interball_auroral,interball_tail,... (campaign names of tools/mc_bench.py, or dask),
 # MC_FULL=1 (the full-length scenarios, no --duration: build/mc-bench/NAME_full), MC_NICE=15
 # (the campaigns share the machine). The acceptance tables of the campaigns run are written to
-# build/mc-bench/tables.md; `make mc-tables` puts them into docs/tos.md, spincoil.md, rosat.md.
+# build/mc-bench/tables.md; `make mc-tables` puts them into docs/tos.md, spincoil.md, rosat.md,
+# ggacs.md.
 MC_RUNS ?=
 MC_JOBS ?=
 MC_ONLY ?=
@@ -34,5 +35,6 @@ MC_TABLE = $(PY) tools/mc/acceptance_table.py
 mc-tables: | $(DEPS_STAMP)
 	@$(MC_TABLE) $(BUILD)/mc-bench/interball_auroral $(BUILD)/mc-bench/interball_tail --update docs/tos.md
 	@$(MC_TABLE) $(BUILD)/mc-bench/scd2_spinup $(BUILD)/mc-bench/scd2_precession --update docs/spincoil.md
-	@$(MC_TABLE) $(BUILD)/mc-bench/rosat_2gyro --update docs/rosat.md
+	@$(MC_TABLE) $(BUILD)/mc-bench/rosat_2gyro $(BUILD)/mc-bench/rosat_2gyro_stale --update docs/rosat.md
+	@$(MC_TABLE) $(BUILD)/mc-bench/ussp --update docs/ggacs.md
 CLEAN_EXTRA += $(BUILD)/mc-bench

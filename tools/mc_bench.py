@@ -17,26 +17,39 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
-# campaign: files in tools/mc/, scenario, duration of the bench runs (s; None = the scenario's full
-# length), runs. `--full` (make mc-bench MC_FULL=1) drops the durations: the full-length campaigns.
+# campaign: files in tools/mc/ (NAME.disp.ini and NAME.accept.ini, or (DISP, ACCEPT) names),
+# scenario, duration of the bench runs (s; None = the scenario's full length), runs. `--full` (make
+# mc-bench MC_FULL=1) drops the durations: the full-length campaigns (USSP has none: its scenario
+# file is a 2 h run, its campaign is 48 h, the length its bar needs).
 CAMPAIGNS = {
     "interball_auroral": ("interball-auroral", "interball-auroral.ini", 10800, 1000),
     "interball_tail": ("interball-tail", "interball-tail.ini", 10800, 1000),
     "scd2_spinup": ("scd2-spinup", "scd2-spinup.ini", 21600, 1000),
     "scd2_precession": ("scd2-precession", "scd2-precession.ini", None, 1000),
     "rosat_2gyro": ("rosat-2gyro", "rosat-2gyro.ini", None, 1000),
-    "ussp": ("ussp", "ussp_sim.ini", 64800, 1000),
+    # out of the flown envelope: the onboard field model 5-11 years stale (docs/mc.md s6)
+    "rosat_2gyro_stale": (("rosat-2gyro-stale", "rosat-2gyro"), "rosat-2gyro.ini", None, 200),
+    "ussp": ("ussp", "ussp_sim.ini", 172800, 1000),
 }
 # the doc each campaign's acceptance table goes to (tools/mc/acceptance_table.py, make mc-tables)
 DOCS = {"docs/tos.md": ("interball_auroral", "interball_tail"),
         "docs/spincoil.md": ("scd2_spinup", "scd2_precession"),
-        "docs/rosat.md": ("rosat_2gyro",)}
+        "docs/rosat.md": ("rosat_2gyro", "rosat_2gyro_stale"), "docs/ggacs.md": ("ussp",)}
+
+
+# campaigns whose bench length is already the length the bars need: MC_FULL=1 runs them as they are
+AT_FULL_LENGTH = ("ussp",)
+
+
+def folder(out, name, full):
+    return os.path.join(out, name + ("_full" if full and name not in AT_FULL_LENGTH else ""))
 
 
 def run_campaign(mc, name, files, scen, dur, runs, out, jobs, seed=1):
+    disp, acc = (files, files) if isinstance(files, str) else files
     cmd = [mc, os.path.join(ROOT, "sim/scenarios", scen), "--runs", str(runs), "--out", out,
-           "--seed", str(seed), "--dispersions", os.path.join(ROOT, f"tools/mc/{files}.disp.ini"),
-           "--acceptance", os.path.join(ROOT, f"tools/mc/{files}.accept.ini")]
+           "--seed", str(seed), "--dispersions", os.path.join(ROOT, f"tools/mc/{disp}.disp.ini"),
+           "--acceptance", os.path.join(ROOT, f"tools/mc/{acc}.accept.ini")]
     if dur:
         cmd += ["--duration", str(dur)]
     if jobs:
@@ -119,10 +132,10 @@ def main():
             print(f"mc-bench: --only {name}: allowed {', '.join(CAMPAIGNS)}, dask", file=sys.stderr)
             return 2
         files, scen, dur, runs = CAMPAIGNS[name]
-        if a.full:
+        if a.full and name not in AT_FULL_LENGTH:
             dur = None
         r, rep, _ = run_campaign(mc, name, files, scen, dur, a.runs or runs,
-                                 os.path.join(a.out, name + ("_full" if a.full else "")), a.jobs)
+                                 folder(a.out, name, a.full), a.jobs)
         if r:  # recorded (mc.<campaign>.failed, report.md), not a reason to stop the bench
             print(f"mc-bench: {name}: {rep['failed']} runs failed", file=sys.stderr)
         res.update(keys_of(name, rep, dur))
@@ -131,7 +144,7 @@ def main():
         import acceptance_table
         done = [n for n in names if n in CAMPAIGNS]
         parts = [f"## {doc}\n\n" + acceptance_table.table(
-            [os.path.join(a.out, n + ("_full" if a.full else "")) for n in ns if n in done])
+            [folder(a.out, n, a.full) for n in ns if n in done])
             for doc, ns in DOCS.items() if any(n in done for n in ns)]
         with open(a.tables, "w") as f:
             f.write("\n\n".join(parts) + "\n")
