@@ -27,6 +27,9 @@ CAMPAIGNS = [
       "disp.fsw.tos.c_ratio": (0.2, 0.5)}),
     ("scd2-spinup", "scd2-spinup.ini", 600, {"disp.spacecraft.inertia_kgm2[2]": (12, 15)}),
     ("scd2-precession", "scd2-precession.ini", 600, {}),
+    ("rosat-2gyro", "rosat-2gyro.ini", 600, {"disp.rosat.model_epoch_yr": (2021.21, 2026.21),
+                                            "disp.orbit.raan_deg": (0, 360),
+                                            "disp.gyro.bias_radps[0]": (-3.39e-5, 3.39e-5)}),
     ("ussp", "ussp_sim.ini", 600, {"disp.ussp.deploy_time_s": (200, 400),
                                   "disp.ussp.k_d_Nms": (0.0022, 0.0030),
                                   "disp.attitude.tipoff_rate_dps[1]": (-3, 3)}),
@@ -77,18 +80,23 @@ def test_smoke_campaign(tmp_path, name, scen, dur, ranges):
     assert "Acceptance" in (out / "report.html").read_text() and (out / "runs.parquet").exists()
 
 
-def test_rosat_campaign_runs(tmp_path):
-    """ROSAT 2-gyro under topspin-sim (issue 14): every dispersed key is one of the scenario's."""
+def test_rosat_campaigns_keys_and_the_stale_case():
+    """ROSAT 2-gyro under topspin-sim (issue 14): every dispersed key of both ROSAT campaigns is one
+    of the scenario's, and the out-of-envelope campaign differs from the flown one only in the
+    onboard field model's age (older than every flown draw), so its figures isolate that case."""
     import sys
     sys.path.insert(0, str(ROOT / "tools"))
     import topspin_mc as mc
-    disps = mc.load_dispersions(None, str(ROOT / "tools/mc/rosat-2gyro.disp.ini"))
     scen = mc.read_ini(str(ROOT / "sim/scenarios/rosat-2gyro.ini"))
-    for k in disps:  # every key is one of the scenario's
+    flown = mc.load_dispersions(None, str(ROOT / "tools/mc/rosat-2gyro.disp.ini"))
+    stale = mc.load_dispersions(None, str(ROOT / "tools/mc/rosat-2gyro-stale.disp.ini"))
+    for k in list(flown) + list(stale):
         sec, key = k.split(".", 1)
         assert any(kk == key for kk, _, _ in scen.get(sec, [])), k
-    p = subprocess.run([str(MC), str(ROOT / "sim/scenarios/rosat-2gyro.ini"), "--runs", "4",
-                        "--out", str(tmp_path / "r"), "--duration", "600", "--dispersions",
-                        str(ROOT / "tools/mc/rosat-2gyro.disp.ini")],
-                       capture_output=True, text=True, timeout=600)
-    assert p.returncode == 0, p.stderr
+    assert list(flown) == list(stale)  # same keys, same order: the same draws of the rest
+    for i in range(50):
+        a = dict(mc.draw_run(flown, 1, i)[0])
+        b = dict(mc.draw_run(stale, 1, i)[0])
+        key = "rosat.model_epoch_yr"
+        assert {k: v for k, v in a.items() if k != key} == {k: v for k, v in b.items() if k != key}
+        assert float(b[key]) < 2021.21 <= float(a[key])

@@ -117,7 +117,7 @@ def fake_campaign(d, n, fails, duration=None, values=None, acceptance=None):
                   {"metric": "tos.lock_time_s", "op": None, "bar": None, "p99": 1.0,
                    "max": 2.0, "no_sample": 0, "source": ""},
                   {"metric": "tos.L_err_deg", "op": "<=", "bar": 0.05, "p99": None, "max": None,
-                   "pass": 0, "fail": 0, "no_sample": n, "fail_rate_upper95": None,
+                   "n": 0, "pass": 0, "fail": 0, "no_sample": n, "fail_rate_upper95": None,
                    "source": ""}],
         "worst": [{"run": 7, "why": "tos.phase_err_rms_deg = 0.3 (<= 0.2)",
                    "repro": "topspin-sim x.ini --seed 8"}]}))
@@ -137,6 +137,7 @@ def test_acceptance_table_rows_and_doc_update(tmp_path):
     assert tail[5] == "1000 / 1000" and tail[7] == "1000 |"
     assert float(tail[6]) == pytest.approx(1 - 0.05 ** (1 / 1000), rel=2e-3)  # 0.00299
     assert "no sample (1000 of 1000 runs)" in rows[1]
+    assert "| <= 0.05 | null (n = 0) | null (n = 0) |" in rows[1]  # never 0, never blank
     assert "17 / 20 (**fail**)" in rows[2]
     assert "scenario 4 h (shortened)" in text and "scenario 24 h (full length)" in text
     assert "commit abc123" in text and "`topspin-sim x.ini --seed 8`" in text

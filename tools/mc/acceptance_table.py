@@ -96,6 +96,25 @@ def listed_metrics(path):
     return names
 
 
+def cell(s, key):
+    """A statistic of the table; a metric with no sample is null, with its count (never 0)."""
+    return fmt(s[key]) if s.get(key) is not None and s.get("n", 1) else "null (n = 0)"
+
+
+def cpu_per_run(d):
+    """Mean cpu_time_s of the finished runs of DIR (runs.csv), None without any."""
+    import csv
+    cpu = []
+    try:
+        with open(os.path.join(d, "runs.csv")) as f:
+            for r in csv.DictReader(f):
+                if r.get("cpu_time_s"):
+                    cpu.append(float(r["cpu_time_s"]))
+    except OSError:
+        return None
+    return sum(cpu) / len(cpu) if cpu else None
+
+
 def rows_of(d):
     camp, rep = load(d)
     name = name_of(d, camp)
@@ -106,8 +125,8 @@ def rows_of(d):
         if not s["op"]:
             if s["metric"] in listed:  # `metric = report` in the acceptance file: no bar
                 ns = f" ({s['no_sample']} runs without a sample)" if s.get("no_sample") else ""
-                out.append(f"| {name} | `{s['metric']}` | (reported) | {fmt(s['p99'])} | "
-                           f"{fmt(s['max'])} | -{ns} | - | {rep['runs']} |")
+                out.append(f"| {name} | `{s['metric']}` | (reported) | {cell(s, 'p99')} | "
+                           f"{cell(s, 'max')} | -{ns} | - | {rep['runs']} |")
             continue
         judged = (s.get("pass") or 0) + (s.get("fail") or 0)
         if judged:
@@ -117,14 +136,16 @@ def rows_of(d):
         else:
             rate = f"no sample ({s['no_sample']} of {rep['runs']} runs)"
         bar = f"{s['op']} {s['bar']:g}"
-        out.append(f"| {name} | `{s['metric']}` | {bar} | {fmt(s['p99'])} | {fmt(s['max'])} | "
+        out.append(f"| {name} | `{s['metric']}` | {bar} | {cell(s, 'p99')} | {cell(s, 'max')} | "
                    f"{rate} | {fmt(s.get('fail_rate_upper95'))} | {rep['runs']} |")
     info = {"name": name, "runs": rep["runs"], "failed": rep["failed"],
             "length": hours(dur) + (" (shortened)" if shortened else " (full length)"),
             "seed": camp.get("seed"), "rph": rep.get("runs_per_hour"), "jobs": rep.get("jobs"),
             "commit": camp.get("git_commit") or "unknown",
             "resumed": camp.get("git_commits_resumed") or [],
-            "acceptance": camp.get("acceptance"),
+            "acceptance": camp.get("acceptance"), "cpu": cpu_per_run(d),
+            # the checkout the campaign ran in (its scenario is ROOT/sim/scenarios/NAME.ini)
+            "root": os.path.dirname(os.path.dirname(os.path.dirname(camp["scenario"]))),
             "worst": rep["worst"][0] if rep.get("worst") else None}
     return out, info
 
@@ -139,38 +160,40 @@ def table(dirs):
         infos.append(info)
     lines.append("")
     for i in infos:
-        rph = f", {i['rph']:.0f} runs/h with --jobs {i['jobs']}" if i["rph"] else ""
+        rph = f", {i['rph']:.0f} runs/h with --jobs {i['jobs']} as run" if i["rph"] else ""
+        if i["cpu"]:
+            rph += f", {i['cpu']:.3g} CPU-s per run ({3600 / i['cpu']:,.0f} runs/h per quiet core)"
         res = f" (resumed on {', '.join(i['resumed'])})" if i["resumed"] else ""
-        acc = f"; bars and their sources: `{rel(i['acceptance'])}`" if i["acceptance"] else ""
+        acc = f"; bars and their sources: `{rel(i['acceptance'], i['root'])}`" \
+            if i["acceptance"] else ""
         lines.append(f"- {i['name']}: {i['runs']} runs ({i['failed']} failed to finish), "
                      f"scenario {i['length']}, seed {i['seed']}{rph}, measured on commit "
                      f"{i['commit']}{res}{acc}.")
         if i["worst"]:
             w = i["worst"]
-            lines.append(f"  Worst run {w['run']}: {w['why']}; re-run: `{rel(w['repro'])}`")
+            lines.append(f"  Worst run {w['run']}: {w['why']}; re-run: "
+                         f"`{rel(w['repro'], i['root'])}`")
     return "\n".join(lines)
 
 
-def rel(text):
-    """Paths inside this repository written relative to its root (the docs' commands)."""
-    return str(text).replace(ROOT + os.sep, "")
+def rel(text, root=None):
+    """Paths inside this repository (or the checkout the campaign ran in, ROOT) written relative
+    to its root (the docs' commands)."""
+    text = str(text)
+    for r in {ROOT, root or ROOT}:
+        text = text.replace(r + os.sep, "")
+    return text
 
 
 def cost(dirs):
     """Runs per hour of each campaign: as run (engine wall time, shared machine) and CPU-bound
     (3600 s / the mean cpu_time_s of its runs: what one quiet core gives)."""
-    import csv
     lines = ["| campaign | runs x scenario | runs/h as run (jobs) | CPU per run | runs/h per quiet "
              "core |", "|---|---|---|---|---|"]
     for d in dirs:
         camp, rep = load(d)
         dur, _ = scenario_length(camp)
-        cpu = []
-        with open(os.path.join(d, "runs.csv")) as f:
-            for r in csv.DictReader(f):
-                if r.get("cpu_time_s"):
-                    cpu.append(float(r["cpu_time_s"]))
-        mean = sum(cpu) / len(cpu) if cpu else None
+        mean = cpu_per_run(d)
         rph = f"{rep['runs_per_hour']:,.0f} ({rep.get('jobs')})" if rep.get("runs_per_hour") \
             else "- (resumed)"
         lines.append(f"| {name_of(d, camp)} | {rep['runs']} x {hours(dur)} | {rph} | "
