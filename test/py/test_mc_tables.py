@@ -148,3 +148,18 @@ def test_acceptance_table_rows_and_doc_update(tmp_path):
     d = doc.read_text()
     assert d.startswith("# Doc\n\ntext\n") and d.count(at.BEGIN) == 1 and d.count(at.END) == 1
     assert at.main([str(tmp_path / "none")]) == 2
+
+
+def test_runs_per_hour_of_a_resumed_campaign(tmp_path):
+    """A report written by an invocation that ran nothing (every run resumed) has no engine rate:
+    the table takes jobs x 3600 s / the runs' mean wall time, and says so."""
+    fake_campaign(tmp_path / "c", 2, 0)
+    rep = json.loads((tmp_path / "c" / "report.json").read_text())
+    rep.update(runs_per_hour=None, jobs=1)
+    (tmp_path / "c" / "report.json").write_text(json.dumps(rep))
+    (tmp_path / "c" / "runs.csv").write_text("run,wall_s,cpu_time_s\n0,10,4\n1,20,\n")
+    text = at.table([str(tmp_path / "c")])
+    assert "240 runs/h with --jobs 1 as run (from the runs' wall times)" in text
+    assert "4 CPU-s per run (900 runs/h per quiet core)" in text
+    assert "| c | 2 x 24 h | 240 (1) (from the runs' wall times) | 4 s | 900 |" in at.cost(
+        [str(tmp_path / "c")])

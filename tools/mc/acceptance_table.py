@@ -101,18 +101,32 @@ def cell(s, key):
     return fmt(s[key]) if s.get(key) is not None and s.get("n", 1) else "null (n = 0)"
 
 
-def cpu_per_run(d):
-    """Mean cpu_time_s of the finished runs of DIR (runs.csv), None without any."""
+def mean_of(d, col):
+    """Mean of a runs.csv column of DIR over the runs that have it, None without any."""
     import csv
-    cpu = []
+    xs = []
     try:
         with open(os.path.join(d, "runs.csv")) as f:
             for r in csv.DictReader(f):
-                if r.get("cpu_time_s"):
-                    cpu.append(float(r["cpu_time_s"]))
+                if r.get(col):
+                    xs.append(float(r[col]))
     except OSError:
         return None
-    return sum(cpu) / len(cpu) if cpu else None
+    return sum(xs) / len(xs) if xs else None
+
+
+def cpu_per_run(d):
+    """Mean cpu_time_s of the runs of DIR."""
+    return mean_of(d, "cpu_time_s")
+
+
+def runs_per_hour(d, rep):
+    """(runs/h as run, how): the report's (runs executed / engine wall time) or, when its last
+    invocation only resumed finished runs, jobs x 3600 s / the runs' mean wall time."""
+    if rep.get("runs_per_hour"):
+        return rep["runs_per_hour"], ""
+    w = mean_of(d, "wall_s")
+    return (rep.get("jobs", 1) * 3600 / w, " (from the runs' wall times)") if w else (None, "")
 
 
 def rows_of(d):
@@ -140,7 +154,7 @@ def rows_of(d):
                    f"{rate} | {fmt(s.get('fail_rate_upper95'))} | {rep['runs']} |")
     info = {"name": name, "runs": rep["runs"], "failed": rep["failed"],
             "length": hours(dur) + (" (shortened)" if shortened else " (full length)"),
-            "seed": camp.get("seed"), "rph": rep.get("runs_per_hour"), "jobs": rep.get("jobs"),
+            "seed": camp.get("seed"), "rph": runs_per_hour(d, rep), "jobs": rep.get("jobs"),
             "commit": camp.get("git_commit") or "unknown",
             "resumed": camp.get("git_commits_resumed") or [],
             "acceptance": camp.get("acceptance"), "cpu": cpu_per_run(d),
@@ -160,7 +174,8 @@ def table(dirs):
         infos.append(info)
     lines.append("")
     for i in infos:
-        rph = f", {i['rph']:.0f} runs/h with --jobs {i['jobs']} as run" if i["rph"] else ""
+        rate, how = i["rph"]
+        rph = f", {rate:.0f} runs/h with --jobs {i['jobs']} as run{how}" if rate else ""
         if i["cpu"]:
             rph += f", {i['cpu']:.3g} CPU-s per run ({3600 / i['cpu']:,.0f} runs/h per quiet core)"
         res = f" (resumed on {', '.join(i['resumed'])})" if i["resumed"] else ""
@@ -194,8 +209,8 @@ def cost(dirs):
         camp, rep = load(d)
         dur, _ = scenario_length(camp)
         mean = cpu_per_run(d)
-        rph = f"{rep['runs_per_hour']:,.0f} ({rep.get('jobs')})" if rep.get("runs_per_hour") \
-            else "- (resumed)"
+        rate, how = runs_per_hour(d, rep)
+        rph = f"{rate:,.0f} ({rep.get('jobs')}){how}" if rate else "-"
         lines.append(f"| {name_of(d, camp)} | {rep['runs']} x {hours(dur)} | {rph} | "
                      f"{fmt(mean)} s | {fmt(3600 / mean) if mean else '-'} |")
     return "\n".join(lines)
