@@ -54,9 +54,11 @@ def load(d):
 
 
 def scenario_length(camp):
-    """--duration of the campaign, else the scenario's sim.duration_s."""
+    """(length, shortened): --duration of the campaign (shortened unless it is longer than the
+    scenario file's sim.duration_s), else the scenario's sim.duration_s."""
     if camp.get("duration") is not None:
-        return float(camp["duration"]), True
+        own, _ = scenario_length(dict(camp, duration=None))
+        return float(camp["duration"]), own is None or float(camp["duration"]) < own
     try:
         with open(camp["scenario"]) as f:
             text = f.read()
@@ -153,7 +155,9 @@ def rows_of(d):
         out.append(f"| {name} | `{s['metric']}` | {bar} | {cell(s, 'p99')} | {cell(s, 'max')} | "
                    f"{rate} | {fmt(s.get('fail_rate_upper95'))} | {rep['runs']} |")
     info = {"name": name, "runs": rep["runs"], "failed": rep["failed"],
-            "length": hours(dur) + (" (shortened)" if shortened else " (full length)"),
+            "length": hours(dur) + (" (shortened)" if shortened else
+                                    " (full length)" if camp.get("duration") is None else
+                                    " (--duration, longer than the scenario file's)"),
             "seed": camp.get("seed"), "rph": runs_per_hour(d, rep), "jobs": rep.get("jobs"),
             "commit": camp.get("git_commit") or "unknown",
             "resumed": camp.get("git_commits_resumed") or [],
