@@ -117,7 +117,7 @@ def fake_campaign(d, n, fails, duration=None, values=None, acceptance=None):
                   {"metric": "tos.lock_time_s", "op": None, "bar": None, "p99": 1.0,
                    "max": 2.0, "no_sample": 0, "source": ""},
                   {"metric": "tos.L_err_deg", "op": "<=", "bar": 0.05, "p99": None, "max": None,
-                   "pass": 0, "fail": 0, "no_sample": n, "fail_rate_upper95": None,
+                   "n": 0, "pass": 0, "fail": 0, "no_sample": n, "fail_rate_upper95": None,
                    "source": ""}],
         "worst": [{"run": 7, "why": "tos.phase_err_rms_deg = 0.3 (<= 0.2)",
                    "repro": "topspin-sim x.ini --seed 8"}]}))
@@ -137,6 +137,7 @@ def test_acceptance_table_rows_and_doc_update(tmp_path):
     assert tail[5] == "1000 / 1000" and tail[7] == "1000 |"
     assert float(tail[6]) == pytest.approx(1 - 0.05 ** (1 / 1000), rel=2e-3)  # 0.00299
     assert "no sample (1000 of 1000 runs)" in rows[1]
+    assert "| <= 0.05 | null (n = 0) | null (n = 0) |" in rows[1]  # never 0, never blank
     assert "17 / 20 (**fail**)" in rows[2]
     assert "scenario 4 h (shortened)" in text and "scenario 24 h (full length)" in text
     assert "commit abc123" in text and "`topspin-sim x.ini --seed 8`" in text
@@ -147,3 +148,18 @@ def test_acceptance_table_rows_and_doc_update(tmp_path):
     d = doc.read_text()
     assert d.startswith("# Doc\n\ntext\n") and d.count(at.BEGIN) == 1 and d.count(at.END) == 1
     assert at.main([str(tmp_path / "none")]) == 2
+
+
+def test_runs_per_hour_of_a_resumed_campaign(tmp_path):
+    """A report written by an invocation that ran nothing (every run resumed) has no engine rate:
+    the table takes jobs x 3600 s / the runs' mean wall time, and says so."""
+    fake_campaign(tmp_path / "c", 2, 0)
+    rep = json.loads((tmp_path / "c" / "report.json").read_text())
+    rep.update(runs_per_hour=None, jobs=1)
+    (tmp_path / "c" / "report.json").write_text(json.dumps(rep))
+    (tmp_path / "c" / "runs.csv").write_text("run,wall_s,cpu_time_s\n0,10,4\n1,20,\n")
+    text = at.table([str(tmp_path / "c")])
+    assert "240 runs/h with --jobs 1 as run (from the runs' wall times)" in text
+    assert "4 CPU-s per run (900 runs/h per quiet core)" in text
+    assert "| c | 2 x 24 h | 240 (1) (from the runs' wall times) | 4 s | 900 |" in at.cost(
+        [str(tmp_path / "c")])
