@@ -25,8 +25,9 @@ static ts_status_t bdot_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
             double dt_s = (double)(in->mag.t_us - s->t_prev_us) * 1e-6;
             ts_v3_sub(s->bdot_nTps, in->mag.b_body_nT, s->b_prev_nT);
             ts_v3_scale(s->bdot_nTps, 1.0 / dt_s, s->bdot_nTps);
-            for (int i = 0; i < 3; i++)
+            for (int i = 0; i < 3; i++) {
                 s->m_Am2[i] = clamp(-app->cfg.gain * s->bdot_nTps[i], app->cfg.m_max_Am2);
+            }
         }
         ts_v3_copy(s->b_prev_nT, in->mag.b_body_nT);
         s->t_prev_us = in->mag.t_us;
@@ -45,10 +46,12 @@ static ts_status_t report_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     const ts_busloop_app_t *app = (const ts_busloop_app_t *)ctx;
     uint8_t p[6 * 8 + 4 + 4 + 1];
     size_t n = 0;
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         n += ts_put_f64(&p[n], app->st.bdot_nTps[i]);
-    for (int i = 0; i < 3; i++)
+    }
+    for (int i = 0; i < 3; i++) {
         n += ts_put_f64(&p[n], app->st.m_Am2[i]);
+    }
     n += ts_put_u32(&p[n], app->st.steps);
     n += ts_put_u32(&p[n], app->st.mag_invalid);
     p[n++] = ex->mode;
@@ -57,14 +60,16 @@ static ts_status_t report_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 
 static ts_status_t set_param(ts_busloop_config_t *c, const ts_app_param_t *p)
 {
-    if (!p->key || !isfinite(p->value) || p->value < 0.0)
+    if (!p->key || !isfinite(p->value) || p->value < 0.0) {
         return TS_ERR_ARG;
-    if (strcmp(p->key, "busloop.gain") == 0)
+    }
+    if (strcmp(p->key, "busloop.gain") == 0) {
         c->gain = p->value;
-    else if (strcmp(p->key, "busloop.m_max_Am2") == 0)
+    } else if (strcmp(p->key, "busloop.m_max_Am2") == 0) {
         c->m_max_Am2 = p->value;
-    else
+    } else {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
@@ -74,14 +79,17 @@ static ts_status_t busloop_init(void *mem, ts_time_us_t t0_us, const ts_app_para
                                 size_t n_params)
 {
     ts_busloop_app_t *app = (ts_busloop_app_t *)mem;
-    if (!app || (n_params && !params))
+    if (!app || (n_params && !params)) {
         return TS_ERR_ARG;
+    }
     memset(app, 0, sizeof *app);
     app->cfg.gain = 2.0e-2;
     app->cfg.m_max_Am2 = 1.0;
-    for (size_t i = 0; i < n_params; i++)
-        if (set_param(&app->cfg, &params[i]) != TS_OK)
+    for (size_t i = 0; i < n_params; i++) {
+        if (set_param(&app->cfg, &params[i]) != TS_OK) {
             return TS_ERR_ARG;
+        }
+    }
     return busloop_start(app, t0_us);
 }
 
@@ -91,8 +99,9 @@ static ts_status_t busloop_start(ts_busloop_app_t *app, ts_time_us_t t0_us)
     ts_status_t st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, TS_BUSLOOP_MODE_COUNT,
                                   TS_BUSLOOP_MODE_DETUMBLE);
     const ts_task_t tasks[] = {{"bdot", 1, 0, bdot_task, app}, {"report", 10, 9, report_task, app}};
-    for (size_t i = 0; st == TS_OK && i < sizeof tasks / sizeof tasks[0]; i++)
+    for (size_t i = 0; st == TS_OK && i < sizeof tasks / sizeof tasks[0]; i++) {
         st = ts_exec_add_task(&app->exec, &tasks[i]);
+    }
     app->exec.t_us = t0_us;
     return st;
 }
@@ -144,10 +153,12 @@ static size_t busloop_tm_fields(const void *mem, ts_tm_field_t *f, size_t max)
         {"busloop.mag_invalid", (double)s->mag_invalid},
     };
     size_t n = sizeof all / sizeof all[0];
-    if (n > max)
+    if (n > max) {
         n = max;
-    for (size_t i = 0; i < n; i++)
+    }
+    for (size_t i = 0; i < n; i++) {
         f[i] = all[i];
+    }
     return n;
 }
 

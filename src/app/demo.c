@@ -31,8 +31,9 @@ static ts_status_t summary_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     const ts_demo_state_t *s = (const ts_demo_state_t *)ctx;
     uint8_t p[4 * 8 + 8 + 8 + 1];
     size_t n = 0;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 4; i++) {
         n += ts_put_f64(&p[n], s->q_body_eci[i]);
+    }
     n += ts_put_f64(&p[n], s->phase_rad);
     n += ts_put_u32(&p[n], s->spin_steps);
     n += ts_put_u32(&p[n], s->slow_steps);
@@ -42,13 +43,15 @@ static ts_status_t summary_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 
 ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     memset(app, 0, sizeof *app);
     ts_status_t st =
         ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, DEMO_MODE_COUNT, DEMO_MODE_SAFE);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     ts_quat_identity(app->demo.q_body_eci);
     /* 0.5 rpm spin about z with 0.2 deg/s transverse rate: a slow coning motion */
     ts_v3_set(app->demo.w_body_radps, 0.2 * TS_DEG2RAD, 0.0, TS_TWO_PI / 120.0);
@@ -57,9 +60,11 @@ ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
         {"slow", 5, 2, slow_task, &app->demo},
         {"summary", 10, 9, summary_task, &app->demo},
     };
-    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
-        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++) {
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK) {
             return st;
+        }
+    }
     ts_tc_t tc = {t0_us + 3 * TS_US_PER_S, TS_TC_EXEC_SET_MODE, 1, {DEMO_MODE_NOMINAL}};
     app->exec.t_us = t0_us;
     return ts_exec_tc_timetag(&app->exec, &tc);
@@ -67,8 +72,9 @@ ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
 
 ts_status_t ts_demo_app_step(ts_demo_app_t *app, ts_time_us_t t_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     return ts_exec_step(&app->exec, t_us);
 }
 
@@ -77,8 +83,9 @@ static ts_status_t demo_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
                              size_t n_params)
 {
     (void)params;
-    if (n_params != 0)
+    if (n_params != 0) {
         return TS_ERR_ARG; /* the demo takes no parameters */
+    }
     return ts_demo_app_init((ts_demo_app_t *)mem, t0_us);
 }
 

@@ -79,39 +79,42 @@ static ts_status_t apply_special(ts_interball_app_t *app, const char *key, doubl
 {
     ts_tos_config_t *c = &app->cfg;
     int64_t iv;
-    if (apply_orbit_param(app, key, v))
+    if (apply_orbit_param(app, key, v)) {
         return TS_OK;
-    if (strcmp(key, "tos.period_min_s") == 0 && v > 0.0)
+    }
+    if (strcmp(key, "tos.period_min_s") == 0 && v > 0.0) {
         c->omega_max_radps = TS_TWO_PI / v;
-    else if (strcmp(key, "tos.period_max_s") == 0 && v > 0.0)
+    } else if (strcmp(key, "tos.period_max_s") == 0 && v > 0.0) {
         c->omega_min_radps = TS_TWO_PI / v;
-    else if (strcmp(key, "tos.min_sun_field_deg") == 0 && v >= 0.0 && v < 90.0)
+    } else if (strcmp(key, "tos.min_sun_field_deg") == 0 && v >= 0.0 && v < 90.0) {
         c->min_sin_sv = sin(v * TS_DEG2RAD);
-    else if (strcmp(key, "tos.harmonics") == 0 && ts_app_param_int(v, 0, 3, &iv))
+    } else if (strcmp(key, "tos.harmonics") == 0 && ts_app_param_int(v, 0, 3, &iv)) {
         c->harmonics = (unsigned)iv; /* integers: checked, 2.5 is refused (app_param.h) */
-    else if (strcmp(key, "tos.mode") == 0 && ts_app_param_int(v, 0, TS_TOS_MODE_COUNT - 1, &iv))
+    } else if (strcmp(key, "tos.mode") == 0 && ts_app_param_int(v, 0, TS_TOS_MODE_COUNT - 1, &iv)) {
         app->tos_mode0 = (uint8_t)iv;
-    else if (strcmp(key, "tos.field_degree") == 0 && ts_app_param_int(v, 1, TS_IGRF_NMAX, &iv))
+    } else if (strcmp(key, "tos.field_degree") == 0 && ts_app_param_int(v, 1, TS_IGRF_NMAX, &iv)) {
         app->refs_cfg.field_degree = (unsigned)iv;
-    else if (strcmp(key, "refs.pole_of_date") == 0 && ts_app_param_int(v, 0, 1, &iv))
+    } else if (strcmp(key, "refs.pole_of_date") == 0 && ts_app_param_int(v, 0, 1, &iv)) {
         app->refs_cfg.pole_of_date = iv == 1;
-    else if (strcmp(key, "tos.use_codes") == 0)
+    } else if (strcmp(key, "tos.use_codes") == 0) {
         app->use_codes = v != 0.0;
-    else if (strcmp(key, "tos.sun_lsb_arcmin") == 0 && v > 0.0 && v <= 60.0)
+    } else if (strcmp(key, "tos.sun_lsb_arcmin") == 0 && v > 0.0 && v <= 60.0) {
         app->sun_lsb_arcmin = v;
-    else if (strcmp(key, "tos.sun_theta_arcmin") == 0 && fabs(v) <= 5400.0)
+    } else if (strcmp(key, "tos.sun_theta_arcmin") == 0 && fabs(v) <= 5400.0) {
         app->sun_theta_arcmin = v;
-    else if (strcmp(key, "tos.sun_psi_arcmin") == 0 && fabs(v) <= 5400.0)
+    } else if (strcmp(key, "tos.sun_psi_arcmin") == 0 && fabs(v) <= 5400.0) {
         app->sun_psi_arcmin = v;
-    else
+    } else {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
 static ts_status_t apply_param(ts_interball_app_t *app, const ts_app_param_t *p)
 {
-    if (!p->key || !isfinite(p->value))
+    if (!p->key || !isfinite(p->value)) {
         return TS_ERR_ARG;
+    }
     for (size_t i = 0; i < sizeof k_params / sizeof k_params[0]; i++) {
         if (strcmp(p->key, k_params[i].key) == 0) {
             double *dst = (double *)(void *)((unsigned char *)&app->cfg + k_params[i].off);
@@ -138,8 +141,9 @@ static void onboard_refs(ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_inpu
     ts_v3_copy(ri.orbit_r_eci_km, o->r_eci_km);
     ts_refs_output_t r;
     (void)ts_refs_step(&app->refs, &app->refs_cfg, t_us, &ri, &r);
-    if (!r.pos_valid || !r.sun_valid)
+    if (!r.pos_valid || !r.sun_valid) {
         return;
+    }
     in->alt_km = r.alt_km;
     ts_v3_copy(in->r_eci_km, r.r_eci_km);
     in->pos_valid = true;
@@ -155,14 +159,16 @@ static void make_input(ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_input_
     const ts_sensors_t *s = &app->sensors;
     memset(in, 0, sizeof *in);
     in->sun_valid = s->sun2.valid;
-    if (s->sun2.valid && app->use_codes)
+    if (s->sun2.valid && app->use_codes) {
         ts_tos_sun_decode(s->sun2.k1, s->sun2.k2, app->sun_lsb_arcmin, app->sun_theta_arcmin,
                           app->sun_psi_arcmin, in->s_body);
-    else if (s->sun2.valid)
+    } else if (s->sun2.valid) {
         ts_v3_copy(in->s_body, s->sun2.s_body);
+    }
     in->mag_valid = s->mag.valid;
-    if (s->mag.valid)
+    if (s->mag.valid) {
         ts_v3_copy(in->b_body_nT, s->mag.b_body_nT);
+    }
     onboard_refs(app, t_us, in);
 }
 
@@ -180,8 +186,9 @@ static ts_status_t ts_tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     if (app->out.window_done) {
         uint8_t p[TS_TOS_TM_PAYLOAD_BYTES];
         size_t n = ts_tos_tm_payload(&app->tos, p, sizeof p);
-        if (n > 0 && ts_tm_push(&ex->tm, TS_TM_TOS, 1, t_us, p, n) == TS_OK)
+        if (n > 0 && ts_tm_push(&ex->tm, TS_TM_TOS, 1, t_us, p, n) == TS_OK) {
             app->tm_windows++;
+        }
     }
     return st;
 }
@@ -191,8 +198,9 @@ static ts_status_t ts_tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 static ts_status_t orbit_task_fn(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
 {
     ts_interball_app_t *app = (ts_interball_app_t *)ctx;
-    if (!app->orbit.state.has_state)
+    if (!app->orbit.state.has_state) {
         return TS_OK;
+    }
     return ts_orbit_app_task(&app->orbit, ex, t_us);
 }
 
@@ -245,16 +253,19 @@ static ts_status_t ib_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t o
  * from the reference block or a later uplink). */
 static ts_status_t init_orbit(ts_interball_app_t *app, ts_time_us_t t0_us)
 {
-    if (app->orbit_given == 0u)
+    if (app->orbit_given == 0u) {
         return TS_OK;
-    if (app->orbit_given != 0x3Fu)
+    }
+    if (app->orbit_given != 0x3Fu) {
         return TS_ERR_ARG;
+    }
     ts_orbit_uplink_t u = {t0_us, {0}, {0}};
     ts_v3_copy(u.r_eci_km, app->orbit_r0_km);
     ts_v3_copy(u.v_eci_kmps, app->orbit_v0_kmps);
     if (ts_orbit_init(&app->orbit.state, &app->orbit.config) != TS_OK ||
-        ts_orbit_set_state(&app->orbit.state, &app->orbit.config, &u) != TS_OK)
+        ts_orbit_set_state(&app->orbit.state, &app->orbit.config, &u) != TS_OK) {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
@@ -263,8 +274,9 @@ static ts_status_t start(ts_interball_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
                                   const ts_app_param_t *params, size_t n_params)
 {
-    if (!app || (n_params > 0 && !params))
+    if (!app || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
+    }
     memset(app, 0, sizeof *app);
     ts_tos_config_default(&app->cfg);
     app->sun_lsb_arcmin = 0.5;
@@ -274,18 +286,22 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     app->refs_cfg.field_degree = 8;           /* ROSAT flew degree 8; the onboard model */
     app->refs_cfg.sun_from_spacecraft = true; /* the Moon-distance apogee: parallax matters */
     ts_status_t st = ts_tos_init(&app->tos, &app->cfg);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     ts_orbit_config_t oc;
     ts_orbit_config_default(&oc); /* RK4 10 s, Sun + Moon (ephem.h) */
     set_zonals(&oc, 4u);          /* J2..J4: J3/J4 are km over a day at a 500 km perigee */
     oc.forces.flags |= TS_ORBIT_F_POLE_OF_DATE; /* about the pole of date, as the Earth is */
-    if ((st = ts_orbit_app_init(&app->orbit, &oc, 0)) != TS_OK)
+    if ((st = ts_orbit_app_init(&app->orbit, &oc, 0)) != TS_OK) {
         return st;
+    }
     app->tos_mode0 = app->tos.mode;
-    for (size_t i = 0; i < n_params; i++)
-        if (apply_param(app, &params[i]) != TS_OK)
+    for (size_t i = 0; i < n_params; i++) {
+        if (apply_param(app, &params[i]) != TS_OK) {
             return TS_ERR_ARG;
+        }
+    }
     return start(app, t0_us);
 }
 
@@ -298,12 +314,14 @@ static ts_status_t start(ts_interball_app_t *app, ts_time_us_t t0_us)
     if ((st = ts_orbit_app_init(&app->orbit, &oc, 0)) != TS_OK ||
         (st = init_orbit(app, t0_us)) != TS_OK ||
         (st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK ||
-        (st = ts_tos_init(&app->tos, &app->cfg)) != TS_OK)
+        (st = ts_tos_init(&app->tos, &app->cfg)) != TS_OK) {
         return st;
+    }
     app->tos.mode = app->tos_mode0;
     st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, IB_MODE_COUNT, IB_MODE_NOMINAL);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     /* the orbit task first: the TS task of the same frame uses its position */
     const ts_task_t orbit_task = {"orbit", 1, 0, orbit_task_fn, app};
     const ts_task_t task = {"tos", 1, 0, ts_tos_task, app};
@@ -312,19 +330,22 @@ static ts_status_t start(ts_interball_app_t *app, ts_time_us_t t0_us)
     if ((st = ts_exec_add_task(&app->exec, &orbit_task)) != TS_OK ||
         (st = ts_exec_add_task(&app->exec, &task)) != TS_OK ||
         (st = ts_exec_add_tc_handler(&app->exec, &tc)) != TS_OK ||
-        (st = ts_exec_add_tc_handler(&app->exec, &orbit_tc)) != TS_OK)
+        (st = ts_exec_add_tc_handler(&app->exec, &orbit_tc)) != TS_OK) {
         return st;
+    }
     app->exec.t_us = t0_us;
     return TS_OK;
 }
 
 ts_status_t ts_interball_app_step(ts_interball_app_t *app, ts_time_us_t t_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = ts_exec_step(&app->exec, t_us);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         app->step_errors++;
+    }
     return st;
 }
 

@@ -6,8 +6,9 @@
 bool ts_app_param_int(double v, int64_t lo, int64_t hi, int64_t *out)
 {
     /* the comparisons are done in double: lo and hi are exact when |lo|, |hi| <= 2^53 */
-    if (!out || !isfinite(v) || v != floor(v) || v < (double)lo || v > (double)hi)
+    if (!out || !isfinite(v) || v != floor(v) || v < (double)lo || v > (double)hi) {
         return false;
+    }
     *out = (int64_t)v;
     return true;
 }
@@ -15,8 +16,9 @@ bool ts_app_param_int(double v, int64_t lo, int64_t hi, int64_t *out)
 bool ts_app_param_u8(double v, uint8_t lo, uint8_t hi, uint8_t *out)
 {
     int64_t i;
-    if (!out || !ts_app_param_int(v, lo, hi, &i))
+    if (!out || !ts_app_param_int(v, lo, hi, &i)) {
         return false;
+    }
     *out = (uint8_t)i;
     return true;
 }
@@ -24,8 +26,9 @@ bool ts_app_param_u8(double v, uint8_t lo, uint8_t hi, uint8_t *out)
 bool ts_app_param_us(double v, double lo_s, double hi_s, ts_time_us_t *out)
 {
     const double max_s = 9.2e12; /* 9.2e18 us < 2^63 */
-    if (!out || !isfinite(v) || !(lo_s >= -max_s) || !(hi_s <= max_s) || v < lo_s || v > hi_s)
+    if (!out || !isfinite(v) || !(lo_s >= -max_s) || !(hi_s <= max_s) || v < lo_s || v > hi_s) {
         return false;
+    }
     *out = (ts_time_us_t)llround(v * 1e6);
     return true;
 }

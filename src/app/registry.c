@@ -25,11 +25,14 @@ const ts_app_ops_t *const ts_app_registry[] = {
 
 const ts_app_ops_t *ts_app_find(const char *name)
 {
-    if (!name)
+    if (!name) {
         return NULL;
-    for (size_t i = 0; ts_app_registry[i]; i++)
-        if (strcmp(ts_app_registry[i]->name, name) == 0)
+    }
+    for (size_t i = 0; ts_app_registry[i]; i++) {
+        if (strcmp(ts_app_registry[i]->name, name) == 0) {
             return ts_app_registry[i];
+        }
+    }
     return NULL;
 }
 
@@ -47,8 +50,9 @@ void ts_app_refs_input(const ts_sensors_t *s, ts_refs_input_t *in)
 size_t ts_tm_fields_copy(ts_tm_field_t *dst, size_t max, const ts_tm_field_t *src, size_t n)
 {
     size_t k = n < max ? n : max;
-    for (size_t i = 0; i < k; i++)
+    for (size_t i = 0; i < k; i++) {
         dst[i] = src[i];
+    }
     return k;
 }
 
@@ -75,8 +79,9 @@ ts_status_t ts_app_tc_dispatch(const ts_app_tc_entry_t *table, size_t n, void *a
         if (e->opcode != opcode) {
             continue;
         }
-        if (len < e->len_min || len > e->len_max || (len > 0u && d == NULL))
+        if (len < e->len_min || len > e->len_max || (len > 0u && d == NULL)) {
             return TS_ERR_ARG;
+        }
         if (e->range != NULL) {
             const ts_status_t st = e->range(app, opcode, d, len);
             if (st != TS_OK) {

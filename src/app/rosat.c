@@ -68,8 +68,9 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
     ts_v3_set(c->sun_axis_body, -1.0, 0.0, 0.0);
     c->n_wheels = 4;
     const double k = 1.0 / sqrt(3.0);
-    for (int j = 0; j < 4; j++)
+    for (int j = 0; j < 4; j++) {
         ts_v3_set(c->wheel_axis_body[j], (j & 1) ? -k : k, (j & 2) ? -k : k, k);
+    }
     c->wheel_inertia_kgm2 = 0.2;
     c->torque_max_Nm = 0.2;
     c->unload_gain_per_s = 0.002;
@@ -106,53 +107,61 @@ static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, dou
     ts_rosat_ctrl_config_t *c = &app->ctrl_cfg;
     /* integers and times are converted checked: out of range is refused, never wrapped */
     const double day_s = 86400.0;
-    if (strcmp(key, "rosat.mode") == 0)
+    if (strcmp(key, "rosat.mode") == 0) {
         return ts_app_param_u8(v, 0, (uint8_t)(TS_ROSAT_MODE_COUNT - 1), mode) ? TS_OK
                                                                                : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.gyro_mask") == 0)
+    }
+    if (strcmp(key, "rosat.gyro_mask") == 0) {
         return ts_app_param_u8(v, 0, (uint8_t)((1u << TS_MAX_GYROS) - 1u),
                                &app->rs_cfg.gyro_enable_mask)
                    ? TS_OK
                    : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.mag_period_s") == 0)
+    }
+    if (strcmp(key, "rosat.mag_period_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.period_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.unload_period_s") == 0)
+    }
+    if (strcmp(key, "rosat.unload_period_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &c->period_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.blank_s") == 0)
+    }
+    if (strcmp(key, "rosat.blank_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &c->blank_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.settle_s") == 0)
+    }
+    if (strcmp(key, "rosat.settle_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us) ? TS_OK : TS_ERR_RANGE;
+    }
     if (strcmp(key, "refs.field_degree") == 0) {
         uint8_t deg;
-        if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg))
+        if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg)) {
             return TS_ERR_RANGE;
+        }
         app->cfg.field_degree = deg;
-    } else if (strcmp(key, "rosat.unload_inhibit_shadow") == 0)
+    } else if (strcmp(key, "rosat.unload_inhibit_shadow") == 0) {
         c->inhibit_in_shadow = v != 0.0;
-    else if (strcmp(key, "rosat.update_limit_deg") == 0)
+    } else if (strcmp(key, "rosat.update_limit_deg") == 0) {
         app->att_cfg.update_limit_rad = v * TS_DEG2RAD;
-    else if (strcmp(key, "rosat.unobs_angle_deg") == 0)
+    } else if (strcmp(key, "rosat.unobs_angle_deg") == 0) {
         app->mag_cfg.unobs_angle_rad = v * TS_DEG2RAD;
-    else if (strcmp(key, "rosat.euler_coil_torque") == 0)
+    } else if (strcmp(key, "rosat.euler_coil_torque") == 0) {
         app->cfg.euler_coil_torque = v != 0.0;
-    else if (strcmp(key, "rosat.kp") == 0)
+    } else if (strcmp(key, "rosat.kp") == 0) {
         c->kp_Nm_per_rad = v;
-    else if (strcmp(key, "rosat.kd") == 0)
+    } else if (strcmp(key, "rosat.kd") == 0) {
         c->kd_Nms_per_rad = v;
-    else if (strcmp(key, "rosat.unload_gain") == 0)
+    } else if (strcmp(key, "rosat.unload_gain") == 0) {
         c->unload_gain_per_s = v;
-    else if (strcmp(key, "rosat.coil_max_Am2") == 0)
+    } else if (strcmp(key, "rosat.coil_max_Am2") == 0) {
         c->coil_max_Am2 = v;
-    else if (strcmp(key, "rosat.h_bias_Nms") == 0) /* momentum bias along the sun axis (-x) */
+    } else if (strcmp(key, "rosat.h_bias_Nms") == 0) { /* momentum bias along the sun axis (-x) */
         ts_v3_scale(c->h_bias_body_Nms, v, c->sun_axis_body);
-    else if (strcmp(key, "rosat.wheel_inertia_kgm2") == 0)
+    } else if (strcmp(key, "rosat.wheel_inertia_kgm2") == 0) {
         c->wheel_inertia_kgm2 = v;
-    else if (strcmp(key, "rosat.Jxx") == 0 || strcmp(key, "rosat.Jyy") == 0 ||
-             strcmp(key, "rosat.Jzz") == 0) {
+    } else if (strcmp(key, "rosat.Jxx") == 0 || strcmp(key, "rosat.Jyy") == 0 ||
+               strcmp(key, "rosat.Jzz") == 0) {
         const size_t n = strlen(key); /* the axis from the last two letters, whatever the prefix */
         app->rs_cfg.inertia_kgm2.m[key[n - 2u] - 'x'][key[n - 1u] - 'x'] = v;
-    } else
+    } else {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
@@ -169,8 +178,9 @@ static ts_status_t init_modules(ts_rosat_app_t *app, ts_time_us_t t0_us, const d
         (st = ts_rosat_att_init(&app->att, &app->att_cfg)) != TS_OK ||
         /* the estimate is valid one frame before the first frame, which propagates it */
         (st = ts_rosat_att_set(&app->att, t0_us - TS_EXEC_DEFAULT_FRAME_US, q0)) != TS_OK ||
-        (st = ts_rosat_ctrl_init(&app->ctrl, &app->ctrl_cfg)) != TS_OK)
+        (st = ts_rosat_ctrl_init(&app->ctrl, &app->ctrl_cfg)) != TS_OK) {
         return st;
+    }
     return TS_OK;
 }
 
@@ -179,22 +189,26 @@ static ts_status_t start(ts_rosat_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
                               size_t n_params)
 {
-    if (!app || (n_params > 0 && !params))
+    if (!app || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
+    }
     memset(app, 0, sizeof *app);
     ts_rosat_app_defaults(app);
     double q0[4] = {1, 0, 0, 0}, qt[4] = {1, 0, 0, 0};
     bool have_qt = false;
     uint8_t mode = TS_ROSAT_MODE_SURVIVAL;
     for (size_t i = 0; i < n_params; i++) {
-        if (!params[i].key || !isfinite(params[i].value))
+        if (!params[i].key || !isfinite(params[i].value)) {
             return TS_ERR_ARG;
+        }
         ts_status_t st = set_param(app, params[i].key, params[i].value, q0, qt, &have_qt, &mode);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return st;
+        }
     }
-    if (mode >= TS_ROSAT_MODE_COUNT)
+    if (mode >= TS_ROSAT_MODE_COUNT) {
         return TS_ERR_RANGE;
+    }
     for (int i = 0; i < TS_MAX_GYROS; i++) { /* a mounting axis is a unit vector (1e-6) */
         if (!(fabs(ts_v3_norm(app->cfg.gyro_axis_body[i]) - 1.0) <= 1e-6)) {
             return TS_ERR_RANGE;
@@ -213,20 +227,25 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
 static ts_status_t start(ts_rosat_app_t *app, ts_time_us_t t0_us)
 {
     ts_status_t st = init_modules(app, t0_us, app->q0_eci);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     /* onboard models as flown: IGRF every 1 s, extrapolated; the apparent Sun every 10 s */
     app->refs_cfg = (ts_refs_config_t){
         app->cfg.field_degree, TS_US_PER_S, true, 10 * TS_US_PER_S, false, true, false, 0, NULL};
-    if ((st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK)
+    if ((st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK) {
         return st;
+    }
     if ((st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, TS_ROSAT_MODE_COUNT,
-                           app->mode0)) != TS_OK)
+                           app->mode0)) != TS_OK) {
         return st;
+    }
     const ts_task_t tasks[] = {{"amcs", 1, 0, amcs_task, app}, {"rosat_hk", 10, 5, hk_task, app}};
-    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
-        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++) {
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK) {
             return st;
+        }
+    }
     ts_tc_handler_t h = {0x0500, 0x05FF, rosat_tc, app};
     app->exec.t_us = t0_us;
     return ts_exec_add_tc_handler(&app->exec, &h);
@@ -323,18 +342,21 @@ static void onboard_refs(ts_rosat_app_t *app, ts_time_us_t t_us)
     ts_refs_input_t ri;
     ts_app_refs_input(&app->sensors, &ri);
     (void)ts_refs_step(&app->refs, &app->refs_cfg, t_us, &ri, &app->ref);
-    if (app->ref.field_stale)
+    if (app->ref.field_stale) {
         app->ref.field_valid = false;
+    }
 }
 
 static bool compute_shadow(const ts_rosat_app_t *app)
 {
     const ts_sensors_t *se = &app->sensors;
-    if (!app->ref.pos_valid || !app->ref.sun_valid)
+    if (!app->ref.pos_valid || !app->ref.sun_valid) {
         return !se->sun2.valid;
+    }
     double s[3];
-    if (ts_v3_unit(s, app->ref.sun_eci) != TS_OK)
+    if (ts_v3_unit(s, app->ref.sun_eci) != TS_OK) {
         return !se->sun2.valid;
+    }
     /* cylindrical shadow: behind the Earth and within one Earth radius of the sun line */
     double along = ts_v3_dot(app->ref.r_eci_km, s), perp[3];
     ts_v3_axpy(perp, -along, s, app->ref.r_eci_km);
@@ -351,8 +373,9 @@ static uint8_t gyro_inputs(ts_rosat_app_t *app, ts_rosat_ratesel_input_t *ri)
         ts_v3_copy(ri->gyro_axis_body[i], app->cfg.gyro_axis_body[i]); /* configuration */
         ri->gyro_rate_radps[i] = se->gyro.rate_radps[i] - app->att.drift_radps[i];
         if (se->gyro.valid[i] && isfinite(se->gyro.rate_radps[i]) &&
-            ((unsigned)app->rs_cfg.gyro_enable_mask & (1u << i)) != 0u)
+            ((unsigned)app->rs_cfg.gyro_enable_mask & (1u << i)) != 0u) {
             mask = (uint8_t)(mask | (1u << i));
+        }
     }
     return mask;
 }
@@ -369,13 +392,17 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
     ts_v3_copy(mi.b_ref_nT, app->ref.b_eci_nT);
     memcpy(mi.q_body_ref, app->att.q_body_eci, sizeof mi.q_body_ref);
     mi.coils_on = app->ctrl_out.coils_on;
-    for (uint8_t i = 0; i < ri->n_gyro; i++)
-        if (((unsigned)gmask & (1u << i)) != 0u)
+    for (uint8_t i = 0; i < ri->n_gyro; i++) {
+        if (((unsigned)gmask & (1u << i)) != 0u) {
             ts_v3_copy(mi.gyro_axis_body[mi.n_gyro++], ri->gyro_axis_body[i]);
-    if (ts_rosat_magrate_step(&app->mag, &app->mag_cfg, t_us, &mi, &app->mag_out) != TS_OK)
+        }
+    }
+    if (ts_rosat_magrate_step(&app->mag, &app->mag_cfg, t_us, &mi, &app->mag_out) != TS_OK) {
         app->status_errors++;
-    if (app->mag_out.new_rate)
+    }
+    if (app->mag_out.new_rate) {
         app->t_mag_rate_us = t_us;
+    }
 }
 
 static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
@@ -388,8 +415,9 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
         app->have_sun_prev = false;
         return;
     }
-    if (app->have_sun_prev && t_us - app->t_sun_prev_us < app->cfg.sun_rate_dt_us)
+    if (app->have_sun_prev && t_us - app->t_sun_prev_us < app->cfg.sun_rate_dt_us) {
         return;
+    }
     if (app->have_sun_prev) {
         double dref[3], dref_b[3];
         ts_v3_sub(dref, app->ref.sun_eci, app->sun_prev_eci);
@@ -475,8 +503,9 @@ static void select_rate(ts_rosat_app_t *app, ts_time_us_t t_us, ts_rosat_ratesel
     known_torque(app, ri->torque_body_Nm);
     ri->prior_scale = app->ctrl_out.coils_on && !app->cfg.euler_coil_torque ? 10.0 : 1.0;
     ts_v3_copy(ri->h_wheels_body_Nms, app->ctrl_out.h_wheels_body_Nms);
-    if (ts_rosat_ratesel_step(&app->rs, &app->rs_cfg, t_us, ri, &app->rs_out) != TS_OK)
+    if (ts_rosat_ratesel_step(&app->rs, &app->rs_cfg, t_us, ri, &app->rs_out) != TS_OK) {
         app->status_errors++;
+    }
 }
 
 static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
@@ -495,10 +524,12 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
     ai.mag_valid = app->mag_out.sampled && app->ref.field_valid; /* clean (coil-free) samples */
     ts_v3_copy(ai.b_body_nT, se->mag.b_body_nT);
     ts_v3_copy(ai.b_eci_nT, app->ref.b_eci_nT);
-    if (ts_rosat_att_step(&app->att, &app->att_cfg, t_us, &ai, &app->att_out) != TS_OK)
+    if (ts_rosat_att_step(&app->att, &app->att_cfg, t_us, &ai, &app->att_out) != TS_OK) {
         app->status_errors++;
-    if (app->att_out.sun_used && app->att_out.mag_used)
+    }
+    if (app->att_out.sun_used && app->att_out.mag_used) {
         app->t_combined_us = t_us;
+    }
 }
 
 /* Solar-array constraint (15 deg): the sun sensor disagreeing with the estimate by more means the
@@ -506,12 +537,14 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
 static void fdir_sun(const ts_rosat_app_t *app, ts_exec_t *ex)
 {
     const ts_sensors_t *se = &app->sensors;
-    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !app->ref.sun_valid)
+    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !app->ref.sun_valid) {
         return;
+    }
     double s_pred[3];
     ts_quat_rotate_frame(s_pred, app->att.q_body_eci, app->ref.sun_eci);
-    if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad)
+    if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad) {
         (void)ts_exec_set_mode(ex, TS_ROSAT_MODE_SURVIVAL, 0x0550);
+    }
 }
 
 /* Star-acquisition support: a recent combined sun + magnetometer update within the gate. */
@@ -527,10 +560,11 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_ctrl_input_t ci;
     memset(&ci, 0, sizeof ci);
-    if (ex->mode == TS_ROSAT_MODE_SURVIVAL)
+    if (ex->mode == TS_ROSAT_MODE_SURVIVAL) {
         ci.mode = se->sun2.valid && !app->in_shadow ? TS_ROSAT_CTRL_SUN : TS_ROSAT_CTRL_HOLD;
-    else
+    } else {
         ci.mode = TS_ROSAT_CTRL_INERTIAL;
+    }
     memcpy(ci.q_body_eci, app->att.q_body_eci, sizeof ci.q_body_eci);
     ts_v3_copy(ci.w_body_radps, app->rs_out.w_body_radps);
     memcpy(ci.q_target_eci, app->q_target_eci, sizeof ci.q_target_eci);
@@ -541,11 +575,13 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
     ts_quat_rotate_frame(ci.b_body_nT, app->att.q_body_eci, app->ref.b_eci_nT);
     ci.wheels_valid = se->wheels.valid && se->wheels.n >= app->ctrl_cfg.n_wheels;
     memcpy(ci.wheel_speed_radps, se->wheels.speed_radps, sizeof ci.wheel_speed_radps);
-    if (ts_rosat_ctrl_step(&app->ctrl, &app->ctrl_cfg, t_us, &ci, &app->ctrl_out) != TS_OK)
+    if (ts_rosat_ctrl_step(&app->ctrl, &app->ctrl_cfg, t_us, &ci, &app->ctrl_out) != TS_OK) {
         app->status_errors++;
+    }
     ts_actuators_t *a = &app->actuators;
-    for (int j = 0; j < TS_MAX_WHEELS; j++)
+    for (int j = 0; j < TS_MAX_WHEELS; j++) {
         a->wheel_torque_Nm[j] = j < app->ctrl_cfg.n_wheels ? app->ctrl_out.wheel_torque_Nm[j] : 0.0;
+    }
     for (int i = 0; i < TS_MAX_COILS; i++) {
         a->coil_dipole_Am2[i] = i < 3 ? app->ctrl_out.coil_dipole_Am2[i] : 0.0;
         a->coil_on[i] = i < 3 && app->ctrl_out.coils_on;
@@ -596,12 +632,15 @@ static ts_status_t hk_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     uint8_t
         p[7 * 8 + 2 * 4 + 4 + 4]; /* q, w (f64); drift (f32); switches; src, flags, mode, errors */
     size_t n = 0;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 4; i++) {
         n += ts_put_f64(&p[n], app->att.q_body_eci[i]);
-    for (int i = 0; i < 3; i++)
+    }
+    for (int i = 0; i < 3; i++) {
         n += ts_put_f64(&p[n], app->rs_out.w_body_radps[i]);
-    for (int i = 0; i < 2; i++)
+    }
+    for (int i = 0; i < 2; i++) {
         n += ts_put_f32(&p[n], (float)app->att.drift_radps[i]);
+    }
     n += ts_put_u32(&p[n], app->rs.n_switches);
     p[n++] = (uint8_t)app->rs.src;
     p[n++] = (uint8_t)((app->in_shadow ? 1u : 0u) | (app->mag_out.unobservable ? 2u : 0u) |
@@ -624,8 +663,9 @@ ts_status_t ts_rosat_app_reset(ts_rosat_app_t *app, ts_time_us_t t_us)
 
 ts_status_t ts_rosat_app_step(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     return ts_exec_step(&app->exec, t_us);
 }
 

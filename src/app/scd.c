@@ -78,8 +78,9 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
         i = i * 10u + (unsigned)(*p++ - '0');
         digits++;
     }
-    if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9)
+    if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9) {
         return TS_ERR_ARG;
+    }
     if (strcmp(p, "_t_s") == 0 && v >= 0) {
         a->plan[i].t_s = (int32_t)v;
         a->plan[i].given |= 1u;
@@ -114,20 +115,25 @@ static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
 {
     int64_t n_plan, id; /* id: checked here, used as a->plan_id by plan_block */
     if (!ts_app_param_int(a->plan_n, 0, SCD_PLAN_MAX, &n_plan) ||
-        !ts_app_param_int(a->plan_id, 0, 65535, &id))
+        !ts_app_param_int(a->plan_id, 0, 65535, &id)) {
         return TS_ERR_ARG; /* integers, checked (2.5 is not 2) */
+    }
     const int n = (int)n_plan;
-    for (int i = 0; i < n; i++)
-        if (a->plan[i].given != 7u)
+    for (int i = 0; i < n; i++) {
+        if (a->plan[i].given != 7u) {
             return TS_ERR_ARG;
+        }
+    }
     for (int i = 0; i < n;) {
         uint8_t len = 1;
         while (i + len < n && len < TS_SPINCOIL_MNV_BLOCK_MAX &&
-               a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s)
+               a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s) {
             len++;
+        }
         ts_status_t st = plan_block(a, t0_us, i, len);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return st;
+        }
         i += len;
     }
     return TS_OK;
@@ -138,54 +144,58 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
                                uint8_t *coil)
 {
     double v = p->value;
-    if (!p->key || !isfinite(v))
+    if (!p->key || !isfinite(v)) {
         return TS_ERR_ARG;
+    }
     const char *k = p->key;
-    if (strncmp(k, "spincoil.seg", 12) == 0)
+    if (strncmp(k, "spincoil.seg", 12) == 0) {
         return plan_param(a, k, v);
+    }
     const ts_status_t ad = ts_scd_ad_param(&a->ad, k, v); /* scdad., refs., orbit. keys */
     if (ad != TS_ERR_UNKNOWN_OPCODE) {
         return ad;
     }
-    if (strcmp(k, "spincoil.plan_id") == 0)
+    if (strcmp(k, "spincoil.plan_id") == 0) {
         a->plan_id = v;
-    else if (strcmp(k, "spincoil.plan_n") == 0)
+    } else if (strcmp(k, "spincoil.plan_n") == 0) {
         a->plan_n = v;
-    else if (strcmp(k, "spincoil.on_rpm") == 0)
+    } else if (strcmp(k, "spincoil.on_rpm") == 0) {
         a->auto_cfg.on_below_radps = v * RPM;
-    else if (strcmp(k, "spincoil.off_rpm") == 0)
+    } else if (strcmp(k, "spincoil.off_rpm") == 0) {
         a->auto_cfg.off_above_radps = v * RPM;
-    else if (strcmp(k, "spincoil.mode") == 0)
+    } else if (strcmp(k, "spincoil.mode") == 0) {
         return ts_app_param_u8(v, 0, (uint8_t)(TS_SPINCOIL_AUTO_MODE_COUNT - 1), mode) ? TS_OK
                                                                                        : TS_ERR_ARG;
-    else if (strcmp(k, "spincoil.coil") == 0)
+    } else if (strcmp(k, "spincoil.coil") == 0) {
         return ts_app_param_u8(v, 0, 1, coil) ? TS_OK : TS_ERR_ARG;
-    else if (strcmp(k, "spincoil.lead") == 0)
+    } else if (strcmp(k, "spincoil.lead") == 0) {
         a->sw_cfg.lead = v != 0;
-    else if (strcmp(k, "spincoil.m_s_Am2") == 0)
+    } else if (strcmp(k, "spincoil.m_s_Am2") == 0) {
         a->sw_cfg.m_s_Am2 = v;
-    else if (strcmp(k, "spincoil.b_on_mG") == 0)
+    } else if (strcmp(k, "spincoil.b_on_mG") == 0) {
         a->sw_cfg.b_on_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    else if (strcmp(k, "spincoil.b_off_mG") == 0)
+    } else if (strcmp(k, "spincoil.b_off_mG") == 0) {
         a->sw_cfg.b_off_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    else if (strcmp(k, "spincoil.m_c_Am2") == 0)
+    } else if (strcmp(k, "spincoil.m_c_Am2") == 0) {
         a->mnv_cfg.m_c_Am2 = v;
-    else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 && fmod(10.0, v) == 0.0) {
+    } else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 &&
+               fmod(10.0, v) == 0.0) {
         const ts_time_us_t dt = (ts_time_us_t)(1e6 / v);
         a->gyro_cfg.sample_us = dt;
         a->gyro_cfg.max_gap_us = 3 * dt + SCD_S(0.05);
         a->gyro_cfg.require_ref = v < 10.0; /* below 10 Hz, 120 rpm is above Nyquist */
         a->sw_cfg.sample_us = dt;
         a->bias_cfg.sample_us = dt;
-    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0 && v < 1)
+    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0 && v < 1) {
         a->gyro_cfg.min_perp_ratio = v;
-    else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0)
+    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0) {
         a->bias_tau_s = v; /* 0: no bias correction */
-    else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
+    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
         a->sw_cfg.spin_axis_body[2] = v;
         a->bias_cfg.spin_axis_body[2] = v;
-    } else
+    } else {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
@@ -213,10 +223,11 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
         ts_spincoil_bias_output_t bo;
         if (a->bias_tau_s > 0.0 &&
-            ts_spincoil_bias_step(&a->bias, &a->bias_cfg, t_us, &bi, &bo) == TS_OK)
+            ts_spincoil_bias_step(&a->bias, &a->bias_cfg, t_us, &bi, &bo) == TS_OK) {
             memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
-        else
+        } else {
             memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
+        }
         ts_spincoil_maggyro_input_t m = {
             ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
         memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
@@ -244,8 +255,9 @@ static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us,
 {
     bool stale =
         !a->mag_seen || ts_time_diff_us(t_us, a->mag_last_us) > a->sw_cfg.sample_us * 5 / 2;
-    if (!a->mag_new && !stale && a->auto_out.enable)
+    if (!a->mag_new && !stale && a->auto_out.enable) {
         return TS_OK; /* hold the decision of the last sample */
+    }
     ts_spincoil_switch_input_t si = {a->mag_new && !stale, {0},
                                      a->auto_out.enable,   a->auto_out.direction,
                                      rate->rate_valid,     rate->rate_radps};
@@ -353,8 +365,9 @@ static ts_status_t range_gate(const ts_scd_app_t *a, const uint8_t *d, size_t le
     (void)len;
     ts_spincoil_switch_config_t c = gate_of(a, d);
     ts_spincoil_switch_state_t probe;
-    if (!((double)ts_get_f32(d) <= 1000.0) || ts_spincoil_switch_init(&probe, &c) != TS_OK)
+    if (!((double)ts_get_f32(d) <= 1000.0) || ts_spincoil_switch_init(&probe, &c) != TS_OK) {
         return TS_ERR_RANGE;
+    }
     return TS_OK;
 }
 
@@ -409,8 +422,9 @@ static ts_status_t tc_segment(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us,
     uint32_t dur_s;
     ts_status_t st =
         ts_spincoil_tc_mnv_segment_decode(d, len, &in.id, &in.entries[0].polarity, &dur_s);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     in.entries[0].duration_s = dur_s;
     return ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
 }
@@ -423,8 +437,9 @@ static ts_status_t tc_block(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, c
     memset(&in, 0, sizeof in);
     in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
     ts_status_t st = ts_spincoil_tc_mnv_block_decode(d, len, &in.id, in.entries, &in.n);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     return ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
 }
 
@@ -462,14 +477,17 @@ static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t 
     ts_scd_app_t *a = (ts_scd_app_t *)ctx;
     for (size_t i = 0; i < sizeof SCD_TC_TABLE / sizeof SCD_TC_TABLE[0]; i++) {
         const scd_tc_entry_t *e = &SCD_TC_TABLE[i];
-        if (e->opcode != opcode)
+        if (e->opcode != opcode) {
             continue;
-        if (len < e->len_min || len > e->len_max || (len > 0 && !d))
+        }
+        if (len < e->len_min || len > e->len_max || (len > 0 && !d)) {
             return TS_ERR_ARG;
+        }
         if (e->range) {
             ts_status_t st = e->range(a, d, len);
-            if (st != TS_OK)
+            if (st != TS_OK) {
                 return st;
+            }
         }
         return e->handler(a, ex, t_us, d, len);
     }
@@ -499,8 +517,9 @@ static ts_status_t init_modules(ts_scd_app_t *a, uint8_t mode, uint8_t coil)
               ts_spincoil_bias_init(&a->bias, &a->bias_cfg) == TS_OK &&
               ts_spincoil_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
               ts_spincoil_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
-    if (!ok)
+    if (!ok) {
         return TS_ERR_ARG;
+    }
     a->autonomy.mode = mode;
     return ts_spincoil_switch_select(&a->sw, coil);
 }
@@ -510,18 +529,22 @@ static ts_status_t start(ts_scd_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
                             size_t n_params)
 {
-    if (!app || (n_params > 0 && !params))
+    if (!app || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
+    }
     memset(app, 0, sizeof *app);
     defaults(app);
     ts_scd_ad_defaults(&app->ad);
     app->bias_tau_s = app->bias_cfg.tau_s;
     uint8_t mode = TS_SPINCOIL_AUTO_AUTO, coil = TS_SPINCOIL_COIL_MAIN;
-    for (size_t i = 0; i < n_params; i++)
-        if (apply_param(app, &params[i], &mode, &coil) != TS_OK)
+    for (size_t i = 0; i < n_params; i++) {
+        if (apply_param(app, &params[i], &mode, &coil) != TS_OK) {
             return TS_ERR_ARG;
-    if (app->bias_tau_s > 0.0)
+        }
+    }
+    if (app->bias_tau_s > 0.0) {
         app->bias_cfg.tau_s = app->bias_tau_s;
+    }
     app->mode0 = mode;
     app->coil0 = coil;
     return start(app, t0_us);
@@ -532,31 +555,37 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
 static ts_status_t start(ts_scd_app_t *app, ts_time_us_t t0_us)
 {
     ts_status_t st = init_modules(app, app->mode0, app->coil0);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, SCD_MODE_COUNT, SCD_MODE_NOMINAL);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     const ts_task_t tasks[] = {
         {"scd.rate", 1, 0, rate_task, app},
         {"scd.control", 1, 0, control_task, app},
         {"scd.tm", 10, 9, tm_task, app},
     };
-    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
-        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++) {
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK) {
             return st;
+        }
+    }
     const ts_tc_handler_t h = {0x0400, 0x04FF, scd_tc, app};
     app->exec.t_us = t0_us;
     if ((st = ts_exec_add_tc_handler(&app->exec, &h)) != TS_OK ||
-        (st = ts_scd_ad_init(app, t0_us)) != TS_OK)
+        (st = ts_scd_ad_init(app, t0_us)) != TS_OK) {
         return st;
+    }
     return plan_queue(app, t0_us);
 }
 
 ts_status_t ts_scd_app_step(ts_scd_app_t *app, ts_time_us_t t_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     return ts_exec_step(&app->exec, t_us);
 }
 
@@ -625,9 +654,11 @@ const ts_app_ops_t ts_app_scd_ops = {
 uint16_t ts_scd_mnv_pending(const ts_ttq_t *q)
 {
     uint16_t n = 0;
-    for (uint16_t i = 0; q && i < q->count; i++)
+    for (uint16_t i = 0; q && i < q->count; i++) {
         if (q->items[i].opcode == TS_SPINCOIL_TC_MNV_SEGMENT ||
-            q->items[i].opcode == TS_SPINCOIL_TC_MNV_BLOCK)
+            q->items[i].opcode == TS_SPINCOIL_TC_MNV_BLOCK) {
             n++;
+        }
+    }
     return n;
 }

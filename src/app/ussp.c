@@ -23,8 +23,9 @@ static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ts_ggacs_input_t *
     }
     in->model_valid =
         ts_ggacs_model_eval(&a->model, t_us, in->r_eci_km, in->b_model_eci_nT) == TS_OK;
-    if (!in->model_valid || a->refs_cfg.field_degree == 0u)
+    if (!in->model_valid || a->refs_cfg.field_degree == 0u) {
         return;
+    }
     ts_refs_input_t ri;
     memset(&ri, 0, sizeof ri);
     ri.orbit_valid = true;
@@ -44,8 +45,9 @@ static void put_f32_deg(uint8_t *p, size_t *n, double rad)
 /* Keep the executive mode equal to the phase: every transition is logged and telemetered. */
 static void sync_mode(ts_ussp_app_t *a, ts_exec_t *ex, ts_time_us_t t_us)
 {
-    if (ex->mode == (uint8_t)a->st.phase)
+    if (ex->mode == (uint8_t)a->st.phase) {
         return;
+    }
     uint8_t p[5] = {ex->mode, (uint8_t)a->st.phase, 0, 0, a->st.retries};
     ts_put_u16(&p[2], a->st.last_reason);
     (void)ts_exec_set_mode(ex, (uint8_t)a->st.phase, a->st.last_reason);
@@ -103,8 +105,9 @@ static ts_status_t tc_ggacs(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)ctx;
     ts_status_t st = ts_ggacs_command(&a->st, &a->cfg, t_us, opcode, data, len);
-    if (st == TS_OK) /* a refused command changes nothing, not even the mode (issue 15 fuzzing) */
+    if (st == TS_OK) { /* a refused command changes nothing, not even the mode (issue 15 fuzzing) */
         sync_mode(a, ex, t_us);
+    }
     return st;
 }
 
@@ -153,18 +156,22 @@ static ts_status_t apply_params(ts_ussp_app_t *a, const ts_app_param_t *params, 
         {"ggacs.gg_timeout_s", &a->cfg.gg_timeout_s, 1.0},
     };
     for (size_t i = 0; i < n; i++) {
-        if (!params[i].key) /* as every application: a parameter without a key is refused */
+        if (!params[i].key) { /* as every application: a parameter without a key is refused */
             return TS_ERR_ARG;
+        }
         size_t j = 0;
-        while (j < sizeof map / sizeof map[0] && strcmp(map[j].key, params[i].key) != 0)
+        while (j < sizeof map / sizeof map[0] && strcmp(map[j].key, params[i].key) != 0) {
             j++;
-        if (j == sizeof map / sizeof map[0] || !isfinite(params[i].value))
+        }
+        if (j == sizeof map / sizeof map[0] || !isfinite(params[i].value)) {
             return TS_ERR_ARG;
+        }
         *map[j].dst = params[i].value * map[j].scale;
     }
     if (!(field_degree >= 0.0) || field_degree > (double)TS_IGRF_NMAX ||
-        field_degree != floor(field_degree))
+        field_degree != floor(field_degree)) {
         return TS_ERR_RANGE;
+    }
     a->refs_cfg.field_degree = (unsigned)field_degree;
     a->model.sma_km = 6378.137 + alt_km;
     a->use_ref = use_ref != 0.0;
@@ -177,8 +184,9 @@ static ts_status_t ussp_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
                              size_t n_params)
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)mem;
-    if (!a || (n_params > 0 && !params))
+    if (!a || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
+    }
     memset(a, 0, sizeof *a);
     ts_ggacs_config_default(&a->cfg);
     ts_ggacs_model_default(&a->model);
@@ -193,20 +201,24 @@ static ts_status_t ussp_start(ts_ussp_app_t *a, ts_time_us_t t0_us)
 {
     a->model.t0_us = t0_us;
     ts_status_t st = ts_refs_init(&a->refs, &a->refs_cfg);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         st = ts_ggacs_init(&a->st, &a->cfg);
-    if (st == TS_OK)
+    }
+    if (st == TS_OK) {
         st = ts_exec_init(&a->exec, TS_EXEC_DEFAULT_FRAME_US, TS_GGACS_PH_COUNT, TS_GGACS_PH_CAGED);
+    }
     a->exec.t_us = t0_us;
     const ts_task_t tasks[] = {
         {"ggacs", USSP_SEQ_DIV, 0, seq_task, a},
         {"ggacs_tm", USSP_STATUS_DIV, 5, status_task, a},
     };
-    for (size_t i = 0; st == TS_OK && i < sizeof tasks / sizeof tasks[0]; i++)
+    for (size_t i = 0; st == TS_OK && i < sizeof tasks / sizeof tasks[0]; i++) {
         st = ts_exec_add_task(&a->exec, &tasks[i]);
+    }
     ts_tc_handler_t h = {0x0600, 0x06FF, tc_handler, a};
-    if (st == TS_OK)
+    if (st == TS_OK) {
         st = ts_exec_add_tc_handler(&a->exec, &h);
+    }
     a->actuators.float_caged = true;
     return st;
 }

@@ -210,8 +210,9 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
     const size_t n = s->have_rx_params ? s->n_rx_params : c->n_params;
     ts_status_t st = c->app->init(c->app_mem, t_us, p, n);
     s->started = st == TS_OK;
-    if (s->started) /* ST[03] report of the fields (issue 16); an app without one has none */
+    if (s->started) { /* ST[03] report of the fields (issue 16); an app without one has none */
         (void)ts_pus_app_attach(c->app->exec(c->app_mem), c->app, c->app_mem);
+    }
     s->config_status = st;
     if (st != TS_OK && p != NULL && n <= (size_t)TS_BUS_MAX_PARAMS) {
         /* name the refused parameter (DONE Instr while Idle); the search reorders its list for a

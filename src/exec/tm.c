@@ -14,27 +14,32 @@ void ts_tm_init(ts_tm_buf_t *tm)
 
 static void ring_write(ts_tm_buf_t *tm, size_t pos, const uint8_t *src, size_t n)
 {
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         tm->bytes[(pos + i) % TS_TM_BUF_BYTES] = src[i];
+    }
 }
 
 static void ring_read(const ts_tm_buf_t *tm, size_t pos, uint8_t *dst, size_t n)
 {
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         dst[i] = tm->bytes[(pos + i) % TS_TM_BUF_BYTES];
+    }
 }
 
 ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_us_t t_us,
                        const void *payload, size_t len)
 {
-    if (!tm || (len > 0 && !payload) || len > TS_TM_MAX_PAYLOAD)
+    if (!tm || (len > 0 && !payload) || len > TS_TM_MAX_PAYLOAD) {
         return TS_ERR_ARG;
+    }
     const ts_pus_tm_def_t *def = ts_pus_tm_def(type, subtype);
-    if (!def || def->data_len != len)
+    if (!def || def->data_len != len) {
         return TS_ERR_ARG;
+    }
     const size_t k = (size_t)(def - ts_pus_tm_defs);
-    if (tm->disabled & (UINT32_C(1) << k))
+    if (tm->disabled & (UINT32_C(1) << k)) {
         return TS_OK;
+    }
     tm->seq++;
     const uint16_t seq = tm->apid_seq[def->apid_index];
     tm->apid_seq[def->apid_index] = (uint16_t)((seq + 1u) & TS_PUS_SEQ_MASK);
@@ -61,15 +66,18 @@ ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_u
 
 ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len)
 {
-    if (!tm || !out || !len)
+    if (!tm || !out || !len) {
         return TS_ERR_ARG;
-    if (tm->used == 0)
+    }
+    if (tm->used == 0) {
         return TS_ERR_EMPTY;
+    }
     uint8_t hdr[TS_PUS_PRIMARY_BYTES];
     ring_read(tm, tm->head, hdr, sizeof hdr);
     size_t total = ts_pus_packet_len(hdr);
-    if (cap < total)
+    if (cap < total) {
         return TS_ERR_ARG;
+    }
     ring_read(tm, tm->head, out, total);
     tm->head = (tm->head + total) % TS_TM_BUF_BYTES;
     tm->used -= total;
@@ -93,8 +101,9 @@ bool ts_tm_is(const uint8_t *pkt, size_t len, uint8_t type, uint8_t subtype)
 
 void ts_tm_sink_feed(ts_tm_sink_t *sink, const uint8_t *pkt, size_t len)
 {
-    if (!sink || !pkt)
+    if (!sink || !pkt) {
         return;
+    }
     sink->packets++;
     sink->crc32 = ts_crc32(sink->crc32, pkt, len);
     ts_pus_tm_info_t info;
@@ -102,12 +111,14 @@ void ts_tm_sink_feed(ts_tm_sink_t *sink, const uint8_t *pkt, size_t len)
         sink->bad++; /* a damaged header carries no trustworthy sequence count */
         return;
     }
-    if (!info.def)
+    if (!info.def) {
         return;
+    }
     const unsigned k = info.def->apid_index;
     const uint32_t bit = UINT32_C(1) << k;
-    if ((sink->apid_seen & bit) && info.seq != sink->next_seq[k])
+    if ((sink->apid_seen & bit) && info.seq != sink->next_seq[k]) {
         sink->seq_gaps++;
+    }
     sink->next_seq[k] = (uint16_t)((info.seq + 1u) & TS_PUS_SEQ_MASK);
     sink->apid_seen |= bit;
 }
@@ -116,6 +127,7 @@ void ts_tm_drain(ts_tm_buf_t *tm, ts_tm_sink_t *sink)
 {
     uint8_t pkt[TS_TM_HEADER_BYTES + TS_TM_MAX_PAYLOAD + 2];
     size_t len;
-    while (ts_tm_pop(tm, pkt, sizeof pkt, &len) == TS_OK)
+    while (ts_tm_pop(tm, pkt, sizeof pkt, &len) == TS_OK) {
         ts_tm_sink_feed(sink, pkt, len);
+    }
 }

@@ -15,8 +15,9 @@ static bool tc_equal(const ts_tc_t *a, const ts_tc_t *b)
 
 ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
 {
-    if (!q || !tc || tc->len > TS_TC_MAX_DATA)
+    if (!q || !tc || tc->len > TS_TC_MAX_DATA) {
         return TS_ERR_ARG;
+    }
     if (tc->t_us < now_us) {
         q->rejected_past++;
         return TS_ERR_TIME;
@@ -47,10 +48,12 @@ ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
 
 ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
 {
-    if (!q || !out)
+    if (!q || !out) {
         return TS_ERR_ARG;
-    if (q->count == 0 || q->items[0].t_us > now_us)
+    }
+    if (q->count == 0 || q->items[0].t_us > now_us) {
         return TS_ERR_EMPTY;
+    }
     *out = q->items[0];
     q->popped_req = q->req_seq[0];
     memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
@@ -61,8 +64,9 @@ ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
 
 ts_status_t ts_ttq_remove_at(ts_ttq_t *q, uint16_t i)
 {
-    if (!q || i >= q->count)
+    if (!q || i >= q->count) {
         return TS_ERR_ARG;
+    }
     const size_t n = (size_t)(q->count - i - 1u);
     (void)memmove(&q->items[i], &q->items[i + 1u], n * sizeof q->items[0]);
     (void)memmove(&q->req_seq[i], &q->req_seq[i + 1u], n * sizeof q->req_seq[0]);

@@ -5,20 +5,23 @@
 double ts_wrap_pi(double a)
 {
     double r = fmod(a, TS_TWO_PI); /* (-2pi, 2pi) */
-    if (r > TS_PI)
+    if (r > TS_PI) {
         r -= TS_TWO_PI;
-    else if (r <= -TS_PI)
+    } else if (r <= -TS_PI) {
         r += TS_TWO_PI;
+    }
     return r;
 }
 
 double ts_wrap_two_pi(double a)
 {
     double r = fmod(a, TS_TWO_PI);
-    if (r < 0.0)
+    if (r < 0.0) {
         r += TS_TWO_PI;
-    if (r >= TS_TWO_PI) /* -tiny + 2pi rounds to 2pi */
+    }
+    if (r >= TS_TWO_PI) { /* -tiny + 2pi rounds to 2pi */
         r = 0.0;
+    }
     return r;
 }
 
@@ -34,20 +37,23 @@ ts_status_t ts_parabola_vertex(double x0, double y0, double x1, double y1, doubl
     double h01 = x1 - x0, h12 = x2 - x1, h02 = x2 - x0;
     double span = fmax(fabs(h01), fmax(fabs(h12), fabs(h02)));
     if (span == 0.0 || fabs(h01) <= 1e-15 * span || fabs(h12) <= 1e-15 * span ||
-        fabs(h02) <= 1e-15 * span)
+        fabs(h02) <= 1e-15 * span) {
         return TS_ERR_SINGULAR;
+    }
     double d01 = (y1 - y0) / h01;
     double d12 = (y2 - y1) / h12;
     double d012 = (d12 - d01) / h02;
     double yscale = fmax(fabs(d01), fabs(d12));
-    if (!isfinite(d012) || fabs(d012) * span <= 1e-12 * yscale || d012 == 0.0)
+    if (!isfinite(d012) || fabs(d012) * span <= 1e-12 * yscale || d012 == 0.0) {
         return TS_ERR_SINGULAR;
+    }
     /* p'(x) = d01 + d012 (2x - x0 - x1) = 0 */
     double xv = 0.5 * (x0 + x1) - d01 / (2.0 * d012);
     *x_v = xv;
     *y_v = y0 + d01 * (xv - x0) + d012 * (xv - x0) * (xv - x1);
-    if (curvature_out)
+    if (curvature_out) {
         *curvature_out = 2.0 * d012;
+    }
     return TS_OK;
 }
 

@@ -11,32 +11,37 @@ void ts_v3_set(double out[3], double x, double y, double z)
 
 void ts_v3_copy(double out[3], const double a[3])
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         out[i] = a[i];
+    }
 }
 
 void ts_v3_add(double out[3], const double a[3], const double b[3])
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         out[i] = a[i] + b[i];
+    }
 }
 
 void ts_v3_sub(double out[3], const double a[3], const double b[3])
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         out[i] = a[i] - b[i];
+    }
 }
 
 void ts_v3_scale(double out[3], double k, const double a[3])
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         out[i] = k * a[i];
+    }
 }
 
 void ts_v3_axpy(double out[3], double k, const double x[3], const double y[3])
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         out[i] = k * x[i] + y[i];
+    }
 }
 
 double ts_v3_dot(const double a[3], const double b[3])
@@ -66,8 +71,9 @@ bool ts_v3_is_finite(const double a[3])
 ts_status_t ts_v3_unit(double out[3], const double a[3])
 {
     double n = ts_v3_norm(a);
-    if (!isfinite(n) || n <= 1e-300)
+    if (!isfinite(n) || n <= 1e-300) {
         return TS_ERR_SINGULAR;
+    }
     ts_v3_scale(out, 1.0 / n, a);
     return TS_OK;
 }
@@ -81,9 +87,11 @@ double ts_v3_angle(const double a[3], const double b[3])
 
 void ts_m3_identity(ts_m3_t *m)
 {
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
             m->m[i][j] = (i == j) ? 1.0 : 0.0;
+        }
+    }
 }
 
 void ts_m3_copy(ts_m3_t *out, const ts_m3_t *a)
@@ -94,43 +102,51 @@ void ts_m3_copy(ts_m3_t *out, const ts_m3_t *a)
 void ts_m3_transpose(ts_m3_t *out, const ts_m3_t *a)
 {
     ts_m3_t t;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
             t.m[i][j] = a->m[j][i];
+        }
+    }
     *out = t;
 }
 
 void ts_m3_mul(ts_m3_t *out, const ts_m3_t *a, const ts_m3_t *b)
 {
     ts_m3_t t;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
             t.m[i][j] = a->m[i][0] * b->m[0][j] + a->m[i][1] * b->m[1][j] + a->m[i][2] * b->m[2][j];
+        }
+    }
     *out = t;
 }
 
 void ts_m3_mul_bt(ts_m3_t *out, const ts_m3_t *a, const ts_m3_t *b)
 {
     ts_m3_t t;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
             t.m[i][j] = a->m[i][0] * b->m[j][0] + a->m[i][1] * b->m[j][1] + a->m[i][2] * b->m[j][2];
+        }
+    }
     *out = t;
 }
 
 void ts_m3_mul_v3(double out[3], const ts_m3_t *m, const double v[3])
 {
     double t[3];
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         t[i] = m->m[i][0] * v[0] + m->m[i][1] * v[1] + m->m[i][2] * v[2];
+    }
     ts_v3_copy(out, t);
 }
 
 void ts_m3_tmul_v3(double out[3], const ts_m3_t *m, const double v[3])
 {
     double t[3];
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         t[i] = m->m[0][i] * v[0] + m->m[1][i] * v[1] + m->m[2][i] * v[2];
+    }
     ts_v3_copy(out, t);
 }
 
@@ -146,12 +162,15 @@ ts_status_t ts_m3_inverse(ts_m3_t *out, const ts_m3_t *a)
 {
     const double(*m)[3] = a->m;
     double scale = 0.0;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
             scale = fmax(scale, fabs(m[i][j]));
+        }
+    }
     double det = ts_m3_det(a);
-    if (!isfinite(det) || scale == 0.0 || fabs(det) <= 1e-14 * scale * scale * scale)
+    if (!isfinite(det) || scale == 0.0 || fabs(det) <= 1e-14 * scale * scale * scale) {
         return TS_ERR_SINGULAR;
+    }
     ts_m3_t t;
     for (int i = 0; i < 3; i++) {
         int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
@@ -180,7 +199,9 @@ void ts_m3_orthonormalize(ts_m3_t *out, const ts_m3_t *a)
     ts_m3_t xxt, xxtx;
     ts_m3_mul_bt(&xxt, a, a);
     ts_m3_mul(&xxtx, &xxt, a);
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
             out->m[i][j] = 0.5 * (3.0 * a->m[i][j] - xxtx.m[i][j]);
+        }
+    }
 }

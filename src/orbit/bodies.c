@@ -18,18 +18,22 @@ static ts_time_us_t to_us(ts_time_us_t epoch_us, double t_s)
 ts_status_t ts_orbit_bodies_fill(ts_orbit_bodies_t *b, ts_orbit_ephem_fn fn, void *ctx,
                                  ts_time_us_t epoch_us, double t0_s, double t1_s)
 {
-    if (b == NULL || fn == NULL || !(t1_s > t0_s))
+    if (b == NULL || fn == NULL || !(t1_s > t0_s)) {
         return TS_ERR_ARG;
+    }
     double rs[2][3], rm[2][3];
     ts_status_t st = fn(ctx, to_us(epoch_us, t0_s), rs[0], rm[0]);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         st = fn(ctx, to_us(epoch_us, t1_s), rs[1], rm[1]);
-    if (st != TS_OK)
+    }
+    if (st != TS_OK) {
         return st;
+    }
     for (int k = 0; k < 2; k++) {
         if (!ts_v3_is_finite(rs[k]) || !ts_v3_is_finite(rm[k]) || !(ts_v3_norm(rs[k]) > 0.0) ||
-            !(ts_v3_norm(rm[k]) > 0.0))
+            !(ts_v3_norm(rm[k]) > 0.0)) {
             return TS_ERR_INVALID_INPUT;
+        }
     }
     const double span = t1_s - t0_s, inv_dt = 1.0 / span;
     /* half the Moon's geocentric two-body acceleration -(GM_E + GM_M) r / |r|^3 at t0 */

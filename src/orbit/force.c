@@ -57,8 +57,9 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], const dou
     }
     if (pole) {
         const double kp = (kz - kxy) * z + cz;
-        for (int i = 0; i < 3; i++)
+        for (int i = 0; i < 3; i++) {
             a[i] += kxy * r[i] + kp * pole[i];
+        }
         return;
     }
     a[0] += kxy * r[0];
@@ -109,8 +110,9 @@ static void accel_drag(const ts_orbit_forces_t *f, const double r[3], double r_k
     const double rho =
         f->drag_rho0_kgm3 * exp(-(r_km - f->re_km - f->drag_h0_km) / f->drag_scale_km);
     const double k = -0.5e3 * f->drag_cda_m_m2kg * rho * vmag;
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         a[i] += k * vr[i];
+    }
 }
 
 void ts_orbit_accel(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, double t_s,
@@ -125,12 +127,15 @@ void ts_orbit_accel(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, doub
     a_eci_kms2[1] = k0 * r[1];
     a_eci_kms2[2] = k0 * r[2];
     const bool of_date = (f->flags & TS_ORBIT_F_POLE_OF_DATE) && b != NULL && b->pole_valid;
-    if (f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4))
+    if (f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4)) {
         accel_zonal(f, r, of_date ? b->pole_eci : NULL, ir2, ir3, a_eci_kms2);
-    if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON)))
+    }
+    if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON))) {
         accel_bodies(f, b, t_s, r, a_eci_kms2);
-    if (f->flags & TS_ORBIT_F_DRAG)
+    }
+    if (f->flags & TS_ORBIT_F_DRAG) {
         accel_drag(f, r, rn, v_eci_kmps, a_eci_kms2);
+    }
 }
 
 double ts_orbit_potential(const ts_orbit_forces_t *f, const double r_eci_km[3])
@@ -139,12 +144,15 @@ double ts_orbit_potential(const ts_orbit_forces_t *f, const double r_eci_km[3])
     const double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
     const double u = r[2] / rn, q = f->re_km / rn, u2 = u * u;
     double sum = 1.0;
-    if (f->flags & TS_ORBIT_F_J2)
+    if (f->flags & TS_ORBIT_F_J2) {
         sum -= f->j2 * q * q * 0.5 * (3.0 * u2 - 1.0);
-    if (f->flags & TS_ORBIT_F_J3)
+    }
+    if (f->flags & TS_ORBIT_F_J3) {
         sum -= f->j3 * q * q * q * 0.5 * u * (5.0 * u2 - 3.0);
-    if (f->flags & TS_ORBIT_F_J4)
+    }
+    if (f->flags & TS_ORBIT_F_J4) {
         sum -= f->j4 * q * q * q * q * 0.125 * (35.0 * u2 * u2 - 30.0 * u2 + 3.0);
+    }
     return f->mu_km3s2 / rn * sum;
 }
 

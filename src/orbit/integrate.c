@@ -60,14 +60,16 @@ static void combine(double out[TS_ORBIT_NY], const double y[TS_ORBIT_NY], const 
 {
     bool first = true;
     for (int j = 0; j < n_c; j++) {
-        if (c[j] == 0.0)
+        if (c[j] == 0.0) {
             continue;
+        }
         const double hc = h * c[j];
         const double *src = first ? y : out;
         first = false;
 #pragma GCC unroll 7
-        for (int n = 0; n < TS_ORBIT_NY; n++)
+        for (int n = 0; n < TS_ORBIT_NY; n++) {
             out[n] = src[n] + hc * w->k[j][n];
+        }
     }
 }
 
@@ -75,10 +77,12 @@ static void combine(double out[TS_ORBIT_NY], const double y[TS_ORBIT_NY], const 
 static double rk_step(const rk_tableau_t *tb, const ts_orbit_rhs_t *rhs, double y[TS_ORBIT_NY],
                       double h, ts_orbit_work_t *w)
 {
-    if (!w->f0_valid)
+    if (!w->f0_valid) {
         ts_orbit_rhs(rhs, y, w->f0);
-    for (int n = 0; n < TS_ORBIT_NY; n++)
+    }
+    for (int n = 0; n < TS_ORBIT_NY; n++) {
         w->k[0][n] = w->f0[n];
+    }
     for (int i = 1; i < tb->stages; i++) {
         combine(w->ytmp, y, tb->a[i], i, h, w);
         ts_orbit_rhs(rhs, w->ytmp, w->k[i]);
@@ -86,15 +90,18 @@ static double rk_step(const rk_tableau_t *tb, const ts_orbit_rhs_t *rhs, double 
     combine(y, y, tb->b, tb->stages, h, w);
     ts_orbit_rhs(rhs, y, w->f0);
     w->f0_valid = true;
-    if (!tb->has_error)
+    if (!tb->has_error) {
         return 0.0;
-    for (int n = 0; n < TS_ORBIT_NY; n++)
+    }
+    for (int n = 0; n < TS_ORBIT_NY; n++) {
         w->k[tb->stages][n] = w->f0[n];
+    }
     double e2 = 0.0;
     for (int n = 0; n < 3; n++) {
         double acc = 0.0;
-        for (int j = 0; j <= tb->stages; j++)
+        for (int j = 0; j <= tb->stages; j++) {
             acc += tb->e[j] * w->k[j][n];
+        }
         e2 += (h * acc) * (h * acc);
     }
     return sqrt(e2);

@@ -8,8 +8,9 @@ ts_status_t ts_orbit_hermite(const ts_orbit_node_t *n0, const ts_orbit_node_t *n
                              double r_km[3], double v_kmps[3])
 {
     const double h = n1->t_s - n0->t_s;
-    if (!(fabs(h) > 0.0) || !isfinite(h))
+    if (!(fabs(h) > 0.0) || !isfinite(h)) {
         return TS_ERR_ARG;
+    }
     const double u = (t_s - n0->t_s) / h, u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
     /* quintic Hermite basis on [0, 1]: values, first and second derivatives at both ends */
     const double p0 = 1.0 - 10.0 * u3 + 15.0 * u4 - 6.0 * u5;
@@ -49,8 +50,9 @@ static double kepler_e(double m, double e)
     for (int it = 0; it < 50; it++) {
         const double dE = (E - e * sin(E) - m0) / (1.0 - e * cos(E));
         E -= dE;
-        if (fabs(dE) < 1e-15)
+        if (fabs(dE) < 1e-15) {
             break;
+        }
     }
     return E + (m - m0);
 }
@@ -72,8 +74,9 @@ static double clock_mean(double e, ts_orbit_sundman_t p)
 {
     enum { N = 64 };
     double sum = 0.0;
-    for (int k = 0; k < N; k++)
+    for (int k = 0; k < N; k++) {
         sum += clock_weight(e, TS_TWO_PI * k / N, p);
+    }
     return sum / N;
 }
 
@@ -84,8 +87,9 @@ static double clock_integral(double e, double E0, double E1, ts_orbit_sundman_t 
     const double revs = floor((E1 - E0) / TS_TWO_PI);
     const double a = E0 + revs * TS_TWO_PI, h = (E1 - a) / N;
     double part = clock_weight(e, a, p) + clock_weight(e, E1, p);
-    for (int k = 1; k < N; k++)
+    for (int k = 1; k < N; k++) {
         part += (k % 2 ? 4.0 : 2.0) * clock_weight(e, a + h * k, p);
+    }
     return revs * TS_TWO_PI * clock_mean(e, p) + part * h / 3.0;
 }
 
@@ -100,8 +104,9 @@ static bool kepler_of(const ts_orbit_forces_t *f, const double r_km[3], const do
                       double *a, double *e, double *E0, double *esinE0)
 {
     *a = ts_orbit_energy_sma_km(f, r_km, v_kmps);
-    if (!(*a > 0.0) || !isfinite(*a))
+    if (!(*a > 0.0) || !isfinite(*a)) {
         return false;
+    }
     const double ecosE = 1.0 - ts_v3_norm(r_km) / *a;
     *esinE0 = ts_v3_dot(r_km, v_kmps) / sqrt(f->mu_km3s2 * *a);
     *e = hypot(ecosE, *esinE0);
@@ -113,8 +118,9 @@ ts_status_t ts_orbit_sundman_s_per_t(const ts_orbit_forces_t *f, const double r_
                                      const double v_kmps[3], ts_orbit_sundman_t p, double *ratio)
 {
     double a, e, E0, esinE0;
-    if (!kepler_of(f, r_km, v_kmps, &a, &e, &E0, &esinE0))
+    if (!kepler_of(f, r_km, v_kmps, &a, &e, &E0, &esinE0)) {
         return TS_ERR_RANGE;
+    }
     *ratio = clock_mean(e, p);
     return TS_OK;
 }
@@ -124,8 +130,9 @@ ts_status_t ts_orbit_sundman_span(const ts_orbit_forces_t *f, const double r_km[
                                   double *ds_s)
 {
     double a, e, E0, esinE0;
-    if (!isfinite(dt_s) || !kepler_of(f, r_km, v_kmps, &a, &e, &E0, &esinE0))
+    if (!isfinite(dt_s) || !kepler_of(f, r_km, v_kmps, &a, &e, &E0, &esinE0)) {
         return TS_ERR_RANGE;
+    }
     const double n = sqrt(f->mu_km3s2 / (a * a * a));
     const double E1 = kepler_e(E0 - esinE0 + n * dt_s, e);
     *ds_s = (p == TS_ORBIT_SUNDMAN_1 ? E1 - E0 : clock_integral(e, E0, E1, p)) / n;

@@ -38,31 +38,38 @@ static bool pos(double x)
 
 static ts_status_t check_config(const ts_ggacs_config_t *c)
 {
-    if (!ts_v3_is_finite(c->boom_axis_body) || fabs(ts_v3_norm(c->boom_axis_body) - 1.0) > 1e-6)
+    if (!ts_v3_is_finite(c->boom_axis_body) || fabs(ts_v3_norm(c->boom_axis_body) - 1.0) > 1e-6) {
         return TS_ERR_RANGE;
-    if (c->spring_sign != 1.0 && c->spring_sign != -1.0)
+    }
+    if (c->spring_sign != 1.0 && c->spring_sign != -1.0) {
         return TS_ERR_RANGE;
+    }
     const double p[] = {c->mag_rate_max_radps, c->mag_angle_max_rad, c->mag_filter_tau_s,
                         c->mag_hold_s,         c->mag_timeout_s,     c->pole_cone_rad,
                         c->pole_bmag_tol,      c->pole_timeout_s,    c->deploy_timeout_s,
                         c->gg_window_s,        c->gg_capture_rad,    c->gg_lost_rad,
                         c->gg_timeout_s,       c->mag_max_gap_s};
-    for (size_t i = 0; i < sizeof p / sizeof p[0]; i++)
-        if (!pos(p[i]))
+    for (size_t i = 0; i < sizeof p / sizeof p[0]; i++) {
+        if (!pos(p[i])) {
             return TS_ERR_RANGE;
+        }
+    }
     if (!(c->uncage_delay_s >= 0.0) || c->gg_capture_rad > c->gg_lost_rad ||
-        c->pole_cone_rad > TS_PI / 2)
+        c->pole_cone_rad > TS_PI / 2) {
         return TS_ERR_RANGE;
+    }
     return TS_OK;
 }
 
 ts_status_t ts_ggacs_init(ts_ggacs_state_t *s, const ts_ggacs_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = check_config(c);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     ts_ggacs_reset(s);
     return TS_OK;
 }
@@ -83,8 +90,9 @@ void ts_ggacs_reset(ts_ggacs_state_t *s)
 
 static void enter(ts_ggacs_state_t *s, ts_ggacs_phase_t to, ts_time_us_t t_us, uint16_t why)
 {
-    if (to == TS_GGACS_PH_HOLD && s->phase != TS_GGACS_PH_HOLD)
+    if (to == TS_GGACS_PH_HOLD && s->phase != TS_GGACS_PH_HOLD) {
         s->hold_from = s->phase;
+    }
     s->last_from = s->phase;
     s->last_reason = why;
     s->phase = to;
@@ -92,12 +100,15 @@ static void enter(ts_ggacs_state_t *s, ts_ggacs_phase_t to, ts_time_us_t t_us, u
     s->t_ok_us = -1;
     s->pole_prev_rad = -1.0;
     s->transitions++;
-    if (why != TS_GGACS_WHY_TIMEOUT_RETRY)
+    if (why != TS_GGACS_WHY_TIMEOUT_RETRY) {
         s->retries = 0;
-    if (to == TS_GGACS_PH_DEPLOY)
+    }
+    if (to == TS_GGACS_PH_DEPLOY) {
         s->deploy_cmd = true;
-    if (to == TS_GGACS_PH_GG_ACQ)
+    }
+    if (to == TS_GGACS_PH_GG_ACQ) {
         ts_ggacs_window_reset(s);
+    }
 }
 
 static double since_s(ts_time_us_t t_us, ts_time_us_t t0_us)
@@ -112,8 +123,9 @@ static bool held(ts_ggacs_state_t *s, bool cond, ts_time_us_t t_us, double hold_
         s->t_ok_us = -1;
         return false;
     }
-    if (s->t_ok_us < 0)
+    if (s->t_ok_us < 0) {
         s->t_ok_us = t_us;
+    }
     return since_s(t_us, s->t_ok_us) >= hold_s;
 }
 
@@ -135,10 +147,11 @@ static void step_mag_acq(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_tim
 {
     bool settled = mag && s->filt_init && s->rate_f_radps < c->mag_rate_max_radps &&
                    s->angle_f_rad < c->mag_angle_max_rad;
-    if (held(s, settled, t_us, c->mag_hold_s))
+    if (held(s, settled, t_us, c->mag_hold_s)) {
         enter(s, TS_GGACS_PH_MAG_MODE, t_us, TS_GGACS_WHY_MAG_SETTLED);
-    else if (since_s(t_us, s->t_phase_us) > c->mag_timeout_s)
+    } else if (since_s(t_us, s->t_phase_us) > c->mag_timeout_s) {
         on_timeout(s, TS_GGACS_PH_MAG_ACQ, c->mag_retries, t_us);
+    }
 }
 
 /* Deploy at the minimum of the model pole angle inside the cone, when the magnetometer agrees:
@@ -164,8 +177,9 @@ static void step_mag_mode(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_ti
             return;
         }
     }
-    if (since_s(t_us, s->t_phase_us) > c->pole_timeout_s)
+    if (since_s(t_us, s->t_phase_us) > c->pole_timeout_s) {
         on_timeout(s, TS_GGACS_PH_MAG_MODE, c->pole_retries, t_us);
+    }
 }
 
 static void step_deploy(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
@@ -179,8 +193,9 @@ static void step_deploy(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time
         s->deploy_cmd = true;
         return;
     }
-    if (since_s(t_us, s->t_phase_us) <= c->deploy_timeout_s)
+    if (since_s(t_us, s->t_phase_us) <= c->deploy_timeout_s) {
         return;
+    }
     if (s->retries < c->deploy_retries) {
         s->retries++;
         s->t_phase_us = t_us;
@@ -194,10 +209,11 @@ static void step_deploy(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time
 static void step_gg(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us, double wmax)
 {
     if (s->phase == TS_GGACS_PH_GG_ACQ) {
-        if (wmax >= 0.0 && wmax < c->gg_capture_rad)
+        if (wmax >= 0.0 && wmax < c->gg_capture_rad) {
             enter(s, TS_GGACS_PH_GG_MODE, t_us, TS_GGACS_WHY_GG_CAPTURED);
-        else if (since_s(t_us, s->t_phase_us) > c->gg_timeout_s)
+        } else if (since_s(t_us, s->t_phase_us) > c->gg_timeout_s) {
             enter(s, TS_GGACS_PH_HOLD, t_us, TS_GGACS_WHY_TIMEOUT_HOLD);
+        }
     } else if (wmax > c->gg_lost_rad) {
         enter(s, TS_GGACS_PH_GG_ACQ, t_us, TS_GGACS_WHY_GG_LOST);
     }
@@ -237,24 +253,28 @@ static void devices(const ts_ggacs_state_t *s, ts_ggacs_output_t *out)
     out->float_caged = p == TS_GGACS_PH_CAGED;
     out->spring_on = p == TS_GGACS_PH_MAG_ACQ || p == TS_GGACS_PH_MAG_MODE;
     out->boom_deploy = p >= TS_GGACS_PH_DEPLOY && s->deploy_cmd;
-    if (s->ovr_spring >= 0)
+    if (s->ovr_spring >= 0) {
         out->spring_on = s->ovr_spring == 1;
-    if (s->ovr_cage >= 0)
+    }
+    if (s->ovr_cage >= 0) {
         out->float_caged = s->ovr_cage == 1;
+    }
 }
 
 static void monitors(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
                      const ts_ggacs_input_t *in, bool mag, bool model, ts_ggacs_output_t *out)
 {
-    if (mag)
+    if (mag) {
         ts_ggacs_filters_update(s, c, t_us, in->b_body_nT);
+    }
     out->lib_bound_rad = -1.0;
     bool gg = s->phase == TS_GGACS_PH_GG_ACQ || s->phase == TS_GGACS_PH_GG_MODE;
     if (mag && model) {
         out->lib_bound_rad =
             ts_ggacs_lib_bound(in->b_body_nT, c->boom_axis_body, in->b_model_eci_nT, in->r_eci_km);
-        if (gg)
+        if (gg) {
             ts_ggacs_window_add(s, c, t_us, out->lib_bound_rad);
+        }
     }
     out->lib_window_rad = gg ? ts_ggacs_window_max(s) : -1.0;
 }
@@ -262,10 +282,12 @@ static void monitors(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us
 ts_status_t ts_ggacs_step(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
                           const ts_ggacs_input_t *in, ts_ggacs_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
-    if (s->started && t_us <= s->t_last_us)
+    }
+    if (s->started && t_us <= s->t_last_us) {
         return TS_ERR_TIME;
+    }
     if (!s->started) {
         s->started = true;
         s->t_start_us = t_us;
@@ -276,14 +298,17 @@ ts_status_t ts_ggacs_step(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_ti
     memset(out, 0, sizeof *out);
     out->pole_angle_rad = -1.0;
     bool mag = ts_ggacs_mag_ok(in), model = ts_ggacs_model_ok(in);
-    if ((in->mag_valid && !mag) || (in->model_valid && !model))
+    if ((in->mag_valid && !mag) || (in->model_valid && !model)) {
         s->bad_inputs++;
+    }
     uint32_t n0 = s->transitions;
     monitors(s, c, t_us, in, mag, model, out);
-    if (s->autonomy)
+    if (s->autonomy) {
         autonomy(s, c, t_us, in, mag, model, out);
-    if (s->phase != TS_GGACS_PH_GG_ACQ && s->phase != TS_GGACS_PH_GG_MODE)
+    }
+    if (s->phase != TS_GGACS_PH_GG_ACQ && s->phase != TS_GGACS_PH_GG_MODE) {
         out->lib_window_rad = -1.0;
+    }
     devices(s, out);
     out->phase = s->phase;
     out->transition = s->transitions != n0;
@@ -300,16 +325,18 @@ ts_status_t ts_ggacs_step(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_ti
 static ts_status_t cmd_next(ts_ggacs_state_t *s, ts_time_us_t t_us, uint16_t op)
 {
     ts_ggacs_phase_t p = s->phase == TS_GGACS_PH_HOLD ? s->hold_from : s->phase;
-    if (p >= TS_GGACS_PH_GG_MODE)
+    if (p >= TS_GGACS_PH_GG_MODE) {
         return TS_ERR_STATE;
+    }
     enter(s, (ts_ggacs_phase_t)(p + 1), t_us, op);
     return TS_OK;
 }
 
 static ts_status_t cmd_u8_bool(const uint8_t *data, size_t len, int8_t *dst)
 {
-    if (!data || len != 1 || data[0] > 1)
+    if (!data || len != 1 || data[0] > 1) {
         return TS_ERR_ARG;
+    }
     *dst = (int8_t)data[0];
     return TS_OK;
 }
@@ -317,39 +344,46 @@ static ts_status_t cmd_u8_bool(const uint8_t *data, size_t len, int8_t *dst)
 ts_status_t ts_ggacs_command(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_t t_us,
                              uint16_t opcode, const uint8_t *data, size_t len)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     int8_t v = 0;
     ts_status_t st;
     switch (opcode) {
     case TS_GGACS_TC_NEXT:
         return len == 0 ? cmd_next(s, t_us, opcode) : TS_ERR_ARG;
     case TS_GGACS_TC_SET_PHASE:
-        if (!data || len != 1)
+        if (!data || len != 1) {
             return TS_ERR_ARG;
-        if (data[0] >= TS_GGACS_PH_COUNT)
+        }
+        if (data[0] >= TS_GGACS_PH_COUNT) {
             return TS_ERR_RANGE;
+        }
         enter(s, (ts_ggacs_phase_t)data[0], t_us, opcode);
         return TS_OK;
     case TS_GGACS_TC_AUTONOMY:
-        if ((st = cmd_u8_bool(data, len, &v)) == TS_OK)
+        if ((st = cmd_u8_bool(data, len, &v)) == TS_OK) {
             s->autonomy = v == 1;
+        }
         return st;
     case TS_GGACS_TC_SPRING:
         return cmd_u8_bool(data, len, &s->ovr_spring);
     case TS_GGACS_TC_CAGE:
         return cmd_u8_bool(data, len, &s->ovr_cage);
     case TS_GGACS_TC_RELEASE:
-        if (len != 0)
+        if (len != 0) {
             return TS_ERR_ARG;
+        }
         s->ovr_spring = -1;
         s->ovr_cage = -1;
         return TS_OK;
     case TS_GGACS_TC_DEPLOY:
-        if (len != 0)
+        if (len != 0) {
             return TS_ERR_ARG;
-        if (s->phase < TS_GGACS_PH_DEPLOY || s->phase == TS_GGACS_PH_HOLD)
+        }
+        if (s->phase < TS_GGACS_PH_DEPLOY || s->phase == TS_GGACS_PH_HOLD) {
             enter(s, TS_GGACS_PH_DEPLOY, t_us, opcode);
+        }
         s->deploy_cmd = true;
         return TS_OK;
     default:

@@ -39,8 +39,9 @@ void ts_ggacs_dipole_ecef(const ts_ggacs_model_config_t *m, const double r_ecef_
 ts_status_t ts_ggacs_model_eval(const ts_ggacs_model_config_t *m, ts_time_us_t t_us,
                                 double r_eci_km[3], double b_eci_nT[3])
 {
-    if (!m || !r_eci_km || !b_eci_nT || !(m->sma_km > RE_KM) || !isfinite(m->inc_rad))
+    if (!m || !r_eci_km || !b_eci_nT || !(m->sma_km > RE_KM) || !isfinite(m->inc_rad)) {
         return TS_ERR_ARG;
+    }
     double dt_s = (double)(t_us - m->t0_us) * 1e-6;
     double n = sqrt(MU_KM3PS2 / (m->sma_km * m->sma_km * m->sma_km));
     double p = RE_KM / m->sma_km;

@@ -58,8 +58,9 @@ void ts_ggacs_filters_update(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts
     ts_v3_scale(axis, c->spring_sign, c->boom_axis_body);
     double angle = ts_v3_angle(u, axis);
     double dt_s = (double)(t_us - s->t_mag_prev_us) * 1e-6;
-    if (s->mag_prev_valid && dt_s > c->mag_max_gap_s)
+    if (s->mag_prev_valid && dt_s > c->mag_max_gap_s) {
         ts_ggacs_filters_reset(s);
+    }
     if (s->mag_prev_valid && dt_s > 0.0) {
         double rate = ts_v3_angle(s->b_prev_unit, u) / dt_s;
         double k = dt_s / (c->mag_filter_tau_s + dt_s);
@@ -79,8 +80,9 @@ void ts_ggacs_filters_update(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts
 
 void ts_ggacs_window_reset(ts_ggacs_state_t *s)
 {
-    for (int i = 0; i < TS_GGACS_WIN_BINS; i++)
+    for (int i = 0; i < TS_GGACS_WIN_BINS; i++) {
         s->win_max_rad[i] = -1.0;
+    }
     s->win_bin = -1;
     s->win_filled = 0;
 }
@@ -104,22 +106,27 @@ void ts_ggacs_window_add(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_tim
     while (s->win_bin < b) { /* open the bins passed since the last sample */
         s->win_bin++;
         s->win_max_rad[s->win_bin % TS_GGACS_WIN_BINS] = -1.0;
-        if (s->win_filled < TS_GGACS_WIN_BINS)
+        if (s->win_filled < TS_GGACS_WIN_BINS) {
             s->win_filled++;
+        }
     }
     double *m = &s->win_max_rad[b % TS_GGACS_WIN_BINS];
-    if (v > *m)
+    if (v > *m) {
         *m = v;
+    }
 }
 
 /* Maximum over the window; -1 when the window has not covered its full length yet. */
 double ts_ggacs_window_max(const ts_ggacs_state_t *s)
 {
-    if (s->win_filled < TS_GGACS_WIN_BINS)
+    if (s->win_filled < TS_GGACS_WIN_BINS) {
         return -1.0;
+    }
     double m = -1.0;
-    for (int i = 0; i < TS_GGACS_WIN_BINS; i++)
-        if (s->win_max_rad[i] > m)
+    for (int i = 0; i < TS_GGACS_WIN_BINS; i++) {
+        if (s->win_max_rad[i] > m) {
             m = s->win_max_rad[i];
+        }
+    }
     return m;
 }

@@ -8,32 +8,38 @@
 static bool wheels_span(ts_m3_t *alloc, const ts_rosat_ctrl_config_t *c)
 {
     ts_m3_t WWt = {{{0}}};
-    for (uint8_t j = 0; j < c->n_wheels; j++)
-        for (int r = 0; r < 3; r++)
-            for (int q = 0; q < 3; q++)
+    for (uint8_t j = 0; j < c->n_wheels; j++) {
+        for (int r = 0; r < 3; r++) {
+            for (int q = 0; q < 3; q++) {
                 WWt.m[r][q] += c->wheel_axis_body[j][r] * c->wheel_axis_body[j][q];
+            }
+        }
+    }
     return ts_m3_inverse(alloc, &WWt) == TS_OK;
 }
 
 ts_status_t ts_rosat_ctrl_init(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     ts_rosat_ctrl_reset(s);
     if (c->n_wheels < 3 || c->n_wheels > TS_MAX_WHEELS || !(c->kp_Nm_per_rad >= 0.0) ||
         !(c->kd_Nms_per_rad >= 0.0) || !(c->wheel_inertia_kgm2 > 0.0) ||
         !(c->torque_max_Nm > 0.0) || !(c->unload_gain_per_s >= 0.0) || !(c->coil_max_Am2 >= 0.0) ||
         c->period_us <= 0 || c->blank_us < 0 || c->blank_us >= c->period_us ||
         !ts_v3_is_finite(c->h_bias_body_Nms) || fabs(ts_v3_norm(c->sun_axis_body) - 1.0) > 1e-6 ||
-        !wheels_span(&s->alloc, c))
+        !wheels_span(&s->alloc, c)) {
         return TS_ERR_RANGE;
+    }
     return TS_OK;
 }
 
 void ts_rosat_ctrl_reset(ts_rosat_ctrl_state_t *s)
 {
-    if (s)
+    if (s) {
         memset(s, 0, sizeof *s);
+    }
 }
 
 ts_status_t ts_rosat_ctrl_unload_dipole(double m_Am2[3], const double dh_Nms[3],
@@ -49,8 +55,9 @@ ts_status_t ts_rosat_ctrl_unload_dipole(double m_Am2[3], const double dh_Nms[3],
     ts_v3_cross(m_Am2, dh_Nms, b_T);
     ts_v3_scale(m_Am2, gain_per_s / b2, m_Am2);
     double mmax = fmax(fabs(m_Am2[0]), fmax(fabs(m_Am2[1]), fabs(m_Am2[2])));
-    if (mmax > m_max_Am2) /* keep the direction: scale all coils together */
+    if (mmax > m_max_Am2) { /* keep the direction: scale all coils together */
         ts_v3_scale(m_Am2, m_max_Am2 / mmax, m_Am2);
+    }
     return TS_OK;
 }
 
@@ -104,32 +111,39 @@ static void unload(const ts_rosat_ctrl_config_t *c, const ts_rosat_ctrl_input_t 
 {
     out->unloading = in->mode != TS_ROSAT_CTRL_HOLD && in->field_valid && in->wheels_valid &&
                      !(c->inhibit_in_shadow && in->in_shadow) && c->unload_gain_per_s > 0.0;
-    if (!out->unloading)
+    if (!out->unloading) {
         return;
+    }
     ts_time_us_t phase = t_us % c->period_us;
-    if (phase < 0)
+    if (phase < 0) {
         phase += c->period_us;
-    if (phase >= c->period_us - c->blank_us)
+    }
+    if (phase >= c->period_us - c->blank_us) {
         return; /* blanking window: coils off, the magnetometer samples */
+    }
     double dh[3];
     ts_v3_sub(dh, out->h_wheels_body_Nms, c->h_bias_body_Nms);
     if (ts_rosat_ctrl_unload_dipole(out->coil_dipole_Am2, dh, in->b_body_nT, c->unload_gain_per_s,
-                                    c->coil_max_Am2) == TS_OK)
+                                    c->coil_max_Am2) == TS_OK) {
         out->coils_on = ts_v3_norm(out->coil_dipole_Am2) > 0.0;
+    }
 }
 
 ts_status_t ts_rosat_ctrl_step(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_config_t *c,
                                ts_time_us_t t_us, const ts_rosat_ctrl_input_t *in,
                                ts_rosat_ctrl_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     memset(out, 0, sizeof *out);
     s->steps++;
-    if (in->wheels_valid)
-        for (uint8_t j = 0; j < c->n_wheels; j++)
+    if (in->wheels_valid) {
+        for (uint8_t j = 0; j < c->n_wheels; j++) {
             ts_v3_axpy(out->h_wheels_body_Nms, c->wheel_inertia_kgm2 * in->wheel_speed_radps[j],
                        c->wheel_axis_body[j], out->h_wheels_body_Nms);
+        }
+    }
     if (!ts_v3_is_finite(in->w_body_radps) ||
         !isfinite(in->q_body_eci[0] + in->q_body_eci[1] + in->q_body_eci[2] + in->q_body_eci[3]) ||
         !ts_v3_is_finite(out->h_wheels_body_Nms)) {

@@ -13,24 +13,28 @@ const char *ts_rosat_ratesel_src_name(ts_rosat_ratesel_src_t s)
 
 ts_status_t ts_rosat_ratesel_init(ts_rosat_ratesel_state_t *s, const ts_rosat_ratesel_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     if (!(c->q_exit >= 0.0) || !(c->q_enter > c->q_exit) || !(c->q_enter <= 1.0) ||
         c->n_confirm == 0 || c->n_lose == 0 || !(c->sigma_gyro_radps > 0.0) ||
         !(c->sigma_star_radps > 0.0) || !(c->sigma_sun_radps > 0.0) ||
-        !(c->sigma_mag_radps > 0.0) || !(c->sigma_prior_radps > 0.0))
+        !(c->sigma_mag_radps > 0.0) || !(c->sigma_prior_radps > 0.0)) {
         return TS_ERR_RANGE;
+    }
     ts_m3_t J_inv;
-    if (ts_m3_inverse(&J_inv, &c->inertia_kgm2) != TS_OK)
+    if (ts_m3_inverse(&J_inv, &c->inertia_kgm2) != TS_OK) {
         return TS_ERR_RANGE;
+    }
     ts_rosat_ratesel_reset(s);
     return TS_OK;
 }
 
 void ts_rosat_ratesel_reset(ts_rosat_ratesel_state_t *s)
 {
-    if (!s)
+    if (!s) {
         return;
+    }
     memset(s, 0, sizeof *s);
     s->src = TS_ROSAT_RATE_EULER;
 }
@@ -38,10 +42,12 @@ void ts_rosat_ratesel_reset(ts_rosat_ratesel_state_t *s)
 ts_status_t ts_rosat_ratesel_log_get(const ts_rosat_ratesel_state_t *s, uint32_t i,
                                      ts_rosat_ratesel_switch_t *out)
 {
-    if (!s || !out)
+    if (!s || !out) {
         return TS_ERR_ARG;
-    if (i >= s->n_switches || i >= TS_ROSAT_RATESEL_LOG)
+    }
+    if (i >= s->n_switches || i >= TS_ROSAT_RATESEL_LOG) {
         return TS_ERR_EMPTY;
+    }
     *out = s->log[(s->n_switches - 1u - i) % TS_ROSAT_RATESEL_LOG];
     return TS_OK;
 }
@@ -90,10 +96,12 @@ static bool meas_ok(const ts_rosat_ratesel_meas_t *m, double qmin)
 /* Is source k acceptable at quality level qmin? */
 static bool src_ok(int k, uint8_t n_used, const ts_rosat_ratesel_input_t *in, double qmin)
 {
-    if (k == TS_ROSAT_RATE_GYRO)
+    if (k == TS_ROSAT_RATE_GYRO) {
         return n_used >= 3;
-    if (k == TS_ROSAT_RATE_EULER)
+    }
+    if (k == TS_ROSAT_RATE_EULER) {
         return true;
+    }
     return meas_ok(&in->src[k], qmin);
 }
 
@@ -111,9 +119,11 @@ static void log_switch(ts_rosat_ratesel_state_t *s, ts_time_us_t t_us, int to, u
 
 static int best_ok(uint8_t n_used, const ts_rosat_ratesel_input_t *in, double qmin)
 {
-    for (int k = 0; k < TS_ROSAT_RATE_COUNT; k++)
-        if (src_ok(k, n_used, in, qmin))
+    for (int k = 0; k < TS_ROSAT_RATE_COUNT; k++) {
+        if (src_ok(k, n_used, in, qmin)) {
             return k;
+        }
+    }
     return TS_ROSAT_RATE_EULER;
 }
 
@@ -137,28 +147,31 @@ static bool select_source(ts_rosat_ratesel_state_t *s, const ts_rosat_ratesel_co
         return true;
     }
     if (!src_ok(cur, n_used, in, c->q_exit)) {
-        if (++s->bad_count < c->n_lose)
+        if (++s->bad_count < c->n_lose) {
             return false;
+        }
         log_switch(s, t_us, best_ok(n_used, in, c->q_exit), TS_ROSAT_SW_LOST);
         return true;
     }
     s->bad_count = 0;
-    for (int k = 0; k < cur; k++)
+    for (int k = 0; k < cur; k++) {
         if (s->good_count[k] >= c->n_confirm) {
             log_switch(s, t_us, k,
                        k == TS_ROSAT_RATE_GYRO ? TS_ROSAT_SW_GYROS : TS_ROSAT_SW_BETTER);
             return true;
         }
+    }
     return false;
 }
 
 static void add_info(double N[9], double b[3], const ts_m3_t *P, const double w[3], double wt)
 {
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         for (int j = 0; j < 3; j++) {
             N[i * 3 + j] += wt * P->m[i][j];
             b[i] += wt * P->m[i][j] * w[j];
         }
+    }
 }
 
 static double src_sigma(const ts_rosat_ratesel_config_t *c, int k)
@@ -184,13 +197,16 @@ static ts_status_t compose(const ts_rosat_ratesel_state_t *s, const ts_rosat_rat
     ts_m3_identity(&P);
     add_info(N, b, &P, w_prior, 1.0 / (sp * sp));
     for (uint8_t i = 0; i < in->n_gyro; i++) {
-        if (!use[i])
+        if (!use[i]) {
             continue;
+        }
         const double *g = in->gyro_axis_body[i];
         double gw[3];
-        for (int r = 0; r < 3; r++)
-            for (int q = 0; q < 3; q++)
+        for (int r = 0; r < 3; r++) {
+            for (int q = 0; q < 3; q++) {
                 P.m[r][q] = g[r] * g[q];
+            }
+        }
         /* P w = g m for any w with g.w = m: use w = g m / |g|^2 */
         ts_v3_scale(gw, in->gyro_rate_radps[i] / ts_v3_dot(g, g), g);
         add_info(N, b, &P, gw, 1.0 / (c->sigma_gyro_radps * c->sigma_gyro_radps));
@@ -199,10 +215,12 @@ static ts_status_t compose(const ts_rosat_ratesel_state_t *s, const ts_rosat_rat
     if (src != TS_ROSAT_RATE_GYRO && src != TS_ROSAT_RATE_EULER && in->src[src].fresh) {
         const ts_rosat_ratesel_meas_t *m = &in->src[src];
         double sig = src_sigma(c, src);
-        for (int r = 0; r < 3; r++)
-            for (int q = 0; q < 3; q++)
+        for (int r = 0; r < 3; r++) {
+            for (int q = 0; q < 3; q++) {
                 P.m[r][q] = (r == q ? 1.0 : 0.0) -
                             (src == TS_ROSAT_RATE_STAR ? 0.0 : m->dir_b[r] * m->dir_b[q]);
+            }
+        }
         add_info(N, b, &P, m->w_body_radps, 1.0 / (sig * sig));
     }
     return ts_cholesky_solve(3, N, b, w_out, 1e30, cond);
@@ -212,10 +230,12 @@ ts_status_t ts_rosat_ratesel_step(ts_rosat_ratesel_state_t *s, const ts_rosat_ra
                                   ts_time_us_t t_us, const ts_rosat_ratesel_input_t *in,
                                   ts_rosat_ratesel_output_t *out)
 {
-    if (!s || !c || !in || !out || in->n_gyro > TS_MAX_GYROS)
+    if (!s || !c || !in || !out || in->n_gyro > TS_MAX_GYROS) {
         return TS_ERR_ARG;
-    if (s->have_rate && t_us <= s->t_us)
+    }
+    if (s->have_rate && t_us <= s->t_us) {
         return TS_ERR_TIME;
+    }
     bool use[TS_MAX_GYROS] = {false};
     uint8_t n_used = usable_gyros(c, in, use);
     out->switched = select_source(s, c, t_us, in, n_used);
@@ -227,15 +247,17 @@ ts_status_t ts_rosat_ratesel_step(ts_rosat_ratesel_state_t *s, const ts_rosat_ra
             ts_v3_copy(T, in->torque_body_Nm);
         }
         ts_m3_t J_inv;
-        if (ts_m3_inverse(&J_inv, &c->inertia_kgm2) != TS_OK)
+        if (ts_m3_inverse(&J_inv, &c->inertia_kgm2) != TS_OK) {
             return TS_ERR_RANGE; /* config changed to a singular inertia: state kept */
+        }
         ts_rosat_ratesel_euler_step(w_prior, &c->inertia_kgm2, &J_inv, s->w_body_radps, T, h,
                                     (double)(t_us - s->t_us) * 1e-6);
     }
     double w[3];
     ts_status_t st = compose(s, c, in, use, w_prior, w, &out->cond);
-    if (st != TS_OK || !ts_v3_is_finite(w))
+    if (st != TS_OK || !ts_v3_is_finite(w)) {
         return TS_ERR_SINGULAR; /* cannot happen with the prior term; state kept */
+    }
     ts_v3_copy(s->w_body_radps, w);
     int k = (int)s->src;
     bool fresh = k == TS_ROSAT_RATE_GYRO || (k != TS_ROSAT_RATE_EULER && in->src[k].fresh);

@@ -8,11 +8,13 @@
 ts_status_t ts_spincoil_auto_config_check(const ts_spincoil_auto_config_t *c)
 {
     const double max_radps = 600.0 * 6.28318530717958647692 / 60.0;
-    if (!c)
+    if (!c) {
         return TS_ERR_ARG;
+    }
     if (!(c->on_below_radps > 0.0) || !(c->off_above_radps > c->on_below_radps) ||
-        !(c->off_above_radps <= max_radps))
+        !(c->off_above_radps <= max_radps)) {
         return TS_ERR_RANGE;
+    }
     return TS_OK;
 }
 
@@ -24,8 +26,9 @@ void ts_spincoil_auto_reset(ts_spincoil_auto_state_t *s)
 
 ts_status_t ts_spincoil_auto_init(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_config_t *c)
 {
-    if (!s || ts_spincoil_auto_config_check(c) != TS_OK)
+    if (!s || ts_spincoil_auto_config_check(c) != TS_OK) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_auto_reset(s);
     return TS_OK;
 }
@@ -46,8 +49,9 @@ ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil
                                   ts_time_us_t t_us, const ts_spincoil_auto_input_t *in,
                                   ts_spincoil_auto_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     s->t_last_us = t_us;
     memset(out, 0, sizeof *out);
     out->direction = 1;
@@ -55,8 +59,9 @@ ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil
     ts_status_t st = (in->rate_valid && !rate_ok) ? TS_ERR_INVALID_INPUT : TS_OK;
     switch (s->mode) {
     case TS_SPINCOIL_AUTO_AUTO:
-        if (rate_ok)
+        if (rate_ok) {
             auto_hysteresis(s, c, in->rate_radps);
+        }
         out->enable = s->active && rate_ok;
         out->inhibited = s->active && !rate_ok;
         break;

@@ -16,20 +16,23 @@ static void rotate_about(double out[3], const double v[3], const double k[3], do
 {
     double kxv[3], cs = cos(angle), sn = sin(angle), kv = ts_v3_dot(k, v);
     ts_v3_cross(kxv, k, v);
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3; i++) {
         out[i] = v[i] * cs + kxv[i] * sn + k[i] * kv * (1.0 - cs);
+    }
 }
 
 static bool config_ok(const ts_spincoil_switch_config_t *c)
 {
     if (!c || !unit_ok(c->spin_axis_body) || !(c->m_s_Am2 > 0.0) || !(c->b_off_nT > 0.0) ||
-        !(c->b_on_nT > c->b_off_nT) || !isfinite(c->b_on_nT) || c->sample_us <= 0)
+        !(c->b_on_nT > c->b_off_nT) || !isfinite(c->b_on_nT) || c->sample_us <= 0) {
         return false;
+    }
     for (int i = 0; i < TS_SPINCOIL_N_PLANE_COILS; i++) {
         /* a coil must lie in the spin plane, or it cannot produce spin torque */
         if (!unit_ok(c->coil_axis_body[i]) ||
-            fabs(ts_v3_dot(c->coil_axis_body[i], c->spin_axis_body)) > 1e-3)
+            fabs(ts_v3_dot(c->coil_axis_body[i], c->spin_axis_body)) > 1e-3) {
             return false;
+        }
     }
     return true;
 }
@@ -46,8 +49,9 @@ void ts_spincoil_switch_reset(ts_spincoil_switch_state_t *s)
 ts_status_t ts_spincoil_switch_init(ts_spincoil_switch_state_t *s,
                                     const ts_spincoil_switch_config_t *c)
 {
-    if (!s || !config_ok(c))
+    if (!s || !config_ok(c)) {
         return TS_ERR_ARG;
+    }
     memset(s, 0, sizeof *s);
     s->coil = TS_SPINCOIL_COIL_MAIN;
     return TS_OK;
@@ -55,10 +59,12 @@ ts_status_t ts_spincoil_switch_init(ts_spincoil_switch_state_t *s,
 
 ts_status_t ts_spincoil_switch_select(ts_spincoil_switch_state_t *s, uint8_t coil)
 {
-    if (!s)
+    if (!s) {
         return TS_ERR_ARG;
-    if (coil >= TS_SPINCOIL_N_PLANE_COILS)
+    }
+    if (coil >= TS_SPINCOIL_N_PLANE_COILS) {
         return TS_ERR_RANGE;
+    }
     s->coil = coil;
     ts_spincoil_switch_reset(s);
     return TS_OK;
@@ -85,8 +91,9 @@ ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
                                     const ts_spincoil_switch_input_t *in,
                                     ts_spincoil_switch_output_t *out)
 {
-    if (!s || !config_ok(c) || !in || !out)
+    if (!s || !config_ok(c) || !in || !out) {
         return TS_ERR_ARG;
+    }
     s->t_last_us = t_us;
     memset(out, 0, sizeof *out);
     bool good = in->valid && ts_v3_is_finite(in->b_body_nT);

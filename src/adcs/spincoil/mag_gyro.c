@@ -17,8 +17,9 @@
 bool ts_spincoil_alias_risk(double rate_radps, ts_time_us_t sample_us, double margin_rad)
 {
     double per_sample = fabs(rate_radps) * (double)sample_us * 1e-6;
-    if (per_sample < TS_PI - margin_rad)
+    if (per_sample < TS_PI - margin_rad) {
         return false; /* below the Nyquist band: the apparent rate is the rate */
+    }
     double phase = fabs(ts_wrap_pi(per_sample)); /* [0, pi] */
     return phase < margin_rad || phase > TS_PI - margin_rad;
 }
@@ -62,8 +63,9 @@ void ts_spincoil_maggyro_reset(ts_spincoil_maggyro_state_t *s)
 ts_status_t ts_spincoil_maggyro_init(ts_spincoil_maggyro_state_t *s,
                                      const ts_spincoil_maggyro_config_t *c)
 {
-    if (!s || !config_ok(c))
+    if (!s || !config_ok(c)) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_maggyro_reset(s);
     return TS_OK;
 }
@@ -73,8 +75,9 @@ ts_status_t ts_spincoil_maggyro_init(ts_spincoil_maggyro_state_t *s,
  * Returns a negative value when target is not passed. */
 static double angle_fraction(double phi0, double dphi, double target)
 {
-    if (fabs(dphi) < 1e-12)
+    if (fabs(dphi) < 1e-12) {
         return -1.0;
+    }
     double frac = ts_wrap_pi(target - phi0) / dphi;
     return (frac > 0.0 && frac <= 1.0) ? frac : -1.0;
 }
@@ -88,8 +91,9 @@ static uint8_t idx(const ts_spincoil_maggyro_state_t *s, uint8_t i) /* i-th olde
 
 static void window_break(ts_spincoil_maggyro_state_t *s, uint8_t reason)
 {
-    if (s->n > 0 || s->window_ok)
+    if (s->n > 0 || s->window_ok) {
         s->breaks++;
+    }
     s->n = 0;
     s->head = 0;
     s->dir = 0;
@@ -100,8 +104,9 @@ static void window_break(ts_spincoil_maggyro_state_t *s, uint8_t reason)
 static void push_crossing(ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggyro_config_t *c,
                           ts_time_us_t t, uint8_t quarter)
 {
-    if (s->n == c->window)
+    if (s->n == c->window) {
         s->n--; /* the oldest leaves */
+    }
     s->t_us[s->head] = t;
     s->quarter[s->head] = quarter;
     s->head = (uint8_t)((s->head + 1u) % TS_SPINCOIL_MAGGYRO_MAX_CROSS);
@@ -141,8 +146,9 @@ static bool hypothesis_explains(const ts_spincoil_maggyro_state_t *s,
         double x = 4.0 * (double)(s->t_us[a] - s->t_us[b]) * 1e-6 / period_s;
         double r = (double)((s->quarter[a] + 4u - s->quarter[b]) % 4u);
         double adv = r + 4.0 * floor((x - r) / 4.0 + 0.5); /* nearest advance of that residue */
-        if (fabs(x - adv) > c->slot_tol || adv != 1.0)
+        if (fabs(x - adv) > c->slot_tol || adv != 1.0) {
             return false; /* an unexplained crossing or an unexplained gap */
+        }
     }
     return true;
 }
@@ -161,15 +167,17 @@ static fit_t fit_quarters(const ts_spincoil_maggyro_state_t *s, unsigned mask)
     const ts_time_us_t t0 = s->t_us[idx(s, 0)];
     for (uint8_t i = 0; i < s->n; i++) {
         uint8_t a = idx(s, i), q = s->quarter[a];
-        if (!(mask & (1u << q)))
+        if (!(mask & (1u << q))) {
             continue;
+        }
         mt[q] += (double)(s->t_us[a] - t0) * 1e-6;
         mn[q] += (double)i;
         cnt[q] += 1.0;
     }
     for (unsigned q = 0; q < 4; q++) {
-        if ((mask & (1u << q)) && cnt[q] < 2.0)
+        if ((mask & (1u << q)) && cnt[q] < 2.0) {
             return f;
+        }
         if (cnt[q] > 0.0) {
             mt[q] /= cnt[q];
             mn[q] /= cnt[q];
@@ -178,21 +186,25 @@ static fit_t fit_quarters(const ts_spincoil_maggyro_state_t *s, unsigned mask)
     double sxy = 0.0, sxx = 0.0;
     for (uint8_t i = 0; i < s->n; i++) {
         uint8_t a = idx(s, i), q = s->quarter[a];
-        if (!(mask & (1u << q)))
+        if (!(mask & (1u << q))) {
             continue;
+        }
         double dt = (double)(s->t_us[a] - t0) * 1e-6 - mt[q];
         sxy += dt * ((double)i - mn[q]);
         sxx += dt * dt;
     }
-    if (!(sxx > 0.0) || !(sxy > 0.0))
+    if (!(sxx > 0.0) || !(sxy > 0.0)) {
         return f;
+    }
     f.slope = sxy / sxx;
-    for (unsigned q = 0; q < 4; q++)
+    for (unsigned q = 0; q < 4; q++) {
         f.offset[q] = mn[q] - f.slope * mt[q]; /* quarter index at t0 */
+    }
     for (uint8_t i = 0; i < s->n; i++) {
         uint8_t a = idx(s, i), q = s->quarter[a];
-        if (!(mask & (1u << q)))
+        if (!(mask & (1u << q))) {
             continue;
+        }
         double e = (double)i - f.offset[q] - f.slope * (double)(s->t_us[a] - t0) * 1e-6;
         f.resid_max = fmax(f.resid_max, fabs(e));
     }
@@ -206,24 +218,30 @@ static uint8_t window_apparent(ts_spincoil_maggyro_state_t *s,
                                const ts_spincoil_maggyro_config_t *c, double *w_app)
 {
     double p0 = base_period_s(s);
-    if (!(p0 > 0.0))
+    if (!(p0 > 0.0)) {
         return TS_SPINCOIL_MAG_AMBIGUOUS;
+    }
     s->hypotheses = 0;
-    for (int k = 1; k <= 3; k++)
+    for (int k = 1; k <= 3; k++) {
         s->hypotheses = (uint8_t)(s->hypotheses + (hypothesis_explains(s, c, p0 / k) ? 1u : 0u));
-    if (s->hypotheses != 1)
+    }
+    if (s->hypotheses != 1) {
         return TS_SPINCOIL_MAG_AMBIGUOUS;
+    }
     fit_t all = fit_quarters(s, 0xFu);
-    if (!all.ok || all.resid_max > c->resid_tol)
+    if (!all.ok || all.resid_max > c->resid_tol) {
         return TS_SPINCOIL_MAG_NONUNIFORM;
+    }
     /* x = 0 at quarters 1, 3; y = 0 at 0, 2 (apparent-rotation quarters: the same split) */
     fit_t fx = fit_quarters(s, 0xAu), fy = fit_quarters(s, 0x5u);
-    if (!fx.ok || !fy.ok || fabs(fx.slope - fy.slope) > c->axis_rate_tol * all.slope)
+    if (!fx.ok || !fy.ok || fabs(fx.slope - fy.slope) > c->axis_rate_tol * all.slope) {
         return TS_SPINCOIL_MAG_AXES;
+    }
     double phase_x = 0.5 * (all.offset[1] + all.offset[3]);
     double phase_y = 0.5 * (all.offset[0] + all.offset[2]);
-    if (fabs(phase_x - phase_y) * (TS_PI / 2) > c->axis_phase_tol_rad)
+    if (fabs(phase_x - phase_y) * (TS_PI / 2) > c->axis_phase_tol_rad) {
         return TS_SPINCOIL_MAG_AXES;
+    }
     *w_app = all.slope * (TS_PI / 2);
     s->overdue_us = s->t_us[idx(s, (uint8_t)(s->n - 1u))] + (ts_time_us_t)(3.0e6 / all.slope);
     return TS_SPINCOIL_MAG_OK;
@@ -241,28 +259,35 @@ static uint8_t window_rate(ts_spincoil_maggyro_state_t *s, const ts_spincoil_mag
 {
     const double nyquist = TS_PI / ((double)c->sample_us * 1e-6);
     if (ref_ok(in->ref_valid, in->ref_rate_radps)) {
-        if (ts_spincoil_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad))
+        if (ts_spincoil_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad)) {
             return TS_SPINCOIL_MAG_ALIASING;
+        }
         *w = ts_spincoil_unfold_rate(w_app, in->ref_rate_radps, c->sample_us);
-        if (fabs(*w - in->ref_rate_radps) > c->ref_tol * in->ref_rate_radps)
+        if (fabs(*w - in->ref_rate_radps) > c->ref_tol * in->ref_rate_radps) {
             return TS_SPINCOIL_MAG_REF_MISMATCH;
+        }
     } else {
-        if (c->require_ref)
+        if (c->require_ref) {
             return TS_SPINCOIL_MAG_NO_REF;
-        if (ts_spincoil_alias_risk(w_app, c->sample_us, c->alias_margin_rad) || !(w_app < nyquist))
+        }
+        if (ts_spincoil_alias_risk(w_app, c->sample_us, c->alias_margin_rad) ||
+            !(w_app < nyquist)) {
             return TS_SPINCOIL_MAG_ALIASING;
+        }
         *w = w_app;
     }
     if (!ref_ok(in->ref_valid, in->ref_rate_radps) && s->have_held_ref) {
         /* eclipse: the last reference rate, held, bounds the rate */
         double age_s = (double)(t_us - s->held_ref_us) * 1e-6;
-        if (fabs(*w - s->held_ref_radps) > c->max_accel_radps2 * age_s + c->step_margin_radps)
+        if (fabs(*w - s->held_ref_radps) > c->max_accel_radps2 * age_s + c->step_margin_radps) {
             return TS_SPINCOIL_MAG_REF_BOUND;
+        }
     }
     if (s->have_last) {
         double age_s = (double)(t_us - s->last_us) * 1e-6;
-        if (fabs(*w - s->last_radps) > c->max_accel_radps2 * age_s + c->step_margin_radps)
+        if (fabs(*w - s->last_radps) > c->max_accel_radps2 * age_s + c->step_margin_radps) {
             return TS_SPINCOIL_MAG_RATE_STEP;
+        }
     }
     return TS_SPINCOIL_MAG_OK;
 }
@@ -299,8 +324,9 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
                                            const ts_spincoil_maggyro_cross_input_t *in,
                                            ts_spincoil_maggyro_output_t *out)
 {
-    if (!s || !config_ok(c) || !in || !out)
+    if (!s || !config_ok(c) || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = TS_OK;
     if (ref_ok(in->ref_valid, in->ref_rate_radps)) {
         s->have_held_ref = true;
@@ -319,11 +345,13 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
     } else if (!in->field_ok) {
         window_break(s, in->reason != TS_SPINCOIL_MAG_OK ? in->reason : TS_SPINCOIL_MAG_LOW_FIELD);
     } else {
-        if (in->n > 0 && s->n > 0 && in->dir != s->dir)
+        if (in->n > 0 && s->n > 0 && in->dir != s->dir) {
             window_break(s, TS_SPINCOIL_MAG_FILLING); /* the apparent rotation reversed */
-        if (s->n > 0 && s->n >= c->window && s->window_ok && in->n == 0 && t_us > s->overdue_us)
+        }
+        if (s->n > 0 && s->n >= c->window && s->window_ok && in->n == 0 && t_us > s->overdue_us) {
             window_break(s,
                          TS_SPINCOIL_MAG_FILLING); /* a crossing is overdue: an unexplained gap */
+        }
         for (uint8_t i = 0; i < in->n; i++) {
             s->dir = in->dir;
             uint8_t q =
@@ -331,16 +359,18 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
             push_crossing(s, c, in->t_cross_us[i], q);
             evaluate(s, c, in->t_cross_us[i], in);
         }
-        if (in->n == 0 && s->n < c->window)
+        if (in->n == 0 && s->n < c->window) {
             s->reason = TS_SPINCOIL_MAG_FILLING;
+        }
     }
     memset(out, 0, sizeof *out);
     out->valid = s->window_ok;
     out->reason = s->window_ok ? (uint8_t)TS_SPINCOIL_MAG_OK : s->reason;
     out->aliasing = out->reason == TS_SPINCOIL_MAG_ALIASING;
-    if (!s->window_ok && ref_ok(in->ref_valid, in->ref_rate_radps))
+    if (!s->window_ok && ref_ok(in->ref_valid, in->ref_rate_radps)) {
         out->aliasing =
             ts_spincoil_alias_risk(in->ref_rate_radps, c->sample_us, c->alias_margin_rad);
+    }
     out->apparent_valid = s->apparent_radps > 0.0 && s->n >= c->window;
     out->apparent_radps = out->apparent_valid ? s->apparent_radps : 0.0;
     out->rate_radps = s->window_ok ? s->window_radps : 0.0;
@@ -396,8 +426,9 @@ static void detect(const ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggy
             s->prev_us + (ts_time_us_t)llround(frac[i] * (double)(in->t_us - s->prev_us));
         ci->t_cross_us[i] = t > s->prev_us ? t : s->prev_us + 1;
     }
-    if (ci->n == 2 && ci->t_cross_us[1] <= ci->t_cross_us[0])
+    if (ci->n == 2 && ci->t_cross_us[1] <= ci->t_cross_us[0]) {
         ci->t_cross_us[1] = ci->t_cross_us[0] + 1;
+    }
 }
 
 ts_status_t ts_spincoil_maggyro_step(ts_spincoil_maggyro_state_t *s,
@@ -405,8 +436,9 @@ ts_status_t ts_spincoil_maggyro_step(ts_spincoil_maggyro_state_t *s,
                                      const ts_spincoil_maggyro_input_t *in,
                                      ts_spincoil_maggyro_output_t *out)
 {
-    if (!s || !config_ok(c) || !in || !out)
+    if (!s || !config_ok(c) || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_maggyro_cross_input_t ci;
     memset(&ci, 0, sizeof ci);
     ci.ref_valid = in->ref_valid;

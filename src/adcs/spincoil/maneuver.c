@@ -11,8 +11,9 @@ void ts_spincoil_mnv_reset(ts_spincoil_mnv_state_t *s)
 
 ts_status_t ts_spincoil_mnv_init(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c)
 {
-    if (!s || !c || !(c->m_c_Am2 > 0.0) || c->max_segment_us <= 0)
+    if (!s || !c || !(c->m_c_Am2 > 0.0) || c->max_segment_us <= 0) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_mnv_reset(s);
     return TS_OK;
 }
@@ -37,13 +38,17 @@ static ts_status_t mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_c
                              ts_time_us_t t_us, uint16_t id, const ts_spincoil_mnv_entry_t *entries,
                              uint8_t n)
 {
-    if (n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX)
+    if (n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX) {
         return TS_ERR_RANGE;
-    for (uint8_t i = 0; i < n; i++)
-        if (!entry_ok(c, &entries[i]))
+    }
+    for (uint8_t i = 0; i < n; i++) {
+        if (!entry_ok(c, &entries[i])) {
             return TS_ERR_RANGE;
-    if (s->active)
+        }
+    }
+    if (s->active) {
         s->segments_done++; /* replaced by its successor */
+    }
     memcpy(s->block, entries, n * sizeof entries[0]);
     s->n = n;
     s->next = 0;
@@ -70,15 +75,17 @@ ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_m
                                  ts_time_us_t t_us, const ts_spincoil_mnv_input_t *in,
                                  ts_spincoil_mnv_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = TS_OK;
-    if (in->cmd == TS_SPINCOIL_MNV_CMD_BLOCK)
+    if (in->cmd == TS_SPINCOIL_MNV_CMD_BLOCK) {
         st = mnv_block(s, c, t_us, in->id, in->entries, in->n);
-    else if (in->cmd == TS_SPINCOIL_MNV_CMD_ABORT)
+    } else if (in->cmd == TS_SPINCOIL_MNV_CMD_ABORT) {
         mnv_abort(s);
-    else if (in->cmd != TS_SPINCOIL_MNV_CMD_NONE)
+    } else if (in->cmd != TS_SPINCOIL_MNV_CMD_NONE) {
         st = TS_ERR_INVALID_INPUT;
+    }
     while (s->active && t_us >= s->t_end_us) {
         s->segments_done++;
         if (s->next < s->n) {
@@ -90,8 +97,9 @@ ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_m
     }
     out->active = s->active;
     out->polarity = 0;
-    if (s->active)
+    if (s->active) {
         out->polarity = s->polarity;
+    }
     out->dipole_Am2 = (double)out->polarity * c->m_c_Am2;
     return st;
 }
@@ -107,13 +115,16 @@ void ts_spincoil_tc_mnv_segment_encode(uint8_t data[TS_SPINCOIL_TC_MNV_SEGMENT_L
 ts_status_t ts_spincoil_tc_mnv_segment_decode(const uint8_t *data, size_t len, uint16_t *id,
                                               int8_t *polarity, uint32_t *duration_s)
 {
-    if (!data || !id || !polarity || !duration_s)
+    if (!data || !id || !polarity || !duration_s) {
         return TS_ERR_ARG;
-    if (len != TS_SPINCOIL_TC_MNV_SEGMENT_LEN)
+    }
+    if (len != TS_SPINCOIL_TC_MNV_SEGMENT_LEN) {
         return TS_ERR_ARG;
+    }
     int8_t u = (int8_t)data[2];
-    if (u < -1 || u > 1)
+    if (u < -1 || u > 1) {
         return TS_ERR_RANGE;
+    }
     *id = ts_get_u16(data);
     *polarity = u;
     *duration_s = ts_get_u32(&data[3]);
@@ -123,8 +134,9 @@ ts_status_t ts_spincoil_tc_mnv_segment_decode(const uint8_t *data, size_t len, u
 size_t ts_spincoil_tc_mnv_block_encode(uint8_t *data, uint16_t id,
                                        const ts_spincoil_mnv_entry_t *entries, uint8_t n)
 {
-    if (!data || !entries || n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX)
+    if (!data || !entries || n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX) {
         return 0;
+    }
     size_t k = ts_put_u16(data, id);
     data[k++] = n;
     for (uint8_t i = 0; i < n; i++) {
@@ -139,16 +151,19 @@ ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
                                 ts_spincoil_mnv_entry_t entries[TS_SPINCOIL_MNV_BLOCK_MAX],
                                 uint8_t *n)
 {
-    if (!data || !id || !entries || !n || len < 3)
+    if (!data || !id || !entries || !n || len < 3) {
         return TS_ERR_ARG;
+    }
     uint8_t count = data[2];
     if (count == 0 || count > TS_SPINCOIL_MNV_BLOCK_MAX ||
-        len != TS_SPINCOIL_TC_MNV_BLOCK_LEN(count))
+        len != TS_SPINCOIL_TC_MNV_BLOCK_LEN(count)) {
         return TS_ERR_ARG;
+    }
     for (uint8_t i = 0; i < count; i++) {
         int8_t u = (int8_t)data[3 + 5 * i];
-        if (u < -1 || u > 1)
+        if (u < -1 || u > 1) {
             return TS_ERR_RANGE;
+        }
         entries[i].polarity = u;
         entries[i].duration_s = ts_get_u32(&data[4 + 5 * i]);
     }

@@ -13,8 +13,9 @@ void ts_spincoil_bias_reset(ts_spincoil_bias_state_t *s)
 ts_status_t ts_spincoil_bias_init(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c)
 {
     if (!s || !c || !(c->tau_s > 0.0) || c->sample_us <= 0 || !(c->min_rate_radps > 0.0) ||
-        !ts_v3_is_finite(c->spin_axis_body) || fabs(ts_v3_norm(c->spin_axis_body) - 1.0) > 1e-6)
+        !ts_v3_is_finite(c->spin_axis_body) || fabs(ts_v3_norm(c->spin_axis_body) - 1.0) > 1e-6) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_bias_reset(s);
     return TS_OK;
 }
@@ -23,13 +24,15 @@ ts_status_t ts_spincoil_bias_step(ts_spincoil_bias_state_t *s, const ts_spincoil
                                   ts_time_us_t t_us, const ts_spincoil_bias_input_t *in,
                                   ts_spincoil_bias_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     s->t_last_us = t_us;
     ts_status_t st = TS_OK;
     bool good = in->valid && ts_v3_is_finite(in->b_body_nT);
-    if (in->valid && !good)
+    if (in->valid && !good) {
         st = TS_ERR_INVALID_INPUT;
+    }
     bool spinning =
         in->rate_valid && isfinite(in->rate_radps) && fabs(in->rate_radps) >= c->min_rate_radps;
     if (good && spinning) {
@@ -38,8 +41,9 @@ ts_status_t ts_spincoil_bias_step(ts_spincoil_bias_state_t *s, const ts_spincoil
         double plane[3];
         ts_v3_axpy(plane, -ts_v3_dot(c->spin_axis_body, in->b_body_nT), c->spin_axis_body,
                    in->b_body_nT);
-        for (int i = 0; i < 3; i++)
+        for (int i = 0; i < 3; i++) {
             s->bias_nT[i] += k * (plane[i] - s->bias_nT[i]);
+        }
         s->age_s += dt;
     }
     out->converged = s->age_s >= 3.0 * c->tau_s;

@@ -19,8 +19,9 @@ void ts_spincoil_pulse_reset(ts_spincoil_pulse_state_t *s)
 ts_status_t ts_spincoil_pulse_init(ts_spincoil_pulse_state_t *s,
                                    const ts_spincoil_pulse_config_t *c)
 {
-    if (!s || !config_ok(c))
+    if (!s || !config_ok(c)) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_pulse_reset(s);
     return TS_OK;
 }
@@ -56,14 +57,16 @@ void ts_spincoil_pulse_gate(const ts_spincoil_pulse_state_t *s, const ts_spincoi
 static bool window_consistent(const ts_spincoil_pulse_state_t *s,
                               const ts_spincoil_pulse_config_t *c)
 {
-    if (c->adapt_tol <= 0.0 || s->n == 0)
+    if (c->adapt_tol <= 0.0 || s->n == 0) {
         return true;
+    }
     double mean = (double)s->sum_us / (double)s->n;
     for (uint8_t i = 0; i < s->n; i++) {
         double d = (double)s->intervals_us[(s->head + TS_SPINCOIL_PULSE_WINDOW - 1u - i) %
                                            TS_SPINCOIL_PULSE_WINDOW];
-        if (d < mean * (1.0 - c->adapt_tol) || d > mean * (1.0 + c->adapt_tol))
+        if (d < mean * (1.0 - c->adapt_tol) || d > mean * (1.0 + c->adapt_tol)) {
             return false;
+        }
     }
     return true;
 }
@@ -88,13 +91,15 @@ static ts_spincoil_event_class_t reject(ts_spincoil_pulse_state_t *s,
                                         const ts_spincoil_pulse_config_t *c,
                                         ts_spincoil_event_class_t cls, ts_time_us_t t_ev)
 {
-    if (cls == TS_SPINCOIL_EVENT_EARLY)
+    if (cls == TS_SPINCOIL_EVENT_EARLY) {
         s->rejected_early++;
-    else
+    } else {
         s->restarted_late++;
+    }
     s->consecutive_rejects++;
-    if (cls == TS_SPINCOIL_EVENT_LATE)
+    if (cls == TS_SPINCOIL_EVENT_LATE) {
         s->ref_us = t_ev; /* a late event starts a new segment */
+    }
     if (s->consecutive_rejects >= c->max_rejects) {
         clear_window(s);
         s->ref_us = t_ev;
@@ -114,10 +119,12 @@ static ts_spincoil_event_class_t classify(ts_spincoil_pulse_state_t *s,
     }
     ts_time_us_t lo, hi, dt = t_ev - s->ref_us;
     ts_spincoil_pulse_gate(s, c, &lo, &hi);
-    if (dt < lo)
+    if (dt < lo) {
         return reject(s, c, TS_SPINCOIL_EVENT_EARLY, t_ev);
-    if (dt > hi)
+    }
+    if (dt > hi) {
         return reject(s, c, TS_SPINCOIL_EVENT_LATE, t_ev);
+    }
     push_interval(s, c, dt);
     s->ref_us = t_ev;
     s->last_accept_us = t_ev;
@@ -132,22 +139,25 @@ ts_status_t ts_spincoil_pulse_step(ts_spincoil_pulse_state_t *s,
                                    const ts_spincoil_pulse_input_t *in,
                                    ts_spincoil_pulse_output_t *out)
 {
-    if (!s || !config_ok(c) || !in || !out)
+    if (!s || !config_ok(c) || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = TS_OK;
     out->last_event = TS_SPINCOIL_EVENT_NONE;
     if (in->event) {
-        if (s->have_ref && in->t_event_us <= s->ref_us)
+        if (s->have_ref && in->t_event_us <= s->ref_us) {
             st = TS_ERR_INVALID_INPUT; /* time does not advance: ignore the event */
-        else
+        } else {
             out->last_event = classify(s, c, in->t_event_us);
+        }
     }
     bool fresh = s->ever_accepted && t_us - s->last_accept_us <= c->timeout_us;
     out->n_intervals = s->n;
     out->valid = fresh && s->n >= c->min_intervals && s->sum_us > 0 && window_consistent(s, c);
-    if (out->valid)
+    if (out->valid) {
         s->rate_radps =
             6.28318530717958647692 * c->revs_per_event * (double)s->n / ((double)s->sum_us * 1e-6);
+    }
     out->rate_radps = s->rate_radps;
     out->status = st;
     return st;
@@ -162,8 +172,9 @@ void ts_spincoil_toggle_reset(ts_spincoil_toggle_state_t *s)
 ts_status_t ts_spincoil_toggle_init(ts_spincoil_toggle_state_t *s,
                                     const ts_spincoil_toggle_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_toggle_reset(s);
     return ts_spincoil_pulse_init(&s->pulse, &c->pulse);
 }
@@ -173,8 +184,9 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
                                     const ts_spincoil_toggle_input_t *in,
                                     ts_spincoil_toggle_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_spincoil_pulse_input_t ev = {false, in->t_us};
     ts_status_t st = TS_OK;
     if (in->valid && in->bit <= 1) {
@@ -188,8 +200,9 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
     ts_spincoil_pulse_output_t po;
     memset(&po, 0, sizeof po);
     ts_status_t st2 = ts_spincoil_pulse_step(&s->pulse, &c->pulse, t_us, &ev, &po);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         st = st2;
+    }
     out->valid = po.valid;
     out->rate_radps = po.rate_radps;
     out->n_intervals = po.n_intervals;

@@ -49,8 +49,9 @@ static bool in_range(double v, double lo, double hi)
 
 ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
 {
-    if (!c)
+    if (!c) {
         return TS_ERR_ARG;
+    }
     bool ok =
         in_range(c->sample_step_s, 0.2, 60.0) && in_range(c->window_s, 60.0, 1200.0) &&
         in_range(c->extrap_s, 0.0, 7200.0) && in_range(c->shadow_extrap_s, 0.0, 7200.0) &&
@@ -82,11 +83,13 @@ void ts_tos_reset(ts_tos_state_t *s)
 
 ts_status_t ts_tos_init(ts_tos_state_t *s, const ts_tos_config_t *c)
 {
-    if (!s)
+    if (!s) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = ts_tos_config_check(c);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     memset(s, 0, sizeof *s);
     s->mode = TS_TOS_MODE_AUTO;
     s->omega_seed = 0.0;
@@ -109,8 +112,9 @@ static unsigned select_alg(const ts_tos_state_t *s, const ts_tos_config_t *c,
     default:
         break;
     }
-    if (in->ref_valid && in->field_ok && in->alt_km <= c->alg1_alt_max_km)
+    if (in->ref_valid && in->field_ok && in->alt_km <= c->alg1_alt_max_km) {
         return ALG_1;
+    }
     return s->l0_known ? ALG_2 : ALG_NONE;
 }
 
@@ -135,13 +139,16 @@ static void run_estimation(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_
         ts_tos_close_windows(s, c, t_us, in);
         ts_tos_open_windows(s, c, t_us);
     }
-    if (alg == ALG_NONE)
+    if (alg == ALG_NONE) {
         return;
-    if (alg != ALG_2)
+    }
+    if (alg != ALG_2) {
         ts_tos_gamma_sample(s, c, t_us, in, alg);
+    }
     bool want_sun = (alg == ALG_2) || (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km);
-    if (want_sun)
+    if (want_sun) {
         ts_tos_sun_sample(s, c, t_us, in);
+    }
 }
 
 static void fill_output(const ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
@@ -149,15 +156,19 @@ static void fill_output(const ts_tos_state_t *s, const ts_tos_config_t *c, ts_ti
 {
     memset(out, 0, sizeof *out);
     out->flags = s->flags;
-    if (usable)
+    if (usable) {
         out->flags |= TS_TOS_F_LOCKED;
+    }
     bool extrap = s->sol.valid && (double)(t_us - s->sol.t_end_us) > c->extrap_s * 1e6;
-    if (extrap)
+    if (extrap) {
         out->flags |= TS_TOS_F_EXTRAP;
-    if (s->sol.from_alg2)
+    }
+    if (s->sol.from_alg2) {
         out->flags |= TS_TOS_F_ALG2;
-    if (s->l0_known)
+    }
+    if (s->l0_known) {
         out->flags |= TS_TOS_F_L_KNOWN;
+    }
     out->pulse_armed = s->pulse.armed;
     out->pulse_t_us = s->pulse.next_us;
     out->pulse_extrapolating = extrap;
@@ -182,8 +193,9 @@ static double phase_sigma(const ts_tos_state_t *s, ts_time_us_t t_us)
 ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                         const ts_tos_input_t *in, ts_tos_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = TS_OK;
     s->window_done = false;
     s->fit2_fresh = false;
@@ -194,8 +206,9 @@ ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_
     if (!input_finite(in)) {
         st = TS_ERR_INVALID_INPUT; /* previous state kept; pulses continue from the model */
     } else if (in->manoeuvre) {
-        if (!s->in_manoeuvre)
+        if (!s->in_manoeuvre) {
             ts_tos_reacquire(s, c, t_us);
+        }
         s->in_manoeuvre = true;
     } else {
         s->in_manoeuvre = false;

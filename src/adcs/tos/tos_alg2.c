@@ -28,8 +28,9 @@ static void accumulate(double Nm[25], double ba[5], double bb[5], const double f
                        double be)
 {
     for (size_t i = 0; i < NP; i++) {
-        for (size_t j = 0; j <= i; j++)
+        for (size_t j = 0; j <= i; j++) {
             Nm[i * NP + j] += f[i] * f[j];
+        }
         ba[i] += al * f[i];
         bb[i] += be * f[i];
     }
@@ -39,21 +40,27 @@ ts_status_t ts_tos_alg2_add(ts_tos_alg2_acc_t *a, ts_time_us_t t_us, double alph
                             double c_ratio)
 {
     (void)c_ratio;
-    if (!a->open)
+    if (!a->open) {
         return TS_ERR_STATE;
-    if (!isfinite(alpha) || !isfinite(beta) || fabs(alpha) > 1.2 || fabs(beta) > 1.2)
+    }
+    if (!isfinite(alpha) || !isfinite(beta) || fabs(alpha) > 1.2 || fabs(beta) > 1.2) {
         return TS_ERR_INVALID_INPUT;
+    }
     double k_real = (double)(t_us - a->t0_us) * 1e-6 / a->dt_s;
-    if (k_real < -0.25)
+    if (k_real < -0.25) {
         return TS_ERR_TIME;
+    }
     long k = lround(k_real);
-    if (fabs(k_real - (double)k) * a->dt_s > 1e-3)
+    if (fabs(k_real - (double)k) * a->dt_s > 1e-3) {
         return TS_ERR_TIME; /* more than 1 ms off the constant-step grid that eq (16) needs */
-    if (k >= TS_TOS_ALG2_MAX_SAMPLES)
+    }
+    if (k >= TS_TOS_ALG2_MAX_SAMPLES) {
         return TS_ERR_FULL;
+    }
     uint16_t idx = (uint16_t)k;
-    if (idx < a->n_grid)
+    if (idx < a->n_grid) {
         return TS_ERR_DUPLICATE; /* doubled or out-of-order sample */
+    }
     while (a->gen_index < idx) { /* eq (16): one rotation per grid step, also over gaps */
         for (size_t j = 0; j < TS_TOS_ALG2_NTRIAL; j++) {
             ts_sincos_gen_next(&a->g1[j]);
@@ -81,14 +88,17 @@ static ts_status_t solve_pair(const double Nm[25], const double ba[5], const dou
                               double *J, double *cond)
 {
     ts_status_t st = ts_cholesky_solve(NP, Nm, ba, A, cond_limit, cond);
-    if (st != TS_OK && st != TS_ERR_ILLCOND)
+    if (st != TS_OK && st != TS_ERR_ILLCOND) {
         return st;
+    }
     ts_status_t st2 = ts_cholesky_solve(NP, Nm, bb, B, cond_limit, cond);
-    if (st2 != TS_OK && st2 != TS_ERR_ILLCOND)
+    if (st2 != TS_OK && st2 != TS_ERR_ILLCOND) {
         return st2;
+    }
     double j = aa + bbs;
-    for (size_t i = 0; i < NP; i++)
+    for (size_t i = 0; i < NP; i++) {
         j -= A[i] * ba[i] + B[i] * bb[i];
+    }
     *J = fmax(j, 0.0);
     return st;
 }
@@ -121,13 +131,16 @@ static double search_omega(const ts_tos_alg2_fit_t *fit, bool *clamped)
     double h = w[2] - w[0];
     *clamped = false;
     if (ts_parabola_vertex(w[0], J[0], w[1], J[1], w[2], J[2], &wv, &jv, &curv) == TS_OK &&
-        curv > 0.0 && wv >= w[0] - h && wv <= w[2] + h)
+        curv > 0.0 && wv >= w[0] - h && wv <= w[2] + h) {
         return wv;
+    }
     *clamped = true;
     size_t best = 0;
-    for (size_t k = 1; k < TS_TOS_ALG2_NTRIAL; k++)
-        if (J[k] < J[best])
+    for (size_t k = 1; k < TS_TOS_ALG2_NTRIAL; k++) {
+        if (J[k] < J[best]) {
             best = k;
+        }
+    }
     return w[best];
 }
 
@@ -160,23 +173,27 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
 {
     double A[5], B[5], cond = 0.0, J = 0.0;
     memset(fit, 0, sizeof *fit);
-    if (a->n < 2 * NP)
+    if (a->n < 2 * NP) {
         return TS_ERR_RANK;
+    }
     for (size_t k = 0; k < TS_TOS_ALG2_NTRIAL; k++) {
         fit->omega_trial[k] = a->omega_trial[k];
         ts_status_t st = solve_pair(a->Nm[k], a->ba[k], a->bb[k], a->aa, a->bbsum, cond_limit, A, B,
                                     &fit->J_trial[k], &cond);
-        if (st != TS_OK && st != TS_ERR_ILLCOND)
+        if (st != TS_OK && st != TS_ERR_ILLCOND) {
             return st;
+        }
     }
     double w1 = a->omega_trial[1];
-    if (search)
+    if (search) {
         w1 = search_omega(fit, &fit->clamped);
+    }
     double Nm[25], ba[5], bb[5];
     normal_at(a, w1, c_ratio, Nm, ba, bb);
     ts_status_t st = solve_pair(Nm, ba, bb, a->aa, a->bbsum, cond_limit, A, B, &J, &cond);
-    if (st != TS_OK && st != TS_ERR_ILLCOND)
+    if (st != TS_OK && st != TS_ERR_ILLCOND) {
         return st;
+    }
     fit->valid = true;
     fit->t0_us = a->t0_us;
     memcpy(fit->A, A, sizeof A);

@@ -40,26 +40,30 @@ static bool fit_line(const ts_tos_state_t *s, unsigned mask, line_t *L)
     double sw = 0.0, st = 0.0, sg = 0.0, stt = 0.0, stg = 0.0;
     unsigned n = 0;
     for (size_t i = 0; i < s->n_hist; i++) {
-        if (!(mask & (1u << i)))
+        if (!(mask & (1u << i))) {
             continue;
+        }
         double w = hist_w(s, i);
         sw += w;
         st += w * hist_t(s, i);
         sg += w * (s->hist_gamma[i] - s->hist_gamma[0]);
         n++;
     }
-    if (n < 2u)
+    if (n < 2u) {
         return false;
+    }
     double tm = st / sw, gm = sg / sw;
     for (size_t i = 0; i < s->n_hist; i++) {
-        if (!(mask & (1u << i)))
+        if (!(mask & (1u << i))) {
             continue;
+        }
         double w = hist_w(s, i), dt = hist_t(s, i) - tm;
         stt += w * dt * dt;
         stg += w * dt * (s->hist_gamma[i] - s->hist_gamma[0] - gm);
     }
-    if (!(stt > 0.0))
+    if (!(stt > 0.0)) {
         return false;
+    }
     L->a = gm;
     L->b = stg / stt;
     L->va = 1.0 / sw;
@@ -68,8 +72,9 @@ static bool fit_line(const ts_tos_state_t *s, unsigned mask, line_t *L)
     L->n = n;
     L->chi2 = 0.0;
     for (size_t i = 0; i < s->n_hist; i++) {
-        if (!(mask & (1u << i)))
+        if (!(mask & (1u << i))) {
             continue;
+        }
         double r = s->hist_gamma[i] - s->hist_gamma[0] - L->a - L->b * (hist_t(s, i) - tm);
         L->chi2 += hist_w(s, i) * r * r;
     }
@@ -84,8 +89,9 @@ static int worst_phase(const ts_tos_state_t *s, const ts_tos_config_t *c, unsign
     double zmax = c->reject_sigma;
     for (size_t i = 0; i < s->n_hist; i++) {
         line_t L;
-        if (!(mask & (1u << i)) || !fit_line(s, mask & ~(1u << i), &L) || L.n < 3u)
+        if (!(mask & (1u << i)) || !fit_line(s, mask & ~(1u << i), &L) || L.n < 3u) {
             continue;
+        }
         double dt = hist_t(s, i) - L.tm_s;
         double r = s->hist_gamma[i] - s->hist_gamma[0] - L.a - L.b * dt;
         double sg = (double)s->hist_sigma[i];
@@ -124,25 +130,28 @@ void ts_tos_hist_connect(ts_tos_state_t *s, const ts_tos_config_t *c, ts_tos_sol
         double dt = (double)(t_c - s->hist_t_us[s->n_hist - 1u]) * 1e-6;
         double pred = s->sol.valid ? lin_gamma(&s->sol, t_c) : g_c;
         double r = ts_wrap_pi(g_c - pred);
-        if (fabs(r) > c->pulse_jump_rad || !(dt > 0.0) || dt > c->shadow_extrap_s + c->window_s)
+        if (fabs(r) > c->pulse_jump_rad || !(dt > 0.0) || dt > c->shadow_extrap_s + c->window_s) {
             s->n_hist = 0; /* discontinuity: restart the history */
-        else
+        } else {
             g_c = pred + r;
+        }
     }
     push(s, t_c, g_c, sig);
     s->omega_long = 0.0;
     unsigned mask = (1u << s->n_hist) - 1u;
     for (unsigned k = 0; k < MAX_REJECT; k++) {
         int w = worst_phase(s, c, mask);
-        if (w < 0)
+        if (w < 0) {
             break;
+        }
         mask &= ~(1u << (unsigned)w);
         s->hist_rejects++;
         s->flags |= TS_TOS_F_HIST_REJECT;
     }
     line_t L;
-    if (!fit_line(s, mask, &L) || !(-L.b >= c->omega_min_radps && -L.b <= c->omega_max_radps))
+    if (!fit_line(s, mask, &L) || !(-L.b >= c->omega_min_radps && -L.b <= c->omega_max_radps)) {
         return; /* one phase (or an implausible line): the window's own solution */
+    }
     double k2 = (L.n >= 3u) ? fmax(1.0, L.chi2 / (double)(L.n - 2u)) : 1.0;
     ts_time_us_t t_ref = s->hist_t_us[0] + (ts_time_us_t)llround(L.tm_s * 1e6);
     s->omega_long = -L.b;

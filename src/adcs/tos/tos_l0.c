@@ -13,15 +13,17 @@ ts_status_t ts_tos_l0_precess(double l[3], const double r_eci_km[3], double k, d
 {
     double u[3], ul[3];
     if (!(omega1_radps > 0.0) || !isfinite(k) || !isfinite(dt_s) ||
-        ts_v3_unit(u, r_eci_km) != TS_OK)
+        ts_v3_unit(u, r_eci_km) != TS_OK) {
         return TS_ERR_ARG;
+    }
     double r = ts_v3_norm(r_eci_km);
     double d = ts_v3_dot(l, u);
     double phi = 3.0 * TS_TOS_MU_KM3S2 / (r * r * r) * (k / omega1_radps) * d * dt_s;
     double cp = cos(phi), sp = sin(phi);
     ts_v3_cross(ul, u, l);
-    for (size_t i = 0; i < 3; i++) /* Rodrigues: rotation about u by phi */
+    for (size_t i = 0; i < 3; i++) { /* Rodrigues: rotation about u by phi */
         l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);
+    }
     return TS_OK;
 }
 
@@ -40,8 +42,9 @@ double ts_tos_spin_rate(const ts_tos_state_t *s)
 void ts_tos_propagate_l0(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                          const ts_tos_input_t *in)
 {
-    if (s->have_t_gg && t_us >= s->t_gg_us && t_us - s->t_gg_us < TS_TOS_GG_STEP_US)
+    if (s->have_t_gg && t_us >= s->t_gg_us && t_us - s->t_gg_us < TS_TOS_GG_STEP_US) {
         return; /* 1 s steps: ~1e-7 rad each; exact for the position of the step */
+    }
     double k = ts_tos_gg_k(c), w = ts_tos_spin_rate(s);
     if (s->have_t_gg && in->pos_valid && k != 0.0 && w > 0.0 && t_us > s->t_gg_us) {
         /* honest gate: |L.r^||r^ x L| <= 1/2 bounds the turn rate of H and of the nutation */
@@ -55,8 +58,9 @@ void ts_tos_propagate_l0(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
         ts_tos_l0_precess(s->l0_ref, in->r_eci_km, k, w, (double)(t_us - s->t_gg_us) * 1e-6) ==
             TS_OK) {
         double l[3];
-        if (ts_v3_unit(l, s->l0_ref) == TS_OK)
+        if (ts_v3_unit(l, s->l0_ref) == TS_OK) {
             ts_v3_copy(s->l0_ref, l);
+        }
     }
     s->have_t_gg = true;
     s->t_gg_us = t_us;
@@ -73,18 +77,22 @@ void ts_tos_update_l0(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_tos_
         ts_quat_to_dcm(&M, s->a2.q_att[i]);
         ts_m3_tmul_v3(l_r, &M, l_b);
         /* brought to now along the precession (rate at the current position) */
-        if (in->pos_valid && ts_tos_gg_k(c) != 0.0)
+        if (in->pos_valid && ts_tos_gg_k(c) != 0.0) {
             (void)ts_tos_l0_precess(l_r, in->r_eci_km, ts_tos_gg_k(c), ts_tos_spin_rate(s),
                                     (double)(t_us - s->a2.t_att_us[i]) * 1e-6);
+        }
         ts_v3_add(sum, sum, l_r);
     }
-    if (s->a2.n_att == 0 || ts_v3_unit(l0, sum) != TS_OK)
+    if (s->a2.n_att == 0 || ts_v3_unit(l0, sum) != TS_OK) {
         return;
+    }
     double w = s->l0_known ? s->l0_weight : 0.0;
-    for (size_t k = 0; k < 3; k++)
+    for (size_t k = 0; k < 3; k++) {
         sum[k] = w * s->l0_ref[k] + l0[k];
-    if (ts_v3_unit(l0, sum) != TS_OK)
+    }
+    if (ts_v3_unit(l0, sum) != TS_OK) {
         return;
+    }
     ts_v3_copy(s->l0_ref, l0);
     s->l0_weight = fmin(w + 1.0, L0_WEIGHT_CAP);
     s->l0_known = true;

@@ -23,8 +23,9 @@ void ts_tos_pulse_update(ts_tos_pulse_t *p, const ts_tos_solution_t *sol, ts_tim
     ts_time_us_t after = t_us;
     if (p->have_last) {
         ts_time_us_t half_us = (ts_time_us_t)(TS_PI / w * 1e6);
-        if (p->last_us + half_us > after)
+        if (p->last_us + half_us > after) {
             after = p->last_us + half_us;
+        }
     }
     ts_time_us_t t_next;
     if (ts_tos_next_ts(sol, after, &t_next) != TS_OK) {

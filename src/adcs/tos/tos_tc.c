@@ -28,12 +28,14 @@ static void seed_solution(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_u
 
 static ts_status_t tc_set_l0(ts_tos_state_t *s, const uint8_t *d, size_t len)
 {
-    if (len != 24)
+    if (len != 24) {
         return TS_ERR_ARG;
+    }
     double v[3] = {ts_get_f64(d), ts_get_f64(d + 8), ts_get_f64(d + 16)};
     double n = ts_v3_norm(v);
-    if (!ts_v3_is_finite(v) || !(fabs(n - 1.0) <= 1e-3))
+    if (!ts_v3_is_finite(v) || !(fabs(n - 1.0) <= 1e-3)) {
         return TS_ERR_RANGE;
+    }
     ts_v3_scale(s->l0_ref, 1.0 / n, v);
     s->l0_known = true;
     s->l0_weight = 10.0; /* an uplinked L outweighs single in-flight windows */
@@ -43,12 +45,14 @@ static ts_status_t tc_set_l0(ts_tos_state_t *s, const uint8_t *d, size_t len)
 static ts_status_t tc_set_phase_rate(ts_tos_state_t *s, const ts_tos_config_t *c, const uint8_t *d,
                                      size_t len)
 {
-    if (len != 24)
+    if (len != 24) {
         return TS_ERR_ARG;
+    }
     ts_time_us_t t = ts_get_i64(d);
     double g = ts_get_f64(d + 8), w = ts_get_f64(d + 16);
-    if (!isfinite(g) || fabs(g) > 100.0 || !(w >= c->omega_min_radps && w <= c->omega_max_radps))
+    if (!isfinite(g) || fabs(g) > 100.0 || !(w >= c->omega_min_radps && w <= c->omega_max_radps)) {
         return TS_ERR_RANGE;
+    }
     seed_solution(s, c, t, g, w);
     return TS_OK;
 }
@@ -56,26 +60,31 @@ static ts_status_t tc_set_phase_rate(ts_tos_state_t *s, const ts_tos_config_t *c
 static ts_status_t tc_set_ts(ts_tos_state_t *s, const ts_tos_config_t *c, const uint8_t *d,
                              size_t len)
 {
-    if (len != 16)
+    if (len != 16) {
         return TS_ERR_ARG;
+    }
     ts_time_us_t t = ts_get_i64(d);
     double p = ts_get_f64(d + 8);
-    if (!isfinite(p) || !(p > 0.0))
+    if (!isfinite(p) || !(p > 0.0)) {
         return TS_ERR_RANGE;
+    }
     double w = TS_TWO_PI / p;
-    if (!(w >= c->omega_min_radps && w <= c->omega_max_radps))
+    if (!(w >= c->omega_min_radps && w <= c->omega_max_radps)) {
         return TS_ERR_RANGE;
+    }
     seed_solution(s, c, t, 0.0, w); /* gamma = 0 at the TS instant (eq 11) */
     return TS_OK;
 }
 
 static ts_status_t tc_set_f64(double *dst, const uint8_t *d, size_t len, double lo, double hi)
 {
-    if (len != 8)
+    if (len != 8) {
         return TS_ERR_ARG;
+    }
     double v = ts_get_f64(d);
-    if (!isfinite(v) || v <= lo || v > hi)
+    if (!isfinite(v) || v <= lo || v > hi) {
         return TS_ERR_RANGE;
+    }
     *dst = v;
     return TS_OK;
 }
@@ -84,8 +93,9 @@ ts_status_t ts_tos_tc(ts_tos_state_t *s, ts_tos_config_t *c, ts_time_us_t t_us, 
                       const uint8_t *data, size_t len)
 {
     (void)t_us;
-    if (!s || !c || (len && !data))
+    if (!s || !c || (len && !data)) {
         return TS_ERR_ARG;
+    }
     switch (opcode) {
     case TS_TOS_TC_SET_L0:
         return tc_set_l0(s, data, len);
@@ -96,10 +106,12 @@ ts_status_t ts_tos_tc(ts_tos_state_t *s, ts_tos_config_t *c, ts_time_us_t t_us, 
     case TS_TOS_TC_SET_TS:
         return tc_set_ts(s, c, data, len);
     case TS_TOS_TC_SET_MODE:
-        if (len != 1)
+        if (len != 1) {
             return TS_ERR_ARG;
-        if (data[0] >= TS_TOS_MODE_COUNT)
+        }
+        if (data[0] >= TS_TOS_MODE_COUNT) {
             return TS_ERR_RANGE;
+        }
         s->mode = data[0];
         return TS_OK;
     case TS_TOS_TC_SET_STEP:
@@ -111,22 +123,27 @@ ts_status_t ts_tos_tc(ts_tos_state_t *s, ts_tos_config_t *c, ts_time_us_t t_us, 
 
 size_t ts_tos_tm_payload(const ts_tos_state_t *s, uint8_t *buf, size_t cap)
 {
-    if (!s || !buf || cap < TS_TOS_TM_PAYLOAD_BYTES)
+    if (!s || !buf || cap < TS_TOS_TM_PAYLOAD_BYTES) {
         return 0;
+    }
     size_t n = 0;
     const ts_tos_alg2_fit_t *f = &s->fit2;
     double w1 = s->sol.valid ? -s->sol.x[1] : 0.0;
     n += ts_put_i64(&buf[n], s->sol.valid ? s->sol.t_ref_us : f->t0_us);
-    for (size_t i = 0; i < 5; i++)
+    for (size_t i = 0; i < 5; i++) {
         n += ts_put_f64(&buf[n], f->A[i]);
-    for (size_t i = 0; i < 5; i++)
+    }
+    for (size_t i = 0; i < 5; i++) {
         n += ts_put_f64(&buf[n], f->B[i]);
+    }
     n += ts_put_f64(&buf[n], w1);
     n += ts_put_f64(&buf[n], s->sol.c_ratio * w1);
-    for (size_t i = 0; i < 3; i++)
+    for (size_t i = 0; i < 3; i++) {
         n += ts_put_f64(&buf[n], s->l_body[i]);
-    for (size_t i = 0; i < 3; i++)
+    }
+    for (size_t i = 0; i < 3; i++) {
         n += ts_put_f64(&buf[n], s->l0_ref[i]);
+    }
     ts_time_us_t t = (s->sol.valid && s->pulse.armed) ? s->pulse.next_us : 0;
     for (size_t k = 0; k < 3; k++) { /* the next three TS instants */
         ts_time_us_t tn = 0;

@@ -11,16 +11,18 @@ size_t ts_put_u16(uint8_t *p, uint16_t v)
 
 size_t ts_put_u32(uint8_t *p, uint32_t v)
 {
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 4; i++) {
         p[i] = (uint8_t)(v >> (24 - 8 * i));
+    }
     return 4;
 }
 
 size_t ts_put_i64(uint8_t *p, int64_t v)
 {
     uint64_t u = (uint64_t)v;
-    for (int i = 0; i < 8; i++)
+    for (int i = 0; i < 8; i++) {
         p[i] = (uint8_t)(u >> (56 - 8 * i));
+    }
     return 8;
 }
 
@@ -51,8 +53,9 @@ uint32_t ts_get_u32(const uint8_t *p)
 int64_t ts_get_i64(const uint8_t *p)
 {
     uint64_t u = 0;
-    for (int i = 0; i < 8; i++)
+    for (int i = 0; i < 8; i++) {
         u = (u << 8) | p[i];
+    }
     return (int64_t)u;
 }
 

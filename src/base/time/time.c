@@ -44,9 +44,11 @@ static const struct {
 static int tai_utc_for_utc_day(int64_t day)
 {
     int v = 10;
-    for (size_t i = 0; i < N_LEAP; i++)
-        if (day >= k_leap[i].day)
+    for (size_t i = 0; i < N_LEAP; i++) {
+        if (day >= k_leap[i].day) {
             v = k_leap[i].tai_utc;
+        }
+    }
     return v;
 }
 
@@ -59,12 +61,14 @@ static int days_in_month(int y, int m)
 
 ts_status_t ts_time_from_utc(const ts_utc_t *u, ts_time_us_t *t_us)
 {
-    if (!u || !t_us)
+    if (!u || !t_us) {
         return TS_ERR_ARG;
+    }
     if (u->year < 1972 || u->year > 9999 || u->month < 1 || u->month > 12 || u->day < 1 ||
         u->day > days_in_month(u->year, u->month) || u->hour < 0 || u->hour > 23 || u->minute < 0 ||
-        u->minute > 59 || !(u->second >= 0.0) || !(u->second < 61.0))
+        u->minute > 59 || !(u->second >= 0.0) || !(u->second < 61.0)) {
         return TS_ERR_RANGE;
+    }
     int64_t day = days_from_civil(u->year, u->month, u->day);
     int64_t naive_s =
         day * 86400 + (int64_t)u->hour * 3600 + (int64_t)u->minute * 60 - J2000_UNIX_S;
@@ -76,8 +80,9 @@ ts_status_t ts_time_from_utc(const ts_utc_t *u, ts_time_us_t *t_us)
 
 ts_status_t ts_time_to_utc(ts_time_us_t t_us, ts_utc_t *u)
 {
-    if (!u)
+    if (!u) {
         return TS_ERR_ARG;
+    }
     int64_t tai_us = t_us - INT64_C(32184000);
     /* find TAI-UTC: the largest table entry whose change instant (in TAI) is <= tai */
     int dat = 10;
@@ -107,8 +112,9 @@ ts_status_t ts_time_to_utc(ts_time_us_t t_us, ts_utc_t *u)
 int ts_time_tai_minus_utc(ts_time_us_t t_us)
 {
     ts_utc_t u;
-    if (ts_time_to_utc(t_us, &u) != TS_OK)
+    if (ts_time_to_utc(t_us, &u) != TS_OK) {
         return 10;
+    }
     return tai_utc_for_utc_day(days_from_civil(u.year, u.month, u.day));
 }
 
@@ -144,8 +150,9 @@ static int parse_uint(const char **p, int ndig, int *out)
     int v = 0;
     for (int i = 0; i < ndig; i++) {
         char c = (*p)[i];
-        if (c < '0' || c > '9')
+        if (c < '0' || c > '9') {
             return 0;
+        }
         v = v * 10 + (c - '0');
     }
     *p += ndig;
@@ -155,39 +162,46 @@ static int parse_uint(const char **p, int ndig, int *out)
 
 ts_status_t ts_time_parse_iso8601(const char *s, ts_time_us_t *t_us)
 {
-    if (!s || !t_us)
+    if (!s || !t_us) {
         return TS_ERR_ARG;
+    }
     ts_utc_t u = {0, 0, 0, 0, 0, 0.0};
     int sec = 0;
     const char *p = s;
     if (!parse_uint(&p, 4, &u.year) || *p++ != '-' || !parse_uint(&p, 2, &u.month) || *p++ != '-' ||
-        !parse_uint(&p, 2, &u.day))
+        !parse_uint(&p, 2, &u.day)) {
         return TS_ERR_ARG;
+    }
     if (*p == 'T' || *p == ' ') {
         p++;
-        if (!parse_uint(&p, 2, &u.hour) || *p++ != ':' || !parse_uint(&p, 2, &u.minute))
+        if (!parse_uint(&p, 2, &u.hour) || *p++ != ':' || !parse_uint(&p, 2, &u.minute)) {
             return TS_ERR_ARG;
+        }
         if (*p == ':') {
             p++;
-            if (!parse_uint(&p, 2, &sec))
+            if (!parse_uint(&p, 2, &sec)) {
                 return TS_ERR_ARG;
+            }
         }
     }
     double frac = 0.0, scale = 0.1;
     if (*p == '.') {
         p++;
-        if (*p < '0' || *p > '9')
+        if (*p < '0' || *p > '9') {
             return TS_ERR_ARG;
+        }
         while (*p >= '0' && *p <= '9') {
             frac += (*p - '0') * scale;
             scale *= 0.1;
             p++;
         }
     }
-    if (*p == 'Z')
+    if (*p == 'Z') {
         p++;
-    if (*p != '\0')
+    }
+    if (*p != '\0') {
         return TS_ERR_ARG;
+    }
     u.second = sec + frac;
     ts_status_t st = ts_time_from_utc(&u, t_us);
     return st == TS_OK ? TS_OK : TS_ERR_ARG;

@@ -57,8 +57,9 @@ static void rot2(ts_m3_t *r, double a)
 
 ts_status_t ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P)
 {
-    if (!P)
+    if (!P) {
         return TS_ERR_ARG;
+    }
     /* IAU 1976 precession, Lieske et al. (1977) with J2000 as the fundamental epoch:
      * P = R3(-z_A) R2(theta_A) R3(-zeta_A) */
     const double t = ts_time_centuries_tt(t_us);
@@ -76,8 +77,9 @@ ts_status_t ts_precession_mod_from_eci(ts_time_us_t t_us, ts_m3_t *P)
 
 ts_status_t ts_dcm_ecef_from_eci(ts_time_us_t t_us, ts_earth_rot_t mode, ts_m3_t *A)
 {
-    if (!A || (mode != TS_EARTH_ROT_J2000 && mode != TS_EARTH_ROT_GMST_ONLY))
+    if (!A || (mode != TS_EARTH_ROT_J2000 && mode != TS_EARTH_ROT_GMST_ONLY)) {
         return TS_ERR_ARG;
+    }
     rot3(A, ts_gmst_rad(t_us));
     if (mode == TS_EARTH_ROT_J2000) {
         ts_m3_t P;
@@ -89,10 +91,12 @@ ts_status_t ts_dcm_ecef_from_eci(ts_time_us_t t_us, ts_earth_rot_t mode, ts_m3_t
 
 ts_status_t ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A)
 {
-    if (!A)
+    if (!A) {
         return TS_ERR_ARG;
-    if (!isfinite(lat_rad) || !isfinite(lon_rad))
+    }
+    if (!isfinite(lat_rad) || !isfinite(lon_rad)) {
         return TS_ERR_RANGE;
+    }
     const double sp = sin(lat_rad), cp = cos(lat_rad), sl = sin(lon_rad), cl = cos(lon_rad);
     A->m[0][0] = -sp * cl;
     A->m[0][1] = -sp * sl;
@@ -110,10 +114,12 @@ ts_status_t ts_dcm_ned_from_ecef(double lat_rad, double lon_rad, ts_m3_t *A)
 
 ts_status_t ts_geodetic_to_ecef(double lat, double lon, double h_km, double r[3])
 {
-    if (!r)
+    if (!r) {
         return TS_ERR_ARG;
-    if (!isfinite(lat) || !isfinite(lon) || !isfinite(h_km))
+    }
+    if (!isfinite(lat) || !isfinite(lon) || !isfinite(h_km)) {
         return TS_ERR_RANGE;
+    }
     const double sp = sin(lat), cp = cos(lat);
     const double n = TS_WGS84_A_KM / sqrt(1.0 - WGS84_E2 * sp * sp);
     r[0] = (n + h_km) * cp * cos(lon);
@@ -124,11 +130,13 @@ ts_status_t ts_geodetic_to_ecef(double lat, double lon, double h_km, double r[3]
 
 ts_status_t ts_ecef_to_geodetic(const double r[3], double *lat, double *lon, double *h_km)
 {
-    if (!r || !lat || !lon || !h_km || !ts_v3_is_finite(r))
+    if (!r || !lat || !lon || !h_km || !ts_v3_is_finite(r)) {
         return TS_ERR_ARG;
+    }
     const double p = hypot(r[0], r[1]);
-    if (hypot(p, r[2]) < 1e-6)
+    if (hypot(p, r[2]) < 1e-6) {
         return TS_ERR_SINGULAR;
+    }
     /* fixed-point iteration on the latitude (converges by a factor ~e^2 per step):
      * h = p cos(phi) + z sin(phi) - a sqrt(1 - e^2 sin^2 phi), valid at the poles too */
     double phi = atan2(r[2], p * (1.0 - WGS84_E2)), h = 0.0;

@@ -31,15 +31,18 @@ ts_status_t ts_eclipse(const double r_eci_km[3], const double r_sun_eci_km[3],
 {
     if (!r_eci_km || !r_sun_eci_km || !nu || !kind || !ts_v3_is_finite(r_eci_km) ||
         !ts_v3_is_finite(r_sun_eci_km) ||
-        (model != TS_SHADOW_CYLINDRICAL && model != TS_SHADOW_CONICAL))
+        (model != TS_SHADOW_CYLINDRICAL && model != TS_SHADOW_CONICAL)) {
         return TS_ERR_ARG;
+    }
     const double r = ts_v3_norm(r_eci_km);
-    if (!(r > TS_R_EARTH_KM))
+    if (!(r > TS_R_EARTH_KM)) {
         return TS_ERR_SINGULAR;
+    }
     if (model == TS_SHADOW_CYLINDRICAL) {
         double s[3];
-        if (ts_v3_unit(s, r_sun_eci_km) != TS_OK)
+        if (ts_v3_unit(s, r_sun_eci_km) != TS_OK) {
             return TS_ERR_ARG;
+        }
         const double along = ts_v3_dot(r_eci_km, s);
         double perp[3];
         ts_v3_axpy(perp, -along, s, r_eci_km);
@@ -52,8 +55,9 @@ ts_status_t ts_eclipse(const double r_eci_km[3], const double r_sun_eci_km[3],
     ts_v3_sub(d_sun, r_sun_eci_km, r_eci_km);
     ts_v3_scale(to_earth, -1.0, r_eci_km);
     const double ds = ts_v3_norm(d_sun);
-    if (!(ds > TS_R_SUN_KM))
+    if (!(ds > TS_R_SUN_KM)) {
         return TS_ERR_ARG;
+    }
     const double a = asin(TS_R_SUN_KM / ds);  /* apparent radius of the Sun */
     const double b = asin(TS_R_EARTH_KM / r); /* apparent radius of the Earth */
     const double c = ts_v3_angle(d_sun, to_earth);

@@ -43,8 +43,9 @@ ts_status_t ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
      * Plus the largest term the series leaves out: the Earth's monthly motion about the
      * Earth-Moon barycentre, +6.44" sin D (D = mean elongation of the Moon; Montenbruck &
      * Pfleger, Astronomy on the Personal Computer, SUN200). */
-    if (!sun_eci)
+    if (!sun_eci) {
         return TS_ERR_ARG;
+    }
     const double t = ts_time_centuries_tt(t_us);
     const double L0 = fmod(280.46646 + t * (36000.76983 + t * 0.0003032), 360.0);
     const double M = fmod(357.52911 + t * (35999.05029 - t * 0.0001537), 360.0) * TS_DEG2RAD;
@@ -56,15 +57,17 @@ ts_status_t ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
     double s_mod[3];
     ecl_to_equ(lam, 0.0, ts_obliquity_mean_rad(t_us), s_mod);
     mod_to_eci(t_us, s_mod, sun_eci);
-    if (dist_km)
+    if (dist_km) {
         *dist_km = 1.000001018 * (1.0 - e * e) / (1.0 + e * cos(M + C * TS_DEG2RAD)) * TS_AU_KM;
+    }
     return series_span(t_us);
 }
 
 ts_status_t ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3])
 {
-    if (!r_sun_eci_km)
+    if (!r_sun_eci_km) {
         return TS_ERR_ARG;
+    }
     double u[3], d;
     const ts_status_t st = ts_sun_eci(t_us, u, &d);
     ts_v3_scale(r_sun_eci_km, d, u);
@@ -73,8 +76,9 @@ ts_status_t ts_sun_pos_eci(ts_time_us_t t_us, double r_sun_eci_km[3])
 
 ts_status_t ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3])
 {
-    if (!r_moon_eci_km)
+    if (!r_moon_eci_km) {
         return TS_ERR_ARG;
+    }
     /* Montenbruck & Gill (2000) eq. 3.47: mean elements (deg), T = centuries TT from J2000;
      * the -1.3972 T term refers the longitude to the J2000 equinox. */
     const double t = ts_time_centuries_tt(t_us);
@@ -110,8 +114,9 @@ ts_status_t ts_moon_pos_eci(ts_time_us_t t_us, double r_moon_eci_km[3])
 
 ts_status_t ts_ecliptic_pole_eci(ts_time_us_t t_us, bool of_date, double k_eci[3])
 {
-    if (!k_eci)
+    if (!k_eci) {
         return TS_ERR_ARG;
+    }
     if (!of_date) {
         ts_v3_set(k_eci, 0.0, -sin(TS_OBLIQUITY_J2000_RAD), cos(TS_OBLIQUITY_J2000_RAD));
         return TS_OK;

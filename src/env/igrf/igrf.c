@@ -19,14 +19,17 @@
 
 ts_status_t ts_igrf_model_from_table(const ts_igrf_table_t *t, double year, ts_igrf_model_t *out)
 {
-    if (!t || !out || t->n_epochs < 2 || t->nmax < 1 || t->nmax > TS_IGRF_NMAX)
+    if (!t || !out || t->n_epochs < 2 || t->nmax < 1 || t->nmax > TS_IGRF_NMAX) {
         return TS_ERR_ARG;
+    }
     const unsigned last = t->n_epochs - 1U;
-    if (!(year >= t->epoch_yr[0]) || !(year <= t->epoch_yr[last] + MAX_EXTRAPOLATION_YR))
+    if (!(year >= t->epoch_yr[0]) || !(year <= t->epoch_yr[last] + MAX_EXTRAPOLATION_YR)) {
         return TS_ERR_RANGE;
+    }
     unsigned i = 0; /* interval [epoch i, epoch i+1] */
-    while (i + 1U < last && year >= t->epoch_yr[i + 1U])
+    while (i + 1U < last && year >= t->epoch_yr[i + 1U]) {
         i++;
+    }
     const double span = t->epoch_yr[i + 1U] - t->epoch_yr[i];
     memset(out, 0, sizeof *out);
     out->epoch_yr = t->epoch_yr[i];
@@ -49,16 +52,19 @@ static bool coef_ok(double v, double lim)
 
 ts_status_t ts_igrf_model_check(const ts_igrf_model_t *m)
 {
-    if (!m)
+    if (!m) {
         return TS_ERR_ARG;
+    }
     if (m->nmax < 1 || m->nmax > TS_IGRF_NMAX || !(m->epoch_yr >= 1900.0) ||
         !(m->epoch_yr <= 2100.0) || !(m->valid_from_yr <= m->valid_to_yr) ||
         !(m->valid_to_yr - m->valid_from_yr <= 20.0) || !isfinite(m->valid_from_yr) ||
-        !isfinite(m->valid_to_yr))
+        !isfinite(m->valid_to_yr)) {
         return TS_ERR_RANGE;
+    }
     const double g10 = fabs(m->g_nT[TS_IGRF_IDX(1, 0)]);
-    if (!(g10 >= 20000.0 && g10 <= 40000.0))
+    if (!(g10 >= 20000.0 && g10 <= 40000.0)) {
         return TS_ERR_RANGE;
+    }
     for (unsigned n = 1; n <= TS_IGRF_NMAX; n++) {
         for (unsigned j = 0; j <= n; j++) {
             const unsigned k = TS_IGRF_IDX(n, j);
@@ -66,8 +72,9 @@ ts_status_t ts_igrf_model_check(const ts_igrf_model_t *m)
             const double lim_sv = (n > m->nmax) ? 0.0 : 200.0;
             if (!coef_ok(m->g_nT[k], lim) || !coef_ok(m->h_nT[k], j == 0 ? 0.0 : lim) ||
                 !coef_ok(m->gdot_nTpyr[k], lim_sv) ||
-                !coef_ok(m->hdot_nTpyr[k], j == 0 ? 0.0 : lim_sv))
+                !coef_ok(m->hdot_nTpyr[k], j == 0 ? 0.0 : lim_sv)) {
                 return TS_ERR_RANGE;
+            }
         }
     }
     return TS_OK;
@@ -104,11 +111,13 @@ ts_status_t ts_igrf_geocentric(const ts_igrf_model_t *m, double year, unsigned d
                                double lat_gc_rad, double lon_rad, double r_km, ts_igrf_field_t *out)
 {
     ts_status_t st = check_args_d(m, year, degree);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     if (!out || !isfinite(lon_rad) || !(fabs(lat_gc_rad) <= 0.5 * TS_PI) || !(r_km >= 1000.0) ||
-        !(r_km <= 1.0e6))
+        !(r_km <= 1.0e6)) {
         return out ? TS_ERR_RANGE : TS_ERR_ARG;
+    }
     /* colatitude theta = pi/2 - lat: cos(theta) = sin(lat), sin(theta) = cos(lat) >= 0 */
     return geocentric_cs(m, year, degree, sin(lat_gc_rad), fmax(cos(lat_gc_rad), 0.0), cos(lon_rad),
                          sin(lon_rad), r_km, out);
@@ -118,11 +127,13 @@ ts_status_t ts_igrf_geodetic(const ts_igrf_model_t *m, double year, unsigned deg
                              double lat_gd_rad, double lon_rad, double h_km, ts_igrf_field_t *out)
 {
     ts_status_t st = check_args_d(m, year, degree);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     if (!out || !isfinite(lon_rad) || !(fabs(lat_gd_rad) <= 0.5 * TS_PI) || !(h_km >= -100.0) ||
-        !(h_km <= 1.0e6))
+        !(h_km <= 1.0e6)) {
         return out ? TS_ERR_RANGE : TS_ERR_ARG;
+    }
     double r_ecef[3];
     (void)ts_geodetic_to_ecef(lat_gd_rad, lon_rad, h_km, r_ecef); /* inputs checked above */
     const double rho = hypot(r_ecef[0], r_ecef[1]);
@@ -149,14 +160,16 @@ ts_status_t ts_igrf_ecef(const ts_igrf_model_t *m, double year, unsigned degree,
 ts_status_t ts_igrf_eci(const ts_igrf_model_t *m, ts_time_us_t t_us, unsigned degree,
                         const double r_eci_km[3], double b_eci_nT[3])
 {
-    if (!m || !r_eci_km || !b_eci_nT)
+    if (!m || !r_eci_km || !b_eci_nT) {
         return TS_ERR_ARG;
+    }
     ts_m3_t A;
     (void)ts_dcm_ecef_from_eci(t_us, TS_EARTH_ROT_J2000, &A);
     double r_ecef[3], b_ecef[3];
     ts_m3_mul_v3(r_ecef, &A, r_eci_km);
     ts_status_t st = ts_igrf_ecef(m, ts_time_decimal_year(t_us), degree, r_ecef, b_ecef);
-    if (st == TS_OK || st == TS_ERR_LIMIT)
+    if (st == TS_OK || st == TS_ERR_LIMIT) {
         ts_m3_tmul_v3(b_eci_nT, &A, b_ecef);
+    }
     return st;
 }

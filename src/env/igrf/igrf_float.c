@@ -24,13 +24,16 @@ ts_status_t ts_igrf_geocentric_f(const ts_igrf_model_f_t *m, float year, unsigne
                                  float lat_gc_rad, float lon_rad, float r_km, float b_ned_nT[3])
 {
     ts_status_t st = check_args_f(m, year, degree);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
-    if (!b_ned_nT)
+    }
+    if (!b_ned_nT) {
         return TS_ERR_ARG;
+    }
     if (!isfinite(lon_rad) || !(fabsf(lat_gc_rad) <= 1.57079637f) || !(r_km >= 1000.0f) ||
-        !(r_km <= 1.0e6f))
+        !(r_km <= 1.0e6f)) {
         return TS_ERR_RANGE;
+    }
     float b[3];
     igrf_synth_f(m, year - m->epoch_yr, degree, sinf(lat_gc_rad), fmaxf(cosf(lat_gc_rad), 0.0f),
                  cosf(lon_rad), sinf(lon_rad), r_km, b);

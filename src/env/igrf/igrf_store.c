@@ -10,10 +10,12 @@
 
 ts_status_t ts_igrf_store_init(ts_igrf_store_t *s, const ts_igrf_model_t *initial)
 {
-    if (!s || !initial)
+    if (!s || !initial) {
         return TS_ERR_ARG;
-    if (ts_igrf_model_check(initial) != TS_OK)
+    }
+    if (ts_igrf_model_check(initial) != TS_OK) {
         return TS_ERR_RANGE;
+    }
     memset(s, 0, sizeof *s);
     s->active = *initial;
     s->last_refusal = TS_OK;
@@ -38,8 +40,9 @@ static ts_status_t refuse(ts_igrf_store_t *s, ts_status_t st)
 
 static ts_status_t on_begin(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 {
-    if (len != BEGIN_LEN)
+    if (len != BEGIN_LEN) {
         return TS_ERR_ARG;
+    }
     memset(&s->staged, 0, sizeof s->staged);
     s->staged.epoch_yr = ts_get_f64(d);
     s->staged.valid_from_yr = ts_get_f64(d + 8);
@@ -54,13 +57,16 @@ static ts_status_t on_begin(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 
 static ts_status_t on_segment(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 {
-    if (len < 6 || (len - 2U) % 4U != 0 || (len - 2U) / 4U > TS_IGRF_TC_SEG_MAX_WORDS)
+    if (len < 6 || (len - 2U) % 4U != 0 || (len - 2U) / 4U > TS_IGRF_TC_SEG_MAX_WORDS) {
         return TS_ERR_ARG;
-    if (!s->staging)
+    }
+    if (!s->staging) {
         return TS_ERR_STATE;
+    }
     const unsigned first = ts_get_u16(d), n = (unsigned)((len - 2U) / 4U);
-    if (first != s->words_received || first + n > TS_IGRF_TC_WORDS)
+    if (first != s->words_received || first + n > TS_IGRF_TC_WORDS) {
         return TS_ERR_STATE;
+    }
     for (unsigned k = 0; k < n; k++) {
         const int32_t v = (int32_t)ts_get_u32(d + 2 + (size_t)4 * k);
         *word_slot(&s->staged, first + k) = (double)v / SCALE;
@@ -72,14 +78,18 @@ static ts_status_t on_segment(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 
 static ts_status_t on_commit(ts_igrf_store_t *s, size_t len)
 {
-    if (len != 0)
+    if (len != 0) {
         return TS_ERR_ARG;
-    if (!s->staging || s->words_received != TS_IGRF_TC_WORDS)
+    }
+    if (!s->staging || s->words_received != TS_IGRF_TC_WORDS) {
         return refuse(s, TS_ERR_STATE);
-    if (s->crc_running != s->crc_expected)
+    }
+    if (s->crc_running != s->crc_expected) {
         return refuse(s, TS_ERR_CRC);
-    if (ts_igrf_model_check(&s->staged) != TS_OK)
+    }
+    if (ts_igrf_model_check(&s->staged) != TS_OK) {
         return refuse(s, TS_ERR_RANGE);
+    }
     s->active = s->staged;
     s->staging = 0;
     s->loads_ok++;
@@ -88,8 +98,9 @@ static ts_status_t on_commit(ts_igrf_store_t *s, size_t len)
 
 ts_status_t ts_igrf_store_tc(ts_igrf_store_t *s, uint16_t opcode, const uint8_t *data, size_t len)
 {
-    if (!s || (len > 0 && !data))
+    if (!s || (len > 0 && !data)) {
         return TS_ERR_ARG;
+    }
     switch (opcode) {
     case TS_TC_ENV_IGRF_BEGIN:
         return on_begin(s, data, len);
@@ -112,13 +123,15 @@ ts_status_t ts_igrf_tc_handler(void *ctx, struct ts_exec *ex, ts_time_us_t t_us,
 
 ts_status_t ts_igrf_tc_encode(const ts_igrf_model_t *m, uint8_t image[4 * TS_IGRF_TC_WORDS])
 {
-    if (!m || !image)
+    if (!m || !image) {
         return TS_ERR_ARG;
+    }
     ts_igrf_model_t tmp = *m; /* word_slot wants a mutable model */
     for (unsigned w = 0; w < TS_IGRF_TC_WORDS; w++) {
         const double v = *word_slot(&tmp, w) * SCALE;
-        if (!(fabs(v) < 2.0e9))
+        if (!(fabs(v) < 2.0e9)) {
             return TS_ERR_RANGE;
+        }
         (void)ts_put_u32(image + (size_t)4 * w, (uint32_t)(int32_t)lround(v));
     }
     return TS_OK;

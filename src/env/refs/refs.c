@@ -15,8 +15,9 @@ const ts_igrf_model_t *ts_refs_field_model(const ts_igrf_model_t *const *models,
     const ts_igrf_model_t *newest = NULL;
     *validity = TS_ERR_RANGE;
     *age_yr = 0.0;
-    if (!isfinite(year))
+    if (!isfinite(year)) {
         return NULL;
+    }
     for (size_t i = 0; list[i]; i++) {
         const ts_igrf_model_t *m = list[i];
         if (year >= m->valid_from_yr && year <= m->valid_to_yr) {
@@ -35,19 +36,22 @@ const ts_igrf_model_t *ts_refs_field_model(const ts_igrf_model_t *const *models,
 
 ts_status_t ts_refs_init(ts_refs_state_t *s, const ts_refs_config_t *c)
 {
-    if (!s || !c)
+    if (!s || !c) {
         return TS_ERR_ARG;
+    }
     if (c->field_degree > TS_IGRF_NMAX || c->field_period_us < 0 || c->sun_period_us < 0 ||
-        c->max_age_us < 0)
+        c->max_age_us < 0) {
         return TS_ERR_RANGE;
+    }
     ts_refs_reset(s);
     return TS_OK;
 }
 
 void ts_refs_reset(ts_refs_state_t *s)
 {
-    if (s)
+    if (s) {
         memset(s, 0, sizeof *s);
+    }
 }
 
 /* Position: the reference block's, else the onboard one if fresh enough. */
@@ -65,8 +69,9 @@ static void position(const ts_refs_config_t *c, ts_time_us_t t_us, const ts_refs
         return;
     }
     const double r = ts_v3_norm(out->r_eci_km);
-    if (!(r > 0.0))
+    if (!(r > 0.0)) {
         return;
+    }
     out->pos_valid = true;
     out->alt_km = r - REFS_EARTH_RADIUS_KM;
 }
@@ -91,8 +96,9 @@ static void sun(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_us_t t_us
         s->have_sun = st == TS_OK && ts_v3_is_finite(s->sun_geo_eci);
         s->t_sun_us = t_us;
     }
-    if (!s->have_sun)
+    if (!s->have_sun) {
         return;
+    }
     double d[3];
     if (c->sun_apparent && !c->sun_from_spacecraft) {
         ts_v3_copy(out->sun_eci, s->sun_geo_eci); /* the series gives the unit vector */
@@ -100,13 +106,15 @@ static void sun(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_us_t t_us
         out->sun_source = TS_REFS_SRC_MODEL;
         return;
     }
-    if (c->sun_apparent)
+    if (c->sun_apparent) {
         ts_v3_scale(d, s->sun_dist_km, s->sun_geo_eci);
-    else
+    } else {
         ts_v3_copy(d, s->sun_geo_eci);
+    }
     if (c->sun_from_spacecraft) {
-        if (!out->pos_valid)
+        if (!out->pos_valid) {
             return;
+        }
         ts_v3_sub(d, d, out->r_eci_km); /* spacecraft -> Sun */
     }
     if (ts_v3_unit(out->sun_eci, d) == TS_OK) {
@@ -147,15 +155,19 @@ static void field(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_us_t t_
         out->field_source = TS_REFS_SRC_BLOCK;
         return;
     }
-    if (c->field_degree == 0u || !out->pos_valid)
+    if (c->field_degree == 0u || !out->pos_valid) {
         return;
-    if (due(s->n_field > 0u, s->t_field_us[1], c->field_period_us, t_us))
+    }
+    if (due(s->n_field > 0u, s->t_field_us[1], c->field_period_us, t_us)) {
         field_eval(s, c, t_us, out->r_eci_km);
-    if (s->n_field == 0u)
+    }
+    if (s->n_field == 0u) {
         return;
+    }
     double k = 0.0; /* extrapolation factor from the last two evaluations */
-    if (c->field_extrapolate && s->n_field == 2u && s->t_field_us[1] > s->t_field_us[0])
+    if (c->field_extrapolate && s->n_field == 2u && s->t_field_us[1] > s->t_field_us[0]) {
         k = (double)(t_us - s->t_field_us[1]) / (double)(s->t_field_us[1] - s->t_field_us[0]);
+    }
     double d[3];
     ts_v3_sub(d, s->b_field_nT[1], s->b_field_nT[0]);
     ts_v3_axpy(out->b_eci_nT, k, d, s->b_field_nT[1]);
@@ -169,8 +181,9 @@ static void field(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_us_t t_
 ts_status_t ts_refs_step(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_us_t t_us,
                          const ts_refs_input_t *in, ts_refs_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     memset(out, 0, sizeof *out);
     if (s->pole_of_date != c->pole_of_date ||
         due(s->pole_eci[2] != 0.0, s->t_pole_us, REFS_POLE_PERIOD_US, t_us)) {
@@ -182,7 +195,8 @@ ts_status_t ts_refs_step(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_
     position(c, t_us, in, out);
     sun(s, c, t_us, in, out);
     field(s, c, t_us, in, out);
-    if (!out->pos_valid)
+    if (!out->pos_valid) {
         return TS_ERR_INVALID_INPUT;
+    }
     return out->sun_valid || out->field_valid ? TS_OK : TS_ERR_INVALID_INPUT;
 }

@@ -19,8 +19,9 @@ static void put_kv(const char *key, uint32_t v, int hex)
 {
     char buf[48];
     uint32_t n = 0;
-    while (*key && n < 32u)
+    while (*key && n < 32u) {
         buf[n++] = *key++;
+    }
     buf[n++] = '=';
     char digits[12];
     uint32_t nd = 0, base = hex ? 16u : 10u;
@@ -29,11 +30,14 @@ static void put_kv(const char *key, uint32_t v, int hex)
         digits[nd++] = (char)(d < 10u ? '0' + d : 'a' + d - 10u);
         v /= base;
     } while (v && nd < sizeof digits);
-    if (hex)
-        while (nd < 8u)
+    if (hex) {
+        while (nd < 8u) {
             digits[nd++] = '0';
-    while (nd)
+        }
+    }
+    while (nd) {
         buf[n++] = digits[--nd];
+    }
     buf[n++] = '\n';
     buf[n] = '\0';
     tsp_puts(buf);

@@ -14,12 +14,14 @@ static uint32_t sh_call(uint32_t op, volatile uint32_t *blk)
 
 ts_status_t tsp_cmdline(char *buf, size_t cap)
 {
-    if (!buf || cap < 2u)
+    if (!buf || cap < 2u) {
         return TS_ERR_ARG;
+    }
     volatile uint32_t blk[2] = {(uint32_t)(uintptr_t)buf, (uint32_t)(cap - 1u)};
     memset(buf, 0, cap);
-    if (sh_call(SYS_GET_CMDLINE, blk) != 0u)
+    if (sh_call(SYS_GET_CMDLINE, blk) != 0u) {
         return TS_ERR_STATE;
+    }
     buf[cap - 1u] = '\0';
     return TS_OK;
 }
@@ -32,8 +34,9 @@ static int32_t sh_open(const char *path, uint32_t mode)
 
 ts_status_t tsp_shlink_open(tsp_shlink_t *l, const char *rx_path, const char *tx_path)
 {
-    if (!l || !rx_path || !tx_path)
+    if (!l || !rx_path || !tx_path) {
         return TS_ERR_ARG;
+    }
     memset(l, 0, sizeof *l);
     ts_slcan_rx_init(&l->rx);
     l->rx_fd = sh_open(rx_path, 1u); /* "rb" */
@@ -50,10 +53,11 @@ void tsp_shlink_flush(tsp_shlink_t *l)
                                     l->tx_len - done};
         const uint32_t left = sh_call(SYS_WRITE, blk); /* bytes not written */
         l->writes++;
-        if (left >= l->tx_len - done)
+        if (left >= l->tx_len - done) {
             l->closed = true;
-        else
+        } else {
             done = l->tx_len - left;
+        }
     }
     l->tx_len = 0;
 }
@@ -67,8 +71,9 @@ static ts_status_t link_send(void *ctx, const ts_can_frame_t *f)
         l->stats.tx_errors++;
         return TS_ERR_ARG;
     }
-    if (l->tx_len + n > sizeof l->tx_buf)
+    if (l->tx_len + n > sizeof l->tx_buf) {
         tsp_shlink_flush(l);
+    }
     if (l->closed) {
         l->stats.dropped++;
         return TS_ERR_FULL;
@@ -84,15 +89,17 @@ static ts_status_t link_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
     tsp_shlink_t *l = (tsp_shlink_t *)ctx;
     (void)timeout_us;
     for (;;) {
-        while (l->rx_pos < l->rx_len)
+        while (l->rx_pos < l->rx_len) {
             if (ts_slcan_rx_byte(&l->rx, l->rx_buf[l->rx_pos++], f) == TS_OK) {
                 l->stats.rx_frames++;
                 return TS_OK;
             }
+        }
         tsp_shlink_flush(
             l); /* everything of this frame goes out before waiting for the next input */
-        if (l->closed)
+        if (l->closed) {
             return TS_ERR_STATE;
+        }
         volatile uint32_t blk[3] = {(uint32_t)l->rx_fd, (uint32_t)(uintptr_t)l->rx_buf,
                                     (uint32_t)sizeof l->rx_buf};
         const uint32_t left = sh_call(SYS_READ, blk); /* bytes not read; all: end of file */

@@ -25,16 +25,18 @@ static void paint_stack(void)
     uint32_t sp;
     __asm volatile("mov %0, sp" : "=r"(sp));
     uint32_t *p = __stack_limit;
-    for (uint32_t n = (sp - 64u - (uint32_t)(uintptr_t)p) / 4u; n > 0u; n--)
+    for (uint32_t n = (sp - 64u - (uint32_t)(uintptr_t)p) / 4u; n > 0u; n--) {
         *p++ = STACK_PAINT;
+    }
 }
 
 uint32_t tsp_stack_used_bytes(void)
 {
     const uint32_t words = (uint32_t)((uintptr_t)__stack_top - (uintptr_t)__stack_limit) / 4u;
     uint32_t i = 0;
-    while (i < words && __stack_limit[i] == STACK_PAINT)
+    while (i < words && __stack_limit[i] == STACK_PAINT) {
         i++;
+    }
     return (words - i) * 4u;
 }
 
@@ -45,11 +47,13 @@ void Reset_Handler(void)
     __asm volatile("dsb\n isb");
 #endif
     uint32_t n_data = (uint32_t)((uintptr_t)__data_end - (uintptr_t)__data_start) / 4u;
-    for (uint32_t i = 0; i < n_data; i++)
+    for (uint32_t i = 0; i < n_data; i++) {
         __data_start[i] = __data_load[i];
+    }
     uint32_t n_bss = (uint32_t)((uintptr_t)__bss_end__ - (uintptr_t)__bss_start__) / 4u;
-    for (uint32_t i = 0; i < n_bss; i++)
+    for (uint32_t i = 0; i < n_bss; i++) {
         __bss_start__[i] = 0u;
+    }
     paint_stack();
     tsp_exit(main());
 }

@@ -36,8 +36,9 @@ void tsp_uart_putc(char c)
 
 int tsp_uart_getc(void)
 {
-    if (!(U_STATE & 2u))
+    if (!(U_STATE & 2u)) {
         return -1;
+    }
     return (int)(U_DATA & 0xFFu);
 }
 
@@ -50,8 +51,9 @@ static ts_status_t uart_send(void *ctx, const ts_can_frame_t *f)
         u->stats.tx_errors++;
         return TS_ERR_ARG;
     }
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         tsp_uart_putc(line[i]);
+    }
     u->stats.tx_frames++;
     return TS_OK;
 }

@@ -58,16 +58,19 @@ static int wait_readable(int fd, int64_t deadline_us, int64_t timeout_us)
         int ms = -1;
         if (timeout_us >= 0) {
             int64_t left = deadline_us - ts_host_monotonic_us();
-            if (left < 0)
+            if (left < 0) {
                 left = 0;
+            }
             ms = (int)((left + 999) / 1000);
         }
         struct pollfd p = {fd, POLLIN, 0};
         int r = poll(&p, 1, ms);
-        if (r < 0 && errno == EINTR)
+        if (r < 0 && errno == EINTR) {
             continue;
-        if (r > 0 && (p.revents & (POLLERR | POLLHUP | POLLNVAL)) && !(p.revents & POLLIN))
+        }
+        if (r > 0 && (p.revents & (POLLERR | POLLHUP | POLLNVAL)) && !(p.revents & POLLIN)) {
             return -1;
+        }
         return r;
     }
 }
@@ -76,10 +79,12 @@ static int wait_readable(int fd, int64_t deadline_us, int64_t timeout_us)
 static int set_filters(int fd, const ts_can_filter_t *filt, size_t n_filt)
 {
     struct can_filter cf[16];
-    if (!filt || n_filt == 0u)
+    if (!filt || n_filt == 0u) {
         return 0;
-    if (n_filt > 16u)
+    }
+    if (n_filt > 16u) {
         return -1;
+    }
     for (size_t i = 0; i < n_filt; i++) {
         cf[i].can_id = filt[i].id | CAN_EFF_FLAG;
         cf[i].can_mask = (filt[i].mask & CAN_EFF_MASK) | CAN_EFF_FLAG;
@@ -90,13 +95,15 @@ static int set_filters(int fd, const ts_can_filter_t *filt, size_t n_filt)
 ts_status_t ts_socketcan_open(ts_host_can_t *h, const char *iface, const ts_can_filter_t *filt,
                               size_t n_filt)
 {
-    if (!h || !iface)
+    if (!h || !iface) {
         return TS_ERR_ARG;
+    }
     memset(h, 0, sizeof *h);
     h->enobufs_retries = 50;
     h->fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
-    if (h->fd < 0)
+    if (h->fd < 0) {
         return TS_ERR_STATE;
+    }
     h->kind = KIND_SOCKETCAN;
     can_err_mask_t em = CAN_ERR_MASK; /* all error classes: counted, never delivered */
     unsigned idx = if_nametoindex(iface);
@@ -121,12 +128,14 @@ static ts_status_t open_unix(ts_host_can_t *h, const char *path)
     struct sockaddr_un a;
     memset(&a, 0, sizeof a);
     a.sun_family = AF_UNIX;
-    if (strlen(path) >= sizeof a.sun_path)
+    if (strlen(path) >= sizeof a.sun_path) {
         return TS_ERR_ARG;
+    }
     strcpy(a.sun_path, path);
     h->fd = socket(AF_UNIX, SOCK_STREAM, 0);
-    if (h->fd < 0)
+    if (h->fd < 0) {
         return TS_ERR_STATE;
+    }
     if (connect(h->fd, (struct sockaddr *)&a, sizeof a) < 0) {
         close(h->fd);
         h->fd = -1;
@@ -138,8 +147,9 @@ static ts_status_t open_unix(ts_host_can_t *h, const char *path)
 static void make_raw(int fd, bool set_speed)
 {
     struct termios t;
-    if (tcgetattr(fd, &t) != 0)
+    if (tcgetattr(fd, &t) != 0) {
         return;
+    }
     cfmakeraw(&t);
     if (set_speed) {
         cfsetispeed(&t, B115200);
@@ -153,8 +163,9 @@ static ts_status_t open_pty(ts_host_can_t *h)
     h->fd = posix_openpt(O_RDWR | O_NOCTTY);
     if (h->fd < 0 || grantpt(h->fd) != 0 || unlockpt(h->fd) != 0 ||
         ptsname_r(h->fd, h->pty_name, sizeof h->pty_name) != 0) {
-        if (h->fd >= 0)
+        if (h->fd >= 0) {
             close(h->fd);
+        }
         h->fd = -1;
         return TS_ERR_STATE;
     }
@@ -172,8 +183,9 @@ static ssize_t write_all(int fd, const char *p, size_t n)
             (void)poll(&pf, 1, 10);
             continue;
         }
-        if (w <= 0)
+        if (w <= 0) {
             return -1;
+        }
         done += (size_t)w;
     }
     return (ssize_t)done;
@@ -181,8 +193,9 @@ static ssize_t write_all(int fd, const char *p, size_t n)
 
 ts_status_t ts_slcan_open(ts_host_can_t *h, const char *path)
 {
-    if (!h || !path)
+    if (!h || !path) {
         return TS_ERR_ARG;
+    }
     memset(h, 0, sizeof *h);
     h->kind = KIND_SLCAN;
     ts_slcan_rx_init(&h->slcan);
@@ -195,11 +208,13 @@ ts_status_t ts_slcan_open(ts_host_can_t *h, const char *path)
         bool serial = strncmp(path, "serial:", 7) == 0;
         h->fd = open(serial ? path + 7 : path, O_RDWR | O_NOCTTY);
         st = h->fd < 0 ? TS_ERR_STATE : TS_OK;
-        if (st == TS_OK && isatty(h->fd))
+        if (st == TS_OK && isatty(h->fd)) {
             make_raw(h->fd, serial);
+        }
         /* adapter set-up: close, 1 Mbit/s, open (answers are empty lines, skipped) */
-        if (st == TS_OK && serial && write_all(h->fd, "C\rS8\rO\r", 7) < 0)
+        if (st == TS_OK && serial && write_all(h->fd, "C\rS8\rO\r", 7) < 0) {
             st = TS_ERR_STATE;
+        }
     }
     return st;
 }
@@ -222,16 +237,18 @@ static ts_status_t sock_send(ts_host_can_t *h, const ts_can_frame_t *f)
     memcpy(cf.data, f->data, 8);
     for (int attempt = 0;; attempt++) {
         ssize_t w = write(h->fd, &cf, sizeof cf);
-        if (w == (ssize_t)sizeof cf)
+        if (w == (ssize_t)sizeof cf) {
             return TS_OK;
+        }
         if (w < 0 && errno == ENOBUFS && attempt < h->enobufs_retries) {
             h->stats.enobufs++; /* queue full: wait for the controller to drain it */
             struct timespec ts = {0, 100000};
             nanosleep(&ts, NULL);
             continue;
         }
-        if (w < 0 && errno == EINTR)
+        if (w < 0 && errno == EINTR) {
             continue;
+        }
         h->stats.dropped++;
         return TS_ERR_FULL;
     }
@@ -249,8 +266,9 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
         }
         struct can_frame cf;
         ssize_t n = read(h->fd, &cf, sizeof cf);
-        if (n < 0 && (errno == EINTR || errno == EAGAIN))
+        if (n < 0 && (errno == EINTR || errno == EAGAIN)) {
             continue;
+        }
         if (n <= 0) { /* interface gone / socket error: report, never spin on it */
             h->stats.rx_errors++;
             return TS_ERR_EMPTY;
@@ -261,8 +279,9 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
         }
         if (cf.can_id & CAN_ERR_FLAG) {
             h->stats.error_frames++;
-            if ((cf.can_id & CAN_ERR_CRTL) && (cf.data[1] & CAN_ERR_CRTL_RX_OVERFLOW))
+            if ((cf.can_id & CAN_ERR_CRTL) && (cf.data[1] & CAN_ERR_CRTL_RX_OVERFLOW)) {
                 h->stats.dropped++;
+            }
             continue;
         }
         memset(f, 0, sizeof *f);
@@ -279,8 +298,9 @@ static ts_status_t slcan_send(ts_host_can_t *h, const ts_can_frame_t *f)
 {
     char line[TS_SLCAN_MAX_LINE];
     size_t n = ts_slcan_encode(f, line, sizeof line);
-    if (n == 0u)
+    if (n == 0u) {
         return TS_ERR_ARG;
+    }
     if (write_all(h->fd, line, n) < 0) {
         h->stats.dropped++;
         return TS_ERR_FULL;
@@ -294,15 +314,18 @@ static ts_status_t slcan_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadl
     for (;;) {
         const uint32_t e0 = h->slcan.errors; /* malformed lines are rx errors of the link */
         ts_status_t st = TS_ERR_EMPTY;
-        while (st != TS_OK && h->rx_pos < h->rx_len)
+        while (st != TS_OK && h->rx_pos < h->rx_len) {
             st = ts_slcan_rx_byte(&h->slcan, h->rxbuf[h->rx_pos++], f);
+        }
         h->stats.rx_errors += h->slcan.errors - e0;
-        if (st == TS_OK)
+        if (st == TS_OK) {
             return TS_OK;
+        }
         int r = wait_readable(h->fd, deadline, timeout_us);
         ssize_t n = r > 0 ? read(h->fd, h->rxbuf, sizeof h->rxbuf) : 0;
-        if (r > 0 && n < 0 && errno == EINTR)
+        if (r > 0 && n < 0 && errno == EINTR) {
             continue;
+        }
         if (r <= 0 || n <= 0) {
             h->stats.timeouts += r == 0 && timeout_us != 0;
             h->stats.rx_errors += r != 0;
@@ -321,10 +344,11 @@ static ts_status_t host_send(void *ctx, const ts_can_frame_t *f)
         return TS_ERR_ARG;
     }
     ts_status_t st = h->kind == KIND_SOCKETCAN ? sock_send(h, f) : slcan_send(h, f);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         h->stats.tx_frames++;
-    else
+    } else {
         h->stats.tx_errors++;
+    }
     return st;
 }
 
@@ -334,8 +358,9 @@ static ts_status_t host_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
     int64_t deadline = ts_host_monotonic_us() + (timeout_us > 0 ? timeout_us : 0);
     ts_status_t st = h->kind == KIND_SOCKETCAN ? sock_recv(h, f, deadline, timeout_us)
                                                : slcan_recv(h, f, deadline, timeout_us);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         h->stats.rx_frames++;
+    }
     return st;
 }
 

@@ -8,14 +8,16 @@ int ts_host_link_arg(ts_host_link_args_t *a, int argc, char **argv, int *i)
 {
     const char *opt = argv[*i];
     const char **dst = NULL;
-    if (strcmp(opt, "--can") == 0)
+    if (strcmp(opt, "--can") == 0) {
         dst = &a->can_iface;
-    else if (strcmp(opt, "--slcan") == 0)
+    } else if (strcmp(opt, "--slcan") == 0) {
         dst = &a->slcan_path;
-    else if (strcmp(opt, "--log") == 0)
+    } else if (strcmp(opt, "--log") == 0) {
         dst = &a->log_path;
-    if (!dst)
+    }
+    if (!dst) {
         return 0;
+    }
     if (*i + 1 >= argc) {
         fprintf(stderr, "%s needs a value\n", opt);
         return -1;
@@ -34,22 +36,25 @@ ts_status_t ts_host_link_open(ts_host_link_t *l, const ts_host_link_args_t *a, b
             fsw ? ts_socketcan_open(&l->dev, a->can_iface, ts_can_filters_fsw, ts_can_n_filters_fsw)
                 : ts_socketcan_open(&l->dev, a->can_iface, ts_can_filters_sim,
                                     ts_can_n_filters_sim);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             fprintf(stderr, "%s: cannot open SocketCAN interface %s: %s\n", prog, a->can_iface,
                     strerror(errno));
+        }
     } else if (a->slcan_path) {
         st = ts_slcan_open(&l->dev, a->slcan_path);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             fprintf(stderr, "%s: cannot open SLCAN link %s: %s\n", prog, a->slcan_path,
                     strerror(errno));
-        else if (l->dev.pty_name[0])
+        } else if (l->dev.pty_name[0]) {
             fprintf(stderr, "%s: SLCAN pty %s\n", prog, l->dev.pty_name);
+        }
     } else {
         fprintf(stderr, "%s: give --can IFACE or --slcan PATH\n", prog);
         return TS_ERR_ARG;
     }
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     l->tp = ts_host_can_transport(&l->dev);
     if (a->log_path) {
         l->log = fopen(a->log_path, "w");
@@ -66,16 +71,18 @@ ts_status_t ts_host_link_open(ts_host_link_t *l, const ts_host_link_args_t *a, b
 
 void ts_host_link_close(ts_host_link_t *l)
 {
-    if (l->log)
+    if (l->log) {
         fclose(l->log);
+    }
     l->log = NULL;
     ts_host_can_close(&l->dev);
 }
 
 void ts_host_link_print_stats(const ts_can_stats_t *st, FILE *fp)
 {
-    if (!st)
+    if (!st) {
         return;
+    }
     fprintf(fp,
             "can.tx_frames=%" PRIu32 "\ncan.rx_frames=%" PRIu32 "\ncan.tx_errors=%" PRIu32
             "\ncan.rx_errors=%" PRIu32 "\ncan.timeouts=%" PRIu32 "\ncan.enobufs=%" PRIu32

@@ -6,20 +6,24 @@
 
 int ts_canlog_write(FILE *fp, int64_t t_us, const char *iface, const ts_can_frame_t *f)
 {
-    if (!fp || !f || ts_can_frame_check(f) != TS_OK)
+    if (!fp || !f || ts_can_frame_check(f) != TS_OK) {
         return -1;
+    }
     char id[12];
-    if (f->flags & TS_CAN_FLAG_EFF)
+    if (f->flags & TS_CAN_FLAG_EFF) {
         snprintf(id, sizeof id, "%08" PRIX32, f->id);
-    else
+    } else {
         snprintf(id, sizeof id, "%03" PRIX32, f->id);
+    }
     int n = fprintf(fp, "(%" PRId64 ".%06" PRId64 ") %s %s#", t_us / 1000000, t_us % 1000000,
                     iface ? iface : "can0", id);
-    if (f->flags & TS_CAN_FLAG_RTR)
+    if (f->flags & TS_CAN_FLAG_RTR) {
         n += fprintf(fp, "R");
-    else
-        for (unsigned i = 0; i < f->dlc; i++)
+    } else {
+        for (unsigned i = 0; i < f->dlc; i++) {
             n += fprintf(fp, "%02X", f->data[i]);
+        }
+    }
     n += fprintf(fp, "\n");
     return n;
 }
@@ -27,16 +31,19 @@ int ts_canlog_write(FILE *fp, int64_t t_us, const char *iface, const ts_can_fram
 static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
 {
     const char *hash = strchr(p, '#');
-    if (!hash)
+    if (!hash) {
         return TS_ERR_ARG;
+    }
     size_t nid = (size_t)(hash - p);
-    if (nid != 3u && nid != 8u)
+    if (nid != 3u && nid != 8u) {
         return TS_ERR_ARG;
+    }
     memset(f, 0, sizeof *f);
     for (size_t i = 0; i < nid; i++) {
         int h = ts_hex_digit(p[i]);
-        if (h < 0)
+        if (h < 0) {
             return TS_ERR_ARG;
+        }
         f->id = (f->id << 4) | (uint32_t)h;
     }
     f->flags = nid == 8u ? TS_CAN_FLAG_EFF : 0u;
@@ -49,24 +56,28 @@ static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
         f->data[f->dlc++] = (uint8_t)(ts_hex_digit(d[0]) * 16 + ts_hex_digit(d[1]));
         d += 2;
     }
-    if (*d && *d != '\n' && *d != '\r' && *d != ' ')
+    if (*d && *d != '\n' && *d != '\r' && *d != ' ') {
         return TS_ERR_ARG;
+    }
     return ts_can_frame_check(f);
 }
 
 ts_status_t ts_canlog_parse(const char *line, int64_t *t_us, char *iface, size_t iface_cap,
                             ts_can_frame_t *f)
 {
-    if (!line || !f)
+    if (!line || !f) {
         return TS_ERR_ARG;
+    }
     long long sec, usec;
     char ifn[32], fr[64];
     /* seconds: 0 .. 9.2e12 (t_us fits int64; issue 15: a larger value overflowed) */
     if (sscanf(line, " (%lld.%lld) %31s %63s", &sec, &usec, ifn, fr) != 4 || usec < 0 ||
-        usec > 999999 || sec < 0 || sec > INT64_MAX / 1000000 - 1)
+        usec > 999999 || sec < 0 || sec > INT64_MAX / 1000000 - 1) {
         return TS_ERR_ARG;
-    if (t_us)
+    }
+    if (t_us) {
         *t_us = (int64_t)sec * 1000000 + usec;
+    }
     if (iface && iface_cap) {
         strncpy(iface, ifn, iface_cap - 1);
         iface[iface_cap - 1] = '\0';
@@ -109,8 +120,9 @@ static ts_status_t tap_send(void *ctx, const ts_can_frame_t *f)
 {
     ts_canlog_tap_t *t = (ts_canlog_tap_t *)ctx;
     ts_status_t st = t->inner.send(t->inner.ctx, f);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         (void)ts_canlog_write(t->fp, ts_host_realtime_us(), t->iface, f);
+    }
     return st;
 }
 
@@ -118,8 +130,9 @@ static ts_status_t tap_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
 {
     ts_canlog_tap_t *t = (ts_canlog_tap_t *)ctx;
     ts_status_t st = t->inner.recv(t->inner.ctx, f, timeout_us);
-    if (st == TS_OK)
+    if (st == TS_OK) {
         (void)ts_canlog_write(t->fp, ts_host_realtime_us(), t->iface, f);
+    }
     return st;
 }
 
