@@ -6,6 +6,8 @@
 # Rule 15.6: every if/else/for/while/do body a compound statement, written by clang-tidy's
 #   readability-braces-around-statements --fix (clang-format 14 has no InsertBraces), then the
 #   project's clang-format style on the touched files (make format).
+# Rule 17.7: the value of memset/memcpy/memmove (their first argument, no status) is discarded
+#   explicitly: a call that begins a statement line gets a (void) cast (perl, before clang-format).
 # The edits do not change the generated code: tools/misra_objcmp.sh snap before and after, then
 # tools/misra_objcmp.sh diff (host objects, Cortex-M7 objects and PIL images compared).
 set -euo pipefail
@@ -25,5 +27,8 @@ run() { "$@" >/dev/null 2>"$BUILD/misra_fix.log" || { cat "$BUILD/misra_fix.log"
 [ ${#host[@]} -eq 0 ] || run "${TIDY[@]}" "${host[@]}" -- "${CFL[@]}"
 [ ${#cm[@]} -eq 0 ] || run "${TIDY[@]}" "${cm[@]}" -- "${CFL[@]}" "${CMFL[@]}"
 mapfile -t fmt < <(find src -name '*.[ch]' | sort)
+mapfile -t all < <(find src -name '*.[ch]' -o -name '*.inc' | sort)
+mapfile -t v < <(grep -lE '^\s*(memset|memcpy|memmove)\s*\(' "${all[@]}" || true)
+[ ${#v[@]} -eq 0 ] || perl -pi -e 's/^(\s*)(memset|memcpy|memmove)\s*\(/$1(void)$2(/' "${v[@]}"
 clang-format -i "${fmt[@]}"
-echo "misra_fix: ${#files[@]} files: braces (15.6) and clang-format done"
+echo "misra_fix: ${#files[@]} files: braces (15.6), (void) string.h calls (17.7), clang-format done"

@@ -82,7 +82,7 @@ static ts_status_t busloop_init(void *mem, ts_time_us_t t0_us, const ts_app_para
     if (!app || (n_params && !params)) {
         return TS_ERR_ARG;
     }
-    memset(app, 0, sizeof *app);
+    (void)memset(app, 0, sizeof *app);
     app->cfg.gain = 2.0e-2;
     app->cfg.m_max_Am2 = 1.0;
     for (size_t i = 0; i < n_params; i++) {

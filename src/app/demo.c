@@ -46,7 +46,7 @@ ts_status_t ts_demo_app_init(ts_demo_app_t *app, ts_time_us_t t0_us)
     if (!app) {
         return TS_ERR_ARG;
     }
-    memset(app, 0, sizeof *app);
+    (void)memset(app, 0, sizeof *app);
     ts_status_t st =
         ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, DEMO_MODE_COUNT, DEMO_MODE_SAFE);
     if (st != TS_OK) {

@@ -157,7 +157,7 @@ static void onboard_refs(ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_inpu
 static void make_input(ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_input_t *in)
 {
     const ts_sensors_t *s = &app->sensors;
-    memset(in, 0, sizeof *in);
+    (void)memset(in, 0, sizeof *in);
     in->sun_valid = s->sun2.valid;
     if (s->sun2.valid && app->use_codes) {
         ts_tos_sun_decode(s->sun2.k1, s->sun2.k2, app->sun_lsb_arcmin, app->sun_theta_arcmin,
@@ -277,7 +277,7 @@ ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
     if (!app || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
     }
-    memset(app, 0, sizeof *app);
+    (void)memset(app, 0, sizeof *app);
     ts_tos_config_default(&app->cfg);
     app->sun_lsb_arcmin = 0.5;
     app->sun_theta_arcmin = -2048.0;

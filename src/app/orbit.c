@@ -8,7 +8,7 @@ ts_status_t ts_orbit_app_init(ts_orbit_app_t *a, const ts_orbit_config_t *c, uin
     if (a == NULL || c == NULL) {
         return TS_ERR_ARG;
     }
-    memset(a, 0, sizeof *a);
+    (void)memset(a, 0, sizeof *a);
     a->config = *c;
     a->tm_divisor = tm_divisor;
     return ts_orbit_init(&a->state, &a->config);

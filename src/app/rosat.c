@@ -33,7 +33,7 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
                                    5000.0,           80000.0,     15.0 * TS_DEG2RAD};
     app->mag_cfg = m;
     ts_rosat_ratesel_config_t *r = &app->rs_cfg;
-    memset(r, 0, sizeof *r);
+    (void)memset(r, 0, sizeof *r);
     r->q_enter = 0.8;
     r->q_exit = 0.5;
     r->n_confirm = 20; /* 2 s at 10 Hz */
@@ -62,7 +62,7 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
                                2.0 * TS_DEG2RAD};
     app->att_cfg = t;
     ts_rosat_ctrl_config_t *c = &app->ctrl_cfg;
-    memset(c, 0, sizeof *c);
+    (void)memset(c, 0, sizeof *c);
     c->kp_Nm_per_rad = 1.5; /* ~0.005 Hz bandwidth on 6500 kg m^2, damping ~0.9 */
     c->kd_Nms_per_rad = 120.0;
     ts_v3_set(c->sun_axis_body, -1.0, 0.0, 0.0);
@@ -192,7 +192,7 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
     if (!app || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
     }
-    memset(app, 0, sizeof *app);
+    (void)memset(app, 0, sizeof *app);
     ts_rosat_app_defaults(app);
     double q0[4] = {1, 0, 0, 0}, qt[4] = {1, 0, 0, 0};
     bool have_qt = false;
@@ -214,7 +214,7 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
             return TS_ERR_RANGE;
         }
     }
-    memcpy(app->q0_eci, q0, sizeof app->q0_eci);
+    (void)memcpy(app->q0_eci, q0, sizeof app->q0_eci);
     app->mode0 = mode;
     ts_status_t st = start(app, t0_us);
     if (st != TS_OK) {
@@ -385,12 +385,12 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_magrate_input_t mi;
-    memset(&mi, 0, sizeof mi);
+    (void)memset(&mi, 0, sizeof mi);
     mi.mag_valid = se->mag.valid;
     ts_v3_copy(mi.b_body_nT, se->mag.b_body_nT);
     mi.ref_valid = app->ref.field_valid;
     ts_v3_copy(mi.b_ref_nT, app->ref.b_eci_nT);
-    memcpy(mi.q_body_ref, app->att.q_body_eci, sizeof mi.q_body_ref);
+    (void)memcpy(mi.q_body_ref, app->att.q_body_eci, sizeof mi.q_body_ref);
     mi.coils_on = app->ctrl_out.coils_on;
     for (uint8_t i = 0; i < ri->n_gyro; i++) {
         if (((unsigned)gmask & (1u << i)) != 0u) {
@@ -461,7 +461,7 @@ static void star_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
     }
     app->have_star_prev = true;
     app->t_star_prev_us = t_us;
-    memcpy(app->q_star_prev, q, sizeof q);
+    (void)memcpy(app->q_star_prev, q, sizeof q);
 }
 
 /* Known torque over the last frame for the Euler prior: wheel reaction, gravity gradient from the
@@ -513,11 +513,11 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_att_input_t ai;
-    memset(&ai, 0, sizeof ai);
+    (void)memset(&ai, 0, sizeof ai);
     ts_v3_copy(ai.w_body_radps, app->rs_out.w_body_radps);
     ai.gyros_used_mask = gmask;
     ai.n_gyro = ri->n_gyro;
-    memcpy(ai.gyro_axis_body, ri->gyro_axis_body, sizeof ai.gyro_axis_body);
+    (void)memcpy(ai.gyro_axis_body, ri->gyro_axis_body, sizeof ai.gyro_axis_body);
     ai.sun_valid = se->sun2.valid && app->ref.sun_valid;
     ts_v3_copy(ai.sun_body, se->sun2.s_body);
     ts_v3_copy(ai.sun_eci, app->ref.sun_eci);
@@ -559,22 +559,22 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_ctrl_input_t ci;
-    memset(&ci, 0, sizeof ci);
+    (void)memset(&ci, 0, sizeof ci);
     if (ex->mode == TS_ROSAT_MODE_SURVIVAL) {
         ci.mode = se->sun2.valid && !app->in_shadow ? TS_ROSAT_CTRL_SUN : TS_ROSAT_CTRL_HOLD;
     } else {
         ci.mode = TS_ROSAT_CTRL_INERTIAL;
     }
-    memcpy(ci.q_body_eci, app->att.q_body_eci, sizeof ci.q_body_eci);
+    (void)memcpy(ci.q_body_eci, app->att.q_body_eci, sizeof ci.q_body_eci);
     ts_v3_copy(ci.w_body_radps, app->rs_out.w_body_radps);
-    memcpy(ci.q_target_eci, app->q_target_eci, sizeof ci.q_target_eci);
+    (void)memcpy(ci.q_target_eci, app->q_target_eci, sizeof ci.q_target_eci);
     ci.sun_valid = se->sun2.valid;
     ts_v3_copy(ci.sun_body, se->sun2.s_body);
     ci.in_shadow = app->in_shadow;
     ci.field_valid = app->ref.field_valid;
     ts_quat_rotate_frame(ci.b_body_nT, app->att.q_body_eci, app->ref.b_eci_nT);
     ci.wheels_valid = se->wheels.valid && se->wheels.n >= app->ctrl_cfg.n_wheels;
-    memcpy(ci.wheel_speed_radps, se->wheels.speed_radps, sizeof ci.wheel_speed_radps);
+    (void)memcpy(ci.wheel_speed_radps, se->wheels.speed_radps, sizeof ci.wheel_speed_radps);
     if (ts_rosat_ctrl_step(&app->ctrl, &app->ctrl_cfg, t_us, &ci, &app->ctrl_out) != TS_OK) {
         app->status_errors++;
     }
@@ -612,7 +612,7 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     onboard_refs(app, t_us);
     app->in_shadow = compute_shadow(app);
     ts_rosat_ratesel_input_t ri;
-    memset(&ri, 0, sizeof ri);
+    (void)memset(&ri, 0, sizeof ri);
     uint8_t gmask = gyro_inputs(app, &ri);
     mag_rate(app, t_us, &ri, gmask);
     sun_rate(app, t_us);

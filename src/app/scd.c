@@ -220,17 +220,17 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         double ref = 0.0;
         bool ref_ok = ts_scd_sun_rate(a, &ref);
         ts_spincoil_bias_input_t bi = {true, {0}, ref_ok, ref};
-        memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
+        (void)memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
         ts_spincoil_bias_output_t bo;
         if (a->bias_tau_s > 0.0 &&
             ts_spincoil_bias_step(&a->bias, &a->bias_cfg, t_us, &bi, &bo) == TS_OK) {
-            memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
+            (void)memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
         } else {
-            memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
+            (void)memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
         }
         ts_spincoil_maggyro_input_t m = {
             ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
-        memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
+        (void)memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
         (void)ts_spincoil_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
         a->mag_last_us = sn->mag.t_us;
         a->mag_seen = true;
@@ -261,7 +261,7 @@ static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us,
     ts_spincoil_switch_input_t si = {a->mag_new && !stale, {0},
                                      a->auto_out.enable,   a->auto_out.direction,
                                      rate->rate_valid,     rate->rate_radps};
-    memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
+    (void)memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
     return ts_spincoil_switch_step(&a->sw, &a->sw_cfg, t_us, &si, &a->sw_out);
 }
 
@@ -416,7 +416,7 @@ static ts_status_t tc_segment(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us,
 {
     (void)ex;
     ts_spincoil_mnv_input_t in;
-    memset(&in, 0, sizeof in);
+    (void)memset(&in, 0, sizeof in);
     in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
     in.n = 1;
     uint32_t dur_s;
@@ -434,7 +434,7 @@ static ts_status_t tc_block(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, c
 {
     (void)ex;
     ts_spincoil_mnv_input_t in;
-    memset(&in, 0, sizeof in);
+    (void)memset(&in, 0, sizeof in);
     in.cmd = TS_SPINCOIL_MNV_CMD_BLOCK;
     ts_status_t st = ts_spincoil_tc_mnv_block_decode(d, len, &in.id, in.entries, &in.n);
     if (st != TS_OK) {
@@ -451,7 +451,7 @@ static ts_status_t tc_abort(ts_scd_app_t *a, ts_exec_t *ex, ts_time_us_t t_us, c
     (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_SEGMENT, TS_SPINCOIL_TC_MNV_SEGMENT);
     (void)ts_ttq_remove_opcodes(&ex->ttq, TS_SPINCOIL_TC_MNV_BLOCK, TS_SPINCOIL_TC_MNV_BLOCK);
     ts_spincoil_mnv_input_t in;
-    memset(&in, 0, sizeof in);
+    (void)memset(&in, 0, sizeof in);
     in.cmd = TS_SPINCOIL_MNV_CMD_ABORT;
     (void)ts_spincoil_mnv_step(&a->mnv, &a->mnv_cfg, t_us, &in, &a->mnv_out);
     a->actuators.coil_dipole_Am2[SCD_COIL_AXIAL] = 0.0; /* now, not at the next task */
@@ -532,7 +532,7 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
     if (!app || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
     }
-    memset(app, 0, sizeof *app);
+    (void)memset(app, 0, sizeof *app);
     defaults(app);
     ts_scd_ad_defaults(&app->ad);
     app->bias_tau_s = app->bias_cfg.tau_s;

@@ -27,7 +27,7 @@ static void model_inputs(ts_ussp_app_t *a, ts_time_us_t t_us, ts_ggacs_input_t *
         return;
     }
     ts_refs_input_t ri;
-    memset(&ri, 0, sizeof ri);
+    (void)memset(&ri, 0, sizeof ri);
     ri.orbit_valid = true;
     ri.orbit_t_us = t_us;
     ts_v3_copy(ri.orbit_r_eci_km, in->r_eci_km);
@@ -59,7 +59,7 @@ static ts_status_t seq_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     ts_ussp_app_t *a = (ts_ussp_app_t *)ctx;
     const ts_sensors_t *s = &a->sensors;
     ts_ggacs_input_t in;
-    memset(&in, 0, sizeof in);
+    (void)memset(&in, 0, sizeof in);
     in.mag_valid = s->mag.valid;
     ts_v3_copy(in.b_body_nT, s->mag.b_body_nT);
     in.boom_switch_valid = s->boom.valid;
@@ -187,7 +187,7 @@ static ts_status_t ussp_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
     if (!a || (n_params > 0 && !params)) {
         return TS_ERR_ARG;
     }
-    memset(a, 0, sizeof *a);
+    (void)memset(a, 0, sizeof *a);
     ts_ggacs_config_default(&a->cfg);
     ts_ggacs_model_default(&a->model);
     a->refs_cfg.field_degree = 10; /* the real field (issue 20); 0: the flight's tilted dipole */

@@ -177,7 +177,7 @@ ts_status_t ts_can_pack_raw(const ts_can_msg_t *m, const int64_t *raw, ts_can_fr
     if (!m || !raw || !f) {
         return TS_ERR_ARG;
     }
-    memset(f, 0, sizeof *f);
+    (void)memset(f, 0, sizeof *f);
     f->id = m->id;
     f->dlc = m->dlc;
     f->flags = TS_CAN_FLAG_EFF;

@@ -28,7 +28,7 @@ ts_status_t ts_bus_fsw_init(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c)
     if (!s || !c || !c->app || !c->app_mem || !c->tp.send) {
         return TS_ERR_ARG;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     ts_seg_rx_init(&s->tc_rx);
     return TS_OK;
 }
@@ -64,7 +64,7 @@ static void on_tc_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_
         return;
     }
     ts_tc_t tc;
-    memset(&tc, 0, sizeof tc);
+    (void)memset(&tc, 0, sizeof tc);
     tc.opcode = (uint16_t)raw[0];
     tc.len = (uint8_t)raw[1];
     for (unsigned i = 0; i < tc.len; i++) {
@@ -91,11 +91,11 @@ static void on_tc_segment(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const t
         return;
     }
     ts_tc_t tc;
-    memset(&tc, 0, sizeof tc);
+    (void)memset(&tc, 0, sizeof tc);
     tc.t_us = ts_get_i64(msg);
     tc.opcode = ts_get_u16(&msg[8]);
     tc.len = msg[11];
-    memcpy(tc.data, &msg[12], tc.len);
+    (void)memcpy(tc.data, &msg[12], tc.len);
     apply_tc(s, c, &tc, msg[10] == 1u);
 }
 
@@ -162,7 +162,7 @@ static void send_names(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_t
         if (k + m + 1u > sizeof msg) {
             break;
         }
-        memcpy(&msg[k], fl[i].name, m);
+        (void)memcpy(&msg[k], fl[i].name, m);
         k += m;
         msg[k++] = '\n';
     }
@@ -218,7 +218,7 @@ static ts_status_t ensure_started(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c,
         /* name the refused parameter (DONE Instr while Idle); the search reorders its list for a
          * while, so the node's own (const) parameters are searched in the PARAMS buffer */
         if (!s->have_rx_params) {
-            memcpy(s->rx_params, c->params, n * sizeof s->rx_params[0]);
+            (void)memcpy(s->rx_params, c->params, n * sizeof s->rx_params[0]);
         }
         size_t k = ts_app_param_refused(c->app, c->app_mem, t_us, s->rx_params, n);
         s->refused_param = k < n ? (uint32_t)(k + 1u) : 0u;
@@ -234,7 +234,7 @@ static size_t get_str(const uint8_t *msg, size_t len, size_t k, char *dst, size_
         k + 1u + msg[k] > len) {
         return 0u;
     }
-    memcpy(dst, &msg[k + 1u], msg[k]);
+    (void)memcpy(dst, &msg[k + 1u], msg[k]);
     dst[msg[k]] = '\0';
     return 1u + msg[k];
 }

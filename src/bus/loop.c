@@ -9,7 +9,7 @@ void ts_loop_init(ts_loop_t *lp)
     if (!lp) {
         return;
     }
-    memset(lp, 0, sizeof *lp);
+    (void)memset(lp, 0, sizeof *lp);
     for (unsigned e = 0; e < 2u; e++) {
         lp->ends[e].loop = lp;
         lp->ends[e].end = e;

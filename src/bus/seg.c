@@ -27,7 +27,7 @@ size_t ts_seg_count(size_t len)
 static void seg_make(uint32_t id, uint8_t seq, const uint8_t *msg, size_t len, uint16_t crc,
                      size_t i, ts_can_frame_t *f)
 {
-    memset(f, 0, sizeof *f);
+    (void)memset(f, 0, sizeof *f);
     f->id = id;
     f->flags = TS_CAN_FLAG_EFF;
     f->data[0] = seq;
@@ -38,11 +38,11 @@ static void seg_make(uint32_t id, uint8_t seq, const uint8_t *msg, size_t len, u
         f->data[3] = (uint8_t)(len >> 8);
         f->data[4] = (uint8_t)(crc & 0xFFu);
         f->data[5] = (uint8_t)(crc >> 8);
-        memcpy(&f->data[6], msg, n);
+        (void)memcpy(&f->data[6], msg, n);
     } else {
         size_t off = TS_SEG_FIRST_BYTES + (i - 1u) * TS_SEG_NEXT_BYTES;
         size_t n = len - off < TS_SEG_NEXT_BYTES ? len - off : TS_SEG_NEXT_BYTES;
-        memcpy(&f->data[2], &msg[off], n);
+        (void)memcpy(&f->data[2], &msg[off], n);
     }
     f->dlc = 8u; /* always full frames (zero padded): one fixed layout, as in topspin.dbc */
 }
@@ -64,7 +64,7 @@ size_t ts_seg_split(uint32_t id, uint8_t seq, const uint8_t *msg, size_t len, ts
 void ts_seg_rx_init(ts_seg_rx_t *rx)
 {
     if (rx != NULL) {
-        memset(rx, 0, sizeof *rx);
+        (void)memset(rx, 0, sizeof *rx);
     }
 }
 
@@ -95,7 +95,7 @@ static ts_seg_slot_t *slot_open(ts_seg_rx_t *rx, uint32_t id, uint8_t seq, ts_ti
         fr = oldest;
         rx->dropped_incomplete++;
     }
-    memset(fr, 0, sizeof *fr - sizeof fr->buf);
+    (void)memset(fr, 0, sizeof *fr - sizeof fr->buf);
     fr->used = true;
     fr->id = id;
     fr->seq = seq;
@@ -131,7 +131,7 @@ static ts_status_t take_first(ts_seg_slot_t *sl, const ts_can_frame_t *f)
     sl->crc = (uint16_t)(f->data[4] | (f->data[5] << 8));
     sl->n_segs = (uint16_t)n;
     sl->have_first = true;
-    memcpy(sl->buf, &f->data[6], n0);
+    (void)memcpy(sl->buf, &f->data[6], n0);
     /* segments that arrived before segment 0 must agree with the now known size */
     for (unsigned i = 1; i < SEG_MAX_COUNT; i++) {
         if (bit_get(sl->got, i) && i >= n) {
@@ -227,8 +227,8 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
         return TS_ERR_RANGE;
     }
     if (idx > 0u) {
-        memcpy(&sl->buf[TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES], &f->data[2],
-               seg_bytes(sl, idx));
+        (void)memcpy(&sl->buf[TS_SEG_FIRST_BYTES + (idx - 1u) * TS_SEG_NEXT_BYTES], &f->data[2],
+                     seg_bytes(sl, idx));
     }
     bit_set(sl->got, idx);
     sl->n_got++;
@@ -246,7 +246,7 @@ ts_status_t ts_seg_rx_feed(ts_seg_rx_t *rx, const ts_seg_rx_config_t *c, ts_time
         rx->dropped_incomplete++;
         return TS_ERR_FULL;
     }
-    memcpy(out, sl->buf, sl->len);
+    (void)memcpy(out, sl->buf, sl->len);
     *len = sl->len;
     rx->delivered++;
     return TS_OK;

@@ -11,7 +11,7 @@ void ts_bus_sim_init(ts_bus_sim_t *s)
     if (!s) {
         return;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     ts_seg_rx_init(&s->rx);
 }
 
@@ -91,7 +91,7 @@ static void on_message(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, uint32_t i
     } else if (id == TS_CAN_ID_SEG_FIELDS) {
         on_fields(s, msg, len);
     } else if (id == TS_CAN_ID_SEG_NAMES) {
-        memcpy(s->names, msg, len);
+        (void)memcpy(s->names, msg, len);
         s->names_len = len;
     } else {
         /* the segmented identifiers the simulator does not receive (TC, PARAMS): ignored */
@@ -203,7 +203,7 @@ ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, co
     k += ts_put_u16(&msg[k], tc->opcode);
     msg[k++] = timetag ? 1u : 0u;
     msg[k++] = tc->len;
-    memcpy(&msg[k], tc->data, tc->len);
+    (void)memcpy(&msg[k], tc->data, tc->len);
     k += tc->len;
     size_t n = ts_seg_send(&c->tp, TS_CAN_ID_SEG_TC, s->tc_seq++, msg, k);
     return n == ts_seg_count(k) ? TS_OK : TS_ERR_FULL;
@@ -287,7 +287,7 @@ ts_status_t ts_bus_sim_field_name(const ts_bus_sim_t *s, size_t i, char *out, si
         }
         if (idx == i) {
             size_t n = k - start < cap - 1u ? k - start : cap - 1u;
-            memcpy(out, &s->names[start], n);
+            (void)memcpy(out, &s->names[start], n);
             out[n] = '\0';
             return TS_OK;
         }

@@ -91,7 +91,7 @@ ts_status_t ts_slcan_decode(const char *line, size_t n, ts_can_frame_t *f)
         return TS_ERR_ARG;
     }
     ts_can_frame_t g;
-    memset(&g, 0, sizeof g);
+    (void)memset(&g, 0, sizeof g);
     g.id = id;
     g.dlc = (uint8_t)dlc;
     g.flags = (uint8_t)((eff ? TS_CAN_FLAG_EFF : 0u) | (rtr ? TS_CAN_FLAG_RTR : 0u));
@@ -112,7 +112,7 @@ ts_status_t ts_slcan_decode(const char *line, size_t n, ts_can_frame_t *f)
 void ts_slcan_rx_init(ts_slcan_rx_t *rx)
 {
     if (rx != NULL) {
-        memset(rx, 0, sizeof *rx);
+        (void)memset(rx, 0, sizeof *rx);
     }
 }
 

@@ -29,7 +29,7 @@ ts_status_t ts_exec_init(ts_exec_t *ex, ts_time_us_t frame_us, uint8_t mode_coun
     if (!ex || frame_us <= 0 || mode_count == 0 || initial_mode >= mode_count) {
         return TS_ERR_ARG;
     }
-    memset(ex, 0, sizeof *ex);
+    (void)memset(ex, 0, sizeof *ex);
     ex->frame_us = frame_us;
     ex->mode_count = mode_count;
     ex->mode = initial_mode;

@@ -9,7 +9,7 @@ _Static_assert(TS_PUS_N_TM_DEFS <= 32u, "ts_tm_buf_t.disabled has one bit per de
 
 void ts_tm_init(ts_tm_buf_t *tm)
 {
-    memset(tm, 0, sizeof *tm);
+    (void)memset(tm, 0, sizeof *tm);
 }
 
 static void ring_write(ts_tm_buf_t *tm, size_t pos, const uint8_t *src, size_t n)

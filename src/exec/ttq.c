@@ -4,7 +4,7 @@
 
 void ts_ttq_init(ts_ttq_t *q)
 {
-    memset(q, 0, sizeof *q);
+    (void)memset(q, 0, sizeof *q);
 }
 
 static bool tc_equal(const ts_tc_t *a, const ts_tc_t *b)
@@ -56,8 +56,8 @@ ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
     }
     *out = q->items[0];
     q->popped_req = q->req_seq[0];
-    memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
-    memmove(&q->req_seq[0], &q->req_seq[1], (size_t)(q->count - 1) * sizeof q->req_seq[0]);
+    (void)memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
+    (void)memmove(&q->req_seq[0], &q->req_seq[1], (size_t)(q->count - 1) * sizeof q->req_seq[0]);
     q->count--;
     return TS_OK;
 }

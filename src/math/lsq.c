@@ -92,8 +92,8 @@ ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, do
     }
     double *R = work;          /* m x n, overwritten by reflectors below the diagonal */
     double *qy = work + m * n; /* m */
-    memcpy(R, A, m * n * sizeof(double));
-    memcpy(qy, y, m * sizeof(double));
+    (void)memcpy(R, A, m * n * sizeof(double));
+    (void)memcpy(qy, y, m * sizeof(double));
     double diag[TS_LSQ_MAX_N], beta[TS_LSQ_MAX_N];
     double colmax = 0.0;
     for (size_t i = 0; i < m * n; i++) {

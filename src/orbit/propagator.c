@@ -11,7 +11,7 @@
 
 void ts_orbit_config_default(ts_orbit_config_t *c)
 {
-    memset(c, 0, sizeof *c);
+    (void)memset(c, 0, sizeof *c);
     ts_orbit_forces_default(&c->forces, TS_ORBIT_F_J2 | BODY_FLAGS);
     c->method = TS_ORBIT_RK4;
     c->regularized = false;
@@ -78,7 +78,7 @@ static ts_status_t check_config(const ts_orbit_config_t *c)
 
 void ts_orbit_reset(ts_orbit_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
 }
 
 ts_status_t ts_orbit_init(ts_orbit_state_t *s, const ts_orbit_config_t *c)
@@ -220,8 +220,8 @@ static ts_status_t advance(ts_orbit_state_t *s, const ts_orbit_config_t *c, doub
         node_from_y(s);
     }
     double y_old[TS_ORBIT_NY], f_old[TS_ORBIT_NY];
-    memcpy(y_old, s->y, sizeof y_old);
-    memcpy(f_old, s->work.f0, sizeof f_old);
+    (void)memcpy(y_old, s->y, sizeof y_old);
+    (void)memcpy(f_old, s->work.f0, sizeof f_old);
     const ts_orbit_rhs_t rhs = make_rhs(s, c);
     double err_km = 0.0;
     if (c->method == TS_ORBIT_DP54) {
@@ -234,8 +234,8 @@ static ts_status_t advance(ts_orbit_state_t *s, const ts_orbit_config_t *c, doub
         ok = ok && isfinite(s->y[n]) && isfinite(s->work.f0[n]);
     }
     if (!ok || !(ts_v3_norm(s->y) >= c->min_radius_km) || !(s->y[6] > y_old[6])) {
-        memcpy(s->y, y_old, sizeof y_old);
-        memcpy(s->work.f0, f_old, sizeof f_old);
+        (void)memcpy(s->y, y_old, sizeof y_old);
+        (void)memcpy(s->work.f0, f_old, sizeof f_old);
         return TS_ERR_INVALID_INPUT;
     }
     s->prev = s->node;
@@ -282,7 +282,7 @@ ts_status_t ts_orbit_set_state(ts_orbit_state_t *s, const ts_orbit_config_t *c,
     s->work.f0_valid = false;
     s->has_state = true;
     s->has_prev = false;
-    memset(&s->node, 0, sizeof s->node);
+    (void)memset(&s->node, 0, sizeof s->node);
     ts_v3_copy(s->node.r_km, u->r_eci_km);
     ts_v3_copy(s->node.v_kmps, u->v_eci_kmps);
     s->uplinks++;
@@ -306,7 +306,7 @@ ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_ti
     if (s == NULL || c == NULL || out == NULL) {
         return TS_ERR_ARG;
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->t_us = t_us;
     ts_status_t result = TS_OK;
     if (in != NULL && in->uplink_valid) {

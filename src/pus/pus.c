@@ -132,7 +132,7 @@ ts_status_t ts_pus_tm_decode(const uint8_t *pkt, size_t len, ts_pus_tm_info_t *o
     if (!crc_ok(pkt, len)) {
         return TS_ERR_CRC;
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->apid = w0 & 0x7FFu;
     out->seq = ts_get_u16(&pkt[2]) & TS_PUS_SEQ_MASK;
     out->service = pkt[7];
@@ -166,7 +166,7 @@ size_t ts_pus_tc_encode(uint8_t *p, size_t cap, uint16_t apid, uint16_t seq, uin
     p[8] = subtype;
     (void)ts_put_u16(&p[9], source_id);
     if (len > 0u) {
-        memcpy(&p[TS_PUS_TC_HEADER_BYTES], data, len);
+        (void)memcpy(&p[TS_PUS_TC_HEADER_BYTES], data, len);
     }
     (void)ts_put_u16(&p[total - 2u], ts_crc16_ccitt(0xFFFF, p, total - 2u));
     return total;
@@ -178,7 +178,7 @@ ts_status_t ts_pus_tc_decode(const uint8_t *pkt, size_t len, ts_pus_tc_info_t *o
     if (!pkt || !out || !fail_code) {
         return TS_ERR_ARG;
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     if (len < TS_PUS_PRIMARY_BYTES) {
         *fail_code = TS_PUS_FAIL_LENGTH;
         return TS_ERR_ARG;

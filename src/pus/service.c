@@ -257,11 +257,11 @@ static ts_status_t sched_insert(ts_exec_t *ex, const ts_pus_tc_info_t *in)
         return TS_ERR_ARG;
     }
     ts_tc_t tc;
-    memset(&tc, 0, sizeof tc);
+    (void)memset(&tc, 0, sizeof tc);
     tc.t_us = ts_pus_cuc_get(in->data);
     tc.opcode = e.def->opcode;
     tc.len = (uint8_t)e.data_len;
-    memcpy(tc.data, e.data, e.data_len);
+    (void)memcpy(tc.data, e.data, e.data_len);
     const ts_status_t st = ts_exec_tc_timetag(ex, &tc);
     if (st == TS_OK) {
         ts_ttq_set_last_req(&ex->ttq, &tc, e.seq_ctrl);
@@ -316,7 +316,7 @@ static ts_status_t accept(ts_exec_t *ex, const ts_pus_tc_info_t *in, ts_status_t
     ts_exec_verify(ex, 1u, 0u, 0u);
     if (in->def->service == 128u) {
         ts_tc_t tc;
-        memset(&tc, 0, sizeof tc);
+        (void)memset(&tc, 0, sizeof tc);
         tc.opcode = in->def->opcode;
         if (in->data_len > TS_TC_MAX_DATA) { /* defined longer than the executive takes */
             ex->tc_rejected++;
@@ -324,7 +324,7 @@ static ts_status_t accept(ts_exec_t *ex, const ts_pus_tc_info_t *in, ts_status_t
             return TS_ERR_ARG;
         }
         tc.len = (uint8_t)in->data_len;
-        memcpy(tc.data, in->data, in->data_len);
+        (void)memcpy(tc.data, in->data, in->data_len);
         return ts_exec_tc_immediate(ex, &tc);
     }
     const uint16_t op = (uint16_t)(0xFF00u | in->service); /* reported in a failure */

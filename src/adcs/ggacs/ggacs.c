@@ -8,7 +8,7 @@
 
 void ts_ggacs_config_default(ts_ggacs_config_t *c)
 {
-    memset(c, 0, sizeof *c);
+    (void)memset(c, 0, sizeof *c);
     ts_v3_set(c->boom_axis_body, 0.0, 0.0, 1.0);
     c->spring_sign = 1.0;
     c->uncage_delay_s = 10.0;
@@ -76,7 +76,7 @@ ts_status_t ts_ggacs_init(ts_ggacs_state_t *s, const ts_ggacs_config_t *c)
 
 void ts_ggacs_reset(ts_ggacs_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->phase = TS_GGACS_PH_CAGED;
     s->hold_from = TS_GGACS_PH_CAGED;
     s->autonomy = true;
@@ -295,7 +295,7 @@ ts_status_t ts_ggacs_step(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_ti
         s->t_mag_prev_us = t_us;
     }
     s->t_last_us = t_us;
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->pole_angle_rad = -1.0;
     bool mag = ts_ggacs_mag_ok(in), model = ts_ggacs_model_ok(in);
     if ((in->mag_valid && !mag) || (in->model_valid && !model)) {

@@ -26,7 +26,7 @@ void ts_rosat_att_reset(ts_rosat_att_state_t *s)
     if (!s) {
         return;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     ts_quat_identity(s->q_body_eci);
 }
 
@@ -39,7 +39,7 @@ ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const d
     if (ts_quat_normalize(qn, q) != TS_OK) {
         return TS_ERR_INVALID_INPUT;
     }
-    memcpy(s->q_body_eci, qn, sizeof qn);
+    (void)memcpy(s->q_body_eci, qn, sizeof qn);
     s->t_us = t_us;
     s->t_last_update_us = t_us;
     s->t_window_us = t_us;
@@ -154,8 +154,8 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
     if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
     }
-    memset(out, 0, sizeof *out);
-    memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
+    (void)memset(out, 0, sizeof *out);
+    (void)memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
     if (!s->started || t_us <= s->t_us) {
         return TS_ERR_TIME;
     }
@@ -181,7 +181,7 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
             out->applied = true;
         }
     }
-    memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
+    (void)memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
     return TS_OK;
 }
 

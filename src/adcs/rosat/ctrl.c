@@ -38,7 +38,7 @@ ts_status_t ts_rosat_ctrl_init(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_con
 void ts_rosat_ctrl_reset(ts_rosat_ctrl_state_t *s)
 {
     if (s) {
-        memset(s, 0, sizeof *s);
+        (void)memset(s, 0, sizeof *s);
     }
 }
 
@@ -136,7 +136,7 @@ ts_status_t ts_rosat_ctrl_step(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_con
     if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     s->steps++;
     if (in->wheels_valid) {
         for (uint8_t j = 0; j < c->n_wheels; j++) {
@@ -147,7 +147,7 @@ ts_status_t ts_rosat_ctrl_step(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_con
     if (!ts_v3_is_finite(in->w_body_radps) ||
         !isfinite(in->q_body_eci[0] + in->q_body_eci[1] + in->q_body_eci[2] + in->q_body_eci[3]) ||
         !ts_v3_is_finite(out->h_wheels_body_Nms)) {
-        memset(out, 0, sizeof *out);
+        (void)memset(out, 0, sizeof *out);
         return TS_ERR_INVALID_INPUT;
     }
     double T[3];

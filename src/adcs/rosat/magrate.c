@@ -23,7 +23,7 @@ void ts_rosat_magrate_reset(ts_rosat_magrate_state_t *s)
     if (!s) {
         return;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->t_coils_off_us = INT64_MIN / 4; /* coils off "since ever" */
 }
 
@@ -109,7 +109,7 @@ ts_status_t ts_rosat_magrate_step(ts_rosat_magrate_state_t *s, const ts_rosat_ma
     if (!s || !c || !in || !out || in->n_gyro > TS_MAX_GYROS) {
         return TS_ERR_ARG;
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     /* the observability of the last usable sample holds until the next one */
     out->unobservable = s->unobservable;
     out->obs_metric = s->obs_metric;
@@ -139,6 +139,6 @@ ts_status_t ts_rosat_magrate_step(ts_rosat_magrate_state_t *s, const ts_rosat_ma
     s->t_prev_us = t_us;
     ts_v3_copy(s->b_prev_body_nT, in->b_body_nT);
     ts_v3_copy(s->b_prev_ref_nT, in->b_ref_nT);
-    memcpy(s->q_prev_body_ref, in->q_body_ref, sizeof s->q_prev_body_ref);
+    (void)memcpy(s->q_prev_body_ref, in->q_body_ref, sizeof s->q_prev_body_ref);
     return TS_OK;
 }

@@ -35,7 +35,7 @@ void ts_rosat_ratesel_reset(ts_rosat_ratesel_state_t *s)
     if (!s) {
         return;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->src = TS_ROSAT_RATE_EULER;
 }
 

@@ -20,7 +20,7 @@ ts_status_t ts_spincoil_auto_config_check(const ts_spincoil_auto_config_t *c)
 
 void ts_spincoil_auto_reset(ts_spincoil_auto_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->mode = TS_SPINCOIL_AUTO_AUTO;
 }
 
@@ -53,7 +53,7 @@ ts_status_t ts_spincoil_auto_step(ts_spincoil_auto_state_t *s, const ts_spincoil
         return TS_ERR_ARG;
     }
     s->t_last_us = t_us;
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->direction = 1;
     bool rate_ok = in->rate_valid && isfinite(in->rate_radps) && in->rate_radps >= 0.0;
     ts_status_t st = (in->rate_valid && !rate_ok) ? TS_ERR_INVALID_INPUT : TS_OK;

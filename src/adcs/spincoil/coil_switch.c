@@ -41,7 +41,7 @@ void ts_spincoil_switch_reset(ts_spincoil_switch_state_t *s)
 {
     uint8_t coil = s->coil;
     uint32_t n = s->activations;
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->coil = coil;
     s->activations = n;
 }
@@ -52,7 +52,7 @@ ts_status_t ts_spincoil_switch_init(ts_spincoil_switch_state_t *s,
     if (!s || !config_ok(c)) {
         return TS_ERR_ARG;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->coil = TS_SPINCOIL_COIL_MAIN;
     return TS_OK;
 }
@@ -95,7 +95,7 @@ ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
         return TS_ERR_ARG;
     }
     s->t_last_us = t_us;
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     bool good = in->valid && ts_v3_is_finite(in->b_body_nT);
     bool dir_ok = in->direction == 1 || in->direction == -1;
     if (!good || !in->enable || !dir_ok) {

@@ -56,7 +56,7 @@ static bool config_ok(const ts_spincoil_maggyro_config_t *c)
 
 void ts_spincoil_maggyro_reset(ts_spincoil_maggyro_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->reason = TS_SPINCOIL_MAG_NO_DATA;
 }
 
@@ -363,7 +363,7 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
             s->reason = TS_SPINCOIL_MAG_FILLING;
         }
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->valid = s->window_ok;
     out->reason = s->window_ok ? (uint8_t)TS_SPINCOIL_MAG_OK : s->reason;
     out->aliasing = out->reason == TS_SPINCOIL_MAG_ALIASING;
@@ -440,14 +440,14 @@ ts_status_t ts_spincoil_maggyro_step(ts_spincoil_maggyro_state_t *s,
         return TS_ERR_ARG;
     }
     ts_spincoil_maggyro_cross_input_t ci;
-    memset(&ci, 0, sizeof ci);
+    (void)memset(&ci, 0, sizeof ci);
     ci.ref_valid = in->ref_valid;
     ci.ref_rate_radps = in->ref_rate_radps;
     bool good =
         in->valid && ts_v3_is_finite(in->b_body_nT) && (!s->have_prev || in->t_us > s->prev_us);
     if (good) {
         detect(s, c, in, &ci);
-        memcpy(s->prev_b_nT, in->b_body_nT, sizeof s->prev_b_nT);
+        (void)memcpy(s->prev_b_nT, in->b_body_nT, sizeof s->prev_b_nT);
         s->prev_us = in->t_us;
         s->have_prev = true;
     } else {

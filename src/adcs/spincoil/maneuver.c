@@ -6,7 +6,7 @@
 
 void ts_spincoil_mnv_reset(ts_spincoil_mnv_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
 }
 
 ts_status_t ts_spincoil_mnv_init(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c)
@@ -49,7 +49,7 @@ static ts_status_t mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_c
     if (s->active) {
         s->segments_done++; /* replaced by its successor */
     }
-    memcpy(s->block, entries, n * sizeof entries[0]);
+    (void)memcpy(s->block, entries, n * sizeof entries[0]);
     s->n = n;
     s->next = 0;
     s->id = id;

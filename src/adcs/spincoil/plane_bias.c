@@ -7,7 +7,7 @@
 
 void ts_spincoil_bias_reset(ts_spincoil_bias_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
 }
 
 ts_status_t ts_spincoil_bias_init(ts_spincoil_bias_state_t *s, const ts_spincoil_bias_config_t *c)

@@ -13,7 +13,7 @@ static bool config_ok(const ts_spincoil_pulse_config_t *c)
 
 void ts_spincoil_pulse_reset(ts_spincoil_pulse_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
 }
 
 ts_status_t ts_spincoil_pulse_init(ts_spincoil_pulse_state_t *s,
@@ -166,7 +166,7 @@ ts_status_t ts_spincoil_pulse_step(ts_spincoil_pulse_state_t *s,
 /* ---- toggle bit ---- */
 void ts_spincoil_toggle_reset(ts_spincoil_toggle_state_t *s)
 {
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
 }
 
 ts_status_t ts_spincoil_toggle_init(ts_spincoil_toggle_state_t *s,
@@ -198,7 +198,7 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
         st = TS_ERR_INVALID_INPUT; /* a bit is 0 or 1 */
     }
     ts_spincoil_pulse_output_t po;
-    memset(&po, 0, sizeof po);
+    (void)memset(&po, 0, sizeof po);
     ts_status_t st2 = ts_spincoil_pulse_step(&s->pulse, &c->pulse, t_us, &ev, &po);
     if (st == TS_OK) {
         st = st2;

@@ -7,7 +7,7 @@
 
 void ts_tos_config_default(ts_tos_config_t *c)
 {
-    memset(c, 0, sizeof *c);
+    (void)memset(c, 0, sizeof *c);
     c->sample_step_s = 1.0;
     c->window_s = 600.0;
     c->extrap_s = 600.0;
@@ -77,7 +77,7 @@ ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
 void ts_tos_reset(ts_tos_state_t *s)
 {
     uint8_t mode = s->mode;
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->mode = mode;
 }
 
@@ -90,7 +90,7 @@ ts_status_t ts_tos_init(ts_tos_state_t *s, const ts_tos_config_t *c)
     if (st != TS_OK) {
         return st;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->mode = TS_TOS_MODE_AUTO;
     s->omega_seed = 0.0;
     return TS_OK;
@@ -154,7 +154,7 @@ static void run_estimation(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_
 static void fill_output(const ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                         bool usable, ts_tos_output_t *out)
 {
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->flags = s->flags;
     if (usable) {
         out->flags |= TS_TOS_F_LOCKED;

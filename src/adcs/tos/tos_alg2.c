@@ -11,7 +11,7 @@
 void ts_tos_alg2_open(ts_tos_alg2_acc_t *a, ts_time_us_t t0_us, double dt_s, double omega_seed,
                       double trial_step, double c_ratio)
 {
-    memset(a, 0, sizeof *a);
+    (void)memset(a, 0, sizeof *a);
     a->open = true;
     a->t0_us = t0_us;
     a->dt_s = dt_s;
@@ -110,9 +110,9 @@ static void normal_at(const ts_tos_alg2_acc_t *a, double w1, double c_ratio, dou
     ts_sincos_gen_t g1, g2;
     ts_sincos_gen_init(&g1, 0.0, w1 * a->dt_s);
     ts_sincos_gen_init(&g2, 0.0, c_ratio * w1 * a->dt_s);
-    memset(Nm, 0, 25 * sizeof(double));
-    memset(ba, 0, 5 * sizeof(double));
-    memset(bb, 0, 5 * sizeof(double));
+    (void)memset(Nm, 0, 25 * sizeof(double));
+    (void)memset(ba, 0, 5 * sizeof(double));
+    (void)memset(bb, 0, 5 * sizeof(double));
     for (uint16_t i = 0; i < a->n_grid; i++) {
         if (a->valid[i / 8u] & (1u << (i % 8u))) {
             const double f[NP] = {1.0, g1.s, g1.c, g2.s, g2.c};
@@ -172,7 +172,7 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
                               double cond_limit, ts_tos_alg2_fit_t *fit)
 {
     double A[5], B[5], cond = 0.0, J = 0.0;
-    memset(fit, 0, sizeof *fit);
+    (void)memset(fit, 0, sizeof *fit);
     if (a->n < 2 * NP) {
         return TS_ERR_RANK;
     }
@@ -196,8 +196,8 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
     }
     fit->valid = true;
     fit->t0_us = a->t0_us;
-    memcpy(fit->A, A, sizeof A);
-    memcpy(fit->B, B, sizeof B);
+    (void)memcpy(fit->A, A, sizeof A);
+    (void)memcpy(fit->B, B, sizeof B);
     fit->omega1 = w1;
     fit->omega2 = c_ratio * w1;
     fit->J = J;

@@ -93,7 +93,7 @@ void ts_tos_accum_open(ts_tos_accum_t *a, ts_time_us_t t0_us, unsigned harm, dou
     (void)c_ratio;
     bool locked = a->rate_locked;
     double prior = a->omega_prior;
-    memset(a, 0, sizeof *a);
+    (void)memset(a, 0, sizeof *a);
     a->open = true;
     a->t0_us = t0_us;
     a->harm = (w_harm > 0.0) ? harm : 0u; /* harmonics need a known omega1 */
@@ -200,7 +200,7 @@ ts_status_t ts_tos_accum_solve(const ts_tos_accum_t *a, const ts_tos_config_t *c
     for (size_t i = 2; i < npar; i++) {
         r2 -= x[i] * a->b[i] / a->wsum;
     }
-    memset(sol, 0, sizeof *sol);
+    (void)memset(sol, 0, sizeof *sol);
     sol->valid = true;
     sol->t_ref_us = a->t0_us;
     sol->t_end_us = t_end_us;

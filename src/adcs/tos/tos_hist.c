@@ -107,9 +107,9 @@ static int worst_phase(const ts_tos_state_t *s, const ts_tos_config_t *c, unsign
 static void push(ts_tos_state_t *s, ts_time_us_t t_us, double g, double sigma)
 {
     if (s->n_hist == TS_TOS_HIST) {
-        memmove(&s->hist_t_us[0], &s->hist_t_us[1], (TS_TOS_HIST - 1) * sizeof(ts_time_us_t));
-        memmove(&s->hist_gamma[0], &s->hist_gamma[1], (TS_TOS_HIST - 1) * sizeof(double));
-        memmove(&s->hist_sigma[0], &s->hist_sigma[1], (TS_TOS_HIST - 1) * sizeof(float));
+        (void)memmove(&s->hist_t_us[0], &s->hist_t_us[1], (TS_TOS_HIST - 1) * sizeof(ts_time_us_t));
+        (void)memmove(&s->hist_gamma[0], &s->hist_gamma[1], (TS_TOS_HIST - 1) * sizeof(double));
+        (void)memmove(&s->hist_sigma[0], &s->hist_sigma[1], (TS_TOS_HIST - 1) * sizeof(float));
         s->n_hist--;
     }
     s->hist_t_us[s->n_hist] = t_us;

@@ -12,7 +12,7 @@
 static void seed_solution(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                           double gamma_rad, double omega)
 {
-    memset(&s->sol, 0, sizeof s->sol);
+    (void)memset(&s->sol, 0, sizeof s->sol);
     s->sol.valid = true;
     s->sol.t_ref_us = t_us;
     s->sol.t_end_us = t_us;

@@ -140,7 +140,7 @@ static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
 {
     ts_tos_accum_t a;
     ts_tos_solution_t sol;
-    memset(&a, 0, sizeof a);
+    (void)memset(&a, 0, sizeof a);
     ts_tos_accum_open(&a, fit->t0_us, 0u, 0.0, c->c_ratio);
     /* model points where the sun samples are (first to last), never in an empty part */
     double span_s = (double)(s->a2.n_grid - 1u) * s->a2.dt_s;

@@ -29,14 +29,14 @@ size_t ts_put_i64(uint8_t *p, int64_t v)
 size_t ts_put_f64(uint8_t *p, double v)
 {
     int64_t u;
-    memcpy(&u, &v, sizeof u);
+    (void)memcpy(&u, &v, sizeof u);
     return ts_put_i64(p, u);
 }
 
 size_t ts_put_f32(uint8_t *p, float v)
 {
     uint32_t u;
-    memcpy(&u, &v, sizeof u);
+    (void)memcpy(&u, &v, sizeof u);
     return ts_put_u32(p, u);
 }
 
@@ -63,7 +63,7 @@ double ts_get_f64(const uint8_t *p)
 {
     int64_t u = ts_get_i64(p);
     double v;
-    memcpy(&v, &u, sizeof v);
+    (void)memcpy(&v, &u, sizeof v);
     return v;
 }
 
@@ -71,6 +71,6 @@ float ts_get_f32(const uint8_t *p)
 {
     uint32_t u = ts_get_u32(p);
     float v;
-    memcpy(&v, &u, sizeof v);
+    (void)memcpy(&v, &u, sizeof v);
     return v;
 }

@@ -31,7 +31,7 @@ ts_status_t ts_igrf_model_from_table(const ts_igrf_table_t *t, double year, ts_i
         i++;
     }
     const double span = t->epoch_yr[i + 1U] - t->epoch_yr[i];
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->epoch_yr = t->epoch_yr[i];
     out->valid_from_yr = t->epoch_yr[i];
     out->valid_to_yr = t->epoch_yr[i + 1U];

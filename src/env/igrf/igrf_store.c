@@ -16,7 +16,7 @@ ts_status_t ts_igrf_store_init(ts_igrf_store_t *s, const ts_igrf_model_t *initia
     if (ts_igrf_model_check(initial) != TS_OK) {
         return TS_ERR_RANGE;
     }
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->active = *initial;
     s->last_refusal = TS_OK;
     return TS_OK;
@@ -43,7 +43,7 @@ static ts_status_t on_begin(ts_igrf_store_t *s, const uint8_t *d, size_t len)
     if (len != BEGIN_LEN) {
         return TS_ERR_ARG;
     }
-    memset(&s->staged, 0, sizeof s->staged);
+    (void)memset(&s->staged, 0, sizeof s->staged);
     s->staged.epoch_yr = ts_get_f64(d);
     s->staged.valid_from_yr = ts_get_f64(d + 8);
     s->staged.valid_to_yr = ts_get_f64(d + 16);

@@ -50,7 +50,7 @@ ts_status_t ts_refs_init(ts_refs_state_t *s, const ts_refs_config_t *c)
 void ts_refs_reset(ts_refs_state_t *s)
 {
     if (s) {
-        memset(s, 0, sizeof *s);
+        (void)memset(s, 0, sizeof *s);
     }
 }
 
@@ -184,7 +184,7 @@ ts_status_t ts_refs_step(ts_refs_state_t *s, const ts_refs_config_t *c, ts_time_
     if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
     }
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     if (s->pole_of_date != c->pole_of_date ||
         due(s->pole_eci[2] != 0.0, s->t_pole_us, REFS_POLE_PERIOD_US, t_us)) {
         (void)ts_ecliptic_pole_eci(t_us, c->pole_of_date, s->pole_eci);

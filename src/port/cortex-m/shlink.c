@@ -18,7 +18,7 @@ ts_status_t tsp_cmdline(char *buf, size_t cap)
         return TS_ERR_ARG;
     }
     volatile uint32_t blk[2] = {(uint32_t)(uintptr_t)buf, (uint32_t)(cap - 1u)};
-    memset(buf, 0, cap);
+    (void)memset(buf, 0, cap);
     if (sh_call(SYS_GET_CMDLINE, blk) != 0u) {
         return TS_ERR_STATE;
     }
@@ -37,7 +37,7 @@ ts_status_t tsp_shlink_open(tsp_shlink_t *l, const char *rx_path, const char *tx
     if (!l || !rx_path || !tx_path) {
         return TS_ERR_ARG;
     }
-    memset(l, 0, sizeof *l);
+    (void)memset(l, 0, sizeof *l);
     ts_slcan_rx_init(&l->rx);
     l->rx_fd = sh_open(rx_path, 1u); /* "rb" */
     l->tx_fd = sh_open(tx_path, 5u); /* "wb" */
@@ -78,7 +78,7 @@ static ts_status_t link_send(void *ctx, const ts_can_frame_t *f)
         l->stats.dropped++;
         return TS_ERR_FULL;
     }
-    memcpy(&l->tx_buf[l->tx_len], line, n);
+    (void)memcpy(&l->tx_buf[l->tx_len], line, n);
     l->tx_len += (uint32_t)n;
     l->stats.tx_frames++;
     return TS_OK;

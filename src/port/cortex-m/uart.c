@@ -81,7 +81,7 @@ static ts_status_t uart_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
 
 ts_can_transport_t tsp_uart_can_transport(tsp_uart_can_t *u)
 {
-    memset(u, 0, sizeof *u);
+    (void)memset(u, 0, sizeof *u);
     ts_slcan_rx_init(&u->rx);
     u->polls_per_us = 20u;
     ts_can_transport_t t = {u, uart_send, uart_recv, &u->stats};

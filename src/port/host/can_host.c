@@ -98,7 +98,7 @@ ts_status_t ts_socketcan_open(ts_host_can_t *h, const char *iface, const ts_can_
     if (!h || !iface) {
         return TS_ERR_ARG;
     }
-    memset(h, 0, sizeof *h);
+    (void)memset(h, 0, sizeof *h);
     h->enobufs_retries = 50;
     h->fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (h->fd < 0) {
@@ -108,7 +108,7 @@ ts_status_t ts_socketcan_open(ts_host_can_t *h, const char *iface, const ts_can_
     can_err_mask_t em = CAN_ERR_MASK; /* all error classes: counted, never delivered */
     unsigned idx = if_nametoindex(iface);
     struct sockaddr_can a;
-    memset(&a, 0, sizeof a);
+    (void)memset(&a, 0, sizeof a);
     a.can_family = AF_CAN;
     a.can_ifindex = (int)idx;
     if (!idx || set_filters(h->fd, filt, n_filt) < 0 ||
@@ -126,7 +126,7 @@ ts_status_t ts_socketcan_open(ts_host_can_t *h, const char *iface, const ts_can_
 static ts_status_t open_unix(ts_host_can_t *h, const char *path)
 {
     struct sockaddr_un a;
-    memset(&a, 0, sizeof a);
+    (void)memset(&a, 0, sizeof a);
     a.sun_family = AF_UNIX;
     if (strlen(path) >= sizeof a.sun_path) {
         return TS_ERR_ARG;
@@ -196,7 +196,7 @@ ts_status_t ts_slcan_open(ts_host_can_t *h, const char *path)
     if (!h || !path) {
         return TS_ERR_ARG;
     }
-    memset(h, 0, sizeof *h);
+    (void)memset(h, 0, sizeof *h);
     h->kind = KIND_SLCAN;
     ts_slcan_rx_init(&h->slcan);
     ts_status_t st;
@@ -230,11 +230,11 @@ void ts_host_can_close(ts_host_can_t *h)
 static ts_status_t sock_send(ts_host_can_t *h, const ts_can_frame_t *f)
 {
     struct can_frame cf;
-    memset(&cf, 0, sizeof cf);
+    (void)memset(&cf, 0, sizeof cf);
     cf.can_id = f->id | ((f->flags & TS_CAN_FLAG_EFF) ? CAN_EFF_FLAG : 0u) |
                 ((f->flags & TS_CAN_FLAG_RTR) ? CAN_RTR_FLAG : 0u);
     cf.can_dlc = f->dlc;
-    memcpy(cf.data, f->data, 8);
+    (void)memcpy(cf.data, f->data, 8);
     for (int attempt = 0;; attempt++) {
         ssize_t w = write(h->fd, &cf, sizeof cf);
         if (w == (ssize_t)sizeof cf) {
@@ -284,12 +284,12 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
             }
             continue;
         }
-        memset(f, 0, sizeof *f);
+        (void)memset(f, 0, sizeof *f);
         f->flags = (uint8_t)(((cf.can_id & CAN_EFF_FLAG) ? TS_CAN_FLAG_EFF : 0u) |
                              ((cf.can_id & CAN_RTR_FLAG) ? TS_CAN_FLAG_RTR : 0u));
         f->id = cf.can_id & ((cf.can_id & CAN_EFF_FLAG) ? CAN_EFF_MASK : CAN_SFF_MASK);
         f->dlc = cf.can_dlc > 8 ? 8 : cf.can_dlc;
-        memcpy(f->data, cf.data, 8);
+        (void)memcpy(f->data, cf.data, 8);
         return TS_OK;
     }
 }

@@ -29,7 +29,7 @@ int ts_host_link_arg(ts_host_link_args_t *a, int argc, char **argv, int *i)
 ts_status_t ts_host_link_open(ts_host_link_t *l, const ts_host_link_args_t *a, bool fsw,
                               const char *prog)
 {
-    memset(l, 0, sizeof *l);
+    (void)memset(l, 0, sizeof *l);
     ts_status_t st;
     if (a->can_iface) {
         st =

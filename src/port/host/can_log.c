@@ -38,7 +38,7 @@ static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
     if (nid != 3u && nid != 8u) {
         return TS_ERR_ARG;
     }
-    memset(f, 0, sizeof *f);
+    (void)memset(f, 0, sizeof *f);
     for (size_t i = 0; i < nid; i++) {
         int h = ts_hex_digit(p[i]);
         if (h < 0) {
@@ -110,7 +110,7 @@ static ts_status_t reader_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
 
 ts_can_transport_t ts_canlog_reader_transport(ts_canlog_reader_t *r, FILE *fp)
 {
-    memset(r, 0, sizeof *r);
+    (void)memset(r, 0, sizeof *r);
     r->fp = fp;
     ts_can_transport_t t = {r, reader_send, reader_recv, &r->stats};
     return t;
