@@ -8,6 +8,9 @@
 #   project's clang-format style on the touched files (make format).
 # Rule 17.7: the value of memset/memcpy/memmove (their first argument, no status) is discarded
 #   explicitly: a call that begins a statement line gets a (void) cast (perl, before clang-format).
+# Rule 10.4: an integer constant beside an unsigned or floating operand gets a u suffix or a
+#   .0 / .0f (tools/misra_fix_types.py, from cppcheck's dump and the misra addon's own essential
+#   type functions: only unsuffixed literals written in src/, nothing else).
 # The edits do not change the generated code: tools/misra_objcmp.sh snap before and after, then
 # tools/misra_objcmp.sh diff (host objects, Cortex-M7 objects and PIL images compared).
 set -euo pipefail
@@ -30,5 +33,6 @@ mapfile -t fmt < <(find src -name '*.[ch]' | sort)
 mapfile -t all < <(find src -name '*.[ch]' -o -name '*.inc' | sort)
 mapfile -t v < <(grep -lE '^\s*(memset|memcpy|memmove)\s*\(' "${all[@]}" || true)
 [ ${#v[@]} -eq 0 ] || perl -pi -e 's/^(\s*)(memset|memcpy|memmove)\s*\(/$1(void)$2(/' "${v[@]}"
+python3 tools/misra_fix_types.py --build "$BUILD" "${files[@]}"
 clang-format -i "${fmt[@]}"
-echo "misra_fix: ${#files[@]} files: braces (15.6), (void) string.h calls (17.7), clang-format done"
+echo "misra_fix: ${#files[@]} files: braces (15.6), (void) string.h calls (17.7), literal categories (10.4), clang-format done"

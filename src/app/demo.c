@@ -83,7 +83,7 @@ static ts_status_t demo_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
                              size_t n_params)
 {
     (void)params;
-    if (n_params != 0) {
+    if (n_params != 0u) {
         return TS_ERR_ARG; /* the demo takes no parameters */
     }
     return ts_demo_app_init((ts_demo_app_t *)mem, t0_us);

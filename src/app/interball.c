@@ -186,7 +186,7 @@ static ts_status_t ts_tos_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     if (app->out.window_done) {
         uint8_t p[TS_TOS_TM_PAYLOAD_BYTES];
         size_t n = ts_tos_tm_payload(&app->tos, p, sizeof p);
-        if (n > 0 && ts_tm_push(&ex->tm, TS_TM_TOS, 1, t_us, p, n) == TS_OK) {
+        if (n > 0u && ts_tm_push(&ex->tm, TS_TM_TOS, 1, t_us, p, n) == TS_OK) {
             app->tm_windows++;
         }
     }
@@ -274,7 +274,7 @@ static ts_status_t start(ts_interball_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_interball_app_init(ts_interball_app_t *app, ts_time_us_t t0_us,
                                   const ts_app_param_t *params, size_t n_params)
 {
-    if (!app || (n_params > 0 && !params)) {
+    if (!app || (n_params > 0u && !params)) {
         return TS_ERR_ARG;
     }
     (void)memset(app, 0, sizeof *app);

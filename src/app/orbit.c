@@ -56,7 +56,7 @@ ts_status_t ts_orbit_app_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     ts_orbit_app_t *a = ctx;
     const ts_status_t st = ts_orbit_step(&a->state, &a->config, t_us, NULL, &a->out);
     a->runs++;
-    if (a->tm_divisor != 0 && a->runs % a->tm_divisor == 0) {
+    if (a->tm_divisor != 0u && a->runs % a->tm_divisor == 0u) {
         push_tm(a, ex, t_us);
     }
     return st;

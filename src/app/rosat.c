@@ -189,7 +189,7 @@ static ts_status_t start(ts_rosat_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
                               size_t n_params)
 {
-    if (!app || (n_params > 0 && !params)) {
+    if (!app || (n_params > 0u && !params)) {
         return TS_ERR_ARG;
     }
     (void)memset(app, 0, sizeof *app);
@@ -493,7 +493,7 @@ static void select_rate(ts_rosat_app_t *app, ts_time_us_t t_us, ts_rosat_ratesel
     ri->src[TS_ROSAT_RATE_STAR] = app->star_rate;
     ri->src[TS_ROSAT_RATE_SUN] = app->sun_rate;
     ts_rosat_ratesel_meas_t *mm = &ri->src[TS_ROSAT_RATE_MAG];
-    mm->available = app->mag.rates > 0 && t_us - app->t_mag_rate_us <= app->cfg.mag_age_us;
+    mm->available = app->mag.rates > 0u && t_us - app->t_mag_rate_us <= app->cfg.mag_age_us;
     mm->fresh = app->mag_out.new_rate;
     /* quality from the geometry: 0.5 (q_exit) exactly at the unobservability threshold */
     double thr = sin(app->mag_cfg.unobs_angle_rad);

@@ -60,10 +60,10 @@ static void defaults(ts_scd_app_t *a)
         SCD_S(0.1),
     };
     a->sw_cfg = sw;
-    const ts_spincoil_bias_config_t bias = {120.0, SCD_S(0.1), 5 * RPM, {0, 0, 1}};
+    const ts_spincoil_bias_config_t bias = {120.0, SCD_S(0.1), 5.0 * RPM, {0, 0, 1}};
     a->bias_cfg = bias;
-    a->auto_cfg.on_below_radps = 28 * RPM;
-    a->auto_cfg.off_above_radps = 32 * RPM;
+    a->auto_cfg.on_below_radps = 28.0 * RPM;
+    a->auto_cfg.off_above_radps = 32.0 * RPM;
     a->mnv_cfg.m_c_Am2 = 12.0;
     a->mnv_cfg.max_segment_us = INT64_C(86400) * TS_US_PER_S;
 }
@@ -81,13 +81,13 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
     if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9) {
         return TS_ERR_ARG;
     }
-    if (strcmp(p, "_t_s") == 0 && v >= 0) {
+    if (strcmp(p, "_t_s") == 0 && v >= 0.0) {
         a->plan[i].t_s = (int32_t)v;
         a->plan[i].given |= 1u;
-    } else if (strcmp(p, "_dur_s") == 0 && v > 0 && v <= 86400) {
+    } else if (strcmp(p, "_dur_s") == 0 && v > 0.0 && v <= 86400.0) {
         a->plan[i].dur_s = (int32_t)v;
         a->plan[i].given |= 2u;
-    } else if (strcmp(p, "_u") == 0 && v >= -1 && v <= 1) {
+    } else if (strcmp(p, "_u") == 0 && v >= -1 && v <= 1.0) {
         a->plan[i].u = (int8_t)v;
         a->plan[i].given |= 4u;
     } else {
@@ -169,7 +169,7 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
     } else if (strcmp(k, "spincoil.coil") == 0) {
         return ts_app_param_u8(v, 0, 1, coil) ? TS_OK : TS_ERR_ARG;
     } else if (strcmp(k, "spincoil.lead") == 0) {
-        a->sw_cfg.lead = v != 0;
+        a->sw_cfg.lead = v != 0.0;
     } else if (strcmp(k, "spincoil.m_s_Am2") == 0) {
         a->sw_cfg.m_s_Am2 = v;
     } else if (strcmp(k, "spincoil.b_on_mG") == 0) {
@@ -178,7 +178,7 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->sw_cfg.b_off_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
     } else if (strcmp(k, "spincoil.m_c_Am2") == 0) {
         a->mnv_cfg.m_c_Am2 = v;
-    } else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 &&
+    } else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1.0 && v <= 10.0 &&
                fmod(10.0, v) == 0.0) {
         const ts_time_us_t dt = (ts_time_us_t)(1e6 / v);
         a->gyro_cfg.sample_us = dt;
@@ -186,11 +186,11 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->gyro_cfg.require_ref = v < 10.0; /* below 10 Hz, 120 rpm is above Nyquist */
         a->sw_cfg.sample_us = dt;
         a->bias_cfg.sample_us = dt;
-    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0 && v < 1) {
+    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0.0 && v < 1.0) {
         a->gyro_cfg.min_perp_ratio = v;
-    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0) {
+    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0.0) {
         a->bias_tau_s = v; /* 0: no bias correction */
-    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
+    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1.0 || v == -1)) {
         a->sw_cfg.spin_axis_body[2] = v;
         a->bias_cfg.spin_axis_body[2] = v;
     } else {
@@ -480,7 +480,7 @@ static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t 
         if (e->opcode != opcode) {
             continue;
         }
-        if (len < e->len_min || len > e->len_max || (len > 0 && !d)) {
+        if (len < e->len_min || len > e->len_max || (len > 0u && !d)) {
             return TS_ERR_ARG;
         }
         if (e->range) {
@@ -529,7 +529,7 @@ static ts_status_t start(ts_scd_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
                             size_t n_params)
 {
-    if (!app || (n_params > 0 && !params)) {
+    if (!app || (n_params > 0u && !params)) {
         return TS_ERR_ARG;
     }
     (void)memset(app, 0, sizeof *app);

@@ -184,7 +184,7 @@ static ts_status_t ussp_init(void *mem, ts_time_us_t t0_us, const ts_app_param_t
                              size_t n_params)
 {
     ts_ussp_app_t *a = (ts_ussp_app_t *)mem;
-    if (!a || (n_params > 0 && !params)) {
+    if (!a || (n_params > 0u && !params)) {
         return TS_ERR_ARG;
     }
     (void)memset(a, 0, sizeof *a);

@@ -141,7 +141,7 @@ uint64_t ts_can_get_bits(const uint8_t data[8], unsigned start, unsigned len)
 static void signal_range(const ts_can_signal_t *sig, int64_t *lo, int64_t *hi)
 {
     if (sig->len >= 64u) {
-        *lo = sig->is_signed ? INT64_MIN : 0;
+        *lo = sig->is_signed ? INT64_MIN : 0u;
         *hi = INT64_MAX;
     } else if (sig->is_signed) {
         *hi = (int64_t)((UINT64_C(1) << (sig->len - 1u)) - 1u);

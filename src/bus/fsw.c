@@ -68,7 +68,7 @@ static void on_tc_frame(ts_bus_fsw_t *s, const ts_bus_fsw_config_t *c, const ts_
     tc.opcode = (uint16_t)raw[0];
     tc.len = (uint8_t)raw[1];
     for (unsigned i = 0; i < tc.len; i++) {
-        tc.data[i] = (uint8_t)raw[2 + i];
+        tc.data[i] = (uint8_t)raw[2u + i];
     }
     apply_tc(s, c, &tc, false);
 }

@@ -75,7 +75,7 @@ static void on_fields(ts_bus_sim_t *s, const uint8_t *msg, size_t len)
         return;
     }
     for (size_t i = 0; i < n; i++) {
-        s->fields[i] = ts_get_f64(&msg[1 + 8 * i]);
+        s->fields[i] = ts_get_f64(&msg[1u + 8u * i]);
     }
     s->n_fields = n;
 }
@@ -194,7 +194,7 @@ ts_status_t ts_bus_sim_send_tc(ts_bus_sim_t *s, const ts_bus_sim_config_t *c, co
         raw[0] = tc->opcode;
         raw[1] = tc->len;
         for (unsigned i = 0; i < tc->len; i++) {
-            raw[2 + i] = tc->data[i];
+            raw[2u + i] = tc->data[i];
         }
         return send_raw(s, c, TS_CAN_ID_TC, raw);
     }

@@ -45,7 +45,7 @@ size_t ts_slcan_encode(const ts_can_frame_t *f, char *out, size_t cap)
     static const char KIND[2][2] = {{'t', 'T'}, {'r', 'R'}}; /* [rtr][eff] */
     out[0] = KIND[rtr][eff];
     put_hex(&out[1], f->id, id_digits);
-    out[1 + id_digits] = HEX[f->dlc];
+    out[1u + id_digits] = HEX[f->dlc];
     size_t k = 2u + id_digits;
     for (unsigned i = 0; !rtr && i < f->dlc; i++, k += 2u) {
         put_hex(&out[k], f->data[i], 2u);
@@ -82,7 +82,7 @@ ts_status_t ts_slcan_decode(const char *line, size_t n, ts_can_frame_t *f)
     size_t id_digits = eff ? 8u : 3u;
     uint32_t id, dlc;
     if (n < 2u + id_digits || parse_hex(&line[1], id_digits, &id) != TS_OK ||
-        parse_hex(&line[1 + id_digits], 1u, &dlc) != TS_OK || dlc > 8u) {
+        parse_hex(&line[1u + id_digits], 1u, &dlc) != TS_OK || dlc > 8u) {
         return TS_ERR_ARG;
     }
     size_t want = 2u + id_digits + (rtr ? 0u : 2u * dlc);
@@ -97,7 +97,7 @@ ts_status_t ts_slcan_decode(const char *line, size_t n, ts_can_frame_t *f)
     g.flags = (uint8_t)((eff ? TS_CAN_FLAG_EFF : 0u) | (rtr ? TS_CAN_FLAG_RTR : 0u));
     for (size_t i = 0; !rtr && i < dlc; i++) {
         uint32_t b;
-        if (parse_hex(&line[2 + id_digits + 2u * i], 2u, &b) != TS_OK) {
+        if (parse_hex(&line[2u + id_digits + 2u * i], 2u, &b) != TS_OK) {
             return TS_ERR_ARG;
         }
         g.data[i] = (uint8_t)b;

@@ -11,7 +11,7 @@ static ts_status_t exec_tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, 
     case TS_TC_EXEC_NOOP:
         return TS_OK;
     case TS_TC_EXEC_SET_MODE:
-        if (len != 1) {
+        if (len != 1u) {
             return TS_ERR_ARG;
         }
         return ts_exec_set_mode(ex, data[0], opcode);
@@ -26,7 +26,7 @@ static ts_status_t exec_tc_handler(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, 
 ts_status_t ts_exec_init(ts_exec_t *ex, ts_time_us_t frame_us, uint8_t mode_count,
                          uint8_t initial_mode)
 {
-    if (!ex || frame_us <= 0 || mode_count == 0 || initial_mode >= mode_count) {
+    if (!ex || frame_us <= 0 || mode_count == 0u || initial_mode >= mode_count) {
         return TS_ERR_ARG;
     }
     (void)memset(ex, 0, sizeof *ex);
@@ -43,7 +43,7 @@ ts_status_t ts_exec_init(ts_exec_t *ex, ts_time_us_t frame_us, uint8_t mode_coun
 
 ts_status_t ts_exec_add_task(ts_exec_t *ex, const ts_task_t *task)
 {
-    if (!ex || !task || !task->fn || task->divisor == 0 || task->offset >= task->divisor) {
+    if (!ex || !task || !task->fn || task->divisor == 0u || task->offset >= task->divisor) {
         return TS_ERR_ARG;
     }
     if (ex->n_tasks >= TS_EXEC_MAX_TASKS) {
@@ -97,7 +97,7 @@ ts_status_t ts_exec_mode_log_get(const ts_exec_t *ex, uint32_t i, ts_mode_transi
     if (i >= ex->mode_transitions || i >= TS_MODE_LOG_LEN) {
         return TS_ERR_EMPTY;
     }
-    *out = ex->mode_log[(ex->mode_transitions - 1 - i) % TS_MODE_LOG_LEN];
+    *out = ex->mode_log[(ex->mode_transitions - 1u - i) % TS_MODE_LOG_LEN];
     return TS_OK;
 }
 
@@ -230,7 +230,7 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
     ts_status_t worst = TS_OK;
     for (uint8_t i = 0; i < ex->n_tasks; i++) {
         const ts_task_t *tk = &ex->tasks[i];
-        if ((ex->frame + tk->divisor - tk->offset) % tk->divisor != 0) {
+        if ((ex->frame + tk->divisor - tk->offset) % tk->divisor != 0u) {
             continue;
         }
         const uint32_t i0 = ex->icount ? ex->icount() : 0u;
@@ -250,10 +250,10 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
             worst = st;
         }
     }
-    if (ex->hk_divisor && ex->frame % ex->hk_divisor == 0) {
+    if (ex->hk_divisor && ex->frame % ex->hk_divisor == 0u) {
         housekeeping(ex);
     }
-    if (ex->app_hk && ex->app_hk_divisor && ex->frame % ex->app_hk_divisor == 0) {
+    if (ex->app_hk && ex->app_hk_divisor && ex->frame % ex->app_hk_divisor == 0u) {
         app_housekeeping(ex);
     }
     ex->frame++;

@@ -29,7 +29,7 @@ static void ring_read(const ts_tm_buf_t *tm, size_t pos, uint8_t *dst, size_t n)
 ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_us_t t_us,
                        const void *payload, size_t len)
 {
-    if (!tm || (len > 0 && !payload) || len > TS_TM_MAX_PAYLOAD) {
+    if (!tm || (len > 0u && !payload) || len > TS_TM_MAX_PAYLOAD) {
         return TS_ERR_ARG;
     }
     const ts_pus_tm_def_t *def = ts_pus_tm_def(type, subtype);
@@ -69,7 +69,7 @@ ts_status_t ts_tm_pop(ts_tm_buf_t *tm, uint8_t *out, size_t cap, size_t *len)
     if (!tm || !out || !len) {
         return TS_ERR_ARG;
     }
-    if (tm->used == 0) {
+    if (tm->used == 0u) {
         return TS_ERR_EMPTY;
     }
     uint8_t hdr[TS_PUS_PRIMARY_BYTES];

@@ -34,7 +34,7 @@ ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
     }
     /* insert after every item with t <= tc->t (stable for equal tags) */
     uint16_t pos = q->count;
-    while (pos > 0 && q->items[pos - 1].t_us > tc->t_us) {
+    while (pos > 0u && q->items[pos - 1].t_us > tc->t_us) {
         q->items[pos] = q->items[pos - 1];
         q->req_seq[pos] = q->req_seq[pos - 1];
         pos--;
@@ -51,7 +51,7 @@ ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
     if (!q || !out) {
         return TS_ERR_ARG;
     }
-    if (q->count == 0 || q->items[0].t_us > now_us) {
+    if (q->count == 0u || q->items[0].t_us > now_us) {
         return TS_ERR_EMPTY;
     }
     *out = q->items[0];
@@ -92,7 +92,7 @@ uint16_t ts_ttq_remove_opcodes(ts_ttq_t *q, uint16_t first, uint16_t last)
 void ts_ttq_set_last_req(ts_ttq_t *q, const ts_tc_t *tc, uint16_t seq_ctrl)
 {
     /* the inserted item is the last one equal to tc (stable order for equal time tags) */
-    for (uint16_t i = q->count; i > 0; i--) {
+    for (uint16_t i = q->count; i > 0u; i--) {
         if (tc_equal(&q->items[i - 1], tc)) {
             q->req_seq[i - 1] = seq_ctrl;
             return;

@@ -16,7 +16,7 @@ static ts_status_t cond_status(double cond, double cond_limit, double *cond_est)
 ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double *x,
                               double cond_limit, double *cond_est)
 {
-    if (!N || !b || !x || n == 0 || n > TS_LSQ_MAX_N) {
+    if (!N || !b || !x || n == 0u || n > TS_LSQ_MAX_N) {
         return TS_ERR_ARG;
     }
     /* packed lower triangle: L(i,j) = L[i(i+1)/2 + j], 36 doubles for n = 8 */
@@ -43,7 +43,7 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
         L[TRI(j, j)] = sqrt(d);
         lmin = fmin(lmin, L[TRI(j, j)]);
         lmax = fmax(lmax, L[TRI(j, j)]);
-        for (size_t i = j + 1; i < n; i++) {
+        for (size_t i = j + 1u; i < n; i++) {
             double s = N[i * n + j];
             for (size_t k = 0; k < j; k++) {
                 s -= L[TRI(i, k)] * L[TRI(j, k)];
@@ -61,7 +61,7 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
     }
     for (size_t ii = n; ii-- > 0;) { /* L^T x = z */
         double s = z[ii];
-        for (size_t k = ii + 1; k < n; k++) {
+        for (size_t k = ii + 1u; k < n; k++) {
             s -= L[TRI(k, ii)] * x[k];
         }
         x[ii] = s / L[TRI(ii, ii)];
@@ -87,7 +87,7 @@ static void householder_apply(size_t m, size_t n, const double *R, size_t j, dou
 ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, double *x,
                         double *work, double cond_limit, double *cond_est, double *residual_rms)
 {
-    if (!A || !y || !x || !work || n == 0 || n > TS_LSQ_MAX_N || m < n) {
+    if (!A || !y || !x || !work || n == 0u || n > TS_LSQ_MAX_N || m < n) {
         return TS_ERR_ARG;
     }
     double *R = work;          /* m x n, overwritten by reflectors below the diagonal */
@@ -121,7 +121,7 @@ ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, do
         R[j * n + j] = a - alpha;
         double vtv = nrm * nrm - a * a + (a - alpha) * (a - alpha);
         beta[j] = 2.0 / vtv;
-        for (size_t k = j + 1; k < n; k++) {
+        for (size_t k = j + 1u; k < n; k++) {
             double s = 0.0;
             for (size_t i = j; i < m; i++) {
                 s += R[i * n + j] * R[i * n + k];
@@ -140,7 +140,7 @@ ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, do
     }
     for (size_t ii = n; ii-- > 0;) {
         double s = qy[ii];
-        for (size_t k = ii + 1; k < n; k++) {
+        for (size_t k = ii + 1u; k < n; k++) {
             s -= R[ii * n + k] * x[k];
         }
         x[ii] = s / diag[ii];

@@ -59,7 +59,7 @@ static ts_status_t check_config(const ts_orbit_config_t *c)
         c->sundman != TS_ORBIT_SUNDMAN_2) {
         return TS_ERR_RANGE;
     }
-    if (!pos_finite(c->step_s) || c->max_steps_per_call == 0 || !(c->min_radius_km >= 0.0)) {
+    if (!pos_finite(c->step_s) || c->max_steps_per_call == 0u || !(c->min_radius_km >= 0.0)) {
         return TS_ERR_RANGE;
     }
     if (c->method == TS_ORBIT_DP54 && !pos_finite(c->err_limit_km)) {
@@ -115,7 +115,7 @@ ts_status_t ts_orbit_tc_decode(const ts_orbit_config_t *c, const uint8_t *data, 
     }
     ts_orbit_uplink_t u;
     u.t_us = ts_get_i64(data);
-    for (size_t i = 0; i < 3; i++) {
+    for (size_t i = 0; i < 3u; i++) {
         u.r_eci_km[i] = ts_get_f64(data + 8u + 8u * i);
         u.v_eci_kmps[i] = ts_get_f64(data + 32u + 8u * i);
     }
@@ -339,7 +339,7 @@ ts_status_t ts_orbit_step(ts_orbit_state_t *s, const ts_orbit_config_t *c, ts_ti
     /* idle call (no step needed): refresh the third-body table for the next step now, so that
      * no call pays for a step and an ephemeris refresh together (a failure is retried when the
      * step needs the table) */
-    if (out->steps_this_call == 0) {
+    if (out->steps_this_call == 0u) {
         (void)ensure_bodies(s, c, c->step_s * step_clock(s, c));
     }
     const ts_status_t st = output_at(s, t_s, out);
@@ -355,7 +355,7 @@ ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
                                double r_km[3], double v_kmps[3], uint32_t *steps_out,
                                double *err_max_km)
 {
-    if (s == NULL || c == NULL || u0 == NULL || r_km == NULL || v_kmps == NULL || n_steps == 0 ||
+    if (s == NULL || c == NULL || u0 == NULL || r_km == NULL || v_kmps == NULL || n_steps == 0u ||
         !pos_finite(duration_s)) {
         return TS_ERR_ARG;
     }

@@ -334,7 +334,7 @@ static ts_status_t cmd_next(ts_ggacs_state_t *s, ts_time_us_t t_us, uint16_t op)
 
 static ts_status_t cmd_u8_bool(const uint8_t *data, size_t len, int8_t *dst)
 {
-    if (!data || len != 1 || data[0] > 1) {
+    if (!data || len != 1u || data[0] > 1u) {
         return TS_ERR_ARG;
     }
     *dst = (int8_t)data[0];
@@ -351,9 +351,9 @@ ts_status_t ts_ggacs_command(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts
     ts_status_t st;
     switch (opcode) {
     case TS_GGACS_TC_NEXT:
-        return len == 0 ? cmd_next(s, t_us, opcode) : TS_ERR_ARG;
+        return len == 0u ? cmd_next(s, t_us, opcode) : TS_ERR_ARG;
     case TS_GGACS_TC_SET_PHASE:
-        if (!data || len != 1) {
+        if (!data || len != 1u) {
             return TS_ERR_ARG;
         }
         if (data[0] >= TS_GGACS_PH_COUNT) {
@@ -371,14 +371,14 @@ ts_status_t ts_ggacs_command(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts
     case TS_GGACS_TC_CAGE:
         return cmd_u8_bool(data, len, &s->ovr_cage);
     case TS_GGACS_TC_RELEASE:
-        if (len != 0) {
+        if (len != 0u) {
             return TS_ERR_ARG;
         }
         s->ovr_spring = -1;
         s->ovr_cage = -1;
         return TS_OK;
     case TS_GGACS_TC_DEPLOY:
-        if (len != 0) {
+        if (len != 0u) {
             return TS_ERR_ARG;
         }
         if (s->phase < TS_GGACS_PH_DEPLOY || s->phase == TS_GGACS_PH_HOLD) {

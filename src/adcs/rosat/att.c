@@ -52,14 +52,14 @@ ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const d
 ts_status_t ts_rosat_att_error(double d_body[3], const double *p, const double *m, const double *wt,
                                size_t n, double wt_prior)
 {
-    if (n == 0) {
+    if (n == 0u) {
         return TS_ERR_SINGULAR;
     }
     double N[9] = {0}, b[3] = {0};
     for (size_t k = 0; k < n; k++) {
-        const double *pk = &p[3 * k];
+        const double *pk = &p[3u * k];
         double mxp[3];
-        ts_v3_cross(mxp, &m[3 * k], pk);
+        ts_v3_cross(mxp, &m[3u * k], pk);
         double p2 = ts_v3_dot(pk, pk);
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
@@ -168,7 +168,7 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
     s->gyros_used_mask &= in->gyros_used_mask;
     double p[2][3], m[2][3], wt[2];
     size_t n = collect(s, c, in, p, m, wt, out);
-    if (n > 0 &&
+    if (n > 0u &&
         ts_rosat_att_error(out->d_body_rad, &p[0][0], &m[0][0], wt, n,
                            c->sigma_prior_rad > 0.0
                                ? 1.0 / (c->sigma_prior_rad * c->sigma_prior_rad)

@@ -24,7 +24,7 @@ ts_status_t ts_rosat_ctrl_init(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_con
         return TS_ERR_ARG;
     }
     ts_rosat_ctrl_reset(s);
-    if (c->n_wheels < 3 || c->n_wheels > TS_MAX_WHEELS || !(c->kp_Nm_per_rad >= 0.0) ||
+    if (c->n_wheels < 3u || c->n_wheels > TS_MAX_WHEELS || !(c->kp_Nm_per_rad >= 0.0) ||
         !(c->kd_Nms_per_rad >= 0.0) || !(c->wheel_inertia_kgm2 > 0.0) ||
         !(c->torque_max_Nm > 0.0) || !(c->unload_gain_per_s >= 0.0) || !(c->coil_max_Am2 >= 0.0) ||
         c->period_us <= 0 || c->blank_us < 0 || c->blank_us >= c->period_us ||

@@ -17,7 +17,7 @@ ts_status_t ts_rosat_ratesel_init(ts_rosat_ratesel_state_t *s, const ts_rosat_ra
         return TS_ERR_ARG;
     }
     if (!(c->q_exit >= 0.0) || !(c->q_enter > c->q_exit) || !(c->q_enter <= 1.0) ||
-        c->n_confirm == 0 || c->n_lose == 0 || !(c->sigma_gyro_radps > 0.0) ||
+        c->n_confirm == 0u || c->n_lose == 0u || !(c->sigma_gyro_radps > 0.0) ||
         !(c->sigma_star_radps > 0.0) || !(c->sigma_sun_radps > 0.0) ||
         !(c->sigma_mag_radps > 0.0) || !(c->sigma_prior_radps > 0.0)) {
         return TS_ERR_RANGE;
@@ -97,7 +97,7 @@ static bool meas_ok(const ts_rosat_ratesel_meas_t *m, double qmin)
 static bool src_ok(int k, uint8_t n_used, const ts_rosat_ratesel_input_t *in, double qmin)
 {
     if (k == TS_ROSAT_RATE_GYRO) {
-        return n_used >= 3;
+        return n_used >= 3u;
     }
     if (k == TS_ROSAT_RATE_EULER) {
         return true;
@@ -142,7 +142,7 @@ static bool select_source(ts_rosat_ratesel_state_t *s, const ts_rosat_ratesel_co
         return true;
     }
     int cur = (int)s->src;
-    if (cur == TS_ROSAT_RATE_GYRO && n_used < 3) { /* a gyro lost: no waiting */
+    if (cur == TS_ROSAT_RATE_GYRO && n_used < 3u) { /* a gyro lost: no waiting */
         log_switch(s, t_us, best_ok(n_used, in, c->q_exit), TS_ROSAT_SW_GYROS);
         return true;
     }

@@ -46,8 +46,8 @@ static bool config_ok(const ts_spincoil_maggyro_config_t *c)
 {
     return c && c->sample_us > 0 && c->max_gap_us > 0 && c->b_min_nT >= 0.0 &&
            c->min_perp_ratio >= 0.0 && c->min_perp_ratio < 1.0 && c->alias_margin_rad > 0.0 &&
-           c->alias_margin_rad < TS_PI / 2 && c->ref_tol > 0.0 && c->axis_x <= 2 &&
-           c->axis_y <= 2 && c->axis_x != c->axis_y && c->window >= 8 &&
+           c->alias_margin_rad < TS_PI / 2 && c->ref_tol > 0.0 && c->axis_x <= 2u &&
+           c->axis_y <= 2u && c->axis_x != c->axis_y && c->window >= 8u &&
            c->window <= TS_SPINCOIL_MAGGYRO_MAX_CROSS && c->slot_tol > 0.0 && c->slot_tol < 0.5 &&
            c->resid_tol > 0.0 && c->resid_tol < 0.5 && c->axis_rate_tol > 0.0 &&
            c->axis_phase_tol_rad > 0.0 && c->axis_phase_tol_rad < TS_PI / 4 &&
@@ -91,7 +91,7 @@ static uint8_t idx(const ts_spincoil_maggyro_state_t *s, uint8_t i) /* i-th olde
 
 static void window_break(ts_spincoil_maggyro_state_t *s, uint8_t reason)
 {
-    if (s->n > 0 || s->window_ok) {
+    if (s->n > 0u || s->window_ok) {
         s->breaks++;
     }
     s->n = 0;
@@ -125,7 +125,7 @@ static double base_period_s(const ts_spincoil_maggyro_state_t *s)
             if (s->quarter[b] == s->quarter[a]) {
                 double v = (double)(s->t_us[a] - s->t_us[b]) * 1e-6;
                 uint8_t k = m++;
-                while (k > 0 && d[k - 1] > v) { /* insertion sort */
+                while (k > 0u && d[k - 1] > v) { /* insertion sort */
                     d[k] = d[k - 1];
                     k--;
                 }
@@ -134,7 +134,7 @@ static double base_period_s(const ts_spincoil_maggyro_state_t *s)
             }
         }
     }
-    return m > 0 ? d[m / 2] : 0.0;
+    return m > 0u ? d[m / 2] : 0.0;
 }
 
 /* Does "period = p0 / k" explain every crossing as the next quarter turn? */
@@ -174,7 +174,7 @@ static fit_t fit_quarters(const ts_spincoil_maggyro_state_t *s, unsigned mask)
         mn[q] += (double)i;
         cnt[q] += 1.0;
     }
-    for (unsigned q = 0; q < 4; q++) {
+    for (unsigned q = 0; q < 4u; q++) {
         if ((mask & (1u << q)) && cnt[q] < 2.0) {
             return f;
         }
@@ -197,7 +197,7 @@ static fit_t fit_quarters(const ts_spincoil_maggyro_state_t *s, unsigned mask)
         return f;
     }
     f.slope = sxy / sxx;
-    for (unsigned q = 0; q < 4; q++) {
+    for (unsigned q = 0; q < 4u; q++) {
         f.offset[q] = mn[q] - f.slope * mt[q]; /* quarter index at t0 */
     }
     for (uint8_t i = 0; i < s->n; i++) {
@@ -225,7 +225,7 @@ static uint8_t window_apparent(ts_spincoil_maggyro_state_t *s,
     for (int k = 1; k <= 3; k++) {
         s->hypotheses = (uint8_t)(s->hypotheses + (hypothesis_explains(s, c, p0 / k) ? 1u : 0u));
     }
-    if (s->hypotheses != 1) {
+    if (s->hypotheses != 1u) {
         return TS_SPINCOIL_MAG_AMBIGUOUS;
     }
     fit_t all = fit_quarters(s, 0xFu);
@@ -333,10 +333,10 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
         s->held_ref_radps = in->ref_rate_radps;
         s->held_ref_us = t_us;
     }
-    bool bad = in->n > 2 || (in->dir != 1 && in->dir != -1 && in->n > 0);
+    bool bad = in->n > 2u || (in->dir != 1 && in->dir != -1 && in->n > 0u);
     for (uint8_t i = 0; !bad && i < in->n; i++) {
-        ts_time_us_t prev = s->n > 0 ? s->t_us[idx(s, (uint8_t)(s->n - 1u))] : INT64_MIN;
-        bad = in->angle_quarter[i] > 3 || (i > 0 && in->t_cross_us[i] <= in->t_cross_us[0]) ||
+        ts_time_us_t prev = s->n > 0u ? s->t_us[idx(s, (uint8_t)(s->n - 1u))] : INT64_MIN;
+        bad = in->angle_quarter[i] > 3u || (i > 0u && in->t_cross_us[i] <= in->t_cross_us[0]) ||
               in->t_cross_us[i] <= prev;
     }
     if (bad) {
@@ -345,10 +345,10 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
     } else if (!in->field_ok) {
         window_break(s, in->reason != TS_SPINCOIL_MAG_OK ? in->reason : TS_SPINCOIL_MAG_LOW_FIELD);
     } else {
-        if (in->n > 0 && s->n > 0 && in->dir != s->dir) {
+        if (in->n > 0u && s->n > 0u && in->dir != s->dir) {
             window_break(s, TS_SPINCOIL_MAG_FILLING); /* the apparent rotation reversed */
         }
-        if (s->n > 0 && s->n >= c->window && s->window_ok && in->n == 0 && t_us > s->overdue_us) {
+        if (s->n > 0u && s->n >= c->window && s->window_ok && in->n == 0u && t_us > s->overdue_us) {
             window_break(s,
                          TS_SPINCOIL_MAG_FILLING); /* a crossing is overdue: an unexplained gap */
         }
@@ -359,7 +359,7 @@ ts_status_t ts_spincoil_maggyro_cross_step(ts_spincoil_maggyro_state_t *s,
             push_crossing(s, c, in->t_cross_us[i], q);
             evaluate(s, c, in->t_cross_us[i], in);
         }
-        if (in->n == 0 && s->n < c->window) {
+        if (in->n == 0u && s->n < c->window) {
             s->reason = TS_SPINCOIL_MAG_FILLING;
         }
     }
@@ -408,11 +408,11 @@ static void detect(const ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggy
     ci->field_ok = true;
     ci->dir = dir;
     double frac[2] = {0, 0};
-    for (uint8_t q = 0; q < 4; q++) {
+    for (uint8_t q = 0; q < 4u; q++) {
         double f = angle_fraction(phi0, dphi, (double)q * (TS_PI / 2));
-        if (f > 0.0 && ci->n < 2) {
+        if (f > 0.0 && ci->n < 2u) {
             uint8_t k = ci->n++;
-            if (k == 1 && f < frac[0]) { /* time order */
+            if (k == 1u && f < frac[0]) { /* time order */
                 frac[1] = frac[0];
                 ci->angle_quarter[1] = ci->angle_quarter[0];
                 k = 0;
@@ -426,7 +426,7 @@ static void detect(const ts_spincoil_maggyro_state_t *s, const ts_spincoil_maggy
             s->prev_us + (ts_time_us_t)llround(frac[i] * (double)(in->t_us - s->prev_us));
         ci->t_cross_us[i] = t > s->prev_us ? t : s->prev_us + 1;
     }
-    if (ci->n == 2 && ci->t_cross_us[1] <= ci->t_cross_us[0]) {
+    if (ci->n == 2u && ci->t_cross_us[1] <= ci->t_cross_us[0]) {
         ci->t_cross_us[1] = ci->t_cross_us[0] + 1;
     }
 }

@@ -20,7 +20,7 @@ ts_status_t ts_spincoil_mnv_init(ts_spincoil_mnv_state_t *s, const ts_spincoil_m
 
 static bool entry_ok(const ts_spincoil_mnv_config_t *c, const ts_spincoil_mnv_entry_t *e)
 {
-    return e->polarity >= -1 && e->polarity <= 1 && e->duration_s > 0 &&
+    return e->polarity >= -1 && e->polarity <= 1 && e->duration_s > 0u &&
            (ts_time_us_t)e->duration_s * TS_US_PER_S <= c->max_segment_us;
 }
 
@@ -38,7 +38,7 @@ static ts_status_t mnv_block(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_c
                              ts_time_us_t t_us, uint16_t id, const ts_spincoil_mnv_entry_t *entries,
                              uint8_t n)
 {
-    if (n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX) {
+    if (n == 0u || n > TS_SPINCOIL_MNV_BLOCK_MAX) {
         return TS_ERR_RANGE;
     }
     for (uint8_t i = 0; i < n; i++) {
@@ -134,7 +134,7 @@ ts_status_t ts_spincoil_tc_mnv_segment_decode(const uint8_t *data, size_t len, u
 size_t ts_spincoil_tc_mnv_block_encode(uint8_t *data, uint16_t id,
                                        const ts_spincoil_mnv_entry_t *entries, uint8_t n)
 {
-    if (!data || !entries || n == 0 || n > TS_SPINCOIL_MNV_BLOCK_MAX) {
+    if (!data || !entries || n == 0u || n > TS_SPINCOIL_MNV_BLOCK_MAX) {
         return 0;
     }
     size_t k = ts_put_u16(data, id);
@@ -151,11 +151,11 @@ ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
                                 ts_spincoil_mnv_entry_t entries[TS_SPINCOIL_MNV_BLOCK_MAX],
                                 uint8_t *n)
 {
-    if (!data || !id || !entries || !n || len < 3) {
+    if (!data || !id || !entries || !n || len < 3u) {
         return TS_ERR_ARG;
     }
     uint8_t count = data[2];
-    if (count == 0 || count > TS_SPINCOIL_MNV_BLOCK_MAX ||
+    if (count == 0u || count > TS_SPINCOIL_MNV_BLOCK_MAX ||
         len != TS_SPINCOIL_TC_MNV_BLOCK_LEN(count)) {
         return TS_ERR_ARG;
     }

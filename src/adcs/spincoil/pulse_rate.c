@@ -6,9 +6,9 @@
 static bool config_ok(const ts_spincoil_pulse_config_t *c)
 {
     return c && c->revs_per_event > 0.0 && c->dt_min_us > 0 && c->dt_max_us > c->dt_min_us &&
-           c->adapt_tol >= 0.0 && c->adapt_tol <= 0.5 && c->window >= 1 &&
-           c->window <= TS_SPINCOIL_PULSE_WINDOW && c->min_intervals >= 1 &&
-           c->min_intervals <= c->window && c->max_rejects >= 1 && c->timeout_us > 0;
+           c->adapt_tol >= 0.0 && c->adapt_tol <= 0.5 && c->window >= 1u &&
+           c->window <= TS_SPINCOIL_PULSE_WINDOW && c->min_intervals >= 1u &&
+           c->min_intervals <= c->window && c->max_rejects >= 1u && c->timeout_us > 0;
 }
 
 void ts_spincoil_pulse_reset(ts_spincoil_pulse_state_t *s)
@@ -57,7 +57,7 @@ void ts_spincoil_pulse_gate(const ts_spincoil_pulse_state_t *s, const ts_spincoi
 static bool window_consistent(const ts_spincoil_pulse_state_t *s,
                               const ts_spincoil_pulse_config_t *c)
 {
-    if (c->adapt_tol <= 0.0 || s->n == 0) {
+    if (c->adapt_tol <= 0.0 || s->n == 0u) {
         return true;
     }
     double mean = (double)s->sum_us / (double)s->n;
@@ -189,7 +189,7 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
     }
     ts_spincoil_pulse_input_t ev = {false, in->t_us};
     ts_status_t st = TS_OK;
-    if (in->valid && in->bit <= 1) {
+    if (in->valid && in->bit <= 1u) {
         /* every change of the bit marks 16 revolutions (the first reading only sets the level) */
         ev.event = s->have_bit && in->bit != s->prev_bit;
         s->prev_bit = in->bit;

@@ -59,9 +59,9 @@ ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
         in_range(c->omega_max_radps, c->omega_min_radps, 10.0) &&
         in_range(c->lock_rate_tol, 1e-6, 0.5) && in_range(c->c_ratio, 1e-6, 2.0) &&
         c->harmonics <= (TS_TOS_HARM_SPIN | TS_TOS_HARM_NUT) && in_range(c->min_sin_sv, 0.0, 1.0) &&
-        in_range(c->min_mean_weight, 0.0, 1.0) && c->min_samples >= 10 &&
+        in_range(c->min_mean_weight, 0.0, 1.0) && c->min_samples >= 10u &&
         in_range(c->max_resid_rad, 0.0, 1.0) && in_range(c->cond_limit, 1.0, 1e15) &&
-        in_range(c->outlier_rad, 1e-4, TS_PI) && c->reacq_outliers >= 1 &&
+        in_range(c->outlier_rad, 1e-4, TS_PI) && c->reacq_outliers >= 1u &&
         in_range(c->alg1_alt_max_km, 0.0, 1e7) && in_range(c->l0_alt_min_km, 0.0, 1e7) &&
         in_range(c->search_alt_min_km, 0.0, 1e7) && in_range(c->alg2_step_s, 0.2, 60.0) &&
         c->window_s / c->alg2_step_s < (double)(TS_TOS_ALG2_MAX_SAMPLES - 1) &&

@@ -110,9 +110,9 @@ static void normal_at(const ts_tos_alg2_acc_t *a, double w1, double c_ratio, dou
     ts_sincos_gen_t g1, g2;
     ts_sincos_gen_init(&g1, 0.0, w1 * a->dt_s);
     ts_sincos_gen_init(&g2, 0.0, c_ratio * w1 * a->dt_s);
-    (void)memset(Nm, 0, 25 * sizeof(double));
-    (void)memset(ba, 0, 5 * sizeof(double));
-    (void)memset(bb, 0, 5 * sizeof(double));
+    (void)memset(Nm, 0, 25u * sizeof(double));
+    (void)memset(ba, 0, 5u * sizeof(double));
+    (void)memset(bb, 0, 5u * sizeof(double));
     for (uint16_t i = 0; i < a->n_grid; i++) {
         if (a->valid[i / 8u] & (1u << (i % 8u))) {
             const double f[NP] = {1.0, g1.s, g1.c, g2.s, g2.c};

@@ -78,12 +78,12 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
     for (size_t i = 0; i < nf; i++) {
         double s = sin(freqs[i] * tau_s), co = cos(freqs[i] * tau_s);
         f[k] = s;
-        f[k + 1] = co;
+        f[k + 1u] = co;
         if (df) {
             df[k] = freqs[i] * co;
-            df[k + 1] = -freqs[i] * s;
+            df[k + 1u] = -freqs[i] * s;
         }
-        k += 2;
+        k += 2u;
     }
 }
 
@@ -117,7 +117,7 @@ void ts_tos_accum_add(ts_tos_accum_t *a, ts_time_us_t t_us, double gamma_unwrapp
     }
     a->yy += w * gamma_unwrapped * gamma_unwrapped;
     a->wsum += w;
-    if (a->n == 0) {
+    if (a->n == 0u) {
         a->t_first_us = t_us;
     }
     a->n++;

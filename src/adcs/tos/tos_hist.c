@@ -125,7 +125,7 @@ void ts_tos_hist_connect(ts_tos_state_t *s, const ts_tos_config_t *c, ts_tos_sol
     double sig =
         sqrt(sol->sigma_phase_rad * sol->sigma_phase_rad + c->phase_floor_rad * c->phase_floor_rad);
     sol->sigma_phase_rad = sig;
-    if (s->n_hist > 0) {
+    if (s->n_hist > 0u) {
         /* connected through the model in use (the previous line), not this window's slope */
         double dt = (double)(t_c - s->hist_t_us[s->n_hist - 1u]) * 1e-6;
         double pred = s->sol.valid ? lin_gamma(&s->sol, t_c) : g_c;

@@ -21,7 +21,7 @@ ts_status_t ts_tos_l0_precess(double l[3], const double r_eci_km[3], double k, d
     double phi = 3.0 * TS_TOS_MU_KM3S2 / (r * r * r) * (k / omega1_radps) * d * dt_s;
     double cp = cos(phi), sp = sin(phi);
     ts_v3_cross(ul, u, l);
-    for (size_t i = 0; i < 3; i++) { /* Rodrigues: rotation about u by phi */
+    for (size_t i = 0; i < 3u; i++) { /* Rodrigues: rotation about u by phi */
         l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);
     }
     return TS_OK;
@@ -83,11 +83,11 @@ void ts_tos_update_l0(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_tos_
         }
         ts_v3_add(sum, sum, l_r);
     }
-    if (s->a2.n_att == 0 || ts_v3_unit(l0, sum) != TS_OK) {
+    if (s->a2.n_att == 0u || ts_v3_unit(l0, sum) != TS_OK) {
         return;
     }
     double w = s->l0_known ? s->l0_weight : 0.0;
-    for (size_t k = 0; k < 3; k++) {
+    for (size_t k = 0; k < 3u; k++) {
         sum[k] = w * s->l0_ref[k] + l0[k];
     }
     if (ts_v3_unit(l0, sum) != TS_OK) {

@@ -158,7 +158,7 @@ void ts_tos_sun_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t
     if (!s->a2.open || !in->sun_valid || !(in->s_body[0] > 0.0)) {
         return;
     }
-    if (s->a2.n == 0) {
+    if (s->a2.n == 0u) {
         /* the grid starts at the first sun sample, so that the sensor's own sampling (0.2 s
          * multiples) hits every grid point exactly: eq (16) needs t_i = t_0 + i dt */
         s->a2.t0_us = t_us;

@@ -28,7 +28,7 @@ static void seed_solution(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_u
 
 static ts_status_t tc_set_l0(ts_tos_state_t *s, const uint8_t *d, size_t len)
 {
-    if (len != 24) {
+    if (len != 24u) {
         return TS_ERR_ARG;
     }
     double v[3] = {ts_get_f64(d), ts_get_f64(d + 8), ts_get_f64(d + 16)};
@@ -45,7 +45,7 @@ static ts_status_t tc_set_l0(ts_tos_state_t *s, const uint8_t *d, size_t len)
 static ts_status_t tc_set_phase_rate(ts_tos_state_t *s, const ts_tos_config_t *c, const uint8_t *d,
                                      size_t len)
 {
-    if (len != 24) {
+    if (len != 24u) {
         return TS_ERR_ARG;
     }
     ts_time_us_t t = ts_get_i64(d);
@@ -60,7 +60,7 @@ static ts_status_t tc_set_phase_rate(ts_tos_state_t *s, const ts_tos_config_t *c
 static ts_status_t tc_set_ts(ts_tos_state_t *s, const ts_tos_config_t *c, const uint8_t *d,
                              size_t len)
 {
-    if (len != 16) {
+    if (len != 16u) {
         return TS_ERR_ARG;
     }
     ts_time_us_t t = ts_get_i64(d);
@@ -78,7 +78,7 @@ static ts_status_t tc_set_ts(ts_tos_state_t *s, const ts_tos_config_t *c, const 
 
 static ts_status_t tc_set_f64(double *dst, const uint8_t *d, size_t len, double lo, double hi)
 {
-    if (len != 8) {
+    if (len != 8u) {
         return TS_ERR_ARG;
     }
     double v = ts_get_f64(d);
@@ -106,7 +106,7 @@ ts_status_t ts_tos_tc(ts_tos_state_t *s, ts_tos_config_t *c, ts_time_us_t t_us, 
     case TS_TOS_TC_SET_TS:
         return tc_set_ts(s, c, data, len);
     case TS_TOS_TC_SET_MODE:
-        if (len != 1) {
+        if (len != 1u) {
             return TS_ERR_ARG;
         }
         if (data[0] >= TS_TOS_MODE_COUNT) {
@@ -130,22 +130,22 @@ size_t ts_tos_tm_payload(const ts_tos_state_t *s, uint8_t *buf, size_t cap)
     const ts_tos_alg2_fit_t *f = &s->fit2;
     double w1 = s->sol.valid ? -s->sol.x[1] : 0.0;
     n += ts_put_i64(&buf[n], s->sol.valid ? s->sol.t_ref_us : f->t0_us);
-    for (size_t i = 0; i < 5; i++) {
+    for (size_t i = 0; i < 5u; i++) {
         n += ts_put_f64(&buf[n], f->A[i]);
     }
-    for (size_t i = 0; i < 5; i++) {
+    for (size_t i = 0; i < 5u; i++) {
         n += ts_put_f64(&buf[n], f->B[i]);
     }
     n += ts_put_f64(&buf[n], w1);
     n += ts_put_f64(&buf[n], s->sol.c_ratio * w1);
-    for (size_t i = 0; i < 3; i++) {
+    for (size_t i = 0; i < 3u; i++) {
         n += ts_put_f64(&buf[n], s->l_body[i]);
     }
-    for (size_t i = 0; i < 3; i++) {
+    for (size_t i = 0; i < 3u; i++) {
         n += ts_put_f64(&buf[n], s->l0_ref[i]);
     }
     ts_time_us_t t = (s->sol.valid && s->pulse.armed) ? s->pulse.next_us : 0;
-    for (size_t k = 0; k < 3; k++) { /* the next three TS instants */
+    for (size_t k = 0; k < 3u; k++) { /* the next three TS instants */
         ts_time_us_t tn = 0;
         n += ts_put_i64(&buf[n], t);
         t = (t != 0 && ts_tos_next_ts(&s->sol, t, &tn) == TS_OK) ? tn : 0;

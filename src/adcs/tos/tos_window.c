@@ -109,20 +109,20 @@ static bool window_usable(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_
         }
     }
     s->flags |= f;
-    return f == 0;
+    return f == 0u;
 }
 
 void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us)
 {
     ts_tos_solution_t sol;
     ts_tos_commit_pending(&s->acc, c);
-    if (!s->acc.open || s->acc.n == 0) {
+    if (!s->acc.open || s->acc.n == 0u) {
         return;
     }
     ts_status_t st = ts_tos_accum_solve(&s->acc, c, t_us, &sol);
     if (window_usable(s, c, &s->acc, st, &sol)) {
         sol.from_alg2 = false;
-        if (s->acc.n_ferr > 0) { /* field-model error of the window, through sin(S, B) */
+        if (s->acc.n_ferr > 0u) { /* field-model error of the window, through sin(S, B) */
             double fe = c->field_err_rad * s->acc.ferr_sum / (double)s->acc.n_ferr /
                         sqrt(fmax(s->acc.wsum / (double)s->acc.n, 1e-6));
             sol.sigma_phase_rad = sqrt(sol.sigma_phase_rad * sol.sigma_phase_rad + fe * fe);

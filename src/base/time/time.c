@@ -92,7 +92,7 @@ ts_status_t ts_time_to_utc(ts_time_us_t t_us, ts_utc_t *u)
             ((int64_t)k_leap[i].day * 86400 - J2000_UNIX_S + k_leap[i].tai_utc) * TS_US_PER_S;
         if (tai_us >= change_tai_us) {
             dat = k_leap[i].tai_utc;
-        } else if (i > 0 && tai_us >= change_tai_us - TS_US_PER_S) {
+        } else if (i > 0u && tai_us >= change_tai_us - TS_US_PER_S) {
             in_leap = 1; /* inside the inserted second 23:59:60 */
         }
     }

@@ -19,7 +19,7 @@
 
 ts_status_t ts_igrf_model_from_table(const ts_igrf_table_t *t, double year, ts_igrf_model_t *out)
 {
-    if (!t || !out || t->n_epochs < 2 || t->nmax < 1 || t->nmax > TS_IGRF_NMAX) {
+    if (!t || !out || t->n_epochs < 2u || t->nmax < 1u || t->nmax > TS_IGRF_NMAX) {
         return TS_ERR_ARG;
     }
     const unsigned last = t->n_epochs - 1U;
@@ -55,7 +55,7 @@ ts_status_t ts_igrf_model_check(const ts_igrf_model_t *m)
     if (!m) {
         return TS_ERR_ARG;
     }
-    if (m->nmax < 1 || m->nmax > TS_IGRF_NMAX || !(m->epoch_yr >= 1900.0) ||
+    if (m->nmax < 1u || m->nmax > TS_IGRF_NMAX || !(m->epoch_yr >= 1900.0) ||
         !(m->epoch_yr <= 2100.0) || !(m->valid_from_yr <= m->valid_to_yr) ||
         !(m->valid_to_yr - m->valid_from_yr <= 20.0) || !isfinite(m->valid_from_yr) ||
         !isfinite(m->valid_to_yr)) {
@@ -68,11 +68,11 @@ ts_status_t ts_igrf_model_check(const ts_igrf_model_t *m)
     for (unsigned n = 1; n <= TS_IGRF_NMAX; n++) {
         for (unsigned j = 0; j <= n; j++) {
             const unsigned k = TS_IGRF_IDX(n, j);
-            const double lim = (n > m->nmax) ? 0.0 : (n == 1 ? 40000.0 : 10000.0);
+            const double lim = (n > m->nmax) ? 0.0 : (n == 1u ? 40000.0 : 10000.0);
             const double lim_sv = (n > m->nmax) ? 0.0 : 200.0;
-            if (!coef_ok(m->g_nT[k], lim) || !coef_ok(m->h_nT[k], j == 0 ? 0.0 : lim) ||
+            if (!coef_ok(m->g_nT[k], lim) || !coef_ok(m->h_nT[k], j == 0u ? 0.0 : lim) ||
                 !coef_ok(m->gdot_nTpyr[k], lim_sv) ||
-                !coef_ok(m->hdot_nTpyr[k], j == 0 ? 0.0 : lim_sv)) {
+                !coef_ok(m->hdot_nTpyr[k], j == 0u ? 0.0 : lim_sv)) {
                 return TS_ERR_RANGE;
             }
         }

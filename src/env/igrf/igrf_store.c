@@ -57,7 +57,7 @@ static ts_status_t on_begin(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 
 static ts_status_t on_segment(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 {
-    if (len < 6 || (len - 2U) % 4U != 0 || (len - 2U) / 4U > TS_IGRF_TC_SEG_MAX_WORDS) {
+    if (len < 6u || (len - 2U) % 4U != 0u || (len - 2U) / 4U > TS_IGRF_TC_SEG_MAX_WORDS) {
         return TS_ERR_ARG;
     }
     if (!s->staging) {
@@ -78,7 +78,7 @@ static ts_status_t on_segment(ts_igrf_store_t *s, const uint8_t *d, size_t len)
 
 static ts_status_t on_commit(ts_igrf_store_t *s, size_t len)
 {
-    if (len != 0) {
+    if (len != 0u) {
         return TS_ERR_ARG;
     }
     if (!s->staging || s->words_received != TS_IGRF_TC_WORDS) {
@@ -98,7 +98,7 @@ static ts_status_t on_commit(ts_igrf_store_t *s, size_t len)
 
 ts_status_t ts_igrf_store_tc(ts_igrf_store_t *s, uint16_t opcode, const uint8_t *data, size_t len)
 {
-    if (!s || (len > 0 && !data)) {
+    if (!s || (len > 0u && !data)) {
         return TS_ERR_ARG;
     }
     switch (opcode) {

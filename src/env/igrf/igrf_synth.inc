@@ -28,7 +28,7 @@ static void IGRF_FN(igrf_synth)(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned
     const IGRF_REAL ratio = (IGRF_REAL)TS_IGRF_A_KM / r_km;
     ar[0] = ratio * ratio;
     for (unsigned n = 1; n <= nmax; n++)
-        ar[n] = ar[n - 1] * ratio;
+        ar[n] = ar[n - 1u] * ratio;
 
     /* m = 0: zonal terms, B_phi gets nothing */
     IGRF_REAL br = 0, bt = 0, bp = 0;
@@ -39,7 +39,7 @@ static void IGRF_FN(igrf_synth)(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned
         const IGRF_REAL p = IGRF_REC_A[k] * ct * p1 - IGRF_REC_B[k] * p2;
         const IGRF_REAL dp = IGRF_REC_A[k] * (ct * dp1 - st * p1) - IGRF_REC_B[k] * dp2;
         const IGRF_REAL g = mdl->g_nT[k] + mdl->gdot_nTpyr[k] * dt_yr;
-        br += (IGRF_REAL)(n + 1) * ar[n] * g * p;
+        br += (IGRF_REAL)(n + 1u) * ar[n] * g * p;
         bt -= ar[n] * g * dp;
         p2 = p1;
         p1 = p;
@@ -51,7 +51,7 @@ static void IGRF_FN(igrf_synth)(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned
     IGRF_REAL cm = 1, sm = 0, qmm = 1; /* cos(m lambda), sin(m lambda), Q_m^m */
     for (unsigned m = 1; m <= nmax; m++) {
         const unsigned kmm = TS_IGRF_IDX(m, m);
-        if (m >= 2)
+        if (m >= 2u)
             qmm *= IGRF_REC_D[kmm] * st;
         const IGRF_REAL c_next = cm * cl - sm * sl;
         sm = sm * cl + cm * sl;
@@ -66,12 +66,12 @@ static void IGRF_FN(igrf_synth)(const IGRF_MODEL *mdl, IGRF_REAL dt_yr, unsigned
             const IGRF_REAL h = mdl->h_nT[k] + mdl->hdot_nTpyr[k] * dt_yr;
             const IGRF_REAL gc = ar[n] * (g * cm + h * sm);
             const IGRF_REAL gs = ar[n] * (g * sm - h * cm);
-            sr += (IGRF_REAL)(n + 1) * gc * q;
+            sr += (IGRF_REAL)(n + 1u) * gc * q;
             st_sum += gc * dp;
             sp += gs * q;
             q2 = q1;
             q1 = q;
-            k += n + 1;
+            k += n + 1u;
         }
         br += st * sr;
         bt -= st_sum;

@@ -79,8 +79,8 @@ ts_status_t ts_canlog_parse(const char *line, int64_t *t_us, char *iface, size_t
         *t_us = (int64_t)sec * 1000000 + usec;
     }
     if (iface && iface_cap) {
-        strncpy(iface, ifn, iface_cap - 1);
-        iface[iface_cap - 1] = '\0';
+        strncpy(iface, ifn, iface_cap - 1u);
+        iface[iface_cap - 1u] = '\0';
     }
     return parse_frame(fr, f);
 }
