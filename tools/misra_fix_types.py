@@ -78,7 +78,9 @@ def edit_for(tok, lit, lit_cat, other_cat):
         return None
     other = tok.astOperand2 if lit is tok.astOperand1 else tok.astOperand1
     vt = other.valueType
-    if vt is None or vt.pointer:
+    if vt is None or vt.pointer or other.isExpandedMacro:  # a macro's type is its definition's
+        return None
+    if other.str == "(" and (other.astOperand1 is None or other.astOperand1.isExpandedMacro):
         return None
     if other_cat == "unsigned" and vt.sign == "unsigned" and (vt.type in WIDE or tok.isComparisonOp):
         if int(lit.str, 0) > 0xFFFFFFFF:

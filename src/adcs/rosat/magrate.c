@@ -24,7 +24,7 @@ void ts_rosat_magrate_reset(ts_rosat_magrate_state_t *s)
         return;
     }
     (void)memset(s, 0, sizeof *s);
-    s->t_coils_off_us = INT64_MIN / 4u; /* coils off "since ever" */
+    s->t_coils_off_us = INT64_MIN / 4; /* coils off "since ever" */
 }
 
 ts_status_t ts_rosat_magrate_vector_rate(double w_perp_b[3], const double v1_b[3],
