@@ -103,7 +103,9 @@ void ts_orbit_bodies_at(const ts_orbit_bodies_t *b, double t_s, double r_sun_km[
 ts_status_t ts_orbit_bodies_mean(void *ctx, ts_time_us_t t_us, double r_sun_eci_km[3],
                                  double r_moon_eci_km[3]);
 /* Flight provider: the onboard ephemeris of ephem.h (ts_sun_pos_eci: AA series, 0.01 deg;
- * ts_moon_pos_eci: Brown/Montenbruck-Gill, a few arcmin). ctx is unused (may be NULL). */
+ * ts_moon_pos_eci: Brown/Montenbruck-Gill, a few arcmin). ctx is unused (may be NULL).
+ * TS_ERR_ARG for a null output; outside the series' span (1950-2050) the positions are written
+ * and the status is TS_OK (less accurate, still used). */
 ts_status_t ts_orbit_bodies_onboard(void *ctx, ts_time_us_t t_us, double r_sun_eci_km[3],
                                     double r_moon_eci_km[3]);
 

@@ -99,7 +99,10 @@ ts_status_t ts_orbit_bodies_onboard(void *ctx, ts_time_us_t t_us, double r_sun_e
                                     double r_moon_eci_km[3])
 {
     (void)ctx;
-    ts_sun_pos_eci(t_us, r_sun_eci_km);
-    ts_moon_pos_eci(t_us, r_moon_eci_km);
-    return TS_OK;
+    const ts_status_t ss = ts_sun_pos_eci(t_us, r_sun_eci_km);
+    const ts_status_t sm = ts_moon_pos_eci(t_us, r_moon_eci_km);
+    const ts_status_t st = (ss != TS_OK) ? ss : sm;
+    /* TS_ERR_LIMIT (outside 1950-2050, ephem.h): the positions are written, with less accuracy
+     * than stated; the propagator keeps using them. A null output is refused (TS_ERR_ARG). */
+    return (st == TS_ERR_LIMIT) ? TS_OK : st;
 }

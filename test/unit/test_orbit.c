@@ -549,6 +549,15 @@ static void test_onboard_provider(void)
     ts_orbit_config_t c;
     ts_orbit_config_default(&c);
     CU_ASSERT(c.ephem == ts_orbit_bodies_onboard);
+    /* a null output is refused (the series' TS_ERR_ARG was dropped: TS_OK with nothing written) */
+    CU_ASSERT_EQUAL(ts_orbit_bodies_onboard(NULL, t, NULL, rm), TS_ERR_ARG);
+    CU_ASSERT_EQUAL(ts_orbit_bodies_onboard(NULL, t, rs, NULL), TS_ERR_ARG);
+    /* 2110 (outside 1950-2050): still written and used; Sun 1 AU within 2 % */
+    const ts_time_us_t t2110 = t + INT64_C(84) * 365 * 86400 * 1000000;
+    double rs2[3] = {0}, rm2[3] = {0};
+    CU_ASSERT_EQUAL(ts_orbit_bodies_onboard(NULL, t2110, rs2, rm2), TS_OK);
+    CU_ASSERT(fabs(ts_v3_norm(rs2) / 1.495978707e8 - 1.0) < 0.02);
+    CU_ASSERT(ts_v3_norm(rm2) > 356000.0 && ts_v3_norm(rm2) < 407000.0);
 }
 
 static int g_fail_after;
