@@ -6,8 +6,9 @@
 # Rule 15.6: every if/else/for/while/do body a compound statement, written by clang-tidy's
 #   readability-braces-around-statements --fix (clang-format 14 has no InsertBraces), then the
 #   project's clang-format style on the touched files (make format).
-# Rule 17.7: the value of memset/memcpy/memmove (their first argument, no status) is discarded
-#   explicitly: a call that begins a statement line gets a (void) cast (perl, before clang-format).
+# Rule 17.7: the value of memset/memcpy/memmove/strcpy (their first argument, no status) and of
+#   the codec writers ts_put_u16/u32/i64/f64/f32 (the byte count of their type: 2, 4, 8, 8, 4)
+#   is discarded explicitly: a call that begins a statement line gets a (void) cast (perl).
 # Rule 10.4: an integer constant beside an unsigned or floating operand gets a u suffix or a
 #   .0 / .0f (tools/misra_fix_types.py, from cppcheck's dump and the misra addon's own essential
 #   type functions: only unsuffixed literals written in src/, nothing else).
@@ -31,8 +32,8 @@ run() { "$@" >/dev/null 2>"$BUILD/misra_fix.log" || { cat "$BUILD/misra_fix.log"
 [ ${#cm[@]} -eq 0 ] || run "${TIDY[@]}" "${cm[@]}" -- "${CFL[@]}" "${CMFL[@]}"
 mapfile -t fmt < <(find src -name '*.[ch]' | sort)
 mapfile -t all < <(find src -name '*.[ch]' -o -name '*.inc' | sort)
-mapfile -t v < <(grep -lE '^\s*(memset|memcpy|memmove)\s*\(' "${all[@]}" || true)
-[ ${#v[@]} -eq 0 ] || perl -pi -e 's/^(\s*)(memset|memcpy|memmove)\s*\(/$1(void)$2(/' "${v[@]}"
+mapfile -t v < <(grep -lE '^\s*(memset|memcpy|memmove|strcpy|ts_put_(u16|u32|i64|f64|f32))\s*\(' "${all[@]}" || true)
+[ ${#v[@]} -eq 0 ] || perl -pi -e 's/^(\s*)(memset|memcpy|memmove|strcpy|ts_put_(u16|u32|i64|f64|f32))\s*\(/$1(void)$2(/' "${v[@]}"
 python3 tools/misra_fix_types.py --build "$BUILD" "${files[@]}"
 clang-format -i "${fmt[@]}"
 echo "misra_fix: ${#files[@]} files: braces (15.6), (void) string.h calls (17.7), literal categories (10.4), clang-format done"

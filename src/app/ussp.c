@@ -49,7 +49,7 @@ static void sync_mode(ts_ussp_app_t *a, ts_exec_t *ex, ts_time_us_t t_us)
         return;
     }
     uint8_t p[5] = {ex->mode, (uint8_t)a->st.phase, 0, 0, a->st.retries};
-    ts_put_u16(&p[2], a->st.last_reason);
+    (void)ts_put_u16(&p[2], a->st.last_reason);
     (void)ts_exec_set_mode(ex, (uint8_t)a->st.phase, a->st.last_reason);
     (void)ts_tm_push(&ex->tm, TS_TM_GGACS, 1, t_us, p, sizeof p);
 }

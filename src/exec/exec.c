@@ -84,7 +84,7 @@ ts_status_t ts_exec_set_mode(ts_exec_t *ex, uint8_t mode, uint16_t reason)
     ex->mode_transitions++;
     ex->mode = mode;
     uint8_t p[4] = {tr.from, tr.to, 0, 0}; /* ST[05,1] mode_event */
-    ts_put_u16(&p[2], reason);
+    (void)ts_put_u16(&p[2], reason);
     (void)ts_tm_push(&ex->tm, TS_TM_EXEC_MODE, 0, ex->t_us, p, sizeof p);
     return TS_OK;
 }
@@ -115,7 +115,7 @@ void ts_exec_verify(ts_exec_t *ex, uint8_t subtype, uint16_t opcode, uint16_t co
     (void)ts_tm_push(&ex->tm, TS_TM_EXEC_TC_ACK, subtype, ex->t_us, p, n);
     if (subtype == 2u || subtype == 8u) {
         uint8_t e[3];
-        ts_put_u16(e, opcode);
+        (void)ts_put_u16(e, opcode);
         e[2] = (uint8_t)code;
         (void)ts_tm_push(&ex->tm, TS_TM_EXEC_MODE, 1, ex->t_us, e, sizeof e);
     }

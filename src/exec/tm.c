@@ -54,7 +54,7 @@ ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_u
     uint16_t crc = ts_crc16_ccitt(0xFFFF, hdr, nh);
     crc = ts_crc16_ccitt(crc, payload, len);
     uint8_t crc_be[2];
-    ts_put_u16(crc_be, crc);
+    (void)ts_put_u16(crc_be, crc);
     size_t tail = (tm->head + tm->used) % TS_TM_BUF_BYTES;
     ring_write(tm, tail, hdr, nh);
     ring_write(tm, tail + nh, (const uint8_t *)payload, len);

@@ -131,7 +131,7 @@ static ts_status_t open_unix(ts_host_can_t *h, const char *path)
     if (strlen(path) >= sizeof a.sun_path) {
         return TS_ERR_ARG;
     }
-    strcpy(a.sun_path, path);
+    (void)strcpy(a.sun_path, path);
     h->fd = socket(AF_UNIX, SOCK_STREAM, 0);
     if (h->fd < 0) {
         return TS_ERR_STATE;

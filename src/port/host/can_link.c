@@ -19,7 +19,7 @@ int ts_host_link_arg(ts_host_link_args_t *a, int argc, char **argv, int *i)
         return 0;
     }
     if (*i + 1 >= argc) {
-        fprintf(stderr, "%s needs a value\n", opt);
+        (void)fprintf(stderr, "%s needs a value\n", opt);
         return -1;
     }
     *dst = argv[++*i];
@@ -31,35 +31,35 @@ ts_status_t ts_host_link_open(ts_host_link_t *l, const ts_host_link_args_t *a, b
 {
     (void)memset(l, 0, sizeof *l);
     ts_status_t st;
-    if (a->can_iface) {
+    if (a->can_iface != NULL) {
         st =
             fsw ? ts_socketcan_open(&l->dev, a->can_iface, ts_can_filters_fsw, ts_can_n_filters_fsw)
                 : ts_socketcan_open(&l->dev, a->can_iface, ts_can_filters_sim,
                                     ts_can_n_filters_sim);
         if (st != TS_OK) {
-            fprintf(stderr, "%s: cannot open SocketCAN interface %s: %s\n", prog, a->can_iface,
-                    strerror(errno));
+            (void)fprintf(stderr, "%s: cannot open SocketCAN interface %s: %s\n", prog,
+                          a->can_iface, strerror(errno));
         }
-    } else if (a->slcan_path) {
+    } else if (a->slcan_path != NULL) {
         st = ts_slcan_open(&l->dev, a->slcan_path);
         if (st != TS_OK) {
-            fprintf(stderr, "%s: cannot open SLCAN link %s: %s\n", prog, a->slcan_path,
-                    strerror(errno));
-        } else if (l->dev.pty_name[0]) {
-            fprintf(stderr, "%s: SLCAN pty %s\n", prog, l->dev.pty_name);
+            (void)fprintf(stderr, "%s: cannot open SLCAN link %s: %s\n", prog, a->slcan_path,
+                          strerror(errno));
+        } else if (l->dev.pty_name[0] != 0) {
+            (void)fprintf(stderr, "%s: SLCAN pty %s\n", prog, l->dev.pty_name);
         }
     } else {
-        fprintf(stderr, "%s: give --can IFACE or --slcan PATH\n", prog);
+        (void)fprintf(stderr, "%s: give --can IFACE or --slcan PATH\n", prog);
         return TS_ERR_ARG;
     }
     if (st != TS_OK) {
         return st;
     }
     l->tp = ts_host_can_transport(&l->dev);
-    if (a->log_path) {
+    if (a->log_path != NULL) {
         l->log = fopen(a->log_path, "w");
         if (!l->log) {
-            fprintf(stderr, "%s: cannot write %s: %s\n", prog, a->log_path, strerror(errno));
+            (void)fprintf(stderr, "%s: cannot write %s: %s\n", prog, a->log_path, strerror(errno));
             ts_host_can_close(&l->dev);
             return TS_ERR_ARG;
         }
@@ -71,8 +71,8 @@ ts_status_t ts_host_link_open(ts_host_link_t *l, const ts_host_link_args_t *a, b
 
 void ts_host_link_close(ts_host_link_t *l)
 {
-    if (l->log) {
-        fclose(l->log);
+    if (l->log && fclose(l->log) != 0) { /* the candump log's last buffered frames are lost */
+        (void)fprintf(stderr, "can log: closing failed: %s\n", strerror(errno));
     }
     l->log = NULL;
     ts_host_can_close(&l->dev);
@@ -83,10 +83,10 @@ void ts_host_link_print_stats(const ts_can_stats_t *st, FILE *fp)
     if (!st) {
         return;
     }
-    fprintf(fp,
-            "can.tx_frames=%" PRIu32 "\ncan.rx_frames=%" PRIu32 "\ncan.tx_errors=%" PRIu32
-            "\ncan.rx_errors=%" PRIu32 "\ncan.timeouts=%" PRIu32 "\ncan.enobufs=%" PRIu32
-            "\ncan.error_frames=%" PRIu32 "\ncan.dropped=%" PRIu32 "\n",
-            st->tx_frames, st->rx_frames, st->tx_errors, st->rx_errors, st->timeouts, st->enobufs,
-            st->error_frames, st->dropped);
+    (void)fprintf(fp,
+                  "can.tx_frames=%" PRIu32 "\ncan.rx_frames=%" PRIu32 "\ncan.tx_errors=%" PRIu32
+                  "\ncan.rx_errors=%" PRIu32 "\ncan.timeouts=%" PRIu32 "\ncan.enobufs=%" PRIu32
+                  "\ncan.error_frames=%" PRIu32 "\ncan.dropped=%" PRIu32 "\n",
+                  st->tx_frames, st->rx_frames, st->tx_errors, st->rx_errors, st->timeouts,
+                  st->enobufs, st->error_frames, st->dropped);
 }

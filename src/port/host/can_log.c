@@ -11,9 +11,9 @@ int ts_canlog_write(FILE *fp, int64_t t_us, const char *iface, const ts_can_fram
     }
     char id[12];
     if (f->flags & TS_CAN_FLAG_EFF) {
-        snprintf(id, sizeof id, "%08" PRIX32, f->id);
+        (void)snprintf(id, sizeof id, "%08" PRIX32, f->id);
     } else {
-        snprintf(id, sizeof id, "%03" PRIX32, f->id);
+        (void)snprintf(id, sizeof id, "%03" PRIX32, f->id);
     }
     int n = fprintf(fp, "(%" PRId64 ".%06" PRId64 ") %s %s#", t_us / 1000000, t_us % 1000000,
                     iface ? iface : "can0", id);

@@ -6,22 +6,22 @@
 
 void tsp_puts(const char *s)
 {
-    fputs(s, stdout);
+    (void)fputs(s, stdout);
 }
 
 void tsp_put_kv_u32(const char *key, uint32_t v)
 {
-    printf("%s=%" PRIu32 "\n", key, v);
+    (void)printf("%s=%" PRIu32 "\n", key, v);
 }
 
 void tsp_put_kv_hex(const char *key, uint32_t v)
 {
-    printf("%s=%08" PRIx32 "\n", key, v);
+    (void)printf("%s=%08" PRIx32 "\n", key, v);
 }
 
 void tsp_exit(int status)
 {
-    fflush(stdout);
+    (void)fflush(stdout);
     exit(status);
 }
 
