@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Mechanical MISRA C:2012 rule 10.4 fixes (tools/misra_fix.sh, docs/misra.md): an integer
+"""Mechanical MISRA C:2012 rule 10.4 and 14.4 fixes (tools/misra_fix.sh, docs/misra.md): an integer
 constant written beside an operand of another essential type category gets that category.
 
 The pairs are those cppcheck's misra addon (the gate's checker, same version) reports: for each
@@ -11,6 +11,7 @@ macro expansion), is rewritten:
                                                    any unsigned type in a comparison
   floating operand vs integer literal: N -> N.0 / N.0f  (exact: converted at compile time before)
 The literal must be an operand of the reported operator itself (not inside a sub-expression).
+Rule 14.4 (edit_14_4): if (p) -> if (p != NULL), if (f & M) -> if ((f & M) != 0u).
 Nothing else is touched (signed/enum/bool mixes are fixed by hand or deviated). The generated
 code is unchanged (tools/misra_objcmp.sh). Idempotent: a rewritten literal no longer mismatches.
 usage: misra_fix_types.py [--build build] FILE.c ..."""
@@ -94,6 +95,39 @@ def edit_for(tok, lit, lit_cat, other_cat):
     return None
 
 
+LOWER = {"&", "|", "^", "=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>=", "?", ","}
+
+
+def edit_14_4(tok):
+    """Rule 14.4: the controlling expression of an if/while that the addon finds not boolean
+    (its misra_14_4: the '(' after if/while, isBoolExpression) compared explicitly: a pointer
+    with NULL, an integer with 0u / 0 (unsigned / signed). Written on one line only. The
+    comparison is what C does implicitly: same code."""
+    if tok.str != "(" or not tok.astOperand1 or tok.astOperand1.str not in ("if", "while"):
+        return None
+    cond, close = tok.astOperand2, tok.link
+    if cond is None or close is None or misra.isBoolExpression(cond) or tok.isExpandedMacro:
+        return None
+    if close.linenr != tok.linenr or close.file != tok.file or not tok.file.startswith("src/"):
+        return None
+    vt = cond.valueType
+    if vt is None:
+        return None
+    if vt.pointer:
+        zero = "NULL"
+    elif vt.type in ("char", "short", "int", "long", "long long") and vt.sign in ("signed", "unsigned"):
+        zero = "0u" if vt.sign == "unsigned" else "0"
+    else:
+        return None
+    text = Path(tok.file).read_text().split("\n")[int(tok.linenr) - 1]
+    a, b = int(tok.column), int(close.column) - 1  # between the parentheses (columns 1-based)
+    old = text[a:b]
+    if not old or "/*" in old or "//" in old:
+        return None
+    new = f"({old}) != {zero}" if cond.str in LOWER else f"{old} != {zero}"
+    return tok.file, tok.linenr, a + 1, old, new
+
+
 def edits_of(src, build):
     with tempfile.TemporaryDirectory() as d:
         subprocess.run(["cppcheck", "--quiet", "--dump", "--std=c11", "-Iinclude", "-I" + build + "/gen",
@@ -104,6 +138,10 @@ def edits_of(src, build):
         for dump in dumps:
             data = cppcheckdata.parsedump(str(dump))
             for cfg in data.iterconfigurations():
+                for tok in cfg.tokenlist:
+                    e = edit_14_4(tok)
+                    if e:
+                        out.add(e)
                 for tok, o1, e1, o2, e2 in violations(cfg):
                     for lit, lc, oc in ((o1, e1, e2), (o2, e2, e1)):
                         new = edit_for(tok, lit, lc, oc)
@@ -146,7 +184,7 @@ def main():
             total += n
             if n == 0:
                 break
-    print(f"misra_fix_types: {total} integer constants given their operand's category (10.4)")
+    print(f"misra_fix_types: {total} edits (10.4 literal categories, 14.4 explicit comparisons)")
     return 0
 
 

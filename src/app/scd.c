@@ -483,7 +483,7 @@ static ts_status_t scd_tc(void *ctx, ts_exec_t *ex, ts_time_us_t t_us, uint16_t 
         if (len < e->len_min || len > e->len_max || (len > 0u && !d)) {
             return TS_ERR_ARG;
         }
-        if (e->range) {
+        if (e->range != NULL) {
             ts_status_t st = e->range(a, d, len);
             if (st != TS_OK) {
                 return st;

@@ -235,7 +235,7 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
         }
         const uint32_t i0 = ex->icount ? ex->icount() : 0u;
         ts_status_t st = tk->fn(tk->ctx, ex, t_us);
-        if (ex->icount) {
+        if (ex->icount != NULL) {
             const uint32_t d = ex->icount() - i0;
             ex->task_instr_sum[i] += d;
             if (d > ex->task_instr_max[i]) {

@@ -51,7 +51,7 @@ ts_status_t ts_parabola_vertex(double x0, double y0, double x1, double y1, doubl
     double xv = 0.5 * (x0 + x1) - d01 / (2.0 * d012);
     *x_v = xv;
     *y_v = y0 + d01 * (xv - x0) + d012 * (xv - x0) * (xv - x1);
-    if (curvature_out) {
+    if (curvature_out != NULL) {
         *curvature_out = 2.0 * d012;
     }
     return TS_OK;

@@ -7,7 +7,7 @@
 
 static ts_status_t cond_status(double cond, double cond_limit, double *cond_est)
 {
-    if (cond_est) {
+    if (cond_est != NULL) {
         *cond_est = cond;
     }
     return (cond_limit > 0.0 && cond > cond_limit) ? TS_ERR_ILLCOND : TS_OK;
@@ -145,7 +145,7 @@ ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, do
         }
         x[ii] = s / diag[ii];
     }
-    if (residual_rms) {
+    if (residual_rms != NULL) {
         double ss = 0.0;
         for (size_t i = n; i < m; i++) {
             ss += qy[i] * qy[i];

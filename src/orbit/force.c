@@ -35,12 +35,12 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], const dou
     const double mu = f->mu_km3s2, re2 = f->re_km * f->re_km;
     const double z = pole ? ts_v3_dot(r, pole) : r[2], u2 = z * z * ir2;
     double kxy = 0.0, kz = 0.0, cz = 0.0; /* a_xy += kxy (x, y); a_z += kz z + cz */
-    if (f->flags & TS_ORBIT_F_J2) {
+    if ((f->flags & TS_ORBIT_F_J2) != 0u) {
         const double k2 = 1.5 * f->j2 * mu * re2 * ir3 * ir2;
         kxy -= k2 * (1.0 - 5.0 * u2);
         kz -= k2 * (3.0 - 5.0 * u2);
     }
-    if (f->flags & TS_ORBIT_F_J3) {
+    if ((f->flags & TS_ORBIT_F_J3) != 0u) {
         /* a_x = -5/2 J3 mu Re^3 / r^7 x (3 z - 7 z^3 / r^2),
          * a_z = -5/2 J3 mu Re^3 / r^7 (6 z^2 - 7 z^4 / r^2 - 3/5 r^2) */
         const double k3 = 2.5 * f->j3 * mu * re2 * f->re_km * ir3 * ir2 * ir2;
@@ -48,14 +48,14 @@ static void accel_zonal(const ts_orbit_forces_t *f, const double r[3], const dou
         kz -= k3 * z * (6.0 - 7.0 * u2);
         cz += k3 * 0.6 / ir2;
     }
-    if (f->flags & TS_ORBIT_F_J4) {
+    if ((f->flags & TS_ORBIT_F_J4) != 0u) {
         /* a_x = 15/8 J4 mu Re^4 / r^7 x (1 - 14 u^2 + 21 u^4),
          * a_z = 15/8 J4 mu Re^4 / r^7 z (5 - 70/3 u^2 + 21 u^4) */
         const double k4 = 1.875 * f->j4 * mu * re2 * re2 * ir3 * ir2 * ir2;
         kxy += k4 * (1.0 - 14.0 * u2 + 21.0 * u2 * u2);
         kz += k4 * (5.0 - (70.0 / 3.0) * u2 + 21.0 * u2 * u2);
     }
-    if (pole) {
+    if (pole != NULL) {
         const double kp = (kz - kxy) * z + cz;
         for (int i = 0; i < 3; i++) {
             a[i] += kxy * r[i] + kp * pole[i];
@@ -88,12 +88,12 @@ static void accel_bodies(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b,
                          const double r[3], double a[3])
 {
     const double dt = t_s - b->t0_s;
-    if (f->flags & TS_ORBIT_F_SUN) {
+    if ((f->flags & TS_ORBIT_F_SUN) != 0u) {
         const double *p = b->r_sun_km, *d = b->dr_sun_kmps;
         accel_point_mass(f->mu_sun_km3s2, p[0] + dt * d[0], p[1] + dt * d[1], p[2] + dt * d[2], r,
                          a);
     }
-    if (f->flags & TS_ORBIT_F_MOON) {
+    if ((f->flags & TS_ORBIT_F_MOON) != 0u) {
         const double *p = b->r_moon_km, *d = b->dr_moon_kmps, *c = b->c_moon_kms2;
         accel_point_mass(f->mu_moon_km3s2, p[0] + dt * (d[0] + dt * c[0]),
                          p[1] + dt * (d[1] + dt * c[1]), p[2] + dt * (d[2] + dt * c[2]), r, a);
@@ -127,13 +127,13 @@ void ts_orbit_accel(const ts_orbit_forces_t *f, const ts_orbit_bodies_t *b, doub
     a_eci_kms2[1] = k0 * r[1];
     a_eci_kms2[2] = k0 * r[2];
     const bool of_date = (f->flags & TS_ORBIT_F_POLE_OF_DATE) && b != NULL && b->pole_valid;
-    if (f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4)) {
+    if ((f->flags & (TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4)) != 0u) {
         accel_zonal(f, r, of_date ? b->pole_eci : NULL, ir2, ir3, a_eci_kms2);
     }
     if (b != NULL && (f->flags & (TS_ORBIT_F_SUN | TS_ORBIT_F_MOON))) {
         accel_bodies(f, b, t_s, r, a_eci_kms2);
     }
-    if (f->flags & TS_ORBIT_F_DRAG) {
+    if ((f->flags & TS_ORBIT_F_DRAG) != 0u) {
         accel_drag(f, r, rn, v_eci_kmps, a_eci_kms2);
     }
 }
@@ -144,13 +144,13 @@ double ts_orbit_potential(const ts_orbit_forces_t *f, const double r_eci_km[3])
     const double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
     const double u = r[2] / rn, q = f->re_km / rn, u2 = u * u;
     double sum = 1.0;
-    if (f->flags & TS_ORBIT_F_J2) {
+    if ((f->flags & TS_ORBIT_F_J2) != 0u) {
         sum -= f->j2 * q * q * 0.5 * (3.0 * u2 - 1.0);
     }
-    if (f->flags & TS_ORBIT_F_J3) {
+    if ((f->flags & TS_ORBIT_F_J3) != 0u) {
         sum -= f->j3 * q * q * q * 0.5 * u * (5.0 * u2 - 3.0);
     }
-    if (f->flags & TS_ORBIT_F_J4) {
+    if ((f->flags & TS_ORBIT_F_J4) != 0u) {
         sum -= f->j4 * q * q * q * q * 0.125 * (35.0 * u2 * u2 - 30.0 * u2 + 3.0);
     }
     return f->mu_km3s2 / rn * sum;

@@ -65,7 +65,7 @@ static ts_status_t check_config(const ts_orbit_config_t *c)
     if (c->method == TS_ORBIT_DP54 && !pos_finite(c->err_limit_km)) {
         return TS_ERR_RANGE;
     }
-    if (c->forces.flags & BODY_FLAGS) {
+    if ((c->forces.flags & BODY_FLAGS) != 0u) {
         if (c->ephem == NULL) {
             return TS_ERR_ARG;
         }

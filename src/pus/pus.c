@@ -101,7 +101,7 @@ size_t ts_pus_tm_header(uint8_t *p, const ts_pus_tm_def_t *def, uint16_t seq, ui
     (void)ts_put_u16(&p[9], msg_count);
     (void)ts_put_u16(&p[11], 0u); /* destination: ground */
     ts_pus_cuc_put(&p[13], t_us);
-    if (def->has_id) {
+    if (def->has_id != 0u) {
         (void)ts_put_u16(&p[TS_PUS_TM_HEADER_BYTES], def->id);
     }
     return TS_PUS_TM_HEADER_BYTES + id_len;

@@ -37,7 +37,7 @@ ts_status_t ts_rosat_ctrl_init(ts_rosat_ctrl_state_t *s, const ts_rosat_ctrl_con
 
 void ts_rosat_ctrl_reset(ts_rosat_ctrl_state_t *s)
 {
-    if (s) {
+    if (s != NULL) {
         (void)memset(s, 0, sizeof *s);
     }
 }

@@ -114,7 +114,7 @@ static void normal_at(const ts_tos_alg2_acc_t *a, double w1, double c_ratio, dou
     (void)memset(ba, 0, 5u * sizeof(double));
     (void)memset(bb, 0, 5u * sizeof(double));
     for (uint16_t i = 0; i < a->n_grid; i++) {
-        if (a->valid[i / 8u] & (1u << (i % 8u))) {
+        if ((a->valid[i / 8u] & (1u << (i % 8u))) != 0u) {
             const double f[NP] = {1.0, g1.s, g1.c, g2.s, g2.c};
             accumulate(Nm, ba, bb, f, (double)a->alpha[i], (double)a->beta[i]);
         }

@@ -29,7 +29,7 @@ ts_status_t ts_tos_gamma(const double v1_b[3], const double v2_b[3], const doubl
     ts_v3_cross(cr, v1_b, v2_b);
     *sin_out = ts_v3_norm(cr) / (ts_v3_norm(v1_b) * ts_v3_norm(v2_b));
     *gamma_rad = atan2(n_b[2], n_b[1]); /* eq (9) corrected: atan2(N_cz, N_cy) */
-    if (A_b_r) {
+    if (A_b_r != NULL) {
         *A_b_r = M;
     }
     return TS_OK;
@@ -55,21 +55,21 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
 {
     size_t k = 0;
     f[k] = 1.0;
-    if (df) {
+    if (df != NULL) {
         df[k] = 0.0;
     }
     k++;
     f[k] = tau_s / TS_TOS_TAU_SCALE_S;
-    if (df) {
+    if (df != NULL) {
         df[k] = 1.0 / TS_TOS_TAU_SCALE_S;
     }
     k++;
     double freqs[3];
     size_t nf = 0;
-    if (harm & TS_TOS_HARM_SPIN) {
+    if ((harm & TS_TOS_HARM_SPIN) != 0u) {
         freqs[nf++] = w;
     }
-    if (harm & TS_TOS_HARM_NUT) {
+    if ((harm & TS_TOS_HARM_NUT) != 0u) {
         /* issue 21: the truth pole phase carries the nutation at w2 = c w1 (eq 3) and at
          * w1 + w2 (measured spectrum, docs/tos.md); w1 (1 - c) of the first version is absent */
         freqs[nf++] = w * (1.0 + c_ratio);
@@ -79,7 +79,7 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
         double s = sin(freqs[i] * tau_s), co = cos(freqs[i] * tau_s);
         f[k] = s;
         f[k + 1u] = co;
-        if (df) {
+        if (df != NULL) {
             df[k] = freqs[i] * co;
             df[k + 1u] = -freqs[i] * s;
         }
@@ -234,7 +234,7 @@ double ts_tos_model_gamma(const ts_tos_solution_t *sol, ts_time_us_t t_us, doubl
         g += sol->x[i] * f[i];
         r += sol->x[i] * df[i];
     }
-    if (rate_out) {
+    if (rate_out != NULL) {
         *rate_out = r;
     }
     return g;

@@ -99,7 +99,7 @@ ts_status_t ts_time_to_utc(ts_time_us_t t_us, ts_utc_t *u)
     int64_t naive_us = tai_us - (int64_t)(dat + in_leap) * TS_US_PER_S + J2000_UNIX_S * TS_US_PER_S;
     int64_t day = naive_us >= 0 ? naive_us / TS_US_PER_DAY : -((-naive_us - 1) / TS_US_PER_DAY) - 1;
     int64_t us_of_day = naive_us - day * TS_US_PER_DAY;
-    if (in_leap) {
+    if (in_leap != 0) {
         day -= 0; /* naive time is 23:59:59.x; shown as 23:59:60.x below */
     }
     civil_from_days(day, &u->year, &u->month, &u->day);

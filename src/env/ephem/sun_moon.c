@@ -57,7 +57,7 @@ ts_status_t ts_sun_eci(ts_time_us_t t_us, double sun_eci[3], double *dist_km)
     double s_mod[3];
     ecl_to_equ(lam, 0.0, ts_obliquity_mean_rad(t_us), s_mod);
     mod_to_eci(t_us, s_mod, sun_eci);
-    if (dist_km) {
+    if (dist_km != NULL) {
         *dist_km = 1.000001018 * (1.0 - e * e) / (1.0 + e * cos(M + C * TS_DEG2RAD)) * TS_AU_KM;
     }
     return series_span(t_us);

@@ -49,7 +49,7 @@ ts_status_t ts_refs_init(ts_refs_state_t *s, const ts_refs_config_t *c)
 
 void ts_refs_reset(ts_refs_state_t *s)
 {
-    if (s) {
+    if (s != NULL) {
         (void)memset(s, 0, sizeof *s);
     }
 }

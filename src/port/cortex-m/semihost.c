@@ -30,12 +30,12 @@ static void put_kv(const char *key, uint32_t v, int hex)
         digits[nd++] = (char)(d < 10u ? '0' + d : 'a' + d - 10u);
         v /= base;
     } while (v && nd < sizeof digits);
-    if (hex) {
+    if (hex != 0) {
         while (nd < 8u) {
             digits[nd++] = '0';
         }
     }
-    while (nd) {
+    while (nd != 0u) {
         buf[n++] = digits[--nd];
     }
     buf[n++] = '\n';

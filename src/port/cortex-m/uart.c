@@ -29,7 +29,7 @@ void tsp_uart_init(void)
 
 void tsp_uart_putc(char c)
 {
-    while (U_STATE & 1u) {
+    while ((U_STATE & 1u) != 0u) {
     }
     U_DATA = (uint8_t)c;
 }

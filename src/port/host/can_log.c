@@ -10,14 +10,14 @@ int ts_canlog_write(FILE *fp, int64_t t_us, const char *iface, const ts_can_fram
         return -1;
     }
     char id[12];
-    if (f->flags & TS_CAN_FLAG_EFF) {
+    if ((f->flags & TS_CAN_FLAG_EFF) != 0) {
         (void)snprintf(id, sizeof id, "%08" PRIX32, f->id);
     } else {
         (void)snprintf(id, sizeof id, "%03" PRIX32, f->id);
     }
     int n = fprintf(fp, "(%" PRId64 ".%06" PRId64 ") %s %s#", t_us / 1000000, t_us % 1000000,
                     iface ? iface : "can0", id);
-    if (f->flags & TS_CAN_FLAG_RTR) {
+    if ((f->flags & TS_CAN_FLAG_RTR) != 0) {
         n += fprintf(fp, "R");
     } else {
         for (unsigned i = 0; i < f->dlc; i++) {
@@ -75,7 +75,7 @@ ts_status_t ts_canlog_parse(const char *line, int64_t *t_us, char *iface, size_t
         usec > 999999 || sec < 0 || sec > INT64_MAX / 1000000 - 1) {
         return TS_ERR_ARG;
     }
-    if (t_us) {
+    if (t_us != NULL) {
         *t_us = (int64_t)sec * 1000000 + usec;
     }
     if (iface && iface_cap) {
@@ -97,7 +97,7 @@ static ts_status_t reader_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
     ts_canlog_reader_t *r = (ts_canlog_reader_t *)ctx;
     char line[256];
     (void)timeout_us;
-    while (fgets(line, sizeof line, r->fp)) {
+    while (fgets(line, sizeof line, r->fp) != NULL) {
         if (ts_canlog_parse(line, NULL, NULL, 0, f) == TS_OK) {
             r->stats.rx_frames++;
             return TS_OK;
