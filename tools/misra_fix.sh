@@ -12,6 +12,9 @@
 # Rule 10.4: an integer constant beside an unsigned or floating operand gets a u suffix or a
 #   .0 / .0f (tools/misra_fix_types.py, from cppcheck's dump and the misra addon's own essential
 #   type functions: only unsuffixed literals written in src/, nothing else).
+# Rule 14.4: if/while conditions that are a pointer or an integer compared with NULL / 0u / 0;
+# Rule 15.7: an if ... else if chain without a final else gets an empty one with a comment
+#   (same tool).
 # The edits do not change the generated code: tools/misra_objcmp.sh snap before and after, then
 # tools/misra_objcmp.sh diff (host objects, Cortex-M7 objects and PIL images compared).
 set -euo pipefail
@@ -36,4 +39,4 @@ mapfile -t v < <(grep -lE '^\s*(memset|memcpy|memmove|strcpy|ts_put_(u16|u32|i64
 [ ${#v[@]} -eq 0 ] || perl -pi -e 's/^(\s*)(memset|memcpy|memmove|strcpy|ts_put_(u16|u32|i64|f64|f32))\s*\(/$1(void)$2(/' "${v[@]}"
 python3 tools/misra_fix_types.py --build "$BUILD" "${files[@]}"
 clang-format -i "${fmt[@]}"
-echo "misra_fix: ${#files[@]} files: braces (15.6), (void) string.h calls (17.7), literal categories (10.4), clang-format done"
+echo "misra_fix: ${#files[@]} files: braces (15.6), (void) string.h calls (17.7), literal categories (10.4), explicit conditions (14.4), final else (15.7), clang-format done"

@@ -12,6 +12,8 @@ macro expansion), is rewritten:
   floating operand vs integer literal: N -> N.0 / N.0f  (exact: converted at compile time before)
 The literal must be an operand of the reported operator itself (not inside a sub-expression).
 Rule 14.4 (edit_14_4): if (p) -> if (p != NULL), if (f & M) -> if ((f & M) != 0u).
+Rule 15.7 (edits_15_7): an if ... else if chain without a final else gets an empty one with a
+comment. clang-format (tools/misra_fix.sh) lays the edits out.
 Nothing else is touched (signed/enum/bool mixes are fixed by hand or deviated). The generated
 code is unchanged (tools/misra_objcmp.sh). Idempotent: a rewritten literal no longer mismatches.
 usage: misra_fix_types.py [--build build] FILE.c ..."""
@@ -128,6 +130,27 @@ def edit_14_4(tok):
     return tok.file, tok.linenr, a + 1, old, new
 
 
+ELSE = "} else {\n/* no other case: nothing to do */\n}"
+
+
+def edits_15_7(cfg):
+    """Rule 15.7: an if ... else if chain ends with an else (the addon's misra_15_7: the '}' of
+    the last else-if body not followed by else). The else added is empty, with the comment the
+    rule asks for: same code."""
+    for scope in cfg.scopes:
+        if scope.type != "Else" or not misra.simpleMatch(scope.bodyStart, "{ if ("):
+            continue
+        if scope.bodyStart.column > 0:
+            continue
+        tok = scope.bodyStart.next.next.link
+        if not misra.simpleMatch(tok, ") {"):
+            continue
+        tok = tok.next.link
+        if misra.simpleMatch(tok, "} else") or tok.isExpandedMacro or not tok.file.startswith("src/"):
+            continue
+        yield tok.file, tok.linenr, tok.column, "}", ELSE
+
+
 def edits_of(src, build):
     with tempfile.TemporaryDirectory() as d:
         subprocess.run(["cppcheck", "--quiet", "--dump", "--std=c11", "-Iinclude", "-I" + build + "/gen",
@@ -138,6 +161,7 @@ def edits_of(src, build):
         for dump in dumps:
             data = cppcheckdata.parsedump(str(dump))
             for cfg in data.iterconfigurations():
+                out.update(edits_15_7(cfg))
                 for tok in cfg.tokenlist:
                     e = edit_14_4(tok)
                     if e:
@@ -163,7 +187,8 @@ def apply(edits):
             t = lines[line - 1]
             i = col - 1
             # the literal must stand there as a whole token (not part of a longer number/name)
-            if t[i:i + len(old)] != old or (i + len(old) < len(t) and re.match(r"[\w.]", t[i + len(old)])):
+            after = t[i + len(old):]
+            if t[i:i + len(old)] != old or re.match(r"[\w.]", after) or (new == ELSE and after.strip()):
                 print(f"misra_fix_types: {f}:{line}:{col}: '{old}' not found, skipped", file=sys.stderr)
                 continue
             lines[line - 1] = t[:i] + new + t[i + len(old):]
@@ -184,7 +209,7 @@ def main():
             total += n
             if n == 0:
                 break
-    print(f"misra_fix_types: {total} edits (10.4 literal categories, 14.4 explicit comparisons)")
+    print(f"misra_fix_types: {total} edits (10.4 literal categories, 14.4 explicit comparisons, 15.7 final else)")
     return 0
 
 

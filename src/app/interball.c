@@ -164,6 +164,8 @@ static void make_input(ts_interball_app_t *app, ts_time_us_t t_us, ts_tos_input_
                           app->sun_psi_arcmin, in->s_body);
     } else if (s->sun2.valid) {
         ts_v3_copy(in->s_body, s->sun2.s_body);
+    } else {
+        /* no other case: nothing to do */
     }
     in->mag_valid = s->mag.valid;
     if (s->mag.valid) {

@@ -9,6 +9,8 @@ double ts_wrap_pi(double a)
         r -= TS_TWO_PI;
     } else if (r <= -TS_PI) {
         r += TS_TWO_PI;
+    } else {
+        /* no other case: nothing to do */
     }
     return r;
 }

@@ -395,6 +395,8 @@ ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
             result = TS_ERR_LIMIT;
         } else if (st != TS_OK) {
             return st;
+        } else {
+            /* no other case: nothing to do */
         }
     }
     if (steps_out != NULL) {

@@ -151,6 +151,8 @@ static void step_mag_acq(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_tim
         enter(s, TS_GGACS_PH_MAG_MODE, t_us, TS_GGACS_WHY_MAG_SETTLED);
     } else if (since_s(t_us, s->t_phase_us) > c->mag_timeout_s) {
         on_timeout(s, TS_GGACS_PH_MAG_ACQ, c->mag_retries, t_us);
+    } else {
+        /* no other case: nothing to do */
     }
 }
 
@@ -213,9 +215,13 @@ static void step_gg(ts_ggacs_state_t *s, const ts_ggacs_config_t *c, ts_time_us_
             enter(s, TS_GGACS_PH_GG_MODE, t_us, TS_GGACS_WHY_GG_CAPTURED);
         } else if (since_s(t_us, s->t_phase_us) > c->gg_timeout_s) {
             enter(s, TS_GGACS_PH_HOLD, t_us, TS_GGACS_WHY_TIMEOUT_HOLD);
+        } else {
+            /* no other case: nothing to do */
         }
     } else if (wmax > c->gg_lost_rad) {
         enter(s, TS_GGACS_PH_GG_ACQ, t_us, TS_GGACS_WHY_GG_LOST);
+    } else {
+        /* no other case: nothing to do */
     }
 }
 

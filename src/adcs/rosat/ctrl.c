@@ -84,6 +84,8 @@ static void wanted_torque(const ts_rosat_ctrl_config_t *c, const ts_rosat_ctrl_i
         ts_v3_set(theta, 2.0 * q_bt[1], 2.0 * q_bt[2], 2.0 * q_bt[3]);
         ts_v3_axpy(T, -c->kp_Nm_per_rad, theta, damp); /* (C2) */
         *err_rad = ts_quat_angle(q_bt);
+    } else {
+        /* no other case: nothing to do */
     }
 }
 

@@ -42,6 +42,8 @@ static void auto_hysteresis(ts_spincoil_auto_state_t *s, const ts_spincoil_auto_
     } else if (s->active && w >= c->off_above_radps) {
         s->active = false;
         s->disables++;
+    } else {
+        /* no other case: nothing to do */
     }
 }
 

@@ -116,6 +116,8 @@ ts_status_t ts_spincoil_switch_step(ts_spincoil_switch_state_t *s,
         b_eff = ts_v3_dot(a, v);
     } else if (c->lead && s->have_prev) {
         b_eff = b + 0.5 * (b - s->prev_b_nT);
+    } else {
+        /* no other case: nothing to do */
     }
     s->prev_b_nT = b;
     s->have_prev = true;

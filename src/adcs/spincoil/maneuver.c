@@ -85,6 +85,8 @@ ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_m
         mnv_abort(s);
     } else if (in->cmd != TS_SPINCOIL_MNV_CMD_NONE) {
         st = TS_ERR_INVALID_INPUT;
+    } else {
+        /* no other case: nothing to do */
     }
     while (s->active && t_us >= s->t_end_us) {
         s->segments_done++;

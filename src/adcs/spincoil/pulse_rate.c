@@ -196,6 +196,8 @@ ts_status_t ts_spincoil_toggle_step(ts_spincoil_toggle_state_t *s,
         s->have_bit = true;
     } else if (in->valid) {
         st = TS_ERR_INVALID_INPUT; /* a bit is 0 or 1 */
+    } else {
+        /* no other case: nothing to do */
     }
     ts_spincoil_pulse_output_t po;
     (void)memset(&po, 0, sizeof po);

@@ -138,6 +138,8 @@ static void run_estimation(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_
     } else if (t_us >= s->t_win_end_us) {
         ts_tos_close_windows(s, c, t_us, in);
         ts_tos_open_windows(s, c, t_us);
+    } else {
+        /* no other case: nothing to do */
     }
     if (alg == ALG_NONE) {
         return;

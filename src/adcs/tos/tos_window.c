@@ -130,6 +130,8 @@ void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_t
         accept_solution(s, c, &sol, t_us);
     } else if (s->acc.n >= c->min_samples) {
         s->windows_refused++;
+    } else {
+        /* no other case: nothing to do */
     }
     s->window_done = true;
 }

@@ -94,6 +94,8 @@ ts_status_t ts_time_to_utc(ts_time_us_t t_us, ts_utc_t *u)
             dat = k_leap[i].tai_utc;
         } else if (i > 0u && tai_us >= change_tai_us - TS_US_PER_S) {
             in_leap = 1; /* inside the inserted second 23:59:60 */
+        } else {
+            /* no other case: nothing to do */
         }
     }
     int64_t naive_us = tai_us - (int64_t)(dat + in_leap) * TS_US_PER_S + J2000_UNIX_S * TS_US_PER_S;

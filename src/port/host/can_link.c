@@ -14,6 +14,8 @@ int ts_host_link_arg(ts_host_link_args_t *a, int argc, char **argv, int *i)
         dst = &a->slcan_path;
     } else if (strcmp(opt, "--log") == 0) {
         dst = &a->log_path;
+    } else {
+        /* no other case: nothing to do */
     }
     if (!dst) {
         return 0;
@@ -47,6 +49,8 @@ ts_status_t ts_host_link_open(ts_host_link_t *l, const ts_host_link_args_t *a, b
                           strerror(errno));
         } else if (l->dev.pty_name[0] != 0) {
             (void)fprintf(stderr, "%s: SLCAN pty %s\n", prog, l->dev.pty_name);
+        } else {
+            /* no other case: nothing to do */
         }
     } else {
         (void)fprintf(stderr, "%s: give --can IFACE or --slcan PATH\n", prog);
