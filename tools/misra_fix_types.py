@@ -9,7 +9,8 @@ macro expansion), is rewritten:
   unsigned operand vs signed literal:  N -> Nu     the other operand is unsigned int or wider
                                                    (the literal was converted to it already), or
                                                    any unsigned type in a comparison
-  floating operand vs integer literal: N -> N.0 / N.0f  (exact: converted at compile time before)
+  floating operand vs integer literal: N -> N.0 / N.0f  (exact: converted at compile time before);
+                                       -N -> -N.0 beside a double
 The literal must be an operand of the reported operator itself (not inside a sub-expression).
 Rule 14.4 (edit_14_4): if (p) -> if (p != NULL), if (f & M) -> if ((f & M) != 0u).
 Rule 15.7 (edits_15_7): an if ... else if chain without a final else gets an empty one with a
@@ -75,7 +76,26 @@ def edit_for(tok, lit, lit_cat, other_cat):
     whole of it) is an unsigned int or wider (the usual arithmetic conversions made the literal
     unsigned already), or, for a comparison, any unsigned type (a promoted unsigned char/short is
     never negative), or a float/double (the integer converted exactly)."""
+    up = lit.astParent if lit is not None else None
+    if lit and lit.isNumber and up is not None and up.str == "-" and up.astOperand2 is None and up.astParent is tok:
+        lit = up  # the addon pairs the N of -N (its pair() descends into the unary minus)
+    if lit and lit.str == "-" and lit.astOperand2 is None and lit.astParent is tok and other_cat == "float":
+        # -N beside a floating operand: the N under the unary minus becomes N.0 (same value)
+        other = tok.astOperand2 if lit is tok.astOperand1 else tok.astOperand1
+        num = lit.astOperand1
+        if (num is None or not num.isNumber or not num.isInt or num.isExpandedMacro or
+                not re.match(r"^[1-9][0-9]*$|^0$", num.str) or other.valueType is None):
+            return None
+        if other.valueType.type == "double" and not other.isExpandedMacro:
+            return num, num.str + ".0"
+        return None
     if not lit or not lit.isNumber or not lit.isInt or lit.isExpandedMacro:
+        return None
+    if (re.match(r"^-[1-9][0-9]*$", lit.str) and lit.astParent is tok and other_cat == "float"
+            and len(lit.str) <= 15):  # cppcheck folds -N into one token
+        other = tok.astOperand2 if lit is tok.astOperand1 else tok.astOperand1
+        if other.valueType and other.valueType.type == "double" and not other.isExpandedMacro:
+            return lit, lit.str + ".0"
         return None
     if not LIT.match(lit.str) or lit_cat != "signed" or lit.astParent is not tok:
         return None
@@ -88,12 +108,12 @@ def edit_for(tok, lit, lit_cat, other_cat):
     if other_cat == "unsigned" and vt.sign == "unsigned" and (vt.type in WIDE or tok.isComparisonOp):
         if int(lit.str, 0) > 0xFFFFFFFF:
             return None
-        return lit.str + "u"
+        return lit, lit.str + "u"
     if other_cat == "float" and not lit.str.lower().startswith("0x") and len(lit.str) <= 15:
         if vt.type == "float":
-            return lit.str + ".0f"
+            return lit, lit.str + ".0f"
         if vt.type == "double":
-            return lit.str + ".0"
+            return lit, lit.str + ".0"
     return None
 
 
@@ -168,9 +188,9 @@ def edits_of(src, build):
                         out.add(e)
                 for tok, o1, e1, o2, e2 in violations(cfg):
                     for lit, lc, oc in ((o1, e1, e2), (o2, e2, e1)):
-                        new = edit_for(tok, lit, lc, oc)
-                        if new and lit.file.startswith("src/"):
-                            out.add((lit.file, lit.linenr, lit.column, lit.str, new))
+                        e = edit_for(tok, lit, lc, oc)
+                        if e and e[0].file.startswith("src/"):
+                            out.add((e[0].file, e[0].linenr, e[0].column, e[0].str, e[1]))
         for ext in (".dump", ".ctu-info"):  # --dump writes these beside the source
             Path(src + ext).unlink(missing_ok=True)
         return out
@@ -186,6 +206,8 @@ def apply(edits):
         for line, col, old, new in sorted(es, reverse=True):
             t = lines[line - 1]
             i = col - 1
+            if old.startswith("-") and t[i:i + len(old)] != old and t[i - 1:i - 1 + len(old)] == old:
+                i -= 1  # a folded -N token is placed at its digits
             # the literal must stand there as a whole token (not part of a longer number/name)
             after = t[i + len(old):]
             if t[i:i + len(old)] != old or re.match(r"[\w.]", after) or (new == ELSE and after.strip()):

@@ -48,9 +48,8 @@ static const char *const k_orbit_keys[6] = {"orbit.r0_x_km",   "orbit.r0_y_km",
 static void set_zonals(ts_orbit_config_t *c, unsigned degree)
 {
     const uint32_t zonals = TS_ORBIT_F_J2 | TS_ORBIT_F_J3 | TS_ORBIT_F_J4;
-    const uint32_t want = degree >= 4u   ? zonals
-                          : degree == 3u ? (TS_ORBIT_F_J2 | TS_ORBIT_F_J3)
-                                         : TS_ORBIT_F_J2;
+    const uint32_t j2j3 = TS_ORBIT_F_J2 | TS_ORBIT_F_J3, j2 = TS_ORBIT_F_J2;
+    const uint32_t want = degree >= 4u ? zonals : degree == 3u ? j2j3 : j2;
     c->forces.flags = (c->forces.flags & ~zonals) | want;
 }
 

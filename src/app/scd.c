@@ -87,7 +87,7 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
     } else if (strcmp(p, "_dur_s") == 0 && v > 0.0 && v <= 86400.0) {
         a->plan[i].dur_s = (int32_t)v;
         a->plan[i].given |= 2u;
-    } else if (strcmp(p, "_u") == 0 && v >= -1 && v <= 1.0) {
+    } else if (strcmp(p, "_u") == 0 && v >= -1.0 && v <= 1.0) {
         a->plan[i].u = (int8_t)v;
         a->plan[i].given |= 4u;
     } else {
@@ -190,7 +190,7 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
         a->gyro_cfg.min_perp_ratio = v;
     } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0.0) {
         a->bias_tau_s = v; /* 0: no bias correction */
-    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1.0 || v == -1)) {
+    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1.0 || v == -1.0)) {
         a->sw_cfg.spin_axis_body[2] = v;
         a->bias_cfg.spin_axis_body[2] = v;
     } else {

@@ -37,7 +37,10 @@ size_t ts_slcan_encode(const ts_can_frame_t *f, char *out, size_t cap)
         return 0;
     }
     bool eff = (f->flags & TS_CAN_FLAG_EFF) != 0u, rtr = (f->flags & TS_CAN_FLAG_RTR) != 0u;
-    unsigned id_digits = eff ? 8u : 3u;
+    unsigned id_digits = 3u;
+    if (eff) {
+        id_digits = 8u;
+    }
     size_t n = 1u + id_digits + 1u + (rtr ? 0u : 2u * f->dlc) + 1u;
     if (cap < n + 1u) {
         return 0;
@@ -46,7 +49,7 @@ size_t ts_slcan_encode(const ts_can_frame_t *f, char *out, size_t cap)
     out[0] = KIND[rtr][eff];
     put_hex(&out[1], f->id, id_digits);
     out[1u + id_digits] = HEX[f->dlc];
-    size_t k = 2u + id_digits;
+    size_t k = 2u + (size_t)id_digits;
     for (unsigned i = 0; !rtr && i < f->dlc; i++, k += 2u) {
         put_hex(&out[k], f->data[i], 2u);
     }
@@ -79,7 +82,10 @@ ts_status_t ts_slcan_decode(const char *line, size_t n, ts_can_frame_t *f)
         return TS_ERR_EMPTY;
     }
     bool eff = k == 'T' || k == 'R', rtr = k == 'r' || k == 'R';
-    size_t id_digits = eff ? 8u : 3u;
+    size_t id_digits = 3u;
+    if (eff) {
+        id_digits = 8u;
+    }
     uint32_t id, dlc;
     if (n < 2u + id_digits || parse_hex(&line[1], id_digits, &id) != TS_OK ||
         parse_hex(&line[1u + id_digits], 1u, &dlc) != TS_OK || dlc > 8u) {
@@ -121,10 +127,10 @@ ts_status_t ts_slcan_rx_byte(ts_slcan_rx_t *rx, uint8_t c, ts_can_frame_t *f)
     if (!rx || !f) {
         return TS_ERR_ARG;
     }
-    if (c == '\n' && rx->n == 0u) {
+    if (c == (uint8_t)'\n' && rx->n == 0u) {
         return TS_ERR_EMPTY; /* tolerate CR LF line ends */
     }
-    if (c != '\r' && c != '\n') {
+    if (c != (uint8_t)'\r' && c != (uint8_t)'\n') {
         if (rx->n < sizeof rx->line) {
             rx->line[rx->n++] = (char)c;
         } else {

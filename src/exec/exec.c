@@ -233,7 +233,7 @@ ts_status_t ts_exec_step(ts_exec_t *ex, ts_time_us_t t_us)
         if ((ex->frame + tk->divisor - tk->offset) % tk->divisor != 0u) {
             continue;
         }
-        const uint32_t i0 = ex->icount ? ex->icount() : 0u;
+        const uint32_t i0 = (ex->icount != NULL) ? ex->icount() : 0u;
         ts_status_t st = tk->fn(tk->ctx, ex, t_us);
         if (ex->icount != NULL) {
             const uint32_t d = ex->icount() - i0;

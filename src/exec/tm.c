@@ -37,7 +37,7 @@ ts_status_t ts_tm_push(ts_tm_buf_t *tm, uint8_t type, uint8_t subtype, ts_time_u
         return TS_ERR_ARG;
     }
     const size_t k = (size_t)(def - ts_pus_tm_defs);
-    if (tm->disabled & (UINT32_C(1) << k)) {
+    if ((tm->disabled & (UINT32_C(1) << k)) != 0u) {
         return TS_OK;
     }
     tm->seq++;

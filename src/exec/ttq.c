@@ -34,9 +34,9 @@ ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
     }
     /* insert after every item with t <= tc->t (stable for equal tags) */
     uint16_t pos = q->count;
-    while (pos > 0u && q->items[pos - 1].t_us > tc->t_us) {
-        q->items[pos] = q->items[pos - 1];
-        q->req_seq[pos] = q->req_seq[pos - 1];
+    while (pos > 0u && q->items[pos - 1u].t_us > tc->t_us) {
+        q->items[pos] = q->items[pos - 1u];
+        q->req_seq[pos] = q->req_seq[pos - 1u];
         pos--;
     }
     q->items[pos] = *tc;
@@ -56,8 +56,8 @@ ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
     }
     *out = q->items[0];
     q->popped_req = q->req_seq[0];
-    (void)memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
-    (void)memmove(&q->req_seq[0], &q->req_seq[1], (size_t)(q->count - 1) * sizeof q->req_seq[0]);
+    (void)memmove(&q->items[0], &q->items[1], ((size_t)q->count - 1u) * sizeof q->items[0]);
+    (void)memmove(&q->req_seq[0], &q->req_seq[1], ((size_t)q->count - 1u) * sizeof q->req_seq[0]);
     q->count--;
     return TS_OK;
 }
@@ -93,8 +93,8 @@ void ts_ttq_set_last_req(ts_ttq_t *q, const ts_tc_t *tc, uint16_t seq_ctrl)
 {
     /* the inserted item is the last one equal to tc (stable order for equal time tags) */
     for (uint16_t i = q->count; i > 0u; i--) {
-        if (tc_equal(&q->items[i - 1], tc)) {
-            q->req_seq[i - 1] = seq_ctrl;
+        if (tc_equal(&q->items[i - 1u], tc)) {
+            q->req_seq[i - 1u] = seq_ctrl;
             return;
         }
     }

@@ -3,7 +3,7 @@
 #include <string.h>
 #include "topspin/math.h"
 
-#define TRI(i, j) ((i) * ((i) + 1) / 2 + (j))
+#define TRI(i, j) ((i) * ((i) + 1u) / 2u + (j))
 
 static ts_status_t cond_status(double cond, double cond_limit, double *cond_est)
 {
@@ -59,7 +59,8 @@ ts_status_t ts_cholesky_solve(size_t n, const double *N, const double *b, double
         }
         z[i] = s / L[TRI(i, i)];
     }
-    for (size_t ii = n; ii-- > 0;) { /* L^T x = z */
+    for (size_t jj = n; jj > 0u; jj--) { /* L^T x = z, ii = n-1 down to 0 */
+        const size_t ii = jj - 1u;
         double s = z[ii];
         for (size_t k = ii + 1u; k < n; k++) {
             s -= L[TRI(k, ii)] * x[k];
@@ -138,7 +139,8 @@ ts_status_t ts_qr_lstsq(size_t m, size_t n, const double *A, const double *y, do
         rmin = fmin(rmin, fabs(diag[j]));
         rmax = fmax(rmax, fabs(diag[j]));
     }
-    for (size_t ii = n; ii-- > 0;) {
+    for (size_t jj = n; jj > 0u; jj--) { /* ii = n-1 down to 0 */
+        const size_t ii = jj - 1u;
         double s = qy[ii];
         for (size_t k = ii + 1u; k < n; k++) {
             s -= R[ii * n + k] * x[k];

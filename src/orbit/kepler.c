@@ -77,7 +77,7 @@ static double clock_mean(double e, ts_orbit_sundman_t p)
     for (int k = 0; k < N; k++) {
         sum += clock_weight(e, TS_TWO_PI * k / N, p);
     }
-    return sum / N;
+    return sum / (double)N;
 }
 
 /* int_{E0}^{E1} weight dE: whole revolutions from the mean, the remainder by Simpson's rule. */
@@ -85,10 +85,10 @@ static double clock_integral(double e, double E0, double E1, ts_orbit_sundman_t 
 {
     enum { N = 128 };
     const double revs = floor((E1 - E0) / TS_TWO_PI);
-    const double a = E0 + revs * TS_TWO_PI, h = (E1 - a) / N;
+    const double a = E0 + revs * TS_TWO_PI, h = (E1 - a) / (double)N;
     double part = clock_weight(e, a, p) + clock_weight(e, E1, p);
     for (int k = 1; k < N; k++) {
-        part += (k % 2 ? 4.0 : 2.0) * clock_weight(e, a + h * k, p);
+        part += ((k % 2) != 0 ? 4.0 : 2.0) * clock_weight(e, a + (h * (double)k), p);
     }
     return revs * TS_TWO_PI * clock_mean(e, p) + part * h / 3.0;
 }

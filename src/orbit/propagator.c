@@ -383,8 +383,11 @@ ts_status_t ts_orbit_propagate(ts_orbit_state_t *s, const ts_orbit_config_t *c,
     for (uint32_t k = 0;; k++) {
         const double short_s = duration_s - s->node.t_s;
         const double last_s = s->has_prev ? s->node.t_s - s->prev.t_s : 0.0;
-        if (c->regularized ? (short_s <= 1e-3 * last_s && (k >= n_steps || short_s <= 0.0))
-                           : k >= n_steps) {
+        bool done = k >= n_steps;
+        if (c->regularized) {
+            done = short_s <= 1e-3 * last_s && (done || short_s <= 0.0);
+        }
+        if (done) {
             break;
         }
         if (k >= n_max) {

@@ -31,7 +31,7 @@ double ts_spincoil_unfold_rate(double apparent_radps, double ref_radps, ts_time_
     double best = apparent_radps, best_err = INFINITY;
     for (int k = -1; k <= 1; k++) {
         for (int sgn = -1; sgn <= 1; sgn += 2) {
-            double cand = (n + k) * ws + sgn * apparent_radps;
+            double cand = (n + (double)k) * ws + ((double)sgn * apparent_radps);
             double err = fabs(cand - ref_radps);
             if (cand >= 0.0 && err < best_err) {
                 best_err = err;
@@ -120,13 +120,14 @@ static double base_period_s(const ts_spincoil_maggyro_state_t *s)
     uint8_t m = 0;
     for (uint8_t i = 1; i < s->n; i++) {
         uint8_t a = idx(s, i);
-        for (uint8_t j = i; j-- > 0;) {
+        for (uint8_t jj = i; jj > 0u; jj--) { /* j = i-1 down to 0 */
+            const uint8_t j = (uint8_t)(jj - 1u);
             uint8_t b = idx(s, j);
             if (s->quarter[b] == s->quarter[a]) {
                 double v = (double)(s->t_us[a] - s->t_us[b]) * 1e-6;
                 uint8_t k = m++;
-                while (k > 0u && d[k - 1] > v) { /* insertion sort */
-                    d[k] = d[k - 1];
+                while (k > 0u && d[k - 1u] > v) { /* insertion sort */
+                    d[k] = d[k - 1u];
                     k--;
                 }
                 d[k] = v;
@@ -134,7 +135,7 @@ static double base_period_s(const ts_spincoil_maggyro_state_t *s)
             }
         }
     }
-    return m > 0u ? d[m / 2] : 0.0;
+    return m > 0u ? d[m / 2u] : 0.0;
 }
 
 /* Does "period = p0 / k" explain every crossing as the next quarter turn? */
@@ -144,7 +145,8 @@ static bool hypothesis_explains(const ts_spincoil_maggyro_state_t *s,
     for (uint8_t i = 1; i < s->n; i++) {
         uint8_t a = idx(s, i), b = idx(s, (uint8_t)(i - 1u));
         double x = 4.0 * (double)(s->t_us[a] - s->t_us[b]) * 1e-6 / period_s;
-        double r = (double)((s->quarter[a] + 4u - s->quarter[b]) % 4u);
+        const uint32_t r_q = (s->quarter[a] + 4u - s->quarter[b]) % 4u;
+        double r = (double)r_q;
         double adv = r + 4.0 * floor((x - r) / 4.0 + 0.5); /* nearest advance of that residue */
         if (fabs(x - adv) > c->slot_tol || adv != 1.0) {
             return false; /* an unexplained crossing or an unexplained gap */
@@ -223,7 +225,8 @@ static uint8_t window_apparent(ts_spincoil_maggyro_state_t *s,
     }
     s->hypotheses = 0;
     for (int k = 1; k <= 3; k++) {
-        s->hypotheses = (uint8_t)(s->hypotheses + (hypothesis_explains(s, c, p0 / k) ? 1u : 0u));
+        s->hypotheses =
+            (uint8_t)(s->hypotheses + (hypothesis_explains(s, c, p0 / (double)k) ? 1u : 0u));
     }
     if (s->hypotheses != 1u) {
         return TS_SPINCOIL_MAG_AMBIGUOUS;

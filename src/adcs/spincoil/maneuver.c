@@ -68,7 +68,7 @@ static void mnv_abort(ts_spincoil_mnv_state_t *s)
 
 uint8_t ts_spincoil_mnv_remaining(const ts_spincoil_mnv_state_t *s)
 {
-    return s->n > s->next ? (uint8_t)(s->n - s->next) : 0;
+    return s->n > s->next ? (uint8_t)(s->n - s->next) : 0u;
 }
 
 ts_status_t ts_spincoil_mnv_step(ts_spincoil_mnv_state_t *s, const ts_spincoil_mnv_config_t *c,
@@ -162,12 +162,12 @@ ts_spincoil_tc_mnv_block_decode(const uint8_t *data, size_t len, uint16_t *id,
         return TS_ERR_ARG;
     }
     for (uint8_t i = 0; i < count; i++) {
-        int8_t u = (int8_t)data[3 + 5 * i];
+        int8_t u = (int8_t)data[3u + (5u * i)];
         if (u < -1 || u > 1) {
             return TS_ERR_RANGE;
         }
         entries[i].polarity = u;
-        entries[i].duration_s = ts_get_u32(&data[4 + 5 * i]);
+        entries[i].duration_s = ts_get_u32(&data[4u + (5u * i)]);
     }
     *id = ts_get_u16(data);
     *n = count;

@@ -81,7 +81,7 @@ static void push_interval(ts_spincoil_pulse_state_t *s, const ts_spincoil_pulse_
         s->n--;
     }
     s->intervals_us[s->head] = dt;
-    s->head = (uint8_t)((s->head + 1) % TS_SPINCOIL_PULSE_WINDOW);
+    s->head = (uint8_t)((s->head + 1u) % TS_SPINCOIL_PULSE_WINDOW);
     s->n++;
     s->sum_us += dt;
 }

@@ -11,8 +11,8 @@ size_t ts_put_u16(uint8_t *p, uint16_t v)
 
 size_t ts_put_u32(uint8_t *p, uint32_t v)
 {
-    for (int i = 0; i < 4; i++) {
-        p[i] = (uint8_t)(v >> (24 - 8 * i));
+    for (unsigned i = 0u; i < 4u; i++) {
+        p[i] = (uint8_t)(v >> (24u - (8u * i)));
     }
     return 4;
 }
@@ -20,8 +20,9 @@ size_t ts_put_u32(uint8_t *p, uint32_t v)
 size_t ts_put_i64(uint8_t *p, int64_t v)
 {
     uint64_t u = (uint64_t)v;
-    for (int i = 0; i < 8; i++) {
-        p[i] = (uint8_t)(u >> (56 - 8 * i));
+    for (unsigned i = 0u; i < 8u; i++) {
+        const unsigned sh = 56u - (8u * i);
+        p[i] = (uint8_t)(u >> sh);
     }
     return 8;
 }

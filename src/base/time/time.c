@@ -1,12 +1,13 @@
 /* Onboard time conversions (definitions in include/topspin/time.h). */
 #include <math.h>
 #include <stddef.h>
+#include <stdbool.h>
 #include "topspin/time.h"
 
 /* Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil). */
 static int64_t days_from_civil(int64_t y, int64_t m, int64_t d)
 {
-    y -= m <= 2;
+    y -= (m <= 2) ? 1 : 0;
     int64_t era = (y >= 0 ? y : y - 399) / 400;
     int64_t yoe = y - era * 400;
     int64_t doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
@@ -55,7 +56,7 @@ static int tai_utc_for_utc_day(int64_t day)
 static int days_in_month(int y, int m)
 {
     static const int dm[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-    int leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
     return (m == 2 && leap) ? 29 : dm[m - 1];
 }
 
@@ -98,7 +99,8 @@ ts_status_t ts_time_to_utc(ts_time_us_t t_us, ts_utc_t *u)
             /* no other case: nothing to do */
         }
     }
-    int64_t naive_us = tai_us - (int64_t)(dat + in_leap) * TS_US_PER_S + J2000_UNIX_S * TS_US_PER_S;
+    int64_t naive_us =
+        tai_us - ((int64_t)dat + (int64_t)in_leap) * TS_US_PER_S + J2000_UNIX_S * TS_US_PER_S;
     int64_t day = naive_us >= 0 ? naive_us / TS_US_PER_DAY : -((-naive_us - 1) / TS_US_PER_DAY) - 1;
     int64_t us_of_day = naive_us - day * TS_US_PER_DAY;
     if (in_leap != 0) {
@@ -155,7 +157,7 @@ static int parse_uint(const char **p, int ndig, int *out)
         if (c < '0' || c > '9') {
             return 0;
         }
-        v = v * 10 + (c - '0');
+        v = (v * 10) + ((int)c - (int)'0');
     }
     *p += ndig;
     *out = v;
@@ -193,7 +195,8 @@ ts_status_t ts_time_parse_iso8601(const char *s, ts_time_us_t *t_us)
             return TS_ERR_ARG;
         }
         while (*p >= '0' && *p <= '9') {
-            frac += (*p - '0') * scale;
+            const int digit = (int)*p - (int)'0';
+            frac += (double)digit * scale;
             scale *= 0.1;
             p++;
         }
@@ -204,7 +207,7 @@ ts_status_t ts_time_parse_iso8601(const char *s, ts_time_us_t *t_us)
     if (*p != '\0') {
         return TS_ERR_ARG;
     }
-    u.second = sec + frac;
+    u.second = (double)sec + frac;
     ts_status_t st = ts_time_from_utc(&u, t_us);
     return st == TS_OK ? TS_OK : TS_ERR_ARG;
 }

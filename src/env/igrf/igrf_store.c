@@ -68,7 +68,7 @@ static ts_status_t on_segment(ts_igrf_store_t *s, const uint8_t *d, size_t len)
         return TS_ERR_STATE;
     }
     for (unsigned k = 0; k < n; k++) {
-        const int32_t v = (int32_t)ts_get_u32(d + 2 + (size_t)4 * k);
+        const int32_t v = (int32_t)ts_get_u32(&d[2u + (4u * (size_t)k)]);
         *word_slot(&s->staged, first + k) = (double)v / SCALE;
     }
     s->crc_running = ts_crc32(s->crc_running, d + 2, len - 2U);

@@ -27,7 +27,7 @@ static void put_kv(const char *key, uint32_t v, int hex)
     uint32_t nd = 0, base = hex ? 16u : 10u;
     do {
         uint32_t d = v % base;
-        digits[nd++] = (char)(d < 10u ? '0' + d : 'a' + d - 10u);
+        digits[nd++] = "0123456789abcdef"[d]; /* d < base <= 16 */
         v /= base;
     } while (v && nd < sizeof digits);
     if (hex != 0) {

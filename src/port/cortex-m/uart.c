@@ -39,7 +39,8 @@ int tsp_uart_getc(void)
     if (!(U_STATE & 2u)) {
         return -1;
     }
-    return (int)(U_DATA & 0xFFu);
+    const uint32_t d = U_DATA & 0xFFu;
+    return (int)d;
 }
 
 static ts_status_t uart_send(void *ctx, const ts_can_frame_t *f)

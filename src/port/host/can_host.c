@@ -260,8 +260,9 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
     for (;;) {
         int r = wait_readable(h->fd, deadline, timeout_us);
         if (r <= 0) {
-            h->stats.timeouts += r == 0 && timeout_us != 0; /* a poll finding nothing is none */
-            h->stats.rx_errors += r < 0;
+            h->stats.timeouts +=
+                (r == 0 && timeout_us != 0) ? 1u : 0u; /* a poll finding nothing is none */
+            h->stats.rx_errors += (r < 0) ? 1u : 0u;
             return TS_ERR_EMPTY;
         }
         struct can_frame cf;
@@ -277,7 +278,7 @@ static ts_status_t sock_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadli
             h->stats.rx_errors++;
             continue;
         }
-        if (cf.can_id & CAN_ERR_FLAG) {
+        if ((cf.can_id & CAN_ERR_FLAG) != 0u) {
             h->stats.error_frames++;
             if ((cf.can_id & CAN_ERR_CRTL) && (cf.data[1] & CAN_ERR_CRTL_RX_OVERFLOW)) {
                 h->stats.dropped++;
@@ -327,8 +328,8 @@ static ts_status_t slcan_recv(ts_host_can_t *h, ts_can_frame_t *f, int64_t deadl
             continue;
         }
         if (r <= 0 || n <= 0) {
-            h->stats.timeouts += r == 0 && timeout_us != 0;
-            h->stats.rx_errors += r != 0;
+            h->stats.timeouts += (r == 0 && timeout_us != 0) ? 1u : 0u;
+            h->stats.rx_errors += (r != 0) ? 1u : 0u;
             return TS_ERR_EMPTY; /* timeout, or the peer went away */
         }
         h->rx_pos = 0;

@@ -53,7 +53,8 @@ static ts_status_t parse_frame(const char *p, ts_can_frame_t *f)
         return ts_can_frame_check(f);
     }
     while (ts_hex_digit(d[0]) >= 0 && ts_hex_digit(d[1]) >= 0 && f->dlc < 8u) {
-        f->data[f->dlc++] = (uint8_t)(ts_hex_digit(d[0]) * 16 + ts_hex_digit(d[1]));
+        const uint32_t hi = (uint32_t)ts_hex_digit(d[0]), lo = (uint32_t)ts_hex_digit(d[1]);
+        f->data[f->dlc++] = (uint8_t)((hi * 16u) + lo);
         d += 2;
     }
     if (*d && *d != '\n' && *d != '\r' && *d != ' ') {
@@ -79,7 +80,7 @@ ts_status_t ts_canlog_parse(const char *line, int64_t *t_us, char *iface, size_t
         *t_us = (int64_t)sec * 1000000 + usec;
     }
     if (iface && iface_cap) {
-        strncpy(iface, ifn, iface_cap - 1u);
+        (void)strncpy(iface, ifn, iface_cap - 1u);
         iface[iface_cap - 1u] = '\0';
     }
     return parse_frame(fr, f);
