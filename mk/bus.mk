@@ -56,10 +56,12 @@ CLEAN_EXTRA += $(BUS_VM)
 CAN_HOST_WRAP := -Wl,--wrap=write,--wrap=read,--wrap=poll,--wrap=nanosleep,--wrap=socket \
 	-Wl,--wrap=setsockopt,--wrap=bind,--wrap=if_nametoindex
 $(HOST)/test/test_can_host: $(HOST)/obj/test/unit/test_can_host.o $(TEST_COMMON_OBJ) \
-		$(HOST)/obj/src/port/host/can_host.o $(LIB)
+		$(HOST)/obj/src/port/host/can_host.o $(HOST)/obj/src/port/host/can_link.o \
+		$(HOST)/obj/src/port/host/can_log.o $(LIB)
 	@mkdir -p $(@D)
 	$(CC) $(HOST_CFLAGS) $^ $(HEAP_WRAP) $(CAN_HOST_WRAP) $(CUNIT_LIBS) -lm -o $@
 $(ASAN)/test/test_can_host: $(ASAN)/obj/test/unit/test_can_host.o $(TEST_COMMON_OBJ_ASAN) \
-		$(ASAN)/obj/src/port/host/can_host.o $(LIB_ASAN)
+		$(ASAN)/obj/src/port/host/can_host.o $(ASAN)/obj/src/port/host/can_link.o \
+		$(ASAN)/obj/src/port/host/can_log.o $(LIB_ASAN)
 	@mkdir -p $(@D)
 	$(CC) $(HOST_CFLAGS) $(SAN_FLAGS) $^ $(HEAP_WRAP) $(CAN_HOST_WRAP) $(CUNIT_LIBS) -lm -o $@

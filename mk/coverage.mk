@@ -21,7 +21,8 @@ $(COV)/test/%: $(COV)/obj/test/unit/%.o $(call obj,$(COV),$(TEST_COMMON_SRC)) $(
 	@$(CC) $(COV_CFLAGS) $^ $(CUNIT_LIBS) -lm -o $@
 # the SocketCAN transport suite links the host transport with its system calls wrapped
 $(COV)/test/test_can_host: $(COV)/obj/test/unit/test_can_host.o \
-		$(call obj,$(COV),$(TEST_COMMON_SRC)) $(COV)/obj/src/port/host/can_host.o $(COV_LIB)
+		$(call obj,$(COV),$(TEST_COMMON_SRC)) $(COV)/obj/src/port/host/can_host.o \
+		$(COV)/obj/src/port/host/can_link.o $(COV)/obj/src/port/host/can_log.o $(COV_LIB)
 	@mkdir -p $(@D)
 	@$(CC) $(COV_CFLAGS) $^ $(CAN_HOST_WRAP) $(CUNIT_LIBS) -lm -o $@
 

@@ -12,6 +12,8 @@
 #include <fcntl.h>
 #include <net/if.h>
 #include <poll.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
 #include <termios.h>
@@ -514,6 +516,34 @@ static void test_slcan_pty_counters(void)
     ts_host_can_close(&h);
 }
 
+/* ts_host_link_close: a candump log whose last buffered frames cannot be written (/dev/full:
+ * the write happens at fclose) is reported on stderr, not dropped silently (MISRA 17.7 fix). */
+static void test_link_close_reports_lost_log(void)
+{
+    ts_host_link_t l;
+    memset(&l, 0, sizeof l);
+    l.dev.fd = -1;
+    l.log = fopen("/dev/full", "w");
+    CU_ASSERT_PTR_NOT_NULL_FATAL(l.log);
+    fputs("(0.000000) can0 123#00\n", l.log); /* buffered */
+    char path[] = "/tmp/test_can_host_stderr_XXXXXX";
+    int fd = mkstemp(path);
+    CU_ASSERT_FATAL(fd >= 0);
+    fflush(stderr);
+    int saved = dup(2);
+    dup2(fd, 2);
+    ts_host_link_close(&l);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    char msg[256] = {0};
+    ssize_t n = pread(fd, msg, sizeof msg - 1, 0);
+    close(fd);
+    unlink(path);
+    CU_ASSERT(n > 0 && strstr(msg, "can log: closing failed") != NULL);
+    CU_ASSERT_PTR_NULL(l.log);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -528,6 +558,7 @@ int main(void)
         {"error frames counted and skipped, short reads, peer gone",
          test_error_frames_counted_and_skipped},
         {"SLCAN pty: frames, malformed lines, timeouts, peer gone", test_slcan_pty_counters},
+        {"link close: a lost candump log is reported", test_link_close_reports_lost_log},
     };
     return TS_RUN_SUITE("can_host", cases);
 }
