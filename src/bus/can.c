@@ -138,7 +138,7 @@ uint64_t ts_can_get_bits(const uint8_t data[8], unsigned start, unsigned len)
 static void signal_range(const ts_can_signal_t *sig, int64_t *lo, int64_t *hi)
 {
     if (sig->len >= 64u) {
-        *lo = sig->is_signed ? INT64_MIN : 0;
+        *lo = sig->is_signed ? INT64_MIN : 0u;
         *hi = INT64_MAX;
     } else if (sig->is_signed) {
         *hi = (int64_t)((UINT64_C(1) << (sig->len - 1u)) - 1u);
@@ -174,7 +174,7 @@ ts_status_t ts_can_pack_raw(const ts_can_msg_t *m, const int64_t *raw, ts_can_fr
     if (!m || !raw || !f) {
         return TS_ERR_ARG;
     }
-    memset(f, 0, sizeof *f);
+    (void)memset(f, 0, sizeof *f);
     f->id = m->id;
     f->dlc = m->dlc;
     f->flags = TS_CAN_FLAG_EFF;

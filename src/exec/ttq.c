@@ -4,7 +4,7 @@
 
 void ts_ttq_init(ts_ttq_t *q)
 {
-    memset(q, 0, sizeof *q);
+    (void)memset(q, 0, sizeof *q);
 }
 
 static bool tc_equal(const ts_tc_t *a, const ts_tc_t *b)
@@ -15,8 +15,9 @@ static bool tc_equal(const ts_tc_t *a, const ts_tc_t *b)
 
 ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
 {
-    if (!q || !tc || tc->len > TS_TC_MAX_DATA)
+    if (!q || !tc || tc->len > TS_TC_MAX_DATA) {
         return TS_ERR_ARG;
+    }
     if (tc->t_us < now_us) {
         q->rejected_past++;
         return TS_ERR_TIME;
@@ -33,9 +34,9 @@ ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
     }
     /* insert after every item with t <= tc->t (stable for equal tags) */
     uint16_t pos = q->count;
-    while (pos > 0 && q->items[pos - 1].t_us > tc->t_us) {
-        q->items[pos] = q->items[pos - 1];
-        q->req_seq[pos] = q->req_seq[pos - 1];
+    while (pos > 0u && q->items[pos - 1u].t_us > tc->t_us) {
+        q->items[pos] = q->items[pos - 1u];
+        q->req_seq[pos] = q->req_seq[pos - 1u];
         pos--;
     }
     q->items[pos] = *tc;
@@ -47,22 +48,25 @@ ts_status_t ts_ttq_insert(ts_ttq_t *q, const ts_tc_t *tc, ts_time_us_t now_us)
 
 ts_status_t ts_ttq_pop_due(ts_ttq_t *q, ts_time_us_t now_us, ts_tc_t *out)
 {
-    if (!q || !out)
+    if (!q || !out) {
         return TS_ERR_ARG;
-    if (q->count == 0 || q->items[0].t_us > now_us)
+    }
+    if (q->count == 0u || q->items[0].t_us > now_us) {
         return TS_ERR_EMPTY;
+    }
     *out = q->items[0];
     q->popped_req = q->req_seq[0];
-    memmove(&q->items[0], &q->items[1], (size_t)(q->count - 1) * sizeof q->items[0]);
-    memmove(&q->req_seq[0], &q->req_seq[1], (size_t)(q->count - 1) * sizeof q->req_seq[0]);
+    (void)memmove(&q->items[0], &q->items[1], ((size_t)q->count - 1u) * sizeof q->items[0]);
+    (void)memmove(&q->req_seq[0], &q->req_seq[1], ((size_t)q->count - 1u) * sizeof q->req_seq[0]);
     q->count--;
     return TS_OK;
 }
 
 ts_status_t ts_ttq_remove_at(ts_ttq_t *q, uint16_t i)
 {
-    if (!q || i >= q->count)
+    if (!q || i >= q->count) {
         return TS_ERR_ARG;
+    }
     const size_t n = (size_t)(q->count - i - 1u);
     (void)memmove(&q->items[i], &q->items[i + 1u], n * sizeof q->items[0]);
     (void)memmove(&q->req_seq[i], &q->req_seq[i + 1u], n * sizeof q->req_seq[0]);
@@ -88,9 +92,9 @@ uint16_t ts_ttq_remove_opcodes(ts_ttq_t *q, uint16_t first, uint16_t last)
 void ts_ttq_set_last_req(ts_ttq_t *q, const ts_tc_t *tc, uint16_t seq_ctrl)
 {
     /* the inserted item is the last one equal to tc (stable order for equal time tags) */
-    for (uint16_t i = q->count; i > 0; i--) {
-        if (tc_equal(&q->items[i - 1], tc)) {
-            q->req_seq[i - 1] = seq_ctrl;
+    for (uint16_t i = q->count; i > 0u; i--) {
+        if (tc_equal(&q->items[i - 1u], tc)) {
+            q->req_seq[i - 1u] = seq_ctrl;
             return;
         }
     }

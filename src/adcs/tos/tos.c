@@ -7,7 +7,7 @@
 
 void ts_tos_config_default(ts_tos_config_t *c)
 {
-    memset(c, 0, sizeof *c);
+    (void)memset(c, 0, sizeof *c);
     c->sample_step_s = 1.0;
     c->window_s = 600.0;
     c->extrap_s = 600.0;
@@ -49,8 +49,9 @@ static bool in_range(double v, double lo, double hi)
 
 ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
 {
-    if (!c)
+    if (!c) {
         return TS_ERR_ARG;
+    }
     bool ok =
         in_range(c->sample_step_s, 0.2, 60.0) && in_range(c->window_s, 60.0, 1200.0) &&
         in_range(c->extrap_s, 0.0, 7200.0) && in_range(c->shadow_extrap_s, 0.0, 7200.0) &&
@@ -58,9 +59,9 @@ ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
         in_range(c->omega_max_radps, c->omega_min_radps, 10.0) &&
         in_range(c->lock_rate_tol, 1e-6, 0.5) && in_range(c->c_ratio, 1e-6, 2.0) &&
         c->harmonics <= (TS_TOS_HARM_SPIN | TS_TOS_HARM_NUT) && in_range(c->min_sin_sv, 0.0, 1.0) &&
-        in_range(c->min_mean_weight, 0.0, 1.0) && c->min_samples >= 10 &&
+        in_range(c->min_mean_weight, 0.0, 1.0) && c->min_samples >= 10u &&
         in_range(c->max_resid_rad, 0.0, 1.0) && in_range(c->cond_limit, 1.0, 1e15) &&
-        in_range(c->outlier_rad, 1e-4, TS_PI) && c->reacq_outliers >= 1 &&
+        in_range(c->outlier_rad, 1e-4, TS_PI) && c->reacq_outliers >= 1u &&
         in_range(c->alg1_alt_max_km, 0.0, 1e7) && in_range(c->l0_alt_min_km, 0.0, 1e7) &&
         in_range(c->search_alt_min_km, 0.0, 1e7) && in_range(c->alg2_step_s, 0.2, 60.0) &&
         c->window_s / c->alg2_step_s < (double)(TS_TOS_ALG2_MAX_SAMPLES - 1) &&
@@ -76,18 +77,20 @@ ts_status_t ts_tos_config_check(const ts_tos_config_t *c)
 void ts_tos_reset(ts_tos_state_t *s)
 {
     uint8_t mode = s->mode;
-    memset(s, 0, sizeof *s);
+    (void)memset(s, 0, sizeof *s);
     s->mode = mode;
 }
 
 ts_status_t ts_tos_init(ts_tos_state_t *s, const ts_tos_config_t *c)
 {
-    if (!s)
+    if (!s) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = ts_tos_config_check(c);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
-    memset(s, 0, sizeof *s);
+    }
+    (void)memset(s, 0, sizeof *s);
     s->mode = TS_TOS_MODE_AUTO;
     s->omega_seed = 0.0;
     return TS_OK;
@@ -109,8 +112,9 @@ static unsigned select_alg(const ts_tos_state_t *s, const ts_tos_config_t *c,
     default:
         break;
     }
-    if (in->ref_valid && in->field_ok && in->alt_km <= c->alg1_alt_max_km)
+    if (in->ref_valid && in->field_ok && in->alt_km <= c->alg1_alt_max_km) {
         return ALG_1;
+    }
     return s->l0_known ? ALG_2 : ALG_NONE;
 }
 
@@ -134,30 +138,39 @@ static void run_estimation(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_
     } else if (t_us >= s->t_win_end_us) {
         ts_tos_close_windows(s, c, t_us, in);
         ts_tos_open_windows(s, c, t_us);
+    } else {
+        /* no other case: nothing to do */
     }
-    if (alg == ALG_NONE)
+    if (alg == ALG_NONE) {
         return;
-    if (alg != ALG_2)
+    }
+    if (alg != ALG_2) {
         ts_tos_gamma_sample(s, c, t_us, in, alg);
+    }
     bool want_sun = (alg == ALG_2) || (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km);
-    if (want_sun)
+    if (want_sun) {
         ts_tos_sun_sample(s, c, t_us, in);
+    }
 }
 
 static void fill_output(const ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                         bool usable, ts_tos_output_t *out)
 {
-    memset(out, 0, sizeof *out);
+    (void)memset(out, 0, sizeof *out);
     out->flags = s->flags;
-    if (usable)
+    if (usable) {
         out->flags |= TS_TOS_F_LOCKED;
+    }
     bool extrap = s->sol.valid && (double)(t_us - s->sol.t_end_us) > c->extrap_s * 1e6;
-    if (extrap)
+    if (extrap) {
         out->flags |= TS_TOS_F_EXTRAP;
-    if (s->sol.from_alg2)
+    }
+    if (s->sol.from_alg2) {
         out->flags |= TS_TOS_F_ALG2;
-    if (s->l0_known)
+    }
+    if (s->l0_known) {
         out->flags |= TS_TOS_F_L_KNOWN;
+    }
     out->pulse_armed = s->pulse.armed;
     out->pulse_t_us = s->pulse.next_us;
     out->pulse_extrapolating = extrap;
@@ -182,8 +195,9 @@ static double phase_sigma(const ts_tos_state_t *s, ts_time_us_t t_us)
 ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                         const ts_tos_input_t *in, ts_tos_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
+    }
     ts_status_t st = TS_OK;
     s->window_done = false;
     s->fit2_fresh = false;
@@ -194,8 +208,9 @@ ts_status_t ts_tos_step(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_
     if (!input_finite(in)) {
         st = TS_ERR_INVALID_INPUT; /* previous state kept; pulses continue from the model */
     } else if (in->manoeuvre) {
-        if (!s->in_manoeuvre)
+        if (!s->in_manoeuvre) {
             ts_tos_reacquire(s, c, t_us);
+        }
         s->in_manoeuvre = true;
     } else {
         s->in_manoeuvre = false;

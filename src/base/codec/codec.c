@@ -11,30 +11,33 @@ size_t ts_put_u16(uint8_t *p, uint16_t v)
 
 size_t ts_put_u32(uint8_t *p, uint32_t v)
 {
-    for (int i = 0; i < 4; i++)
-        p[i] = (uint8_t)(v >> (24 - 8 * i));
+    for (unsigned i = 0u; i < 4u; i++) {
+        p[i] = (uint8_t)(v >> (24u - (8u * i)));
+    }
     return 4;
 }
 
 size_t ts_put_i64(uint8_t *p, int64_t v)
 {
     uint64_t u = (uint64_t)v;
-    for (int i = 0; i < 8; i++)
-        p[i] = (uint8_t)(u >> (56 - 8 * i));
+    for (unsigned i = 0u; i < 8u; i++) {
+        const unsigned sh = 56u - (8u * i);
+        p[i] = (uint8_t)(u >> sh);
+    }
     return 8;
 }
 
 size_t ts_put_f64(uint8_t *p, double v)
 {
     int64_t u;
-    memcpy(&u, &v, sizeof u);
+    (void)memcpy(&u, &v, sizeof u);
     return ts_put_i64(p, u);
 }
 
 size_t ts_put_f32(uint8_t *p, float v)
 {
     uint32_t u;
-    memcpy(&u, &v, sizeof u);
+    (void)memcpy(&u, &v, sizeof u);
     return ts_put_u32(p, u);
 }
 
@@ -51,8 +54,9 @@ uint32_t ts_get_u32(const uint8_t *p)
 int64_t ts_get_i64(const uint8_t *p)
 {
     uint64_t u = 0;
-    for (int i = 0; i < 8; i++)
+    for (int i = 0; i < 8; i++) {
         u = (u << 8) | p[i];
+    }
     return (int64_t)u;
 }
 
@@ -60,7 +64,7 @@ double ts_get_f64(const uint8_t *p)
 {
     int64_t u = ts_get_i64(p);
     double v;
-    memcpy(&v, &u, sizeof v);
+    (void)memcpy(&v, &u, sizeof v);
     return v;
 }
 
@@ -68,6 +72,6 @@ float ts_get_f32(const uint8_t *p)
 {
     uint32_t u = ts_get_u32(p);
     float v;
-    memcpy(&v, &u, sizeof v);
+    (void)memcpy(&v, &u, sizeof v);
     return v;
 }

@@ -29,16 +29,18 @@ void tsp_uart_init(void)
 
 void tsp_uart_putc(char c)
 {
-    while (U_STATE & 1u) {
+    while ((U_STATE & 1u) != 0u) {
     }
     U_DATA = (uint8_t)c;
 }
 
 int tsp_uart_getc(void)
 {
-    if (!(U_STATE & 2u))
+    if (!(U_STATE & 2u)) {
         return -1;
-    return (int)(U_DATA & 0xFFu);
+    }
+    const uint32_t d = U_DATA & 0xFFu;
+    return (int)d;
 }
 
 static ts_status_t uart_send(void *ctx, const ts_can_frame_t *f)
@@ -50,8 +52,9 @@ static ts_status_t uart_send(void *ctx, const ts_can_frame_t *f)
         u->stats.tx_errors++;
         return TS_ERR_ARG;
     }
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         tsp_uart_putc(line[i]);
+    }
     u->stats.tx_frames++;
     return TS_OK;
 }
@@ -79,7 +82,7 @@ static ts_status_t uart_recv(void *ctx, ts_can_frame_t *f, int64_t timeout_us)
 
 ts_can_transport_t tsp_uart_can_transport(tsp_uart_can_t *u)
 {
-    memset(u, 0, sizeof *u);
+    (void)memset(u, 0, sizeof *u);
     ts_slcan_rx_init(&u->rx);
     u->polls_per_us = 20u;
     ts_can_transport_t t = {u, uart_send, uart_recv, &u->stats};
