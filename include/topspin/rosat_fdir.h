@@ -111,6 +111,12 @@ typedef struct {
     double b_unit_body[3];
 } ts_rosat_fdir_input_t;
 
+/* What one step decided (also kept in the state: the magnetometer check between steps reads it) */
+typedef struct {
+    uint8_t flags;            /* TS_ROSAT_FDIR_* */
+    uint8_t gyro_failed_mask; /* gyros excluded (latched until the gyro-mask telecommand) */
+} ts_rosat_fdir_output_t;
+
 ts_status_t ts_rosat_fdir_init(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_config_t *c);
 void ts_rosat_fdir_reset(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_config_t *c);
 /* Check one frame's magnetometer sample; true when it is usable (flags updated). */
@@ -118,7 +124,8 @@ bool ts_rosat_fdir_mag(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_config_t *c
                        const ts_rosat_fdir_mag_input_t *in);
 /* Sun liveness and gyro consistency for one frame; TS_ERR_ARG for NULL or n_gyro too big. */
 ts_status_t ts_rosat_fdir_step(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_config_t *c,
-                               ts_time_us_t t_us, const ts_rosat_fdir_input_t *in);
+                               ts_time_us_t t_us, const ts_rosat_fdir_input_t *in,
+                               ts_rosat_fdir_output_t *out);
 /* Ground re-enables the gyros (gyro-mask telecommand): the exclusions are cleared. */
 void ts_rosat_fdir_clear_gyros(ts_rosat_fdir_state_t *s);
 

@@ -35,7 +35,7 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
                                    5000.0,           80000.0,     15.0 * TS_DEG2RAD};
     app->mag_cfg = m;
     ts_rosat_ratesel_config_t *r = &app->rs_cfg;
-    memset(r, 0, sizeof *r);
+    (void)memset(r, 0, sizeof *r);
     r->q_enter = 0.8;
     r->q_exit = 0.5;
     r->n_confirm = 20; /* 2 s at 10 Hz */
@@ -64,14 +64,15 @@ void ts_rosat_app_defaults(ts_rosat_app_t *app)
                                2.0 * TS_DEG2RAD};
     app->att_cfg = t;
     ts_rosat_ctrl_config_t *c = &app->ctrl_cfg;
-    memset(c, 0, sizeof *c);
+    (void)memset(c, 0, sizeof *c);
     c->kp_Nm_per_rad = 1.5; /* ~0.005 Hz bandwidth on 6500 kg m^2, damping ~0.9 */
     c->kd_Nms_per_rad = 120.0;
     ts_v3_set(c->sun_axis_body, -1.0, 0.0, 0.0);
     c->n_wheels = 4;
     const double k = 1.0 / sqrt(3.0);
-    for (int j = 0; j < 4; j++)
+    for (int j = 0; j < 4; j++) {
         ts_v3_set(c->wheel_axis_body[j], (j & 1) ? -k : k, (j & 2) ? -k : k, k);
+    }
     c->wheel_inertia_kgm2 = 0.2;
     c->torque_max_Nm = 0.2;
     c->unload_gain_per_s = 0.002;
@@ -129,22 +130,28 @@ static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, dou
     ts_rosat_ctrl_config_t *c = &app->ctrl_cfg;
     /* integers and times are converted checked: out of range is refused, never wrapped */
     const double day_s = 86400.0;
-    if (strcmp(key, "rosat.mode") == 0)
+    if (strcmp(key, "rosat.mode") == 0) {
         return ts_app_param_u8(v, 0, (uint8_t)(TS_ROSAT_MODE_COUNT - 1), mode) ? TS_OK
                                                                                : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.gyro_mask") == 0)
+    }
+    if (strcmp(key, "rosat.gyro_mask") == 0) {
         return ts_app_param_u8(v, 0, (uint8_t)((1u << TS_MAX_GYROS) - 1u),
                                &app->rs_cfg.gyro_enable_mask)
                    ? TS_OK
                    : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.mag_period_s") == 0)
+    }
+    if (strcmp(key, "rosat.mag_period_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.period_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.unload_period_s") == 0)
+    }
+    if (strcmp(key, "rosat.unload_period_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &c->period_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.blank_s") == 0)
+    }
+    if (strcmp(key, "rosat.blank_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &c->blank_us) ? TS_OK : TS_ERR_RANGE;
-    if (strcmp(key, "rosat.settle_s") == 0)
+    }
+    if (strcmp(key, "rosat.settle_s") == 0) {
         return ts_app_param_us(v, 0.0, day_s, &app->mag_cfg.settle_us) ? TS_OK : TS_ERR_RANGE;
+    }
     ts_rosat_fdir_config_t *f = &app->fdir_cfg;
     if (strcmp(key, "rosat.fdir_mag_dead_s") == 0) {
         return ts_app_param_us(v, 0.1, 3600.0, &f->mag_dead_us) ? TS_OK : TS_ERR_RANGE;
@@ -172,35 +179,37 @@ static ts_status_t set_param(ts_rosat_app_t *app, const char *key, double v, dou
     }
     if (strcmp(key, "refs.field_degree") == 0) {
         uint8_t deg;
-        if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg))
+        if (!ts_app_param_u8(v, 0, TS_IGRF_NMAX, &deg)) {
             return TS_ERR_RANGE;
+        }
         app->cfg.field_degree = deg;
-    } else if (strcmp(key, "rosat.unload_inhibit_shadow") == 0)
+    } else if (strcmp(key, "rosat.unload_inhibit_shadow") == 0) {
         c->inhibit_in_shadow = v != 0.0;
-    else if (strcmp(key, "rosat.update_limit_deg") == 0)
+    } else if (strcmp(key, "rosat.update_limit_deg") == 0) {
         app->att_cfg.update_limit_rad = v * TS_DEG2RAD;
-    else if (strcmp(key, "rosat.unobs_angle_deg") == 0)
+    } else if (strcmp(key, "rosat.unobs_angle_deg") == 0) {
         app->mag_cfg.unobs_angle_rad = v * TS_DEG2RAD;
-    else if (strcmp(key, "rosat.euler_coil_torque") == 0)
+    } else if (strcmp(key, "rosat.euler_coil_torque") == 0) {
         app->cfg.euler_coil_torque = v != 0.0;
-    else if (strcmp(key, "rosat.kp") == 0)
+    } else if (strcmp(key, "rosat.kp") == 0) {
         c->kp_Nm_per_rad = v;
-    else if (strcmp(key, "rosat.kd") == 0)
+    } else if (strcmp(key, "rosat.kd") == 0) {
         c->kd_Nms_per_rad = v;
-    else if (strcmp(key, "rosat.unload_gain") == 0)
+    } else if (strcmp(key, "rosat.unload_gain") == 0) {
         c->unload_gain_per_s = v;
-    else if (strcmp(key, "rosat.coil_max_Am2") == 0)
+    } else if (strcmp(key, "rosat.coil_max_Am2") == 0) {
         c->coil_max_Am2 = v;
-    else if (strcmp(key, "rosat.h_bias_Nms") == 0) /* momentum bias along the sun axis (-x) */
+    } else if (strcmp(key, "rosat.h_bias_Nms") == 0) { /* momentum bias along the sun axis (-x) */
         ts_v3_scale(c->h_bias_body_Nms, v, c->sun_axis_body);
-    else if (strcmp(key, "rosat.wheel_inertia_kgm2") == 0)
+    } else if (strcmp(key, "rosat.wheel_inertia_kgm2") == 0) {
         c->wheel_inertia_kgm2 = v;
-    else if (strcmp(key, "rosat.Jxx") == 0 || strcmp(key, "rosat.Jyy") == 0 ||
-             strcmp(key, "rosat.Jzz") == 0) {
+    } else if (strcmp(key, "rosat.Jxx") == 0 || strcmp(key, "rosat.Jyy") == 0 ||
+               strcmp(key, "rosat.Jzz") == 0) {
         const size_t n = strlen(key); /* the axis from the last two letters, whatever the prefix */
         app->rs_cfg.inertia_kgm2.m[key[n - 2u] - 'x'][key[n - 1u] - 'x'] = v;
-    } else
+    } else {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
@@ -218,8 +227,9 @@ static ts_status_t init_modules(ts_rosat_app_t *app, ts_time_us_t t0_us, const d
         /* the estimate is valid one frame before the first frame, which propagates it */
         (st = ts_rosat_att_set(&app->att, t0_us - TS_EXEC_DEFAULT_FRAME_US, q0)) != TS_OK ||
         (st = ts_rosat_ctrl_init(&app->ctrl, &app->ctrl_cfg)) != TS_OK ||
-        (st = ts_rosat_fdir_init(&app->fdir, &app->fdir_cfg)) != TS_OK)
+        (st = ts_rosat_fdir_init(&app->fdir, &app->fdir_cfg)) != TS_OK) {
         return st;
+    }
     return TS_OK;
 }
 
@@ -228,28 +238,32 @@ static ts_status_t start(ts_rosat_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
                               size_t n_params)
 {
-    if (!app || (n_params > 0 && !params))
+    if (!app || (n_params > 0u && !params)) {
         return TS_ERR_ARG;
-    memset(app, 0, sizeof *app);
+    }
+    (void)memset(app, 0, sizeof *app);
     ts_rosat_app_defaults(app);
     double q0[4] = {1, 0, 0, 0}, qt[4] = {1, 0, 0, 0};
     bool have_qt = false;
     uint8_t mode = TS_ROSAT_MODE_SURVIVAL;
     for (size_t i = 0; i < n_params; i++) {
-        if (!params[i].key || !isfinite(params[i].value))
+        if (!params[i].key || !isfinite(params[i].value)) {
             return TS_ERR_ARG;
+        }
         ts_status_t st = set_param(app, params[i].key, params[i].value, q0, qt, &have_qt, &mode);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return st;
+        }
     }
-    if (mode >= TS_ROSAT_MODE_COUNT)
+    if (mode >= TS_ROSAT_MODE_COUNT) {
         return TS_ERR_RANGE;
+    }
     for (int i = 0; i < TS_MAX_GYROS; i++) { /* a mounting axis is a unit vector (1e-6) */
         if (!(fabs(ts_v3_norm(app->cfg.gyro_axis_body[i]) - 1.0) <= 1e-6)) {
             return TS_ERR_RANGE;
         }
     }
-    memcpy(app->q0_eci, q0, sizeof app->q0_eci);
+    (void)memcpy(app->q0_eci, q0, sizeof app->q0_eci);
     app->mode0 = mode;
     ts_status_t st = start(app, t0_us);
     if (st != TS_OK) {
@@ -262,20 +276,25 @@ ts_status_t ts_rosat_app_init(ts_rosat_app_t *app, ts_time_us_t t0_us, const ts_
 static ts_status_t start(ts_rosat_app_t *app, ts_time_us_t t0_us)
 {
     ts_status_t st = init_modules(app, t0_us, app->q0_eci);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     /* onboard models as flown: IGRF every 1 s, extrapolated; the apparent Sun every 10 s */
     app->refs_cfg = (ts_refs_config_t){
         app->cfg.field_degree, TS_US_PER_S, true, 10 * TS_US_PER_S, false, true, false, 0, NULL};
-    if ((st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK)
+    if ((st = ts_refs_init(&app->refs, &app->refs_cfg)) != TS_OK) {
         return st;
+    }
     if ((st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, TS_ROSAT_MODE_COUNT,
-                           app->mode0)) != TS_OK)
+                           app->mode0)) != TS_OK) {
         return st;
+    }
     const ts_task_t tasks[] = {{"amcs", 1, 0, amcs_task, app}, {"rosat_hk", 10, 5, hk_task, app}};
-    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
-        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++) {
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK) {
             return st;
+        }
+    }
     ts_tc_handler_t h = {0x0500, 0x05FF, rosat_tc, app};
     app->exec.t_us = t0_us;
     return ts_exec_add_tc_handler(&app->exec, &h);
@@ -376,18 +395,21 @@ static void onboard_refs(ts_rosat_app_t *app, ts_time_us_t t_us)
     ts_refs_input_t ri;
     ts_app_refs_input(&app->sensors, &ri);
     (void)ts_refs_step(&app->refs, &app->refs_cfg, t_us, &ri, &app->ref);
-    if (app->ref.field_stale)
+    if (app->ref.field_stale) {
         app->ref.field_valid = false;
+    }
 }
 
 static bool compute_shadow(const ts_rosat_app_t *app)
 {
     const ts_sensors_t *se = &app->sensors;
-    if (!app->ref.pos_valid || !app->ref.sun_valid)
+    if (!app->ref.pos_valid || !app->ref.sun_valid) {
         return !se->sun2.valid;
+    }
     double s[3];
-    if (ts_v3_unit(s, app->ref.sun_eci) != TS_OK)
+    if (ts_v3_unit(s, app->ref.sun_eci) != TS_OK) {
         return !se->sun2.valid;
+    }
     /* cylindrical shadow: behind the Earth and within one Earth radius of the sun line */
     double along = ts_v3_dot(app->ref.r_eci_km, s), perp[3];
     ts_v3_axpy(perp, -along, s, app->ref.r_eci_km);
@@ -418,7 +440,7 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_magrate_input_t mi;
-    memset(&mi, 0, sizeof mi);
+    (void)memset(&mi, 0, sizeof mi);
     /* FDIR first: a dead, stuck, clamped or off-model sample never reaches the rate or the
      * attitude update; the norm is judged only with the coils quiet (their field adds to it) */
     ts_rosat_fdir_mag_input_t fi;
@@ -431,15 +453,19 @@ static void mag_rate(ts_rosat_app_t *app, ts_time_us_t t_us, const ts_rosat_rate
     ts_v3_copy(mi.b_body_nT, se->mag.b_body_nT);
     mi.ref_valid = app->ref.field_valid;
     ts_v3_copy(mi.b_ref_nT, app->ref.b_eci_nT);
-    memcpy(mi.q_body_ref, app->att.q_body_eci, sizeof mi.q_body_ref);
+    (void)memcpy(mi.q_body_ref, app->att.q_body_eci, sizeof mi.q_body_ref);
     mi.coils_on = app->ctrl_out.coils_on;
-    for (uint8_t i = 0; i < ri->n_gyro; i++)
-        if (((unsigned)gmask & (1u << i)) != 0u)
+    for (uint8_t i = 0; i < ri->n_gyro; i++) {
+        if (((unsigned)gmask & (1u << i)) != 0u) {
             ts_v3_copy(mi.gyro_axis_body[mi.n_gyro++], ri->gyro_axis_body[i]);
-    if (ts_rosat_magrate_step(&app->mag, &app->mag_cfg, t_us, &mi, &app->mag_out) != TS_OK)
+        }
+    }
+    if (ts_rosat_magrate_step(&app->mag, &app->mag_cfg, t_us, &mi, &app->mag_out) != TS_OK) {
         app->status_errors++;
-    if (app->mag_out.new_rate)
+    }
+    if (app->mag_out.new_rate) {
         app->t_mag_rate_us = t_us;
+    }
 }
 
 static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
@@ -451,15 +477,17 @@ static void sun_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
     if (!seen) {
         /* the sensor samples slower than the frame (ROSAT 5 Hz): a frame without a sample keeps
          * the pair; a sun not seen for sun_lost_us is lost */
-        if (t_us - app->t_sun_seen_us > app->cfg.sun_lost_us)
+        if (t_us - app->t_sun_seen_us > app->cfg.sun_lost_us) {
             app->have_sun_prev = false;
+        }
         m->available = m->available && app->have_sun_prev;
         return;
     }
     app->t_sun_seen_us = t_us;
     m->available = app->have_sun_prev;
-    if (app->have_sun_prev && t_us - app->t_sun_prev_us < app->cfg.sun_rate_dt_us)
+    if (app->have_sun_prev && t_us - app->t_sun_prev_us < app->cfg.sun_rate_dt_us) {
         return;
+    }
     if (app->have_sun_prev) {
         double dref[3], dref_b[3];
         ts_v3_sub(dref, app->ref.sun_eci, app->sun_prev_eci);
@@ -503,7 +531,7 @@ static void star_rate(ts_rosat_app_t *app, ts_time_us_t t_us)
     }
     app->have_star_prev = true;
     app->t_star_prev_us = t_us;
-    memcpy(app->q_star_prev, q, sizeof q);
+    (void)memcpy(app->q_star_prev, q, sizeof q);
 }
 
 /* Known torque over the last frame for the Euler prior: wheel reaction, gravity gradient from the
@@ -535,7 +563,7 @@ static void select_rate(ts_rosat_app_t *app, ts_time_us_t t_us, ts_rosat_ratesel
     ri->src[TS_ROSAT_RATE_STAR] = app->star_rate;
     ri->src[TS_ROSAT_RATE_SUN] = app->sun_rate;
     ts_rosat_ratesel_meas_t *mm = &ri->src[TS_ROSAT_RATE_MAG];
-    mm->available = app->mag.rates > 0 && t_us - app->t_mag_rate_us <= app->cfg.mag_age_us;
+    mm->available = app->mag.rates > 0u && t_us - app->t_mag_rate_us <= app->cfg.mag_age_us;
     mm->fresh = app->mag_out.new_rate;
     /* quality from the geometry: 0.5 (q_exit) exactly at the unobservability threshold */
     double thr = sin(app->mag_cfg.unobs_angle_rad);
@@ -545,8 +573,9 @@ static void select_rate(ts_rosat_app_t *app, ts_time_us_t t_us, ts_rosat_ratesel
     known_torque(app, ri->torque_body_Nm);
     ri->prior_scale = app->ctrl_out.coils_on && !app->cfg.euler_coil_torque ? 10.0 : 1.0;
     ts_v3_copy(ri->h_wheels_body_Nms, app->ctrl_out.h_wheels_body_Nms);
-    if (ts_rosat_ratesel_step(&app->rs, &app->rs_cfg, t_us, ri, &app->rs_out) != TS_OK)
+    if (ts_rosat_ratesel_step(&app->rs, &app->rs_cfg, t_us, ri, &app->rs_out) != TS_OK) {
         app->status_errors++;
+    }
 }
 
 static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
@@ -554,11 +583,11 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_att_input_t ai;
-    memset(&ai, 0, sizeof ai);
+    (void)memset(&ai, 0, sizeof ai);
     ts_v3_copy(ai.w_body_radps, app->rs_out.w_body_radps);
     ai.gyros_used_mask = gmask;
     ai.n_gyro = ri->n_gyro;
-    memcpy(ai.gyro_axis_body, ri->gyro_axis_body, sizeof ai.gyro_axis_body);
+    (void)memcpy(ai.gyro_axis_body, ri->gyro_axis_body, sizeof ai.gyro_axis_body);
     ai.sun_valid = se->sun2.valid && app->ref.sun_valid;
     ts_v3_copy(ai.sun_body, se->sun2.s_body);
     ts_v3_copy(ai.sun_eci, app->ref.sun_eci);
@@ -568,10 +597,12 @@ static void attitude(ts_rosat_app_t *app, ts_time_us_t t_us, uint8_t gmask,
     /* without the sun the magnetometer corrections carry the ~1 deg field-model error alone:
      * the drift estimate is held (docs/rosat.md s9) */
     ai.drift_hold = (app->fdir.flags & TS_ROSAT_FDIR_SUN_DEAD) != 0u;
-    if (ts_rosat_att_step(&app->att, &app->att_cfg, t_us, &ai, &app->att_out) != TS_OK)
+    if (ts_rosat_att_step(&app->att, &app->att_cfg, t_us, &ai, &app->att_out) != TS_OK) {
         app->status_errors++;
-    if (app->att_out.sun_used && app->att_out.mag_used)
+    }
+    if (app->att_out.sun_used && app->att_out.mag_used) {
         app->t_combined_us = t_us;
+    }
 }
 
 /* Sensor FDIR of the frame (rosat_fdir.h): sun liveness against the onboard geometry, gyro
@@ -601,8 +632,11 @@ static void fdir_frame(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us,
     fi.mag_new_rate = app->mag_out.new_rate;
     ts_v3_copy(fi.w_perp_body_radps, app->mag_out.w_perp_body_radps);
     ts_v3_copy(fi.b_unit_body, app->mag_out.b_unit_body);
-    if (ts_rosat_fdir_step(&app->fdir, &app->fdir_cfg, t_us, &fi) != TS_OK) {
+    ts_rosat_fdir_output_t fo;
+    if (ts_rosat_fdir_step(&app->fdir, &app->fdir_cfg, t_us, &fi, &fo) != TS_OK) {
         app->status_errors++;
+        fo.flags = app->fdir.flags;
+        fo.gyro_failed_mask = app->fdir.gyro_failed_mask;
     }
     for (unsigned k = 0; k < (unsigned)TS_ROSAT_FDIR_FLAG_COUNT; k++) {
         if (app->fdir_sent[k] == app->fdir.events[k]) {
@@ -611,8 +645,8 @@ static void fdir_frame(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us,
         app->fdir_sent[k] = app->fdir.events[k];
         uint8_t p[3 + 8];
         p[0] = (uint8_t)(1u << k);
-        p[1] = app->fdir.flags;
-        p[2] = app->fdir.gyro_failed_mask;
+        p[1] = fo.flags;
+        p[2] = fo.gyro_failed_mask;
         (void)ts_put_i64(&p[3], t_us);
         (void)ts_tm_push(&ex->tm, TS_TM_ROSAT, 3, t_us, p, sizeof p);
     }
@@ -623,12 +657,14 @@ static void fdir_frame(ts_rosat_app_t *app, ts_exec_t *ex, ts_time_us_t t_us,
 static void fdir_sun(const ts_rosat_app_t *app, ts_exec_t *ex)
 {
     const ts_sensors_t *se = &app->sensors;
-    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !app->ref.sun_valid)
+    if (ex->mode == TS_ROSAT_MODE_SURVIVAL || !se->sun2.valid || !app->ref.sun_valid) {
         return;
+    }
     double s_pred[3];
     ts_quat_rotate_frame(s_pred, app->att.q_body_eci, app->ref.sun_eci);
-    if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad)
+    if (ts_v3_angle(s_pred, se->sun2.s_body) > app->cfg.fdir_sun_rad) {
         (void)ts_exec_set_mode(ex, TS_ROSAT_MODE_SURVIVAL, 0x0550);
+    }
 }
 
 /* Star-acquisition support: a recent combined sun + magnetometer update within the gate. */
@@ -643,14 +679,15 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
 {
     const ts_sensors_t *se = &app->sensors;
     ts_rosat_ctrl_input_t ci;
-    memset(&ci, 0, sizeof ci);
-    if (ex->mode == TS_ROSAT_MODE_SURVIVAL)
+    (void)memset(&ci, 0, sizeof ci);
+    if (ex->mode == TS_ROSAT_MODE_SURVIVAL) {
         ci.mode = se->sun2.valid && !app->in_shadow ? TS_ROSAT_CTRL_SUN : TS_ROSAT_CTRL_HOLD;
-    else
+    } else {
         ci.mode = TS_ROSAT_CTRL_INERTIAL;
-    memcpy(ci.q_body_eci, app->att.q_body_eci, sizeof ci.q_body_eci);
+    }
+    (void)memcpy(ci.q_body_eci, app->att.q_body_eci, sizeof ci.q_body_eci);
     ts_v3_copy(ci.w_body_radps, app->rs_out.w_body_radps);
-    memcpy(ci.q_target_eci, app->q_target_eci, sizeof ci.q_target_eci);
+    (void)memcpy(ci.q_target_eci, app->q_target_eci, sizeof ci.q_target_eci);
     ci.sun_valid = se->sun2.valid;
     ts_v3_copy(ci.sun_body, se->sun2.s_body);
     /* a dead sun sensor leaves the attitude to the magnetometer as in shadow: unloading waits
@@ -660,12 +697,14 @@ static void control(ts_rosat_app_t *app, const ts_exec_t *ex, ts_time_us_t t_us)
     ci.field_valid = app->ref.field_valid;
     ts_quat_rotate_frame(ci.b_body_nT, app->att.q_body_eci, app->ref.b_eci_nT);
     ci.wheels_valid = se->wheels.valid && se->wheels.n >= app->ctrl_cfg.n_wheels;
-    memcpy(ci.wheel_speed_radps, se->wheels.speed_radps, sizeof ci.wheel_speed_radps);
-    if (ts_rosat_ctrl_step(&app->ctrl, &app->ctrl_cfg, t_us, &ci, &app->ctrl_out) != TS_OK)
+    (void)memcpy(ci.wheel_speed_radps, se->wheels.speed_radps, sizeof ci.wheel_speed_radps);
+    if (ts_rosat_ctrl_step(&app->ctrl, &app->ctrl_cfg, t_us, &ci, &app->ctrl_out) != TS_OK) {
         app->status_errors++;
+    }
     ts_actuators_t *a = &app->actuators;
-    for (int j = 0; j < TS_MAX_WHEELS; j++)
+    for (int j = 0; j < TS_MAX_WHEELS; j++) {
         a->wheel_torque_Nm[j] = j < app->ctrl_cfg.n_wheels ? app->ctrl_out.wheel_torque_Nm[j] : 0.0;
+    }
     for (int i = 0; i < TS_MAX_COILS; i++) {
         a->coil_dipole_Am2[i] = i < 3 ? app->ctrl_out.coil_dipole_Am2[i] : 0.0;
         a->coil_on[i] = i < 3 && app->ctrl_out.coils_on;
@@ -696,7 +735,7 @@ static ts_status_t amcs_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     onboard_refs(app, t_us);
     app->in_shadow = compute_shadow(app);
     ts_rosat_ratesel_input_t ri;
-    memset(&ri, 0, sizeof ri);
+    (void)memset(&ri, 0, sizeof ri);
     uint8_t gmask = gyro_inputs(app, &ri);
     mag_rate(app, t_us, &ri, gmask);
     sun_rate(app, t_us);
@@ -717,12 +756,15 @@ static ts_status_t hk_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
     uint8_t
         p[7 * 8 + 2 * 4 + 4 + 4]; /* q, w (f64); drift (f32); switches; src, flags, mode, errors */
     size_t n = 0;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 4; i++) {
         n += ts_put_f64(&p[n], app->att.q_body_eci[i]);
-    for (int i = 0; i < 3; i++)
+    }
+    for (int i = 0; i < 3; i++) {
         n += ts_put_f64(&p[n], app->rs_out.w_body_radps[i]);
-    for (int i = 0; i < 2; i++)
+    }
+    for (int i = 0; i < 2; i++) {
         n += ts_put_f32(&p[n], (float)app->att.drift_radps[i]);
+    }
     n += ts_put_u32(&p[n], app->rs.n_switches);
     p[n++] = (uint8_t)app->rs.src;
     p[n++] = (uint8_t)((app->in_shadow ? 1u : 0u) | (app->mag_out.unobservable ? 2u : 0u) |
@@ -748,8 +790,9 @@ ts_status_t ts_rosat_app_reset(ts_rosat_app_t *app, ts_time_us_t t_us)
 
 ts_status_t ts_rosat_app_step(ts_rosat_app_t *app, ts_time_us_t t_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     return ts_exec_step(&app->exec, t_us);
 }
 

@@ -60,10 +60,10 @@ static void defaults(ts_scd_app_t *a)
         SCD_S(0.1),
     };
     a->sw_cfg = sw;
-    const ts_spincoil_bias_config_t bias = {120.0, SCD_S(0.1), 5 * RPM, {0, 0, 1}};
+    const ts_spincoil_bias_config_t bias = {120.0, SCD_S(0.1), 5.0 * RPM, {0, 0, 1}};
     a->bias_cfg = bias;
-    a->auto_cfg.on_below_radps = 28 * RPM;
-    a->auto_cfg.off_above_radps = 32 * RPM;
+    a->auto_cfg.on_below_radps = 28.0 * RPM;
+    a->auto_cfg.off_above_radps = 32.0 * RPM;
     a->mnv_cfg.m_c_Am2 = 12.0;
     a->mnv_cfg.max_segment_us = INT64_C(86400) * TS_US_PER_S;
 }
@@ -78,15 +78,16 @@ static ts_status_t plan_param(ts_scd_app_t *a, const char *k, double v)
         i = i * 10u + (unsigned)(*p++ - '0');
         digits++;
     }
-    if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9)
+    if (digits == 0 || i >= SCD_PLAN_MAX || v != floor(v) || fabs(v) > 1e9) {
         return TS_ERR_ARG;
-    if (strcmp(p, "_t_s") == 0 && v >= 0) {
+    }
+    if (strcmp(p, "_t_s") == 0 && v >= 0.0) {
         a->plan[i].t_s = (int32_t)v;
         a->plan[i].given |= 1u;
-    } else if (strcmp(p, "_dur_s") == 0 && v > 0 && v <= 86400) {
+    } else if (strcmp(p, "_dur_s") == 0 && v > 0.0 && v <= 86400.0) {
         a->plan[i].dur_s = (int32_t)v;
         a->plan[i].given |= 2u;
-    } else if (strcmp(p, "_u") == 0 && v >= -1 && v <= 1) {
+    } else if (strcmp(p, "_u") == 0 && v >= -1.0 && v <= 1.0) {
         a->plan[i].u = (int8_t)v;
         a->plan[i].given |= 4u;
     } else {
@@ -114,20 +115,25 @@ static ts_status_t plan_queue(ts_scd_app_t *a, ts_time_us_t t0_us)
 {
     int64_t n_plan, id; /* id: checked here, used as a->plan_id by plan_block */
     if (!ts_app_param_int(a->plan_n, 0, SCD_PLAN_MAX, &n_plan) ||
-        !ts_app_param_int(a->plan_id, 0, 65535, &id))
+        !ts_app_param_int(a->plan_id, 0, 65535, &id)) {
         return TS_ERR_ARG; /* integers, checked (2.5 is not 2) */
+    }
     const int n = (int)n_plan;
-    for (int i = 0; i < n; i++)
-        if (a->plan[i].given != 7u)
+    for (int i = 0; i < n; i++) {
+        if (a->plan[i].given != 7u) {
             return TS_ERR_ARG;
+        }
+    }
     for (int i = 0; i < n;) {
         uint8_t len = 1;
         while (i + len < n && len < TS_SPINCOIL_MNV_BLOCK_MAX &&
-               a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s)
+               a->plan[i + len].t_s == a->plan[i + len - 1].t_s + a->plan[i + len - 1].dur_s) {
             len++;
+        }
         ts_status_t st = plan_block(a, t0_us, i, len);
-        if (st != TS_OK)
+        if (st != TS_OK) {
             return st;
+        }
         i += len;
     }
     return TS_OK;
@@ -138,54 +144,58 @@ static ts_status_t apply_param(ts_scd_app_t *a, const ts_app_param_t *p, uint8_t
                                uint8_t *coil)
 {
     double v = p->value;
-    if (!p->key || !isfinite(v))
+    if (!p->key || !isfinite(v)) {
         return TS_ERR_ARG;
+    }
     const char *k = p->key;
-    if (strncmp(k, "spincoil.seg", 12) == 0)
+    if (strncmp(k, "spincoil.seg", 12) == 0) {
         return plan_param(a, k, v);
+    }
     const ts_status_t ad = ts_scd_ad_param(&a->ad, k, v); /* scdad., refs., orbit. keys */
     if (ad != TS_ERR_UNKNOWN_OPCODE) {
         return ad;
     }
-    if (strcmp(k, "spincoil.plan_id") == 0)
+    if (strcmp(k, "spincoil.plan_id") == 0) {
         a->plan_id = v;
-    else if (strcmp(k, "spincoil.plan_n") == 0)
+    } else if (strcmp(k, "spincoil.plan_n") == 0) {
         a->plan_n = v;
-    else if (strcmp(k, "spincoil.on_rpm") == 0)
+    } else if (strcmp(k, "spincoil.on_rpm") == 0) {
         a->auto_cfg.on_below_radps = v * RPM;
-    else if (strcmp(k, "spincoil.off_rpm") == 0)
+    } else if (strcmp(k, "spincoil.off_rpm") == 0) {
         a->auto_cfg.off_above_radps = v * RPM;
-    else if (strcmp(k, "spincoil.mode") == 0)
+    } else if (strcmp(k, "spincoil.mode") == 0) {
         return ts_app_param_u8(v, 0, (uint8_t)(TS_SPINCOIL_AUTO_MODE_COUNT - 1), mode) ? TS_OK
                                                                                        : TS_ERR_ARG;
-    else if (strcmp(k, "spincoil.coil") == 0)
+    } else if (strcmp(k, "spincoil.coil") == 0) {
         return ts_app_param_u8(v, 0, 1, coil) ? TS_OK : TS_ERR_ARG;
-    else if (strcmp(k, "spincoil.lead") == 0)
-        a->sw_cfg.lead = v != 0;
-    else if (strcmp(k, "spincoil.m_s_Am2") == 0)
+    } else if (strcmp(k, "spincoil.lead") == 0) {
+        a->sw_cfg.lead = v != 0.0;
+    } else if (strcmp(k, "spincoil.m_s_Am2") == 0) {
         a->sw_cfg.m_s_Am2 = v;
-    else if (strcmp(k, "spincoil.b_on_mG") == 0)
+    } else if (strcmp(k, "spincoil.b_on_mG") == 0) {
         a->sw_cfg.b_on_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    else if (strcmp(k, "spincoil.b_off_mG") == 0)
+    } else if (strcmp(k, "spincoil.b_off_mG") == 0) {
         a->sw_cfg.b_off_nT = v * TS_SPINCOIL_NANOTESLA_PER_MILLIGAUSS;
-    else if (strcmp(k, "spincoil.m_c_Am2") == 0)
+    } else if (strcmp(k, "spincoil.m_c_Am2") == 0) {
         a->mnv_cfg.m_c_Am2 = v;
-    else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1 && v <= 10 && fmod(10.0, v) == 0.0) {
+    } else if (strcmp(k, "spincoil.mag_rate_hz") == 0 && v >= 1.0 && v <= 10.0 &&
+               fmod(10.0, v) == 0.0) {
         const ts_time_us_t dt = (ts_time_us_t)(1e6 / v);
         a->gyro_cfg.sample_us = dt;
         a->gyro_cfg.max_gap_us = 3 * dt + SCD_S(0.05);
         a->gyro_cfg.require_ref = v < 10.0; /* below 10 Hz, 120 rpm is above Nyquist */
         a->sw_cfg.sample_us = dt;
         a->bias_cfg.sample_us = dt;
-    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0 && v < 1)
+    } else if (strcmp(k, "spincoil.mag_min_perp_ratio") == 0 && v >= 0.0 && v < 1.0) {
         a->gyro_cfg.min_perp_ratio = v;
-    else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0)
+    } else if (strcmp(k, "spincoil.bias_tau_s") == 0 && v >= 0.0) {
         a->bias_tau_s = v; /* 0: no bias correction */
-    else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1 || v == -1)) {
+    } else if (strcmp(k, "spincoil.spin_sign") == 0 && (v == 1.0 || v == -1.0)) {
         a->sw_cfg.spin_axis_body[2] = v;
         a->bias_cfg.spin_axis_body[2] = v;
-    } else
+    } else {
         return TS_ERR_ARG;
+    }
     return TS_OK;
 }
 
@@ -210,16 +220,17 @@ static ts_status_t rate_task(void *ctx, ts_exec_t *ex, ts_time_us_t t_us)
         double ref = 0.0;
         bool ref_ok = ts_scd_sun_rate(a, &ref);
         ts_spincoil_bias_input_t bi = {true, {0}, ref_ok, ref};
-        memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
+        (void)memcpy(bi.b_body_nT, sn->mag.b_body_nT, sizeof bi.b_body_nT);
         ts_spincoil_bias_output_t bo;
         if (a->bias_tau_s > 0.0 &&
-            ts_spincoil_bias_step(&a->bias, &a->bias_cfg, t_us, &bi, &bo) == TS_OK)
-            memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
-        else
-            memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
+            ts_spincoil_bias_step(&a->bias, &a->bias_cfg, t_us, &bi, &bo) == TS_OK) {
+            (void)memcpy(a->b_corr_nT, bo.b_corr_nT, sizeof a->b_corr_nT);
+        } else {
+            (void)memcpy(a->b_corr_nT, sn->mag.b_body_nT, sizeof a->b_corr_nT);
+        }
         ts_spincoil_maggyro_input_t m = {
             ts_v3_is_finite(a->b_corr_nT), sn->mag.t_us, {0}, ref_ok, ref};
-        memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
+        (void)memcpy(m.b_body_nT, a->b_corr_nT, sizeof m.b_body_nT);
         (void)ts_spincoil_maggyro_step(&a->gyro, &a->gyro_cfg, t_us, &m, &a->gyro_out);
         a->mag_last_us = sn->mag.t_us;
         a->mag_seen = true;
@@ -244,12 +255,13 @@ static ts_status_t switch_update(ts_scd_app_t *a, ts_time_us_t t_us,
 {
     bool stale =
         !a->mag_seen || ts_time_diff_us(t_us, a->mag_last_us) > a->sw_cfg.sample_us * 5 / 2;
-    if (!a->mag_new && !stale && a->auto_out.enable)
+    if (!a->mag_new && !stale && a->auto_out.enable) {
         return TS_OK; /* hold the decision of the last sample */
+    }
     ts_spincoil_switch_input_t si = {a->mag_new && !stale, {0},
                                      a->auto_out.enable,   a->auto_out.direction,
                                      rate->rate_valid,     rate->rate_radps};
-    memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
+    (void)memcpy(si.b_body_nT, a->b_corr_nT, sizeof si.b_body_nT);
     return ts_spincoil_switch_step(&a->sw, &a->sw_cfg, t_us, &si, &a->sw_out);
 }
 
@@ -395,8 +407,9 @@ static ts_status_t init_modules(ts_scd_app_t *a, uint8_t mode, uint8_t coil)
               ts_spincoil_bias_init(&a->bias, &a->bias_cfg) == TS_OK &&
               ts_spincoil_auto_init(&a->autonomy, &a->auto_cfg) == TS_OK &&
               ts_spincoil_mnv_init(&a->mnv, &a->mnv_cfg) == TS_OK;
-    if (!ok)
+    if (!ok) {
         return TS_ERR_ARG;
+    }
     a->autonomy.mode = mode;
     return ts_spincoil_switch_select(&a->sw, coil);
 }
@@ -406,18 +419,22 @@ static ts_status_t start(ts_scd_app_t *app, ts_time_us_t t0_us);
 ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_param_t *params,
                             size_t n_params)
 {
-    if (!app || (n_params > 0 && !params))
+    if (!app || (n_params > 0u && !params)) {
         return TS_ERR_ARG;
-    memset(app, 0, sizeof *app);
+    }
+    (void)memset(app, 0, sizeof *app);
     defaults(app);
     ts_scd_ad_defaults(&app->ad);
     app->bias_tau_s = app->bias_cfg.tau_s;
     uint8_t mode = TS_SPINCOIL_AUTO_AUTO, coil = TS_SPINCOIL_COIL_MAIN;
-    for (size_t i = 0; i < n_params; i++)
-        if (apply_param(app, &params[i], &mode, &coil) != TS_OK)
+    for (size_t i = 0; i < n_params; i++) {
+        if (apply_param(app, &params[i], &mode, &coil) != TS_OK) {
             return TS_ERR_ARG;
-    if (app->bias_tau_s > 0.0)
+        }
+    }
+    if (app->bias_tau_s > 0.0) {
         app->bias_cfg.tau_s = app->bias_tau_s;
+    }
     app->mode0 = mode;
     app->coil0 = coil;
     return start(app, t0_us);
@@ -428,33 +445,39 @@ ts_status_t ts_scd_app_init(ts_scd_app_t *app, ts_time_us_t t0_us, const ts_app_
 static ts_status_t start(ts_scd_app_t *app, ts_time_us_t t0_us)
 {
     ts_status_t st = init_modules(app, app->mode0, app->coil0);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     st = ts_exec_init(&app->exec, TS_EXEC_DEFAULT_FRAME_US, SCD_MODE_COUNT, SCD_MODE_NOMINAL);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     const ts_task_t tasks[] = {
         {"scd.rate", 1, 0, rate_task, app},
         {"scd.control", 1, 0, control_task, app},
         {"scd.tm", 10, 9, tm_task, app},
     };
-    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++)
-        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK)
+    for (size_t i = 0; i < sizeof tasks / sizeof tasks[0]; i++) {
+        if ((st = ts_exec_add_task(&app->exec, &tasks[i])) != TS_OK) {
             return st;
+        }
+    }
     const ts_tc_handler_t h = {0x0400, 0x04FF, scd_tc, app};
     const ts_tc_handler_t h_ad = {0x1800, 0x18FF, scd_tc, app}; /* only with the estimator */
     app->exec.t_us = t0_us;
     if ((st = ts_exec_add_tc_handler(&app->exec, &h)) != TS_OK ||
         (st = ts_scd_ad_init(app, t0_us)) != TS_OK ||
-        (app->ad.enabled && (st = ts_exec_add_tc_handler(&app->exec, &h_ad)) != TS_OK))
+        (app->ad.enabled && (st = ts_exec_add_tc_handler(&app->exec, &h_ad)) != TS_OK)) {
         return st;
+    }
     return plan_queue(app, t0_us);
 }
 
 ts_status_t ts_scd_app_step(ts_scd_app_t *app, ts_time_us_t t_us)
 {
-    if (!app)
+    if (!app) {
         return TS_ERR_ARG;
+    }
     return ts_exec_step(&app->exec, t_us);
 }
 
@@ -523,9 +546,11 @@ const ts_app_ops_t ts_app_scd_ops = {
 uint16_t ts_scd_mnv_pending(const ts_ttq_t *q)
 {
     uint16_t n = 0;
-    for (uint16_t i = 0; q && i < q->count; i++)
+    for (uint16_t i = 0; q && i < q->count; i++) {
         if (q->items[i].opcode == TS_SPINCOIL_TC_MNV_SEGMENT ||
-            q->items[i].opcode == TS_SPINCOIL_TC_MNV_BLOCK)
+            q->items[i].opcode == TS_SPINCOIL_TC_MNV_BLOCK) {
             n++;
+        }
+    }
     return n;
 }

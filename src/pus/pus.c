@@ -28,9 +28,11 @@ ts_time_us_t ts_pus_cuc_get(const uint8_t *p)
 
 const ts_pus_tm_def_t *ts_pus_tm_def(uint8_t type, uint8_t subtype)
 {
-    for (size_t i = 0; i < TS_PUS_N_TM_DEFS; i++)
-        if (ts_pus_tm_defs[i].type == type && ts_pus_tm_defs[i].subtype == subtype)
+    for (size_t i = 0; i < TS_PUS_N_TM_DEFS; i++) {
+        if (ts_pus_tm_defs[i].type == type && ts_pus_tm_defs[i].subtype == subtype) {
             return &ts_pus_tm_defs[i];
+        }
+    }
     return NULL;
 }
 
@@ -40,8 +42,9 @@ static const ts_pus_tm_def_t *tm_def_by_header(uint16_t apid, uint8_t service, u
     const ts_pus_tm_def_t *first = NULL; /* definitions that differ only in length (ST[20,2]) */
     for (size_t i = 0; i < TS_PUS_N_TM_DEFS; i++) {
         const ts_pus_tm_def_t *d = &ts_pus_tm_defs[i];
-        if (d->apid != apid || d->service != service || d->msg_subtype != subtype)
+        if (d->apid != apid || d->service != service || d->msg_subtype != subtype) {
             continue;
+        }
         if (!d->has_id || (len >= 2u && ts_get_u16(data) == d->id)) {
             if (len == (d->has_id ? 2u : 0u) + (size_t)d->data_len) {
                 return d;
@@ -56,25 +59,30 @@ const ts_pus_tc_def_t *ts_pus_tc_def(uint16_t apid, uint8_t service, uint8_t sub
 {
     for (size_t i = 0; i < TS_PUS_N_TC_DEFS; i++) {
         const ts_pus_tc_def_t *d = &ts_pus_tc_defs[i];
-        if (d->apid == apid && d->service == service && d->subtype == subtype)
+        if (d->apid == apid && d->service == service && d->subtype == subtype) {
             return d;
+        }
     }
     return NULL;
 }
 
 const ts_pus_tc_def_t *ts_pus_tc_opcode_def(uint16_t opcode)
 {
-    for (size_t i = 0; i < TS_PUS_N_TC_DEFS; i++)
-        if (ts_pus_tc_defs[i].service == 128u && ts_pus_tc_defs[i].opcode == opcode)
+    for (size_t i = 0; i < TS_PUS_N_TC_DEFS; i++) {
+        if (ts_pus_tc_defs[i].service == 128u && ts_pus_tc_defs[i].opcode == opcode) {
             return &ts_pus_tc_defs[i];
+        }
+    }
     return NULL;
 }
 
 const ts_pus_app_hk_t *ts_pus_app_hk(const char *app)
 {
-    for (size_t i = 0; app && i < TS_PUS_N_APP_HK; i++)
-        if (strcmp(ts_pus_app_hks[i].app, app) == 0)
+    for (size_t i = 0; app && i < TS_PUS_N_APP_HK; i++) {
+        if (strcmp(ts_pus_app_hks[i].app, app) == 0) {
             return &ts_pus_app_hks[i];
+        }
+    }
     return NULL;
 }
 
@@ -97,8 +105,9 @@ size_t ts_pus_tm_header(uint8_t *p, const ts_pus_tm_def_t *def, uint16_t seq, ui
     (void)ts_put_u16(&p[9], msg_count);
     (void)ts_put_u16(&p[11], 0u); /* destination: ground */
     ts_pus_cuc_put(&p[13], t_us);
-    if (def->has_id)
+    if (def->has_id != 0u) {
         (void)ts_put_u16(&p[TS_PUS_TM_HEADER_BYTES], def->id);
+    }
     return TS_PUS_TM_HEADER_BYTES + id_len;
 }
 
@@ -114,16 +123,20 @@ static bool crc_ok(const uint8_t *pkt, size_t len)
 
 ts_status_t ts_pus_tm_decode(const uint8_t *pkt, size_t len, ts_pus_tm_info_t *out)
 {
-    if (!pkt || !out || len < TS_PUS_TM_HEADER_BYTES + TS_PUS_CRC_BYTES)
+    if (!pkt || !out || len < TS_PUS_TM_HEADER_BYTES + TS_PUS_CRC_BYTES) {
         return TS_ERR_ARG;
-    if (ts_pus_packet_len(pkt) != len)
+    }
+    if (ts_pus_packet_len(pkt) != len) {
         return TS_ERR_ARG;
+    }
     const uint16_t w0 = ts_get_u16(pkt);
-    if ((w0 & 0xF800u) != 0x0800u || (pkt[2] & 0xC0u) != 0xC0u || (pkt[6] >> 4) != TS_PUS_VERSION)
+    if ((w0 & 0xF800u) != 0x0800u || (pkt[2] & 0xC0u) != 0xC0u || (pkt[6] >> 4) != TS_PUS_VERSION) {
         return TS_ERR_ARG;
-    if (!crc_ok(pkt, len))
+    }
+    if (!crc_ok(pkt, len)) {
         return TS_ERR_CRC;
-    memset(out, 0, sizeof *out);
+    }
+    (void)memset(out, 0, sizeof *out);
     out->apid = w0 & 0x7FFu;
     out->seq = ts_get_u16(&pkt[2]) & TS_PUS_SEQ_MASK;
     out->service = pkt[7];
@@ -148,15 +161,17 @@ size_t ts_pus_tc_encode(uint8_t *p, size_t cap, uint16_t apid, uint16_t seq, uin
                         uint8_t subtype, uint16_t source_id, const uint8_t *data, size_t len)
 {
     const size_t total = TS_PUS_TC_HEADER_BYTES + len + TS_PUS_CRC_BYTES;
-    if (!p || total > cap || (len > 0u && !data))
+    if (!p || total > cap || (len > 0u && !data)) {
         return 0;
+    }
     put_primary(p, true, apid, seq, total);
     p[6] = (uint8_t)((TS_PUS_VERSION << 4) | 0x0Fu); /* all acknowledgements requested */
     p[7] = service;
     p[8] = subtype;
     (void)ts_put_u16(&p[9], source_id);
-    if (len > 0u)
-        memcpy(&p[TS_PUS_TC_HEADER_BYTES], data, len);
+    if (len > 0u) {
+        (void)memcpy(&p[TS_PUS_TC_HEADER_BYTES], data, len);
+    }
     (void)ts_put_u16(&p[total - 2u], ts_crc16_ccitt(0xFFFF, p, total - 2u));
     return total;
 }
@@ -164,9 +179,10 @@ size_t ts_pus_tc_encode(uint8_t *p, size_t cap, uint16_t apid, uint16_t seq, uin
 ts_status_t ts_pus_tc_decode(const uint8_t *pkt, size_t len, ts_pus_tc_info_t *out,
                              uint16_t *fail_code)
 {
-    if (!pkt || !out || !fail_code)
+    if (!pkt || !out || !fail_code) {
         return TS_ERR_ARG;
-    memset(out, 0, sizeof *out);
+    }
+    (void)memset(out, 0, sizeof *out);
     if (len < TS_PUS_PRIMARY_BYTES) {
         *fail_code = TS_PUS_FAIL_LENGTH;
         return TS_ERR_ARG;
@@ -193,8 +209,9 @@ ts_status_t ts_pus_tc_decode(const uint8_t *pkt, size_t len, ts_pus_tc_info_t *o
     out->data = &pkt[TS_PUS_TC_HEADER_BYTES];
     out->data_len = len - TS_PUS_TC_HEADER_BYTES - TS_PUS_CRC_BYTES;
     bool apid_known = false;
-    for (size_t i = 0; i < TS_PUS_N_TC_DEFS; i++)
+    for (size_t i = 0; i < TS_PUS_N_TC_DEFS; i++) {
         apid_known = apid_known || ts_pus_tc_defs[i].apid == out->apid;
+    }
     if (!apid_known) {
         *fail_code = TS_PUS_FAIL_APID;
         return TS_ERR_ARG;

@@ -37,6 +37,8 @@ static ts_rosat_fdir_config_t fresh(ts_rosat_fdir_state_t *s)
     return c;
 }
 
+static ts_rosat_fdir_output_t out; /* each step's output (module contract) */
+
 /* A live magnetometer at sample k: |B| = 30000 nT turning at 2 x 1.1e-3 rad/s about (0.3, 0.5,
  * 0.81) plus noise, quantised to 1 nT; ref = the true field. */
 static void live_mag(ts_rosat_fdir_mag_input_t *in, long k, double noise_nT)
@@ -182,24 +184,26 @@ static void test_sun_dead(void)
     for (; t < 2000 * TS_US_PER_S; t += DT) { /* eclipse, then sunlight with a 5 Hz sensor */
         in.sun_expected = t >= 1000 * TS_US_PER_S;
         in.sun_sample = in.sun_expected && (t / DT) % 2 == 0;
-        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t, &in, &out), TS_OK);
     }
     CU_ASSERT_EQUAL(s.flags, 0u);
     /* eclipse exit with a dead sensor: flagged 10 s after the sun should have come */
     in.sun_sample = false;
     in.sun_expected = false;
     for (; t < 3000 * TS_US_PER_S; t += DT)
-        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(s.flags, 0u); /* silence in eclipse is no fault */
     in.sun_expected = true;
     const ts_time_us_t exit_us = t;
     for (; t <= exit_us + 10 * TS_US_PER_S; t += DT)
-        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(s.flags & TS_ROSAT_FDIR_SUN_DEAD, 0u);
-    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t + DT, &in), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t + DT, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(s.flags & TS_ROSAT_FDIR_SUN_DEAD, TS_ROSAT_FDIR_SUN_DEAD);
+    CU_ASSERT_EQUAL(out.flags & TS_ROSAT_FDIR_SUN_DEAD, TS_ROSAT_FDIR_SUN_DEAD); /* reported */
+    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t + DT, &in, NULL), TS_ERR_ARG);
     in.sun_sample = true;
-    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t + 2 * DT, &in), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, t + 2 * DT, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(s.flags & TS_ROSAT_FDIR_SUN_DEAD, 0u);
 }
 
@@ -235,7 +239,7 @@ static uint8_t run_gyros(const double b[3], double off_x, long frames, uint8_t s
     ts_rosat_fdir_input_t in;
     for (long k = 1; k <= frames; k++) {
         gyro_frame(&in, w, b, off, k);
-        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in, &out), TS_OK);
     }
     return s.gyro_failed_mask;
 }
@@ -260,21 +264,21 @@ static void test_gyro_frozen(void)
     long k = 1;
     for (; k < 1000; k++) { /* at rest: the ARW alone keeps a live reading moving */
         gyro_frame(&in, w, b, off, k);
-        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in, &out), TS_OK);
     }
     CU_ASSERT_EQUAL(s.gyro_failed_mask, 0u);
     const double stuck = in.gyro_raw_radps[1];
     for (int n = 2; n <= 10; n++, k++) {
         gyro_frame(&in, w, b, off, k);
         in.gyro_raw_radps[1] = in.gyro_rate_radps[1] = stuck;
-        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in), TS_OK);
+        CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in, &out), TS_OK);
         CU_ASSERT_EQUAL(s.gyro_failed_mask, n < 10 ? 0u : 2u);
     }
     CU_ASSERT_EQUAL(s.flags & TS_ROSAT_FDIR_GYRO_FAIL, TS_ROSAT_FDIR_GYRO_FAIL);
     ts_rosat_fdir_clear_gyros(&s); /* ground re-enables */
     CU_ASSERT_EQUAL(s.gyro_failed_mask, 0u);
     in.gyro_valid[0] = false;
-    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in), TS_OK);
+    CU_ASSERT_EQUAL(ts_rosat_fdir_step(&s, &c, k * DT, &in, &out), TS_OK);
     CU_ASSERT_EQUAL(s.flags & TS_ROSAT_FDIR_GYRO_LOST, TS_ROSAT_FDIR_GYRO_LOST);
 }
 

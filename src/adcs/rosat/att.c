@@ -14,28 +14,32 @@ ts_status_t ts_rosat_att_init(ts_rosat_att_state_t *s, const ts_rosat_att_config
     if (!(c->update_limit_rad >= 0.0) || !(c->gain > 0.0) || !(c->gain <= 1.0) ||
         !(c->drift_gain >= 0.0) || !(c->drift_gain <= 1.0) || !(c->drift_max_radps >= 0.0) ||
         c->drift_window_us <= 0 || !(c->sigma_sun_rad > 0.0) || !(c->sigma_mag_rad > 0.0) ||
-        !(c->sigma_prior_rad >= 0.0))
+        !(c->sigma_prior_rad >= 0.0)) {
         return TS_ERR_RANGE;
+    }
     ts_rosat_att_reset(s);
     return TS_OK;
 }
 
 void ts_rosat_att_reset(ts_rosat_att_state_t *s)
 {
-    if (!s)
+    if (!s) {
         return;
-    memset(s, 0, sizeof *s);
+    }
+    (void)memset(s, 0, sizeof *s);
     ts_quat_identity(s->q_body_eci);
 }
 
 ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const double q[4])
 {
-    if (!s || !q)
+    if (!s || !q) {
         return TS_ERR_ARG;
+    }
     double qn[4];
-    if (ts_quat_normalize(qn, q) != TS_OK)
+    if (ts_quat_normalize(qn, q) != TS_OK) {
         return TS_ERR_INVALID_INPUT;
-    memcpy(s->q_body_eci, qn, sizeof qn);
+    }
+    (void)memcpy(s->q_body_eci, qn, sizeof qn);
     s->t_us = t_us;
     s->t_last_update_us = t_us;
     s->t_window_us = t_us;
@@ -48,27 +52,31 @@ ts_status_t ts_rosat_att_set(ts_rosat_att_state_t *s, ts_time_us_t t_us, const d
 ts_status_t ts_rosat_att_error(double d_body[3], const double *p, const double *m, const double *wt,
                                size_t n, double wt_prior)
 {
-    if (n == 0)
+    if (n == 0u) {
         return TS_ERR_SINGULAR;
+    }
     double N[9] = {0}, b[3] = {0};
     for (size_t k = 0; k < n; k++) {
-        const double *pk = &p[3 * k];
+        const double *pk = &p[3u * k];
         double mxp[3];
-        ts_v3_cross(mxp, &m[3 * k], pk);
+        ts_v3_cross(mxp, &m[3u * k], pk);
         double p2 = ts_v3_dot(pk, pk);
         for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++)
+            for (int j = 0; j < 3; j++) {
                 N[i * 3 + j] += wt[k] * ((i == j ? p2 : 0.0) - pk[i] * pk[j]);
+            }
             b[i] += wt[k] * mxp[i];
         }
     }
     /* prior (the current estimate, weight wt_prior), at least 1e-9 of the largest weight so that
      * unobserved directions get d ~ 0 */
     double wmax = 0.0;
-    for (size_t k = 0; k < n; k++)
+    for (size_t k = 0; k < n; k++) {
         wmax = fmax(wmax, wt[k]);
-    for (int i = 0; i < 3; i++)
+    }
+    for (int i = 0; i < 3; i++) {
         N[i * 3 + i] += fmax(wt_prior, 1e-9 * wmax);
+    }
     return ts_cholesky_solve(3, N, b, d_body, 1e30, NULL);
 }
 
@@ -111,12 +119,14 @@ static void update_drift(ts_rosat_att_state_t *s, const ts_rosat_att_config_t *c
         s->gyros_used_mask = in->gyros_used_mask;
         return;
     }
-    if (dt_us < c->drift_window_us)
+    if (dt_us < c->drift_window_us) {
         return;
+    }
     double dt_s = (double)dt_us * 1e-6;
     for (uint8_t i = 0; i < in->n_gyro && i < TS_MAX_GYROS; i++) {
-        if (((unsigned)s->gyros_used_mask & (1u << i)) == 0u)
+        if (((unsigned)s->gyros_used_mask & (1u << i)) == 0u) {
             continue;
+        }
         double b = s->drift_radps[i] -
                    c->drift_gain * ts_v3_dot(in->gyro_axis_body[i], s->drift_sum_rad) / dt_s;
         s->drift_radps[i] = fmax(-c->drift_max_radps, fmin(c->drift_max_radps, b));
@@ -147,21 +157,24 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
                               ts_time_us_t t_us, const ts_rosat_att_input_t *in,
                               ts_rosat_att_output_t *out)
 {
-    if (!s || !c || !in || !out)
+    if (!s || !c || !in || !out) {
         return TS_ERR_ARG;
-    memset(out, 0, sizeof *out);
-    memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
-    if (!s->started || t_us <= s->t_us)
+    }
+    (void)memset(out, 0, sizeof *out);
+    (void)memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
+    if (!s->started || t_us <= s->t_us) {
         return TS_ERR_TIME;
-    if (!ts_v3_is_finite(in->w_body_radps) || ts_v3_norm(in->w_body_radps) > 1.0)
+    }
+    if (!ts_v3_is_finite(in->w_body_radps) || ts_v3_norm(in->w_body_radps) > 1.0) {
         return TS_ERR_INVALID_INPUT; /* > 57 deg/s is no rate this spacecraft can have */
+    }
     ts_quat_propagate(s->q_body_eci, s->q_body_eci, in->w_body_radps,
                       (double)(t_us - s->t_us) * 1e-6);
     s->t_us = t_us;
     s->gyros_used_mask &= in->gyros_used_mask;
     double p[2][3], m[2][3], wt[2];
     size_t n = collect(s, c, in, p, m, wt, out);
-    if (n > 0 &&
+    if (n > 0u &&
         ts_rosat_att_error(out->d_body_rad, &p[0][0], &m[0][0], wt, n,
                            c->sigma_prior_rad > 0.0
                                ? 1.0 / (c->sigma_prior_rad * c->sigma_prior_rad)
@@ -174,7 +187,7 @@ ts_status_t ts_rosat_att_step(ts_rosat_att_state_t *s, const ts_rosat_att_config
             out->applied = true;
         }
     }
-    memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
+    (void)memcpy(out->q_body_eci, s->q_body_eci, sizeof out->q_body_eci);
     return TS_OK;
 }
 
@@ -211,8 +224,9 @@ ts_status_t ts_rosat_att_tc_check(uint16_t opcode, const uint8_t *data, size_t l
 ts_status_t ts_rosat_att_tc(ts_rosat_att_state_t *s, ts_rosat_att_config_t *c, ts_time_us_t t_us,
                             uint16_t opcode, const uint8_t *data, size_t len)
 {
-    if (s == NULL || c == NULL)
+    if (s == NULL || c == NULL) {
         return TS_ERR_ARG;
+    }
     const ts_status_t st = ts_rosat_att_tc_check(opcode, data, len);
     if (st != TS_OK) {
         return st;

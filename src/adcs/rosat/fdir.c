@@ -186,9 +186,10 @@ static void gyro_check(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_config_t *c
 }
 
 ts_status_t ts_rosat_fdir_step(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_config_t *c,
-                               ts_time_us_t t_us, const ts_rosat_fdir_input_t *in)
+                               ts_time_us_t t_us, const ts_rosat_fdir_input_t *in,
+                               ts_rosat_fdir_output_t *out)
 {
-    if (!s || !c || !in || (unsigned)in->n_gyro > (unsigned)TS_MAX_GYROS) {
+    if (!s || !c || !in || !out || (unsigned)in->n_gyro > (unsigned)TS_MAX_GYROS) {
         return TS_ERR_ARG;
     }
     sun_liveness(s, c, t_us, in);
@@ -232,5 +233,7 @@ ts_status_t ts_rosat_fdir_step(ts_rosat_fdir_state_t *s, const ts_rosat_fdir_con
         restart_acc(s);
     }
     set_flag(s, TS_ROSAT_FDIR_GYRO_FAIL, s->gyro_failed_mask != 0u);
+    out->flags = s->flags;
+    out->gyro_failed_mask = s->gyro_failed_mask;
     return TS_OK;
 }

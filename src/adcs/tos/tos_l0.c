@@ -13,15 +13,17 @@ ts_status_t ts_tos_l0_precess(double l[3], const double r_eci_km[3], double k, d
 {
     double u[3], ul[3];
     if (!(omega1_radps > 0.0) || !isfinite(k) || !isfinite(dt_s) ||
-        ts_v3_unit(u, r_eci_km) != TS_OK)
+        ts_v3_unit(u, r_eci_km) != TS_OK) {
         return TS_ERR_ARG;
+    }
     double r = ts_v3_norm(r_eci_km);
     double d = ts_v3_dot(l, u);
     double phi = 3.0 * TS_TOS_MU_KM3S2 / (r * r * r) * (k / omega1_radps) * d * dt_s;
     double cp = cos(phi), sp = sin(phi);
     ts_v3_cross(ul, u, l);
-    for (size_t i = 0; i < 3; i++) /* Rodrigues: rotation about u by phi */
+    for (size_t i = 0; i < 3u; i++) { /* Rodrigues: rotation about u by phi */
         l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);
+    }
     return TS_OK;
 }
 
@@ -40,8 +42,9 @@ double ts_tos_spin_rate(const ts_tos_state_t *s)
 void ts_tos_propagate_l0(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                          const ts_tos_input_t *in)
 {
-    if (s->have_t_gg && t_us >= s->t_gg_us && t_us - s->t_gg_us < TS_TOS_GG_STEP_US)
+    if (s->have_t_gg && t_us >= s->t_gg_us && t_us - s->t_gg_us < TS_TOS_GG_STEP_US) {
         return; /* 1 s steps: ~1e-7 rad each; exact for the position of the step */
+    }
     double k = ts_tos_gg_k(c), w = ts_tos_spin_rate(s);
     if (s->have_t_gg && in->pos_valid && k != 0.0 && w > 0.0 && t_us > s->t_gg_us) {
         /* honest gate: |L.r^||r^ x L| <= 1/2 bounds the turn rate of H and of the nutation */
@@ -55,8 +58,9 @@ void ts_tos_propagate_l0(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
         ts_tos_l0_precess(s->l0_ref, in->r_eci_km, k, w, (double)(t_us - s->t_gg_us) * 1e-6) ==
             TS_OK) {
         double l[3];
-        if (ts_v3_unit(l, s->l0_ref) == TS_OK)
+        if (ts_v3_unit(l, s->l0_ref) == TS_OK) {
             ts_v3_copy(s->l0_ref, l);
+        }
     }
     s->have_t_gg = true;
     s->t_gg_us = t_us;
@@ -67,8 +71,9 @@ static void rot_about(double l[3], const double u[3], double phi)
 {
     double ul[3], d = ts_v3_dot(l, u), cp = cos(phi), sp = sin(phi);
     ts_v3_cross(ul, u, l);
-    for (size_t i = 0; i < 3; i++)
+    for (size_t i = 0; i < 3u; i++) {
         l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);
+    }
 }
 
 /* Variance (rad^2, per axis) of the mean of the n unit vectors l[] about their mean m: the

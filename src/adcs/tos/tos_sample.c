@@ -20,8 +20,9 @@ static int unwrap_against(const ts_tos_accum_t *a, const ts_tos_config_t *c, ts_
         hi = a->omega_prior * (1.0 + c->lock_rate_tol);
     }
     double eps = (!a->rate_locked && c->eps_rad > 0.0) ? c->eps_rad : 0.5 * (lo + hi) * dt - TS_PI;
-    if (lo * dt < eps || hi * dt >= eps + TS_TWO_PI)
+    if (lo * dt < eps || hi * dt >= eps + TS_TWO_PI) {
         return UNWRAP_AMBIGUOUS;
+    }
     double g = ts_tos_unwrap_eps(g_ref, g_raw, eps);
     double d = g_ref - g;
     *g_out = g;
@@ -82,8 +83,9 @@ static bool vector_pair(const ts_tos_state_t *s, const ts_tos_input_t *in, unsig
                         double v1b[3], double v2b[3], double v1r[3], double v2r[3])
 {
     static const double x_axis[3] = {1.0, 0.0, 0.0};
-    if (!in->ref_valid)
+    if (!in->ref_valid) {
         return false;
+    }
     if (alg == ALG_1 && in->sun_valid && in->mag_valid) {
         ts_v3_copy(v1b, in->s_body);
         ts_v3_copy(v2b, in->b_body_nT);
@@ -112,8 +114,9 @@ static void keep_attitude(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_u
                           const ts_m3_t *M, double g)
 {
     ts_tos_alg2_acc_t *a = &s->a2;
-    if (!a->open || a->n_att >= TS_TOS_L0_ATT_SAMPLES || t_us < a->t_att_next_us)
+    if (!a->open || a->n_att >= TS_TOS_L0_ATT_SAMPLES || t_us < a->t_att_next_us) {
         return;
+    }
     ts_dcm_to_quat(a->q_att[a->n_att], M);
     a->t_att_us[a->n_att] = t_us;
     a->g_att[a->n_att] = (float)g;
@@ -127,32 +130,36 @@ void ts_tos_gamma_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
     double v1b[3], v2b[3], v1r[3], v2r[3], g, sn;
     ts_m3_t M;
     ts_tos_accum_t *a = &s->acc;
-    if (!vector_pair(s, in, alg, v1b, v2b, v1r, v2r))
+    if (!vector_pair(s, in, alg, v1b, v2b, v1r, v2r)) {
         return;
+    }
     if (ts_tos_gamma(v1b, v2b, v1r, v2r, in->n_ref, &g, &sn, &M) != TS_OK || sn < c->min_sin_sv) {
         a->n_geom_skipped++;
         return;
     }
     ts_time_us_t t_last = a->have_pending ? a->t_pend_us : a->t_prev_us;
     if ((a->have_pending || a->have_prev) &&
-        (double)(t_us - t_last) < (c->sample_step_s - 0.05) * 1e6)
+        (double)(t_us - t_last) < (c->sample_step_s - 0.05) * 1e6) {
         return;
+    }
     take_gamma(s, c, t_us, g, sn * sn);
     if (alg != ALG_SUN_L && c->field_err_rad > 0.0) { /* the field model is in the pair */
         s->acc.ferr_sum +=
             pow(TS_TOS_R_EARTH_KM / (TS_TOS_R_EARTH_KM + fmax(in->alt_km, 0.0)), c->field_err_pow);
         s->acc.n_ferr++;
     }
-    if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km) /* where L_m is fitted (sun_sample) */
+    if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km) { /* where L_m is fitted (sun_sample) */
         keep_attitude(s, c, t_us, &M, g);
+    }
 }
 
 void ts_tos_sun_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                        const ts_tos_input_t *in)
 {
-    if (!s->a2.open || !in->sun_valid || !(in->s_body[0] > 0.0))
+    if (!s->a2.open || !in->sun_valid || !(in->s_body[0] > 0.0)) {
         return;
-    if (s->a2.n == 0) {
+    }
+    if (s->a2.n == 0u) {
         /* the grid starts at the first sun sample, so that the sensor's own sampling (0.2 s
          * multiples) hits every grid point exactly: eq (16) needs t_i = t_0 + i dt */
         s->a2.t0_us = t_us;
