@@ -338,6 +338,9 @@ double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *
                            const ts_time_us_t *t_us, size_t n, double cond_limit);
 /* Sun direction in body from the fitted eqs (1)-(2) at t. */
 void ts_tos_alg2_s_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3]);
+/* Both at once (s_body may be NULL): the omega2 terms once, as the Algorithm II gamma points. */
+void ts_tos_alg2_sl_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3],
+                         double l_body[3]);
 /* Gravity-gradient precession of the angular momentum direction l (unit, inertial) over dt_s at
  * position r_eci_km: the spin-averaged torque 3 mu / r^3 (J_s - J_t) (l.r^) (r^ x l) divided by
  * |H| = J_s omega1 turns l about r^ by 3 mu / r^3 (k / omega1) (l.r^) dt, k = (J_s - J_t) / J_s.

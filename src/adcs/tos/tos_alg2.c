@@ -4,9 +4,84 @@
  * E(omega1) (eq 13), and the angular-momentum direction L_m in body axes. */
 #include <math.h>
 #include <string.h>
-#include "topspin/tos.h"
+#include "tos_int.h"
 
 #define NP 5 /* (1, sin w1 t, cos w1 t, sin w2 t, cos w2 t) */
+
+/* sin and cos with +, -, *, / only (no libm): glibc on the host and newlib on the Cortex-M7 round
+ * sin/cos/tan differently in the last bit, which the omega1 parabola and the 24-point gamma fit
+ * turn into 1e-8 (PIL != SIL, issue 21). Cody-Waite reduction by pi/2 in three parts (k*P1, k*P2
+ * exact for |k| < 2^20) and the fdlibm kernel polynomials on [-pi/4, pi/4] (< 1 ulp there);
+ * -ffp-contract=off makes the two targets round alike. |x| beyond 1e6 rad loses accuracy
+ * (never: window lengths x spin rates are < 1e3 rad) but stays deterministic. */
+void ts_tos_dsincos(double x, double *s_out, double *c_out)
+{
+    double q = x * 6.36619772367581382433e-01; /* 2/pi */
+    q = (q > 2e9) ? 2e9 : ((q < -2e9) ? -2e9 : q);
+    int32_t k = (int32_t)((q >= 0.0) ? (q + 0.5) : (q - 0.5));
+    double dk = (double)k;
+    double r = ((x - (dk * 1.57079632673412561417e+00)) - (dk * 6.07710050630396597660e-11)) -
+               (dk * 2.02226624879595063154e-21);
+    double z = r * r;
+    double sp = -1.66666666666666324348e-01 +
+                (z * (8.33333333332248946124e-03 +
+                      (z * (-1.98412698298579493134e-04 +
+                            (z * (2.75573137070700676789e-06 +
+                                  (z * (-2.50507602534068634195e-08 +
+                                        (z * 1.58969099521155010221e-10)))))))));
+    double cp = z * (4.16666666666666019037e-02 +
+                     (z * (-1.38888888888741095749e-03 +
+                           (z * (2.48015872894767294178e-05 +
+                                 (z * (-2.75573143513906633035e-07 +
+                                       (z * (2.08757232129817482790e-09 +
+                                             (z * -1.13596475577881948265e-11))))))))));
+    double sk = r + ((r * z) * sp);
+    double ck = 1.0 - ((0.5 * z) - (z * cp));
+    switch ((uint32_t)k & 3u) {
+    case 0u:
+        *s_out = sk;
+        *c_out = ck;
+        break;
+    case 1u:
+        *s_out = ck;
+        *c_out = -sk;
+        break;
+    case 2u:
+        *s_out = -sk;
+        *c_out = -ck;
+        break;
+    default:
+        *s_out = -ck;
+        *c_out = sk;
+        break;
+    }
+}
+
+/* atan2(y, x) for x > 0 with +, -, *, /, sqrt only (the sun-sensor angles alpha, beta of eqs
+ * 1-2; libm's atan2 rounds differently on the two targets): three half-angle steps
+ * t -> t / (1 + sqrt(1 + t^2)) bring |t| <= tan(1.2 rad) to <= 0.16, then the Taylor series to
+ * t^21 (remainder < 1e-18). A few ulp of atan2, the same on host and target. */
+double ts_tos_datan2_pos(double y, double x)
+{
+    double t = y / x;
+    for (unsigned i = 0u; i < 3u; i++) {
+        t = t / (1.0 + sqrt(1.0 + (t * t)));
+    }
+    double z = t * t, p = 0.0;
+    for (unsigned k = 10u; k > 0u; k--) {
+        p = (1.0 / (double)((2u * k) + 1u)) + (z * p);
+    }
+    p = 1.0 + (z * p);
+    return (8.0 * t) * p;
+}
+
+/* eq (16)'s generator from sin/cos(dtheta) of dsincos (ts_sincos_gen_init's are libm's) */
+static void gen_init(ts_sincos_gen_t *g, double dtheta)
+{
+    g->s = 0.0;
+    g->c = 1.0;
+    ts_tos_dsincos(dtheta, &g->ds, &g->dc);
+}
 
 void ts_tos_alg2_open(ts_tos_alg2_acc_t *a, ts_time_us_t t0_us, double dt_s, double omega_seed,
                       double trial_step, double c_ratio)
@@ -19,8 +94,8 @@ void ts_tos_alg2_open(ts_tos_alg2_acc_t *a, ts_time_us_t t0_us, double dt_s, dou
     /* trials w11 < w12 = seed < w13: the paper leaves the placement open (digest s1(d)) */
     for (size_t k = 0; k < TS_TOS_ALG2_NTRIAL; k++) {
         a->omega_trial[k] = omega_seed + ((double)k - 1.0) * trial_step;
-        ts_sincos_gen_init(&a->g1[k], 0.0, a->omega_trial[k] * dt_s);
-        ts_sincos_gen_init(&a->g2[k], 0.0, c_ratio * a->omega_trial[k] * dt_s);
+        gen_init(&a->g1[k], a->omega_trial[k] * dt_s);
+        gen_init(&a->g2[k], c_ratio * a->omega_trial[k] * dt_s);
     }
 }
 
@@ -98,8 +173,8 @@ static void normal_at(const ts_tos_alg2_acc_t *a, double w1, double c_ratio, dou
                       double ba[5], double bb[5])
 {
     ts_sincos_gen_t g1, g2;
-    ts_sincos_gen_init(&g1, 0.0, w1 * a->dt_s);
-    ts_sincos_gen_init(&g2, 0.0, c_ratio * w1 * a->dt_s);
+    gen_init(&g1, w1 * a->dt_s);
+    gen_init(&g2, c_ratio * w1 * a->dt_s);
     memset(Nm, 0, 25 * sizeof(double));
     memset(ba, 0, 5 * sizeof(double));
     memset(bb, 0, 5 * sizeof(double));
@@ -206,9 +281,11 @@ double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *
     for (size_t i = 0; i < n; i++) {
         ts_time_us_t dt_us = t_us[i] - fit->t0_us;
         double tau = (double)dt_us * 1e-6;
+        double s2, c2;
+        ts_tos_dsincos(fit->omega2 * tau, &s2, &c2);
         g[0] += 1.0 / (double)n;
-        g[3] += sin(fit->omega2 * tau) / (double)n;
-        g[4] += cos(fit->omega2 * tau) / (double)n;
+        g[3] += s2 / (double)n;
+        g[4] += c2 / (double)n;
     }
     normal_at(a, fit->omega1, fit->omega2 / fit->omega1, Nm, ba, bb);
     ts_status_t st = ts_cholesky_solve(NP, Nm, g, x, cond_limit, &cond);
@@ -223,31 +300,45 @@ double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *
     return (q > 0.0) ? sqrt(s02 * q) : -1.0;
 }
 
-static void unit_from_tangents(double v[3], double tan_a, double tan_b)
+/* (1, tan a, tan b) normalised, tan as sin/cos of dsincos (|a|, |b| <= 1.2 rad: cos > 0) */
+static void unit_from_angles(double v[3], double a, double b)
 {
-    double u[3] = {1.0, tan_a, tan_b};
+    double sa, ca, sb, cb;
+    ts_tos_dsincos(a, &sa, &ca);
+    ts_tos_dsincos(b, &sb, &cb);
+    double u[3] = {1.0, sa / ca, sb / cb};
     (void)ts_v3_unit(v, u); /* |u| >= 1: never singular */
+}
+
+/* S_m(t) (eqs 1-2, may be NULL) and L_m(t) (its w1-free part) in body axes, one sin/cos each */
+void ts_tos_alg2_sl_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3],
+                         double l_body[3])
+{
+    double tau = (double)(t_us - fit->t0_us) * 1e-6;
+    double s1, c1, s2, c2;
+    ts_tos_dsincos(fit->omega2 * tau, &s2, &c2);
+    double al = fit->A[0] + fit->A[3] * s2 + fit->A[4] * c2;
+    double bl = fit->B[0] + fit->B[3] * s2 + fit->B[4] * c2;
+    unit_from_angles(l_body, al, bl);
+    if (s_body != NULL) {
+        ts_tos_dsincos(fit->omega1 * tau, &s1, &c1);
+        const double f[NP] = {1.0, s1, c1, s2, c2};
+        double as = 0.0, bs = 0.0;
+        for (size_t i = 0; i < NP; i++) {
+            as += fit->A[i] * f[i];
+            bs += fit->B[i] * f[i];
+        }
+        unit_from_angles(s_body, as, bs);
+    }
 }
 
 void ts_tos_alg2_l_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double l_body[3])
 {
-    double tau = (double)(t_us - fit->t0_us) * 1e-6;
-    double s2 = sin(fit->omega2 * tau), c2 = cos(fit->omega2 * tau);
-    double al = fit->A[0] + fit->A[3] * s2 + fit->A[4] * c2;
-    double bl = fit->B[0] + fit->B[3] * s2 + fit->B[4] * c2;
-    unit_from_tangents(l_body, tan(al), tan(bl));
+    ts_tos_alg2_sl_body(fit, t_us, NULL, l_body);
 }
 
 void ts_tos_alg2_s_body(const ts_tos_alg2_fit_t *fit, ts_time_us_t t_us, double s_body[3])
 {
-    double tau = (double)(t_us - fit->t0_us) * 1e-6;
-    double s1 = sin(fit->omega1 * tau), c1 = cos(fit->omega1 * tau);
-    double s2 = sin(fit->omega2 * tau), c2 = cos(fit->omega2 * tau);
-    const double f[NP] = {1.0, s1, c1, s2, c2};
-    double al = 0.0, be = 0.0;
-    for (size_t i = 0; i < NP; i++) {
-        al += fit->A[i] * f[i];
-        be += fit->B[i] * f[i];
-    }
-    unit_from_tangents(s_body, tan(al), tan(be));
+    double l[3];
+    ts_tos_alg2_sl_body(fit, t_us, s_body, l);
 }

@@ -40,5 +40,9 @@ void ts_tos_gamma_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
                          const ts_tos_input_t *in, unsigned alg);
 void ts_tos_sun_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us,
                        const ts_tos_input_t *in);
+/* sin and cos of x with +, -, *, / only: identical on the host and the target (tos_alg2.c). */
+void ts_tos_dsincos(double x, double *s_out, double *c_out);
+/* atan2(y, x), x > 0, with +, -, *, /, sqrt only (tos_alg2.c). */
+double ts_tos_datan2_pos(double y, double x);
 
 #endif

@@ -18,7 +18,8 @@ ts_status_t ts_tos_l0_precess(double l[3], const double r_eci_km[3], double k, d
     double r = ts_v3_norm(r_eci_km);
     double d = ts_v3_dot(l, u);
     double phi = 3.0 * TS_TOS_MU_KM3S2 / (r * r * r) * (k / omega1_radps) * d * dt_s;
-    double cp = cos(phi), sp = sin(phi);
+    double cp, sp;
+    ts_tos_dsincos(phi, &sp, &cp);
     ts_v3_cross(ul, u, l);
     for (size_t i = 0; i < 3; i++) /* Rodrigues: rotation about u by phi */
         l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);
@@ -65,7 +66,8 @@ void ts_tos_propagate_l0(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
 /* l turned about the unit vector u by phi (Rodrigues). */
 static void rot_about(double l[3], const double u[3], double phi)
 {
-    double ul[3], d = ts_v3_dot(l, u), cp = cos(phi), sp = sin(phi);
+    double ul[3], d = ts_v3_dot(l, u), cp, sp;
+    ts_tos_dsincos(phi, &sp, &cp);
     ts_v3_cross(ul, u, l);
     for (size_t i = 0; i < 3; i++)
         l[i] = l[i] * cp + ul[i] * sp + u[i] * d * (1.0 - cp);

@@ -139,10 +139,12 @@ void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_t
 static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
                            const ts_tos_alg2_fit_t *fit, ts_time_us_t t_end_us)
 {
-    ts_tos_accum_t a;
+    /* the gamma points go into the Algorithm I accumulator, idle above the Algorithm II gate
+     * (open, no samples): a local copy was 640 B of the 4 KiB stack (PIL, issue 21); opening
+     * keeps its rate prior, which the solve does not read, and the next window reopens it */
+    ts_tos_accum_t *a = &s->acc;
     ts_tos_solution_t sol;
-    memset(&a, 0, sizeof a);
-    ts_tos_accum_open(&a, fit->t0_us, 0u, 0.0, c->c_ratio);
+    ts_tos_accum_open(a, fit->t0_us, 0u, 0.0, c->c_ratio);
     /* model points where the sun samples are (first to last), never in an empty part */
     double span_s = (double)(s->a2.n_grid - 1u) * s->a2.dt_s;
     if (span_s < c->min_span_s) {
@@ -154,18 +156,17 @@ static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
         ts_time_us_t t = fit->t0_us + (ts_time_us_t)(span_s * 1e6 * ((double)i + 0.5) /
                                                      (double)TS_TOS_ALG2_GAMMA_POINTS);
         double sb[3], lb[3], g, sn;
-        ts_tos_alg2_s_body(fit, t, sb);
-        ts_tos_alg2_l_body(fit, t, lb);
+        ts_tos_alg2_sl_body(fit, t, sb, lb);
         if (ts_tos_gamma(sb, lb, s->a2.s_ref, s->l0_ref, s->a2.n_ref, &g, &sn, NULL) != TS_OK)
             continue;
-        if (a.have_prev) {
-            double dt = (double)(t - a.t_prev_us) * 1e-6;
-            g = ts_tos_unwrap_eps(a.gamma_prev, g, fit->omega1 * dt - TS_PI);
+        if (a->have_prev) {
+            double dt = (double)(t - a->t_prev_us) * 1e-6;
+            g = ts_tos_unwrap_eps(a->gamma_prev, g, fit->omega1 * dt - TS_PI);
         }
-        ts_tos_accum_add(&a, t, g, sn * sn, c->c_ratio);
+        ts_tos_accum_add(a, t, g, sn * sn, c->c_ratio);
     }
-    ts_status_t st = ts_tos_accum_solve(&a, c, t_end_us, &sol);
-    if ((st == TS_OK) && a.wsum / (double)(a.n ? a.n : 1u) >= c->min_mean_weight * 0.01) {
+    ts_status_t st = ts_tos_accum_solve(a, c, t_end_us, &sol);
+    if ((st == TS_OK) && a->wsum / (double)(a->n ? a->n : 1u) >= c->min_mean_weight * 0.01) {
         sol.from_alg2 = true;
         /* the model points carry no noise: the window's phase and rate uncertainty is the Sun
          * circle's (issue 21: with 0.05 deg sun noise 3 deg from L, 0.1 deg per window), the rate
