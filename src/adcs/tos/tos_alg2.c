@@ -10,33 +10,60 @@
 
 /* sin and cos with +, -, *, / only (no libm): glibc on the host and newlib on the Cortex-M7 round
  * sin/cos/tan differently in the last bit, which the omega1 parabola and the 24-point gamma fit
- * turn into 1e-8 (PIL != SIL, issue 21). Cody-Waite reduction by pi/2 in three parts (k*P1, k*P2
- * exact for |k| < 2^20) and the fdlibm kernel polynomials on [-pi/4, pi/4] (< 1 ulp there);
- * -ffp-contract=off makes the two targets round alike. |x| beyond 1e6 rad loses accuracy
- * (never: window lengths x spin rates are < 1e3 rad) but stays deterministic. */
+ * turn into 1e-8 (PIL != SIL, issue 21). fdlibm's algorithm (the one newlib uses): Cody-Waite
+ * reduction by pi/2 in two rounds of 33-bit parts (exact products for |k| < 2^20) with the
+ * remainder's tail, and the kernel polynomials on [-pi/4, pi/4]; < 1 ulp; -ffp-contract=off makes
+ * the two targets round alike. Beyond 1e6 rad it loses accuracy (never: windows x rates < 1e3
+ * rad) but stays deterministic. */
+static double k_sin(double x, double y)
+{
+    double z = x * x, v = z * x;
+    double r = 8.33333333332248946124e-03 +
+               (z * (-1.98412698298579493134e-04 +
+                     (z * (2.75573137070700676789e-06 +
+                           (z * (-2.50507602534068634195e-08 + (z * 1.58969099521155010221e-10)))))));
+    return x - (((z * ((0.5 * y) - (v * r))) - y) - (v * -1.66666666666666324348e-01));
+}
+
+static double k_cos(double x, double y)
+{
+    double z = x * x;
+    double r = z * (4.16666666666666019037e-02 +
+                    (z * (-1.38888888888741095749e-03 +
+                          (z * (2.48015872894767294178e-05 +
+                                (z * (-2.75573143513906633035e-07 +
+                                      (z * (2.08757232129817482790e-09 +
+                                            (z * -1.13596475577881948265e-11))))))))));
+    double ax = fabs(x);
+    if (ax < 0.3) {
+        return 1.0 - ((0.5 * z) - ((z * r) - (x * y)));
+    }
+    double qx = 0.28125;
+    if (ax <= 0.78125) {
+        uint64_t b;
+        memcpy(&b, &ax, sizeof b);
+        b = (b - 0x0020000000000000ull) & 0xffffffff00000000ull; /* x/4, low word cleared */
+        memcpy(&qx, &b, sizeof qx);
+    }
+    double hz = (0.5 * z) - qx, a = 1.0 - qx;
+    return a - (hz - ((z * r) - (x * y)));
+}
+
 void ts_tos_dsincos(double x, double *s_out, double *c_out)
 {
     double q = x * 6.36619772367581382433e-01; /* 2/pi */
     q = (q > 2e9) ? 2e9 : ((q < -2e9) ? -2e9 : q);
     int32_t k = (int32_t)((q >= 0.0) ? (q + 0.5) : (q - 0.5));
-    double dk = (double)k;
-    double r = ((x - (dk * 1.57079632673412561417e+00)) - (dk * 6.07710050630396597660e-11)) -
-               (dk * 2.02226624879595063154e-21);
-    double z = r * r;
-    double sp = -1.66666666666666324348e-01 +
-                (z * (8.33333333332248946124e-03 +
-                      (z * (-1.98412698298579493134e-04 +
-                            (z * (2.75573137070700676789e-06 +
-                                  (z * (-2.50507602534068634195e-08 +
-                                        (z * 1.58969099521155010221e-10)))))))));
-    double cp = z * (4.16666666666666019037e-02 +
-                     (z * (-1.38888888888741095749e-03 +
-                           (z * (2.48015872894767294178e-05 +
-                                 (z * (-2.75573143513906633035e-07 +
-                                       (z * (2.08757232129817482790e-09 +
-                                             (z * -1.13596475577881948265e-11))))))))));
-    double sk = r + ((r * z) * sp);
-    double ck = 1.0 - ((0.5 * z) - (z * cp));
+    double fn = (double)k, y0 = x, y1 = 0.0;
+    if (k != 0) {
+        double t = x - (fn * 1.57079632673412561417e+00);
+        double w = fn * 6.07710050630396597660e-11;
+        double r = t - w;
+        w = (fn * 2.02226624879595063154e-21) - ((t - r) - w);
+        y0 = r - w;
+        y1 = (r - y0) - w;
+    }
+    double sk = k_sin(y0, y1), ck = k_cos(y0, y1);
     switch ((uint32_t)k & 3u) {
     case 0u:
         *s_out = sk;
@@ -57,22 +84,40 @@ void ts_tos_dsincos(double x, double *s_out, double *c_out)
     }
 }
 
-/* atan2(y, x) for x > 0 with +, -, *, /, sqrt only (the sun-sensor angles alpha, beta of eqs
- * 1-2; libm's atan2 rounds differently on the two targets): three half-angle steps
- * t -> t / (1 + sqrt(1 + t^2)) bring |t| <= tan(1.2 rad) to <= 0.16, then the Taylor series to
- * t^21 (remainder < 1e-18). A few ulp of atan2, the same on host and target. */
-double ts_tos_datan2_pos(double y, double x)
+/* atan(t), 0 <= t <= 1, with +, -, *, /, sqrt only: three half-angle steps
+ * t -> t / (1 + sqrt(1 + t^2)) bring t to <= tan(pi/32) = 0.099, then the alternating Taylor
+ * series to t^23 (remainder < 1e-25). A few ulp, the same on host and target. */
+static double atan_unit(double t)
 {
-    double t = y / x;
     for (unsigned i = 0u; i < 3u; i++) {
         t = t / (1.0 + sqrt(1.0 + (t * t)));
     }
     double z = t * t, p = 0.0;
-    for (unsigned k = 10u; k > 0u; k--) {
-        p = (1.0 / (double)((2u * k) + 1u)) + (z * p);
+    for (unsigned k = 11u; k > 0u; k--) {
+        double ck = 1.0 / (double)((2u * k) + 1u);
+        p = (((k & 1u) != 0u) ? -ck : ck) + (z * p);
     }
     p = 1.0 + (z * p);
     return (8.0 * t) * p;
+}
+
+/* atan2(y, x) from atan_unit (libm's atan2 rounds differently on the two targets: the sun-sensor
+ * angles alpha, beta of eqs 1-2 and the Algorithm II gamma points). 0 for (0, 0). */
+double ts_tos_datan2(double y, double x)
+{
+    double ax = fabs(x), ay = fabs(y), a;
+    if (!(ax > 0.0) && !(ay > 0.0)) {
+        return 0.0;
+    }
+    if (ay > ax) {
+        a = (1.57079632679489655800e+00 - atan_unit(ax / ay)) + 6.12323399573676603587e-17;
+    } else {
+        a = atan_unit(ay / ax);
+    }
+    if (x < 0.0) {
+        a = (3.14159265358979311600e+00 - a) + 1.22464679914735317720e-16;
+    }
+    return (y < 0.0) ? -a : a;
 }
 
 /* eq (16)'s generator from sin/cos(dtheta) of dsincos (ts_sincos_gen_init's are libm's) */
@@ -121,7 +166,7 @@ ts_status_t ts_tos_alg2_add(ts_tos_alg2_acc_t *a, ts_time_us_t t_us, double alph
     double k_real = (double)(t_us - a->t0_us) * 1e-6 / a->dt_s;
     if (k_real < -0.25)
         return TS_ERR_TIME;
-    long k = lround(k_real);
+    long long k = llround(k_real); /* llround: lround is no other module's in the image */
     if (fabs(k_real - (double)k) * a->dt_s > 1e-3)
         return TS_ERR_TIME; /* more than 1 ms off the constant-step grid that eq (16) needs */
     if (k >= TS_TOS_ALG2_MAX_SAMPLES)

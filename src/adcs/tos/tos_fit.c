@@ -4,15 +4,15 @@
  * research/seed002-digest.md s1(i). */
 #include <math.h>
 #include <string.h>
-#include "topspin/tos.h"
+#include "tos_int.h"
 
 /* Time unit of the regression: kiloseconds (as the PROGNOZ ground program counted), so that the
  * constant and the slope columns have similar norms over a 10-20 min window. */
 #define TS_TOS_TAU_SCALE_S 1000.0
 
-ts_status_t ts_tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
-                         const double v2_r[3], const double n_r[3], double *gamma_rad,
-                         double *sin_out, ts_m3_t *A_b_r)
+static ts_status_t gamma_of(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                            const double v2_r[3], const double n_r[3], double *gamma_rad,
+                            double *sin_out, ts_m3_t *A_b_r, bool own_atan2)
 {
     double cr[3], n_b[3];
     ts_m3_t M;
@@ -26,10 +26,26 @@ ts_status_t ts_tos_gamma(const double v1_b[3], const double v2_b[3], const doubl
         return TS_ERR_SINGULAR;
     ts_v3_cross(cr, v1_b, v2_b);
     *sin_out = ts_v3_norm(cr) / (ts_v3_norm(v1_b) * ts_v3_norm(v2_b));
-    *gamma_rad = atan2(n_b[2], n_b[1]); /* eq (9) corrected: atan2(N_cz, N_cy) */
+    /* eq (9) corrected: atan2(N_cz, N_cy) */
+    *gamma_rad = own_atan2 ? ts_tos_datan2(n_b[2], n_b[1]) : atan2(n_b[2], n_b[1]);
     if (A_b_r)
         *A_b_r = M;
     return TS_OK;
+}
+
+ts_status_t ts_tos_gamma(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                         const double v2_r[3], const double n_r[3], double *gamma_rad,
+                         double *sin_out, ts_m3_t *A_b_r)
+{
+    return gamma_of(v1_b, v2_b, v1_r, v2_r, n_r, gamma_rad, sin_out, A_b_r, false);
+}
+
+/* The same with the estimator's own atan2 (the Algorithm II gamma points: PIL == SIL). */
+ts_status_t ts_tos_gamma_det(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                             const double v2_r[3], const double n_r[3], double *gamma_rad,
+                             double *sin_out)
+{
+    return gamma_of(v1_b, v2_b, v1_r, v2_r, n_r, gamma_rad, sin_out, NULL, true);
 }
 
 double ts_tos_unwrap_eps(double gamma_prev, double gamma_new, double eps)

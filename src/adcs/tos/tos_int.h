@@ -44,5 +44,11 @@ void ts_tos_sun_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t
 void ts_tos_dsincos(double x, double *s_out, double *c_out);
 /* atan2(y, x), x > 0, with +, -, *, /, sqrt only (tos_alg2.c). */
 double ts_tos_datan2_pos(double y, double x);
+/* atan2(y, x), all quadrants, with +, -, *, /, sqrt only (tos_alg2.c). */
+double ts_tos_datan2(double y, double x);
+/* ts_tos_gamma with ts_tos_datan2 and no attitude (tos_fit.c). */
+ts_status_t ts_tos_gamma_det(const double v1_b[3], const double v2_b[3], const double v1_r[3],
+                             const double v2_r[3], const double n_r[3], double *gamma_rad,
+                             double *sin_out);
 
 #endif

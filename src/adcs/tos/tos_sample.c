@@ -161,6 +161,6 @@ void ts_tos_sun_sample(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t
             ts_v3_copy(s->a2.n_ref, in->n_ref);
         }
     }
-    (void)ts_tos_alg2_add(&s->a2, t_us, ts_tos_datan2_pos(in->s_body[1], in->s_body[0]),
-                          ts_tos_datan2_pos(in->s_body[2], in->s_body[0]), c->c_ratio);
+    (void)ts_tos_alg2_add(&s->a2, t_us, ts_tos_datan2(in->s_body[1], in->s_body[0]),
+                          ts_tos_datan2(in->s_body[2], in->s_body[0]), c->c_ratio);
 }

@@ -157,7 +157,7 @@ static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
                                                      (double)TS_TOS_ALG2_GAMMA_POINTS);
         double sb[3], lb[3], g, sn;
         ts_tos_alg2_sl_body(fit, t, sb, lb);
-        if (ts_tos_gamma(sb, lb, s->a2.s_ref, s->l0_ref, s->a2.n_ref, &g, &sn, NULL) != TS_OK)
+        if (ts_tos_gamma_det(sb, lb, s->a2.s_ref, s->l0_ref, s->a2.n_ref, &g, &sn) != TS_OK)
             continue;
         if (a->have_prev) {
             double dt = (double)(t - a->t_prev_us) * 1e-6;
