@@ -33,4 +33,5 @@ def test_ext2_first_algorithm2_window_bit_identical_within_budgets(tmp_path):
         rows = list(csv.DictReader(f))
     alg2 = [r for r in rows if r["tos.alg2_solution"] not in ("", "0") and float(r["tos.alg"]) == 2]
     assert alg2, "no Algorithm II solution within 650 s"
-    assert float(alg2[0]["t_us"]) >= 600e6
+    t_first = (float(alg2[0]["t_us"]) - float(rows[0]["t_us"])) * 1e-6
+    assert 595.0 <= t_first <= 650.0, t_first  # the first window (600 s), not a later one
