@@ -830,6 +830,50 @@ static void test_alg2_lm_sigma_calibrated(void)
     CU_ASSERT(ts_tos_alg2_l_sigma(&a, &fit, &t0, 0, 1e15) < 0.0); /* nothing: refused */
 }
 
+/* internal to src/adcs/tos/ (tos_int.h): the estimator's own sin/cos and atan2 */
+void ts_tos_dsincos(double x, double *s_out, double *c_out);
+double ts_tos_datan2(double y, double x);
+
+static double ulps(double a, double b)
+{
+    double m = fmax(fabs(b), 1e-300);
+    return fabs(a - b) / (nextafter(m, INFINITY) - m);
+}
+
+/* against libm (an independent oracle, correctly rounded in almost every case): sin/cos within
+ * 1 ulp over +-200 rad, atan2 within 8 ulp in all quadrants, and the edges (0, 0), +-pi/2, pi. */
+static void test_own_sincos_atan2(void)
+{
+    double ws = 0.0, wc = 0.0, wa = 0.0;
+    uint32_t r = 12345u;
+    for (int i = 0; i < 200000; i++) {
+        r = r * 1664525u + 1013904223u;
+        double u = (double)r / 4294967296.0;
+        r = r * 1664525u + 1013904223u;
+        double v = (double)r / 4294967296.0;
+        double x = (u - 0.5) * 400.0, s, c;
+        ts_tos_dsincos(x, &s, &c);
+        if (fabs(sin(x)) > 1e-3)
+            ws = fmax(ws, ulps(s, sin(x)));
+        if (fabs(cos(x)) > 1e-3)
+            wc = fmax(wc, ulps(c, cos(x)));
+        double ay = (u - 0.5) * ((i % 3) ? 2.0 : 1e-3), ax = (v - 0.5) * 2.0;
+        if (fabs(atan2(ay, ax)) > 1e-300)
+            wa = fmax(wa, ulps(ts_tos_datan2(ay, ax), atan2(ay, ax)));
+    }
+    CU_ASSERT(ws <= 1.0);
+    CU_ASSERT(wc <= 1.0);
+    CU_ASSERT(wa <= 8.0);
+    CU_ASSERT_EQUAL(ts_tos_datan2(0.0, 0.0), 0.0);
+    CU_ASSERT(ulps(ts_tos_datan2(1.0, 0.0), TS_PI / 2.0) <= 1.0);
+    CU_ASSERT(ulps(ts_tos_datan2(-1.0, 0.0), -TS_PI / 2.0) <= 1.0);
+    CU_ASSERT(ulps(ts_tos_datan2(0.0, -1.0), TS_PI) <= 1.0);
+    CU_ASSERT(ulps(ts_tos_datan2(1e-200, 1.0), 1e-200) <= 1.0);
+    double s0, c0;
+    ts_tos_dsincos(0.0, &s0, &c0);
+    CU_ASSERT(s0 == 0.0 && c0 == 1.0);
+}
+
 int main(void)
 {
     static const ts_test_case_t cases[] = {
@@ -853,6 +897,7 @@ int main(void)
         {"Algorithm II phase sigma calibrated on noisy windows", test_alg2_phase_sigma_calibrated},
         {"Algorithm II L_m sigma calibrated, full and eclipse-cut windows",
          test_alg2_lm_sigma_calibrated},
+        {"own sin/cos and atan2 against libm (PIL == SIL)", test_own_sincos_atan2},
     };
     return TS_RUN_SUITE("tos", cases);
 }
