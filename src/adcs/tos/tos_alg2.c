@@ -320,7 +320,9 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
 double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *fit,
                            const ts_time_us_t *t_us, size_t n, double cond_limit)
 {
-    double Nm[25], ba[5], bb[5], g[NP] = {0.0, 0.0, 0.0, 0.0, 0.0}, x[NP], cond = 0.0;
+    /* w: the (unused) right-hand sides of normal_at, both into one array, then the solution */
+    double Nm[25], w[NP], g[NP] = {0.0, 0.0, 0.0, 0.0, 0.0}, cond = 0.0;
+    double *x = w;
     if ((n == 0u) || ((size_t)fit->n <= (size_t)NP) || !(fit->omega1 > 0.0)) {
         return -1.0;
     }
@@ -333,7 +335,7 @@ double ts_tos_alg2_l_sigma(const ts_tos_alg2_acc_t *a, const ts_tos_alg2_fit_t *
         g[3] += s2 / (double)n;
         g[4] += c2 / (double)n;
     }
-    normal_at(a, fit->omega1, fit->omega2 / fit->omega1, Nm, ba, bb);
+    normal_at(a, fit->omega1, fit->omega2 / fit->omega1, Nm, w, w);
     ts_status_t st = ts_cholesky_solve(NP, Nm, g, x, cond_limit, &cond);
     if ((st != TS_OK) && (st != TS_ERR_ILLCOND)) {
         return -1.0;

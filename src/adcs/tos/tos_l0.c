@@ -75,7 +75,7 @@ static void rot_about(double l[3], const double u[3], double phi)
 
 /* Variance (rad^2, per axis) of the mean of the n unit vectors l[] about their mean m: the
  * attitude noise that the fit's formal sigma does not hold. */
-static double scatter_var(const double (*l)[3], size_t n, const double m[3])
+static double scatter_var(const double (*l)[4], size_t n, const double m[3])
 {
     double ss = 0.0;
     for (size_t i = 0; i < n; i++) {
@@ -99,7 +99,10 @@ static double scatter_var(const double (*l)[3], size_t n, const double m[3])
 void ts_tos_update_l0(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_tos_alg2_fit_t *fit,
                       ts_time_us_t t_us, const ts_tos_input_t *in)
 {
-    double sum[3] = {0, 0, 0}, l_b[3], l_r[TS_TOS_L0_ATT_SAMPLES][3], l0[3];
+    double sum[3] = {0, 0, 0}, l_b[3], l0[3];
+    /* each attitude's M^T L_m overwrites its quaternion (read just before, not needed after:
+     * the window is closing): a local [8][3] was 192 B of the 4 KiB stack (PIL, Tail scenario) */
+    double(*l_r)[4] = s->a2.q_att;
     ts_m3_t M;
     size_t n = s->a2.n_att;
     double span_s = (s->a2.n_grid > 0u) ? (((double)s->a2.n_grid - 1.0) * s->a2.dt_s) : 0.0;
@@ -135,7 +138,7 @@ void ts_tos_update_l0(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_tos_
     double sxl[3];
     ts_v3_cross(sxl, in->s_ref, l0);
     double pe = s->win_sigma_rad * ts_v3_norm(sxl);
-    double var = sl * sl + scatter_var((const double(*)[3])l_r, n, l0) + pe * pe;
+    double var = sl * sl + scatter_var((const double(*)[4])l_r, n, l0) + pe * pe;
     double w_new = 1.0 / var;
     double w = s->l0_known ? fmin(s->l0_weight, L0_WEIGHT_CAP * w_new) : 0.0;
     for (size_t k = 0; k < 3u; k++) {
