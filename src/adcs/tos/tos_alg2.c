@@ -41,10 +41,12 @@ static double k_cos(double x, double y)
     }
     double qx = 0.28125;
     if (ax <= 0.78125) {
-        uint64_t b;
-        memcpy(&b, &ax, sizeof b);
-        b = (b - 0x0020000000000000ull) & 0xffffffff00000000ull; /* x/4, low word cleared */
-        memcpy(&qx, &b, sizeof qx);
+        union {
+            double d;
+            uint64_t u;
+        } b = {ax};
+        b.u = (b.u - 0x0020000000000000ull) & 0xffffffff00000000ull; /* x/4, low word cleared */
+        qx = b.d;
     }
     double hz = (0.5 * z) - qx, a = 1.0 - qx;
     return a - (hz - ((z * r) - (x * y)));
