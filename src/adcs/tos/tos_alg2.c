@@ -134,7 +134,7 @@ static void gen_init(ts_sincos_gen_t *g, double dtheta)
 void ts_tos_alg2_open(ts_tos_alg2_acc_t *a, ts_time_us_t t0_us, double dt_s, double omega_seed,
                       double trial_step, double c_ratio)
 {
-    memset(a, 0, sizeof *a);
+    (void)memset(a, 0, sizeof *a);
     a->open = true;
     a->t0_us = t0_us;
     a->dt_s = dt_s;
@@ -151,8 +151,9 @@ static void accumulate(double Nm[25], double ba[5], double bb[5], const double f
                        double be)
 {
     for (size_t i = 0; i < NP; i++) {
-        for (size_t j = 0; j <= i; j++)
+        for (size_t j = 0; j <= i; j++) {
             Nm[i * NP + j] += f[i] * f[j];
+        }
         ba[i] += al * f[i];
         bb[i] += be * f[i];
     }
@@ -162,21 +163,27 @@ ts_status_t ts_tos_alg2_add(ts_tos_alg2_acc_t *a, ts_time_us_t t_us, double alph
                             double c_ratio)
 {
     (void)c_ratio;
-    if (!a->open)
+    if (!a->open) {
         return TS_ERR_STATE;
-    if (!isfinite(alpha) || !isfinite(beta) || fabs(alpha) > 1.2 || fabs(beta) > 1.2)
+    }
+    if (!isfinite(alpha) || !isfinite(beta) || fabs(alpha) > 1.2 || fabs(beta) > 1.2) {
         return TS_ERR_INVALID_INPUT;
+    }
     double k_real = (double)(t_us - a->t0_us) * 1e-6 / a->dt_s;
-    if (k_real < -0.25)
+    if (k_real < -0.25) {
         return TS_ERR_TIME;
+    }
     long long k = llround(k_real); /* llround: lround is no other module's in the image */
-    if (fabs(k_real - (double)k) * a->dt_s > 1e-3)
+    if (fabs(k_real - (double)k) * a->dt_s > 1e-3) {
         return TS_ERR_TIME; /* more than 1 ms off the constant-step grid that eq (16) needs */
-    if (k >= TS_TOS_ALG2_MAX_SAMPLES)
+    }
+    if (k >= TS_TOS_ALG2_MAX_SAMPLES) {
         return TS_ERR_FULL;
+    }
     uint16_t idx = (uint16_t)k;
-    if (idx < a->n_grid)
+    if (idx < a->n_grid) {
         return TS_ERR_DUPLICATE; /* doubled or out-of-order sample */
+    }
     while (a->gen_index < idx) { /* eq (16): one rotation per grid step, also over gaps */
         for (size_t j = 0; j < TS_TOS_ALG2_NTRIAL; j++) {
             ts_sincos_gen_next(&a->g1[j]);
@@ -204,14 +211,17 @@ static ts_status_t solve_pair(const double Nm[25], const double ba[5], const dou
                               double *J, double *cond)
 {
     ts_status_t st = ts_cholesky_solve(NP, Nm, ba, A, cond_limit, cond);
-    if (st != TS_OK && st != TS_ERR_ILLCOND)
+    if (st != TS_OK && st != TS_ERR_ILLCOND) {
         return st;
+    }
     ts_status_t st2 = ts_cholesky_solve(NP, Nm, bb, B, cond_limit, cond);
-    if (st2 != TS_OK && st2 != TS_ERR_ILLCOND)
+    if (st2 != TS_OK && st2 != TS_ERR_ILLCOND) {
         return st2;
+    }
     double j = aa + bbs;
-    for (size_t i = 0; i < NP; i++)
+    for (size_t i = 0; i < NP; i++) {
         j -= A[i] * ba[i] + B[i] * bb[i];
+    }
     *J = fmax(j, 0.0);
     return st;
 }
@@ -223,11 +233,11 @@ static void normal_at(const ts_tos_alg2_acc_t *a, double w1, double c_ratio, dou
     ts_sincos_gen_t g1, g2;
     gen_init(&g1, w1 * a->dt_s);
     gen_init(&g2, c_ratio * w1 * a->dt_s);
-    memset(Nm, 0, 25 * sizeof(double));
-    memset(ba, 0, 5 * sizeof(double));
-    memset(bb, 0, 5 * sizeof(double));
+    (void)memset(Nm, 0, 25u * sizeof(double));
+    (void)memset(ba, 0, 5u * sizeof(double));
+    (void)memset(bb, 0, 5u * sizeof(double));
     for (uint16_t i = 0; i < a->n_grid; i++) {
-        if (a->valid[i / 8u] & (1u << (i % 8u))) {
+        if ((a->valid[i / 8u] & (1u << (i % 8u))) != 0u) {
             const double f[NP] = {1.0, g1.s, g1.c, g2.s, g2.c};
             accumulate(Nm, ba, bb, f, (double)a->alpha[i], (double)a->beta[i]);
         }
@@ -244,13 +254,16 @@ static double search_omega(const ts_tos_alg2_fit_t *fit, bool *clamped)
     double h = w[2] - w[0];
     *clamped = false;
     if (ts_parabola_vertex(w[0], J[0], w[1], J[1], w[2], J[2], &wv, &jv, &curv) == TS_OK &&
-        curv > 0.0 && wv >= w[0] - h && wv <= w[2] + h)
+        curv > 0.0 && wv >= w[0] - h && wv <= w[2] + h) {
         return wv;
+    }
     *clamped = true;
     size_t best = 0;
-    for (size_t k = 1; k < TS_TOS_ALG2_NTRIAL; k++)
-        if (J[k] < J[best])
+    for (size_t k = 1; k < TS_TOS_ALG2_NTRIAL; k++) {
+        if (J[k] < J[best]) {
             best = k;
+        }
+    }
     return w[best];
 }
 
@@ -282,28 +295,32 @@ ts_status_t ts_tos_alg2_solve(const ts_tos_alg2_acc_t *a, double c_ratio, bool s
                               double cond_limit, ts_tos_alg2_fit_t *fit)
 {
     double A[5], B[5], cond = 0.0, J = 0.0;
-    memset(fit, 0, sizeof *fit);
-    if (a->n < 2 * NP)
+    (void)memset(fit, 0, sizeof *fit);
+    if (a->n < 2 * NP) {
         return TS_ERR_RANK;
+    }
     for (size_t k = 0; k < TS_TOS_ALG2_NTRIAL; k++) {
         fit->omega_trial[k] = a->omega_trial[k];
         ts_status_t st = solve_pair(a->Nm[k], a->ba[k], a->bb[k], a->aa, a->bbsum, cond_limit, A, B,
                                     &fit->J_trial[k], &cond);
-        if (st != TS_OK && st != TS_ERR_ILLCOND)
+        if (st != TS_OK && st != TS_ERR_ILLCOND) {
             return st;
+        }
     }
     double w1 = a->omega_trial[1];
-    if (search)
+    if (search) {
         w1 = search_omega(fit, &fit->clamped);
+    }
     double Nm[25], ba[5], bb[5];
     normal_at(a, w1, c_ratio, Nm, ba, bb);
     ts_status_t st = solve_pair(Nm, ba, bb, a->aa, a->bbsum, cond_limit, A, B, &J, &cond);
-    if (st != TS_OK && st != TS_ERR_ILLCOND)
+    if (st != TS_OK && st != TS_ERR_ILLCOND) {
         return st;
+    }
     fit->valid = true;
     fit->t0_us = a->t0_us;
-    memcpy(fit->A, A, sizeof A);
-    memcpy(fit->B, B, sizeof B);
+    (void)memcpy(fit->A, A, sizeof A);
+    (void)memcpy(fit->B, B, sizeof B);
     fit->omega1 = w1;
     fit->omega2 = c_ratio * w1;
     fit->J = J;

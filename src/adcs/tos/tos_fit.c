@@ -18,18 +18,21 @@ static ts_status_t gamma_of(const double v1_b[3], const double v2_b[3], const do
     ts_m3_t M;
     /* eq (8) corrected: M = W_m W_0^T maps absolute -> body (digest s1(i) 2) */
     ts_status_t st = ts_triad(&M, v1_b, v2_b, v1_r, v2_r);
-    if (st != TS_OK)
+    if (st != TS_OK) {
         return st;
+    }
     ts_m3_mul_v3(n_b, &M, n_r);
     /* the pole's YZ projection must exist: |N_yz| >= 1e-6 */
-    if (n_b[1] * n_b[1] + n_b[2] * n_b[2] < 1e-12)
+    if (n_b[1] * n_b[1] + n_b[2] * n_b[2] < 1e-12) {
         return TS_ERR_SINGULAR;
+    }
     ts_v3_cross(cr, v1_b, v2_b);
     *sin_out = ts_v3_norm(cr) / (ts_v3_norm(v1_b) * ts_v3_norm(v2_b));
     /* eq (9) corrected: atan2(N_cz, N_cy) */
     *gamma_rad = own_atan2 ? ts_tos_datan2(n_b[2], n_b[1]) : atan2(n_b[2], n_b[1]);
-    if (A_b_r)
+    if (A_b_r != NULL) {
         *A_b_r = M;
+    }
     return TS_OK;
 }
 
@@ -68,18 +71,21 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
 {
     size_t k = 0;
     f[k] = 1.0;
-    if (df)
+    if (df != NULL) {
         df[k] = 0.0;
+    }
     k++;
     f[k] = tau_s / TS_TOS_TAU_SCALE_S;
-    if (df)
+    if (df != NULL) {
         df[k] = 1.0 / TS_TOS_TAU_SCALE_S;
+    }
     k++;
     double freqs[3];
     size_t nf = 0;
-    if (harm & TS_TOS_HARM_SPIN)
+    if ((harm & TS_TOS_HARM_SPIN) != 0u) {
         freqs[nf++] = w;
-    if (harm & TS_TOS_HARM_NUT) {
+    }
+    if ((harm & TS_TOS_HARM_NUT) != 0u) {
         /* issue 21: the truth pole phase carries the nutation at w2 = c w1 (eq 3) and at
          * w1 + w2 (measured spectrum, docs/tos.md); w1 (1 - c) of the first version is absent */
         freqs[nf++] = w * (1.0 + c_ratio);
@@ -88,12 +94,12 @@ static void regressors(unsigned harm, double w, double c_ratio, double tau_s, do
     for (size_t i = 0; i < nf; i++) {
         double s = sin(freqs[i] * tau_s), co = cos(freqs[i] * tau_s);
         f[k] = s;
-        f[k + 1] = co;
-        if (df) {
+        f[k + 1u] = co;
+        if (df != NULL) {
             df[k] = freqs[i] * co;
-            df[k + 1] = -freqs[i] * s;
+            df[k + 1u] = -freqs[i] * s;
         }
-        k += 2;
+        k += 2u;
     }
 }
 
@@ -103,7 +109,7 @@ void ts_tos_accum_open(ts_tos_accum_t *a, ts_time_us_t t0_us, unsigned harm, dou
     (void)c_ratio;
     bool locked = a->rate_locked;
     double prior = a->omega_prior;
-    memset(a, 0, sizeof *a);
+    (void)memset(a, 0, sizeof *a);
     a->open = true;
     a->t0_us = t0_us;
     a->harm = (w_harm > 0.0) ? harm : 0u; /* harmonics need a known omega1 */
@@ -120,14 +126,16 @@ void ts_tos_accum_add(ts_tos_accum_t *a, ts_time_us_t t_us, double gamma_unwrapp
     double tau = (double)(t_us - a->t0_us) * 1e-6;
     regressors(a->harm, a->w_harm, c_ratio, tau, f, NULL);
     for (size_t i = 0; i < a->npar; i++) {
-        for (size_t j = 0; j <= i; j++)
+        for (size_t j = 0; j <= i; j++) {
             a->N[i * a->npar + j] += w * f[i] * f[j];
+        }
         a->b[i] += w * f[i] * gamma_unwrapped;
     }
     a->yy += w * gamma_unwrapped * gamma_unwrapped;
     a->wsum += w;
-    if (a->n == 0)
+    if (a->n == 0u) {
         a->t_first_us = t_us;
+    }
     a->n++;
     a->have_prev = true;
     a->t_prev_us = t_us;
@@ -185,8 +193,9 @@ ts_status_t ts_tos_accum_solve(const ts_tos_accum_t *a, const ts_tos_config_t *c
                                ts_time_us_t t_end_us, ts_tos_solution_t *sol)
 {
     double x[TS_TOS_NPAR_MAX] = {0}, cond = 0.0, n2[4];
-    if (a->n < a->npar + 1u || a->wsum <= 0.0)
+    if (a->n < a->npar + 1u || a->wsum <= 0.0) {
         return TS_ERR_RANK;
+    }
     const double *nm = a->N;
     uint8_t npar = a->npar;
     unsigned harm = a->harm;
@@ -200,12 +209,14 @@ ts_status_t ts_tos_accum_solve(const ts_tos_accum_t *a, const ts_tos_config_t *c
         harm = 0u;
     }
     ts_status_t st = ts_cholesky_solve(npar, nm, a->b, x, c->cond_limit, &cond);
-    if (st != TS_OK && st != TS_ERR_ILLCOND)
+    if (st != TS_OK && st != TS_ERR_ILLCOND) {
         return st;
+    }
     double r2 = (a->yy - (x[0] * a->b[0] + x[1] * a->b[1])) / a->wsum;
-    for (size_t i = 2; i < npar; i++)
+    for (size_t i = 2; i < npar; i++) {
         r2 -= x[i] * a->b[i] / a->wsum;
-    memset(sol, 0, sizeof *sol);
+    }
+    (void)memset(sol, 0, sizeof *sol);
     sol->valid = true;
     sol->t_ref_us = a->t0_us;
     sol->t_end_us = t_end_us;
@@ -213,8 +224,9 @@ ts_status_t ts_tos_accum_solve(const ts_tos_accum_t *a, const ts_tos_config_t *c
     sol->harm = harm;
     sol->w_harm = a->w_harm;
     sol->c_ratio = c->c_ratio;
-    for (size_t i = 0; i < npar; i++)
+    for (size_t i = 0; i < npar; i++) {
         sol->x[i] = x[i];
+    }
     sol->x[1] = x[1] / TS_TOS_TAU_SCALE_S; /* c2 in rad/s */
     sol->resid_rms_rad = sqrt(fmax(r2, 0.0));
     sol->cond = cond;
@@ -238,8 +250,9 @@ double ts_tos_model_gamma(const ts_tos_solution_t *sol, ts_time_us_t t_us, doubl
         g += sol->x[i] * f[i];
         r += sol->x[i] * df[i];
     }
-    if (rate_out)
+    if (rate_out != NULL) {
         *rate_out = r;
+    }
     return g;
 }
 
@@ -247,24 +260,28 @@ ts_status_t ts_tos_next_ts(const ts_tos_solution_t *sol, ts_time_us_t t_after_us
                            ts_time_us_t *t_ts_us)
 {
     double rate;
-    if (!sol->valid || !(sol->x[1] < 0.0))
+    if (!sol->valid || !(sol->x[1] < 0.0)) {
         return TS_ERR_STATE;
+    }
     double g = ts_tos_model_gamma(sol, t_after_us, &rate);
     double target = TS_TWO_PI * floor(g / TS_TWO_PI);
-    if (g - target < 1e-12)
+    if (g - target < 1e-12) {
         target -= TS_TWO_PI;
+    }
     /* eq (11) for the linear part, then Newton on the harmonics (small: a few iterations) */
     double tau = (double)(t_after_us - sol->t_ref_us) * 1e-6 + (g - target) / (-sol->x[1]);
     for (int it = 0; it < 4; it++) {
         ts_time_us_t t = sol->t_ref_us + (ts_time_us_t)llround(tau * 1e6);
         double gi = ts_tos_model_gamma(sol, t, &rate);
-        if (!(rate < 0.0))
+        if (!(rate < 0.0)) {
             return TS_ERR_NOT_CONVERGED;
+        }
         tau -= (gi - target) / rate;
     }
     ts_time_us_t t = sol->t_ref_us + (ts_time_us_t)llround(tau * 1e6);
-    if (t <= t_after_us)
+    if (t <= t_after_us) {
         t = t_after_us + 1;
+    }
     *t_ts_us = t;
     return TS_OK;
 }

@@ -36,8 +36,9 @@ void ts_tos_open_windows(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us
 
 void ts_tos_commit_pending(ts_tos_accum_t *a, const ts_tos_config_t *c)
 {
-    if (!a->have_pending)
+    if (!a->have_pending) {
         return;
+    }
     ts_tos_accum_add(a, a->t_pend_us, a->g_pend, a->w_pend, c->c_ratio);
     a->have_pending = false;
 }
@@ -55,8 +56,9 @@ static void lock_rate(ts_tos_state_t *s, double omega)
 {
     s->acc.rate_locked = true;
     s->acc.omega_prior = omega;
-    if (s->omega_seed <= 0.0 || s->active_alg != ALG_2)
+    if (s->omega_seed <= 0.0 || s->active_alg != ALG_2) {
         s->omega_seed = omega;
+    }
 }
 
 static void accept_solution(ts_tos_state_t *s, const ts_tos_config_t *c,
@@ -80,8 +82,9 @@ static void accept_solution(ts_tos_state_t *s, const ts_tos_config_t *c,
 static bool window_usable(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_tos_accum_t *a,
                           ts_status_t st, const ts_tos_solution_t *sol)
 {
-    if (a->n < c->min_samples)
+    if (a->n < c->min_samples) {
         return false; /* no data (shadow, gap): not a quality problem */
+    }
     uint32_t f = 0;
     if (st == TS_OK || st == TS_ERR_ILLCOND) {
         if (sol->span_s < c->min_span_s) { /* cut short: kept out of the rate/phase history */
@@ -90,30 +93,35 @@ static bool window_usable(ts_tos_state_t *s, const ts_tos_config_t *c, const ts_
             return false;
         }
     }
-    if (a->wsum / (double)a->n < c->min_mean_weight)
+    if (a->wsum / (double)a->n < c->min_mean_weight) {
         f |= TS_TOS_F_POOR_GEOM;
-    if (st != TS_OK) /* ill-conditioned or rank deficient */
+    }
+    if (st != TS_OK) { /* ill-conditioned or rank deficient */
         f |= TS_TOS_F_ILLCOND;
+    }
     if (st == TS_OK || st == TS_ERR_ILLCOND) {
-        if (sol->resid_rms_rad > c->max_resid_rad)
+        if (sol->resid_rms_rad > c->max_resid_rad) {
             f |= TS_TOS_F_RESIDUAL;
+        }
         double w = -sol->x[1];
-        if (!(w >= c->omega_min_radps && w <= c->omega_max_radps))
+        if (!(w >= c->omega_min_radps && w <= c->omega_max_radps)) {
             f |= TS_TOS_F_RESIDUAL;
+        }
     }
     s->flags |= f;
-    return f == 0;
+    return f == 0u;
 }
 
 void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_us_t t_us)
 {
     ts_tos_solution_t sol;
     ts_tos_commit_pending(&s->acc, c);
-    if (!s->acc.open || s->acc.n == 0)
+    if (!s->acc.open || s->acc.n == 0u) {
         return;
+    }
     ts_status_t st = ts_tos_accum_solve(&s->acc, c, t_us, &sol);
     s->win_sigma_rad = -1.0; /* no usable window: its attitudes stay out of L0 */
-    if (s->acc.n_ferr > 0 && (st == TS_OK || st == TS_ERR_ILLCOND)) {
+    if (s->acc.n_ferr > 0u && (st == TS_OK || st == TS_ERR_ILLCOND)) {
         /* field-model error of the window, through sin(S, B) */
         double fe = c->field_err_rad * s->acc.ferr_sum / (double)s->acc.n_ferr /
                     sqrt(fmax(s->acc.wsum / (double)s->acc.n, 1e-6));
@@ -131,6 +139,8 @@ void ts_tos_close_gamma_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_t
         accept_solution(s, c, &sol, t_us);
     } else if (s->acc.n >= c->min_samples) {
         s->windows_refused++;
+    } else {
+        /* no other case: nothing to do */
     }
     s->window_done = true;
 }
@@ -157,8 +167,9 @@ static void alg2_gamma_fit(ts_tos_state_t *s, const ts_tos_config_t *c,
                                                      (double)TS_TOS_ALG2_GAMMA_POINTS);
         double sb[3], lb[3], g, sn;
         ts_tos_alg2_sl_body(fit, t, sb, lb);
-        if (ts_tos_gamma_det(sb, lb, s->a2.s_ref, s->l0_ref, s->a2.n_ref, &g, &sn) != TS_OK)
+        if (ts_tos_gamma_det(sb, lb, s->a2.s_ref, s->l0_ref, s->a2.n_ref, &g, &sn) != TS_OK) {
             continue;
+        }
         if (a->have_prev) {
             double dt = (double)(t - a->t_prev_us) * 1e-6;
             g = ts_tos_unwrap_eps(a->gamma_prev, g, fit->omega1 * dt - TS_PI);
@@ -191,25 +202,29 @@ static void close_alg2_window(ts_tos_state_t *s, const ts_tos_config_t *c, ts_ti
                               const ts_tos_input_t *in, unsigned alg)
 {
     ts_tos_alg2_fit_t fit;
-    if (!s->a2.open || s->a2.n < 2u * 5u)
+    if (!s->a2.open || s->a2.n < 2u * 5u) {
         return;
+    }
     bool search = (alg == ALG_2) && in->alt_km >= c->search_alt_min_km;
     ts_status_t st = ts_tos_alg2_solve(&s->a2, c->c_ratio, search, c->cond_limit, &fit);
     if (st != TS_OK || !(fit.omega1 >= c->omega_min_radps && fit.omega1 <= c->omega_max_radps)) {
         s->flags |= TS_TOS_F_ILLCOND;
         return;
     }
-    if (fit.clamped)
+    if (fit.clamped) {
         s->flags |= TS_TOS_F_OMEGA_CLAMPED;
+    }
     s->fit2 = fit;
     s->fit2_fresh = true;
     ts_tos_alg2_l_body(&fit, t_us, s->l_body);
-    if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km)
+    if (alg == ALG_1 && in->alt_km >= c->l0_alt_min_km) {
         ts_tos_update_l0(s, c, &fit, t_us, in);
+    }
     if (alg == ALG_2) {
         s->omega_seed = fit.omega1;
-        if (s->l0_known)
+        if (s->l0_known) {
             alg2_gamma_fit(s, c, &fit, t_us);
+        }
         s->window_done = true;
     }
 }
@@ -222,8 +237,9 @@ void ts_tos_close_windows(ts_tos_state_t *s, const ts_tos_config_t *c, ts_time_u
         close_alg2_window(s, c, t_us, in, alg);
     } else {
         ts_tos_close_gamma_window(s, c, t_us);
-        if (alg == ALG_1)
+        if (alg == ALG_1) {
             close_alg2_window(s, c, t_us, in, alg);
+        }
     }
 }
 
